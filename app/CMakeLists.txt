@@ -1,0 +1,9 @@
+# app: the attrblocks executable (CLI subcommands; later the interactive viewer). Wires every layer.
+add_executable(attrblocks
+  main.cpp
+  cli_values.cpp
+  info_command.cpp
+  probe_command.cpp
+)
+target_link_libraries(attrblocks PRIVATE ab_io ab_geometry CLI11::CLI11 nlohmann_json::nlohmann_json)
+set_target_properties(attrblocks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})

@@ -1,0 +1,123 @@
+#include "app/cli_values.h"
+
+#include "io/input_error.h"
+
+#include <CLI/CLI.hpp>
+
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace ab {
+namespace {
+
+bool parseDouble(const std::string& token, double& out) {
+  if (token.empty()) return false;
+  const char* begin = token.data();
+  const char* end = begin + token.size();
+  if (*begin == '+') ++begin;
+  auto [ptr, ec] = std::from_chars(begin, end, out);
+  return ec == std::errc() && ptr == end && std::isfinite(out);
+}
+
+std::vector<std::string> splitFields(const std::string& line) {
+  std::vector<std::string> out;
+  std::string cur;
+  for (char c : line) {
+    if (c == ',' || c == ' ' || c == '\t' || c == '\r') {
+      if (!cur.empty()) out.push_back(cur);
+      cur.clear();
+    } else {
+      cur += c;
+    }
+  }
+  if (!cur.empty()) out.push_back(cur);
+  return out;
+}
+
+}  // namespace
+
+void addSchemeOption(CLI::App& sub, std::string& scheme) {
+  sub.add_option("--scheme", scheme,
+                 "Subdivision scheme for control meshes: catmark, loop or bilinear (default: loop for\n"
+                 "all-triangle meshes, catmark otherwise)")
+      ->check(CLI::IsMember({"catmark", "loop", "bilinear"}));
+}
+
+std::optional<SubdivScheme> parseScheme(const std::string& s) {
+  if (s.empty()) return std::nullopt;
+  if (s == "catmark") return SubdivScheme::Catmark;
+  if (s == "loop") return SubdivScheme::Loop;
+  if (s == "bilinear") return SubdivScheme::Bilinear;
+  throw InputError("", 0, "--scheme '" + s + "': expected catmark, loop or bilinear");
+}
+
+std::string formatNumber(double x) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.17g", x);
+  return buf;
+}
+
+std::vector<double> parseNumberList(const std::string& text, size_t count, const std::string& what) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    double x;
+    if (!parseDouble(item, x))
+      throw InputError("", 0, what + " '" + text + "': '" + item + "' is not a finite number");
+    out.push_back(x);
+  }
+  if (out.size() != count || (!text.empty() && text.back() == ','))
+    throw InputError("", 0, what + " '" + text + "': expected " + std::to_string(count) + " comma-separated numbers");
+  return out;
+}
+
+std::vector<SurfaceLocation> readUvFile(const std::string& path, int defaultFace) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, 0, "cannot open uv file");
+  std::vector<SurfaceLocation> out;
+  std::string line;
+  int lineNo = 0;
+  while (std::getline(in, line)) {
+    ++lineNo;
+    if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    std::vector<std::string> f = splitFields(line);
+    if (f.empty()) continue;
+    if (f.size() != 2 && f.size() != 3)
+      throw InputError(path, lineNo, "expected 'u v' or 'face u v', found " + std::to_string(f.size()) + " fields");
+    double x[3];
+    for (size_t i = 0; i < f.size(); ++i)
+      if (!parseDouble(f[i], x[i])) throw InputError(path, lineNo, "'" + f[i] + "' is not a finite number");
+    SurfaceLocation loc;
+    if (f.size() == 3) {
+      if (x[0] != std::floor(x[0]) || x[0] < 0 || x[0] > 2e9)
+        throw InputError(path, lineNo, "face index '" + f[0] + "' is not a non-negative integer");
+      loc = {static_cast<int>(x[0]), x[1], x[2]};
+    } else {
+      loc = {defaultFace, x[0], x[1]};
+    }
+    out.push_back(loc);
+  }
+  return out;
+}
+
+const ModelFace& checkedFace(const SurfaceModel& model, const SurfaceLocation& loc, const std::string& file) {
+  const int count = static_cast<int>(model.faces.size());
+  if (loc.face < 0 || loc.face >= count)
+    throw InputError(file, 0, "face " + std::to_string(loc.face) + " out of range (the model has " +
+                                  std::to_string(count) + " face" + (count == 1 ? "" : "s") + ", 0.." +
+                                  std::to_string(count - 1) + ")");
+  const ModelFace& face = model.faces[static_cast<size_t>(loc.face)];
+  const ParamDomain& d = face.domain;
+  if (!d.contains(loc.u, loc.v))
+    throw InputError(file, 0, "(u,v) = (" + formatNumber(loc.u) + ", " + formatNumber(loc.v) +
+                                  ") is outside the domain of face " + std::to_string(loc.face) + ": u in [" +
+                                  formatNumber(d.u0) + ", " + formatNumber(d.u1) + "], v in [" +
+                                  formatNumber(d.v0) + ", " + formatNumber(d.v1) + "]");
+  return face;
+}
+
+}  // namespace ab

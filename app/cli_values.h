@@ -1,0 +1,37 @@
+#pragma once
+// Parsing of command-line values shared by the subcommands: "U,V" pairs, "X,Y,Z" triples, uv files, and
+// the checked lookup of a query location in a model (face in range, (u,v) inside the face's domain).
+#include "geometry/subdiv_surface.h"
+#include "geometry/surface_model.h"
+
+#include <optional>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace ab {
+
+// Adds the --scheme option (catmark|loop|bilinear) of commands that read control meshes.
+void addSchemeOption(CLI::App& sub, std::string& scheme);
+// "" -> automatic choice; otherwise the named scheme. Throws InputError on an unknown name.
+std::optional<SubdivScheme> parseScheme(const std::string& name);
+
+// Parses `count` comma-separated numbers; throws InputError naming `what` (e.g. "--uv") on failure.
+std::vector<double> parseNumberList(const std::string& text, size_t count, const std::string& what);
+
+// Reads `u v` or `face u v` lines (spaces or commas; blank lines and # comments skipped).
+std::vector<SurfaceLocation> readUvFile(const std::string& path, int defaultFace);
+
+// Throws InputError (naming `file`) when the face index is out of range or (u,v) lies outside the
+// face's parameter domain.
+const ModelFace& checkedFace(const SurfaceModel& model, const SurfaceLocation& loc, const std::string& file);
+
+// Formats a number for messages with enough digits to be unambiguous.
+std::string formatNumber(double x);
+
+}  // namespace ab

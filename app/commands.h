@@ -1,0 +1,13 @@
+#pragma once
+// Each subcommand of the attrblocks executable registers itself on the CLI11 app; its callback does the
+// work and throws InputError on bad input (main turns that into one line on stderr and exit status 2).
+namespace CLI {
+class App;
+}
+
+namespace ab {
+
+void addProbeCommand(CLI::App& app);
+void addInfoCommand(CLI::App& app);
+
+}  // namespace ab

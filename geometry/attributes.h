@@ -1,0 +1,37 @@
+#pragma once
+// Geometric attributes of a surface at one sample: derivative magnitudes, the unit normal along
+// Su x Sv (OpenCASCADE's convention) and the curvatures from the first and second fundamental forms.
+// Where |Su x Sv| vanishes (poles, collapsed edges) the normal and the curvatures are NaN.
+#include "geometry/surface.h"
+
+#include <array>
+#include <optional>
+#include <string_view>
+
+namespace ab {
+
+// The scalar attributes, in the order of their CLI keys.
+enum class Attribute { Su, Sv, Suv, Suu, Svv, N, K, H, K1, K2 };
+inline constexpr int kAttributeCount = 10;
+inline constexpr std::array<Attribute, kAttributeCount> kAllAttributes = {
+    Attribute::Su, Attribute::Sv, Attribute::Suv, Attribute::Suu, Attribute::Svv,
+    Attribute::N,  Attribute::K,  Attribute::H,   Attribute::K1,  Attribute::K2};
+
+// CLI / scene key of an attribute: su sv suv suu svv n K H k1 k2.
+std::string_view attributeName(Attribute a);
+// Inverse of attributeName (exact match).
+std::optional<Attribute> attributeFromName(std::string_view name);
+// Human-readable description, e.g. "Gaussian curvature".
+std::string_view attributeDescription(Attribute a);
+
+struct GeometricAttributes {
+  glm::dvec3 point{0.0}, normal{0.0};
+  double su = 0, sv = 0, suv = 0, suu = 0, svv = 0, n = 0;
+  double K = 0, H = 0, k1 = 0, k2 = 0;
+
+  double value(Attribute a) const;
+};
+
+GeometricAttributes computeAttributes(const SurfaceSample& s);
+
+}  // namespace ab

@@ -1,0 +1,61 @@
+#pragma once
+// NurbsSurface: an exact rational (or non-rational) tensor-product B-spline surface of any degree 1..10
+// in u and v independently, with any non-decreasing knot vectors (clamped or not, interior
+// multiplicities up to the degree, domain not starting at 0). Evaluation follows Piegl & Tiller:
+// A2.1 (span), A2.3 (basis derivatives) and A4.4 (derivatives of the rational surface by the quotient
+// rule on the homogeneous surface). Control points are stored homogeneously (w*x, w*y, w*z, w) with
+// the u index fastest, as Wavefront OBJ lists them.
+#include "geometry/surface.h"
+
+#include <glm/vec4.hpp>
+
+#include <vector>
+
+namespace ab {
+
+inline constexpr int kMaxNurbsDegree = 10;
+
+class NurbsSurface final : public Surface {
+ public:
+  // controlPoints: Cartesian points, size nu*nv, u index fastest; weights: empty (all 1) or size nu*nv.
+  // Throws std::invalid_argument naming what is wrong (degree range, knot count, decreasing knots,
+  // non-positive weight, degenerate domain).
+  NurbsSurface(int degreeU, int degreeV, std::vector<double> knotsU, std::vector<double> knotsV, int nu,
+               int nv, const std::vector<glm::dvec3>& controlPoints, const std::vector<double>& weights = {});
+
+  ParamDomain domain() const override;
+  SurfaceSample evaluate(double u, double v) const override;
+  std::string kind() const override { return rational_ ? "rational nurbs" : "nurbs"; }
+
+  int degreeU() const { return p_; }
+  int degreeV() const { return q_; }
+  int countU() const { return nu_; }
+  int countV() const { return nv_; }
+  bool isRational() const { return rational_; }
+  const std::vector<double>& knotsU() const { return knotsU_; }
+  const std::vector<double>& knotsV() const { return knotsV_; }
+  // Homogeneous control point (w*x, w*y, w*z, w) at grid index (i along u, j along v).
+  const glm::dvec4& controlPoint(int i, int j) const { return cw_[static_cast<size_t>(j) * nu_ + i]; }
+  const std::vector<glm::dvec4>& homogeneousControlPoints() const { return cw_; }
+
+  // Distinct knot values inside the domain, endpoints included (the knot-span boundaries).
+  std::vector<double> spanBreaksU() const;
+  std::vector<double> spanBreaksV() const;
+
+ private:
+  int p_, q_, nu_, nv_;
+  bool rational_;
+  std::vector<double> knotsU_, knotsV_;
+  std::vector<glm::dvec4> cw_;
+};
+
+// Span index i with knots[i] <= t < knots[i+1] restricted to the domain [knots[p], knots[n+1]] (t at the
+// upper end maps to the last non-empty span). n+1 is the number of control points.
+int findKnotSpan(const std::vector<double>& knots, int degree, int n, double t);
+
+// Basis functions and their derivatives up to order `nd` (<= 2) at t in span i: ders[k][j] is the k-th
+// derivative of N_{i-p+j,p}. ders must hold (nd+1) rows of kMaxNurbsDegree+1 values.
+void basisFunctionDerivatives(const std::vector<double>& knots, int span, int degree, double t, int nd,
+                              double ders[][kMaxNurbsDegree + 1]);
+
+}  // namespace ab

@@ -1,0 +1,49 @@
+#pragma once
+// Surface: one parametric patch S(u,v) that can be evaluated with derivatives up to order two.
+// Implementations are NurbsSurface (exact rational tensor-product B-splines) and SubdivFace (one base
+// face of a subdivision control mesh, evaluated on its limit surface). Evaluation never throws and never
+// allocates, so it can sit in hot loops; queries outside the domain are the caller's business (the CLI
+// checks them against ParamDomain first).
+#include <glm/vec3.hpp>
+#include <glm/geometric.hpp>
+
+#include <string>
+
+namespace ab {
+
+// Where on a model: face index and the face's native parameters (NURBS knot values; for a subdivision
+// face its local (s,t) in [0,1]^2).
+struct SurfaceLocation {
+  int face = 0;
+  double u = 0.0;
+  double v = 0.0;
+};
+
+// A closed rectangle [u0,u1] x [v0,v1] in parameter space.
+struct ParamDomain {
+  double u0 = 0.0, u1 = 1.0, v0 = 0.0, v1 = 1.0;
+
+  // Tolerance is relative to the domain's extent, so that values printed with %.17g round-trip inside.
+  bool contains(double u, double v, double relTol = 1e-12) const {
+    double tu = relTol * (u1 - u0 > 0 ? u1 - u0 : 1.0), tv = relTol * (v1 - v0 > 0 ? v1 - v0 : 1.0);
+    return u >= u0 - tu && u <= u1 + tu && v >= v0 - tv && v <= v1 + tv;
+  }
+};
+
+// What was evaluated at one (u,v): position and partial derivatives up to order two.
+struct SurfaceSample {
+  glm::dvec3 p{0.0}, su{0.0}, sv{0.0}, suu{0.0}, suv{0.0}, svv{0.0};
+};
+
+class Surface {
+ public:
+  virtual ~Surface() = default;
+  // The parameter rectangle on which the surface is defined.
+  virtual ParamDomain domain() const = 0;
+  // P and all partial derivatives up to order two at (u,v); (u,v) should lie in domain().
+  virtual SurfaceSample evaluate(double u, double v) const = 0;
+  // Short human-readable kind, e.g. "nurbs" or "catmark".
+  virtual std::string kind() const = 0;
+};
+
+}  // namespace ab

@@ -1,0 +1,19 @@
+#pragma once
+// loadModel: reads any supported surface file into a SurfaceModel, choosing the reader by extension and,
+// for .obj, by content (`surf` blocks: free-form NURBS; only `f` faces: a subdivision control mesh).
+// Throws InputError (file and line) on bad input.
+#include "geometry/subdiv_surface.h"
+#include "geometry/surface_model.h"
+
+#include <optional>
+#include <string>
+
+namespace ab {
+
+struct LoadOptions {
+  std::optional<SubdivScheme> scheme;  // overrides the automatic choice for control meshes
+};
+
+SurfaceModel loadModel(const std::string& path, const LoadOptions& options = {});
+
+}  // namespace ab

@@ -1,0 +1,251 @@
+#include "io/obj_freeform.h"
+
+#include "geometry/nurbs_surface.h"
+#include "io/input_error.h"
+
+#include <charconv>
+#include <cmath>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace ab {
+namespace {
+
+struct Statement {
+  int line = 0;  // line of the statement's first physical line
+  std::vector<std::string> tokens;
+};
+
+// Reads one logical statement: joins `\`-continued lines, strips # comments, splits on whitespace.
+bool nextStatement(std::istream& in, int& lineNo, Statement& st) {
+  std::string physical, logical;
+  st.tokens.clear();
+  while (std::getline(in, physical)) {
+    ++lineNo;
+    if (logical.empty()) st.line = lineNo;
+    if (!physical.empty() && physical.back() == '\r') physical.pop_back();
+    if (auto hash = physical.find('#'); hash != std::string::npos) physical.resize(hash);
+    bool continued = !physical.empty() && physical.back() == '\\';
+    if (continued) physical.pop_back();
+    logical += physical;
+    logical += ' ';
+    if (continued) continue;
+    std::istringstream ss(logical);
+    for (std::string t; ss >> t;) st.tokens.push_back(t);
+    if (!st.tokens.empty()) return true;
+    logical.clear();
+  }
+  if (!logical.empty()) {
+    std::istringstream ss(logical);
+    for (std::string t; ss >> t;) st.tokens.push_back(t);
+  }
+  return !st.tokens.empty();
+}
+
+struct Vertex {
+  glm::dvec3 p;
+  double w;
+  int line;
+};
+
+// The state of one `surf` ... `end` block.
+struct PendingSurface {
+  int line = 0;
+  double s0 = 0, s1 = 0, t0 = 0, t1 = 0;
+  std::vector<int> indices;  // 0-based vertex indices
+  std::optional<std::vector<double>> knotsU, knotsV;
+  int degU = 0, degV = 0;
+  bool rational = false;
+};
+
+class Parser {
+ public:
+  Parser(std::istream& in, const std::string& file) : in_(in), file_(file) {}
+
+  SurfaceModel run() {
+    Statement st;
+    bool any = false;
+    while (nextStatement(in_, lineNo_, st)) {
+      any = true;
+      statement(st);
+    }
+    if (!any) throw InputError(file_, 0, "empty file (no statements)");
+    if (pending_) throw InputError(file_, pending_->line, "surf block is not closed by 'end'");
+    if (model_.faces.empty()) throw InputError(file_, 0, "no free-form surface ('surf' ... 'end') found");
+    model_.properties.emplace_back("format", "Wavefront OBJ free-form (B-spline)");
+    return std::move(model_);
+  }
+
+ private:
+  [[noreturn]] void fail(int line, const std::string& what) const { throw InputError(file_, line, what); }
+
+  double number(const Statement& st, size_t i) const {
+    const std::string& t = st.tokens[i];
+    double x = 0;
+    const char* b = t.data();
+    if (*b == '+') ++b;
+    auto [ptr, ec] = std::from_chars(b, t.data() + t.size(), x);
+    if (ec != std::errc() || ptr != t.data() + t.size() || !std::isfinite(x))
+      fail(st.line, "'" + t + "' is not a number (in '" + st.tokens[0] + "' statement)");
+    return x;
+  }
+
+  int integer(const Statement& st, size_t i) const {
+    double x = number(st, i);
+    if (x != std::floor(x) || std::abs(x) > 1e9) fail(st.line, "'" + st.tokens[i] + "' is not an integer");
+    return static_cast<int>(x);
+  }
+
+  void statement(const Statement& st) {
+    const std::string& kw = st.tokens[0];
+    const size_t n = st.tokens.size();
+    if (kw == "v") {
+      if (n != 4 && n != 5) fail(st.line, "'v' needs x y z [w], found " + std::to_string(n - 1) + " values");
+      vertices_.push_back({{number(st, 1), number(st, 2), number(st, 3)}, n == 5 ? number(st, 4) : 1.0, st.line});
+    } else if (kw == "cstype") {
+      bool rat = n >= 2 && st.tokens[1] == "rat";
+      size_t typeIndex = rat ? 2 : 1;
+      if (n != typeIndex + 1) fail(st.line, "'cstype' needs [rat] TYPE");
+      if (st.tokens[typeIndex] != "bspline")
+        fail(st.line, "unsupported cstype '" + st.tokens[typeIndex] + "' (only bspline and rat bspline are supported)");
+      rational_ = rat;
+      haveCstype_ = true;
+    } else if (kw == "deg") {
+      if (n != 3) fail(st.line, "'deg' needs two degrees (du dv) for surfaces");
+      degU_ = integer(st, 1);
+      degV_ = integer(st, 2);
+      if (degU_ < 1 || degU_ > kMaxNurbsDegree || degV_ < 1 || degV_ > kMaxNurbsDegree)
+        fail(st.line, "degree " + std::to_string(degU_) + " x " + std::to_string(degV_) + " out of range 1.." +
+                          std::to_string(kMaxNurbsDegree));
+    } else if (kw == "surf") {
+      beginSurface(st);
+    } else if (kw == "parm") {
+      if (!pending_) fail(st.line, "'parm' outside a surf ... end block");
+      if (n < 3 || (st.tokens[1] != "u" && st.tokens[1] != "v")) fail(st.line, "'parm' needs u|v and knot values");
+      std::vector<double> knots;
+      for (size_t i = 2; i < n; ++i) {
+        if (st.tokens[i] == "closed") continue;  // a hint of some writers; the knots say it all
+        knots.push_back(number(st, i));
+      }
+      (st.tokens[1] == "u" ? pending_->knotsU : pending_->knotsV) = std::move(knots);
+    } else if (kw == "end") {
+      if (!pending_) fail(st.line, "'end' without a surf block");
+      endSurface(st.line);
+    } else if (kw == "trim" || kw == "hole" || kw == "scrv" || kw == "sp") {
+      if (!pending_) fail(st.line, "'" + kw + "' outside a surf ... end block");
+      if (!warnedTrim_) model_.properties.emplace_back("note", "OBJ trimming curves are ignored");
+      warnedTrim_ = true;
+    } else if (kw == "step" || kw == "bmat") {
+      fail(st.line, "'" + kw + "' is only used by unsupported cstypes");
+    }
+    // Everything else (vt, vn, vp, g, o, s, mtllib, usemtl, curv, curv2, ...) does not affect surfaces.
+  }
+
+  void beginSurface(const Statement& st) {
+    if (pending_) fail(st.line, "'surf' inside another surf block (missing 'end' for line " +
+                                    std::to_string(pending_->line) + ")");
+    if (!haveCstype_) fail(st.line, "'surf' before any 'cstype' statement");
+    if (degU_ == 0) fail(st.line, "'surf' before any 'deg' statement");
+    if (st.tokens.size() < 6) fail(st.line, "'surf' needs s0 s1 t0 t1 and control point indices");
+    PendingSurface s;
+    s.line = st.line;
+    s.s0 = number(st, 1);
+    s.s1 = number(st, 2);
+    s.t0 = number(st, 3);
+    s.t1 = number(st, 4);
+    s.degU = degU_;
+    s.degV = degV_;
+    s.rational = rational_;
+    const int count = static_cast<int>(vertices_.size());
+    for (size_t i = 5; i < st.tokens.size(); ++i) {
+      std::string t = st.tokens[i].substr(0, st.tokens[i].find('/'));
+      Statement one{st.line, {st.tokens[0], t}};
+      int idx = integer(one, 1);
+      int resolved = idx > 0 ? idx - 1 : count + idx;
+      if (idx == 0 || resolved < 0 || resolved >= count)
+        fail(st.line, "control point index " + std::to_string(idx) + " out of range (" + std::to_string(count) +
+                          " vertices defined so far)");
+      s.indices.push_back(resolved);
+    }
+    pending_ = std::move(s);
+  }
+
+  void endSurface(int endLine) {
+    PendingSurface s = std::move(*pending_);
+    pending_.reset();
+    if (!s.knotsU) fail(endLine, "surf block of line " + std::to_string(s.line) + " has no 'parm u' knots");
+    if (!s.knotsV) fail(endLine, "surf block of line " + std::to_string(s.line) + " has no 'parm v' knots");
+    const int nu = static_cast<int>(s.knotsU->size()) - s.degU - 1;
+    const int nv = static_cast<int>(s.knotsV->size()) - s.degV - 1;
+    const long long expected = static_cast<long long>(nu) * nv;
+    if (nu < s.degU + 1 || nv < s.degV + 1 || expected != static_cast<long long>(s.indices.size()))
+      fail(s.line, "surf has " + std::to_string(s.indices.size()) + " control points but parm u (" +
+                       std::to_string(s.knotsU->size()) + " knots, degree " + std::to_string(s.degU) +
+                       ") and parm v (" + std::to_string(s.knotsV->size()) + " knots, degree " +
+                       std::to_string(s.degV) + ") need " + std::to_string(std::max(nu, 0)) + " x " +
+                       std::to_string(std::max(nv, 0)) + (nu > 0 && nv > 0 ? " = " + std::to_string(expected) : ""));
+    std::vector<glm::dvec3> points;
+    std::vector<double> weights;
+    for (int idx : s.indices) {
+      const Vertex& vx = vertices_[static_cast<size_t>(idx)];
+      if (s.rational && !(vx.w > 0.0))
+        fail(vx.line, "weight " + std::to_string(vx.w) + " of vertex " + std::to_string(idx + 1) +
+                          " is not positive (used by the rational surf at line " + std::to_string(s.line) + ")");
+      points.push_back(vx.p);
+      weights.push_back(s.rational ? vx.w : 1.0);
+    }
+    std::shared_ptr<NurbsSurface> surface;
+    try {
+      surface = std::make_shared<NurbsSurface>(s.degU, s.degV, *s.knotsU, *s.knotsV, nu, nv, points, weights);
+    } catch (const std::invalid_argument& e) {
+      fail(s.line, e.what());
+    }
+    ModelFace face;
+    face.domain = surface->domain();
+    const ParamDomain& full = face.domain;
+    auto inside = [](double a, double lo, double hi) {
+      double tol = 1e-12 * std::max(1.0, std::abs(hi - lo));
+      return a >= lo - tol && a <= hi + tol;
+    };
+    if (!(s.s0 < s.s1) || !(s.t0 < s.t1))
+      fail(s.line, "surf parameter range s0 s1 t0 t1 must have s0 < s1 and t0 < t1");
+    if (!inside(s.s0, full.u0, full.u1) || !inside(s.s1, full.u0, full.u1) || !inside(s.t0, full.v0, full.v1) ||
+        !inside(s.t1, full.v0, full.v1))
+      fail(s.line, "surf range [" + std::to_string(s.s0) + ", " + std::to_string(s.s1) + "] x [" +
+                       std::to_string(s.t0) + ", " + std::to_string(s.t1) + "] lies outside the knot domain [" +
+                       std::to_string(full.u0) + ", " + std::to_string(full.u1) + "] x [" + std::to_string(full.v0) +
+                       ", " + std::to_string(full.v1) + "]");
+    face.domain = {std::max(s.s0, full.u0), std::min(s.s1, full.u1), std::max(s.t0, full.v0), std::min(s.t1, full.v1)};
+    face.surface = std::move(surface);
+    face.name = "surf@" + std::to_string(s.line);
+    model_.faces.push_back(std::move(face));
+  }
+
+  std::istream& in_;
+  const std::string& file_;
+  int lineNo_ = 0;
+  std::vector<Vertex> vertices_;
+  bool haveCstype_ = false, rational_ = false, warnedTrim_ = false;
+  int degU_ = 0, degV_ = 0;
+  std::optional<PendingSurface> pending_;
+  SurfaceModel model_;
+};
+
+}  // namespace
+
+bool objHasFreeformSurfaces(std::istream& in) {
+  std::string line;
+  while (std::getline(in, line)) {
+    size_t i = line.find_first_not_of(" \t");
+    if (i != std::string::npos && line.compare(i, 4, "surf") == 0 &&
+        (line.size() == i + 4 || line[i + 4] == ' ' || line[i + 4] == '\t'))
+      return true;
+  }
+  return false;
+}
+
+SurfaceModel readObjFreeform(std::istream& in, const std::string& fileName) { return Parser(in, fileName).run(); }
+
+}  // namespace ab

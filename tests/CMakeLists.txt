@@ -1,0 +1,27 @@
+# One GoogleTest binary per source folder (tests mirror the tree), registered with CTest test by test.
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# ab_add_test(NAME SOURCES... LIBS ...) builds tests/NAME and registers every TEST with CTest.
+function(ab_add_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main ab_common)
+  target_compile_definitions(${name} PRIVATE
+    AB_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data"
+    AB_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+    AB_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                       WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
+endfunction()
+
+add_subdirectory(geometry)
+add_subdirectory(io)
+add_subdirectory(app)
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt AND TARGET ab_render)
+  add_subdirectory(render)
+endif()
+
+# Layering: geometry must not include io/render/app/shaders headers; render must not include io/app.
+add_test(NAME layering.dependencies_point_down
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)

@@ -1,0 +1,7 @@
+# CLI tests run the real executable and check stdout, stderr and the exit status.
+ab_add_test(app_tests
+  SOURCES
+    cli_test.cpp
+  LIBS nlohmann_json::nlohmann_json)
+target_compile_definitions(app_tests PRIVATE AB_EXECUTABLE="$<TARGET_FILE:attrblocks>")
+add_dependencies(app_tests attrblocks)
