@@ -22,7 +22,9 @@ endif()
 
 # Compiler warnings for our own targets only (third-party headers come in as SYSTEM).
 add_library(warnings INTERFACE)
-target_compile_options(warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${AB_WERROR}>:-Werror>)
+# -Wno-restrict: GCC 12 reports false positives on std::string concatenation at -O2 (GCC bug 105329).
+target_compile_options(warnings INTERFACE -Wall -Wextra -Wpedantic $<$<BOOL:${AB_WERROR}>:-Werror>
+                       $<$<CXX_COMPILER_ID:GNU>:-Wno-restrict>)
 
 add_library(sanitize INTERFACE)
 if(AB_SANITIZE)

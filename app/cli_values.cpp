@@ -54,12 +54,6 @@ std::optional<SubdivScheme> parseScheme(const std::string& s) {
   throw InputError("", 0, "--scheme '" + s + "': expected catmark, loop or bilinear");
 }
 
-std::string formatNumber(double x) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", x);
-  return buf;
-}
-
 std::vector<double> parseNumberList(const std::string& text, size_t count, const std::string& what) {
   std::vector<double> out;
   std::stringstream ss(text);
@@ -75,10 +69,10 @@ std::vector<double> parseNumberList(const std::string& text, size_t count, const
   return out;
 }
 
-std::vector<SurfaceLocation> readUvFile(const std::string& path, int defaultFace) {
+std::vector<NumberRow> readNumberRows(const std::string& path, size_t minCols, size_t maxCols) {
   std::ifstream in(path);
-  if (!in) throw InputError(path, 0, "cannot open uv file");
-  std::vector<SurfaceLocation> out;
+  if (!in) throw InputError(path, 0, "cannot open for reading");
+  std::vector<NumberRow> rows;
   std::string line;
   int lineNo = 0;
   while (std::getline(in, line)) {
@@ -86,30 +80,44 @@ std::vector<SurfaceLocation> readUvFile(const std::string& path, int defaultFace
     if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
     std::vector<std::string> f = splitFields(line);
     if (f.empty()) continue;
-    if (f.size() != 2 && f.size() != 3)
-      throw InputError(path, lineNo, "expected 'u v' or 'face u v', found " + std::to_string(f.size()) + " fields");
-    double x[3];
+    if (f.size() < minCols || f.size() > maxCols)
+      throw InputError(path, lineNo, "expected " + std::to_string(minCols) +
+                                         (maxCols > minCols ? " to " + std::to_string(maxCols) : std::string()) +
+                                         " numbers, found " + std::to_string(f.size()) + " fields");
+    std::vector<double> row(f.size());
     for (size_t i = 0; i < f.size(); ++i)
-      if (!parseDouble(f[i], x[i])) throw InputError(path, lineNo, "'" + f[i] + "' is not a finite number");
-    SurfaceLocation loc;
-    if (f.size() == 3) {
-      if (x[0] != std::floor(x[0]) || x[0] < 0 || x[0] > 2e9)
-        throw InputError(path, lineNo, "face index '" + f[0] + "' is not a non-negative integer");
-      loc = {static_cast<int>(x[0]), x[1], x[2]};
-    } else {
-      loc = {defaultFace, x[0], x[1]};
+      if (!parseDouble(f[i], row[i])) throw InputError(path, lineNo, "'" + f[i] + "' is not a finite number");
+    rows.push_back({lineNo, std::move(row)});
+  }
+  return rows;
+}
+
+std::vector<SurfaceLocation> readUvFile(const std::string& path, int defaultFace) {
+  std::vector<SurfaceLocation> out;
+  for (const NumberRow& row : readNumberRows(path, 2, 3)) {
+    const std::vector<double>& x = row.values;
+    if (x.size() == 2) {
+      out.push_back({defaultFace, x[0], x[1]});
+      continue;
     }
-    out.push_back(loc);
+    if (x[0] != std::floor(x[0]) || x[0] < 0 || x[0] > 2e9)
+      throw InputError(path, row.line, "face index " + formatNumber(x[0]) +
+                                    " is not a non-negative integer");
+    out.push_back({static_cast<int>(x[0]), x[1], x[2]});
   }
   return out;
 }
 
-const ModelFace& checkedFace(const SurfaceModel& model, const SurfaceLocation& loc, const std::string& file) {
+void checkFaceIndex(const SurfaceModel& model, int face, const std::string& file) {
   const int count = static_cast<int>(model.faces.size());
-  if (loc.face < 0 || loc.face >= count)
-    throw InputError(file, 0, "face " + std::to_string(loc.face) + " out of range (the model has " +
+  if (face < 0 || face >= count)
+    throw InputError(file, 0, "face " + std::to_string(face) + " out of range (the model has " +
                                   std::to_string(count) + " face" + (count == 1 ? "" : "s") + ", 0.." +
                                   std::to_string(count - 1) + ")");
+}
+
+const ModelFace& checkedFace(const SurfaceModel& model, const SurfaceLocation& loc, const std::string& file) {
+  checkFaceIndex(model, loc.face, file);
   const ModelFace& face = model.faces[static_cast<size_t>(loc.face)];
   const ParamDomain& d = face.domain;
   if (!d.contains(loc.u, loc.v))

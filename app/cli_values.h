@@ -1,6 +1,7 @@
 #pragma once
 // Parsing of command-line values shared by the subcommands: "U,V" pairs, "X,Y,Z" triples, uv files, and
 // the checked lookup of a query location in a model (face in range, (u,v) inside the face's domain).
+#include "geometry/format.h"
 #include "geometry/subdiv_surface.h"
 #include "geometry/surface_model.h"
 
@@ -24,14 +25,22 @@ std::optional<SubdivScheme> parseScheme(const std::string& name);
 // Parses `count` comma-separated numbers; throws InputError naming `what` (e.g. "--uv") on failure.
 std::vector<double> parseNumberList(const std::string& text, size_t count, const std::string& what);
 
+// Reads rows of minCols..maxCols numbers (spaces or commas; blank lines and # comments skipped);
+// throws InputError with the file and line on a malformed row.
+struct NumberRow {
+  int line;
+  std::vector<double> values;
+};
+std::vector<NumberRow> readNumberRows(const std::string& path, size_t minCols, size_t maxCols);
+
 // Reads `u v` or `face u v` lines (spaces or commas; blank lines and # comments skipped).
 std::vector<SurfaceLocation> readUvFile(const std::string& path, int defaultFace);
+
+// Throws InputError (naming `file`) when the face index is out of range.
+void checkFaceIndex(const SurfaceModel& model, int face, const std::string& file);
 
 // Throws InputError (naming `file`) when the face index is out of range or (u,v) lies outside the
 // face's parameter domain.
 const ModelFace& checkedFace(const SurfaceModel& model, const SurfaceLocation& loc, const std::string& file);
-
-// Formats a number for messages with enough digits to be unambiguous.
-std::string formatNumber(double x);
 
 }  // namespace ab

@@ -2,6 +2,7 @@
 #include "app/cli_values.h"
 #include "app/commands.h"
 #include "geometry/attributes.h"
+#include "geometry/closest_point.h"
 #include "io/input_error.h"
 #include "io/model_loader.h"
 
@@ -20,14 +21,23 @@ struct ProbeOptions {
   std::string file;
   std::vector<std::string> uvs;
   std::string uvFile;
+  std::vector<std::string> points;
+  std::string pointFile;
   int face = 0;
+  bool faceGiven = false;
   std::string format = "json";
   std::string scheme;
 };
 
 nlohmann::json vec3Json(const glm::dvec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
 
-void printJson(const SurfaceLocation& loc, const GeometricAttributes& a) {
+// One query: a location to evaluate, and for --point queries the distance from the query point.
+struct Query {
+  SurfaceLocation loc;
+  std::optional<double> distance;
+};
+
+void printJson(const SurfaceLocation& loc, const GeometricAttributes& a, std::optional<double> distance) {
   // nlohmann::json writes NaN as null and doubles with round-trip precision.
   nlohmann::ordered_json j;
   j["face"] = loc.face;
@@ -36,53 +46,87 @@ void printJson(const SurfaceLocation& loc, const GeometricAttributes& a) {
   j["point"] = vec3Json(a.point);
   j["normal"] = vec3Json(a.normal);
   for (Attribute attr : kAllAttributes) j[std::string(attributeName(attr))] = a.value(attr);
+  if (distance) j["distance"] = *distance;
   std::cout << j.dump() << '\n';
 }
 
-void printCsvHeader() {
+void printCsvHeader(bool withDistance) {
   std::cout << "face,u,v,x,y,z,nx,ny,nz";
   for (Attribute attr : kAllAttributes) std::cout << ',' << attributeName(attr);
-  std::cout << '\n';
+  std::cout << (withDistance ? ",distance\n" : "\n");
 }
 
-void printCsv(const SurfaceLocation& loc, const GeometricAttributes& a) {
+void printCsv(const SurfaceLocation& loc, const GeometricAttributes& a, bool withDistance,
+              std::optional<double> distance) {
   std::cout << loc.face << ',' << formatNumber(loc.u) << ',' << formatNumber(loc.v);
   for (double x : {a.point.x, a.point.y, a.point.z, a.normal.x, a.normal.y, a.normal.z})
     std::cout << ',' << formatNumber(x);
   for (Attribute attr : kAllAttributes) std::cout << ',' << formatNumber(a.value(attr));
+  if (withDistance) std::cout << ',' << (distance ? formatNumber(*distance) : "");
   std::cout << '\n';
 }
 
+// Reads `x y z` lines (spaces or commas; # comments) of a --point-file.
+std::vector<glm::dvec3> readPointFile(const std::string& path) {
+  std::vector<glm::dvec3> out;
+  for (const NumberRow& row : readNumberRows(path, 3, 3))
+    out.emplace_back(row.values[0], row.values[1], row.values[2]);
+  return out;
+}
+
 void runProbe(const ProbeOptions& o) {
-  std::vector<SurfaceLocation> queries;
+  std::vector<SurfaceLocation> uvQueries;
   for (const std::string& uv : o.uvs) {
     std::vector<double> x = parseNumberList(uv, 2, "--uv");
-    queries.push_back({o.face, x[0], x[1]});
+    uvQueries.push_back({o.face, x[0], x[1]});
   }
   if (!o.uvFile.empty()) {
     std::vector<SurfaceLocation> more = readUvFile(o.uvFile, o.face);
-    queries.insert(queries.end(), more.begin(), more.end());
+    uvQueries.insert(uvQueries.end(), more.begin(), more.end());
+  }
+  std::vector<glm::dvec3> pointQueries;
+  for (const std::string& p : o.points) {
+    std::vector<double> x = parseNumberList(p, 3, "--point");
+    pointQueries.emplace_back(x[0], x[1], x[2]);
+  }
+  if (!o.pointFile.empty()) {
+    std::vector<glm::dvec3> more = readPointFile(o.pointFile);
+    pointQueries.insert(pointQueries.end(), more.begin(), more.end());
   }
   LoadOptions load;
   load.scheme = parseScheme(o.scheme);
   const SurfaceModel model = loadModel(o.file, load);
-  if (queries.empty()) throw InputError(o.file, 0, "no queries: give --uv U,V or --uv-file F");
+  if (uvQueries.empty() && pointQueries.empty())
+    throw InputError(o.file, 0, "no queries: give --uv U,V, --uv-file F, --point X,Y,Z or --point-file F");
 
   // Check every query before printing anything, so that bad input leaves stdout empty.
-  std::vector<const ModelFace*> faces;
-  faces.reserve(queries.size());
-  for (const SurfaceLocation& q : queries) faces.push_back(&checkedFace(model, q, o.file));
+  std::vector<Query> queries;
+  for (const SurfaceLocation& q : uvQueries) {
+    checkedFace(model, q, o.file);
+    queries.push_back({q, std::nullopt});
+  }
+  if (!pointQueries.empty()) {
+    const bool oneFace = o.faceGiven;
+    if (oneFace) checkFaceIndex(model, o.face, o.file);
+    ClosestPointFinder finder(model, oneFace ? o.face : -1);
+    for (const glm::dvec3& x : pointQueries) {
+      std::optional<ClosestPoint> c = finder.find(x);
+      if (!c) throw InputError(o.file, 0, "no face to project --point onto");
+      queries.push_back({c->location, c->distance});
+    }
+  }
 
-  if (o.format == "csv") printCsvHeader();
-  for (size_t i = 0; i < queries.size(); ++i) {
-    const SurfaceLocation& q = queries[i];
-    const ParamDomain& d = faces[i]->domain;
-    const SurfaceSample s = faces[i]->surface->evaluate(std::clamp(q.u, d.u0, d.u1), std::clamp(q.v, d.v0, d.v1));
+  const bool withDistance = !pointQueries.empty();
+  if (o.format == "csv") printCsvHeader(withDistance);
+  for (const Query& q : queries) {
+    const ModelFace& face = model.faces[static_cast<size_t>(q.loc.face)];
+    const ParamDomain& d = face.domain;
+    const SurfaceSample s = face.surface->evaluate(std::clamp(q.loc.u, d.u0, d.u1), std::clamp(q.loc.v, d.v0, d.v1));
     const GeometricAttributes a = computeAttributes(s);
     if (o.format == "csv")
-      printCsv(q, a);
+      printCsv(q.loc, a, withDistance, q.distance);
     else
-      printJson(q, a);
+      printJson(q.loc, a, q.distance);
   }
 }
 
@@ -102,7 +146,13 @@ void addProbeCommand(CLI::App& app) {
       ->required();
   sub->add_option("--uv", o->uvs, "Query parameters U,V (repeatable)");
   sub->add_option("--uv-file", o->uvFile, "File of queries, one per line: 'u v' or 'face u v' (spaces or commas)");
-  sub->add_option("--face", o->face, "Face index for --uv and two-column --uv-file lines")->capture_default_str();
+  sub->add_option("--point", o->points,
+                  "Query point X,Y,Z (repeatable): projected onto the closest surface point first (over all\n"
+                  "faces, or --face only); the record gains 'distance'");
+  sub->add_option("--point-file", o->pointFile, "File of query points, one 'x y z' per line");
+  sub->add_option("--face", o->face, "Face index for --uv, two-column --uv-file lines and --point")
+      ->capture_default_str()
+      ->each([o](const std::string&) { o->faceGiven = true; });
   sub->add_option("--format", o->format, "Output format: json (one JSON object per line) or csv")
       ->check(CLI::IsMember({"json", "csv"}))
       ->capture_default_str();

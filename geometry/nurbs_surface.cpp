@@ -1,5 +1,7 @@
 #include "geometry/nurbs_surface.h"
 
+#include "geometry/format.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -25,12 +27,12 @@ void checkKnots(const std::vector<double>& knots, int degree, int count, const c
     if (!std::isfinite(knots[i])) throw std::invalid_argument("knot " + std::to_string(i) + " in " + d + " is not finite");
     if (i > 0 && knots[i] < knots[i - 1])
       throw std::invalid_argument("knots in " + d + " decrease at index " + std::to_string(i) + " (" +
-                                  std::to_string(knots[i - 1]) + " > " + std::to_string(knots[i]) + ")");
+                                  formatNumber(knots[i - 1]) + " > " + formatNumber(knots[i]) + ")");
   }
   const double lo = knots[degree], hi = knots[count];
   for (size_t i = 0; i + degree < knots.size(); ++i)
     if (knots[i] == knots[i + degree] && knots[i] > lo && knots[i] < hi)
-      throw std::invalid_argument("interior knot " + std::to_string(knots[i]) + " in " + d +
+      throw std::invalid_argument("interior knot " + formatNumber(knots[i]) + " in " + d +
                                   " has multiplicity above the degree " + std::to_string(degree));
   if (!(knots[count] > knots[degree]))
     throw std::invalid_argument("empty parameter domain in " + d + " (knot[" + std::to_string(degree) +
@@ -133,7 +135,7 @@ NurbsSurface::NurbsSurface(int degreeU, int degreeV, std::vector<double> knotsU,
     double w = weights.empty() ? 1.0 : weights[k];
     const glm::dvec3& c = controlPoints[k];
     if (!(w > 0.0) || !std::isfinite(w))
-      throw std::invalid_argument("weight " + std::to_string(w) + " of control point " + std::to_string(k) +
+      throw std::invalid_argument("weight " + formatNumber(w) + " of control point " + std::to_string(k) +
                                   " is not positive");
     if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z))
       throw std::invalid_argument("control point " + std::to_string(k) + " is not finite");

@@ -1,6 +1,7 @@
 #include "io/obj_freeform.h"
 
 #include "geometry/nurbs_surface.h"
+#include "geometry/format.h"
 #include "io/input_error.h"
 
 #include <charconv>
@@ -191,7 +192,7 @@ class Parser {
     for (int idx : s.indices) {
       const Vertex& vx = vertices_[static_cast<size_t>(idx)];
       if (s.rational && !(vx.w > 0.0))
-        fail(vx.line, "weight " + std::to_string(vx.w) + " of vertex " + std::to_string(idx + 1) +
+        fail(vx.line, "weight " + formatNumber(vx.w) + " of vertex " + std::to_string(idx + 1) +
                           " is not positive (used by the rational surf at line " + std::to_string(s.line) + ")");
       points.push_back(vx.p);
       weights.push_back(s.rational ? vx.w : 1.0);
@@ -213,10 +214,10 @@ class Parser {
       fail(s.line, "surf parameter range s0 s1 t0 t1 must have s0 < s1 and t0 < t1");
     if (!inside(s.s0, full.u0, full.u1) || !inside(s.s1, full.u0, full.u1) || !inside(s.t0, full.v0, full.v1) ||
         !inside(s.t1, full.v0, full.v1))
-      fail(s.line, "surf range [" + std::to_string(s.s0) + ", " + std::to_string(s.s1) + "] x [" +
-                       std::to_string(s.t0) + ", " + std::to_string(s.t1) + "] lies outside the knot domain [" +
-                       std::to_string(full.u0) + ", " + std::to_string(full.u1) + "] x [" + std::to_string(full.v0) +
-                       ", " + std::to_string(full.v1) + "]");
+      fail(s.line, "surf range [" + formatNumber(s.s0) + ", " + formatNumber(s.s1) + "] x [" +
+                       formatNumber(s.t0) + ", " + formatNumber(s.t1) + "] lies outside the knot domain [" +
+                       formatNumber(full.u0) + ", " + formatNumber(full.u1) + "] x [" + formatNumber(full.v0) +
+                       ", " + formatNumber(full.v1) + "]");
     face.domain = {std::max(s.s0, full.u0), std::min(s.s1, full.u1), std::max(s.t0, full.v0), std::min(s.t1, full.v1)};
     face.surface = std::move(surface);
     face.name = "surf@" + std::to_string(s.line);

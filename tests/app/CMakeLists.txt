@@ -2,6 +2,7 @@
 ab_add_test(app_tests
   SOURCES
     cli_test.cpp
+    run_cli.cpp
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(app_tests PRIVATE AB_EXECUTABLE="$<TARGET_FILE:attrblocks>")
 add_dependencies(app_tests attrblocks)

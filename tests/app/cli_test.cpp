@@ -1,0 +1,211 @@
+// CLI contract tests: probe and info output, and for every class of bad input a one-line
+// `FILE:LINE: message` on stderr, exit status 2 and nothing on stdout.
+#include "tests/app/run_cli.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <sstream>
+
+namespace ab::test {
+namespace {
+
+const std::string kExamples = std::string(AB_SOURCE_DIR) + "/examples/";
+
+// A biquadratic 3 x 3 B-spline patch; pieces can be replaced to make it malformed.
+struct ObjPatch {
+  std::string cstype = "cstype bspline";
+  std::string deg = "deg 2 2";
+  std::string parmU = "parm u 0 0 0 1 1 1";
+  std::string parmV = "parm v 0 0 0 1 1 1";
+  std::string indices = "1 2 3 4 5 6 7 8 9";
+  std::string weight = "";  // appended to vertex 5
+
+  std::string text() const {
+    std::ostringstream s;
+    s << "# test patch\n";
+    for (int j = 0; j < 3; ++j)
+      for (int i = 0; i < 3; ++i) {
+        s << "v " << i << " " << j << " " << (i == 1 && j == 1 ? 1 : 0);
+        if (i == 1 && j == 1) s << weight;
+        s << "\n";
+      }
+    s << cstype << "\n" << deg << "\nsurf 0 1 0 1 " << indices << "\n" << parmU << "\n" << parmV << "\nend\n";
+    return s.str();
+  }
+};
+
+// Runs probe on a malformed file and checks the one-line error.
+void expectBadInput(const std::string& text, const std::string& messagePart, int line) {
+  auto dir = scratchDir();
+  std::string path = writeFile(dir, "bad.obj", text);
+  CliResult r = runCli({"probe", path, "--uv", "0.5,0.5"});
+  EXPECT_EQ(r.status, 2) << r.err;
+  EXPECT_TRUE(r.out.empty()) << r.out;
+  std::string prefix = path + (line > 0 ? ":" + std::to_string(line) + ":" : ":");
+  EXPECT_EQ(r.err.rfind(prefix, 0), 0u) << "stderr: " << r.err << " expected prefix " << prefix;
+  EXPECT_NE(r.err.find(messagePart), std::string::npos) << r.err;
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << "not one line: " << r.err;
+}
+
+TEST(ProbeCli, TorusMatchesClosedFormAtCentre) {
+  CliResult r = runCli({"probe", kExamples + "torus.obj", "--uv", "0.5,0.5"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  ASSERT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
+  auto j = nlohmann::json::parse(r.out);
+  for (const char* key : {"face", "u", "v", "point", "normal", "su", "sv", "suv", "suu", "svv", "n", "K", "H", "k1", "k2"})
+    EXPECT_TRUE(j.contains(key)) << key;
+  // The inner equator of the torus R=3, r=1 (the example's comments state the parameterization).
+  EXPECT_NEAR(j["point"][0].get<double>(), -2.0, 1e-14);
+  EXPECT_NEAR(j["K"].get<double>(), -0.5, 1e-12);
+  EXPECT_NEAR(j["H"].get<double>(), -0.25, 1e-12);
+  EXPECT_NEAR(j["k1"].get<double>(), 0.5, 1e-12);
+  EXPECT_NEAR(j["k2"].get<double>(), -1.0, 1e-12);
+}
+
+TEST(ProbeCli, SpherePoleGivesNullCurvature) {
+  CliResult r = runCli({"probe", kExamples + "sphere.obj", "--uv", "0.3,0", "--uv", "0.3,0.5"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::string pole, equator;
+  std::getline(lines, pole);
+  std::getline(lines, equator);
+  auto p = nlohmann::json::parse(pole), e = nlohmann::json::parse(equator);
+  EXPECT_TRUE(p["K"].is_null());
+  EXPECT_TRUE(p["normal"][0].is_null());
+  EXPECT_NEAR(e["K"].get<double>(), 1.0, 1e-12);
+  EXPECT_NEAR(e["H"].get<double>(), -1.0, 1e-12);
+}
+
+TEST(ProbeCli, UvFileAndCsvFormat) {
+  auto dir = scratchDir();
+  std::string uv = writeFile(dir, "q.txt", "# face u v\n0 0.25 0.5\n\n0.5, 0.75\n");
+  CliResult r = runCli({"probe", kExamples + "torus.obj", "--uv-file", uv, "--format", "csv"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::string header, row;
+  std::getline(lines, header);
+  EXPECT_EQ(header, "face,u,v,x,y,z,nx,ny,nz,su,sv,suv,suu,svv,n,K,H,k1,k2");
+  int rows = 0;
+  while (std::getline(lines, row)) ++rows;
+  EXPECT_EQ(rows, 2);
+}
+
+TEST(ProbeCli, OutOfDomainIsAnErrorNamingTheDomain) {
+  CliResult r = runCli({"probe", kExamples + "bicubic.obj", "--uv", "2.5,1"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_NE(r.err.find("u in [0, 2]"), std::string::npos) << r.err;
+}
+
+TEST(ProbeCli, FaceOutOfRange) {
+  CliResult r = runCli({"probe", kExamples + "torus.obj", "--face", "3", "--uv", "0.5,0.5"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("face 3 out of range"), std::string::npos) << r.err;
+}
+
+TEST(ProbeCli, BadUvValue) {
+  CliResult r = runCli({"probe", kExamples + "torus.obj", "--uv", "0.5,abc"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("not a finite number"), std::string::npos) << r.err;
+}
+
+TEST(ProbeCli, BadUvFileLine) {
+  auto dir = scratchDir();
+  std::string uv = writeFile(dir, "q.txt", "0.1 0.2\n0.1 x\n");
+  CliResult r = runCli({"probe", kExamples + "torus.obj", "--uv-file", uv});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err.rfind(uv + ":2:", 0), 0u) << r.err;
+}
+
+TEST(ObjErrors, UnknownCstype) {
+  ObjPatch p;
+  p.cstype = "cstype bezier";
+  expectBadInput(p.text(), "unsupported cstype 'bezier'", 11);
+}
+
+TEST(ObjErrors, WrongKnotCount) {
+  ObjPatch p;
+  p.parmU = "parm u 0 0 0 0.5 1 1 1";
+  expectBadInput(p.text(), "need 4 x 3 = 12", 13);
+}
+
+TEST(ObjErrors, DecreasingKnots) {
+  ObjPatch p;
+  p.parmV = "parm v 0 0 1 0.5 1 1";
+  expectBadInput(p.text(), "decrease", 13);
+}
+
+TEST(ObjErrors, IndexOutOfRange) {
+  ObjPatch p;
+  p.indices = "1 2 3 4 5 6 7 8 10";
+  expectBadInput(p.text(), "index 10 out of range", 13);
+}
+
+TEST(ObjErrors, NegativeIndexOutOfRange) {
+  ObjPatch p;
+  p.indices = "-9 -8 -7 -6 -5 -4 -3 -2 -10";
+  expectBadInput(p.text(), "index -10 out of range", 13);
+}
+
+TEST(ObjErrors, ZeroWeight) {
+  ObjPatch p;
+  p.cstype = "cstype rat bspline";
+  p.weight = " 0";
+  expectBadInput(p.text(), "weight 0 of vertex 5 is not positive", 6);
+}
+
+TEST(ObjErrors, NegativeWeight) {
+  ObjPatch p;
+  p.cstype = "cstype rat bspline";
+  p.weight = " -2";
+  expectBadInput(p.text(), "is not positive", 6);
+}
+
+TEST(ObjErrors, NonNumericToken) {
+  ObjPatch p;
+  std::string text = p.text();
+  text.replace(text.find("v 1 1 1\n"), 8, "v 1 one 1\n");
+  expectBadInput(text, "'one' is not a number", 6);
+}
+
+TEST(ObjErrors, EmptyFile) { expectBadInput("", "empty file", 0); }
+
+TEST(ObjErrors, MissingFile) {
+  CliResult r = runCli({"probe", "/nonexistent/surface.obj", "--uv", "0,0"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_EQ(r.err, "/nonexistent/surface.obj: no such file\n");
+}
+
+TEST(ObjErrors, UnclosedSurf) {
+  ObjPatch p;
+  std::string text = p.text();
+  text.resize(text.rfind("end"));
+  expectBadInput(text, "not closed by 'end'", 13);
+}
+
+TEST(InfoCli, ListsDegreesKnotsAndDomain) {
+  CliResult r = runCli({"info", kExamples + "bicubic.obj"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("faces: 1"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("degree 3 x 3, control points 5 x 5"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("knots u: 0 0 0 0 1 2 2 2 2"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("domain u [0, 2] v [0, 2]"), std::string::npos) << r.out;
+}
+
+TEST(HelpCli, EverySubcommandHasHelp) {
+  for (const char* sub : {"probe", "info"}) {
+    CliResult r = runCli({sub, "--help"});
+    EXPECT_EQ(r.status, 0) << sub;
+    EXPECT_NE(r.out.find("Usage"), std::string::npos) << sub << ": " << r.out;
+  }
+}
+
+TEST(HelpCli, UnknownOptionIsExitTwo) {
+  CliResult r = runCli({"probe", kExamples + "torus.obj", "--frobnicate"});
+  EXPECT_EQ(r.status, 2);
+}
+
+}  // namespace
+}  // namespace ab::test

@@ -1,0 +1,24 @@
+#pragma once
+// runCli: runs the real attrblocks executable with arguments and captures stdout, stderr and the exit
+// status, so CLI tests check exactly what a user sees. Also a scratch directory helper for test files.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace ab::test {
+
+struct CliResult {
+  int status = -1;
+  std::string out, err;
+};
+
+// Arguments are single-quoted for the shell; the executable is AB_EXECUTABLE.
+CliResult runCli(const std::vector<std::string>& args);
+
+// A fresh empty directory under the system temp dir, unique per test (named after the current test).
+std::filesystem::path scratchDir();
+
+// Writes text to dir/name and returns the path.
+std::string writeFile(const std::filesystem::path& dir, const std::string& name, const std::string& text);
+
+}  // namespace ab::test

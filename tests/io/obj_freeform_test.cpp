@@ -1,0 +1,103 @@
+// OBJ free-form reader: statement syntax (continuations, relative indices, /vt/vn, comments, several
+// surfaces, restricted ranges) checked against NurbsSurface objects built directly from the same data.
+#include "geometry/nurbs_surface.h"
+#include "io/input_error.h"
+#include "io/obj_freeform.h"
+
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+namespace ab {
+namespace {
+
+SurfaceModel read(const std::string& text) {
+  std::istringstream in(text);
+  return readObjFreeform(in, "test.obj");
+}
+
+const char* kTwoSurfaces = R"(# two patches sharing nothing
+v 0 0 0
+v 1 0 0.5
+v 2 0 0
+v 0 1 0 2
+v 1 1 1 0.5
+v 2 1 0 1
+cstype rat bspline
+deg 2 1
+surf 0 1 0.25 1 1/1/1 2/2 3//3 \
+  4 5 6
+parm u 0 0 0 1 1 1
+parm v 0 0 1 1
+end
+cstype bspline
+deg 1 1
+surf 0 1 0 1 -6 -5 -3 -2
+parm u 0 0 1 1
+parm v 0 0 1 1
+end
+)";
+
+TEST(ObjFreeform, ReadsSeveralSurfacesWithContinuationsAndRelativeIndices) {
+  SurfaceModel m = read(kTwoSurfaces);
+  ASSERT_EQ(m.faces.size(), 2u);
+  const auto* a = dynamic_cast<const NurbsSurface*>(m.faces[0].surface.get());
+  const auto* b = dynamic_cast<const NurbsSurface*>(m.faces[1].surface.get());
+  ASSERT_TRUE(a && b);
+  EXPECT_EQ(a->degreeU(), 2);
+  EXPECT_EQ(a->degreeV(), 1);
+  EXPECT_TRUE(a->isRational());
+  EXPECT_FALSE(b->isRational());
+  // The restricted range of the first surf narrows its face domain, not the surface's.
+  EXPECT_EQ(m.faces[0].domain.v0, 0.25);
+  EXPECT_EQ(a->domain().v0, 0.0);
+
+  NurbsSurface ref(2, 1, {0, 0, 0, 1, 1, 1}, {0, 0, 1, 1}, 3, 2,
+                   {{0, 0, 0}, {1, 0, 0.5}, {2, 0, 0}, {0, 1, 0}, {1, 1, 1}, {2, 1, 0}}, {1, 1, 1, 2, 0.5, 1});
+  for (double u : {0.0, 0.3, 0.7, 1.0})
+    for (double v : {0.25, 0.6, 1.0}) {
+      SurfaceSample x = a->evaluate(u, v), y = ref.evaluate(u, v);
+      EXPECT_EQ(x.p, y.p);
+      EXPECT_EQ(x.suu, y.suu);
+    }
+  // Relative indices -6 -5 -3 -2 are vertices 1 2 4 5; a bilinear patch through them.
+  SurfaceSample s = b->evaluate(1.0, 1.0);
+  EXPECT_EQ(s.p, glm::dvec3(1, 1, 1));
+}
+
+TEST(ObjFreeform, NonRationalIgnoresWeights) {
+  SurfaceModel m = read(
+      "v 0 0 0 5\nv 1 0 0 5\nv 0 1 0 1\nv 1 1 0 1\ncstype bspline\ndeg 1 1\nsurf 0 1 0 1 1 2 3 4\n"
+      "parm u 0 0 1 1\nparm v 0 0 1 1\nend\n");
+  EXPECT_EQ(m.faces[0].surface->evaluate(0.5, 0.5).p, glm::dvec3(0.5, 0.5, 0));
+}
+
+TEST(ObjFreeform, DetectsFreeformContent) {
+  std::istringstream yes(kTwoSurfaces), no("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n# surf in a comment\n");
+  EXPECT_TRUE(objHasFreeformSurfaces(yes));
+  EXPECT_FALSE(objHasFreeformSurfaces(no));
+}
+
+TEST(ObjFreeform, ErrorsCarryFileAndLine) {
+  try {
+    read("v 0 0 0\ncstype bspline\ndeg 1 1\nsurf 0 1 0 1 1 1 1 1\nparm u 0 0 1 1\nend\n");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), "test.obj");
+    EXPECT_EQ(e.line(), 6);
+    EXPECT_NE(std::string(e.what()).find("no 'parm v'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ObjFreeform, RangeOutsideKnotDomainIsAnError) {
+  EXPECT_THROW(read("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\ncstype bspline\ndeg 1 1\nsurf 0 2 0 1 1 2 3 4\n"
+                    "parm u 0 0 1 1\nparm v 0 0 1 1\nend\n"),
+               InputError);
+}
+
+TEST(ObjFreeform, SurfWithoutDegIsAnError) {
+  EXPECT_THROW(read("v 0 0 0\ncstype bspline\nsurf 0 1 0 1 1\nend\n"), InputError);
+}
+
+}  // namespace
+}  // namespace ab
