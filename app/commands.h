@@ -9,5 +9,7 @@ namespace ab {
 
 void addProbeCommand(CLI::App& app);
 void addInfoCommand(CLI::App& app);
+void addExportCommand(CLI::App& app);
+void addRenderCommand(CLI::App& app);
 
 }  // namespace ab

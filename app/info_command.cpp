@@ -3,6 +3,7 @@
 #include "app/cli_values.h"
 #include "app/commands.h"
 #include "geometry/nurbs_surface.h"
+#include "geometry/reparam_nurbs_surface.h"
 #include "io/model_loader.h"
 
 #include <CLI/CLI.hpp>
@@ -57,23 +58,25 @@ void runInfo(const InfoOptions& o) {
   std::cout << "bounding box: [" << formatNumber(lo.x) << ", " << formatNumber(lo.y) << ", " << formatNumber(lo.z)
             << "] .. [" << formatNumber(hi.x) << ", " << formatNumber(hi.y) << ", " << formatNumber(hi.z) << "]\n";
   // Control meshes have thousands of identical faces: list them only when they are few.
-  const bool mesh = !model.faces.empty() && !dynamic_cast<const NurbsSurface*>(model.faces[0].surface.get());
+  const bool mesh = std::none_of(model.faces.begin(), model.faces.end(),
+                                 [](const ModelFace& f) { return underlyingNurbs(*f.surface) != nullptr; });
   if (mesh && model.faces.size() > 16) {
-    std::cout << "(per-face listing omitted for " << model.faces.size() << " subdivision faces; each has (s,t) in [0,1]^2)\n";
+    std::cout << "(per-face listing omitted for " << model.faces.size()
+              << " subdivision faces; face-local (s,t) in [0,1]^2, with s + t <= 1 on Loop triangles)\n";
     return;
   }
   for (size_t i = 0; i < model.faces.size(); ++i) {
     const ModelFace& f = model.faces[i];
     const ParamDomain& d = f.domain;
     std::cout << "face " << i << (f.name.empty() ? "" : " (" + f.name + ")") << ": " << f.surface->kind();
-    if (const auto* n = dynamic_cast<const NurbsSurface*>(f.surface.get()))
+    if (const NurbsSurface* n = underlyingNurbs(*f.surface))
       std::cout << ", degree " << n->degreeU() << " x " << n->degreeV() << ", control points " << n->countU() << " x "
                 << n->countV();
     std::cout << ", domain u [" << formatNumber(d.u0) << ", " << formatNumber(d.u1) << "] v [" << formatNumber(d.v0)
               << ", " << formatNumber(d.v1) << "]";
-    if (!f.trims.empty()) std::cout << ", trimmed (" << f.trims.size() << " loops)";
+    std::cout << (f.trims.empty() ? ", untrimmed" : ", trimmed (" + std::to_string(f.trims.size()) + " loops)");
     std::cout << "\n";
-    if (const auto* n = dynamic_cast<const NurbsSurface*>(f.surface.get()); n && o.knots) {
+    if (const NurbsSurface* n = underlyingNurbs(*f.surface); n && o.knots) {
       std::cout << "  knots u: " << listNumbers(n->knotsU()) << "\n";
       std::cout << "  knots v: " << listNumbers(n->knotsV()) << "\n";
     }

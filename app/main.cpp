@@ -18,6 +18,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", "attrblocks 0.1.0");
   ab::addProbeCommand(app);
   ab::addInfoCommand(app);
+  ab::addExportCommand(app);
+  ab::addRenderCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

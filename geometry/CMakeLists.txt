@@ -1,6 +1,15 @@
 # geometry: surfaces, evaluation, attributes. Knows nothing of io, render or GL.
 add_library(ab_geometry
   attributes.cpp
+  closest_point.cpp
+  nurbs_batch.cpp
   nurbs_surface.cpp
+  overlay_lines.cpp
+  reparam_nurbs_surface.cpp
+  subdiv_surface.cpp
+  tessellation.cpp
+  tessellation_density.cpp
+  trim_region.cpp
 )
-target_link_libraries(ab_geometry PUBLIC ab_common glm::glm Threads::Threads)
+target_link_libraries(ab_geometry PUBLIC ab_common glm::glm Threads::Threads PRIVATE opensubdiv_cpu OpenMeshCore)
+include(${CMAKE_CURRENT_SOURCE_DIR}/nurbs_batch_kernels.cmake)

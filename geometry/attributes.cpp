@@ -78,7 +78,12 @@ GeometricAttributes computeAttributes(const SurfaceSample& s) {
   const double det = a.n * a.n;
   a.K = (l * nn - m * m) / det;
   a.H = (e * nn - 2.0 * f * m + g * l) / (2.0 * det);
-  const double disc = std::sqrt(std::max(a.H * a.H - a.K, 0.0));
+  // sqrt(H^2 - K) loses half the digits near umbilics (1e-8 on a sphere), so take the half-difference
+  // of the principal curvatures from the second fundamental form in the orthonormal tangent frame
+  // t1 = Su/|Su|, t2 = N x t1, where it has no cancellation: h11 = L/E, h12 = (M - F h11)/n,
+  // h22 = (E N - F (2M - F h11))/n^2. (sqrt rather than hypot keeps batch evaluators vectorisable.)
+  const double h11 = l / e, h12 = (m - f * h11) / a.n, h22 = (e * nn - f * (2.0 * m - f * h11)) / det;
+  const double half = 0.5 * (h11 - h22), disc = std::sqrt(half * half + h12 * h12);
   a.k1 = a.H + disc;
   a.k2 = a.H - disc;
   return a;

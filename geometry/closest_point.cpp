@@ -1,6 +1,6 @@
 #include "geometry/closest_point.h"
 
-#include "geometry/nurbs_surface.h"
+#include "geometry/reparam_nurbs_surface.h"
 
 #include <nanoflann.hpp>
 
@@ -110,7 +110,7 @@ ClosestPointFinder::ClosestPointFinder(const SurfaceModel& model, int onlyFace)
     const ModelFace& face = model.faces[fi];
     const ParamDomain& d = face.domain;
     std::vector<double> us, vs;
-    if (const auto* n = dynamic_cast<const NurbsSurface*>(face.surface.get())) {
+    if (const NurbsSurface* n = underlyingNurbs(*face.surface)) {  // knots are native parameters too
       us = sampleParams(d.u0, d.u1, n->spanBreaksU(), std::max(3, n->degreeU() + 1));
       vs = sampleParams(d.v0, d.v1, n->spanBreaksV(), std::max(3, n->degreeV() + 1));
     } else {

@@ -2,10 +2,30 @@
 // Subdivision limit surfaces of polygon control meshes, evaluated exactly with OpenSubdiv (Bfr) in double
 // precision. A control mesh becomes a SurfaceModel with one SubdivFace per base face; all faces share one
 // prepared OpenSubdiv topology. OpenSubdiv types stay in subdiv_surface.cpp.
+//
+// Face-local parameters (s,t) in [0,1]^2, per base face with vertices c0..c(n-1) in file order:
+// - quad (Catmark, Bilinear): Bfr's own quad parameterization: c0 at (0,0), c1 at (1,0), c2 at (1,1),
+//   c3 at (0,1); Su runs along edge c0->c1, Sv along edge c0->c3.
+// - triangle under Loop: c0 at (0,0), c1 at (1,0), c2 at (0,1); only s + t <= 1 is on the surface,
+//   (s,t) beyond that diagonal evaluates to NaN.
+// - any other n-gon (and triangles under Catmark/Bilinear): Bfr splits the face into n quad sub-faces,
+//   sub-face k spanning corner ck, the midpoint of edge k (ck->ck+1), the face centre and the midpoint of
+//   edge k-1. We lay these out as tiles of the unit square: a U x V grid with U = 2 for n = 3, U = 3 for
+//   n = 5..9, U = 1 + floor(sqrt(n-1)) beyond (Bfr's choice), and V = ceil(n / U); tile k = j*U + i covers
+//   [i/U, (i+1)/U] x [j/V, (j+1)/V]. Inside a tile the local (a,b) in [0,1]^2 has ck at (0,0), the
+//   midpoint of edge k at (1,0), the centre at (1,1) and the midpoint of edge k-1 at (0,1) (Bfr's
+//   normalized sub-face coordinates, as in Ptex). Tiles k >= n are not on the surface and evaluate to NaN.
+//   The surface is continuous across sub-faces, its parameterization is not (tile k's edge a = 1 meets
+//   tile k+1's edge b = 1); a tile edge inside the unit square belongs to the tile above or right of it.
+// Faces OpenSubdiv gives no limit surface (holes) evaluate to NaN everywhere.
+// Accuracy: regular regions are exact polynomial patches (to rounding). Bfr approximates the limit next
+// to extraordinary vertices and sharp features with Gregory patches; we refine to level 6, so that only
+// corners of 1/64 of the face's parameter extent are approximate.
 #include "geometry/surface_model.h"
 
 #include <glm/vec3.hpp>
 
+#include <memory>
 #include <vector>
 
 namespace ab {
@@ -28,8 +48,36 @@ SubdivScheme defaultScheme(const ControlMesh& mesh);
 
 // Builds the limit surface model. Throws std::invalid_argument on bad topology (index out of range,
 // faces with fewer than 3 vertices, Loop on a non-triangle mesh, non-manifold input OpenSubdiv rejects).
+// Boundaries interpolate edges and corners (Sdc VTX_BOUNDARY_EDGE_AND_CORNER).
 SurfaceModel buildSubdivModel(const ControlMesh& mesh, SubdivScheme scheme);
 
 const char* schemeName(SubdivScheme s);
+
+// The limit surfaces of all faces of one control mesh, prepared once (defined in subdiv_surface.cpp).
+struct SubdivLimit;
+
+// SubdivFace: the limit surface over one base face of a control mesh, parameterized as described above.
+// Cheap to copy around: it holds the shared prepared mesh and its face index. evaluate() is const,
+// allocation-free for regular faces and safe to call from many threads.
+class SubdivFace final : public Surface {
+ public:
+  SubdivFace(std::shared_ptr<const SubdivLimit> limit, int face);
+
+  ParamDomain domain() const override { return {}; }
+  SurfaceSample evaluate(double s, double t) const override;
+  std::string kind() const override;
+
+  int baseFace() const { return face_; }
+  // Number of corners of the base face.
+  int faceSize() const;
+  // Whether OpenSubdiv gave this face a limit surface (false: every evaluation is NaN).
+  bool hasLimitSurface() const;
+  // Whether the face is one regular B-spline (Catmark) or box-spline (Loop) patch.
+  bool isRegular() const;
+
+ private:
+  std::shared_ptr<const SubdivLimit> limit_;
+  int face_;
+};
 
 }  // namespace ab

@@ -1,5 +1,13 @@
 # io: file readers and writers. Uses geometry; OpenMesh and OpenCASCADE types stay inside this folder.
 add_library(ab_io
+  atomic_file.cpp
+  cad_face.cpp
+  cad_reader.cpp
+  export_csv.cpp
+  export_files.cpp
+  export_ply.cpp
+  export_vtu.cpp
+  mesh_reader.cpp
   model_loader.cpp
   obj_freeform.cpp
 )

@@ -1,6 +1,8 @@
 #include "io/model_loader.h"
 
+#include "io/cad_reader.h"
 #include "io/input_error.h"
+#include "io/mesh_reader.h"
 #include "io/obj_freeform.h"
 
 #include <algorithm>
@@ -17,6 +19,23 @@ std::string lowerExtension(const std::string& path) {
   return ext;
 }
 
+// A polygon mesh as the limit surface of its subdivision; topology errors OpenSubdiv finds are input errors.
+SurfaceModel loadControlMeshModel(const std::string& path, const LoadOptions& options) {
+  const ControlMesh mesh = readControlMesh(path);
+  const SubdivScheme scheme = options.scheme.value_or(defaultScheme(mesh));
+  SurfaceModel model;
+  try {
+    model = buildSubdivModel(mesh, scheme);
+  } catch (const std::invalid_argument& e) {
+    throw InputError(path, 0, e.what());
+  }
+  model.source = path;
+  model.properties.emplace_back("scheme", schemeName(scheme));
+  model.properties.emplace_back("control vertices", std::to_string(mesh.points.size()));
+  model.properties.emplace_back("control faces", std::to_string(mesh.faceSizes.size()));
+  return model;
+}
+
 }  // namespace
 
 SurfaceModel loadModel(const std::string& path, const LoadOptions& options) {
@@ -24,7 +43,6 @@ SurfaceModel loadModel(const std::string& path, const LoadOptions& options) {
   if (!std::filesystem::exists(path, ec)) throw InputError(path, 0, "no such file");
   if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "is a directory, not a surface file");
   const std::string ext = lowerExtension(path);
-  (void)options;
   if (ext == ".obj") {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, 0, "cannot open for reading");
@@ -36,6 +54,8 @@ SurfaceModel loadModel(const std::string& path, const LoadOptions& options) {
       return model;
     }
   }
+  if (isPolygonMeshExtension(ext)) return loadControlMeshModel(path, options);
+  if (isCadExtension(ext)) return readCadFile(path);
   throw InputError(path, 0, "unsupported file type '" + ext + "' (expected .obj, .off, .ply, .stl, .igs, .iges, .stp, .step)");
 }
 

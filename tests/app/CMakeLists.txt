@@ -1,7 +1,10 @@
 # CLI tests run the real executable and check stdout, stderr and the exit status.
 ab_add_test(app_tests
   SOURCES
+    cad_cli_test.cpp
     cli_test.cpp
+    export_cli_test.cpp
+    render_cli_test.cpp
     run_cli.cpp
   LIBS nlohmann_json::nlohmann_json)
 target_compile_definitions(app_tests PRIVATE AB_EXECUTABLE="$<TARGET_FILE:attrblocks>")

@@ -1,5 +1,11 @@
 ab_add_test(geometry_tests
   SOURCES
     attributes_test.cpp
+    nurbs_batch_test.cpp
     nurbs_surface_test.cpp
+    occt_peer.cpp
+    reparam_nurbs_surface_test.cpp
+    subdiv_surface_test.cpp
+    tessellation_test.cpp
+    test_surfaces.cpp
   LIBS ab_geometry ab_occt)

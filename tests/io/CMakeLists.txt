@@ -1,4 +1,7 @@
 ab_add_test(io_tests
   SOURCES
+    cad_reader_test.cpp
+    export_test.cpp
+    mesh_reader_test.cpp
     obj_freeform_test.cpp
-  LIBS ab_io)
+  LIBS ab_io ab_occt OpenMeshCore)

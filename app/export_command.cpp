@@ -1,0 +1,156 @@
+// `attrblocks export FILE|SCENE -o OUT.ply|OUT.vtu|OUT.csv`: the tessellation with attribute values as
+// vertex data (PLY, VTU), or regular uv grids per face with attributes (CSV, --grid NU,NV). A scene file
+// (.json) stands for its surfaces (all faces) and its attributes, tolerance and triangle cap; options on
+// the command line win. Every option is checked before any work, and the output is written atomically,
+// so bad input exits with status 2 and leaves no file.
+#include "app/cli_values.h"
+#include "app/commands.h"
+#include "app/scene_model.h"
+#include "geometry/tessellation.h"
+#include "io/atomic_file.h"
+#include "io/export_formats.h"
+#include "io/input_error.h"
+#include "io/model_loader.h"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <sstream>
+
+#include <unistd.h>
+
+namespace ab {
+namespace {
+
+struct ExportOptions {
+  std::string file, output, attributes, grid, scheme;
+  double tolerance = 0, maxEdge = 0;
+  long long maxTriangles = 0;
+  int threads = 0;
+};
+
+constexpr int kMaxGridPoints = 100000;
+
+std::vector<Attribute> parseAttributeList(const std::string& text) {
+  std::vector<Attribute> out;
+  std::stringstream ss(text);
+  std::string name;
+  while (std::getline(ss, name, ',')) {
+    const std::optional<Attribute> a = attributeFromName(name);
+    if (!a) {
+      std::string known;
+      for (Attribute k : kAllAttributes) known += (known.empty() ? "" : " ") + std::string(attributeName(k));
+      throw InputError("", 0, "--attributes: unknown attribute '" + name + "' (known: " + known + ")");
+    }
+    out.push_back(*a);
+  }
+  if (out.empty() || text.back() == ',') throw InputError("", 0, "--attributes '" + text + "': expected K,H,...");
+  return out;
+}
+
+void parseGrid(const std::string& text, int& nu, int& nv) {
+  const std::vector<double> x = parseNumberList(text, 2, "--grid");
+  for (double n : x)
+    if (n != std::floor(n) || n < 2 || n > kMaxGridPoints)
+      throw InputError("", 0, "--grid '" + text + "': expected two integers NU,NV in 2.." + std::to_string(kMaxGridPoints));
+  nu = static_cast<int>(x[0]);
+  nv = static_cast<int>(x[1]);
+}
+
+void runExport(const ExportOptions& o, const CLI::App& sub) {
+  // 1. Everything that can be checked without reading the input.
+  const ExportFormat format = exportFormatFromPath(o.output);
+  const bool csv = format == ExportFormat::Csv;
+  const bool given[] = {sub.count("--tolerance") > 0, sub.count("--max-edge") > 0, sub.count("--max-triangles") > 0};
+  if (csv && o.grid.empty()) throw InputError(o.output, 0, "CSV export samples regular grids: give --grid NU,NV");
+  if (!csv && !o.grid.empty()) throw InputError(o.output, 0, "--grid applies to .csv output only");
+  if (csv && (given[0] || given[1] || given[2]))
+    throw InputError(o.output, 0, "--tolerance, --max-edge and --max-triangles apply to .ply and .vtu output only");
+  int nu = 0, nv = 0;
+  if (csv) parseGrid(o.grid, nu, nv);
+  if (given[0] && !(o.tolerance > 0 && std::isfinite(o.tolerance)))
+    throw InputError("", 0, "--tolerance must be a positive number");
+  if (given[1] && !(o.maxEdge >= 0 && std::isfinite(o.maxEdge)))
+    throw InputError("", 0, "--max-edge must be a non-negative number (0: no limit)");
+  if (given[2] && o.maxTriangles < 2) throw InputError("", 0, "--max-triangles must be at least 2");
+  if (o.threads < 0) throw InputError("", 0, "--threads must be >= 0 (0: all cores)");
+  std::vector<Attribute> attributes;
+  if (!o.attributes.empty()) attributes = parseAttributeList(o.attributes);
+  checkOutputLocation(o.output);
+
+  // 2. The input: a surface file, or a scene standing for its surfaces.
+  LoadOptions load;
+  load.scheme = parseScheme(o.scheme);
+  TessellationOptions topt;
+  SurfaceModel model;
+  if (isSceneFile(o.file)) {
+    const SceneModel scene = loadSceneModel(o.file, load);
+    model = scene.model;
+    if (o.attributes.empty()) attributes = scene.attributes;
+    topt.chordalTolerance = scene.tolerance;
+    if (scene.maxTriangles > 0) topt.maxTriangles = static_cast<std::size_t>(scene.maxTriangles);
+  } else {
+    model = loadModel(o.file, load);
+  }
+  if (attributes.empty()) attributes.assign(kAllAttributes.begin(), kAllAttributes.end());
+  if (given[0]) topt.chordalTolerance = o.tolerance;
+  if (given[1]) topt.maxEdgeLength = o.maxEdge;
+  if (given[2]) topt.maxTriangles = static_cast<std::size_t>(o.maxTriangles);
+  topt.threads = o.threads;
+
+  // 3. The work; a line on stderr when someone watches or it took a while.
+  const auto start = std::chrono::steady_clock::now();
+  std::string summary;
+  if (csv) {
+    writeGridCsvFile(model, attributes, nu, nv, o.output, o.threads);
+    summary = std::to_string(model.faces.size()) + " face(s) x " + std::to_string(nu) + " x " + std::to_string(nv) +
+              " grid points";
+  } else {
+    const Tessellation t(model, attributes, topt);
+    if (format == ExportFormat::Ply)
+      writePlyFile(t, o.output);
+    else
+      writeVtuFile(t, o.output);
+    summary = std::to_string(t.vertexCount()) + " vertices, " + std::to_string(t.triangleCount()) +
+              " triangles, chordal tolerance " + formatNumber(t.effectiveTolerance()) +
+              (t.capped() ? " (coarsened to --max-triangles)" : "");
+  }
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (::isatty(STDERR_FILENO) || seconds > 1.0)
+    std::cerr << "export: " << o.output << ": " << summary << " (" << formatNumber(std::round(seconds * 100) / 100)
+              << " s)\n";
+}
+
+}  // namespace
+
+void addExportCommand(CLI::App& app) {
+  auto o = std::make_shared<ExportOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "export",
+      "Tessellation with attributes as vertex data, for ParaView, mesh tools and scripts.\n"
+      ".ply: binary little-endian PLY, vertex x y z nx ny nz (float), face (int), u v (double), one float per\n"
+      "attribute. .vtu: VTK XML UnstructuredGrid with point arrays Normals, face, u, v and one per attribute.\n"
+      ".csv: with --grid NU,NV, a regular uv grid per face (domain ends included), columns face,u,v,x,y,z and\n"
+      "one per attribute. Knot lines of NURBS faces are mesh lines; density follows --tolerance. Normals are\n"
+      "exact (nan where undefined, e.g. at poles). A scene file (.json) stands for its surfaces, attributes,\n"
+      "tolerance and triangle cap.");
+  sub->add_option("file", o->file, "Surface file (as for probe) or scene file (.json)")->required();
+  sub->add_option("-o,--output", o->output, "Output file: .ply, .vtu or .csv")->required();
+  sub->add_option("--attributes", o->attributes,
+                  "Comma-separated attribute keys (su,sv,suv,suu,svv,n,K,H,k1,k2); default: all (or the scene's)");
+  sub->add_option("--tolerance", o->tolerance,
+                  "Chordal tolerance in model units (default: 1e-3 of the bounding-box diagonal)");
+  sub->add_option("--max-edge", o->maxEdge, "Longest edge in model units (default 0: no limit)");
+  sub->add_option("--max-triangles", o->maxTriangles,
+                  "Cap on the triangle count (default " + std::to_string(TessellationOptions{}.maxTriangles) + ")");
+  sub->add_option("--grid", o->grid, "NU,NV: grid points per face along u and v (.csv output)");
+  sub->add_option("--threads", o->threads, "Worker threads (default 0: all cores)");
+  addSchemeOption(*sub, o->scheme);
+  sub->callback([o, sub] { runExport(*o, *sub); });
+}
+
+}  // namespace ab

@@ -1,0 +1,101 @@
+// `attrblocks render SCENE.json -o OUT.png [--width W --height H] [--backend gl|cpu] [--frames N --fps F]`:
+// loads the scene's surfaces through io, renders with the GL (EGL headless) or the CPU reference backend
+// and writes the PNG atomically. With --frames, writes OUT_0000.png ... with the lens phase advanced by
+// the scene's crawl (cells per second) at F frames per second.
+#include "app/commands.h"
+#include "io/atomic_file.h"
+#include "io/input_error.h"
+#include "io/model_loader.h"
+#include "render/scene.h"
+#include "render/scene_renderer.h"
+
+#include <CLI/CLI.hpp>
+#include <stb_image_write.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+
+namespace ab {
+namespace {
+
+struct RenderOptions {
+  std::string scene;
+  std::string output;
+  int width = 0, height = 0;
+  std::string backend = "gl";
+  int frames = 0;
+  double fps = 24.0;
+  bool verbose = false;
+};
+
+void writePng(const std::string& path, const Image& image) {
+  writeStreamAtomically(path, [&](std::ostream& out) {
+    auto append = [](void* context, void* data, int size) {
+      static_cast<std::ostream*>(context)->write(static_cast<const char*>(data), size);
+    };
+    if (!stbi_write_png_to_func(append, &out, image.width, image.height, 4, image.rgba.data(), image.width * 4))
+      throw InputError(path, 0, "cannot encode the PNG");
+  });
+}
+
+std::string framePath(const std::string& output, int frame) {
+  const std::filesystem::path p(output);
+  char suffix[16];
+  std::snprintf(suffix, sizeof suffix, "_%04d", frame);
+  return (p.parent_path() / (p.stem().string() + suffix + p.extension().string())).string();
+}
+
+void runRender(const RenderOptions& o) {
+  Scene scene;
+  try {
+    scene = loadScene(o.scene);
+  } catch (const SceneError& e) {
+    throw InputError(e.file(), e.line(), e.message());
+  }
+  // One model from all the scene's surface files (e.g. the patches of a fuselage), faces in file order.
+  SurfaceModel model;
+  for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
+    const std::string path = surfacePath(scene, i);
+    if (!std::filesystem::exists(path)) throw InputError(o.scene, 0, "surface file '" + path + "' does not exist");
+    SurfaceModel part = loadModel(path);
+    model.source = model.source.empty() ? part.source : model.source + ";" + part.source;
+    for (ModelFace& f : part.faces) model.faces.push_back(std::move(f));
+  }
+  checkOutputLocation(o.frames > 0 ? framePath(o.output, 0) : o.output);
+  const int width = o.width > 0 ? o.width : scene.width, height = o.height > 0 ? o.height : scene.height;
+  const Backend backend = o.backend == "cpu" ? Backend::Cpu : Backend::Gl;
+  std::unique_ptr<SceneRenderer> renderer;
+  try {
+    renderer = std::make_unique<SceneRenderer>(scene, model, backend);
+  } catch (const SceneError& e) {
+    throw InputError(e.file(), e.line(), e.message());
+  }
+  if (o.verbose) std::cerr << "render: " << renderer->backendDescription() << "\n";
+  if (o.frames <= 0) {
+    writePng(o.output, renderer->render(width, height));
+    return;
+  }
+  for (int i = 0; i < o.frames; ++i) writePng(framePath(o.output, i), renderer->render(width, height, i / o.fps));
+}
+
+}  // namespace
+
+void addRenderCommand(CLI::App& app) {
+  auto o = std::make_shared<RenderOptions>();
+  CLI::App* cmd = app.add_subcommand("render", "Render an Attribute Blocks scene (JSON) to a PNG, headless");
+  cmd->add_option("scene", o->scene, "Scene file (docs/scene-format.md)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("-o,--output", o->output, "Output PNG (with --frames: OUT_0000.png, ...)")->required();
+  cmd->add_option("--width", o->width, "Image width in px (default: the scene's)")->check(CLI::Range(16, 16384));
+  cmd->add_option("--height", o->height, "Image height in px (default: the scene's)")->check(CLI::Range(16, 16384));
+  cmd->add_option("--backend", o->backend, "gl: EGL headless OpenGL; cpu: Embree reference renderer")
+      ->check(CLI::IsMember({"gl", "cpu"}));
+  cmd->add_option("--frames", o->frames, "Write N frames with the phase advanced by the scene's crawl")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--fps", o->fps, "Frames per second of --frames (default 24)")->check(CLI::PositiveNumber);
+  cmd->add_flag("-v,--verbose", o->verbose, "Print the backend in use");
+  cmd->callback([o] { runRender(*o); });
+}
+
+}  // namespace ab

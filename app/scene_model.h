@@ -1,0 +1,26 @@
+#pragma once
+// A scene file as the non-rendering commands need it: the surfaces it names, read into one model (faces in
+// file order), and the attributes and tessellation settings it asks for. SceneError becomes InputError.
+#include "geometry/attributes.h"
+#include "geometry/surface_model.h"
+#include "io/model_loader.h"
+
+#include <string>
+#include <vector>
+
+namespace ab {
+
+struct SceneModel {
+  SurfaceModel model;
+  std::vector<Attribute> attributes;  // in scene order, each once
+  double tolerance = 0.0;             // 0: default
+  int maxTriangles = 0;               // 0: default
+};
+
+// True for scene files (.json, any case).
+bool isSceneFile(const std::string& path);
+
+// Throws InputError for a bad scene or a missing or bad surface file.
+SceneModel loadSceneModel(const std::string& scenePath, const LoadOptions& load = {});
+
+}  // namespace ab

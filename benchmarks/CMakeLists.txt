@@ -1,0 +1,26 @@
+# attrblocks_bench: Google Benchmark cases, each with its OpenCASCADE peer in the same binary where OCCT can
+# do the same work (see BENCHMARKS.md and scripts/bench). Shares the seeded test surfaces and the OCCT
+# converter with tests/geometry.
+find_package(benchmark REQUIRED)
+add_executable(attrblocks_bench
+  bench_main.cpp
+  nurbs_bench.cpp
+  subdiv_bench.cpp
+  tessellation_bench.cpp
+  ${PROJECT_SOURCE_DIR}/tests/geometry/occt_peer.cpp
+  ${PROJECT_SOURCE_DIR}/tests/geometry/test_surfaces.cpp
+)
+target_link_libraries(attrblocks_bench PRIVATE ab_geometry ab_occt benchmark::benchmark ab_common)
+set_target_properties(attrblocks_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/benchmarks)
+# Frame benchmarks when the render library is part of the build.
+if(TARGET ab_render)
+  target_sources(attrblocks_bench PRIVATE render_bench.cpp)
+  target_link_libraries(attrblocks_bench PRIVATE ab_render)
+  target_compile_definitions(attrblocks_bench PRIVATE AB_BENCH_RENDER)
+endif()
+
+# Smoke test: every case once at tiny sizes (benchmark 1.7 takes --benchmark_min_time in seconds as a plain
+# number), so the benchmarks keep building and their OCCT cross-checks keep passing.
+if(AB_BUILD_TESTS)
+  add_test(NAME benchmarks.smoke COMMAND attrblocks_bench --smoke --benchmark_min_time=0.0001)
+endif()

@@ -1,0 +1,29 @@
+#pragma once
+// Shared pieces of attrblocks_bench: the run configuration (full sizes or the tiny smoke-test sizes),
+// the registration hooks of each benchmark file, and a failure flag that turns disagreement between our
+// results and OpenCASCADE's into a non-zero exit status (so the smoke test checks more than "it runs").
+#include <benchmark/benchmark.h>
+
+#include <string>
+#include <vector>
+
+namespace ab::bench {
+
+struct BenchConfig {
+  bool smoke = false;  // tiny sizes: every case runs once, quickly (CTest)
+};
+
+// Called from main() before benchmark::Initialize; each file registers its cases.
+void registerNurbsBenchmarks(const BenchConfig& config);
+void registerSubdivBenchmarks(const BenchConfig& config);
+void registerTessellationBenchmarks(const BenchConfig& config);
+void registerRenderBenchmarks(const BenchConfig& config);  // only with AB_BENCH_RENDER (render library built)
+
+// Records a failed cross-check (printed at the end; main returns 1).
+void reportMismatch(const std::string& what);
+bool anyMismatch();
+
+// Thread counts the cases run with.
+inline const std::vector<int> kThreadCounts = {1, 2};
+
+}  // namespace ab::bench

@@ -1,0 +1,99 @@
+// Tessellation of a 200-face model: ours (Tessellation, with all ten attributes per vertex) against
+// OpenCASCADE's BRepMesh_IncrementalMesh (the mesh alone) on the same faces and the same absolute
+// chordal tolerance. The model is synthetic so that the benchmark needs no file: 200 seeded random
+// bicubic rational 10 x 10 patches (tests/geometry/test_surfaces), each an untrimmed face, for OCCT one
+// TopoDS_Face per patch in a compound. The two meshers place vertices differently, so the triangle counts
+// are reported next to the times (counters "triangles").
+#include "benchmarks/bench_common.h"
+#include "geometry/tessellation.h"
+#include "tests/geometry/occt_peer.h"
+#include "tests/geometry/test_surfaces.h"
+
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepMesh_IncrementalMesh.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
+#include <BRep_Tool.hxx>
+#include <Poly_Triangulation.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Compound.hxx>
+
+#include <memory>
+
+namespace ab::bench {
+namespace {
+
+constexpr double kTolerance = 5e-2;  // model units; the patches span about [-1,1]^2 x [-0.5,0.5] the patches span about [-1,1]^2 x [-0.5,0.5] the patches span about [-1,1]^2 x [-0.5,0.5]
+
+std::vector<NurbsSurface> patches(int count) {
+  std::vector<NurbsSurface> out;
+  test::RandomSurfaceSpec spec;
+  spec.countU = spec.countV = 10;
+  spec.maxMultiplicity = 1;
+  for (int k = 0; k < count; ++k) out.push_back(test::makeRandomSurface(5000 + static_cast<std::uint64_t>(k), spec));
+  return out;
+}
+
+void tessellateOurs(benchmark::State& state) {
+  const int faces = static_cast<int>(state.range(0)), threads = static_cast<int>(state.range(1));
+  SurfaceModel model;
+  for (NurbsSurface& s : patches(faces)) model.addFace(std::make_shared<NurbsSurface>(std::move(s)));
+  TessellationOptions options;
+  options.chordalTolerance = kTolerance;
+  options.threads = threads;
+  const std::vector<Attribute> attributes(kAllAttributes.begin(), kAllAttributes.end());
+  std::size_t triangles = 0, vertices = 0;
+  for (auto _ : state) {
+    Tessellation t(model, attributes, options);
+    triangles = t.triangleCount();
+    vertices = t.vertexCount();
+    benchmark::DoNotOptimize(t.positions().data());
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * faces);
+  state.counters["triangles"] = static_cast<double>(triangles);
+  state.counters["vertices"] = static_cast<double>(vertices);
+  state.counters["threads"] = threads;
+}
+
+void tessellateOcct(benchmark::State& state) {
+  const int faces = static_cast<int>(state.range(0)), threads = static_cast<int>(state.range(1));
+  BRep_Builder builder;
+  TopoDS_Compound compound;
+  builder.MakeCompound(compound);
+  for (const NurbsSurface& s : patches(faces)) {
+    const ParamDomain d = s.domain();
+    builder.Add(compound, BRepBuilderAPI_MakeFace(test::toOcctSurface(s), d.u0, d.u1, d.v0, d.v1, 1e-7).Face());
+  }
+  std::size_t triangles = 0;
+  for (auto _ : state) {
+    state.PauseTiming();
+    BRepTools::Clean(compound);  // drop the previous iteration's triangulation
+    state.ResumeTiming();
+    // OCCT's mesher runs faces in parallel on all cores or on one; 2 threads here is "parallel".
+    BRepMesh_IncrementalMesh mesh(compound, kTolerance, false, 0.5, threads > 1);
+    benchmark::DoNotOptimize(mesh.IsDone());
+  }
+  for (TopExp_Explorer e(compound, TopAbs_FACE); e.More(); e.Next()) {
+    TopLoc_Location location;
+    const Handle(Poly_Triangulation) t = BRep_Tool::Triangulation(TopoDS::Face(e.Current()), location);
+    if (!t.IsNull()) triangles += static_cast<std::size_t>(t->NbTriangles());
+  }
+  if (triangles == 0) reportMismatch("tessellation: OCCT produced no triangles");
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * faces);
+  state.counters["triangles"] = static_cast<double>(triangles);
+  state.counters["threads"] = threads;
+}
+
+}  // namespace
+
+void registerTessellationBenchmarks(const BenchConfig& config) {
+  const int faces = config.smoke ? 1 : 200;
+  for (auto [name, fn] : {std::pair{"BM_Tessellate/ours", &tessellateOurs}, std::pair{"BM_Tessellate/occt", &tessellateOcct}}) {
+    auto* b = benchmark::RegisterBenchmark(name, fn);
+    b->ArgNames({"faces", "threads"})->UseRealTime()->Unit(benchmark::kMillisecond);
+    for (int t : kThreadCounts) b->Args({faces, t});
+  }
+}
+
+}  // namespace ab::bench

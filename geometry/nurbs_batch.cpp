@@ -1,0 +1,146 @@
+#include "geometry/nurbs_batch.h"
+
+#include "geometry/nurbs_batch_kernels.h"
+#include "geometry/parallel_for.h"
+
+#include <algorithm>
+#include <thread>
+
+namespace ab {
+
+const char* batchIsaName(BatchIsa isa) {
+  switch (isa) {
+    case BatchIsa::Best: return "best";
+    case BatchIsa::Baseline: return "baseline";
+    case BatchIsa::Avx2: return "avx2";
+    case BatchIsa::Avx512: return "avx512";
+  }
+  return "?";
+}
+
+void AttributeBatch::resize(std::size_t count) {
+  count_ = count;
+  data_.assign(count * kBatchFieldCount, 0.0);
+}
+
+SurfaceSample AttributeBatch::sample(std::size_t i) const {
+  auto vec = [&](BatchField x) {
+    const int f = static_cast<int>(x);
+    return glm::dvec3(value(x, i), value(static_cast<BatchField>(f + 1), i), value(static_cast<BatchField>(f + 2), i));
+  };
+  SurfaceSample s;
+  s.p = vec(BatchField::Px);
+  s.su = vec(BatchField::SuX);
+  s.sv = vec(BatchField::SvX);
+  s.suu = vec(BatchField::SuuX);
+  s.suv = vec(BatchField::SuvX);
+  s.svv = vec(BatchField::SvvX);
+  return s;
+}
+
+GeometricAttributes AttributeBatch::attributes(std::size_t i) const {
+  GeometricAttributes a;
+  a.point = glm::dvec3(value(BatchField::Px, i), value(BatchField::Py, i), value(BatchField::Pz, i));
+  a.normal = glm::dvec3(value(BatchField::NormalX, i), value(BatchField::NormalY, i), value(BatchField::NormalZ, i));
+  a.su = value(BatchField::LenSu, i);
+  a.sv = value(BatchField::LenSv, i);
+  a.suv = value(BatchField::LenSuv, i);
+  a.suu = value(BatchField::LenSuu, i);
+  a.svv = value(BatchField::LenSvv, i);
+  a.n = value(BatchField::N, i);
+  a.K = value(BatchField::K, i);
+  a.H = value(BatchField::H, i);
+  a.k1 = value(BatchField::K1, i);
+  a.k2 = value(BatchField::K2, i);
+  return a;
+}
+
+int NurbsBatchEvaluator::SpanTable::find(double t) const {
+  if (!(t > lo && t < hi)) return findKnotSpan(*knots, degree, last, t);  // ends and NaN: the reference
+  const std::vector<double>& k = *knots;
+  const auto bucket = static_cast<std::size_t>((t - lo) * bucketsPerUnit);
+  int s = firstSpan[std::min(bucket, firstSpan.size() - 1)];
+  // The bucket start is rounded, so step back if it overshot; then forward to the largest s with
+  // knots[s] <= t, which is what findKnotSpan's upper_bound returns inside the domain.
+  while (k[s] > t) --s;
+  while (s < last && k[s + 1] <= t) ++s;
+  return s;
+}
+
+namespace {
+
+NurbsBatchEvaluator::SpanTable makeSpanTable(const std::vector<double>& knots, int degree, int count) {
+  NurbsBatchEvaluator::SpanTable t;
+  t.knots = &knots;
+  t.degree = degree;
+  t.last = count - 1;
+  t.lo = knots[degree];
+  t.hi = knots[count];
+  const int buckets = 4 * (count - degree) + 16;
+  t.bucketsPerUnit = buckets / (t.hi - t.lo);
+  t.firstSpan.resize(buckets);
+  for (int b = 0; b < buckets; ++b)
+    t.firstSpan[b] = findKnotSpan(knots, degree, t.last, t.lo + (t.hi - t.lo) * b / buckets);
+  return t;
+}
+
+// The widest kernel build that is at most `wanted` and that the CPU runs.
+const detail::BatchKernels& pickKernels(BatchIsa wanted) {
+#if defined(AB_BATCH_X86_KERNELS)
+  const bool any = wanted == BatchIsa::Best;
+  if ((any || wanted == BatchIsa::Avx512) && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
+      __builtin_cpu_supports("avx512vl"))
+    return detail::batchKernelsAvx512();
+  if ((any || wanted != BatchIsa::Baseline) && __builtin_cpu_supports("avx2")) return detail::batchKernelsAvx2();
+#else
+  (void)wanted;
+#endif
+  return detail::batchKernelsBaseline();
+}
+
+}  // namespace
+
+NurbsBatchEvaluator::NurbsBatchEvaluator(const NurbsSurface& surface, BatchIsa isa)
+    : surface_(surface),
+      spansU_(makeSpanTable(surface.knotsU(), surface.degreeU(), surface.countU())),
+      spansV_(makeSpanTable(surface.knotsV(), surface.degreeV(), surface.countV())),
+      kernels_(&pickKernels(isa)) {}
+
+bool NurbsBatchEvaluator::specialised() const { return kernels_->specialised(surface_.degreeU(), surface_.degreeV()); }
+BatchIsa NurbsBatchEvaluator::isa() const { return kernels_->isa; }
+
+void NurbsBatchEvaluator::evaluate(std::span<const double> u, std::span<const double> v, AttributeBatch& out,
+                                   std::size_t first, int threads) const {
+  const std::size_t count = std::min(u.size(), v.size()), chunk = detail::kBatchTile;
+  // Whole chunks per worker, so that no two workers share a chunk.
+  const std::size_t chunks = (count + chunk - 1) / chunk;
+  const std::size_t wanted = threads > 0 ? static_cast<std::size_t>(threads) : std::thread::hardware_concurrency();
+  const std::size_t workers = std::max<std::size_t>(1, std::min(chunks, wanted));
+  parallelFor(workers, static_cast<int>(workers), [&](std::size_t w) {
+    const std::size_t b = std::min(count, chunks * w / workers * chunk);
+    const std::size_t e = std::min(count, chunks * (w + 1) / workers * chunk);
+    if (e > b) kernels_->scattered(surface_, spansU_, spansV_, u.data() + b, v.data() + b, e - b, out, first + b);
+  });
+}
+
+void NurbsBatchEvaluator::evaluateGrid(std::span<const double> us, std::span<const double> vs, AttributeBatch& out,
+                                       std::size_t first, int threads) const {
+  const std::size_t t = detail::kBatchTile, tilesU = (us.size() + t - 1) / t, tilesV = (vs.size() + t - 1) / t;
+  parallelFor(tilesU * tilesV, threads, [&](std::size_t k) {
+    const std::size_t ti = k % tilesU, tj = k / tilesU;
+    kernels_->tile(surface_, spansU_, spansV_, us, vs, ti * t, std::min(us.size(), (ti + 1) * t), tj * t,
+                   std::min(vs.size(), (tj + 1) * t), out, first);
+  });
+}
+
+void evaluateNurbsBatch(const NurbsSurface& surface, std::span<const double> u, std::span<const double> v,
+                        AttributeBatch& out, int threads) {
+  NurbsBatchEvaluator(surface).evaluate(u, v, out, 0, threads);
+}
+
+void evaluateNurbsGrid(const NurbsSurface& surface, std::span<const double> us, std::span<const double> vs,
+                       AttributeBatch& out, int threads) {
+  NurbsBatchEvaluator(surface).evaluateGrid(us, vs, out, 0, threads);
+}
+
+}  // namespace ab

@@ -1,0 +1,111 @@
+#pragma once
+// The fast path for full geometric attributes of one NurbsSurface at many parameters: position, first and
+// second derivatives, unit normal, derivative lengths, K, H, k1, k2 -- the same numbers, bit for bit, as
+// NurbsSurface::evaluate followed by computeAttributes, because every value is computed by the same
+// floating-point operations in the same order. What is different is the shape of the work:
+//  - span lookup is a table lookup prepared once per surface (no binary search per point);
+//  - basis functions are computed for a chunk of points at a time in structure-of-arrays layout with the
+//    degree as a template parameter, so the compiler unrolls the Cox-de Boor recurrences and vectorises
+//    them across points (including the divisions);
+//  - the tensor product uses degree-specialised loops for common degree pairs, a generic loop otherwise;
+//  - the rational quotient rule and the attributes run over structure-of-arrays chunks (vectorised sqrt,
+//    divisions), and results go to structure-of-arrays output; nothing is allocated per point.
+// On a regular grid the u pass of the tensor product depends only on the grid column, so it is computed
+// once per column and control row and reused for every grid row (span and basis reuse), and the v pass is
+// vectorised across the columns of a tile.
+#include "geometry/attributes.h"
+#include "geometry/nurbs_surface.h"
+
+#include <cstddef>
+#include <span>
+#include <vector>
+
+namespace ab {
+
+// The arrays of an AttributeBatch, one double per point each: P, Su, Sv, Suu, Suv, Svv, unit normal (x, y,
+// z each), then the scalar attributes of GeometricAttributes.
+enum class BatchField : int {
+  Px, Py, Pz, SuX, SuY, SuZ, SvX, SvY, SvZ, SuuX, SuuY, SuuZ, SuvX, SuvY, SuvZ, SvvX, SvvY, SvvZ,
+  NormalX, NormalY, NormalZ, LenSu, LenSv, LenSuv, LenSuu, LenSvv, N, K, H, K1, K2
+};
+inline constexpr int kBatchFieldCount = 31;
+
+// AttributeBatch: structure-of-arrays results for `size()` points, one contiguous array per BatchField
+// (all in a single allocation). Undefined normals and curvatures are NaN, as in computeAttributes.
+class AttributeBatch {
+ public:
+  AttributeBatch() = default;
+  explicit AttributeBatch(std::size_t count) { resize(count); }
+
+  // Old contents are not kept.
+  void resize(std::size_t count);
+  std::size_t size() const { return count_; }
+
+  double* field(BatchField f) { return data_.data() + static_cast<std::size_t>(f) * count_; }
+  const double* field(BatchField f) const { return data_.data() + static_cast<std::size_t>(f) * count_; }
+  double value(BatchField f, std::size_t i) const { return field(f)[i]; }
+
+  // Point i in the reference types (for tests and per-point consumers).
+  SurfaceSample sample(std::size_t i) const;
+  GeometricAttributes attributes(std::size_t i) const;
+
+ private:
+  std::vector<double> data_;
+  std::size_t count_ = 0;
+};
+
+// Instruction sets the inner loops are built for; Best picks the widest the CPU supports. All give the
+// same bits (no FMA contraction anywhere), so the choice only matters for speed and for tests.
+enum class BatchIsa { Best, Baseline, Avx2, Avx512 };
+const char* batchIsaName(BatchIsa isa);
+
+namespace detail {
+struct BatchKernels;
+}
+
+// Batch evaluator prepared for one surface (span tables, kernel choice). It keeps a reference to the
+// surface, which must outlive it. All methods are const and may run concurrently.
+class NurbsBatchEvaluator {
+ public:
+  // isa: a set the CPU (or this build) lacks falls back to the widest one available.
+  explicit NurbsBatchEvaluator(const NurbsSurface& surface, BatchIsa isa = BatchIsa::Best);
+
+  // out[first + i] = attributes at (u[i], v[i]) for i < u.size(); u and v have the same size and out holds
+  // at least first + u.size() points. threads <= 0: hardware concurrency.
+  void evaluate(std::span<const double> u, std::span<const double> v, AttributeBatch& out, std::size_t first = 0,
+                int threads = 1) const;
+
+  // Tensor grid: out[first + j * us.size() + i] = attributes at (us[i], vs[j]) (u index fastest, as the
+  // control net). us and vs may be in any order; sorted values give the best reuse.
+  void evaluateGrid(std::span<const double> us, std::span<const double> vs, AttributeBatch& out,
+                    std::size_t first = 0, int threads = 1) const;
+
+  const NurbsSurface& surface() const { return surface_; }
+  // Whether a degree-specialised tensor-product loop serves this surface (else the generic loop).
+  bool specialised() const;
+  // The instruction set in use.
+  BatchIsa isa() const;
+
+  // Span table: a uniform bucket grid over the domain whose buckets name the first span they overlap.
+  struct SpanTable {
+    const std::vector<double>* knots = nullptr;
+    int degree = 0, last = 0;  // last = control point count - 1
+    double lo = 0, hi = 0, bucketsPerUnit = 0;
+    std::vector<int> firstSpan;
+    // Same result as findKnotSpan(*knots, degree, last, t).
+    int find(double t) const;
+  };
+
+ private:
+  const NurbsSurface& surface_;
+  SpanTable spansU_, spansV_;
+  const detail::BatchKernels* kernels_;
+};
+
+// Convenience wrappers that prepare an evaluator for one call.
+void evaluateNurbsBatch(const NurbsSurface& surface, std::span<const double> u, std::span<const double> v,
+                        AttributeBatch& out, int threads = 1);
+void evaluateNurbsGrid(const NurbsSurface& surface, std::span<const double> us, std::span<const double> vs,
+                       AttributeBatch& out, int threads = 1);
+
+}  // namespace ab

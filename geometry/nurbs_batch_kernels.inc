@@ -1,0 +1,433 @@
+// The batch evaluator's inner loops (what they compute and why: nurbs_batch.h; how they are built:
+// nurbs_batch_kernels.h). Included once per instruction set by nurbs_batch_kernels_*.cpp, which define
+// AB_BATCH_KERNELS_NAME and AB_BATCH_KERNELS_ISA; everything else here has internal linkage, so the builds
+// cannot mix. Bitwise agreement with NurbsSurface::evaluate + computeAttributes rests on doing the same
+// IEEE operations in the same order: every formula mirrors its reference line, and vectorising across
+// points or across x, y, z, w keeps that (each lane does the scalar operations); reassociation or FMA
+// contraction would not, hence no -ffast-math and -ffp-contract=off.
+#include "geometry/nurbs_batch_kernels.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <memory>
+#include <utility>
+#include <vector>
+
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
+
+namespace ab::detail {
+namespace {
+
+constexpr int kChunk = static_cast<int>(kBatchTile);  // points per structure-of-arrays chunk, grid tile width
+constexpr int kM = kMaxNurbsDegree + 1;  // basis functions per direction, at most
+constexpr int kHomogeneous = 24;       // A^(k,l) for k+l <= 2, 4 components each
+
+// Order of the homogeneous derivatives in a chunk: A00, A10, A01, A20, A11, A02.
+enum { kA00 = 0, kA10 = 4, kA01 = 8, kA20 = 12, kA11 = 16, kA02 = 20 };
+
+using BasisChunk = double[3][kM][kChunk];
+
+// basisFunctionDerivatives (Piegl & Tiller A2.3) for n <= kChunk points at once: ders[k][j][i] for point
+// i. The degree is a template parameter, so loop bounds are constants; the point loops are innermost so
+// that each statement of the recurrence vectorises across points.
+template <int P>
+void basisChunk(const double* knots, const int* span, const double* t, int n, BasisChunk& ders) {
+  double ndu[P + 1][P + 1][kChunk], left[P + 1][kChunk], right[P + 1][kChunk], saved[kChunk];
+  for (int i = 0; i < n; ++i) ndu[0][0][i] = 1.0;
+  for (int j = 1; j <= P; ++j) {
+    for (int i = 0; i < n; ++i) {
+      left[j][i] = t[i] - knots[span[i] + 1 - j];
+      right[j][i] = knots[span[i] + j] - t[i];
+      saved[i] = 0.0;
+    }
+    for (int r = 0; r < j; ++r)
+      for (int i = 0; i < n; ++i) {
+        ndu[j][r][i] = right[r + 1][i] + left[j - r][i];
+        const double temp = ndu[r][j - 1][i] / ndu[j][r][i];
+        ndu[r][j][i] = saved[i] + right[r + 1][i] * temp;
+        saved[i] = left[j - r][i] * temp;
+      }
+    for (int i = 0; i < n; ++i) ndu[j][j][i] = saved[i];
+  }
+  for (int j = 0; j <= P; ++j)
+    for (int i = 0; i < n; ++i) ders[0][j][i] = ndu[j][P][i];
+  constexpr int kOrder = P < 2 ? P : 2;
+  double a[2][P + 1][kChunk], d[kChunk];
+  for (int r = 0; r <= P; ++r) {
+    int s1 = 0, s2 = 1;
+    for (int i = 0; i < n; ++i) a[0][0][i] = 1.0;
+    for (int k = 1; k <= kOrder; ++k) {
+      const int rk = r - k, pk = P - k;
+      for (int i = 0; i < n; ++i) d[i] = 0.0;
+      if (r >= k)
+        for (int i = 0; i < n; ++i) {
+          a[s2][0][i] = a[s1][0][i] / ndu[pk + 1][rk][i];
+          d[i] = a[s2][0][i] * ndu[rk][pk][i];
+        }
+      const int j1 = rk >= -1 ? 1 : -rk, j2 = (r - 1 <= pk) ? k - 1 : P - r;
+      for (int j = j1; j <= j2; ++j)
+        for (int i = 0; i < n; ++i) {
+          a[s2][j][i] = (a[s1][j][i] - a[s1][j - 1][i]) / ndu[pk + 1][rk + j][i];
+          d[i] += a[s2][j][i] * ndu[rk + j][pk][i];
+        }
+      if (r <= pk)
+        for (int i = 0; i < n; ++i) {
+          a[s2][k][i] = -a[s1][k - 1][i] / ndu[pk + 1][r][i];
+          d[i] += a[s2][k][i] * ndu[r][pk][i];
+        }
+      for (int i = 0; i < n; ++i) ders[k][r][i] = d[i];
+      std::swap(s1, s2);
+    }
+  }
+  double f = P;
+  for (int k = 1; k <= kOrder; ++k) {
+    for (int j = 0; j <= P; ++j)
+      for (int i = 0; i < n; ++i) ders[k][j][i] *= f;
+    f *= (P - k);
+  }
+  for (int k = kOrder + 1; k <= 2; ++k)
+    for (int j = 0; j <= P; ++j)
+      for (int i = 0; i < n; ++i) ders[k][j][i] = 0.0;
+}
+
+using BasisFn = void (*)(const double*, const int*, const double*, int, BasisChunk&);
+
+template <int... Ps>
+constexpr BasisFn basisFor(int degree, std::integer_sequence<int, Ps...>) {
+  constexpr BasisFn table[] = {nullptr, &basisChunk<Ps + 1>...};
+  return table[degree];
+}
+static_assert(kMaxNurbsDegree == 10, "basisFor instantiates degrees 1..10");
+
+BasisFn basisKernel(int degree) { return basisFor(degree, std::make_integer_sequence<int, kMaxNurbsDegree>{}); }
+
+// Rational quotient rule (NurbsSurface::evaluate, A4.4) and computeAttributes for n points whose
+// homogeneous derivatives are h[kA..+component][i]; results go to res[field][i]. The two NaN branches of
+// computeAttributes become selects so that the loop vectorises; every value is still the reference's.
+struct V3 {
+  double x, y, z;
+};
+// glm::dot(a, b) is (ax*bx + ay*by) + az*bz and glm::length is sqrt(dot(a, a)): same order here.
+inline double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+
+// __restrict: h and res never overlap, which the vectoriser cannot prove for this many arrays.
+void finishChunk(const double (*__restrict h)[kChunk], int n, double (*__restrict res)[kChunk]) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  constexpr double kMax = std::numeric_limits<double>::max();
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  auto vec = [&](int a, int i) { return V3{h[a][i], h[a + 1][i], h[a + 2][i]}; };
+  auto put = [&](BatchField f, int i, const V3& x) {
+    res[int(f)][i] = x.x;
+    res[int(f) + 1][i] = x.y;
+    res[int(f) + 2][i] = x.z;
+  };
+  for (int i = 0; i < n; ++i) {
+    const double inv = 1.0 / h[kA00 + 3][i];
+    const double w10 = h[kA10 + 3][i], w01 = h[kA01 + 3][i], w20 = h[kA20 + 3][i], w11 = h[kA11 + 3][i],
+                 w02 = h[kA02 + 3][i];
+    const V3 a00 = vec(kA00, i), a10 = vec(kA10, i), a01 = vec(kA01, i), a20 = vec(kA20, i), a11 = vec(kA11, i),
+             a02 = vec(kA02, i);
+    const V3 p{a00.x * inv, a00.y * inv, a00.z * inv};
+    const V3 su{(a10.x - w10 * p.x) * inv, (a10.y - w10 * p.y) * inv, (a10.z - w10 * p.z) * inv};
+    const V3 sv{(a01.x - w01 * p.x) * inv, (a01.y - w01 * p.y) * inv, (a01.z - w01 * p.z) * inv};
+    const double w10x2 = 2.0 * w10, w01x2 = 2.0 * w01;
+    const V3 suu{(a20.x - w10x2 * su.x - w20 * p.x) * inv, (a20.y - w10x2 * su.y - w20 * p.y) * inv,
+                 (a20.z - w10x2 * su.z - w20 * p.z) * inv};
+    const V3 suv{(a11.x - w10 * sv.x - w01 * su.x - w11 * p.x) * inv,
+                 (a11.y - w10 * sv.y - w01 * su.y - w11 * p.y) * inv,
+                 (a11.z - w10 * sv.z - w01 * su.z - w11 * p.z) * inv};
+    const V3 svv{(a02.x - w01x2 * sv.x - w02 * p.x) * inv, (a02.y - w01x2 * sv.y - w02 * p.y) * inv,
+                 (a02.z - w01x2 * sv.z - w02 * p.z) * inv};
+    put(BatchField::Px, i, p);
+    put(BatchField::SuX, i, su);
+    put(BatchField::SvX, i, sv);
+    put(BatchField::SuuX, i, suu);
+    put(BatchField::SuvX, i, suv);
+    put(BatchField::SvvX, i, svv);
+
+    // computeAttributes.
+    const double e = dot(su, su), f = dot(su, sv), g = dot(sv, sv);
+    res[int(BatchField::LenSu)][i] = std::sqrt(e);
+    res[int(BatchField::LenSv)][i] = std::sqrt(g);
+    res[int(BatchField::LenSuv)][i] = std::sqrt(dot(suv, suv));
+    res[int(BatchField::LenSuu)][i] = std::sqrt(dot(suu, suu));
+    res[int(BatchField::LenSvv)][i] = std::sqrt(dot(svv, svv));
+    const V3 cross{su.y * sv.z - sv.y * su.z, su.z * sv.x - sv.z * su.x, su.x * sv.y - sv.x * su.y};
+    const double len = std::sqrt(dot(cross, cross));
+    res[int(BatchField::N)][i] = len;
+    // computeAttributes' test !(n > 1e-14 (e+g)) || !isfinite(n) as one comparison (infinite n: never).
+    const double threshold = len <= kMax ? 1e-14 * (e + g) : kInf;
+    const V3 normal{cross.x / len, cross.y / len, cross.z / len};
+    const double l = dot(suu, normal), m = dot(suv, normal), nn = dot(svv, normal);
+    const double det = len * len;
+    const double kGauss = (l * nn - m * m) / det;
+    const double hMean = (e * nn - 2.0 * f * m + g * l) / (2.0 * det);
+    // Half-difference of the principal curvatures from the second fundamental form in the frame
+    // t1 = Su/|Su|, t2 = N x t1, exactly as computeAttributes takes it.
+    const double h11 = l / e, h12 = (m - f * h11) / len, h22 = (e * nn - f * (2.0 * m - f * h11)) / det;
+    const double half = 0.5 * (h11 - h22), disc = std::sqrt(half * half + h12 * h12);
+    res[int(BatchField::NormalX)][i] = len > threshold ? normal.x : kNaN;
+    res[int(BatchField::NormalY)][i] = len > threshold ? normal.y : kNaN;
+    res[int(BatchField::NormalZ)][i] = len > threshold ? normal.z : kNaN;
+    res[int(BatchField::K)][i] = len > threshold ? kGauss : kNaN;
+    res[int(BatchField::H)][i] = len > threshold ? hMean : kNaN;
+    res[int(BatchField::K1)][i] = len > threshold ? hMean + disc : kNaN;
+    res[int(BatchField::K2)][i] = len > threshold ? hMean - disc : kNaN;
+  }
+}
+
+// Outputs larger than this go to memory with non-temporal stores: they cannot stay in the caches anyway,
+// and streaming them saves the read-for-ownership of every line (the policy memcpy has for large copies).
+constexpr std::size_t kStreamBytes = std::size_t{16} << 20;
+
+bool streamOutput(const AttributeBatch& out) { return out.size() * kBatchFieldCount * sizeof(double) > kStreamBytes; }
+
+void storeChunk(const double (&res)[kBatchFieldCount][kChunk], int n, AttributeBatch& out, std::size_t at,
+                bool stream) {
+  for (int f = 0; f < kBatchFieldCount; ++f) {
+    double* dst = out.field(static_cast<BatchField>(f)) + at;
+#if defined(__SSE2__)
+    if (stream) {
+      int i = 0;
+      if (reinterpret_cast<std::uintptr_t>(dst) % 16 != 0 && n > 0) dst[i++] = res[f][0];
+      for (; i + 1 < n; i += 2) _mm_stream_pd(dst + i, _mm_loadu_pd(res[f] + i));
+      if (i < n) dst[i] = res[f][i];
+      continue;
+    }
+#endif
+    std::memcpy(dst, res[f], sizeof(double) * static_cast<std::size_t>(n));
+  }
+}
+
+// Non-temporal stores are weakly ordered: fence them before the results are handed to another thread.
+void endStreaming(bool stream) {
+#if defined(__SSE2__)
+  if (stream) _mm_sfence();
+#else
+  (void)stream;
+#endif
+}
+
+// Four doubles (x, y, z, w of a homogeneous point) as one value with element-wise IEEE operations, so the
+// same results as four scalar lines: one AVX register where the build has AVX, two SSE2 registers otherwise.
+#if defined(__AVX__)
+typedef double Quad __attribute__((vector_size(32)));
+inline double lane(const Quad& q, int m) { return q[m]; }
+#else
+typedef double Pair __attribute__((vector_size(16)));
+struct Quad {
+  Pair lo, hi;
+};
+inline Quad& operator+=(Quad& a, const Quad& b) {
+  a.lo += b.lo;
+  a.hi += b.hi;
+  return a;
+}
+inline Quad operator*(double s, const Quad& b) { return {s * b.lo, s * b.hi}; }
+inline double lane(const Quad& q, int m) { return m < 2 ? q.lo[m] : q.hi[m - 2]; }
+#endif
+
+inline Quad load(const glm::dvec4& p) {
+  Quad q;
+  std::memcpy(&q, &p, sizeof q);  // glm::dvec4 is only 8-byte aligned: an unaligned load
+  return q;
+}
+
+// Scratch for one chunk of scattered points or one grid tile (about 80 KB).
+struct Chunk {
+  int n = 0;
+  double u[kChunk], v[kChunk];
+  int spanU[kChunk], spanV[kChunk];
+  BasisChunk bu, bv;
+  double h[kHomogeneous][kChunk];
+  double res[kBatchFieldCount][kChunk];
+};
+
+// The tensor product of NurbsSurface::evaluate for each point of a chunk: first along u for each control
+// row, then along v, accumulating from zero in the reference's order. P, Q < 0: degrees known at run time.
+template <int P, int Q>
+void tensorChunk(const NurbsSurface& s, Chunk& c) {
+  const int p = P < 0 ? s.degreeU() : P, q = Q < 0 ? s.degreeV() : Q, nu = s.countU();
+  const glm::dvec4* cw = s.homogeneousControlPoints().data();
+  for (int i = 0; i < c.n; ++i) {
+    Quad a00 = {}, a10 = {}, a01 = {}, a20 = {}, a11 = {}, a02 = {};
+    for (int l = 0; l <= q; ++l) {
+      const glm::dvec4* row = cw + static_cast<std::size_t>(c.spanV[i] - q + l) * nu + (c.spanU[i] - p);
+      Quad t0 = {}, t1 = {}, t2 = {};
+      for (int k = 0; k <= p; ++k) {
+        const Quad cp = load(row[k]);
+        t0 += c.bu[0][k][i] * cp;
+        t1 += c.bu[1][k][i] * cp;
+        t2 += c.bu[2][k][i] * cp;
+      }
+      const double n0 = c.bv[0][l][i], n1 = c.bv[1][l][i], n2 = c.bv[2][l][i];
+      a00 += n0 * t0;
+      a01 += n1 * t0;
+      a02 += n2 * t0;
+      a10 += n0 * t1;
+      a11 += n1 * t1;
+      a20 += n0 * t2;
+    }
+    for (int m = 0; m < 4; ++m) {
+      c.h[kA00 + m][i] = lane(a00, m);
+      c.h[kA10 + m][i] = lane(a10, m);
+      c.h[kA01 + m][i] = lane(a01, m);
+      c.h[kA20 + m][i] = lane(a20, m);
+      c.h[kA11 + m][i] = lane(a11, m);
+      c.h[kA02 + m][i] = lane(a02, m);
+    }
+  }
+}
+
+// One scratch chunk per thread, allocated on first use.
+Chunk& chunkScratch() {
+  thread_local std::unique_ptr<Chunk> slot;
+  if (!slot) slot = std::make_unique<Chunk>();
+  return *slot;
+}
+
+using TensorKernel = void (*)(const NurbsSurface&, Chunk&);
+struct KernelEntry {
+  int p, q;
+  TensorKernel kernel;
+};
+// The degree pairs of most data: bilinear to bicubic in any mix, biquartic, biquintic.
+constexpr KernelEntry kKernels[] = {
+    {1, 1, &tensorChunk<1, 1>}, {1, 2, &tensorChunk<1, 2>}, {1, 3, &tensorChunk<1, 3>},
+    {2, 1, &tensorChunk<2, 1>}, {2, 2, &tensorChunk<2, 2>}, {2, 3, &tensorChunk<2, 3>},
+    {3, 1, &tensorChunk<3, 1>}, {3, 2, &tensorChunk<3, 2>}, {3, 3, &tensorChunk<3, 3>},
+    {4, 4, &tensorChunk<4, 4>}, {5, 5, &tensorChunk<5, 5>},
+};
+
+TensorKernel tensorKernel(int p, int q) {
+  for (const KernelEntry& k : kKernels)
+    if (k.p == p && k.q == q) return k.kernel;
+  return &tensorChunk<-1, -1>;
+}
+
+bool specialised(int p, int q) { return tensorKernel(p, q) != &tensorChunk<-1, -1>; }
+
+using SpanTable = NurbsBatchEvaluator::SpanTable;
+
+void scattered(const NurbsSurface& s, const SpanTable& spansU, const SpanTable& spansV, const double* u,
+               const double* v, std::size_t count, AttributeBatch& out, std::size_t first) {
+  Chunk& c = chunkScratch();
+  const BasisFn basisU = basisKernel(s.degreeU()), basisV = basisKernel(s.degreeV());
+  const TensorKernel tensor = tensorKernel(s.degreeU(), s.degreeV());
+  const double *knotsU = s.knotsU().data(), *knotsV = s.knotsV().data();
+  const bool stream = streamOutput(out);
+  for (std::size_t start = 0; start < count; start += kChunk) {
+    c.n = static_cast<int>(std::min<std::size_t>(kChunk, count - start));
+    for (int i = 0; i < c.n; ++i) {
+      c.u[i] = u[start + i];
+      c.v[i] = v[start + i];
+      c.spanU[i] = spansU.find(c.u[i]);
+      c.spanV[i] = spansV.find(c.v[i]);
+    }
+    basisU(knotsU, c.spanU, c.u, c.n, c.bu);
+    basisV(knotsV, c.spanV, c.v, c.n, c.bv);
+    tensor(s, c);
+    finishChunk(c.h, c.n, c.res);
+    storeChunk(c.res, c.n, out, first + start, stream);
+  }
+  endStreaming(stream);
+}
+
+// One tile of at most kChunk grid columns [i0, i1) and kChunk grid rows [j0, j1). The u pass of the
+// tensor product, T_d[r] = sum_k N^(d)_k(u_i) P[r][span_i - p + k], depends on the column and the control
+// row only; it is computed once per tile and reused for every grid row. The v pass then runs across the
+// tile's columns with the row's basis values as scalars, so it vectorises without gathers.
+void tile(const NurbsSurface& s, const SpanTable& spansU, const SpanTable& spansV, std::span<const double> us,
+          std::span<const double> vs, std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1, AttributeBatch& out,
+          std::size_t first) {
+  Chunk& c = chunkScratch();
+  thread_local std::vector<double> tSlot;  // the u pass T, grown to the largest tile seen
+  const int p = s.degreeU(), q = s.degreeV(), nu = s.countU();
+  const int nx = static_cast<int>(i1 - i0), ny = static_cast<int>(j1 - j0);
+  const bool stream = streamOutput(out);
+  for (int i = 0; i < nx; ++i) {
+    c.u[i] = us[i0 + i];
+    c.spanU[i] = spansU.find(c.u[i]);
+  }
+  int rowLo = s.countV(), rowHi = 0;
+  for (int j = 0; j < ny; ++j) {
+    c.v[j] = vs[j0 + j];
+    c.spanV[j] = spansV.find(c.v[j]);
+    rowLo = std::min(rowLo, c.spanV[j] - q);
+    rowHi = std::max(rowHi, c.spanV[j]);
+  }
+  basisKernel(p)(s.knotsU().data(), c.spanU, c.u, nx, c.bu);
+  basisKernel(q)(s.knotsV().data(), c.spanV, c.v, ny, c.bv);
+
+  // T laid out as [row - rowLo][d * 4 + component][column].
+  constexpr std::size_t kRowStride = 12 * kChunk;
+  tSlot.resize(static_cast<std::size_t>(rowHi - rowLo + 1) * kRowStride);
+  const glm::dvec4* cw = s.homogeneousControlPoints().data();
+  for (int r = rowLo; r <= rowHi; ++r) {
+    double* t = tSlot.data() + static_cast<std::size_t>(r - rowLo) * kRowStride;
+    for (int i = 0; i < nx; ++i) {
+      const glm::dvec4* row = cw + static_cast<std::size_t>(r) * nu + (c.spanU[i] - p);
+      Quad t0 = {}, t1 = {}, t2 = {};
+      for (int k = 0; k <= p; ++k) {
+        const Quad cp = load(row[k]);
+        t0 += c.bu[0][k][i] * cp;
+        t1 += c.bu[1][k][i] * cp;
+        t2 += c.bu[2][k][i] * cp;
+      }
+      for (int m = 0; m < 4; ++m) {
+        t[(0 + m) * kChunk + i] = lane(t0, m);
+        t[(4 + m) * kChunk + i] = lane(t1, m);
+        t[(8 + m) * kChunk + i] = lane(t2, m);
+      }
+    }
+  }
+
+  for (int j = 0; j < ny; ++j) {
+    for (int l = 0; l <= q; ++l) {
+      const double* t = tSlot.data() + static_cast<std::size_t>(c.spanV[j] - q + l - rowLo) * kRowStride;
+      const double n0 = c.bv[0][l][j], n1 = c.bv[1][l][j], n2 = c.bv[2][l][j];
+      // The reference accumulates from 0.0; 0.0 + x (x + 0.0 here) turns -0 into +0 and is x otherwise,
+      // so the first term needs no zeroed accumulator.
+      for (int m = 0; m < 4; ++m) {
+        const double *t0 = t + m * kChunk, *t1 = t + (4 + m) * kChunk, *t2 = t + (8 + m) * kChunk;
+        double *h00 = c.h[kA00 + m], *h01 = c.h[kA01 + m], *h02 = c.h[kA02 + m], *h10 = c.h[kA10 + m],
+               *h11 = c.h[kA11 + m], *h20 = c.h[kA20 + m];
+        if (l == 0)
+          for (int i = 0; i < nx; ++i) {
+            h00[i] = n0 * t0[i] + 0.0;
+            h01[i] = n1 * t0[i] + 0.0;
+            h02[i] = n2 * t0[i] + 0.0;
+            h10[i] = n0 * t1[i] + 0.0;
+            h11[i] = n1 * t1[i] + 0.0;
+            h20[i] = n0 * t2[i] + 0.0;
+          }
+        else
+          for (int i = 0; i < nx; ++i) {
+            h00[i] += n0 * t0[i];
+            h01[i] += n1 * t0[i];
+            h02[i] += n2 * t0[i];
+            h10[i] += n0 * t1[i];
+            h11[i] += n1 * t1[i];
+            h20[i] += n0 * t2[i];
+          }
+      }
+    }
+    finishChunk(c.h, nx, c.res);
+    storeChunk(c.res, nx, out, first + (j0 + j) * us.size() + i0, stream);
+  }
+  endStreaming(stream);
+}
+
+}  // namespace
+
+const BatchKernels& AB_BATCH_KERNELS_NAME() {
+  static constexpr BatchKernels kernels{AB_BATCH_KERNELS_ISA, &specialised, &scattered, &tile};
+  return kernels;
+}
+
+}  // namespace ab::detail

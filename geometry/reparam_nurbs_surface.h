@@ -1,0 +1,58 @@
+#pragma once
+// ReparamNurbsSurface: a NurbsSurface evaluated through one monotone parameter map per direction, so that a
+// face keeps its native parameters where no NURBS can carry them. The case that needs it: angles. A circle
+// (and so a cylinder, cone, sphere, torus or surface of revolution) has rational quadratic NURBS forms, but
+// none whose parameter is the angle itself; OpenCASCADE's GeomConvert puts the knots at the native angles
+// and runs each span with the half-angle tangent in between. ParamMap::halfAngle undoes exactly that, so
+// probing (u,v) here gives what OpenCASCADE gives on the analytic surface at (u,v). The NURBS stays
+// available (nurbs()) for code that wants control points; it then works in NURBS parameters.
+#include "geometry/nurbs_surface.h"
+
+#include <memory>
+#include <vector>
+
+namespace ab {
+
+// Native parameter t -> NURBS parameter s(t) with s'(t) and s''(t). Identity, or per span [a,b] of
+// `breaks` (where t and s agree) the half-angle map s = m + (b-a) tan((t-m)/2) / (2 tan((b-a)/4)),
+// m = (a+b)/2, which is the parameter of the rational quadratic arc with weights 1, cos((b-a)/2), 1.
+struct ParamMap {
+  struct Value {
+    double s, ds, dds;
+  };
+
+  static ParamMap identity() { return {}; }
+  // breaks: increasing span boundaries, each span shorter than 2 pi (GeomConvert uses <= 2 pi / 3).
+  static ParamMap halfAngle(std::vector<double> breaks);
+
+  bool isIdentity() const { return breaks_.empty(); }
+  const std::vector<double>& breaks() const { return breaks_; }
+  // Outside [breaks.front(), breaks.back()] the first or last span's formula continues.
+  Value operator()(double t) const;
+
+ private:
+  std::vector<double> breaks_;
+};
+
+class ReparamNurbsSurface final : public Surface {
+ public:
+  ReparamNurbsSurface(std::shared_ptr<const NurbsSurface> nurbs, ParamMap mapU, ParamMap mapV);
+
+  // The maps fix the domain's corners, so it is the NURBS domain.
+  ParamDomain domain() const override { return nurbs_->domain(); }
+  SurfaceSample evaluate(double u, double v) const override;
+  std::string kind() const override;
+
+  const NurbsSurface& nurbs() const { return *nurbs_; }
+  const ParamMap& mapU() const { return mapU_; }
+  const ParamMap& mapV() const { return mapV_; }
+
+ private:
+  std::shared_ptr<const NurbsSurface> nurbs_;
+  ParamMap mapU_, mapV_;
+};
+
+// The NURBS behind a surface (itself, or the one a ReparamNurbsSurface maps), or null.
+const NurbsSurface* underlyingNurbs(const Surface& surface);
+
+}  // namespace ab

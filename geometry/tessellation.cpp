@@ -1,0 +1,326 @@
+#include "geometry/tessellation.h"
+
+#include "geometry/parallel_for.h"
+#include "geometry/tessellation_density.h"
+#include "geometry/trim_region.h"
+
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+namespace ab {
+namespace tessellation_detail {
+
+struct MeshTraits : OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+};
+using TriMesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
+
+}  // namespace tessellation_detail
+
+using tessellation_detail::TriMesh;
+
+// The mesh owns the per-vertex data as OpenMesh vertex properties; the public arrays are views of their
+// storage (PropertyT::data_vector), so nothing is copied.
+struct Tessellation::Impl {
+  TriMesh mesh;
+  OpenMesh::VPropHandleT<glm::dvec3> position, normal;
+  OpenMesh::VPropHandleT<std::int32_t> face;
+  OpenMesh::VPropHandleT<double> u, v;
+  std::vector<OpenMesh::VPropHandleT<float>> values;
+  OpenMesh::EPropHandleT<EdgeTag> tag;
+  std::vector<glm::vec3> shadingNormals;
+  std::vector<std::uint32_t> triangles;
+  std::vector<TessellationEdge> edges;
+  std::vector<Attribute> attributes;
+  std::vector<FaceGrid> grids;
+  double tolerance = 0.0;
+  bool capped = false;
+};
+
+namespace {
+
+// A grid vertex that some kept triangle uses, with what was evaluated there.
+struct Candidate {
+  std::int32_t face;
+  std::uint32_t a, b;  // grid indices along u and v
+};
+
+struct Evaluated {
+  std::vector<glm::dvec3> position, normal;
+  std::vector<float> values;  // candidate-major, attributeCount per candidate
+};
+
+// Which of the two triangles of each cell (cell (a,b) at a + b*(NU-1), triangle t at 2*cell+t) is kept:
+// none in the zero-width cells of seams; elsewhere all on untrimmed faces, and those with the (u,v)
+// centroid inside the trimmed region on trimmed ones.
+std::vector<char> keptTriangles(const ModelFace& face, const FaceGrid& g, int threads) {
+  const size_t cu = g.u.size() - 1, cv = g.v.size() - 1;
+  std::vector<char> keep(2 * cu * cv, 1);
+  parallelFor(cv, threads, [&](size_t b) {
+    for (size_t a = 0; a < cu; ++a) {
+      const double u0 = g.u[a], u1 = g.u[a + 1], v0 = g.v[b], v1 = g.v[b + 1];
+      const size_t cell = a + b * cu;
+      if (isSeamCell(u0, u1) || isSeamCell(v0, v1)) {
+        keep[2 * cell] = keep[2 * cell + 1] = 0;
+        continue;
+      }
+      if (face.trims.empty()) continue;
+      keep[2 * cell] = insideTrimmedRegion(face, (u0 + 2 * u1) / 3, (2 * v0 + v1) / 3);
+      keep[2 * cell + 1] = insideTrimmedRegion(face, (2 * u0 + u1) / 3, (v0 + 2 * v1) / 3);
+    }
+  });
+  return keep;
+}
+
+// Corner grid indices (a,b) of triangle t of a cell, counter-clockwise in (u,v): (00,10,11) and (00,11,01).
+constexpr int kCorner[2][3][2] = {{{0, 0}, {1, 0}, {1, 1}}, {{0, 0}, {1, 1}, {0, 1}}};
+
+EdgeTag gridEdgeTag(const FaceGrid& g, const Candidate& p, const Candidate& q) {
+  auto lineTag = [](const std::vector<bool>& isBreak, size_t line) {
+    if (!isBreak[line]) return EdgeTag::Interior;
+    return line == 0 || line + 1 == isBreak.size() ? EdgeTag::PatchBoundary : EdgeTag::SpanBoundary;
+  };
+  if (p.b == q.b) return lineTag(g.vIsBreak, p.b);  // along u on the line v = g.v[b]
+  if (p.a == q.a) return lineTag(g.uIsBreak, p.a);
+  return EdgeTag::Interior;  // cell diagonal
+}
+
+glm::vec3 averagedNormal(const TriMesh& mesh, TriMesh::VertexHandle vh, const std::vector<glm::dvec3>& normal,
+                         const std::vector<glm::dvec3>& position) {
+  glm::dvec3 sum(0.0);
+  for (TriMesh::VertexHandle nb : mesh.vv_range(vh)) {
+    const glm::dvec3& n = normal[static_cast<size_t>(nb.idx())];
+    if (std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z)) sum += n;
+  }
+  if (!(glm::length(sum) > 0)) {
+    // No neighbour with a defined normal: the area-weighted normal of the adjacent triangles.
+    for (TriMesh::FaceHandle fh : mesh.vf_range(vh)) {
+      glm::dvec3 p[3];
+      int k = 0;
+      for (TriMesh::VertexHandle fv : mesh.fv_range(fh)) p[k++] = position[static_cast<size_t>(fv.idx())];
+      sum += glm::cross(p[1] - p[0], p[2] - p[0]);
+    }
+  }
+  const double len = glm::length(sum);
+  return len > 0 && std::isfinite(len) ? glm::vec3(sum / len) : glm::vec3(0.0f, 0.0f, 1.0f);
+}
+
+}  // namespace
+
+Tessellation::Tessellation(const SurfaceModel& model, std::vector<Attribute> attributes,
+                           const TessellationOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  if (model.faces.empty()) throw std::invalid_argument("tessellation: the model has no faces");
+  for (size_t f = 0; f < model.faces.size(); ++f)
+    if (!model.faces[f].surface) throw std::invalid_argument("tessellation: face " + std::to_string(f) + " has no surface");
+  Impl& m = *impl_;
+  m.attributes = std::move(attributes);
+  GridPlan plan = planFaceGrids(model, options);
+  m.tolerance = plan.tolerance;
+  m.capped = plan.capped;
+  m.grids = std::move(plan.grids);
+  const int threads = options.threads;
+  const size_t nattr = m.attributes.size();
+
+  // 1. Kept triangles and the grid vertices they use, face by face, in grid order.
+  std::vector<std::vector<char>> keep(model.faces.size());
+  std::vector<std::vector<std::int64_t>> candidateOf(model.faces.size());  // grid vertex -> candidate or -1
+  std::vector<Candidate> candidates;
+  for (size_t f = 0; f < model.faces.size(); ++f) {
+    const FaceGrid& g = m.grids[f];
+    const size_t nu = g.u.size(), cu = nu - 1, cv = g.v.size() - 1;
+    keep[f] = keptTriangles(model.faces[f], g, threads);
+    std::vector<char> used(nu * (cv + 1), 0);
+    for (size_t b = 0; b < cv; ++b)
+      for (size_t a = 0; a < cu; ++a)
+        for (int t = 0; t < 2; ++t)
+          if (keep[f][2 * (a + b * cu) + t])
+            for (const auto& c : kCorner[t]) used[(a + c[0]) + (b + c[1]) * nu] = 1;
+    candidateOf[f].assign(used.size(), -1);
+    for (size_t k = 0; k < used.size(); ++k)
+      if (used[k]) {
+        candidateOf[f][k] = static_cast<std::int64_t>(candidates.size());
+        candidates.push_back({static_cast<std::int32_t>(f), static_cast<std::uint32_t>(k % nu),
+                              static_cast<std::uint32_t>(k / nu)});
+      }
+  }
+  if (candidates.size() >= std::numeric_limits<std::uint32_t>::max())
+    throw std::invalid_argument("tessellation: too many vertices; lower --max-triangles");
+
+  // 2. Evaluation: position, exact normal and attribute values, in parallel, each slot written once.
+  Evaluated ev;
+  ev.position.resize(candidates.size());
+  ev.normal.resize(candidates.size());
+  ev.values.resize(candidates.size() * nattr);
+  parallelFor(candidates.size(), threads, [&](size_t k) {
+    const Candidate& c = candidates[k];
+    const ModelFace& face = model.faces[static_cast<size_t>(c.face)];
+    const FaceGrid& g = m.grids[static_cast<size_t>(c.face)];
+    const SurfaceSample s = face.surface->evaluate(g.u[c.a], g.v[c.b]);
+    const GeometricAttributes a = computeAttributes(s);
+    ev.position[k] = a.point;
+    ev.normal[k] = a.normal;
+    for (size_t i = 0; i < nattr; ++i) ev.values[k * nattr + i] = static_cast<float>(a.value(m.attributes[i]));
+  });
+
+  // 3. Triangles. A cell with one undefined corner (outside a Loop triangle's s + t <= 1, or a NaN from
+  // any surface whose domain is not a rectangle) keeps the triangle of its other three corners; triangles
+  // collapsed to a segment (cells at poles and collapsed edges) are left out.
+  const double eps = 1e-12 * std::max(plan.bboxDiagonal, 1e-300);
+  std::vector<std::uint32_t> tri;
+  std::vector<char> referenced(candidates.size(), 0);
+  auto defined = [&](std::int64_t k) {
+    const glm::dvec3& p = ev.position[static_cast<size_t>(k)];
+    return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+  };
+  auto emit = [&](const std::int64_t (&idx)[3]) {
+    auto same = [&](int i, int j) { return glm::length(ev.position[idx[i]] - ev.position[idx[j]]) <= eps; };
+    if (same(0, 1) || same(1, 2) || same(0, 2)) return;
+    for (std::int64_t i : idx) {
+      tri.push_back(static_cast<std::uint32_t>(i));
+      referenced[static_cast<size_t>(i)] = 1;
+    }
+  };
+  for (size_t f = 0; f < model.faces.size(); ++f) {
+    const FaceGrid& g = m.grids[f];
+    const size_t nu = g.u.size(), cu = nu - 1, cv = g.v.size() - 1;
+    const std::vector<std::int64_t>& cand = candidateOf[f];
+    for (size_t b = 0; b < cv; ++b)
+      for (size_t a = 0; a < cu; ++a) {
+        const size_t cell = a + b * cu;
+        // Corners 00, 10, 11, 01 (counter-clockwise).
+        const std::int64_t c[4] = {cand[a + b * nu], cand[a + 1 + b * nu], cand[a + 1 + (b + 1) * nu],
+                                   cand[a + (b + 1) * nu]};
+        int undefinedCorner = -1, undefinedCount = 0;
+        for (int k = 0; k < 4; ++k)
+          if (c[k] >= 0 && !defined(c[k])) {
+            undefinedCorner = k;
+            ++undefinedCount;
+          }
+        if (undefinedCount == 0) {
+          if (keep[f][2 * cell]) emit({c[0], c[1], c[2]});
+          if (keep[f][2 * cell + 1]) emit({c[0], c[2], c[3]});
+        } else if (undefinedCount == 1 && keep[f][2 * cell] && keep[f][2 * cell + 1]) {
+          const int k = undefinedCorner;
+          emit({c[(k + 1) % 4], c[(k + 2) % 4], c[(k + 3) % 4]});
+        }
+      }
+  }
+
+  // 4. The mesh: referenced candidates become vertices, in candidate order.
+  TriMesh& mesh = m.mesh;
+  mesh.add_property(m.position, "position");
+  mesh.add_property(m.normal, "normal");
+  mesh.add_property(m.face, "face");
+  mesh.add_property(m.u, "u");
+  mesh.add_property(m.v, "v");
+  m.values.resize(nattr);
+  for (size_t i = 0; i < nattr; ++i) mesh.add_property(m.values[i], std::string(attributeName(m.attributes[i])));
+  mesh.add_property(m.tag, "tag");
+  size_t referencedCount = 0;
+  for (char r : referenced) referencedCount += r ? 1 : 0;
+  mesh.reserve(referencedCount, referencedCount + tri.size() / 3 + 1, tri.size() / 3);  // Euler, with slack
+  std::vector<std::uint32_t> vertexOf(candidates.size(), 0);
+  std::vector<std::uint32_t> candidateOfVertex;
+  auto addVertex = [&](std::uint32_t k) {
+    const Candidate& c = candidates[k];
+    const FaceGrid& g = m.grids[static_cast<size_t>(c.face)];
+    const glm::dvec3& p = ev.position[k];
+    const TriMesh::VertexHandle vh = mesh.add_vertex(TriMesh::Point(p.x, p.y, p.z));
+    mesh.property(m.position, vh) = p;
+    mesh.property(m.normal, vh) = ev.normal[k];
+    mesh.property(m.face, vh) = c.face;
+    mesh.property(m.u, vh) = g.u[c.a];
+    mesh.property(m.v, vh) = g.v[c.b];
+    for (size_t i = 0; i < nattr; ++i) mesh.property(m.values[i], vh) = ev.values[k * nattr + i];
+    candidateOfVertex.push_back(k);
+    return vh;
+  };
+  for (size_t k = 0; k < candidates.size(); ++k)
+    if (referenced[k]) vertexOf[k] = static_cast<std::uint32_t>(addVertex(static_cast<std::uint32_t>(k)).idx());
+  m.triangles.reserve(tri.size());
+  for (size_t t = 0; t < tri.size(); t += 3) {
+    TriMesh::VertexHandle vh[3];
+    for (int k = 0; k < 3; ++k) vh[k] = mesh.vertex_handle(static_cast<unsigned>(vertexOf[tri[t + k]]));
+    TriMesh::FaceHandle fh = mesh.add_face(vh[0], vh[1], vh[2]);
+    if (!fh.is_valid()) {
+      // Trimming can leave cells that touch only at a corner in an order OpenMesh cannot link: give such a
+      // triangle its own copies of the vertices (same location and values) rather than lose it.
+      for (int k = 0; k < 3; ++k) vh[k] = addVertex(tri[t + k]);
+      fh = mesh.add_face(vh[0], vh[1], vh[2]);
+    }
+    for (int k = 0; k < 3; ++k) m.triangles.push_back(static_cast<std::uint32_t>(vh[k].idx()));
+  }
+
+  // 5. Tagged edges.
+  m.edges.reserve(mesh.n_edges());
+  for (TriMesh::EdgeHandle eh : mesh.edges()) {
+    const TriMesh::HalfedgeHandle he = mesh.halfedge_handle(eh, 0);
+    std::uint32_t a = static_cast<std::uint32_t>(mesh.from_vertex_handle(he).idx());
+    std::uint32_t b = static_cast<std::uint32_t>(mesh.to_vertex_handle(he).idx());
+    const Candidate& ca = candidates[candidateOfVertex[a]];
+    const Candidate& cb = candidates[candidateOfVertex[b]];
+    const size_t f = static_cast<size_t>(ca.face);
+    EdgeTag tag = gridEdgeTag(m.grids[f], ca, cb);
+    // Trim boundaries, and the cut through cells with an undefined corner (the only anti-diagonals), bound
+    // the face too.
+    const bool antiDiagonal = ca.a != cb.a && ca.b != cb.b && (ca.a < cb.a) != (ca.b < cb.b);
+    if ((antiDiagonal || !model.faces[f].trims.empty()) && mesh.is_boundary(eh)) tag = EdgeTag::PatchBoundary;
+    mesh.property(m.tag, eh) = tag;
+    if (a > b) std::swap(a, b);
+    m.edges.push_back({a, b, tag});
+  }
+
+  // 6. Shading normals: the exact normal where it exists.
+  const std::vector<glm::dvec3>& normal = mesh.property(m.normal).data_vector();
+  const std::vector<glm::dvec3>& position = mesh.property(m.position).data_vector();
+  m.shadingNormals.resize(mesh.n_vertices());
+  parallelFor(mesh.n_vertices(), threads, [&](size_t k) {
+    const glm::dvec3& n = normal[k];
+    m.shadingNormals[k] = std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z)
+                              ? glm::vec3(n)
+                              : averagedNormal(mesh, mesh.vertex_handle(static_cast<unsigned>(k)), normal, position);
+  });
+}
+
+Tessellation::~Tessellation() = default;
+Tessellation::Tessellation(Tessellation&&) noexcept = default;
+Tessellation& Tessellation::operator=(Tessellation&&) noexcept = default;
+
+std::size_t Tessellation::vertexCount() const { return impl_->mesh.n_vertices(); }
+std::size_t Tessellation::triangleCount() const { return impl_->triangles.size() / 3; }
+const std::vector<glm::dvec3>& Tessellation::positions() const {
+  return impl_->mesh.property(impl_->position).data_vector();
+}
+const std::vector<glm::dvec3>& Tessellation::normals() const {
+  return impl_->mesh.property(impl_->normal).data_vector();
+}
+const std::vector<glm::vec3>& Tessellation::shadingNormals() const { return impl_->shadingNormals; }
+const std::vector<std::int32_t>& Tessellation::faceIds() const { return impl_->mesh.property(impl_->face).data_vector(); }
+const std::vector<double>& Tessellation::u() const { return impl_->mesh.property(impl_->u).data_vector(); }
+const std::vector<double>& Tessellation::v() const { return impl_->mesh.property(impl_->v).data_vector(); }
+SurfaceLocation Tessellation::location(std::size_t vertex) const {
+  return {faceIds()[vertex], u()[vertex], v()[vertex]};
+}
+const std::vector<Attribute>& Tessellation::attributes() const { return impl_->attributes; }
+const std::vector<float>& Tessellation::attributeValues(std::size_t i) const {
+  return impl_->mesh.property(impl_->values.at(i)).data_vector();
+}
+std::optional<std::size_t> Tessellation::attributeIndex(Attribute a) const {
+  for (size_t i = 0; i < impl_->attributes.size(); ++i)
+    if (impl_->attributes[i] == a) return i;
+  return std::nullopt;
+}
+const std::vector<std::uint32_t>& Tessellation::triangles() const { return impl_->triangles; }
+const std::vector<TessellationEdge>& Tessellation::edges() const { return impl_->edges; }
+const FaceGrid& Tessellation::faceGrid(int face) const { return impl_->grids.at(static_cast<size_t>(face)); }
+int Tessellation::faceCount() const { return static_cast<int>(impl_->grids.size()); }
+double Tessellation::effectiveTolerance() const { return impl_->tolerance; }
+bool Tessellation::capped() const { return impl_->capped; }
+
+}  // namespace ab

@@ -1,0 +1,43 @@
+#pragma once
+// Writers of a Tessellation (and of regular uv grids) for other tools: PLY for mesh viewers, VTU for
+// ParaView / VTK, CSV for scripts. Stream writers take any std::ostream (tests need no files); the path
+// writers go through writeStreamAtomically, so an existing output is replaced only on success.
+//
+// Per-vertex data in both mesh formats: position, the exact unit normal along Su x Sv (NaN where it is
+// undefined, e.g. at poles: the data is exact, not smoothed), face, u, v (native parameters, double) and
+// one float array per attribute, named by its CLI key (K, H, su, ...).
+#include "geometry/attributes.h"
+#include "geometry/surface_model.h"
+#include "geometry/tessellation.h"
+
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace ab {
+
+enum class ExportFormat { Ply, Vtu, Csv };
+
+// By extension (.ply, .vtu, .csv, any case). Throws InputError naming the path for any other.
+ExportFormat exportFormatFromPath(const std::string& path);
+
+// Binary little-endian PLY: vertex properties float x y z nx ny nz, int face, double u v, one float per
+// attribute; faces as uchar count + int indices.
+void writePly(const Tessellation& t, std::ostream& out);
+
+// VTK XML UnstructuredGrid, raw appended binary (UInt64 headers): Points (Float64), PointData arrays
+// Normals (Float64 x3), face (Int32), u, v (Float64), one Float32 array per attribute; triangle cells.
+void writeVtu(const Tessellation& t, std::ostream& out);
+
+// A regular nu x nv grid of (u,v) over each face's domain (ends included; nu, nv >= 2), columns
+// face,u,v,x,y,z and one per attribute, every number with round-trip precision (NaN as "nan"). Points
+// outside a trimmed face's trim loops are left out. Evaluation runs on `threads` threads (0: all).
+void writeGridCsv(const SurfaceModel& model, const std::vector<Attribute>& attributes, int nu, int nv,
+                  std::ostream& out, int threads = 0);
+
+void writePlyFile(const Tessellation& t, const std::string& path);
+void writeVtuFile(const Tessellation& t, const std::string& path);
+void writeGridCsvFile(const SurfaceModel& model, const std::vector<Attribute>& attributes, int nu, int nv,
+                      const std::string& path, int threads = 0);
+
+}  // namespace ab

@@ -1,0 +1,291 @@
+#include "io/mesh_reader.h"
+
+#include "io/input_error.h"
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+#include <OpenMesh/Core/System/omstream.hh>
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <vector>
+
+namespace ab {
+namespace {
+
+struct MeshTraits : OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+};
+using PolyMesh = OpenMesh::PolyMesh_ArrayKernelT<MeshTraits>;
+
+std::string lower(std::string s) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return std::tolower(c); });
+  return s;
+}
+
+// What the light pre-scan learnt about the file; -1 where the format does not say.
+struct FileFacts {
+  long vertices = -1;
+  long faces = -1;
+  std::vector<glm::dvec3> exactPoints;  // OBJ only: the `v` lines at full precision
+  std::vector<int> faceLines;           // OBJ only: line of each `f`
+};
+
+// OBJ: check what OpenMesh would skip or misread silently. Physical lines, like OpenMesh's reader.
+FileFacts scanObj(std::istream& in, const std::string& file) {
+  struct FaceRef {
+    int line;
+    long index;  // as written (1-based or negative)
+    long verticesBefore;
+  };
+  FileFacts facts;
+  std::vector<FaceRef> refs;
+  std::string line;
+  for (int lineNo = 1; std::getline(in, line); ++lineNo) {
+    if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    std::istringstream ss(line);
+    std::string kw;
+    if (!(ss >> kw)) continue;
+    if (kw == "v") {
+      glm::dvec3 p;
+      for (int k = 0; k < 3; ++k) {
+        std::string tok;
+        ss >> tok;
+        const char* b = tok.data() + (!tok.empty() && tok[0] == '+');
+        auto [end, ec] = std::from_chars(b, tok.data() + tok.size(), p[k]);
+        if (tok.empty() || ec != std::errc() || end != tok.data() + tok.size())
+          throw InputError(file, lineNo, "'v' needs three numbers x y z, found '" + tok + "'");
+      }
+      facts.exactPoints.push_back(p);
+    } else if (kw == "f") {
+      int corners = 0;
+      for (std::string tok; ss >> tok; ++corners) {
+        const std::string idx = tok.substr(0, tok.find('/'));
+        long i = 0;
+        auto [end, ec] = std::from_chars(idx.data(), idx.data() + idx.size(), i);
+        if (idx.empty() || ec != std::errc() || end != idx.data() + idx.size())
+          throw InputError(file, lineNo, "face vertex '" + tok + "' is not an index");
+        if (i == 0) throw InputError(file, lineNo, "face vertex index 0 (OBJ indices start at 1)");
+        refs.push_back({lineNo, i, static_cast<long>(facts.exactPoints.size())});
+      }
+      if (corners < 3) throw InputError(file, lineNo, "face has " + std::to_string(corners) + " vertices, needs 3");
+      facts.faceLines.push_back(lineNo);
+    } else if (kw == "surf" || kw == "curv" || kw == "curv2") {
+      throw InputError(file, lineNo, "free-form '" + kw + "' in a polygon mesh");
+    }
+  }
+  facts.vertices = static_cast<long>(facts.exactPoints.size());
+  facts.faces = static_cast<long>(facts.faceLines.size());
+  for (const FaceRef& r : refs) {
+    const long zeroBased = r.index > 0 ? r.index - 1 : r.verticesBefore + r.index;
+    if (zeroBased < 0 || zeroBased >= facts.vertices)
+      throw InputError(file, r.line,
+                       "face vertex index " + std::to_string(r.index) + " out of range (" +
+                           std::to_string(facts.vertices) + " vertices" +
+                           (r.index < 0 ? ", " + std::to_string(r.verticesBefore) + " before this line)" : ")"));
+  }
+  return facts;
+}
+
+// OFF: the header line (ST/C/N/4/n prefixes allowed) and the counts line.
+FileFacts scanOff(std::istream& in, const std::string& file) {
+  FileFacts facts;
+  std::string line, header;
+  std::vector<long> counts;
+  while (std::getline(in, line) && counts.size() < 2) {
+    if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    std::istringstream ss(line);
+    std::string tok;
+    while (ss >> tok) {
+      if (header.empty()) {
+        header = tok;
+        if (tok.size() < 3 || tok.compare(tok.size() - 3, 3, "OFF") != 0)
+          throw InputError(file, 0, "cannot parse as OFF: the file does not start with an OFF header");
+        if (tok.find('n') != std::string::npos) return facts;  // nOFF: dimension first; let OpenMesh judge
+        continue;
+      }
+      if (tok == "BINARY") return facts;
+      long x = 0;
+      auto [end, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), x);
+      if (ec != std::errc() || end != tok.data() + tok.size() || x < 0)
+        throw InputError(file, 0, "cannot parse as OFF: '" + tok + "' where the vertex and face counts belong");
+      counts.push_back(x);
+      if (counts.size() == 2) break;
+    }
+  }
+  if (header.empty()) throw InputError(file, 0, "cannot parse as OFF: no OFF header");
+  if (counts.size() == 2) {
+    facts.vertices = counts[0];
+    facts.faces = counts[1];
+  }
+  return facts;
+}
+
+// PLY: the ASCII header even of binary files names the element counts.
+FileFacts scanPly(std::istream& in, const std::string& file) {
+  FileFacts facts;
+  std::string line;
+  if (!std::getline(in, line) || line.rfind("ply", 0) != 0)
+    throw InputError(file, 1, "cannot parse as PLY: the file does not start with 'ply'");
+  for (int lineNo = 2; std::getline(in, line); ++lineNo) {
+    std::istringstream ss(line);
+    std::string kw, name;
+    long count = -1;
+    ss >> kw;
+    if (kw == "end_header") return facts;
+    if (kw != "element") continue;
+    if (!(ss >> name >> count) || count < 0) throw InputError(file, lineNo, "cannot parse as PLY: bad element line");
+    if (name == "vertex") facts.vertices = count;
+    if (name == "face") facts.faces = count;
+  }
+  throw InputError(file, 0, "cannot parse as PLY: header has no 'end_header'");
+}
+
+// STL: binary when the size matches the triangle count in the header, else ASCII starting with `solid`.
+FileFacts scanStl(std::istream& in, const std::string& file, std::uintmax_t size) {
+  char head[84] = {};
+  in.read(head, sizeof head);
+  if (in.gcount() == 84) {
+    std::uint32_t n = 0;
+    for (int k = 3; k >= 0; --k) n = (n << 8) | static_cast<unsigned char>(head[80 + k]);
+    if (size == 84 + 50ull * n) return {};
+  }
+  std::string text(head, static_cast<size_t>(in.gcount()));
+  const size_t start = text.find_first_not_of(" \t\r\n");
+  if (start == std::string::npos || text.compare(start, 5, "solid") != 0)
+    throw InputError(file, 0, "cannot parse as STL: neither binary (size does not match the triangle count) nor "
+                              "ASCII (no 'solid')");
+  return {};
+}
+
+// OpenMesh reports through global streams (and its OBJ reader prints to them); keep them quiet while we
+// read, our errors say what went wrong.
+class QuietOpenMesh {
+ public:
+  QuietOpenMesh() : err_(omerr().is_enabled()), log_(omlog().is_enabled()), out_(omout().is_enabled()) {
+    omerr().disable();
+    omlog().disable();
+    omout().disable();
+  }
+  ~QuietOpenMesh() {
+    if (err_) omerr().enable();
+    if (log_) omlog().enable();
+    if (out_) omout().enable();
+  }
+  QuietOpenMesh(const QuietOpenMesh&) = delete;
+  QuietOpenMesh& operator=(const QuietOpenMesh&) = delete;
+
+ private:
+  bool err_, log_, out_;
+};
+
+// OpenMesh cannot represent a face that makes an edge non-manifold or disagrees in orientation with its
+// neighbour; its importer then gives that face fresh copies of its vertices (appended at the end), which
+// tears the control mesh apart. Returns the first such face, or -1.
+int firstDetachedFace(const PolyMesh& mesh, long expectedVertices, bool positionsAreUnique) {
+  std::vector<bool> duplicate(mesh.n_vertices(), false);
+  if (expectedVertices >= 0) {
+    for (size_t v = static_cast<size_t>(expectedVertices); v < mesh.n_vertices(); ++v) duplicate[v] = true;
+  } else if (positionsAreUnique) {
+    std::map<std::array<double, 3>, int> seen;
+    for (auto vh : mesh.vertices()) {
+      const auto& p = mesh.point(vh);
+      if (!seen.emplace(std::array<double, 3>{p[0], p[1], p[2]}, vh.idx()).second) duplicate[vh.idx()] = true;
+    }
+  }
+  for (auto fh : mesh.faces())
+    for (auto vh : mesh.fv_range(fh))
+      if (duplicate[vh.idx()]) return fh.idx();
+  return -1;
+}
+
+}  // namespace
+
+bool isPolygonMeshExtension(const std::string& extension) {
+  const std::string e = lower(extension);
+  return e == ".obj" || e == ".off" || e == ".ply" || e == ".stl";
+}
+
+ControlMesh readControlMesh(const std::string& path) {
+  const std::string ext = lower(std::filesystem::path(path).extension().string());
+  if (!isPolygonMeshExtension(ext))
+    throw InputError(path, 0, "not a polygon mesh file (expected .obj, .off, .ply or .stl)");
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) throw InputError(path, 0, "no such file");
+  const std::uintmax_t size = std::filesystem::file_size(path, ec);
+  if (ec) throw InputError(path, 0, "cannot read (" + ec.message() + ")");
+  if (size == 0) throw InputError(path, 0, "empty file");
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot open for reading");
+
+  const std::string format = ext == ".obj" ? "OBJ" : ext == ".off" ? "OFF" : ext == ".ply" ? "PLY" : "STL";
+  FileFacts facts = ext == ".obj"   ? scanObj(in, path)
+                    : ext == ".off" ? scanOff(in, path)
+                    : ext == ".ply" ? scanPly(in, path)
+                                    : scanStl(in, path, size);
+  in.close();
+  if (facts.vertices == 0) throw InputError(path, 0, "no vertices");
+  if (facts.faces == 0) throw InputError(path, 0, "no faces (a control mesh needs polygons)");
+
+  PolyMesh mesh;
+  OpenMesh::IO::Options options;
+  bool ok;
+  {
+    QuietOpenMesh quiet;
+    ok = OpenMesh::IO::read_mesh(mesh, path, options);
+  }
+  if (!ok) throw InputError(path, 0, "cannot parse as " + format);
+  if (facts.vertices > 0 && static_cast<long>(mesh.n_vertices()) < facts.vertices)
+    throw InputError(path, 0, "cannot parse as " + format + ": read " + std::to_string(mesh.n_vertices()) + " of " +
+                                  std::to_string(facts.vertices) + " vertices");
+  if (mesh.n_vertices() == 0) throw InputError(path, 0, "no vertices");
+  if (mesh.n_faces() == 0 && facts.faces < 0) throw InputError(path, 0, "no faces (a control mesh needs polygons)");
+
+  auto faceWhere = [&](int f) {
+    return static_cast<size_t>(f) < facts.faceLines.size() ? facts.faceLines[f] : 0;
+  };
+  const int detached = firstDetachedFace(mesh, facts.vertices, format == "STL");
+  if (detached >= 0)
+    throw InputError(path, faceWhere(detached),
+                     "face " + std::to_string(detached) +
+                         " makes an edge non-manifold or is oriented against its neighbour (OpenMesh cannot "
+                         "connect it)");
+  if (facts.faces >= 0 && static_cast<long>(mesh.n_faces()) != facts.faces)
+    throw InputError(path, 0,
+                     "cannot parse as " + format + ": read " + std::to_string(mesh.n_faces()) + " of " +
+                         std::to_string(facts.faces) + " faces (degenerate or invalid faces are dropped)");
+
+  ControlMesh out;
+  // Use the scanned doubles only where they are provably the same vertices OpenMesh read (as floats).
+  bool exact = facts.exactPoints.size() == mesh.n_vertices();
+  for (size_t v = 0; exact && v < facts.exactPoints.size(); ++v) {
+    const auto& p = mesh.point(PolyMesh::VertexHandle(static_cast<int>(v)));
+    for (int k = 0; k < 3; ++k)
+      exact = exact && std::abs(facts.exactPoints[v][k] - p[k]) <= 1e-6 * std::max(1.0, std::abs(p[k]));
+  }
+  out.points.reserve(mesh.n_vertices());
+  for (auto vh : mesh.vertices()) {
+    const auto& p = mesh.point(vh);
+    out.points.push_back(exact ? facts.exactPoints[vh.idx()] : glm::dvec3(p[0], p[1], p[2]));
+  }
+  out.faceSizes.reserve(mesh.n_faces());
+  for (auto fh : mesh.faces()) {
+    int n = 0;
+    for (auto vh : mesh.fv_range(fh)) {
+      out.faceVertices.push_back(vh.idx());
+      ++n;
+    }
+    out.faceSizes.push_back(n);
+  }
+  return out;
+}
+
+}  // namespace ab

@@ -1,0 +1,20 @@
+#pragma once
+// readControlMesh: polygon meshes (OBJ with `f` faces, OFF, PLY, STL) read through OpenMesh into a plain
+// ControlMesh, the input of buildSubdivModel. OpenMesh only says "failed", so the file is first scanned
+// lightly (OBJ lines, OFF/PLY headers, STL size) to turn failures into one-line InputErrors with a reason
+// and, for OBJ, the line. Faces OpenMesh cannot connect (non-manifold edges, flipped neighbours) would be
+// split off silently by duplicating their vertices; that changes the limit surface, so it is an error too.
+// OpenMesh parses coordinates as float; for OBJ the exact double values of the `v` lines are kept.
+#include "geometry/subdiv_surface.h"
+
+#include <string>
+
+namespace ab {
+
+// Throws InputError naming the file (and the line where there is one).
+ControlMesh readControlMesh(const std::string& path);
+
+// Whether readControlMesh handles the extension (".obj", ".off", ".ply", ".stl", any case).
+bool isPolygonMeshExtension(const std::string& extension);
+
+}  // namespace ab

@@ -1,0 +1,27 @@
+#pragma once
+// GlContext: a headless OpenGL 4.5 core context on an EGL surfaceless display (Mesa llvmpipe in CI, a GPU
+// where one exists); no window system. Creating it throws std::runtime_error naming the failing EGL step,
+// so tests fail with a clear message instead of skipping. Rendering goes to framebuffer objects.
+#include <memory>
+#include <string>
+
+namespace ab {
+
+class GlContext {
+ public:
+  GlContext();
+  ~GlContext();
+  GlContext(const GlContext&) = delete;
+  GlContext& operator=(const GlContext&) = delete;
+
+  // Makes the context current on the calling thread.
+  void makeCurrent();
+  // GL_RENDERER and GL_VERSION, e.g. "llvmpipe (LLVM 15.0.6, 256 bits), 4.5 (Core Profile) Mesa 22.3.6".
+  std::string description() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ab

@@ -1,0 +1,20 @@
+#pragma once
+// JsonLocations: the 1-based line of every key and array element of a JSON text, by JSON pointer
+// ("/attributes/2/ramp"), so scene errors can name the line nlohmann::json does not keep. Understands the
+// same comments the scene parser accepts (// and /* */).
+#include <map>
+#include <string>
+
+namespace ab {
+
+class JsonLocations {
+ public:
+  explicit JsonLocations(const std::string& text);
+  // Line of `pointer`, or of its nearest ancestor that has one; 0 when none.
+  int line(const std::string& pointer) const;
+
+ private:
+  std::map<std::string, int> lines_;
+};
+
+}  // namespace ab

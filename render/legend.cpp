@@ -1,0 +1,180 @@
+#include "render/legend.h"
+
+#include "shaders/shared/attribute_blocks.h"
+
+#include <stb_truetype.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iterator>
+#include <set>
+#include <stdexcept>
+
+namespace ab {
+
+struct Font::Impl {
+  std::vector<unsigned char> data;
+  stbtt_fontinfo info{};
+};
+
+Font::Font(const std::string& path) : impl_(std::make_unique<Impl>()) {
+  std::ifstream in(path, std::ios::binary);
+  impl_->data.assign(std::istreambuf_iterator<char>(in), {});
+  if (impl_->data.empty() || !stbtt_InitFont(&impl_->info, impl_->data.data(), 0))
+    throw std::runtime_error("cannot read the legend font " + path + " (install fonts-dejavu-core)");
+}
+
+Font::~Font() = default;
+
+std::string Font::defaultPath() { return AB_LEGEND_FONT; }
+
+int Font::width(const std::string& text, float px) const {
+  const float scale = stbtt_ScaleForPixelHeight(&impl_->info, px);
+  int w = 0;
+  for (unsigned char c : text) {
+    int advance = 0, lsb = 0;
+    stbtt_GetCodepointHMetrics(&impl_->info, c, &advance, &lsb);
+    w += static_cast<int>(std::lround(advance * scale));
+  }
+  return w;
+}
+
+void Font::draw(Image& image, int x, int y, const std::string& text, float px, glm::vec3 color) const {
+  const float scale = stbtt_ScaleForPixelHeight(&impl_->info, px);
+  for (unsigned char c : text) {
+    int advance = 0, lsb = 0, w = 0, h = 0, xoff = 0, yoff = 0;
+    stbtt_GetCodepointHMetrics(&impl_->info, c, &advance, &lsb);
+    unsigned char* bitmap = stbtt_GetCodepointBitmap(&impl_->info, scale, scale, c, &w, &h, &xoff, &yoff);
+    for (int j = 0; j < h; ++j)
+      for (int i = 0; i < w; ++i) {
+        const int px0 = x + xoff + i, py0 = y + yoff + j;
+        if (px0 < 0 || py0 < 0 || px0 >= image.width || py0 >= image.height) continue;
+        const float a = bitmap[j * w + i] / 255.0f;
+        std::uint8_t* p = image.pixel(px0, py0);
+        for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>(std::lround(p[k] * (1.0f - a) + 255.0f * color[k] * a));
+      }
+    stbtt_FreeBitmap(bitmap, nullptr);
+    x += static_cast<int>(std::lround(advance * scale));
+  }
+}
+
+int legendPanelWidth(const Scene& scene, int width) {
+  if (!scene.legend) return 0;
+  return std::clamp(width / 4, 110, 340);
+}
+
+std::vector<double> legendTicks(double lo, double hi, bool logScale) {
+  std::vector<double> ticks;
+  if (logScale && lo > 0.0) {
+    for (double e = std::ceil(std::log10(lo) - 1e-9); std::pow(10.0, e) <= hi * (1 + 1e-9); e += 1.0) ticks.push_back(std::pow(10.0, e));
+    if (ticks.size() < 3) ticks = {lo, std::sqrt(lo * hi), hi};
+    return ticks;
+  }
+  const double raw = (hi - lo) / 4.0;
+  const double mag = std::pow(10.0, std::floor(std::log10(raw)));
+  const double f = raw / mag;
+  const double step = (f < 1.5 ? 1.0 : f < 3.0 ? 2.0 : f < 7.0 ? 5.0 : 10.0) * mag;
+  for (double t = std::ceil(lo / step - 1e-9) * step; t <= hi + 1e-9 * step; t += step)
+    ticks.push_back(std::abs(t) < 1e-9 * step ? 0.0 : t);
+  if (ticks.size() < 3) ticks = {lo, 0.5 * (lo + hi), hi};
+  return ticks;
+}
+
+namespace {
+
+std::string formatTick(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", v);
+  return buf;
+}
+
+void fillRect(Image& image, int x0, int y0, int w, int h, glm::vec3 c) {
+  for (int y = std::max(y0, 0); y < std::min(y0 + h, image.height); ++y)
+    for (int x = std::max(x0, 0); x < std::min(x0 + w, image.width); ++x) {
+      std::uint8_t* p = image.pixel(x, y);
+      for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>(std::lround(255.0f * c[k]));
+    }
+}
+
+void frameRect(Image& image, int x0, int y0, int w, int h, glm::vec3 c) {
+  fillRect(image, x0, y0, w, 1, c);
+  fillRect(image, x0, y0 + h - 1, w, 1, c);
+  fillRect(image, x0, y0, 1, h, c);
+  fillRect(image, x0 + w - 1, y0, 1, h, c);
+}
+
+}  // namespace
+
+void drawLegends(Image& image, int x0, int panelWidth, const PreparedScene& prepared, const Font& font) {
+  const Scene& scene = prepared.scene;
+  std::vector<int> shown;  // distinct attributes of the layout (and the background), in first-seen order
+  std::set<int> seen;
+  for (const auto& row : scene.cells)
+    for (int a : row)
+      if (a >= 0 && seen.insert(a).second) shown.push_back(a);
+  if (scene.backgroundAttribute >= 0 && seen.insert(scene.backgroundAttribute).second) shown.push_back(scene.backgroundAttribute);
+  const glm::vec3 ink(0.1f), noData(0.5f);
+  const int margin = std::max(8, panelWidth / 16);
+  const int barW = panelWidth - 2 * margin;
+  const int keyCell = std::clamp(std::min(barW / std::max(scene.columns(), 1), image.height / (5 * std::max(scene.rows(), 1))), 10, 48);
+  const int keyH = keyCell * scene.rows() + 2 * margin;
+  const int available = image.height - keyH - margin;
+  const float px = std::clamp(static_cast<float>(available) / (std::max<std::size_t>(shown.size(), 1) * 4.2f), 9.0f, 16.0f);
+  const int barH = static_cast<int>(px);
+  const int entryH = static_cast<int>(px * 4.2f);
+  int y = margin;
+  for (int a : shown) {
+    const AttributeSpec& spec = scene.attributes[a];
+    const ResolvedRange& range = prepared.ranges[a];
+    std::string title = spec.name + ": " + std::string(attributeDescription(spec.attribute));
+    while (title.size() > 4 && font.width(title, px) > barW) title = title.substr(0, title.size() - 4) + "..";
+    font.draw(image, x0 + margin, y + static_cast<int>(px), title, px, ink);
+    const int barY = y + static_cast<int>(px * 1.4f);
+    auto valueAt = [&](double t) {
+      return spec.logScale ? range.lo * std::pow(range.hi / range.lo, t) : range.lo + t * (range.hi - range.lo);
+    };
+    auto xOf = [&](double v) {
+      const double t = spec.logScale ? std::log(v / range.lo) / std::log(range.hi / range.lo) : (v - range.lo) / (range.hi - range.lo);
+      return x0 + margin + static_cast<int>(std::lround(t * (barW - 1)));
+    };
+    for (int i = 0; i < barW; ++i) {
+      const double t = (i + 0.5) / barW;
+      const glm::vec3 c = shared::rampColor(static_cast<float>(valueAt(t)), prepared.ramps[a], noData);
+      fillRect(image, x0 + margin + i, barY, 1, barH, c);
+    }
+    frameRect(image, x0 + margin - 1, barY - 1, barW + 2, barH + 2, glm::vec3(0.3f));
+    const float tickPx = px * 0.85f;
+    for (double t : legendTicks(range.lo, range.hi, spec.logScale)) {
+      const int tx = xOf(t);
+      fillRect(image, tx, barY + barH, 1, static_cast<int>(px * 0.35f), ink);
+      const std::string label = formatTick(t);
+      const int lw = font.width(label, tickPx);
+      const int lx = std::clamp(tx - lw / 2, x0 + 2, x0 + panelWidth - lw - 2);
+      font.draw(image, lx, barY + barH + static_cast<int>(px * 0.35f + tickPx), label, tickPx, ink);
+    }
+    y += entryH;
+  }
+  // Layout key: which cell of the kr x kc block shows which attribute.
+  int ky = std::max(y + margin / 2, image.height - keyH);
+  font.draw(image, x0 + margin, ky + static_cast<int>(px), "layout", px, ink);
+  ky += static_cast<int>(px * 1.5f);
+  for (int r = 0; r < scene.rows(); ++r)
+    for (int c = 0; c < scene.columns(); ++c) {
+      const int a = scene.cells[r][c];
+      const int cx = x0 + margin + c * keyCell, cy = ky + r * keyCell;
+      glm::vec3 fill(1.0f);
+      if (a >= 0) fill = shared::stopColor(0.8f, prepared.ramps[a]);
+      fillRect(image, cx, cy, keyCell, keyCell, fill);
+      frameRect(image, cx, cy, keyCell, keyCell, glm::vec3(0.3f));
+      if (a < 0) continue;
+      const std::string& name = scene.attributes[a].name;
+      const float kpx = std::min(px, keyCell * 0.5f);
+      const float lum = 0.3f * fill.x + 0.59f * fill.y + 0.11f * fill.z;
+      font.draw(image, cx + (keyCell - font.width(name, kpx)) / 2, cy + (keyCell + static_cast<int>(kpx * 0.7f)) / 2, name, kpx,
+                lum > 0.5f ? glm::vec3(0.0f) : glm::vec3(1.0f));
+    }
+}
+
+}  // namespace ab

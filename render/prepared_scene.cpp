@@ -1,0 +1,212 @@
+#include "render/prepared_scene.h"
+
+#include "render/ramps.h"
+
+#include "geometry/attributes.h"
+#include "geometry/nurbs_surface.h"
+#include "geometry/parallel_for.h"
+#include "geometry/tessellation.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ab {
+
+namespace {
+
+// Samples at the centres of the tessellation's grid cells: extrema inside triangles, which per-vertex
+// values miss, enter the automatic ranges.
+std::vector<std::vector<double>> cellCentreSamples(const SurfaceModel& model, const Tessellation& tess,
+                                                   const std::vector<Attribute>& attributes) {
+  std::vector<SurfaceLocation> where;
+  for (int f = 0; f < tess.faceCount(); ++f) {
+    const FaceGrid& g = tess.faceGrid(f);
+    for (std::size_t j = 0; j + 1 < g.v.size(); ++j)
+      for (std::size_t i = 0; i + 1 < g.u.size(); ++i)
+        where.push_back({f, 0.5 * (g.u[i] + g.u[i + 1]), 0.5 * (g.v[j] + g.v[j + 1])});
+  }
+  const std::size_t stride = std::max<std::size_t>(1, where.size() / 200'000);
+  const std::size_t n = where.size() / stride;
+  std::vector<std::vector<double>> values(attributes.size(), std::vector<double>(n));
+  parallelFor(n, 0, [&](std::size_t k) {
+    const SurfaceLocation& loc = where[k * stride];
+    const GeometricAttributes a = computeAttributes(model.faces[loc.face].surface->evaluate(loc.u, loc.v));
+    for (std::size_t i = 0; i < attributes.size(); ++i) values[i][k] = a.value(attributes[i]);
+  });
+  return values;
+}
+
+double percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const double x = q / 100.0 * static_cast<double>(v.size() - 1);
+  const std::size_t i = static_cast<std::size_t>(std::floor(x));
+  const std::size_t k = std::min(i + 1, v.size() - 1);
+  return v[i] + (x - static_cast<double>(i)) * (v[k] - v[i]);
+}
+
+ResolvedRange resolveRange(const AttributeSpec& spec, const std::vector<float>& vertexValues,
+                           const std::vector<double>& samples, const Scene& scene) {
+  ResolvedRange r;
+  if (spec.range.kind == RangeKind::Explicit) return {spec.range.a, spec.range.b};
+  auto usable = [&](double x) { return std::isfinite(x) && (!spec.logScale || x > 0.0); };
+  std::vector<double> v;
+  for (float x : vertexValues)
+    if (usable(x)) v.push_back(x);
+  if (spec.range.kind == RangeKind::Auto && !spec.stops.empty()) {
+    r = {spec.stops.front().value, spec.stops.back().value};
+  } else if (v.empty()) {
+    if (spec.logScale) throw SceneError(scene.file, 0, "attribute '" + spec.name + "' has no positive values for its log scale");
+    r = {0.0, 1.0};
+  } else if (spec.range.kind == RangeKind::Percentile) {
+    r = {percentile(v, spec.range.a), percentile(v, spec.range.b)};
+  } else {
+    const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+    r = {*lo, *hi};
+    for (double x : samples)
+      if (usable(x)) r = {std::min(r.lo, x), std::max(r.hi, x)};
+  }
+  if (spec.diverging && spec.symmetric) {
+    const double half = std::max(spec.center - r.lo, r.hi - spec.center);
+    r = {spec.center - half, spec.center + half};
+  }
+  if (!(r.hi > r.lo)) {
+    // A constant attribute: widen a little so the ramp is defined (values sit in its middle).
+    const double d = std::max(1e-6 * std::abs(r.lo), 1e-12);
+    r = {r.lo - d, r.hi + d};
+  }
+  return r;
+}
+
+}  // namespace
+
+PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const PrepareOptions& options) {
+  PreparedScene out;
+  out.scene = scene;
+  out.slotCount = static_cast<int>(scene.attributes.size());
+  SurfaceModel visible;
+  visible.source = model.source;
+  if (scene.faces.empty()) {
+    visible.faces = model.faces;
+  } else {
+    for (int f : scene.faces) {
+      if (f < 0 || f >= static_cast<int>(model.faces.size()))
+        throw SceneError(scene.file, 0, "face " + std::to_string(f) + " out of range (the model has " +
+                                            std::to_string(model.faces.size()) + " faces)");
+      visible.faces.push_back(model.faces[f]);
+    }
+  }
+  std::vector<Attribute> attributes;
+  for (const AttributeSpec& a : scene.attributes) attributes.push_back(a.attribute);
+  TessellationOptions topt;
+  topt.chordalTolerance = options.tolerance >= 0.0 ? options.tolerance : scene.tolerance;
+  topt.maxTriangles = static_cast<std::size_t>(options.maxTriangles > 0 ? options.maxTriangles : scene.maxTriangles);
+  const Tessellation tess(visible, attributes, topt);
+
+  // Vertices and values.
+  const std::size_t nv = tess.vertexCount();
+  out.vertices.resize(nv);
+  out.values.resize(nv * static_cast<std::size_t>(out.slotCount));
+  out.boundsMin = glm::dvec3(std::numeric_limits<double>::max());
+  out.boundsMax = glm::dvec3(-std::numeric_limits<double>::max());
+  for (std::size_t i = 0; i < nv; ++i) {
+    const int f = tess.faceIds()[i];
+    const ParamDomain& d = visible.faces[f].domain;
+    const double u = tess.u()[i], v = tess.v()[i];
+    const glm::dvec3& p = tess.positions()[i];
+    out.boundsMin = glm::min(out.boundsMin, p);
+    out.boundsMax = glm::max(out.boundsMax, p);
+    out.vertices[i].position = glm::vec4(glm::vec3(p), static_cast<float>(f));
+    out.vertices[i].normal = glm::vec4(tess.shadingNormals()[i], 0.0f);
+    out.vertices[i].params = glm::vec4(static_cast<float>((u - d.u0) / (d.u1 - d.u0)), static_cast<float>((v - d.v0) / (d.v1 - d.v0)),
+                                       static_cast<float>(u), static_cast<float>(v));
+    for (int s = 0; s < out.slotCount; ++s) out.values[i * out.slotCount + s] = tess.attributeValues(s)[i];
+  }
+  out.indices = tess.triangles();
+  const glm::dvec3 centre = 0.5 * (out.boundsMin + out.boundsMax);
+  for (const glm::dvec3& p : tess.positions()) out.radius = std::max(out.radius, glm::length(p - centre));
+
+  // Faces: span breaks for the overlay, NURBS data for exact evaluation.
+  for (int f = 0; f < tess.faceCount(); ++f) {
+    shared::FaceParams fp{};
+    const ParamDomain& d = visible.faces[f].domain;
+    fp.domain = glm::vec4(d.u0, d.u1, d.v0, d.v1);
+    const FaceGrid& g = tess.faceGrid(f);
+    fp.breaks.x = static_cast<int>(out.breaks.size());
+    for (std::size_t i = 0; i < g.u.size(); ++i)
+      if (g.uIsBreak[i]) out.breaks.push_back(static_cast<float>(g.u[i]));
+    fp.breaks.y = static_cast<int>(out.breaks.size()) - fp.breaks.x;
+    fp.breaks.z = static_cast<int>(out.breaks.size());
+    for (std::size_t i = 0; i < g.v.size(); ++i)
+      if (g.vIsBreak[i]) out.breaks.push_back(static_cast<float>(g.v[i]));
+    fp.breaks.w = static_cast<int>(out.breaks.size()) - fp.breaks.z;
+    const auto* nurbs = dynamic_cast<const NurbsSurface*>(visible.faces[f].surface.get());
+    if (nurbs && nurbs->degreeU() <= shared::kMaxShaderDegree && nurbs->degreeV() <= shared::kMaxShaderDegree) {
+      fp.shape = glm::ivec4(nurbs->degreeU(), nurbs->degreeV(), nurbs->countU(), nurbs->countV());
+      fp.offsets = glm::ivec4(static_cast<int>(out.knots.size()), static_cast<int>(out.knots.size() + nurbs->knotsU().size()),
+                              static_cast<int>(out.controlPoints.size()), 0);
+      out.knots.insert(out.knots.end(), nurbs->knotsU().begin(), nurbs->knotsU().end());
+      out.knots.insert(out.knots.end(), nurbs->knotsV().begin(), nurbs->knotsV().end());
+      out.controlPoints.insert(out.controlPoints.end(), nurbs->homogeneousControlPoints().begin(),
+                               nurbs->homogeneousControlPoints().end());
+    } else {
+      out.allFacesExact = false;
+    }
+    out.faces.push_back(fp);
+  }
+  // Storage buffers may not be empty.
+  if (out.breaks.empty()) out.breaks.push_back(0.0f);
+  if (out.knots.empty()) out.knots.push_back(0.0);
+  if (out.controlPoints.empty()) out.controlPoints.emplace_back(0.0);
+
+  // Ranges and ramps.
+  const std::vector<std::vector<double>> samples = cellCentreSamples(visible, tess, attributes);
+  for (int s = 0; s < out.slotCount; ++s) {
+    const AttributeSpec& spec = scene.attributes[s];
+    out.ranges.push_back(resolveRange(spec, tess.attributeValues(s), samples[s], scene));
+    out.ramps.push_back(makeRampParams(spec, out.ranges.back().lo, out.ranges.back().hi, static_cast<int>(spec.attribute)));
+  }
+  return out;
+}
+
+shared::UniformBlock makeUniformBlock(const PreparedScene& prepared, int viewportWidth, int viewportHeight,
+                                      double seconds) {
+  const Scene& s = prepared.scene;
+  shared::UniformBlock b{};
+  shared::BlockParams& p = b.params;
+  p.grid = glm::ivec4(s.rows(), s.columns(), s.space == TilingSpace::Pixel ? shared::kSpacePixel : shared::kSpaceParameter,
+                        s.evaluation == Evaluation::Exact ? shared::kEvalExact : shared::kEvalInterpolated);
+  p.tiling = glm::vec4(static_cast<float>(s.blocks.x), static_cast<float>(s.blocks.y), static_cast<float>(s.lensSize), 0.0f);
+  const glm::dvec2 phase = s.phase + s.crawl * seconds;
+  p.phase = glm::vec4(static_cast<float>(phase.x), static_cast<float>(phase.y), static_cast<float>(viewportWidth),
+                      static_cast<float>(viewportHeight));
+  const int bg = s.background == BackgroundMode::Shaded ? shared::kBackgroundShaded
+                 : s.background == BackgroundMode::None ? shared::kBackgroundNone
+                                                        : shared::kBackgroundAttribute;
+  p.shading = glm::ivec4(bg, s.backgroundAttribute, s.lighting ? 1 : 0, prepared.slotCount);
+  p.overlays = glm::ivec4(s.edges ? 1 : 0, s.spans ? 1 : 0, s.isolines, 0);
+  const float w = static_cast<float>(s.lineWidth);
+  p.lineWidths = glm::vec4(w, w * 1.3f, w, 0.0f);
+  p.baseColor = glm::vec4(0.78f, 0.78f, 0.76f, 1.0f);
+  p.noDataColor = glm::vec4(0.5f, 0.5f, 0.5f, 1.0f);
+  p.edgeColor = glm::vec4(0.15f, 0.15f, 0.15f, 1.0f);
+  p.spanColor = glm::vec4(0.05f, 0.05f, 0.05f, 1.0f);
+  p.light = glm::vec4(0.3f, 0.7f, 0.15f, 40.0f);
+  for (int i = 0; i < shared::kMaxCells; ++i) p.cells[i] = -1;
+  for (int r = 0; r < s.rows(); ++r)
+    for (int c = 0; c < s.columns(); ++c) p.cells[r * s.columns() + c] = s.cells[r][c];
+  for (int i = 0; i < prepared.slotCount; ++i) b.ramps[i] = prepared.ramps[i];
+  return b;
+}
+
+shared::Context makeContext(const PreparedScene& prepared, const shared::UniformBlock& block) {
+  shared::Context c;
+  c.block = &block;
+  c.faces = prepared.faces.data();
+  c.breaks = prepared.breaks.data();
+  c.knots = prepared.knots.data();
+  c.controlPoints = prepared.controlPoints.data();
+  return c;
+}
+
+}  // namespace ab

@@ -1,0 +1,26 @@
+#pragma once
+// Colour ramps: the named stop tables (viridis, magma, blues, ... sequential; coolwarm, RdBu diverging),
+// the paper's single and double ramps from explicit colours, user stops, and their translation into the
+// shared RampParams that the fragment stage and the CPU renderer evaluate (shaders/shared/
+// attribute_blocks.h rampColor): the tables are data here, the evaluation exists once, in the shared header.
+#include "render/scene.h"
+#include "shaders/shared/block_types.h"
+
+#include <optional>
+#include <string>
+
+namespace ab {
+
+bool isNamedRamp(const std::string& name);
+bool isDivergingRamp(const std::string& name);
+// "viridis, magma, ..." for error messages.
+std::string namedRampList();
+// "#rrggbb" -> colour in 0..1.
+std::optional<glm::vec3> parseHexColor(const std::string& text);
+
+// The ramp of an attribute over the resolved range [lo, hi] (lo < hi; for diverging ramps lo < center < hi
+// is not required: a side without values is simply not used). `code` is the geometric attribute code for
+// exact evaluation (-1: per-vertex only).
+shared::RampParams makeRampParams(const AttributeSpec& spec, double lo, double hi, int code);
+
+}  // namespace ab

@@ -1,0 +1,359 @@
+#include "render/scene.h"
+
+#include "render/json_locations.h"
+#include "render/ramps.h"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <initializer_list>
+#include <set>
+#include <sstream>
+
+namespace ab {
+
+SceneError::SceneError(std::string file, int line, std::string message)
+    : std::runtime_error(file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": " + message),
+      file_(std::move(file)),
+      line_(line),
+      message_(std::move(message)) {}
+
+namespace {
+
+using Json = nlohmann::json;
+
+// Walks the parsed JSON with the JSON pointer of each value, so every complaint names its line.
+class SceneReader {
+ public:
+  SceneReader(const std::string& text, std::string file) : file_(std::move(file)), locations_(text) {}
+
+  [[noreturn]] void fail(const std::string& pointer, const std::string& message) const {
+    throw SceneError(file_, locations_.line(pointer), message);
+  }
+
+  void allowKeys(const Json& object, const std::string& pointer, std::initializer_list<const char*> keys) const {
+    if (!object.is_object()) fail(pointer, "'" + name(pointer) + "' must be an object");
+    for (const auto& item : object.items()) {
+      if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return item.key() == k; }))
+        fail(pointer + "/" + item.key(), "unknown key '" + item.key() + "' in " + where(pointer));
+    }
+  }
+
+  double number(const Json& j, const std::string& pointer) const {
+    if (!j.is_number()) fail(pointer, "'" + name(pointer) + "' must be a number");
+    return j.get<double>();
+  }
+  int integer(const Json& j, const std::string& pointer, int lo, int hi) const {
+    if (!j.is_number_integer() || j.get<long long>() < lo || j.get<long long>() > hi)
+      fail(pointer, "'" + name(pointer) + "' must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+    return j.get<int>();
+  }
+  bool boolean(const Json& j, const std::string& pointer) const {
+    if (!j.is_boolean()) fail(pointer, "'" + name(pointer) + "' must be true or false");
+    return j.get<bool>();
+  }
+  std::string string(const Json& j, const std::string& pointer) const {
+    if (!j.is_string()) fail(pointer, "'" + name(pointer) + "' must be a string");
+    return j.get<std::string>();
+  }
+  glm::dvec2 pair(const Json& j, const std::string& pointer) const {
+    if (!j.is_array() || j.size() != 2) fail(pointer, "'" + name(pointer) + "' must be a list of 2 numbers");
+    return {number(j[0], pointer + "/0"), number(j[1], pointer + "/1")};
+  }
+  glm::dvec3 triple(const Json& j, const std::string& pointer) const {
+    if (!j.is_array() || j.size() != 3) fail(pointer, "'" + name(pointer) + "' must be a list of 3 numbers");
+    return {number(j[0], pointer + "/0"), number(j[1], pointer + "/1"), number(j[2], pointer + "/2")};
+  }
+  glm::vec3 color(const Json& j, const std::string& pointer) const {
+    if (j.is_string()) {
+      if (auto c = parseHexColor(j.get<std::string>())) return *c;
+      fail(pointer, "bad colour '" + j.get<std::string>() + "' (use \"#rrggbb\" or [r, g, b] in 0..1)");
+    }
+    glm::dvec3 c = triple(j, pointer);
+    if (std::min({c.x, c.y, c.z}) < 0.0 || std::max({c.x, c.y, c.z}) > 1.0)
+      fail(pointer, "colour components must lie in [0, 1]");
+    return glm::vec3(c);
+  }
+
+ private:
+  static std::string name(const std::string& pointer) { return pointer.substr(pointer.rfind('/') + 1); }
+  static std::string where(const std::string& pointer) { return pointer.empty() ? "the scene" : "'" + pointer + "'"; }
+
+  std::string file_;
+  JsonLocations locations_;
+};
+
+RangeSpec readRange(const SceneReader& r, const Json& j, const std::string& p) {
+  RangeSpec range;
+  if (j.is_string()) {
+    if (j.get<std::string>() != "auto") r.fail(p, "bad range '" + j.get<std::string>() + "' (use \"auto\", [min, max] or {\"percentile\": [lo, hi]})");
+    return range;
+  }
+  if (j.is_array()) {
+    glm::dvec2 m = r.pair(j, p);
+    if (!(m.x < m.y)) r.fail(p, "bad range: min must be below max");
+    range.kind = RangeKind::Explicit;
+    range.a = m.x;
+    range.b = m.y;
+    return range;
+  }
+  if (j.is_object()) {
+    r.allowKeys(j, p, {"percentile"});
+    if (!j.contains("percentile")) r.fail(p, "bad range: expected {\"percentile\": [lo, hi]}");
+    glm::dvec2 q = r.pair(j["percentile"], p + "/percentile");
+    if (!(q.x >= 0.0 && q.x < q.y && q.y <= 100.0)) r.fail(p + "/percentile", "bad range: percentiles need 0 <= lo < hi <= 100");
+    range.kind = RangeKind::Percentile;
+    range.a = q.x;
+    range.b = q.y;
+    return range;
+  }
+  r.fail(p, "bad range (use \"auto\", [min, max] or {\"percentile\": [lo, hi]})");
+}
+
+AttributeSpec readAttribute(const SceneReader& r, const Json& j, const std::string& p) {
+  if (j.is_string()) {
+    AttributeSpec a;
+    a.name = j.get<std::string>();
+    auto attr = attributeFromName(a.name);
+    if (!attr) r.fail(p, "unknown attribute '" + a.name + "' (known: su sv suv suu svv n K H k1 k2)");
+    a.attribute = *attr;
+    return a;
+  }
+  r.allowKeys(j, p, {"name", "ramp", "center", "range", "scale", "colors", "steps", "stops", "symmetric"});
+  AttributeSpec a;
+  if (!j.contains("name")) r.fail(p, "attribute needs a 'name'");
+  a.name = r.string(j["name"], p + "/name");
+  auto attr = attributeFromName(a.name);
+  if (!attr) r.fail(p + "/name", "unknown attribute '" + a.name + "' (known: su sv suv suu svv n K H k1 k2)");
+  a.attribute = *attr;
+  const bool hasColors = j.contains("colors"), hasStops = j.contains("stops");
+  if (j.contains("ramp")) {
+    a.ramp = r.string(j["ramp"], p + "/ramp");
+    if (!isNamedRamp(a.ramp)) r.fail(p + "/ramp", "bad ramp '" + a.ramp + "' (known: " + namedRampList() + ")");
+    if (hasColors || hasStops) r.fail(p + "/ramp", "bad ramp: give either 'ramp', 'colors' or 'stops'");
+    a.diverging = isDivergingRamp(a.ramp);
+  }
+  if (hasColors && hasStops) r.fail(p + "/stops", "bad ramp: give either 'colors' or 'stops'");
+  if (hasColors) {
+    const Json& c = j["colors"];
+    if (!c.is_array() || c.size() < 2 || c.size() > 3) r.fail(p + "/colors", "bad ramp: 'colors' needs 2 (single) or 3 (double) colours");
+    for (std::size_t i = 0; i < c.size(); ++i) a.colors.push_back(r.color(c[i], p + "/colors/" + std::to_string(i)));
+    a.ramp = "colors";
+    a.diverging = c.size() == 3;
+  }
+  if (hasStops) {
+    const Json& s = j["stops"];
+    if (!s.is_array() || s.size() < 2 || s.size() > 16) r.fail(p + "/stops", "bad ramp: 'stops' needs 2..16 [value, colour] pairs");
+    for (std::size_t i = 0; i < s.size(); ++i) {
+      const std::string q = p + "/stops/" + std::to_string(i);
+      if (!s[i].is_array() || s[i].size() != 2) r.fail(q, "bad ramp: a stop is [value, colour]");
+      ColorStop stop{r.number(s[i][0], q + "/0"), r.color(s[i][1], q + "/1")};
+      if (!a.stops.empty() && !(stop.value > a.stops.back().value)) r.fail(q, "bad ramp: stop values must increase");
+      a.stops.push_back(stop);
+    }
+    a.ramp = "stops";
+  }
+  if (j.contains("center")) {
+    a.center = r.number(j["center"], p + "/center");
+    if (!a.diverging) r.fail(p + "/center", "bad ramp: 'center' needs a diverging ramp (coolwarm, RdBu or 3 colors)");
+  }
+  if (j.contains("symmetric")) a.symmetric = r.boolean(j["symmetric"], p + "/symmetric");
+  if (j.contains("range")) a.range = readRange(r, j["range"], p + "/range");
+  if (j.contains("scale")) {
+    const std::string s = r.string(j["scale"], p + "/scale");
+    if (s != "linear" && s != "log") r.fail(p + "/scale", "bad scale '" + s + "' (linear or log)");
+    a.logScale = s == "log";
+    if (a.logScale && a.diverging) r.fail(p + "/scale", "bad ramp: a log scale needs a sequential ramp");
+    if (a.logScale && a.range.kind == RangeKind::Explicit && !(a.range.a > 0.0))
+      r.fail(p + "/range", "bad range: a log scale needs min > 0");
+  }
+  if (j.contains("steps")) a.steps = r.integer(j["steps"], p + "/steps", 0, 64);
+  if (a.range.kind == RangeKind::Explicit && a.diverging && !(a.range.a < a.center && a.center < a.range.b))
+    r.fail(p + "/range", "bad range: the center must lie inside [min, max] of a diverging ramp");
+  return a;
+}
+
+int attributeIndex(const SceneReader& r, const Scene& s, const std::string& name, const std::string& p) {
+  for (std::size_t i = 0; i < s.attributes.size(); ++i)
+    if (s.attributes[i].name == name) return static_cast<int>(i);
+  r.fail(p, "unknown attribute '" + name + "' (not in 'attributes')");
+}
+
+void readLayout(const SceneReader& r, const Json& j, Scene& s) {
+  r.allowKeys(j, "/layout", {"cells"});
+  if (!j.contains("cells")) r.fail("/layout", "layout needs 'cells'");
+  const Json& rows = j["cells"];
+  if (!rows.is_array() || rows.empty()) r.fail("/layout/cells", "'cells' must be a non-empty list of rows");
+  s.cells.clear();
+  for (std::size_t i = 0; i < rows.size(); ++i) {
+    const std::string p = "/layout/cells/" + std::to_string(i);
+    if (!rows[i].is_array() || rows[i].empty()) r.fail(p, "a layout row must be a non-empty list");
+    if (i > 0 && rows[i].size() != rows[0].size()) r.fail(p, "all layout rows need the same number of cells");
+    std::vector<int> row;
+    for (std::size_t k = 0; k < rows[i].size(); ++k) {
+      const std::string q = p + "/" + std::to_string(k);
+      row.push_back(rows[i][k].is_null() ? -1 : attributeIndex(r, s, r.string(rows[i][k], q), q));
+    }
+    s.cells.push_back(row);
+  }
+  if (s.rows() * s.columns() > 64) r.fail("/layout/cells", "the layout may have at most 64 cells");
+}
+
+void readCamera(const SceneReader& r, const Json& j, CameraSpec& c) {
+  r.allowKeys(j, "/camera", {"auto", "azimuth", "elevation", "fov", "zoom", "eye", "target", "up"});
+  if (j.contains("auto")) c.autoFrame = r.boolean(j["auto"], "/camera/auto");
+  if (j.contains("eye") || j.contains("target")) {
+    if (!j.contains("eye") || !j.contains("target")) r.fail("/camera", "camera needs both 'eye' and 'target'");
+    if (j.contains("auto") && c.autoFrame) r.fail("/camera/auto", "'auto' camera conflicts with 'eye'/'target'");
+    c.autoFrame = false;
+    c.eye = r.triple(j["eye"], "/camera/eye");
+    c.target = r.triple(j["target"], "/camera/target");
+  } else if (!c.autoFrame) {
+    r.fail("/camera", "a camera without 'auto' needs 'eye' and 'target'");
+  }
+  if (j.contains("up")) c.up = r.triple(j["up"], "/camera/up");
+  if (j.contains("azimuth")) c.azimuth = r.number(j["azimuth"], "/camera/azimuth");
+  if (j.contains("elevation")) c.elevation = r.number(j["elevation"], "/camera/elevation");
+  if (j.contains("zoom")) c.zoom = r.number(j["zoom"], "/camera/zoom");
+  if (j.contains("fov")) c.fov = r.number(j["fov"], "/camera/fov");
+  if (!(c.fov > 1.0 && c.fov < 170.0)) r.fail("/camera/fov", "'fov' must lie in (1, 170) degrees");
+  if (!(c.zoom > 0.0)) r.fail("/camera/zoom", "'zoom' must be positive");
+}
+
+void readRest(const SceneReader& r, const Json& j, Scene& s) {
+  if (j.contains("tiling")) {
+    const Json& t = j["tiling"];
+    r.allowKeys(t, "/tiling", {"space", "blocks", "size"});
+    if (t.contains("space")) {
+      const std::string v = r.string(t["space"], "/tiling/space");
+      if (v != "parameter" && v != "pixel") r.fail("/tiling/space", "bad tiling space '" + v + "' (parameter or pixel)");
+      s.space = v == "pixel" ? TilingSpace::Pixel : TilingSpace::Parameter;
+      if (s.space == TilingSpace::Pixel) s.blocks = {160.0, 160.0};
+    }
+    if (t.contains("blocks") && t.contains("size")) r.fail("/tiling/size", "give either 'blocks' or 'size'");
+    for (const char* key : {"blocks", "size"}) {
+      if (!t.contains(key)) continue;
+      const std::string p = std::string("/tiling/") + key;
+      s.blocks = t[key].is_number() ? glm::dvec2(r.number(t[key], p)) : r.pair(t[key], p);
+      if (!(s.blocks.x > 0.0 && s.blocks.y > 0.0)) r.fail(p, "'" + std::string(key) + "' must be positive");
+    }
+  }
+  if (j.contains("lens")) {
+    const Json& l = j["lens"];
+    r.allowKeys(l, "/lens", {"size", "phase", "crawl"});
+    if (l.contains("size")) s.lensSize = r.number(l["size"], "/lens/size");
+    if (!(s.lensSize >= 0.0 && s.lensSize <= 1.0)) r.fail("/lens/size", "lens 'size' must lie in [0, 1]");
+    if (l.contains("phase")) s.phase = r.pair(l["phase"], "/lens/phase");
+    if (l.contains("crawl")) s.crawl = r.pair(l["crawl"], "/lens/crawl");
+  }
+  if (j.contains("background")) {
+    const std::string b = r.string(j["background"], "/background");
+    if (b == "shaded") s.background = BackgroundMode::Shaded;
+    else if (b == "none") s.background = BackgroundMode::None;
+    else {
+      s.background = BackgroundMode::Attribute;
+      s.backgroundAttribute = attributeIndex(r, s, b, "/background");
+    }
+  }
+  if (j.contains("lighting")) s.lighting = r.boolean(j["lighting"], "/lighting");
+  if (j.contains("overlays")) {
+    const Json& o = j["overlays"];
+    r.allowKeys(o, "/overlays", {"edges", "spans", "isolines", "width"});
+    if (o.contains("edges")) s.edges = r.boolean(o["edges"], "/overlays/edges");
+    if (o.contains("spans")) s.spans = r.boolean(o["spans"], "/overlays/spans");
+    if (o.contains("isolines")) s.isolines = r.integer(o["isolines"], "/overlays/isolines", 0, 1000);
+    if (o.contains("width")) s.lineWidth = r.number(o["width"], "/overlays/width");
+    if (!(s.lineWidth > 0.0 && s.lineWidth <= 20.0)) r.fail("/overlays/width", "'width' must lie in (0, 20] px");
+  }
+  if (j.contains("evaluation")) {
+    const std::string e = r.string(j["evaluation"], "/evaluation");
+    if (e != "exact" && e != "interpolated") r.fail("/evaluation", "bad evaluation '" + e + "' (exact or interpolated)");
+    s.evaluation = e == "exact" ? Evaluation::Exact : Evaluation::Interpolated;
+  }
+  if (j.contains("camera")) readCamera(r, j["camera"], s.camera);
+  if (j.contains("image")) {
+    const Json& im = j["image"];
+    r.allowKeys(im, "/image", {"width", "height", "legend"});
+    if (im.contains("width")) s.width = r.integer(im["width"], "/image/width", 16, 16384);
+    if (im.contains("height")) s.height = r.integer(im["height"], "/image/height", 16, 16384);
+    if (im.contains("legend")) s.legend = r.boolean(im["legend"], "/image/legend");
+  }
+  if (j.contains("tessellation")) {
+    const Json& t = j["tessellation"];
+    r.allowKeys(t, "/tessellation", {"tolerance", "max_triangles"});
+    if (t.contains("tolerance")) s.tolerance = r.number(t["tolerance"], "/tessellation/tolerance");
+    if (t.contains("max_triangles")) s.maxTriangles = r.integer(t["max_triangles"], "/tessellation/max_triangles", 2, 50'000'000);
+  }
+}
+
+}  // namespace
+
+Scene parseScene(const std::string& text, const std::string& file) {
+  Json j;
+  try {
+    j = Json::parse(text, nullptr, true, true);
+  } catch (const Json::parse_error& e) {
+    const std::size_t end = std::min<std::size_t>(e.byte, text.size());
+    const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(end), '\n'));
+    std::string what = e.what();
+    throw SceneError(file, line, "bad JSON: " + what.substr(what.find(':') + 2));
+  }
+  SceneReader r(text, file);
+  r.allowKeys(j, "", {"surface", "faces", "attributes", "layout", "tiling", "lens", "background", "lighting",
+                      "overlays", "evaluation", "camera", "image", "tessellation"});
+  Scene s;
+  s.file = file;
+  if (!j.contains("surface")) r.fail("", "the scene needs a 'surface'");
+  const Json& surf = j["surface"];
+  if (surf.is_array()) {
+    for (std::size_t i = 0; i < surf.size(); ++i) s.surfaces.push_back(r.string(surf[i], "/surface/" + std::to_string(i)));
+    if (s.surfaces.empty()) r.fail("/surface", "'surface' needs at least one file");
+  } else {
+    s.surfaces.push_back(r.string(surf, "/surface"));
+  }
+  if (j.contains("faces")) {
+    const Json& f = j["faces"];
+    if (f.is_string() && f.get<std::string>() == "all") {
+    } else if (f.is_array()) {
+      for (std::size_t i = 0; i < f.size(); ++i) s.faces.push_back(r.integer(f[i], "/faces/" + std::to_string(i), 0, 1 << 30));
+    } else {
+      r.fail("/faces", "'faces' must be \"all\" or a list of face indices");
+    }
+  }
+  if (!j.contains("attributes")) r.fail("", "the scene needs 'attributes'");
+  const Json& attrs = j["attributes"];
+  if (!attrs.is_array() || attrs.empty() || attrs.size() > 12) r.fail("/attributes", "'attributes' must list 1..12 attributes");
+  std::set<std::string> names;
+  for (std::size_t i = 0; i < attrs.size(); ++i) {
+    const std::string p = "/attributes/" + std::to_string(i);
+    s.attributes.push_back(readAttribute(r, attrs[i], p));
+    if (!names.insert(s.attributes.back().name).second) r.fail(p, "attribute '" + s.attributes.back().name + "' is listed twice");
+  }
+  if (j.contains("layout")) {
+    readLayout(r, j["layout"], s);
+  } else {
+    s.cells = {{}};
+    for (std::size_t i = 0; i < s.attributes.size(); ++i) s.cells[0].push_back(static_cast<int>(i));
+  }
+  readRest(r, j, s);
+  return s;
+}
+
+Scene loadScene(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw SceneError(path, 0, "cannot open scene file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return parseScene(text.str(), path);
+}
+
+std::string surfacePath(const Scene& scene, std::size_t i) {
+  const std::filesystem::path p(scene.surfaces.at(i));
+  if (p.is_absolute()) return p.string();
+  return (std::filesystem::path(scene.file).parent_path() / p).lexically_normal().string();
+}
+
+}  // namespace ab

@@ -1,0 +1,107 @@
+#pragma once
+// Scene: everything that makes an Attribute Blocks view reproducible, as read from a scene JSON file
+// (docs/scene-format.md, docs/scene.schema.json): which surface files and faces, the attributes with their
+// ramps and ranges, the kr x kc lens layout, tiling, lens size/phase/crawl, background, lighting,
+// overlays, evaluation mode, camera and image size. The scene only names its surface files (relative to
+// the scene file); the caller loads them, since render does not read model files.
+#include "geometry/attributes.h"
+
+#include <glm/vec2.hpp>
+#include <glm/vec3.hpp>
+
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace ab {
+
+// A bad scene file: file and 1-based line of the offending key (0: unknown), like io's InputError; the
+// app turns it into one line `SCENE:LINE: what` and exit status 2.
+class SceneError : public std::runtime_error {
+ public:
+  SceneError(std::string file, int line, std::string message);
+  const std::string& file() const { return file_; }
+  int line() const { return line_; }
+  const std::string& message() const { return message_; }
+
+ private:
+  std::string file_;
+  int line_;
+  std::string message_;
+};
+
+enum class TilingSpace { Parameter, Pixel };
+enum class BackgroundMode { Shaded, Attribute, None };
+enum class Evaluation { Exact, Interpolated };
+enum class RangeKind { Auto, Explicit, Percentile };
+
+struct RangeSpec {
+  RangeKind kind = RangeKind::Auto;
+  double a = 0.0, b = 1.0;  // explicit min/max, or the two percentiles (0..100)
+};
+
+struct ColorStop {
+  double value = 0.0;  // attribute value
+  glm::vec3 color{0.0f};
+};
+
+// One entry of "attributes": a named attribute and its ramp.
+struct AttributeSpec {
+  std::string name;
+  Attribute attribute = Attribute::K;
+  std::string ramp = "viridis";      // named ramp, or "colors" / "stops" when those keys define it
+  std::vector<glm::vec3> colors;     // 2: single (lo..hi), 3: double (lo..center..hi)
+  std::vector<ColorStop> stops;      // user-defined multi-stop ramp
+  bool diverging = false;
+  double center = 0.0;
+  bool symmetric = true;             // diverging auto/percentile ranges are made symmetric about center
+  RangeSpec range;
+  bool logScale = false;
+  int steps = 0;                     // 0: continuous; N: N bands
+};
+
+struct CameraSpec {
+  bool autoFrame = true;
+  double azimuth = 30.0, elevation = 25.0;  // degrees, z up
+  double fov = 35.0;                        // vertical, degrees
+  double zoom = 1.0;                        // > 1 moves the auto camera closer
+  glm::dvec3 eye{0.0}, target{0.0}, up{0.0, 0.0, 1.0};
+};
+
+struct Scene {
+  std::string file;                   // the scene file (errors, relative paths)
+  std::vector<std::string> surfaces;  // as written: relative to the scene file's folder
+  std::vector<int> faces;             // empty: all faces
+  std::vector<AttributeSpec> attributes;
+  std::vector<std::vector<int>> cells = {{0}};  // layout: attribute index per cell, -1 blank; [row][column]
+  TilingSpace space = TilingSpace::Parameter;
+  glm::dvec2 blocks{6.0, 6.0};        // per face (parameter) or block size in px (pixel)
+  double lensSize = 0.8;
+  glm::dvec2 phase{0.0}, crawl{0.0};  // in cells; crawl in cells per second
+  BackgroundMode background = BackgroundMode::Shaded;
+  int backgroundAttribute = -1;
+  bool lighting = true;
+  bool edges = false, spans = false;
+  int isolines = 0;                   // iso lines per face in each direction
+  double lineWidth = 1.5;             // px
+  Evaluation evaluation = Evaluation::Exact;
+  CameraSpec camera;
+  int width = 1280, height = 960;
+  bool legend = true;
+  double tolerance = 0.0;             // tessellation chordal tolerance (0: default)
+  int maxTriangles = 2'000'000;
+
+  int rows() const { return static_cast<int>(cells.size()); }
+  int columns() const { return cells.empty() ? 0 : static_cast<int>(cells[0].size()); }
+};
+
+// Parses scene JSON text (// and /* */ comments allowed). `file` names the scene in error messages.
+// Throws SceneError for malformed JSON, unknown keys, unknown attributes, bad ramps or ranges.
+Scene parseScene(const std::string& text, const std::string& file);
+// Reads and parses a scene file.
+Scene loadScene(const std::string& path);
+// The path of surface i relative to the current directory (resolved against the scene's folder).
+std::string surfacePath(const Scene& scene, std::size_t i);
+
+}  // namespace ab

@@ -1,0 +1,63 @@
+#include "render/scene_renderer.h"
+
+#include "render/camera.h"
+#include "render/cpu_renderer.h"
+#include "render/gl_context.h"
+#include "render/gl_renderer.h"
+#include "render/legend.h"
+
+#include <algorithm>
+#include <optional>
+
+namespace ab {
+
+struct SceneRenderer::Impl {
+  PreparedScene prepared;
+  Backend backend;
+  std::optional<GlContext> context;
+  std::unique_ptr<ViewportRenderer> renderer;
+  std::optional<Font> font;
+};
+
+SceneRenderer::SceneRenderer(const Scene& scene, const SurfaceModel& model, Backend backend, const PrepareOptions& options)
+    : impl_(std::make_unique<Impl>()) {
+  impl_->prepared = prepareScene(scene, model, options);
+  impl_->backend = backend;
+  if (backend == Backend::Gl) {
+    impl_->context.emplace();
+    impl_->renderer = std::make_unique<GlRenderer>(*impl_->context);
+  } else {
+    impl_->renderer = std::make_unique<CpuRenderer>();
+  }
+  impl_->renderer->setScene(impl_->prepared);
+}
+
+SceneRenderer::~SceneRenderer() = default;
+
+const PreparedScene& SceneRenderer::prepared() const { return impl_->prepared; }
+
+std::string SceneRenderer::backendDescription() const {
+  return impl_->context ? impl_->context->description() : std::string("cpu (embree)");
+}
+
+RenderResult SceneRenderer::renderViewport(int width, int height, double seconds, bool readData) {
+  const PreparedScene& p = impl_->prepared;
+  const CameraView view = makeCameraView(p.scene.camera, 0.5 * (p.boundsMin + p.boundsMax), p.radius, width, height);
+  const shared::UniformBlock block = makeUniformBlock(p, width, height, seconds);
+  if (impl_->context) impl_->context->makeCurrent();
+  return impl_->renderer->render(view, block, readData);
+}
+
+Image SceneRenderer::render(int width, int height, double seconds) {
+  const int panel = legendPanelWidth(impl_->prepared.scene, width);
+  const int viewportWidth = std::max(width - panel, 16);
+  RenderResult r = renderViewport(viewportWidth, height, seconds, false);
+  if (panel == 0) return std::move(r.color);
+  Image image(width, height);
+  for (int y = 0; y < height; ++y) std::copy_n(r.color.pixel(0, y), 4 * viewportWidth, image.pixel(0, y));
+  if (!impl_->font) impl_->font.emplace();
+  drawLegends(image, viewportWidth, width - viewportWidth, impl_->prepared, *impl_->font);
+  return image;
+}
+
+}  // namespace ab

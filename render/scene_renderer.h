@@ -1,0 +1,38 @@
+#pragma once
+// SceneRenderer: a scene bound to its model and a backend, rendering complete pictures (viewport plus
+// legend panel) for any time, so crawl animations are frames at t = i / fps. The app and the tests use it;
+// it owns the GL context (GL backend) or the Embree scene (CPU backend).
+#include "render/image.h"
+#include "render/prepared_scene.h"
+
+#include "geometry/surface_model.h"
+
+#include <memory>
+#include <string>
+
+namespace ab {
+
+enum class Backend { Gl, Cpu };
+
+class SceneRenderer {
+ public:
+  // Prepares the scene (tessellation, ranges) and the backend. Throws SceneError for scene/model
+  // mismatches and std::runtime_error when the backend cannot start (no GL context).
+  SceneRenderer(const Scene& scene, const SurfaceModel& model, Backend backend, const PrepareOptions& options = {});
+  ~SceneRenderer();
+
+  // The whole picture, width x height pixels, legends included when the scene asks for them.
+  Image render(int width, int height, double seconds = 0.0);
+  // The viewport only (no legends), with coverage and, when asked, the float data per pixel.
+  RenderResult renderViewport(int width, int height, double seconds = 0.0, bool readData = false);
+
+  const PreparedScene& prepared() const;
+  // "llvmpipe (...), 4.5 (Core Profile) Mesa ..." or "cpu (embree)".
+  std::string backendDescription() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace ab

@@ -1,0 +1,356 @@
+#!/usr/bin/env python3
+"""Turns attrblocks_bench JSON output into BENCHMARKS.md and gnuplot PNGs under docs/benchmarks/.
+
+Used by scripts/bench; also `bench_report.py --probe-egl` lists the EGL devices and exits 0 when one of them
+is an NVIDIA GPU (EGL_NV_device_cuda), 1 otherwise.
+
+Benchmark names follow BM_<Case>/<impl>/<key>:<value>/.../real_time with impl `ours` or `occt`; with
+--benchmark_repetitions the median aggregate is used.
+"""
+import argparse
+import ctypes
+import json
+import os
+import re
+import shutil
+import subprocess
+import sys
+from collections import defaultdict
+
+# Floating-point operations of one bicubic rational point on the scattered path, counted from
+# geometry/nurbs_batch_kernels.inc (multiplications, additions, divisions and square roots, one each):
+# basis functions with first and second derivatives 2 x 110, tensor product 16 x 3 x 4 x 2 (u pass) +
+# 4 x 6 x 4 x 2 (v pass), rational quotient rule 75, attributes (lengths, normal, K, H, k1, k2) 100.
+FLOPS_RANDOM_BICUBIC = 2 * 110 + 16 * 3 * 4 * 2 + 4 * 6 * 4 * 2 + 75 + 100
+# Grid path, per point: v pass + quotient + attributes; the u pass and the basis are shared by a tile.
+FLOPS_GRID_BICUBIC = 4 * 6 * 4 * 2 + 75 + 100
+
+
+def parse_name(name):
+    parts = name.split("/")
+    case, impl = parts[0], parts[1] if len(parts) > 1 else ""
+    params = {}
+    for p in parts[2:]:
+        if ":" in p:
+            k, v = p.split(":", 1)
+            params[k] = v
+    return case, impl, params
+
+
+def load(path):
+    with open(path) as f:
+        data = json.load(f)
+    rows = []
+    for b in data["benchmarks"]:
+        if b.get("run_type") == "aggregate" and b.get("aggregate_name") != "median":
+            continue
+        if b.get("error_occurred"):
+            continue
+        case, impl, params = parse_name(b.get("run_name", b["name"]))
+        rows.append({"case": case, "impl": impl, "params": params, "bench": b})
+    return data.get("context", {}), rows
+
+
+def fmt_rate(x):
+    if x is None:
+        return "-"
+    for unit, scale in (("G", 1e9), ("M", 1e6), ("k", 1e3)):
+        if x >= scale:
+            return f"{x / scale:.3g} {unit}"
+    return f"{x:.3g}"
+
+
+def fmt_time(b):
+    unit = b.get("time_unit", "ns")
+    return f"{b['real_time']:.3g} {unit}"
+
+
+def key_of(params, drop=()):
+    return tuple((k, v) for k, v in params.items() if k not in drop)
+
+
+def tables(rows):
+    """Markdown tables, one per case, pairing ours and occt rows with equal parameters."""
+    by_case = defaultdict(dict)
+    for r in rows:
+        by_case[r["case"]].setdefault(key_of(r["params"]), {})[r["impl"]] = r["bench"]
+    out = []
+    for case in sorted(by_case):
+        entries = by_case[case]
+        impls = sorted({i for e in entries.values() for i in e})
+        has_peer = "occt" in impls
+        keys = [k for k, _ in next(iter(entries))]
+        head = keys + ["ours time", "ours items/s"]
+        if has_peer:
+            head += ["occt time", "occt items/s", "ours/occt"]
+        extra = sorted({c for e in entries.values() for b in e.values() for c in ("triangles", "faces")
+                        if c in b})
+        head += extra
+        out.append(f"### {case}\n")
+        out.append("| " + " | ".join(head) + " |")
+        out.append("|" + "---|" * len(head))
+        for k, e in entries.items():
+            o, c = e.get("ours"), e.get("occt")
+            cells = [v for _, v in k]
+            cells += [fmt_time(o) if o else "-", fmt_rate(o.get("items_per_second")) if o else "-"]
+            if has_peer:
+                ratio = (o["items_per_second"] / c["items_per_second"]) if o and c else None
+                cells += [fmt_time(c) if c else "-", fmt_rate(c.get("items_per_second")) if c else "-",
+                          f"**{ratio:.1f}x**" if ratio else "-"]
+            for x in extra:
+                vals = [str(int(b[x])) for b in (o, c) if b and x in b]
+                cells.append(" / ".join(vals) if vals else "-")
+            out.append("| " + " | ".join(cells) + " |")
+        out.append("")
+    return "\n".join(out)
+
+
+def rate(rows, case, impl, **want):
+    for r in rows:
+        if r["case"] == case and r["impl"] == impl and all(r["params"].get(k) == str(v) for k, v in want.items()):
+            return r["bench"].get("items_per_second")
+    return None
+
+
+def gnuplot(script, png):
+    if not shutil.which("gnuplot"):
+        print("gnuplot not found: no plots", file=sys.stderr)
+        return False
+    subprocess.run(["gnuplot"], input=script, text=True, check=True)
+    return os.path.exists(png)
+
+
+def write_dat(path, lines):
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+
+
+def plots(rows, outdir):
+    os.makedirs(outdir, exist_ok=True)
+    made = []
+    term = "set terminal pngcairo size 900,560 font 'DejaVu Sans,11'\n"
+    # Points per second vs degree (p = q), scattered points, one thread.
+    degree_lines = []
+    for d in range(1, 11):
+        o = rate(rows, "BM_NurbsRandom", "ours", p=d, q=d, threads=1)
+        c = rate(rows, "BM_NurbsRandom", "occt", p=d, q=d, threads=1)
+        og = rate(rows, "BM_NurbsGrid", "ours", p=d, q=d, threads=1)
+        cg = rate(rows, "BM_NurbsGrid", "occt", p=d, q=d, threads=1)
+        if o or c:
+            degree_lines.append(f"{d} {o or 'NaN'} {c or 'NaN'} {og or 'NaN'} {cg or 'NaN'}")
+    if degree_lines:
+        dat = os.path.join(outdir, "degree.dat")
+        png = os.path.join(outdir, "points_per_second_vs_degree.png")
+        write_dat(dat, degree_lines)
+        if gnuplot(term + f"""set output '{png}'
+set title 'Full attributes (P, D1, D2, normal, K, H, k1, k2), one thread'
+set xlabel 'degree p = q (10 x 10 rational control net)'
+set ylabel 'points / s'
+set logscale y
+set grid
+set key outside right
+plot '{dat}' u 1:2 w lp lw 2 pt 7 t 'ours, random points', \\
+     '{dat}' u 1:4 w lp lw 2 pt 5 t 'ours, grid', \\
+     '{dat}' u 1:3 w lp lw 2 pt 6 t 'OCCT, random points', \\
+     '{dat}' u 1:5 w lp lw 2 pt 4 t 'OCCT, grid'
+""", png):
+            made.append(png)
+    # Time vs problem size, log-log: random sweep (n points) and grid sweep (side^2 points).
+    size_lines = defaultdict(list)
+    for r in rows:
+        if r["case"] in ("BM_NurbsRandomSize", "BM_NurbsGridSize"):
+            b = r["bench"]
+            n = int(r["params"].get("n") or int(r["params"]["side"]) ** 2)
+            seconds = b["real_time"] * {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b.get("time_unit", "ns")]
+            size_lines[(r["case"], r["impl"])].append((n, seconds))
+    if size_lines:
+        plot_cmds = []
+        for (case, impl), pts in sorted(size_lines.items()):
+            dat = os.path.join(outdir, f"size_{case[3:]}_{impl}.dat")
+            write_dat(dat, [f"{n} {t}" for n, t in sorted(pts)])
+            label = ("grid" if "Grid" in case else "random") + (", ours" if impl == "ours" else ", OCCT")
+            plot_cmds.append(f"'{dat}' u 1:2 w lp lw 2 t '{label}'")
+        png = os.path.join(outdir, "time_vs_problem_size.png")
+        if gnuplot(term + f"""set output '{png}'
+set title 'Bicubic rational 10 x 10, one thread: time per call vs points (slope 1 = linear cost)'
+set xlabel 'points'
+set ylabel 'seconds per call'
+set logscale xy
+set format x '10^{{%L}}'
+set format y '10^{{%L}}'
+set grid
+set key left top
+plot {', '.join(plot_cmds)}, 1e-7*x dt 2 lc rgb 'gray' t 'slope 1'
+""", png):
+            made.append(png)
+    # Frame time vs attributes shown (only when render benchmarks ran).
+    frame = defaultdict(list)
+    for r in rows:
+        if r["case"] == "BM_RenderFrame" and "side" in r["params"]:
+            b = r["bench"]
+            ms = b["real_time"] * {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b.get("time_unit", "ns")]
+            mode = "exact" if r["params"].get("exact") == "1" else "interpolated"
+            frame[mode].append((int(r["params"]["side"]) ** 2, ms))
+    if frame:
+        cmds = []
+        for mode, pts in sorted(frame.items()):
+            dat = os.path.join(outdir, f"frame_{mode}.dat")
+            write_dat(dat, [f"{a} {t}" for a, t in sorted(pts)])
+            cmds.append(f"'{dat}' u 1:2 w lp lw 2 t '{mode}'")
+        png = os.path.join(outdir, "frame_time_vs_attributes.png")
+        if gnuplot(term + f"""set output '{png}'
+set title '1920 x 1080 frame, 3 x 3 lens array'
+set xlabel 'attributes shown'
+set ylabel 'ms per frame'
+set yrange [0:*]
+set grid
+plot {', '.join(cmds)}
+""", png):
+            made.append(png)
+    return made
+
+
+def machine():
+    info = {}
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                key, _, value = line.partition(":")
+                info.setdefault(key.strip(), value.strip())
+    except OSError:
+        pass
+    model = info.get("model name", "unknown CPU")
+    if "cpu family" in info:
+        model += f" (family {info['cpu family']}, model {info.get('model', '?')})"
+    mhz = float(info["cpu MHz"]) if "cpu MHz" in info else None
+    try:
+        nproc = int(subprocess.run(["nproc"], capture_output=True, text=True).stdout)
+    except (OSError, ValueError):
+        nproc = os.cpu_count()
+    return model, mhz, nproc
+
+
+def probe_egl():
+    """(found_gpu, description lines) from EGL device enumeration."""
+    try:
+        egl = ctypes.CDLL("libEGL.so.1")
+    except OSError as e:
+        return False, [f"libEGL.so.1 not loadable: {e}"]
+    egl.eglGetProcAddress.restype = ctypes.c_void_p
+    egl.eglGetProcAddress.argtypes = [ctypes.c_char_p]
+    q = egl.eglGetProcAddress(b"eglQueryDevicesEXT")
+    qs = egl.eglGetProcAddress(b"eglQueryDeviceStringEXT")
+    if not q or not qs:
+        return False, ["EGL has no EGL_EXT_device_enumeration"]
+    query = ctypes.CFUNCTYPE(ctypes.c_uint, ctypes.c_int, ctypes.POINTER(ctypes.c_void_p),
+                             ctypes.POINTER(ctypes.c_int))(q)
+    string = ctypes.CFUNCTYPE(ctypes.c_char_p, ctypes.c_void_p, ctypes.c_int)(qs)
+    devices = (ctypes.c_void_p * 16)()
+    count = ctypes.c_int(0)
+    if not query(16, devices, ctypes.byref(count)):
+        return False, ["eglQueryDevicesEXT failed"]
+    found, lines = False, []
+    for i in range(count.value):
+        ext = (string(devices[i], 0x3055) or b"").decode()  # EGL_EXTENSIONS
+        drm = string(devices[i], 0x3233) if "EGL_EXT_device_drm" in ext else None  # EGL_DRM_DEVICE_FILE_EXT
+        nvidia = "EGL_NV_device_cuda" in ext
+        software = "EGL_MESA_device_software" in ext
+        found |= nvidia
+        kind = "NVIDIA GPU" if nvidia else ("software (llvmpipe)" if software else "other")
+        lines.append(f"device {i}: {kind}" + (f", {drm.decode()}" if drm else "") + f" [{ext}]")
+    if count.value == 0:
+        lines.append("no EGL devices")
+    return found, lines
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("json", nargs="?")
+    ap.add_argument("--markdown", default="BENCHMARKS.md")
+    ap.add_argument("--plots", default="docs/benchmarks")
+    ap.add_argument("--compiler", default="")
+    ap.add_argument("--load-before", default="")
+    ap.add_argument("--load-after", default="")
+    ap.add_argument("--command", default="")
+    ap.add_argument("--notes", default="", help="file with extra Markdown appended at the end")
+    ap.add_argument("--probe-egl", action="store_true")
+    args = ap.parse_args()
+
+    if args.probe_egl:
+        found, lines = probe_egl()
+        print("\n".join(lines))
+        return 0 if found else 1
+
+    context, rows = load(args.json)
+    model, mhz, cpus = machine()
+    made = plots(rows, args.plots)
+
+    r1 = rate(rows, "BM_NurbsRandom", "ours", p=3, q=3, threads=1)
+    r2 = rate(rows, "BM_NurbsRandom", "ours", p=3, q=3, threads=2)
+    c1 = rate(rows, "BM_NurbsRandom", "occt", p=3, q=3, threads=1)
+    g1 = rate(rows, "BM_NurbsGrid", "ours", p=3, q=3, threads=1)
+    g2 = rate(rows, "BM_NurbsGrid", "ours", p=3, q=3, threads=2)
+    gc1 = rate(rows, "BM_NurbsGrid", "occt", p=3, q=3, threads=1)
+    ghz = (mhz or 0) / 1000
+    # Peak: 2 multiply + 2 add pipes of 8 doubles (AVX-512, Zen 5 class) per cycle, no FMA (we do not
+    # contract, to stay bit-identical with the reference path).
+    peak = ghz * 32 * 1e9 if ghz else None
+
+    def ratio(a, b):
+        return f"{a / b:.1f}x" if a and b else "n/a"
+
+    def met(value, target):
+        return "met" if value is not None and value >= target else "**missed**"
+
+    lines = ["# Benchmarks", "",
+             "Generated by `scripts/bench` (do not edit by hand; notes live in docs/benchmarks/notes.md).", "",
+             "## Machine and build", "",
+             f"- CPU: {model}, {cpus} logical CPUs (nproc), {mhz:.0f} MHz nominal" if mhz else f"- CPU: {model}",
+             f"- Date: {context.get('date', '?')}",
+             f"- Compiler: {args.compiler or '?'}; Release (-O3), no -march (kernels dispatched at run time)",
+             f"- Batch kernels in use: {context.get('batch_isa', '?')}; OpenCASCADE {context.get('occt_version', '?')}",
+             f"- Google Benchmark library build: {context.get('library_build_type', '?')} (Debian package; the "
+             "timing loop only)",
+             f"- Load average before / after the run: {args.load_before} / {args.load_after}",
+             f"- Command: `{args.command}`" if args.command else "", "",
+             "## Targets (issue 6)", "",
+             "| target | measured (bicubic rational 10 x 10) | status |", "|---|---|---|",
+             f"| >= 5x OCCT points/s per core, random points | {ratio(r1, c1)} ({fmt_rate(r1)} vs {fmt_rate(c1)} "
+             f"points/s, 1 thread) | {met(r1 / c1 if r1 and c1 else None, 5)} |",
+             f"| >= 20x OCCT on grids | {ratio(g1, gc1)} ({fmt_rate(g1)} vs {fmt_rate(gc1)}, 1 thread) | "
+             f"{met(g1 / gc1 if g1 and gc1 else None, 20)} |",
+             f"| >= 1.8x from 1 to 2 threads (random) | {ratio(r2, r1)} | {met(r2 / r1 if r1 and r2 else None, 1.8)} |",
+             f"| (same, grid) | {ratio(g2, g1)} | {met(g2 / g1 if g1 and g2 else None, 1.8)} |", ""]
+    if r1:
+        achieved = r1 * FLOPS_RANDOM_BICUBIC
+        lines += ["## Distance from the flop floor", "",
+                  f"A bicubic rational point costs about {FLOPS_RANDOM_BICUBIC} floating-point operations on the "
+                  f"scattered path (count in scripts/bench_report.py) and {FLOPS_GRID_BICUBIC} per point on the grid "
+                  "path, where the u pass and the basis functions are shared by a tile.",
+                  "",
+                  f"- Scattered, 1 thread: {fmt_rate(r1)} points/s x {FLOPS_RANDOM_BICUBIC} = "
+                  f"{achieved / 1e9:.1f} GFlop/s" + (f" = {100 * achieved / peak:.0f}% of the estimated peak of "
+                                                     f"{peak / 1e9:.0f} GFlop/s per core" if peak else ""),
+                  (f"- Grid, 1 thread: {fmt_rate(g1)} points/s x {FLOPS_GRID_BICUBIC} = "
+                   f"{g1 * FLOPS_GRID_BICUBIC / 1e9:.1f} GFlop/s" + (f" = {100 * g1 * FLOPS_GRID_BICUBIC / peak:.0f}% of "
+                                                                      "peak" if peak else "")) if g1 else "",
+                  f"- Peak estimate: {ghz:.2f} GHz (nominal, /proc/cpuinfo) x 32 double flops per cycle (two "
+                  "multiply and two add pipes of 8 doubles; no FMA, since contraction would change the last bits "
+                  "and we are bit-identical to the reference path)." if peak else "", ""]
+    lines += ["## Results", "",
+              "Median of the repetitions; items/s are points/s (NURBS, subdivision) or faces/s (tessellation). "
+              "`ours/occt` compares equal thread counts, so at threads:1 it is the per-core ratio.", "",
+              tables(rows)]
+    if made:
+        lines += ["## Plots", ""] + [f"![{os.path.basename(p)}]({p})" for p in made] + [""]
+    if args.notes and os.path.exists(args.notes):
+        with open(args.notes) as f:
+            lines += [f.read()]
+    with open(args.markdown, "w") as f:
+        f.write("\n".join(lines).replace("\n\n\n", "\n\n") + "\n")
+    print(f"wrote {args.markdown} and {len(made)} plots under {args.plots}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

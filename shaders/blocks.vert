@@ -1,0 +1,36 @@
+// blocks.vert: pulls the triangle corners from storage buffers (no vertex arrays), so each corner knows
+// its barycentric coordinate for the analytic polygon-edge overlay while vertices stay shared.
+struct RenderVertex {
+  vec4 position;  // xyz, face id
+  vec4 normal;    // xyz shading normal, unused
+  vec4 params;    // s, t (face-normalized), u, v (native)
+};
+layout(std430, binding = 5) readonly buffer VerticesBuffer { RenderVertex abVertices[]; };
+layout(std430, binding = 6) readonly buffer ValuesBuffer { float abValues[]; };
+layout(std430, binding = 7) readonly buffer IndicesBuffer { uint abIndices[]; };
+
+uniform mat4 uClipFromWorld;
+uniform vec3 uEye;
+
+out vec3 vToEye;
+out vec3 vNormal;
+out vec2 vSt;
+out vec2 vUv;
+out vec3 vBary;
+flat out int vFace;
+out float vValues[kMaxSlots];
+
+void main() {
+  uint vi = abIndices[gl_VertexID];
+  RenderVertex v = abVertices[vi];
+  int corner = gl_VertexID % 3;
+  vBary = vec3(corner == 0 ? 1.0 : 0.0, corner == 1 ? 1.0 : 0.0, corner == 2 ? 1.0 : 0.0);
+  vToEye = uEye - v.position.xyz;
+  vNormal = v.normal.xyz;
+  vSt = v.params.xy;
+  vUv = v.params.zw;
+  vFace = int(v.position.w);
+  int slots = abParams.shading.w;
+  for (int i = 0; i < kMaxSlots; ++i) vValues[i] = i < slots ? abValues[int(vi) * slots + i] : 0.0;
+  gl_Position = uClipFromWorld * vec4(v.position.xyz, 1.0);
+}

@@ -1,0 +1,198 @@
+// attribute_blocks.h: the Attribute Blocks logic of one pixel, compiled as GLSL for the fragment stage and
+// as C++ for the CPU reference renderer: which lens cell a point falls in (parameter or pixel tiling, with
+// phase), whether it is inside the lens, which attribute that cell shows, the attribute's colour ramp,
+// headlight shading and the analytic overlays (polygon edges, span boundaries, iso lines) whose distances
+// are measured in pixels through screen-space gradients, so lines keep a constant width.
+#ifndef AB_SHADERS_ATTRIBUTE_BLOCKS_H
+#define AB_SHADERS_ATTRIBUTE_BLOCKS_H
+
+#if defined(__cplusplus)
+#include "shaders/shared/nurbs_eval.h"
+#endif
+
+AB_NAMESPACE_BEGIN
+
+// Everything the fragment stage knows about one pixel: interpolated vertex data and screen-space gradient
+// lengths (|d/dx, d/dy| per pixel) of the coordinates the overlays measure distances in.
+struct FragmentInput {
+  vec2 st;        // face-normalized parameters in [0,1]^2 (tiling, iso lines)
+  vec2 uv;        // native parameters (exact evaluation, span boundaries)
+  vec2 stGrad;    // gradient lengths of s and t
+  vec2 uvGrad;    // gradient lengths of u and v
+  vec2 pixel;     // pixel position, origin at the top-left image corner, pixel centres at +0.5
+  vec3 normal;    // interpolated shading normal (not normalized)
+  vec3 toEye;     // from the point to the eye
+  vec3 bary;      // barycentric coordinates in the triangle (polygon edges)
+  vec3 baryGrad;  // their gradient lengths
+  int face;
+  float values[kMaxSlots];  // per-vertex attribute values, interpolated
+};
+
+AB_FUNC vec3 rgbOf(vec4 c) { return vec3(c.x, c.y, c.z); }
+
+// i mod n in 0..n-1 for negative i too (GLSL's % is undefined there).
+AB_FUNC int wrapIndex(int i, int n) { return i - n * int(floor(float(i) / float(n))); }
+
+// Continuous cell coordinates (one unit per cell, phase applied) of a face-normalized parameter point.
+AB_FUNC vec2 parameterCellCoord(vec2 st, AB_IN(BlockParams) p) {
+  return vec2(st.x * p.tiling.x * float(p.grid.y) - p.phase.x, st.y * p.tiling.y * float(p.grid.x) - p.phase.y);
+}
+
+// Continuous cell coordinates of a pixel position (origin top-left); a block of kr x kc cells is
+// tiling.x by tiling.y pixels.
+AB_FUNC vec2 pixelCellCoord(vec2 pixel, AB_IN(BlockParams) p) {
+  return vec2(pixel.x * float(p.grid.y) / p.tiling.x - p.phase.x, pixel.y * float(p.grid.x) / p.tiling.y - p.phase.y);
+}
+
+AB_FUNC ivec2 cellIndex(vec2 cellCoord) { return ivec2(floor(cellCoord)); }
+
+// The lens is the centred square of side `size` (fraction of the cell side) in each cell.
+AB_FUNC bool insideLens(vec2 cellCoord, float size) {
+  vec2 f = cellCoord - floor(cellCoord) - vec2(0.5f);
+  return max(abs(f.x), abs(f.y)) < 0.5f * size;
+}
+
+// Slot of the layout cell a cell index falls in: column cycles with x (u), row with y (v).
+AB_FUNC int layoutSlot(ivec2 cell, AB_IN(BlockParams) p) {
+  int row = wrapIndex(cell.y, p.grid.x), col = wrapIndex(cell.x, p.grid.y);
+  return p.cells[row * p.grid.y + col];
+}
+
+// Slot shown at cell coordinates, or -1 outside the lens (or in a blank cell).
+AB_FUNC int lensSlot(vec2 cellCoord, AB_IN(BlockParams) p) {
+  if (!insideLens(cellCoord, p.tiling.z)) return -1;
+  return layoutSlot(cellIndex(cellCoord), p);
+}
+
+// Colour of ramp position t in [0,1], linear between stops.
+AB_FUNC vec3 stopColor(float t, AB_IN(RampParams) r) {
+  int n = r.mode.w;
+  if (t <= r.stops[0].w) return rgbOf(r.stops[0]);
+  for (int i = 1; i < n; ++i) {
+    if (t <= r.stops[i].w) {
+      float a = (t - r.stops[i - 1].w) / max(r.stops[i].w - r.stops[i - 1].w, 1e-12f);
+      return mix(rgbOf(r.stops[i - 1]), rgbOf(r.stops[i]), a);
+    }
+  }
+  return rgbOf(r.stops[n - 1]);
+}
+
+// Position in [0,1] of a value on the ramp, or -1 when the value has no colour (NaN, infinite, <= 0 on a
+// log scale). Diverging ramps put `center` at 0.5 and scale each side separately.
+AB_FUNC float rampPosition(float value, AB_IN(RampParams) r) {
+  if (isnan(value) || isinf(value)) return -1.0f;
+  float x = value, lo = r.range.x, hi = r.range.y, c = r.range.z;
+  if (r.mode.y == kScaleLog) {
+    if (!(value > 0.0f)) return -1.0f;
+    x = log(value);
+    lo = log(lo);
+    hi = log(hi);
+    c = log(max(c, 1e-30f));
+  }
+  float t = 0.5f;
+  if (r.mode.x == kRampDiverging) {
+    if (x >= c) t = 0.5f + 0.5f * (x - c) / max(hi - c, 1e-30f);
+    else t = 0.5f - 0.5f * (c - x) / max(c - lo, 1e-30f);
+  } else if (hi > lo) {
+    t = (x - lo) / (hi - lo);
+  }
+  t = clamp(t, 0.0f, 1.0f);
+  if (r.mode.z > 0) {
+    float n = float(r.mode.z);
+    t = (min(floor(t * n), n - 1.0f) + 0.5f) / n;
+  }
+  return t;
+}
+
+AB_FUNC vec3 rampColor(float value, AB_IN(RampParams) r, vec3 noData) {
+  float t = rampPosition(value, r);
+  if (t < 0.0f) return noData;
+  return stopColor(t, r);
+}
+
+// Headlight: two-sided Lambert plus a Phong highlight (the light sits at the eye).
+AB_FUNC vec3 applyLighting(vec3 color, vec3 normal, vec3 toEye, vec4 light) {
+  float d = abs(dot(normalize(normal), normalize(toEye)));
+  return color * (light.x + light.y * d) + vec3(light.z * pow(d, light.w));
+}
+
+// Anti-aliased coverage of a line of width `widthPx` at distance `distPx` from its centre.
+AB_FUNC float lineCoverage(float distPx, float widthPx) {
+  return 1.0f - smoothstep(0.5f * widthPx - 0.5f, 0.5f * widthPx + 0.5f, distPx);
+}
+
+// Distance from x to the nearest of `count` break values starting at `first`, in parameter units.
+AB_FUNC float breakDistance(AB_CTX float x, int first, int count) {
+  float d = 1e30f;
+  for (int i = 0; i < count; ++i) d = min(d, abs(x - AB_BREAK(first + i)));
+  return d;
+}
+
+// Distance in pixels to the nearest polygon edge of the triangle.
+AB_FUNC float edgeDistancePx(vec3 bary, vec3 baryGrad) {
+  vec3 d = bary / max(baryGrad, vec3(1e-12f));
+  return min(d.x, min(d.y, d.z));
+}
+
+// Distance in pixels to the nearest iso line s = k/n or t = k/n.
+AB_FUNC float isoDistancePx(vec2 st, vec2 stGrad, float n) {
+  vec2 d = abs(fract(st * n + vec2(0.5f)) - vec2(0.5f)) / n;
+  return min(d.x / max(stGrad.x, 1e-12f), d.y / max(stGrad.y, 1e-12f));
+}
+
+// Value of slot `slot` at the fragment: exact from the face's NURBS when asked and possible, otherwise the
+// interpolated per-vertex value.
+AB_FUNC float slotValue(AB_CTX AB_IN(FragmentInput) f, int slot) {
+  int code = AB_RAMP(slot).info.x;
+  if (AB_PARAMS.grid.w == kEvalExact && code >= 0) {
+    SurfaceDerivs s;
+    if (evaluateFace(AB_CTX_ARG f.face, double(f.uv.x), double(f.uv.y), s)) {
+      bool defined;
+      double value = geometricAttribute(s, code, defined);
+      if (!defined) return AB_NAN;  // no data
+      return float(value);
+    }
+  }
+  return f.values[slot];
+}
+
+// Colour of one fragment. alpha 0: nothing to draw here (background "none" outside the lenses), the
+// caller discards it. `slotOut` and `valueOut` report which slot was shown (-1: background) and its value.
+AB_FUNC vec4 shadeFragment(AB_CTX AB_IN(FragmentInput) f, AB_OUT(int) slotOut, AB_OUT(float) valueOut) {
+  vec2 cell = AB_PARAMS.grid.z == kSpacePixel ? pixelCellCoord(f.pixel, AB_PARAMS)
+                                                 : parameterCellCoord(f.st, AB_PARAMS);
+  int slot = lensSlot(cell, AB_PARAMS);
+  valueOut = 0.0f;
+  slotOut = slot;
+  vec3 noData = rgbOf(AB_PARAMS.noDataColor);
+  vec3 color = rgbOf(AB_PARAMS.baseColor);
+  if (slot < 0) {
+    int mode = AB_PARAMS.shading.x;
+    if (mode == kBackgroundNone) return vec4(0.0f);
+    if (mode == kBackgroundAttribute) slot = AB_PARAMS.shading.y;
+  }
+  if (slot >= 0) {
+    valueOut = slotValue(AB_CTX_ARG f, slot);
+    color = rampColor(valueOut, AB_RAMP(slot), noData);
+  }
+  if (AB_PARAMS.shading.z != 0) color = applyLighting(color, f.normal, f.toEye, AB_PARAMS.light);
+  if (AB_PARAMS.overlays.z > 0) {
+    float c = lineCoverage(isoDistancePx(f.st, f.stGrad, float(AB_PARAMS.overlays.z)), AB_PARAMS.lineWidths.z);
+    color = mix(color, rgbOf(AB_PARAMS.spanColor), 0.6f * c);
+  }
+  if (AB_PARAMS.overlays.y != 0) {
+    ivec4 b = AB_FACE(f.face).breaks;
+    float du = breakDistance(AB_CTX_ARG f.uv.x, b.x, b.y) / max(f.uvGrad.x, 1e-20f);
+    float dv = breakDistance(AB_CTX_ARG f.uv.y, b.z, b.w) / max(f.uvGrad.y, 1e-20f);
+    color = mix(color, rgbOf(AB_PARAMS.spanColor), lineCoverage(min(du, dv), AB_PARAMS.lineWidths.y));
+  }
+  if (AB_PARAMS.overlays.x != 0) {
+    float c = lineCoverage(edgeDistancePx(f.bary, f.baryGrad), AB_PARAMS.lineWidths.x);
+    color = mix(color, rgbOf(AB_PARAMS.edgeColor), 0.8f * c);
+  }
+  return vec4(clamp(color, vec3(0.0f), vec3(1.0f)), 1.0f);
+}
+
+AB_NAMESPACE_END
+
+#endif  // AB_SHADERS_ATTRIBUTE_BLOCKS_H

@@ -1,0 +1,79 @@
+// CLI on CAD files (tests/data/cad_sample.step, .igs; made by CadReader.DISABLED_WriteSampleFiles):
+// `info` lists faces with type, degrees, poles, bounds and trimming; `probe` gives closed-form values on
+// the analytic faces in their native parameters (angles); bad files are one-line errors with status 2.
+#include "tests/app/run_cli.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <sstream>
+
+namespace ab::test {
+namespace {
+
+const std::string kData = std::string(AB_SOURCE_DIR) + "/tests/data/";
+
+TEST(CadCli, InfoListsFacesUnitAndTrimming) {
+  // Face order differs between the two files (the IGES writer puts the B-spline face last).
+  for (const char* name : {"cad_sample.step", "cad_sample.igs"}) {
+    const CliResult r = runCli({"info", kData + name, "--no-knots"});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_TRUE(r.err.empty()) << r.err;  // no skipped faces, no OCCT chatter
+    for (const char* part : {"faces: 12\n", "unit: mm\n", "bounding box: [",
+                             " (bspline): rational nurbs, degree 3 x 3, control points 5 x 4, domain u [0, 2] v "
+                             "[1, 3], trimmed (2 loops)\n",
+                             " (cylinder): rational nurbs (angular u), degree 2 x 1", ", untrimmed\n"})
+      EXPECT_NE(r.out.find(part), std::string::npos) << name << " lacks '" << part << "' in\n" << r.out;
+  }
+}
+
+TEST(CadCli, ProbeAnalyticFacesInNativeAngles) {
+  // Face 7 is the hole: cylinder of radius 1 along z, u the angle. Face 8: sphere of radius 2 about
+  // (-6,0,0) turned by 0.4 about the axis (0,1,1) through the origin.
+  const auto dir = scratchDir();
+  const std::string uv = writeFile(dir, "q.txt", "7 0.7 3.1\n8, 1.0, 0.5\n");
+  const CliResult r = runCli({"probe", kData + "cad_sample.step", "--uv-file", uv});
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream lines(r.out);
+  std::string a, b;
+  std::getline(lines, a);
+  std::getline(lines, b);
+  const auto cyl = nlohmann::json::parse(a), sph = nlohmann::json::parse(b);
+  // In native angles |Su| is the radius everywhere; in the NURBS parameter it would vary along the arc.
+  EXPECT_NEAR(cyl["su"].get<double>(), 1.0, 1e-12);
+  EXPECT_NEAR(cyl["suu"].get<double>(), 1.0, 1e-12);
+  EXPECT_NEAR(cyl["K"].get<double>(), 0.0, 1e-12);
+  EXPECT_NEAR(std::abs(cyl["H"].get<double>()), 0.5, 1e-12);
+  EXPECT_NEAR(std::hypot(cyl["point"][0].get<double>() - 3.0, cyl["point"][1].get<double>() - 2.0), 1.0, 1e-12);
+  EXPECT_NEAR(std::atan2(cyl["point"][1].get<double>() - 2.0, cyl["point"][0].get<double>() - 3.0), 0.7, 1e-12);
+
+  const double c = std::cos(0.4), s = std::sin(0.4), k = 1.0 / std::sqrt(2.0);
+  // Rodrigues: (-6,0,0) about (0,k,k); the axis is perpendicular to x, so x' = -6 c, and the k x p part.
+  const double centre[3] = {-6.0 * c, -6.0 * s * k, 6.0 * s * k};
+  double d2 = 0.0;
+  for (int i = 0; i < 3; ++i) d2 += std::pow(sph["point"][i].get<double>() - centre[i], 2);
+  EXPECT_NEAR(std::sqrt(d2), 2.0, 1e-12);
+  EXPECT_NEAR(sph["K"].get<double>(), 0.25, 1e-12);
+  EXPECT_NEAR(sph["sv"].get<double>(), 2.0, 1e-12);                 // latitude: |Sv| = R
+  EXPECT_NEAR(sph["su"].get<double>(), 2.0 * std::cos(0.5), 1e-12);  // longitude: R cos(latitude)
+}
+
+TEST(CadCli, BadCadFilesAreOneLineErrors) {
+  const auto dir = scratchDir();
+  for (const std::string& path : {writeFile(dir, "broken.step", "ISO-10303-21;\nHEADER;\n#1 = ((;\n"),
+                                  writeFile(dir, "broken.igs", "S      1\nG      1\n"),
+                                  writeFile(dir, "text.iges", "just some text\n")}) {
+    const CliResult r = runCli({"info", path});
+    EXPECT_EQ(r.status, 2) << path;
+    EXPECT_TRUE(r.out.empty()) << r.out;
+    EXPECT_EQ(r.err.rfind(path + ": reader failure", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  const CliResult r = runCli({"probe", kData + "cad_sample.step", "--face", "12", "--uv", "0,0"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("out of range"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace ab::test

@@ -1,0 +1,139 @@
+// `attrblocks export` as a user runs it: outputs appear with the requested data, and every kind of bad
+// input exits with status 2, one line on stderr, no output file and no temporary file left behind (an
+// existing output stays as it was).
+#include "tests/app/run_cli.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace ab::test {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kTorus = std::string(AB_SOURCE_DIR) + "/examples/torus.obj";
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::vector<std::string> listDir(const fs::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : fs::directory_iterator(dir)) names.push_back(e.path().filename().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+// The PLY header up to end_header.
+std::string plyHeader(const fs::path& p) {
+  const std::string text = slurp(p);
+  return text.substr(0, text.find("end_header"));
+}
+
+TEST(ExportCli, WritesPlyVtuAndCsv) {
+  const fs::path dir = scratchDir();
+  CliResult r = runCli({"export", kTorus, "-o", (dir / "t.ply").string(), "--attributes", "K,H,su,sv"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.out, "");
+  const std::string header = plyHeader(dir / "t.ply");
+  for (const char* p : {"property float x", "property int face", "property double u", "property double v",
+                        "property float K", "property float H", "property float su", "property float sv"})
+    EXPECT_NE(header.find(p), std::string::npos) << p;
+  EXPECT_EQ(header.find("property float k1"), std::string::npos);
+
+  r = runCli({"export", kTorus, "-o", (dir / "t.vtu").string(), "--tolerance", "0.05", "--threads", "2"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string vtu = slurp(dir / "t.vtu");
+  EXPECT_EQ(vtu.rfind("<?xml", 0), 0u);
+  for (const char* name : {"su", "sv", "suv", "suu", "svv", "n", "K", "H", "k1", "k2", "face", "u", "v", "Normals"})
+    EXPECT_NE(vtu.find(std::string("Name=\"") + name + "\""), std::string::npos) << name;  // default: all
+
+  r = runCli({"export", kTorus, "-o", (dir / "g.csv").string(), "--grid", "5,4", "--attributes", "K"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string csv = slurp(dir / "g.csv");
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 5 * 4);
+  EXPECT_EQ(csv.substr(0, csv.find('\n')), "face,u,v,x,y,z,K");
+  // (u,v) = (0,0) is the outer equator point (4,0,0), where K = 1/4.
+  std::istringstream rows(csv);
+  std::string row;
+  std::getline(rows, row);
+  std::getline(rows, row);
+  EXPECT_EQ(row.rfind("0,0,0,4,0,0,", 0), 0u) << row;
+  EXPECT_NEAR(std::stod(row.substr(row.rfind(',') + 1)), 0.25, 1e-14) << row;
+  EXPECT_EQ(listDir(dir), (std::vector<std::string>{"g.csv", "t.ply", "t.vtu"}));
+}
+
+TEST(ExportCli, SceneFileStandsForItsSurfacesAndAttributes) {
+  const fs::path dir = scratchDir();
+  const CliResult r = runCli({"export", std::string(AB_SOURCE_DIR) + "/examples/torus_2x2.scene.json", "-o",
+                              (dir / "s.ply").string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string header = plyHeader(dir / "s.ply");
+  for (const char* p : {"property float K", "property float H", "property float su", "property float sv"})
+    EXPECT_NE(header.find(p), std::string::npos) << p;
+  EXPECT_EQ(header.find("property float k1"), std::string::npos);
+}
+
+TEST(ExportCli, BadInputExitsTwoAndLeavesNoFile) {
+  const fs::path dir = scratchDir();
+  const std::string ply = (dir / "o.ply").string(), csv = (dir / "o.csv").string();
+  const std::vector<std::vector<std::string>> cases = {
+      {"export", kTorus, "-o", ply, "--attributes", "K,curvature"},     // unknown attribute
+      {"export", kTorus, "-o", ply, "--attributes", "K,"},              // empty name
+      {"export", kTorus, "-o", csv, "--grid", "1,5"},                   // grid too small
+      {"export", kTorus, "-o", csv, "--grid", "5"},                     // one number
+      {"export", kTorus, "-o", csv, "--grid", "5,x"},                   // not a number
+      {"export", kTorus, "-o", csv, "--grid", "2.5,4"},                 // not an integer
+      {"export", kTorus, "-o", csv},                                    // CSV needs a grid
+      {"export", kTorus, "-o", ply, "--grid", "5,5"},                   // grid is for CSV
+      {"export", kTorus, "-o", ply, "--tolerance", "-1"},               // bad tolerance
+      {"export", kTorus, "-o", ply, "--tolerance", "0"},
+      {"export", kTorus, "-o", ply, "--max-triangles", "1"},
+      {"export", kTorus, "-o", ply, "--max-edge", "-0.5"},
+      {"export", kTorus, "-o", (dir / "o.stl").string()},               // unknown extension
+      {"export", kTorus, "-o", (dir / "missing" / "o.ply").string()},   // unwritable path
+      {"export", kTorus, "-o", dir.string()},                           // a directory
+      {"export", (dir / "nothing.obj").string(), "-o", ply},            // missing input
+  };
+  for (const auto& args : cases) {
+    const CliResult r = runCli(args);
+    std::string joined;
+    for (const auto& a : args) joined += a + " ";
+    EXPECT_EQ(r.status, 2) << joined << "\n" << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << joined << "\n" << r.err;
+    EXPECT_EQ(r.out, "") << joined;
+    EXPECT_TRUE(listDir(dir).empty()) << joined;
+  }
+}
+
+TEST(ExportCli, ExistingOutputSurvivesAFailedExport) {
+  const fs::path dir = scratchDir();
+  const std::string out = writeFile(dir, "keep.vtu", "previous content");
+  const CliResult r = runCli({"export", kTorus, "-o", out, "--attributes", "nope"});
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("nope"), std::string::npos);
+  EXPECT_EQ(slurp(out), "previous content");
+  EXPECT_EQ(listDir(dir), std::vector<std::string>{"keep.vtu"});
+  // Read-only directory: nothing can be created there (skipped when running as root, which ignores it).
+  const fs::path locked = dir / "locked";
+  fs::create_directory(locked);
+  fs::permissions(locked, fs::perms::owner_read | fs::perms::owner_exec);
+  std::ofstream probe(locked / "probe");
+  const bool enforced = !probe;
+  probe.close();
+  if (enforced) {
+    const CliResult w = runCli({"export", kTorus, "-o", (locked / "o.ply").string()});
+    EXPECT_EQ(w.status, 2) << w.err;
+    EXPECT_TRUE(listDir(locked).empty());
+  }
+  fs::permissions(locked, fs::perms::owner_all);
+}
+
+}  // namespace
+}  // namespace ab::test

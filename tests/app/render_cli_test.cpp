@@ -1,0 +1,84 @@
+// `attrblocks render`: a PNG of the requested size appears (and frames with --frames), bad scenes give one
+// line `SCENE:LINE: ...` and exit 2 without an output file.
+#include "run_cli.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <fstream>
+#include <iterator>
+
+namespace ab::test {
+namespace {
+
+const std::string kExamples = std::string(AB_SOURCE_DIR) + "/examples/";
+
+// Width and height from a PNG's IHDR chunk.
+std::pair<int, int> pngSize(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  unsigned char h[24] = {};
+  in.read(reinterpret_cast<char*>(h), 24);
+  if (!in || h[1] != 'P' || h[2] != 'N' || h[3] != 'G') return {0, 0};
+  auto be = [&](int at) { return (h[at] << 24) | (h[at + 1] << 16) | (h[at + 2] << 8) | h[at + 3]; };
+  return {be(16), be(20)};
+}
+
+std::string sceneText(const std::string& extra) {
+  return std::string(R"({"surface": ")") + kExamples + R"(torus.obj", "attributes": [{"name": "K"}, {"name": "H"}],
+  "layout": {"cells": [["K", "H"]]}, )" + extra + "}";
+}
+
+TEST(RenderCli, WritesAPngOfTheRequestedSize) {
+  const auto dir = scratchDir();
+  for (const char* backend : {"gl", "cpu"}) {
+    const std::string out = (dir / (std::string(backend) + ".png")).string();
+    const CliResult r = runCli({"render", kExamples + "torus_2x2.scene.json", "-o", out, "--width", "200", "--height", "120",
+                                "--backend", backend});
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_EQ(pngSize(out), std::make_pair(200, 120));
+  }
+}
+
+TEST(RenderCli, FramesAreNumbered) {
+  const auto dir = scratchDir();
+  const std::string scene = writeFile(dir, "s.scene.json", sceneText(R"("lens": {"crawl": [1, 0]})"));
+  const CliResult r = runCli({"render", scene, "-o", (dir / "f.png").string(), "--frames", "3", "--fps", "2",
+                              "--width", "64", "--height", "48"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* name : {"f_0000.png", "f_0001.png", "f_0002.png"}) EXPECT_EQ(pngSize((dir / name).string()).first, 64) << name;
+  // Crawl moves the lenses: half a cell per frame here, so consecutive frames differ.
+  auto bytes = [&](const char* name) {
+    std::ifstream in(dir / name, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_NE(bytes("f_0000.png"), bytes("f_0001.png"));
+}
+
+TEST(RenderCli, BadScenesNameFileAndLine) {
+  const auto dir = scratchDir();
+  struct Bad {
+    std::string extra, words;
+  };
+  const Bad cases[] = {
+      {R"("lens": {"size": 0.5},
+  "lightning": true)", "unknown key 'lightning'"},
+      {R"("background": "temperature")", "unknown attribute 'temperature'"},
+      {R"("tiling": {"space": "screen"})", "bad tiling space"},
+  };
+  for (const Bad& b : cases) {
+    const std::string scene = writeFile(dir, "bad.scene.json", sceneText(b.extra));
+    const std::string out = (dir / "bad.png").string();
+    const CliResult r = runCli({"render", scene, "-o", out});
+    EXPECT_EQ(r.status, 2) << b.extra;
+    EXPECT_EQ(r.err.rfind(scene + ":", 0), 0u) << r.err;
+    EXPECT_NE(r.err.find(b.words), std::string::npos) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_FALSE(std::filesystem::exists(out));
+  }
+  // The line of the offending key: "lightning" sits on line 3 of the generated scene.
+  const std::string scene = writeFile(dir, "bad.scene.json", sceneText(cases[0].extra));
+  EXPECT_EQ(runCli({"render", scene, "-o", (dir / "x.png").string()}).err.rfind(scene + ":3: ", 0), 0u);
+}
+
+}  // namespace
+}  // namespace ab::test

@@ -1,0 +1,416 @@
+// IGES/STEP import: shapes built with OpenCASCADE, written with its writers, read with readCadFile, and
+// every face compared with OpenCASCADE's own evaluation (GeomLProp_SLProps on BRep_Tool::Surface of the
+// same face of the same file, re-read with OCCT's reader) in world coordinates: bounds, point,
+// derivative magnitudes, normal, K, H, k1, k2 to 1e-9 relative. In-memory faces test the conversion
+// cases a file round trip cannot produce (periodic B-splines, faces across a seam).
+#include "geometry/attributes.h"
+#include "geometry/reparam_nurbs_surface.h"
+#include "io/cad_face.h"
+#include "io/cad_reader.h"
+#include "io/input_error.h"
+#include "io/model_loader.h"
+
+#include <BRepAlgoAPI_Cut.hxx>
+#include <BRepBuilderAPI_MakeFace.hxx>
+#include <BRepPrimAPI_MakeBox.hxx>
+#include <BRepPrimAPI_MakeCone.hxx>
+#include <BRepPrimAPI_MakeCylinder.hxx>
+#include <BRepPrimAPI_MakeSphere.hxx>
+#include <BRepPrimAPI_MakeTorus.hxx>
+#include <BRepTools.hxx>
+#include <BRep_Builder.hxx>
+#include <BRep_Tool.hxx>
+#include <GeomLProp_SLProps.hxx>
+#include <Geom_BSplineSurface.hxx>
+#include <IGESControl_Controller.hxx>
+#include <IGESControl_Reader.hxx>
+#include <IGESControl_Writer.hxx>
+#include <Interface_Static.hxx>
+#include <Message.hxx>
+#include <Message_Messenger.hxx>
+#include <Message_PrinterOStream.hxx>
+#include <STEPControl_Controller.hxx>
+#include <STEPControl_Reader.hxx>
+#include <STEPControl_Writer.hxx>
+#include <TColStd_Array1OfInteger.hxx>
+#include <TColStd_Array1OfReal.hxx>
+#include <TColStd_Array2OfReal.hxx>
+#include <TColgp_Array2OfPnt.hxx>
+#include <TopExp_Explorer.hxx>
+#include <TopoDS.hxx>
+#include <TopoDS_Compound.hxx>
+#include <TopoDS_Face.hxx>
+#include <gp_Cylinder.hxx>
+#include <gp_Torus.hxx>
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace ab {
+namespace {
+
+namespace fs = std::filesystem;
+
+// OCCT's writers report to stdout through the default messenger; keep test output readable.
+const bool kQuiet = [] {
+  Message::DefaultMessenger()->RemovePrinters(STANDARD_TYPE(Message_PrinterOStream));
+  return true;
+}();
+
+fs::path scratch() {
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  fs::path dir = fs::temp_directory_path() / "ab_cad_tests" / (std::string(info->test_suite_name()) + "." + info->name());
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  return dir;
+}
+
+std::string writeStep(const TopoDS_Shape& shape, const fs::path& path) {
+  STEPControl_Writer w;
+  EXPECT_EQ(w.Transfer(shape, STEPControl_AsIs), IFSelect_RetDone);
+  EXPECT_EQ(w.Write(path.string().c_str()), IFSelect_RetDone);
+  return path.string();
+}
+
+// mode 1: BRep (faces as entities 510/508); mode 0: trimmed surfaces (entity 144 over 128).
+std::string writeIges(const TopoDS_Shape& shape, const fs::path& path, int mode = 1) {
+  IGESControl_Controller::Init();
+  IGESControl_Writer w("MM", mode);
+  EXPECT_TRUE(w.AddShape(shape));
+  w.ComputeModel();
+  EXPECT_TRUE(w.Write(path.string().c_str()));
+  return path.string();
+}
+
+// The faces of the file as OpenCASCADE itself reads them (xstep.cascade.unit MM; our test files are mm).
+std::vector<TopoDS_Face> occtFaces(const std::string& path) {
+  const bool iges = path.ends_with(".igs") || path.ends_with(".iges");
+  TopoDS_Shape shape;
+  if (iges) {
+    IGESControl_Reader r;
+    EXPECT_EQ(r.ReadFile(path.c_str()), IFSelect_RetDone);
+    r.TransferRoots();
+    shape = r.OneShape();
+  } else {
+    STEPControl_Reader r;
+    EXPECT_EQ(r.ReadFile(path.c_str()), IFSelect_RetDone);
+    r.TransferRoots();
+    shape = r.OneShape();
+  }
+  std::vector<TopoDS_Face> faces;
+  for (TopExp_Explorer e(shape, TopAbs_FACE); e.More(); e.Next()) faces.push_back(TopoDS::Face(e.Current()));
+  return faces;
+}
+
+glm::dvec3 vec(const gp_XYZ& v) { return {v.X(), v.Y(), v.Z()}; }
+
+// |a - b| within 1e-9 of max(|b|, scale): relative where the value is large, against the face's natural
+// scale where it is near zero (a plane's curvature, the normal's small components).
+void expectNear(double a, double b, double scale, const std::string& what) {
+  EXPECT_LE(std::abs(a - b), 1e-9 * std::max(std::abs(b), scale)) << what << ": ours " << a << ", OCCT " << b;
+}
+
+// Compares our face with OCCT's on a grid inside the face's UV bounds. Returns the number of samples.
+int compareFace(const ModelFace& ours, const TopoDS_Face& face, const std::string& label) {
+  const Handle(Geom_Surface) s = BRep_Tool::Surface(face);  // location applied by OCCT
+  double u0, u1, v0, v1;
+  BRepTools::UVBounds(face, u0, u1, v0, v1);
+  const double du = u1 - u0, dv = v1 - v0;
+  EXPECT_NEAR(ours.domain.u0, u0, 1e-12 * std::max(1.0, du)) << label;
+  EXPECT_NEAR(ours.domain.u1, u1, 1e-12 * std::max(1.0, du)) << label;
+  EXPECT_NEAR(ours.domain.v0, v0, 1e-12 * std::max(1.0, dv)) << label;
+  EXPECT_NEAR(ours.domain.v1, v1, 1e-12 * std::max(1.0, dv)) << label;
+  int samples = 0;
+  for (double fu : {0.0, 0.21, 0.5, 0.83, 1.0})
+    for (double fv : {0.0, 0.34, 0.77, 1.0}) {
+      const double u = u0 + du * fu, v = v0 + dv * fv;
+      GeomLProp_SLProps p(s, u, v, 2, 1e-12);
+      if (!p.IsNormalDefined() || !p.IsCurvatureDefined()) continue;  // poles: both sides give NaN/undefined
+      const GeometricAttributes a = computeAttributes(ours.surface->evaluate(u, v));
+      const std::string at = label + " at (" + std::to_string(u) + ", " + std::to_string(v) + ")";
+      const glm::dvec3 pt = vec(p.Value().XYZ());
+      const double size = std::max(glm::length(pt), 1.0);
+      for (int k = 0; k < 3; ++k) expectNear(a.point[k], pt[k], size, at + " point");
+      const double d1 = std::max(p.D1U().Magnitude(), p.D1V().Magnitude());
+      expectNear(a.su, p.D1U().Magnitude(), d1, at + " su");
+      expectNear(a.sv, p.D1V().Magnitude(), d1, at + " sv");
+      const double d2 = std::max({p.D2U().Magnitude(), p.D2V().Magnitude(), p.DUV().Magnitude(), d1});
+      expectNear(a.suu, p.D2U().Magnitude(), d2, at + " suu");
+      expectNear(a.svv, p.D2V().Magnitude(), d2, at + " svv");
+      expectNear(a.suv, p.DUV().Magnitude(), d2, at + " suv");
+      for (int k = 0; k < 3; ++k) expectNear(a.normal[k], vec(p.Normal().XYZ())[k], 1.0, at + " normal");
+      const double kScale = std::max(std::abs(p.MaxCurvature()), std::abs(p.MinCurvature())) + 1.0 / size;
+      expectNear(a.K, p.GaussianCurvature(), kScale * kScale, at + " K");
+      expectNear(a.H, p.MeanCurvature(), kScale, at + " H");
+      expectNear(a.k1, p.MaxCurvature(), kScale, at + " k1");
+      expectNear(a.k2, p.MinCurvature(), kScale, at + " k2");
+      ++samples;
+    }
+  return samples;
+}
+
+void compareModel(const SurfaceModel& model, const std::string& path) {
+  const std::vector<TopoDS_Face> faces = occtFaces(path);
+  ASSERT_EQ(model.faces.size(), faces.size());
+  for (size_t i = 0; i < faces.size(); ++i)
+    EXPECT_GT(compareFace(model.faces[i], faces[i], path + " face " + std::to_string(i)), 0);
+  for (const auto& [key, value] : model.properties) EXPECT_NE(key, "skipped faces") << value;
+}
+
+const std::string* property(const SurfaceModel& m, const std::string& key) {
+  for (const auto& [k, v] : m.properties)
+    if (k == key) return &v;
+  return nullptr;
+}
+
+// A rational bicubic patch on [0,2] x [1,3] with interior knots, weights != 1: the "trimmed rational
+// B-spline face" once a cylinder has cut a hole into it.
+Handle(Geom_BSplineSurface) rationalPatch() {
+  TColgp_Array2OfPnt poles(1, 5, 1, 4);
+  TColStd_Array2OfReal weights(1, 5, 1, 4);
+  for (int i = 1; i <= 5; ++i)
+    for (int j = 1; j <= 4; ++j) {
+      poles(i, j) = gp_Pnt(i * 2.0, j * 2.5, std::sin(i * 1.3) * std::cos(j * 0.7) * 2.0);
+      weights(i, j) = 1.0 + 0.3 * ((i + 2 * j) % 3);
+    }
+  TColStd_Array1OfReal ku(1, 3), kv(1, 2);
+  TColStd_Array1OfInteger mu(1, 3), mv(1, 2);
+  ku(1) = 0.0, ku(2) = 0.8, ku(3) = 2.0, mu(1) = 4, mu(2) = 1, mu(3) = 4;
+  kv(1) = 1.0, kv(2) = 3.0, mv(1) = 4, mv(2) = 4;
+  return new Geom_BSplineSurface(poles, weights, ku, kv, mu, mv, 3, 3);
+}
+
+TopoDS_Shape trimmedRationalFace() {
+  const TopoDS_Face face = BRepBuilderAPI_MakeFace(rationalPatch(), 1e-7);
+  const TopoDS_Shape tool = BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(5, 6, -10), gp::DZ()), 1.5, 20.0).Shape();
+  return BRepAlgoAPI_Cut(face, tool).Shape();
+}
+
+// Several solids (planes, cylinders, cones, spheres, tori) in one compound, some of them moved by a
+// rotation and translation so their faces carry a location.
+TopoDS_Shape analyticShapes() {
+  gp_Trsf move;
+  move.SetRotation(gp_Ax1(gp_Pnt(1, 2, 3), gp_Dir(1, 1, 0.5)), 0.7);
+  gp_Trsf shift;
+  shift.SetTranslation(gp_Vec(10, -4, 2));
+  move = shift * move;
+  TopoDS_Compound c;
+  BRep_Builder b;
+  b.MakeCompound(c);
+  b.Add(c, BRepPrimAPI_MakeBox(gp_Pnt(-1, -2, -3), 2.0, 3.0, 4.0).Shape());
+  b.Add(c, BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(5, 0, 0), gp_Dir(0, 1, 1)), 1.5, 4.0).Shape().Moved(move));
+  b.Add(c, BRepPrimAPI_MakeCone(gp_Ax2(gp_Pnt(-5, 0, 0), gp::DZ()), 2.0, 0.5, 3.0, 4.0).Shape());
+  b.Add(c, BRepPrimAPI_MakeSphere(gp_Pnt(0, 8, 0), 2.5).Shape().Moved(move));
+  b.Add(c, BRepPrimAPI_MakeTorus(gp_Ax2(gp_Pnt(0, -8, 0), gp::DX()), 3.0, 1.0, 5.0).Shape());
+  return c;
+}
+
+TEST(CadReader, StepTrimmedRationalBSplineFace) {
+  const std::string path = writeStep(trimmedRationalFace(), scratch() / "patch.step");
+  const SurfaceModel m = readCadFile(path);
+  ASSERT_EQ(m.faces.size(), 1u);
+  const auto* n = dynamic_cast<const NurbsSurface*>(m.faces[0].surface.get());
+  ASSERT_NE(n, nullptr);  // copied, not reparameterized
+  EXPECT_TRUE(n->isRational());
+  EXPECT_EQ(n->degreeU(), 3);
+  EXPECT_EQ(n->countU(), 5);
+  EXPECT_EQ(n->knotsU(), (std::vector<double>{0, 0, 0, 0, 0.8, 2, 2, 2, 2}));
+  ASSERT_EQ(m.faces[0].trims.size(), 2u);  // outer boundary and the hole
+  EXPECT_NE(m.faces[0].trims[0].outer, m.faces[0].trims[1].outer);
+  EXPECT_EQ(m.faces[0].name, "bspline");
+  EXPECT_EQ(m.lengthUnit, "mm");
+  compareModel(m, path);
+}
+
+TEST(CadReader, IgesTrimmedRationalBSplineFace) {
+  const std::string path = writeIges(trimmedRationalFace(), scratch() / "patch.igs");
+  const SurfaceModel m = readCadFile(path);
+  ASSERT_EQ(m.faces.size(), 1u);
+  EXPECT_EQ(m.faces[0].trims.size(), 2u);
+  EXPECT_EQ(*property(m, "format"), "IGES");
+  compareModel(m, path);
+}
+
+TEST(CadReader, IgesKeepsC0BSplineSurfacesWhole) {
+  // A full-multiplicity interior knot (C0 in the representation, smooth in the geometry) must come back
+  // as written, through IGES trimmed-surface entities (144 over 128).
+  Handle(Geom_BSplineSurface) s = rationalPatch();
+  s->IncreaseUMultiplicity(2, 3);
+  const std::string path = writeIges(BRepBuilderAPI_MakeFace(s, 1e-7).Face(), scratch() / "c0.igs", 0);
+  const SurfaceModel m = readCadFile(path);
+  ASSERT_EQ(m.faces.size(), 1u);
+  const NurbsSurface* n = underlyingNurbs(*m.faces[0].surface);
+  ASSERT_NE(n, nullptr);
+  EXPECT_EQ(n->knotsU(), (std::vector<double>{0, 0, 0, 0, 0.8, 0.8, 0.8, 2, 2, 2, 2}));
+  compareModel(m, path);
+}
+
+TEST(CadReader, StepAndIgesAnalyticSolidsWithLocations) {
+  const fs::path dir = scratch();
+  for (const std::string& path : {writeStep(analyticShapes(), dir / "solids.stp"),
+                                  writeIges(analyticShapes(), dir / "solids.iges")}) {
+    SCOPED_TRACE(path);
+    const SurfaceModel m = loadModel(path);
+    EXPECT_EQ(m.faces.size(), 6u + 3u + 5u + 1u + 3u);  // box, cylinder, cone and torus sectors, sphere
+    EXPECT_NE(property(m, "angular parameters"), nullptr);
+    compareModel(m, path);
+  }
+}
+
+// tests/data/cad_sample.{step,igs}: a trimmed rational B-spline face, a box with a cylindrical hole, a
+// located sphere and a torus sector. Rewrite them with --gtest_also_run_disabled_tests.
+TopoDS_Shape sampleShape() {
+  TopoDS_Compound c;
+  BRep_Builder b;
+  b.MakeCompound(c);
+  b.Add(c, trimmedRationalFace());
+  const TopoDS_Shape box = BRepPrimAPI_MakeBox(gp_Pnt(0, 0, -8), 6.0, 4.0, 3.0).Shape();
+  b.Add(c, BRepAlgoAPI_Cut(box, BRepPrimAPI_MakeCylinder(gp_Ax2(gp_Pnt(3, 2, -10), gp::DZ()), 1.0, 10.0).Shape()));
+  gp_Trsf move;
+  move.SetRotation(gp_Ax1(gp_Pnt(0, 0, 0), gp_Dir(0, 1, 1)), 0.4);
+  b.Add(c, BRepPrimAPI_MakeSphere(gp_Pnt(-6, 0, 0), 2.0).Shape().Moved(move));
+  b.Add(c, BRepPrimAPI_MakeTorus(gp_Ax2(gp_Pnt(0, -8, 0), gp::DY()), 3.0, 0.8, 4.0).Shape());
+  return c;
+}
+
+TEST(CadReader, DISABLED_WriteSampleFiles) {
+  writeStep(sampleShape(), fs::path(AB_TEST_DATA_DIR) / "cad_sample.step");
+  writeIges(sampleShape(), fs::path(AB_TEST_DATA_DIR) / "cad_sample.igs");
+}
+
+TEST(CadReader, ShippedSamplesMatchOcct) {
+  for (const char* name : {"cad_sample.step", "cad_sample.igs"}) {
+    const std::string path = (fs::path(AB_TEST_DATA_DIR) / name).string();
+    SCOPED_TRACE(path);
+    const SurfaceModel m = loadModel(path);
+    EXPECT_EQ(m.faces.size(), 1u + 7u + 1u + 3u);
+    ASSERT_NE(property(m, "surface types"), nullptr);
+    EXPECT_EQ(*property(m, "surface types"), "bspline 1, cylinder 1, plane 8, sphere 1, torus 1");
+    compareModel(m, path);
+  }
+}
+
+TEST(CadReader, KeepsTheFilesLengthUnit) {
+  // The writer converts from OCCT's millimetres to the file's inches: a 25.4 mm box is a 1 inch box.
+  STEPControl_Controller::Init();  // registers write.step.unit
+  ASSERT_TRUE(Interface_Static::SetCVal("write.step.unit", "INCH"));
+  const std::string path = writeStep(BRepPrimAPI_MakeBox(25.4, 50.8, 76.2).Shape(), scratch() / "inch.step");
+  Interface_Static::SetCVal("write.step.unit", "MM");
+  const SurfaceModel m = readCadFile(path);
+  EXPECT_EQ(m.lengthUnit, "inch");
+  double hi = 0.0;
+  for (const ModelFace& f : m.faces)
+    for (double s : {0.0, 1.0})
+      for (double t : {0.0, 1.0}) {
+        const glm::dvec3 p = f.surface->evaluate(f.domain.u0 + s * (f.domain.u1 - f.domain.u0),
+                                                 f.domain.v0 + t * (f.domain.v1 - f.domain.v0)).p;
+        hi = std::max({hi, p.x, p.y, p.z});
+      }
+  EXPECT_NEAR(hi, 3.0, 1e-9);
+  EXPECT_EQ(std::string(Interface_Static::CVal("xstep.cascade.unit")), "MM");  // restored
+}
+
+TEST(CadReader, UnconvertibleFaceKeepsItsIndexAndIsReported) {
+  // Degree 11 in u: OCCT allows it, NurbsSurface stops at kMaxNurbsDegree = 10.
+  TColgp_Array2OfPnt poles(1, 12, 1, 2);
+  for (int i = 1; i <= 12; ++i)
+    for (int j = 1; j <= 2; ++j) poles(i, j) = gp_Pnt(i, j, std::sin(i));
+  TColStd_Array1OfReal ku(1, 2), kv(1, 2);
+  TColStd_Array1OfInteger mu(1, 2), mv(1, 2);
+  ku(1) = kv(1) = 0.0, ku(2) = kv(2) = 1.0, mu(1) = mu(2) = 12, mv(1) = mv(2) = 2;
+  TopoDS_Compound c;
+  BRep_Builder b;
+  b.MakeCompound(c);
+  b.Add(c, BRepBuilderAPI_MakeFace(new Geom_BSplineSurface(poles, ku, kv, mu, mv, 11, 1), 1e-7).Face());
+  b.Add(c, BRepPrimAPI_MakeBox(1, 1, 1).Shape());
+  const std::string path = writeStep(c, scratch() / "degree11.step");
+  const SurfaceModel m = readCadFile(path);
+  ASSERT_EQ(m.faces.size(), 7u);
+  EXPECT_EQ(m.faces[0].surface->kind(), "unconverted");
+  EXPECT_TRUE(std::isnan(m.faces[0].surface->evaluate(0.5, 0.5).p.x));
+  EXPECT_EQ(m.faces[0].domain.u1, 1.0);
+  ASSERT_NE(property(m, "skipped faces"), nullptr);
+  EXPECT_EQ(property(m, "skipped faces")->rfind("1 (faces 0;", 0), 0u) << *property(m, "skipped faces");
+  for (size_t i = 1; i < m.faces.size(); ++i) EXPECT_NE(underlyingNurbs(*m.faces[i].surface), nullptr);
+}
+
+// Conversion of in-memory faces, compared with OCCT on the same face.
+void expectConverts(const TopoDS_Face& face, const std::string& label, bool angular) {
+  const cad::FaceConversion c = cad::convertFace(face);
+  ASSERT_NE(c.face.surface, nullptr) << label << ": " << c.skipReason;
+  EXPECT_EQ(c.angular, angular) << label;
+  EXPECT_GT(compareFace(c.face, face, label), 0);
+}
+
+Handle(Geom_BSplineSurface) periodicTube() {
+  // Periodic in u with 6 poles on a wobbly circle, clamped cubic in v.
+  TColgp_Array2OfPnt poles(1, 6, 1, 4);
+  for (int i = 1; i <= 6; ++i)
+    for (int j = 1; j <= 4; ++j) {
+      const double a = i * M_PI / 3.0, r = 2.0 + 0.4 * (i % 2) + 0.1 * j;
+      poles(i, j) = gp_Pnt(r * std::cos(a), r * std::sin(a), 1.5 * j);
+    }
+  TColStd_Array1OfReal ku(1, 7), kv(1, 2);
+  TColStd_Array1OfInteger mu(1, 7), mv(1, 2);
+  for (int i = 1; i <= 7; ++i) ku(i) = 0.5 * (i - 1), mu(i) = 1;
+  kv(1) = 0.0, kv(2) = 1.0, mv(1) = mv(2) = 4;
+  return new Geom_BSplineSurface(poles, ku, kv, mu, mv, 3, 3, true, false);
+}
+
+TEST(CadFace, PeriodicBSplineIsUnrolledWithoutReparameterizing) {
+  const Handle(Geom_BSplineSurface) tube = periodicTube();
+  ASSERT_TRUE(tube->IsUPeriodic());
+  expectConverts(BRepBuilderAPI_MakeFace(tube, 1e-7), "whole tube", false);
+  expectConverts(BRepBuilderAPI_MakeFace(tube, 0.4, 2.1, 0.0, 1.0, 1e-7), "inside the first period", false);
+  expectConverts(BRepBuilderAPI_MakeFace(tube, 3.4, 5.1, 0.2, 0.9, 1e-7), "one period on", false);
+  expectConverts(BRepBuilderAPI_MakeFace(tube, 2.2, 4.1, 0.0, 1.0, 1e-7), "across the seam", false);
+}
+
+TEST(CadFace, FullCirclesStartingAnywhere) {
+  // A full turn from u = 2: OCCT's conversion of such a trim alone would leave cut spans (see turnedToStart).
+  const gp_Cylinder cyl(gp_Ax3(gp_Pnt(1, 2, 3), gp_Dir(0.2, 0.3, 0.9)), 1.7);
+  expectConverts(BRepBuilderAPI_MakeFace(cyl, 2.0, 2.0 + 2 * M_PI, -1.0, 2.0), "cylinder from 2", true);
+  expectConverts(BRepBuilderAPI_MakeFace(cyl, -0.7, 1.9, -1.0, 2.0), "cylinder arc", true);
+  gp_Ax3 left(gp_Pnt(0, 0, 0), gp::DZ(), gp::DX());
+  left.YReverse();  // an indirect frame: u turns the other way
+  expectConverts(BRepBuilderAPI_MakeFace(gp_Cylinder(left, 2.0), 1.0, 1.0 + 2 * M_PI, 0.0, 1.0), "indirect", true);
+  const gp_Torus torus(gp_Ax3(gp_Pnt(0, 0, 0), gp::DY()), 3.0, 1.0);
+  expectConverts(BRepBuilderAPI_MakeFace(torus, 1.0, 3.0, 0.5, 2.5), "torus patch", true);
+  expectConverts(BRepBuilderAPI_MakeFace(torus, 4.0, 4.0 + 2 * M_PI, 0.0, 2 * M_PI), "whole torus from 4", true);
+}
+
+TEST(CadReader, BadFilesAreInputErrors) {
+  const fs::path dir = scratch();
+  const std::string good = writeIges(BRepPrimAPI_MakeBox(1, 2, 3).Shape(), dir / "good.igs");
+  std::ifstream in(good);
+  std::stringstream text;
+  text << in.rdbuf();
+  const std::string all = text.str();
+  auto write = [&](const std::string& name, const std::string& content) {
+    std::ofstream(dir / name) << content;
+    return (dir / name).string();
+  };
+  const std::string truncated = write("truncated.igs", all.substr(0, all.size() / 3));
+  std::string step = "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION(('x'),'2;1');\nENDSEC;\nDATA;\n"
+                     "#1 = CARTESIAN_POINT('',(0.,0.,0.);\n#2 = ((;\nENDSEC;\nEND-ISO-10303-21;\n";
+  const std::string syntax = write("syntax.step", step);
+  const std::string notCad = write("notes.stp", "These are my notes, not a STEP file.\n");
+  const std::string empty = write("empty.iges", "");
+  for (const std::string& path : {truncated, syntax, notCad, empty}) {
+    SCOPED_TRACE(path);
+    try {
+      (void)loadModel(path);
+      ADD_FAILURE() << "no InputError";
+    } catch (const InputError& e) {
+      EXPECT_EQ(e.file(), path);
+      EXPECT_NE(std::string(e.what()).find("reader failure"), std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace ab

@@ -1,0 +1,10 @@
+find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
+ab_add_test(render_tests
+  SOURCES
+    attribute_blocks_test.cpp
+    exact_mode_test.cpp
+    gl_cpu_test.cpp
+    prepared_scene_test.cpp
+    render_fixtures.cpp
+    scene_test.cpp
+  LIBS ab_render ab_io OpenGL::OpenGL)

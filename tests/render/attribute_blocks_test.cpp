@@ -1,0 +1,255 @@
+// The shared lens/ramp/basis header (shaders/shared/) in C++ against hand-computed expectations, and the
+// same cases in GLSL through a compute shader readback, so the fragment stage and the CPU renderer are
+// known to agree on the logic itself, not only on the pictures.
+#include "render_fixtures.h"
+
+#include "render/gl_program.h"
+#include "shaders/embedded.h"
+#include "shaders/shared/attribute_blocks.h"
+
+#include "geometry/attributes.h"
+#include "geometry/nurbs_surface.h"
+#include "io/model_loader.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+#include <memory>
+
+namespace ab {
+namespace {
+
+using shared::BlockParams;
+using shared::RampParams;
+
+// A 2 x 3 layout (slots 0..5 row-major, one blank cell), 2 x 1 blocks per face, lens 0.5.
+shared::UniformBlock testBlock() {
+  shared::UniformBlock b{};
+  BlockParams& p = b.params;
+  p.grid = glm::ivec4(2, 3, shared::kSpaceParameter, shared::kEvalExact);
+  p.tiling = glm::vec4(2.0f, 1.0f, 0.5f, 0.0f);
+  p.phase = glm::vec4(0.0f, 0.0f, 640.0f, 480.0f);
+  p.noDataColor = glm::vec4(0.5f, 0.5f, 0.5f, 1.0f);
+  const int cells[6] = {0, 1, 2, 3, -1, 5};
+  for (int i = 0; i < shared::kMaxCells; ++i) p.cells[i] = i < 6 ? cells[i] : -1;
+  // Ramp 0: black -> white on [0, 10]. Ramp 1: blue, white, red diverging about 0 on [-1, 3].
+  // Ramp 2: ramp 0 in 4 steps. Ramp 3: ramp 0 on a log scale over [1, 100].
+  auto twoColour = [](RampParams& r, float lo, float hi) {
+    r.range = glm::vec4(lo, hi, 0.0f, 0.0f);
+    r.mode = glm::ivec4(shared::kRampSequential, shared::kScaleLinear, 0, 2);
+    r.info = glm::ivec4(-1);
+    r.stops[0] = glm::vec4(0.0f, 0.0f, 0.0f, 0.0f);
+    r.stops[1] = glm::vec4(1.0f, 1.0f, 1.0f, 1.0f);
+  };
+  twoColour(b.ramps[0], 0.0f, 10.0f);
+  RampParams& d = b.ramps[1];
+  d.range = glm::vec4(-1.0f, 3.0f, 0.0f, 0.0f);
+  d.mode = glm::ivec4(shared::kRampDiverging, shared::kScaleLinear, 0, 3);
+  d.stops[0] = glm::vec4(0.0f, 0.0f, 1.0f, 0.0f);
+  d.stops[1] = glm::vec4(1.0f, 1.0f, 1.0f, 0.5f);
+  d.stops[2] = glm::vec4(1.0f, 0.0f, 0.0f, 1.0f);
+  twoColour(b.ramps[2], 0.0f, 10.0f);
+  b.ramps[2].mode.z = 4;
+  twoColour(b.ramps[3], 1.0f, 100.0f);
+  b.ramps[3].mode.y = shared::kScaleLog;
+  return b;
+}
+
+// One test case: function (mode.x), float arguments, integer arguments, the expected result.
+struct Case {
+  glm::vec4 args;
+  glm::ivec4 mode;
+};
+
+// Cases and what the header must return for them (NaN: not checked).
+struct Expected {
+  Case c;
+  glm::vec4 result;
+};
+
+std::vector<Expected> cases() {
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  return {
+      // Parameter space: st (0.1, 0.3) -> cell coordinates (0.1*2*3, 0.3*1*2) = (0.6, 0.6): cell (0,0),
+      // 0.1 from the lens centre < 0.25: inside, slot 0.
+      {{{0.1f, 0.3f, 0, 0}, {0, 0, 0, 0}}, {0.6f, 0.6f, 0.0f, 1.0f}},
+      // st (0.25, 0.3) -> (1.5, 0.6): cell (1,0), slot 1.
+      {{{0.25f, 0.3f, 0, 0}, {0, 0, 0, 0}}, {1.5f, 0.6f, 1.0f, 1.0f}},
+      // st (0.9, 0.8) -> (5.4, 1.6): cell (5,1): column 5 mod 3 = 2, row 1: slot cells[5] = 5.
+      {{{0.9f, 0.8f, 0, 0}, {0, 0, 0, 0}}, {5.4f, 1.6f, 5.0f, 1.0f}},
+      // st (0.75, 0.75) -> (4.5, 1.5): column 1 row 1 is the blank cell: -1 even inside the lens.
+      {{{0.75f, 0.75f, 0, 0}, {0, 0, 0, 0}}, {4.5f, 1.5f, -1.0f, 1.0f}},
+      // st (0.2, 0.3) -> (1.2, 0.6): 0.3 from the centre in x: outside the lens.
+      {{{0.2f, 0.3f, 0, 0}, {0, 0, 0, 0}}, {1.2f, 0.6f, -1.0f, 0.0f}},
+      // Wrap: i mod n for negative i.
+      {{{0, 0, 0, 0}, {3, -1, 3, 0}}, {2.0f, 0, 0, 0}},
+      {{{0, 0, 0, 0}, {3, -7, 3, 0}}, {2.0f, 0, 0, 0}},
+      {{{0, 0, 0, 0}, {3, 6, 3, 0}}, {0.0f, 0, 0, 0}},
+      // Ramps: 2.5 on black..white [0,10] -> grey 0.25.
+      {{{2.5f, 0, 0, 0}, {2, 0, 0, 0}}, {0.25f, 0.25f, 0.25f, 0.25f}},
+      // Below and above the range clamp.
+      {{{-4.0f, 0, 0, 0}, {2, 0, 0, 0}}, {0.0f, 0.0f, 0.0f, 0.0f}},
+      {{{14.0f, 0, 0, 0}, {2, 0, 0, 0}}, {1.0f, 1.0f, 1.0f, 1.0f}},
+      // Diverging about 0 on [-1, 3]: -0.5 is halfway down the lower half (t 0.25, blue/white mix),
+      // 1.5 halfway up the upper half (t 0.75, white/red mix).
+      {{{-0.5f, 0, 0, 0}, {2, 1, 0, 0}}, {0.5f, 0.5f, 1.0f, 0.25f}},
+      {{{1.5f, 0, 0, 0}, {2, 1, 0, 0}}, {1.0f, 0.5f, 0.5f, 0.75f}},
+      {{{0.0f, 0, 0, 0}, {2, 1, 0, 0}}, {1.0f, 1.0f, 1.0f, 0.5f}},
+      // 4 steps: 2.6 -> band 1 -> t 0.375.
+      {{{2.6f, 0, 0, 0}, {2, 2, 0, 0}}, {0.375f, 0.375f, 0.375f, 0.375f}},
+      // Log scale over [1, 100]: 10 sits in the middle; non-positive values have no colour.
+      {{{10.0f, 0, 0, 0}, {2, 3, 0, 0}}, {0.5f, 0.5f, 0.5f, 0.5f}},
+      {{{-1.0f, 0, 0, 0}, {2, 3, 0, 0}}, {0.5f, 0.5f, 0.5f, -1.0f}},
+      // NaN: the no-data grey.
+      {{{nan, 0, 0, 0}, {2, 0, 0, 0}}, {0.5f, 0.5f, 0.5f, -1.0f}},
+  };
+}
+
+// Pixel-space cases with a 120 x 80 px block of 2 x 3 cells (40 x 40 px each), lens 0.6.
+shared::UniformBlock pixelBlock() {
+  shared::UniformBlock b = testBlock();
+  b.params.grid.z = shared::kSpacePixel;
+  b.params.tiling = glm::vec4(120.0f, 80.0f, 0.6f, 0.0f);
+  return b;
+}
+
+std::vector<Expected> pixelCases() {
+  return {
+      // (50, 10) px -> (1.25, 0.25): cell (1,0), 0.25 from the centre < 0.3: slot 1.
+      {{{50.0f, 10.0f, 0, 0}, {1, 0, 0, 0}}, {1.25f, 0.25f, 1.0f, 1.0f}},
+      // (100, 70) -> (2.5, 1.75): cell (2,1): slot 5.
+      {{{100.0f, 70.0f, 0, 0}, {1, 0, 0, 0}}, {2.5f, 1.75f, 5.0f, 1.0f}},
+      // (130, 20) -> (3.25, 0.5): next block, column 0: slot 0.
+      {{{130.0f, 20.0f, 0, 0}, {1, 0, 0, 0}}, {3.25f, 0.5f, 0.0f, 1.0f}},
+      // (44, 20) -> (1.1, 0.5): 0.4 from the centre: outside.
+      {{{44.0f, 20.0f, 0, 0}, {1, 0, 0, 0}}, {1.1f, 0.5f, -1.0f, 0.0f}},
+  };
+}
+
+// The C++ instantiation of what shared_test.comp computes.
+glm::vec4 runCpp(const shared::UniformBlock& block, const Case& c) {
+  shared::Context ctx;
+  ctx.block = &block;
+  const BlockParams& p = block.params;
+  if (c.mode.x == 0 || c.mode.x == 1) {
+    const glm::vec2 args(c.args.x, c.args.y);
+    const glm::vec2 cc = c.mode.x == 0 ? shared::parameterCellCoord(args, p) : shared::pixelCellCoord(args, p);
+    return {cc, static_cast<float>(shared::lensSlot(cc, p)), shared::insideLens(cc, p.tiling.z) ? 1.0f : 0.0f};
+  }
+  if (c.mode.x == 2) {
+    const RampParams& r = block.ramps[c.mode.y];
+    return {shared::rampColor(c.args.x, r, glm::vec3(p.noDataColor)), shared::rampPosition(c.args.x, r)};
+  }
+  return {static_cast<float>(shared::wrapIndex(c.mode.y, c.mode.z)), 0.0f, 0.0f, 0.0f};
+}
+
+// Runs the cases through shared_test.comp on the GPU (llvmpipe in CI).
+std::vector<glm::vec4> runGlsl(const shared::UniformBlock& block, const std::vector<Case>& cs,
+                               const std::vector<shared::FaceParams>& faces = {shared::FaceParams{}},
+                               const std::vector<double>& knots = {0.0}, const std::vector<glm::dvec4>& cps = {glm::dvec4(0.0)}) {
+  test::testContext();
+  GlProgram program({{GL_COMPUTE_SHADER, shaders::kSharedTestComp}});
+  GlBuffer params, facesBuf(faces), breaks(std::vector<float>{0.0f}), knotsBuf(knots), cpsBuf(cps), input(cs),
+      output(std::vector<glm::vec4>(cs.size(), glm::vec4(-99.0f)));
+  params.upload(&block, sizeof block);
+  params.bindStorage(0);
+  facesBuf.bindStorage(1);
+  breaks.bindStorage(2);
+  knotsBuf.bindStorage(3);
+  cpsBuf.bindStorage(4);
+  input.bindStorage(8);
+  output.bindStorage(9);
+  glUseProgram(program.id());
+  glDispatchCompute(static_cast<GLuint>(cs.size()), 1, 1);
+  glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);
+  std::vector<glm::vec4> results(cs.size());
+  glGetNamedBufferSubData(output.id(), 0, static_cast<GLsizeiptr>(results.size() * sizeof(glm::vec4)), results.data());
+  EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
+  return results;
+}
+
+void expectNear(const glm::vec4& got, const glm::vec4& want, const std::string& what) {
+  for (int k = 0; k < 4; ++k) EXPECT_NEAR(got[k], want[k], 2e-6f) << what << " component " << k;
+}
+
+TEST(SharedHeaderCpp, ParameterSpaceCellsLensesRampsAndWrap) {
+  const shared::UniformBlock block = testBlock();
+  for (const Expected& e : cases()) expectNear(runCpp(block, e.c), e.result, "mode " + std::to_string(e.c.mode.x));
+}
+
+TEST(SharedHeaderCpp, PixelSpaceCells) {
+  const shared::UniformBlock block = pixelBlock();
+  for (const Expected& e : pixelCases()) expectNear(runCpp(block, e.c), e.result, "pixel case");
+}
+
+TEST(SharedHeaderCpp, PhaseShiftsTheLayoutAndWrapsPerBlock) {
+  shared::UniformBlock block = testBlock();
+  const glm::vec2 st(0.1f, 0.3f);  // cell (0,0) at phase 0: slot 0
+  block.params.phase.x = 1.0f;     // one cell to the right: the point now sees column -1 = 2
+  EXPECT_EQ(shared::lensSlot(shared::parameterCellCoord(st, block.params), block.params), 2);
+  block.params.phase.x = 3.0f;     // a whole block (kc = 3 cells): back to slot 0
+  EXPECT_EQ(shared::lensSlot(shared::parameterCellCoord(st, block.params), block.params), 0);
+  block.params.phase.y = 2.0f;     // a whole block in v (kr = 2)
+  EXPECT_EQ(shared::lensSlot(shared::parameterCellCoord(st, block.params), block.params), 0);
+  block.params.phase.y = -1.0f;    // one row: row 1 column 0 = slot 3
+  EXPECT_EQ(shared::lensSlot(shared::parameterCellCoord(st, block.params), block.params), 3);
+}
+
+TEST(SharedHeaderGlsl, SameCasesAsCpp) {
+  for (int space = 0; space < 2; ++space) {
+    const shared::UniformBlock block = space == 0 ? testBlock() : pixelBlock();
+    const std::vector<Expected> expected = space == 0 ? cases() : pixelCases();
+    std::vector<Case> cs;
+    for (const Expected& e : expected) cs.push_back(e.c);
+    const std::vector<glm::vec4> got = runGlsl(block, cs);
+    for (std::size_t i = 0; i < cs.size(); ++i) {
+      expectNear(got[i], expected[i].result, "GLSL case " + std::to_string(i));
+      expectNear(got[i], runCpp(block, cs[i]), "GLSL vs C++ case " + std::to_string(i));
+    }
+  }
+}
+
+// The shared double-precision NURBS evaluator (C++ and GLSL) against geometry's NurbsSurface + attributes
+// on the rational torus, at points inside spans, on knots and at the domain ends.
+TEST(SharedHeaderGlsl, ExactNurbsAttributesMatchGeometry) {
+  const SurfaceModel model = loadModel(std::string(AB_SOURCE_DIR) + "/examples/torus.obj");
+  const auto& nurbs = dynamic_cast<const NurbsSurface&>(*model.faces[0].surface);
+  shared::FaceParams fp{};
+  fp.shape = glm::ivec4(nurbs.degreeU(), nurbs.degreeV(), nurbs.countU(), nurbs.countV());
+  fp.offsets = glm::ivec4(0, static_cast<int>(nurbs.knotsU().size()), 0, 0);
+  std::vector<double> knots = nurbs.knotsU();
+  knots.insert(knots.end(), nurbs.knotsV().begin(), nurbs.knotsV().end());
+  const std::vector<glm::dvec4>& cps = nurbs.homogeneousControlPoints();
+  const std::vector<shared::FaceParams> faces = {fp};
+  shared::UniformBlock block = testBlock();
+  shared::Context ctx;
+  ctx.block = &block;
+  ctx.faces = faces.data();
+  ctx.knots = knots.data();
+  ctx.controlPoints = cps.data();
+  const float uvs[][2] = {{0.1f, 0.2f}, {0.25f, 0.6f}, {0.0f, 0.0f}, {1.0f, 1.0f}, {0.77f, 0.5f}, {0.4f, 0.93f}};
+  std::vector<Case> cs;
+  std::vector<double> want;
+  for (const auto& uv : uvs)
+    for (Attribute a : kAllAttributes) {
+      cs.push_back({{uv[0], uv[1], 0.0f, 0.0f}, {4, 0, static_cast<int>(a), 0}});
+      want.push_back(computeAttributes(nurbs.evaluate(uv[0], uv[1])).value(a));
+    }
+  const std::vector<glm::vec4> got = runGlsl(block, cs, faces, knots, cps);
+  for (std::size_t i = 0; i < cs.size(); ++i) {
+    shared::SurfaceDerivs s;
+    ASSERT_TRUE(shared::evaluateFace(ctx, 0, cs[i].args.x, cs[i].args.y, s));
+    bool defined = false;
+    const double cpp = shared::geometricAttribute(s, cs[i].mode.z, defined);
+    ASSERT_TRUE(defined);
+    const double tol = 1e-10 * std::max(1.0, std::abs(want[i]));
+    EXPECT_NEAR(cpp, want[i], tol) << "C++ case " << i;
+    const double glsl = static_cast<double>(got[i].x) + static_cast<double>(got[i].y);
+    EXPECT_EQ(got[i].z, 1.0f);
+    EXPECT_NEAR(glsl, want[i], 1e-9 * std::max(1.0, std::abs(want[i]))) << "GLSL case " << i;
+  }
+}
+
+}  // namespace
+}  // namespace ab

@@ -1,0 +1,76 @@
+// GL vs CPU: every example scene rendered by the EGL fragment stage and by the Embree reference renderer
+// agrees on at least 99% of the covered pixels within 3/255 per channel (silhouette eroded by 1 pixel).
+// The two share only the shaded logic (shaders/shared), not rasterization, interpolation or derivatives.
+#include "render_fixtures.h"
+
+#include "render/scene_renderer.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <iostream>
+
+namespace ab {
+namespace {
+
+class GlVsCpu : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(GlVsCpu, ImagesAgree) {
+  Scene scene = test::exampleScene(GetParam());
+  const SurfaceModel model = test::sceneModel(scene);
+  // Small images keep llvmpipe on 2 cores fast; pixel-space blocks shrink with the image.
+  const double shrink = 160.0 / scene.width;
+  if (scene.space == TilingSpace::Pixel) scene.blocks *= std::max(shrink, 0.25);
+  PrepareOptions options;
+  options.maxTriangles = 60'000;
+  SceneRenderer gl(scene, model, Backend::Gl, options);
+  SceneRenderer cpu(scene, model, Backend::Cpu, options);
+  const RenderResult a = gl.renderViewport(160, 120, 0.0);
+  const RenderResult b = cpu.renderViewport(160, 120, 0.0);
+  const test::ImageAgreement agreement = test::compareImages(a, b, 3);
+  EXPECT_GT(agreement.compared, 2000u) << "the surface should cover a good part of the image";
+  std::cout << "[ info ] " << GetParam() << ": " << agreement.agreeing << " of " << agreement.compared
+            << " compared pixels agree within 3/255 (" << 100.0 * agreement.fraction() << "%)\n";
+  EXPECT_GE(agreement.fraction(), 0.99) << agreement.agreeing << " of " << agreement.compared << " pixels agree";
+  EXPECT_LE(agreement.coverageMismatch, agreement.compared / 100) << "coverage differs away from the silhouette";
+}
+
+std::vector<std::string> exampleScenes() {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(AB_SOURCE_DIR) + "/examples")) {
+    const std::string name = entry.path().filename().string();
+    if (name.size() > 11 && name.ends_with(".scene.json")) names.push_back(name);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::string testName(const ::testing::TestParamInfo<std::string>& info) {
+  std::string s = info.param.substr(0, info.param.size() - 11);
+  for (char& c : s)
+    if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+  return s;
+}
+
+INSTANTIATE_TEST_SUITE_P(ExampleScenes, GlVsCpu, ::testing::ValuesIn(exampleScenes()), testName);
+
+// The comparison can fail: the same scene with the lens array shifted by one cell in the CPU image.
+TEST(GlVsCpuControl, ShiftedPhaseDisagrees) {
+  Scene scene = test::exampleScene("torus_2x2.scene.json");
+  const SurfaceModel model = test::sceneModel(scene);
+  SceneRenderer gl(scene, model, Backend::Gl);
+  scene.phase.x += 1.0;
+  SceneRenderer cpu(scene, model, Backend::Cpu);
+  const test::ImageAgreement agreement = test::compareImages(gl.renderViewport(160, 120), cpu.renderViewport(160, 120), 3);
+  EXPECT_LT(agreement.fraction(), 0.8);
+}
+
+TEST(GlContextTest, CreatesAHeadlessContext) {
+  // A missing context must fail loudly: GlContext throws with the failing EGL step in the message.
+  EXPECT_NO_THROW(test::testContext());
+  EXPECT_NE(test::testContext().description().find("4.5"), std::string::npos) << test::testContext().description();
+}
+
+}  // namespace
+}  // namespace ab
