@@ -56,7 +56,8 @@ void parseGrid(const std::string& text, int& nu, int& nv) {
   const std::vector<double> x = parseNumberList(text, 2, "--grid");
   for (double n : x)
     if (n != std::floor(n) || n < 2 || n > kMaxGridPoints)
-      throw InputError("", 0, "--grid '" + text + "': expected two integers NU,NV in 2.." + std::to_string(kMaxGridPoints));
+      throw InputError("", 0,
+                       "--grid '" + text + "': expected two integers NU,NV in 2.." + std::to_string(kMaxGridPoints));
   nu = static_cast<int>(x[0]);
   nv = static_cast<int>(x[1]);
 }

@@ -4,6 +4,7 @@
 find_package(benchmark REQUIRED)
 add_executable(attrblocks_bench
   bench_main.cpp
+  inversion_bench.cpp
   nurbs_bench.cpp
   subdiv_bench.cpp
   tessellation_bench.cpp

@@ -17,6 +17,7 @@ struct BenchConfig {
 void registerNurbsBenchmarks(const BenchConfig& config);
 void registerSubdivBenchmarks(const BenchConfig& config);
 void registerTessellationBenchmarks(const BenchConfig& config);
+void registerInversionBenchmarks(const BenchConfig& config);
 void registerRenderBenchmarks(const BenchConfig& config);  // only with AB_BENCH_RENDER (render library built)
 
 // Records a failed cross-check (printed at the end; main returns 1).

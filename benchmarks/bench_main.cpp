@@ -49,6 +49,7 @@ int main(int argc, char** argv) {
   argc = kept;
   ab::bench::registerNurbsBenchmarks(config);
   ab::bench::registerSubdivBenchmarks(config);
+  ab::bench::registerInversionBenchmarks(config);
   ab::bench::registerTessellationBenchmarks(config);
 #if defined(AB_BENCH_RENDER)
   ab::bench::registerRenderBenchmarks(config);

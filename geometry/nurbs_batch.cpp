@@ -4,6 +4,7 @@
 #include "geometry/parallel_for.h"
 
 #include <algorithm>
+#include <cmath>
 #include <thread>
 
 namespace ab {
@@ -20,7 +21,8 @@ const char* batchIsaName(BatchIsa isa) {
 
 void AttributeBatch::resize(std::size_t count) {
   count_ = count;
-  data_.assign(count * kBatchFieldCount, 0.0);
+  stride_ = (count + 7) / 8 * 8 + 24;
+  data_.assign(stride_ * kBatchFieldCount, 0.0);
 }
 
 SurfaceSample AttributeBatch::sample(std::size_t i) const {
@@ -55,18 +57,6 @@ GeometricAttributes AttributeBatch::attributes(std::size_t i) const {
   return a;
 }
 
-int NurbsBatchEvaluator::SpanTable::find(double t) const {
-  if (!(t > lo && t < hi)) return findKnotSpan(*knots, degree, last, t);  // ends and NaN: the reference
-  const std::vector<double>& k = *knots;
-  const auto bucket = static_cast<std::size_t>((t - lo) * bucketsPerUnit);
-  int s = firstSpan[std::min(bucket, firstSpan.size() - 1)];
-  // The bucket start is rounded, so step back if it overshot; then forward to the largest s with
-  // knots[s] <= t, which is what findKnotSpan's upper_bound returns inside the domain.
-  while (k[s] > t) --s;
-  while (s < last && k[s + 1] <= t) ++s;
-  return s;
-}
-
 namespace {
 
 NurbsBatchEvaluator::SpanTable makeSpanTable(const std::vector<double>& knots, int degree, int count) {
@@ -76,7 +66,12 @@ NurbsBatchEvaluator::SpanTable makeSpanTable(const std::vector<double>& knots, i
   t.last = count - 1;
   t.lo = knots[degree];
   t.hi = knots[count];
-  const int buckets = 4 * (count - degree) + 16;
+  // Buckets no wider than half the narrowest span hold at most one knot, so find() steps at most once
+  // (without a loop branch to mispredict); very uneven knots cap the table and find() walks further.
+  double narrowest = t.hi - t.lo;
+  for (int i = degree; i < count; ++i)
+    if (knots[i + 1] > knots[i]) narrowest = std::min(narrowest, knots[i + 1] - knots[i]);
+  const int buckets = static_cast<int>(std::clamp(std::ceil(2.0 * (t.hi - t.lo) / narrowest), 16.0, 65536.0));
   t.bucketsPerUnit = buckets / (t.hi - t.lo);
   t.firstSpan.resize(buckets);
   for (int b = 0; b < buckets; ++b)

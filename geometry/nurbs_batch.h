@@ -31,7 +31,7 @@ enum class BatchField : int {
 inline constexpr int kBatchFieldCount = 31;
 
 // AttributeBatch: structure-of-arrays results for `size()` points, one contiguous array per BatchField
-// (all in a single allocation). Undefined normals and curvatures are NaN, as in computeAttributes.
+// (all in a single allocation, see stride()). Undefined normals and curvatures are NaN, as in computeAttributes.
 class AttributeBatch {
  public:
   AttributeBatch() = default;
@@ -41,8 +41,11 @@ class AttributeBatch {
   void resize(std::size_t count);
   std::size_t size() const { return count_; }
 
-  double* field(BatchField f) { return data_.data() + static_cast<std::size_t>(f) * count_; }
-  const double* field(BatchField f) const { return data_.data() + static_cast<std::size_t>(f) * count_; }
+  double* field(BatchField f) { return data_.data() + static_cast<std::size_t>(f) * stride_; }
+  const double* field(BatchField f) const { return data_.data() + static_cast<std::size_t>(f) * stride_; }
+  // Distance between consecutive fields, in doubles: the size rounded up to whole cache lines plus three
+  // more, so that fields never lie a power of two apart (which makes them compete for cache sets).
+  std::size_t stride() const { return stride_; }
   double value(BatchField f, std::size_t i) const { return field(f)[i]; }
 
   // Point i in the reference types (for tests and per-point consumers).
@@ -51,7 +54,7 @@ class AttributeBatch {
 
  private:
   std::vector<double> data_;
-  std::size_t count_ = 0;
+  std::size_t count_ = 0, stride_ = 0;
 };
 
 // Instruction sets the inner loops are built for; Best picks the widest the CPU supports. All give the
@@ -92,8 +95,19 @@ class NurbsBatchEvaluator {
     int degree = 0, last = 0;  // last = control point count - 1
     double lo = 0, hi = 0, bucketsPerUnit = 0;
     std::vector<int> firstSpan;
-    // Same result as findKnotSpan(*knots, degree, last, t).
-    int find(double t) const;
+    // Same result as findKnotSpan(*knots, degree, last, t). Inline: it runs once per point and direction.
+    int find(double t) const {
+      if (!(t > lo && t < hi)) return findKnotSpan(*knots, degree, last, t);  // ends and NaN: the reference
+      const double* k = knots->data();
+      const auto bucket = static_cast<std::size_t>((t - lo) * bucketsPerUnit);
+      int s = firstSpan[bucket < firstSpan.size() ? bucket : firstSpan.size() - 1];
+      // The bucket start is rounded, so step back if it overshot; then forward to the largest s with
+      // knots[s] <= t, which is what findKnotSpan's upper_bound returns inside the domain.
+      while (k[s] > t) --s;
+      s += (s < last) & (k[s + 1] <= t);
+      while (s < last && k[s + 1] <= t) ++s;
+      return s;
+    }
   };
 
  private:

@@ -115,17 +115,19 @@ struct V3 {
 // glm::dot(a, b) is (ax*bx + ay*by) + az*bz and glm::length is sqrt(dot(a, a)): same order here.
 inline double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
-// __restrict: h and res never overlap, which the vectoriser cannot prove for this many arrays.
-void finishChunk(const double (*__restrict h)[kChunk], int n, double (*__restrict res)[kChunk]) {
+// Field f of point i goes to dst[f * stride + i]. __restrict: h and dst never overlap, which the vectoriser cannot prove.
+void finishChunk(const double (*__restrict h)[kChunk], int n, double* __restrict dst, std::size_t stride) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   constexpr double kMax = std::numeric_limits<double>::max();
   constexpr double kInf = std::numeric_limits<double>::infinity();
   auto vec = [&](int a, int i) { return V3{h[a][i], h[a + 1][i], h[a + 2][i]}; };
   auto put = [&](BatchField f, int i, const V3& x) {
-    res[int(f)][i] = x.x;
-    res[int(f) + 1][i] = x.y;
-    res[int(f) + 2][i] = x.z;
+    dst[(int(f)) * stride + i] = x.x;
+    dst[(int(f) + 1) * stride + i] = x.y;
+    dst[(int(f) + 2) * stride + i] = x.z;
   };
+  // The fields of dst never overlap (stride >= n), which GCC cannot see through the run-time stride.
+#pragma GCC ivdep
   for (int i = 0; i < n; ++i) {
     const double inv = 1.0 / h[kA00 + 3][i];
     const double w10 = h[kA10 + 3][i], w01 = h[kA01 + 3][i], w20 = h[kA20 + 3][i], w11 = h[kA11 + 3][i],
@@ -152,14 +154,14 @@ void finishChunk(const double (*__restrict h)[kChunk], int n, double (*__restric
 
     // computeAttributes.
     const double e = dot(su, su), f = dot(su, sv), g = dot(sv, sv);
-    res[int(BatchField::LenSu)][i] = std::sqrt(e);
-    res[int(BatchField::LenSv)][i] = std::sqrt(g);
-    res[int(BatchField::LenSuv)][i] = std::sqrt(dot(suv, suv));
-    res[int(BatchField::LenSuu)][i] = std::sqrt(dot(suu, suu));
-    res[int(BatchField::LenSvv)][i] = std::sqrt(dot(svv, svv));
+    dst[(int(BatchField::LenSu)) * stride + i] = std::sqrt(e);
+    dst[(int(BatchField::LenSv)) * stride + i] = std::sqrt(g);
+    dst[(int(BatchField::LenSuv)) * stride + i] = std::sqrt(dot(suv, suv));
+    dst[(int(BatchField::LenSuu)) * stride + i] = std::sqrt(dot(suu, suu));
+    dst[(int(BatchField::LenSvv)) * stride + i] = std::sqrt(dot(svv, svv));
     const V3 cross{su.y * sv.z - sv.y * su.z, su.z * sv.x - sv.z * su.x, su.x * sv.y - sv.x * su.y};
     const double len = std::sqrt(dot(cross, cross));
-    res[int(BatchField::N)][i] = len;
+    dst[(int(BatchField::N)) * stride + i] = len;
     // computeAttributes' test !(n > 1e-14 (e+g)) || !isfinite(n) as one comparison (infinite n: never).
     const double threshold = len <= kMax ? 1e-14 * (e + g) : kInf;
     const V3 normal{cross.x / len, cross.y / len, cross.z / len};
@@ -171,13 +173,13 @@ void finishChunk(const double (*__restrict h)[kChunk], int n, double (*__restric
     // t1 = Su/|Su|, t2 = N x t1, exactly as computeAttributes takes it.
     const double h11 = l / e, h12 = (m - f * h11) / len, h22 = (e * nn - f * (2.0 * m - f * h11)) / det;
     const double half = 0.5 * (h11 - h22), disc = std::sqrt(half * half + h12 * h12);
-    res[int(BatchField::NormalX)][i] = len > threshold ? normal.x : kNaN;
-    res[int(BatchField::NormalY)][i] = len > threshold ? normal.y : kNaN;
-    res[int(BatchField::NormalZ)][i] = len > threshold ? normal.z : kNaN;
-    res[int(BatchField::K)][i] = len > threshold ? kGauss : kNaN;
-    res[int(BatchField::H)][i] = len > threshold ? hMean : kNaN;
-    res[int(BatchField::K1)][i] = len > threshold ? hMean + disc : kNaN;
-    res[int(BatchField::K2)][i] = len > threshold ? hMean - disc : kNaN;
+    dst[(int(BatchField::NormalX)) * stride + i] = len > threshold ? normal.x : kNaN;
+    dst[(int(BatchField::NormalY)) * stride + i] = len > threshold ? normal.y : kNaN;
+    dst[(int(BatchField::NormalZ)) * stride + i] = len > threshold ? normal.z : kNaN;
+    dst[(int(BatchField::K)) * stride + i] = len > threshold ? kGauss : kNaN;
+    dst[(int(BatchField::H)) * stride + i] = len > threshold ? hMean : kNaN;
+    dst[(int(BatchField::K1)) * stride + i] = len > threshold ? hMean + disc : kNaN;
+    dst[(int(BatchField::K2)) * stride + i] = len > threshold ? hMean - disc : kNaN;
   }
 }
 
@@ -284,6 +286,18 @@ void tensorChunk(const NurbsSurface& s, Chunk& c) {
   }
 }
 
+// Finishes a chunk into out[at, at + n): straight into the batch (its padded stride keeps the 31 output
+// streams off each other's cache sets), or for outputs beyond the caches through the scratch and
+// non-temporal stores.
+void finishInto(Chunk& c, int n, AttributeBatch& out, std::size_t at, bool stream) {
+  if (!stream) {
+    finishChunk(c.h, n, out.field(BatchField::Px) + at, out.stride());
+    return;
+  }
+  finishChunk(c.h, n, &c.res[0][0], kChunk);
+  storeChunk(c.res, n, out, at, stream);
+}
+
 // One scratch chunk per thread, allocated on first use.
 Chunk& chunkScratch() {
   thread_local std::unique_ptr<Chunk> slot;
@@ -332,8 +346,7 @@ void scattered(const NurbsSurface& s, const SpanTable& spansU, const SpanTable& 
     basisU(knotsU, c.spanU, c.u, c.n, c.bu);
     basisV(knotsV, c.spanV, c.v, c.n, c.bv);
     tensor(s, c);
-    finishChunk(c.h, c.n, c.res);
-    storeChunk(c.res, c.n, out, first + start, stream);
+    finishInto(c, c.n, out, first + start, stream);
   }
   endStreaming(stream);
 }
@@ -417,8 +430,7 @@ void tile(const NurbsSurface& s, const SpanTable& spansU, const SpanTable& spans
           }
       }
     }
-    finishChunk(c.h, nx, c.res);
-    storeChunk(c.res, nx, out, first + (j0 + j) * us.size() + i0, stream);
+    finishInto(c, nx, out, first + (j0 + j) * us.size() + i0, stream);
   }
   endStreaming(stream);
 }

@@ -6,6 +6,7 @@
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -48,6 +49,7 @@ namespace {
 struct Candidate {
   std::int32_t face;
   std::uint32_t a, b;  // grid indices along u and v
+  double u, v;         // the grid point, or for trimmed faces its snap onto the trim loop when outside
 };
 
 struct Evaluated {
@@ -56,11 +58,20 @@ struct Evaluated {
 };
 
 // Which of the two triangles of each cell (cell (a,b) at a + b*(NU-1), triangle t at 2*cell+t) is kept:
-// none in the zero-width cells of seams; elsewhere all on untrimmed faces, and those with the (u,v)
-// centroid inside the trimmed region on trimmed ones.
+// none in the zero-width cells of seams; elsewhere all on untrimmed faces, and on trimmed ones those with
+// a corner or the (u,v) centroid inside the trimmed region. The outside corners of kept triangles are
+// then snapped onto the loops, and as a dropped triangle has all corners outside, every boundary edge the
+// trim creates ends on the loops.
 std::vector<char> keptTriangles(const ModelFace& face, const FaceGrid& g, int threads) {
-  const size_t cu = g.u.size() - 1, cv = g.v.size() - 1;
-  std::vector<char> keep(2 * cu * cv, 1);
+  const size_t nu = g.u.size(), cu = nu - 1, cv = g.v.size() - 1;
+  std::vector<char> keep(2 * cu * cv, 1), inside;
+  const bool trimmed = !face.trims.empty();
+  if (trimmed) {
+    inside.resize(nu * (cv + 1));
+    parallelFor(cv + 1, threads, [&](size_t b) {
+      for (size_t a = 0; a < nu; ++a) inside[a + b * nu] = insideTrimmedRegion(face, g.u[a], g.v[b]);
+    });
+  }
   parallelFor(cv, threads, [&](size_t b) {
     for (size_t a = 0; a < cu; ++a) {
       const double u0 = g.u[a], u1 = g.u[a + 1], v0 = g.v[b], v1 = g.v[b + 1];
@@ -69,9 +80,11 @@ std::vector<char> keptTriangles(const ModelFace& face, const FaceGrid& g, int th
         keep[2 * cell] = keep[2 * cell + 1] = 0;
         continue;
       }
-      if (face.trims.empty()) continue;
-      keep[2 * cell] = insideTrimmedRegion(face, (u0 + 2 * u1) / 3, (2 * v0 + v1) / 3);
-      keep[2 * cell + 1] = insideTrimmedRegion(face, (2 * u0 + u1) / 3, (v0 + 2 * v1) / 3);
+      if (!trimmed) continue;
+      const char c00 = inside[a + b * nu], c10 = inside[a + 1 + b * nu], c11 = inside[a + 1 + (b + 1) * nu],
+                 c01 = inside[a + (b + 1) * nu];
+      keep[2 * cell] = c00 || c10 || c11 || insideTrimmedRegion(face, (u0 + 2 * u1) / 3, (2 * v0 + v1) / 3);
+      keep[2 * cell + 1] = c00 || c11 || c01 || insideTrimmedRegion(face, (2 * u0 + u1) / 3, (v0 + 2 * v1) / 3);
     }
   });
   return keep;
@@ -117,7 +130,8 @@ Tessellation::Tessellation(const SurfaceModel& model, std::vector<Attribute> att
     : impl_(std::make_unique<Impl>()) {
   if (model.faces.empty()) throw std::invalid_argument("tessellation: the model has no faces");
   for (size_t f = 0; f < model.faces.size(); ++f)
-    if (!model.faces[f].surface) throw std::invalid_argument("tessellation: face " + std::to_string(f) + " has no surface");
+    if (!model.faces[f].surface)
+      throw std::invalid_argument("tessellation: face " + std::to_string(f) + " has no surface");
   Impl& m = *impl_;
   m.attributes = std::move(attributes);
   GridPlan plan = planFaceGrids(model, options);
@@ -142,12 +156,26 @@ Tessellation::Tessellation(const SurfaceModel& model, std::vector<Attribute> att
           if (keep[f][2 * (a + b * cu) + t])
             for (const auto& c : kCorner[t]) used[(a + c[0]) + (b + c[1]) * nu] = 1;
     candidateOf[f].assign(used.size(), -1);
+    const size_t firstCandidate = candidates.size();
     for (size_t k = 0; k < used.size(); ++k)
       if (used[k]) {
         candidateOf[f][k] = static_cast<std::int64_t>(candidates.size());
-        candidates.push_back({static_cast<std::int32_t>(f), static_cast<std::uint32_t>(k % nu),
-                              static_cast<std::uint32_t>(k / nu)});
+        const std::uint32_t a = static_cast<std::uint32_t>(k % nu), b = static_cast<std::uint32_t>(k / nu);
+        candidates.push_back({static_cast<std::int32_t>(f), a, b, g.u[a], g.v[b]});
       }
+    // Grid points outside the trimmed region that kept triangles use move onto the nearest trim point, so
+    // the mesh boundary follows the loop instead of the grid's staircase.
+    const ModelFace& face = model.faces[f];
+    if (!face.trims.empty()) {
+      const glm::dvec2 cell((face.domain.u1 - face.domain.u0) / cu, (face.domain.v1 - face.domain.v0) / cv);
+      for (size_t k = firstCandidate; k < candidates.size(); ++k) {
+        Candidate& c = candidates[k];
+        if (insideTrimmedRegion(face, c.u, c.v)) continue;
+        const glm::dvec2 p = closestTrimPoint(face, {c.u, c.v}, cell);
+        c.u = std::clamp(p.x, face.domain.u0, face.domain.u1);
+        c.v = std::clamp(p.y, face.domain.v0, face.domain.v1);
+      }
+    }
   }
   if (candidates.size() >= std::numeric_limits<std::uint32_t>::max())
     throw std::invalid_argument("tessellation: too many vertices; lower --max-triangles");
@@ -160,8 +188,7 @@ Tessellation::Tessellation(const SurfaceModel& model, std::vector<Attribute> att
   parallelFor(candidates.size(), threads, [&](size_t k) {
     const Candidate& c = candidates[k];
     const ModelFace& face = model.faces[static_cast<size_t>(c.face)];
-    const FaceGrid& g = m.grids[static_cast<size_t>(c.face)];
-    const SurfaceSample s = face.surface->evaluate(g.u[c.a], g.v[c.b]);
+    const SurfaceSample s = face.surface->evaluate(c.u, c.v);
     const GeometricAttributes a = computeAttributes(s);
     ev.position[k] = a.point;
     ev.normal[k] = a.normal;
@@ -178,9 +205,13 @@ Tessellation::Tessellation(const SurfaceModel& model, std::vector<Attribute> att
     const glm::dvec3& p = ev.position[static_cast<size_t>(k)];
     return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
   };
-  auto emit = [&](const std::int64_t (&idx)[3]) {
+  auto emit = [&](const std::int64_t(&idx)[3], bool snapped) {
     auto same = [&](int i, int j) { return glm::length(ev.position[idx[i]] - ev.position[idx[j]]) <= eps; };
     if (same(0, 1) || same(1, 2) || same(0, 2)) return;
+    if (snapped) {  // snapping may fold a triangle over in (u,v): leave those out
+      const Candidate &p = candidates[idx[0]], &q = candidates[idx[1]], &r = candidates[idx[2]];
+      if (!((q.u - p.u) * (r.v - p.v) - (r.u - p.u) * (q.v - p.v) > 0)) return;
+    }
     for (std::int64_t i : idx) {
       tri.push_back(static_cast<std::uint32_t>(i));
       referenced[static_cast<size_t>(i)] = 1;
@@ -190,6 +221,7 @@ Tessellation::Tessellation(const SurfaceModel& model, std::vector<Attribute> att
     const FaceGrid& g = m.grids[f];
     const size_t nu = g.u.size(), cu = nu - 1, cv = g.v.size() - 1;
     const std::vector<std::int64_t>& cand = candidateOf[f];
+    const bool trimmed = !model.faces[f].trims.empty();
     for (size_t b = 0; b < cv; ++b)
       for (size_t a = 0; a < cu; ++a) {
         const size_t cell = a + b * cu;
@@ -203,11 +235,11 @@ Tessellation::Tessellation(const SurfaceModel& model, std::vector<Attribute> att
             ++undefinedCount;
           }
         if (undefinedCount == 0) {
-          if (keep[f][2 * cell]) emit({c[0], c[1], c[2]});
-          if (keep[f][2 * cell + 1]) emit({c[0], c[2], c[3]});
+          if (keep[f][2 * cell]) emit({c[0], c[1], c[2]}, trimmed);
+          if (keep[f][2 * cell + 1]) emit({c[0], c[2], c[3]}, trimmed);
         } else if (undefinedCount == 1 && keep[f][2 * cell] && keep[f][2 * cell + 1]) {
           const int k = undefinedCorner;
-          emit({c[(k + 1) % 4], c[(k + 2) % 4], c[(k + 3) % 4]});
+          emit({c[(k + 1) % 4], c[(k + 2) % 4], c[(k + 3) % 4]}, trimmed);
         }
       }
   }
@@ -229,14 +261,13 @@ Tessellation::Tessellation(const SurfaceModel& model, std::vector<Attribute> att
   std::vector<std::uint32_t> candidateOfVertex;
   auto addVertex = [&](std::uint32_t k) {
     const Candidate& c = candidates[k];
-    const FaceGrid& g = m.grids[static_cast<size_t>(c.face)];
     const glm::dvec3& p = ev.position[k];
     const TriMesh::VertexHandle vh = mesh.add_vertex(TriMesh::Point(p.x, p.y, p.z));
     mesh.property(m.position, vh) = p;
     mesh.property(m.normal, vh) = ev.normal[k];
     mesh.property(m.face, vh) = c.face;
-    mesh.property(m.u, vh) = g.u[c.a];
-    mesh.property(m.v, vh) = g.v[c.b];
+    mesh.property(m.u, vh) = c.u;
+    mesh.property(m.v, vh) = c.v;
     for (size_t i = 0; i < nattr; ++i) mesh.property(m.values[i], vh) = ev.values[k * nattr + i];
     candidateOfVertex.push_back(k);
     return vh;
@@ -301,7 +332,9 @@ const std::vector<glm::dvec3>& Tessellation::normals() const {
   return impl_->mesh.property(impl_->normal).data_vector();
 }
 const std::vector<glm::vec3>& Tessellation::shadingNormals() const { return impl_->shadingNormals; }
-const std::vector<std::int32_t>& Tessellation::faceIds() const { return impl_->mesh.property(impl_->face).data_vector(); }
+const std::vector<std::int32_t>& Tessellation::faceIds() const {
+  return impl_->mesh.property(impl_->face).data_vector();
+}
 const std::vector<double>& Tessellation::u() const { return impl_->mesh.property(impl_->u).data_vector(); }
 const std::vector<double>& Tessellation::v() const { return impl_->mesh.property(impl_->v).data_vector(); }
 SurfaceLocation Tessellation::location(std::size_t vertex) const {

@@ -5,8 +5,9 @@
 // span (other surfaces), and each face gets a tensor grid whose lines include every span break, so knot
 // lines are exactly mesh edges and edges carry a tag (patch boundary, span boundary, interior). Density
 // follows a chordal tolerance and a maximum edge length, under a cap on the triangle count; the strategy
-// is described in docs/architecture.md, section "Tessellation". Faces with trim loops keep only the
-// triangles whose (u,v) centroid lies inside the trimmed region. Vertices are not shared between faces.
+// is described in docs/architecture.md, section "Tessellation". Faces with trim loops keep the triangles
+// that reach into the trimmed region, with their outside corners moved onto the loops. Vertices are not
+// shared between faces.
 //
 // The mesh is an OpenMesh TriMesh inside (tessellation.cpp); this header shows plain arrays only, indexed
 // by vertex (positions .. attributeValues) or by triangle (3 indices each, counter-clockwise seen from
@@ -93,7 +94,8 @@ class Tessellation {
   // Every mesh edge once, with its tag.
   const std::vector<TessellationEdge>& edges() const;
 
-  // Grid of face f (before trimming; vertices of trimmed-away cells are not in the mesh).
+  // Grid of face f. On trimmed faces, cells outside the loops are not in the mesh and grid points just
+  // outside are moved onto the loops, so their (u,v) are not grid values.
   const FaceGrid& faceGrid(int face) const;
   int faceCount() const;
 

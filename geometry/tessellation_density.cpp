@@ -24,16 +24,16 @@ constexpr double kTrimCells = 24;
 
 struct FaceSpans {
   FaceSpanLayout layout;
-  std::vector<SpanBounds> bounds;  // span (i, j) at i + j * (breaksU.size() - 1)
+  std::vector<SpanBounds> bounds;      // span (i, j) at i + j * (breaksU.size() - 1)
   std::vector<double> cellsU, cellsV;  // cells per span column / row (integers kept as double)
 };
 
 int samplesPerSpan(const ModelFace& face, bool alongU) {
-  // The second derivatives vary like polynomials of degree p-2 inside a span: sample a few more points
-  // than that, at least 5.
+  // NURBS second derivatives vary like polynomials of degree p-2 inside a span: sample a few more points
+  // than that, at least 5. Subdivision faces vary much more near extraordinary vertices: 9.
   if (const NurbsSurface* nurbs = underlyingNurbs(*face.surface))
     return std::clamp((alongU ? nurbs->degreeU() : nurbs->degreeV()) + 3, 5, 9);
-  return 5;
+  return 9;
 }
 
 struct SpanSample {
@@ -161,8 +161,10 @@ void chooseCounts(const ModelFace& face, FaceSpans& f, double tol, double maxEdg
   // loop): at least kTrimCells cells across the loops' bounding box whatever the curvature says.
   if (!face.trims.empty()) {
     const ParamDomain b = trimBounds(face);
-    for (size_t i = 0; i < nsu; ++i) f.cellsU[i] = std::max(f.cellsU[i], ceilCount(kTrimCells * (bu[i + 1] - bu[i]) / (b.u1 - b.u0)));
-    for (size_t j = 0; j < nsv; ++j) f.cellsV[j] = std::max(f.cellsV[j], ceilCount(kTrimCells * (bv[j + 1] - bv[j]) / (b.v1 - b.v0)));
+    for (size_t i = 0; i < nsu; ++i)
+      f.cellsU[i] = std::max(f.cellsU[i], ceilCount(kTrimCells * (bu[i + 1] - bu[i]) / (b.u1 - b.u0)));
+    for (size_t j = 0; j < nsv; ++j)
+      f.cellsV[j] = std::max(f.cellsV[j], ceilCount(kTrimCells * (bv[j + 1] - bv[j]) / (b.v1 - b.v0)));
   }
   if (f.layout.triangular) {
     const double n = std::max(f.cellsU[0], f.cellsV[0]);
@@ -254,7 +256,8 @@ GridPlan planFaceGrids(const SurfaceModel& model, const TessellationOptions& opt
     fs.bounds.resize(nsu * nsv);
     for (size_t j = 0; j < nsv; ++j)
       for (size_t i = 0; i < nsu; ++i)
-        spans.push_back({f, i + j * nsu, fs.layout.breaksU[i], fs.layout.breaksU[i + 1], fs.layout.breaksV[j], fs.layout.breaksV[j + 1]});
+        spans.push_back({f, i + j * nsu, fs.layout.breaksU[i], fs.layout.breaksU[i + 1], fs.layout.breaksV[j],
+                         fs.layout.breaksV[j + 1]});
   }
   std::vector<SpanSample> samples(spans.size());
   parallelFor(spans.size(), options.threads, [&](size_t k) {

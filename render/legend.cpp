@@ -119,7 +119,7 @@ void drawLegends(Image& image, int x0, int panelWidth, const PreparedScene& prep
   const int margin = std::max(8, panelWidth / 16);
   const int barW = panelWidth - 2 * margin;
   const int keyCell = std::clamp(std::min(barW / std::max(scene.columns(), 1), image.height / (5 * std::max(scene.rows(), 1))), 10, 48);
-  const int keyH = keyCell * scene.rows() + 2 * margin;
+  const int keyH = keyCell * scene.rows() + 2 * margin + 24;  // 24: the "layout" label
   const int available = image.height - keyH - margin;
   const float px = std::clamp(static_cast<float>(available) / (std::max<std::size_t>(shown.size(), 1) * 4.2f), 9.0f, 16.0f);
   const int barH = static_cast<int>(px);

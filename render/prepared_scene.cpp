@@ -5,6 +5,7 @@
 #include "geometry/attributes.h"
 #include "geometry/nurbs_surface.h"
 #include "geometry/parallel_for.h"
+#include "geometry/reparam_nurbs_surface.h"
 #include "geometry/tessellation.h"
 
 #include <algorithm>
@@ -140,8 +141,19 @@ PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const 
     for (std::size_t i = 0; i < g.v.size(); ++i)
       if (g.vIsBreak[i]) out.breaks.push_back(static_cast<float>(g.v[i]));
     fp.breaks.w = static_cast<int>(out.breaks.size()) - fp.breaks.z;
-    const auto* nurbs = dynamic_cast<const NurbsSurface*>(visible.faces[f].surface.get());
+    const Surface& surface = *visible.faces[f].surface;
+    const NurbsSurface* nurbs = underlyingNurbs(surface);
     if (nurbs && nurbs->degreeU() <= shared::kMaxShaderDegree && nurbs->degreeV() <= shared::kMaxShaderDegree) {
+      if (const auto* reparam = dynamic_cast<const ReparamNurbsSurface*>(&surface)) {
+        // The half-angle maps' breaks go into the knot buffer after the knots.
+        auto addMap = [&](const ParamMap& m, int& first, int& count) {
+          first = static_cast<int>(out.knots.size());
+          count = static_cast<int>(m.breaks().size());
+          out.knots.insert(out.knots.end(), m.breaks().begin(), m.breaks().end());
+        };
+        addMap(reparam->mapU(), fp.maps.x, fp.maps.y);
+        addMap(reparam->mapV(), fp.maps.z, fp.maps.w);
+      }
       fp.shape = glm::ivec4(nurbs->degreeU(), nurbs->degreeV(), nurbs->countU(), nurbs->countV());
       fp.offsets = glm::ivec4(static_cast<int>(out.knots.size()), static_cast<int>(out.knots.size() + nurbs->knotsU().size()),
                               static_cast<int>(out.controlPoints.size()), 0);
@@ -184,11 +196,11 @@ shared::UniformBlock makeUniformBlock(const PreparedScene& prepared, int viewpor
                  : s.background == BackgroundMode::None ? shared::kBackgroundNone
                                                         : shared::kBackgroundAttribute;
   p.shading = glm::ivec4(bg, s.backgroundAttribute, s.lighting ? 1 : 0, prepared.slotCount);
-  p.overlays = glm::ivec4(s.edges ? 1 : 0, s.spans ? 1 : 0, s.isolines, 0);
+  p.overlays = glm::ivec4(s.edges ? 1 : 0, s.spans ? 1 : 0, s.isolines, s.spanDashes);
   const float w = static_cast<float>(s.lineWidth);
   p.lineWidths = glm::vec4(w, w * 1.3f, w, 0.0f);
-  p.baseColor = glm::vec4(0.78f, 0.78f, 0.76f, 1.0f);
-  p.noDataColor = glm::vec4(0.5f, 0.5f, 0.5f, 1.0f);
+  p.baseColor = glm::vec4(0.66f, 0.66f, 0.64f, 1.0f);  // darker than the light ends of the ramps
+  p.noDataColor = glm::vec4(0.4f, 0.4f, 0.4f, 1.0f);
   p.edgeColor = glm::vec4(0.15f, 0.15f, 0.15f, 1.0f);
   p.spanColor = glm::vec4(0.05f, 0.05f, 0.05f, 1.0f);
   p.light = glm::vec4(0.3f, 0.7f, 0.15f, 40.0f);

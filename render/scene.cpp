@@ -261,9 +261,20 @@ void readRest(const SceneReader& r, const Json& j, Scene& s) {
   if (j.contains("lighting")) s.lighting = r.boolean(j["lighting"], "/lighting");
   if (j.contains("overlays")) {
     const Json& o = j["overlays"];
-    r.allowKeys(o, "/overlays", {"edges", "spans", "isolines", "width"});
+    r.allowKeys(o, "/overlays", {"edges", "spans", "dashes", "isolines", "width"});
     if (o.contains("edges")) s.edges = r.boolean(o["edges"], "/overlays/edges");
-    if (o.contains("spans")) s.spans = r.boolean(o["spans"], "/overlays/spans");
+    if (o.contains("spans")) {
+      const Json& sp = o["spans"];
+      if (sp.is_string() && sp.get<std::string>() == "dashed") {
+        s.spans = true;
+        s.spanDashes = 24;
+      } else if (sp.is_string() || !sp.is_boolean()) {
+        r.fail("/overlays/spans", "'spans' must be true, false or \"dashed\"");
+      } else {
+        s.spans = sp.get<bool>();
+      }
+    }
+    if (o.contains("dashes")) s.spanDashes = r.integer(o["dashes"], "/overlays/dashes", 0, 10000);
     if (o.contains("isolines")) s.isolines = r.integer(o["isolines"], "/overlays/isolines", 0, 1000);
     if (o.contains("width")) s.lineWidth = r.number(o["width"], "/overlays/width");
     if (!(s.lineWidth > 0.0 && s.lineWidth <= 20.0)) r.fail("/overlays/width", "'width' must lie in (0, 20] px");

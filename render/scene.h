@@ -83,6 +83,7 @@ struct Scene {
   int backgroundAttribute = -1;
   bool lighting = true;
   bool edges = false, spans = false;
+  int spanDashes = 0;                 // 0: solid span lines; N: N dashes per face side
   int isolines = 0;                   // iso lines per face in each direction
   double lineWidth = 1.5;             // px
   Evaluation evaluation = Evaluation::Exact;

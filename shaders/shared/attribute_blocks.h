@@ -184,7 +184,14 @@ AB_FUNC vec4 shadeFragment(AB_CTX AB_IN(FragmentInput) f, AB_OUT(int) slotOut, A
     ivec4 b = AB_FACE(f.face).breaks;
     float du = breakDistance(AB_CTX_ARG f.uv.x, b.x, b.y) / max(f.uvGrad.x, 1e-20f);
     float dv = breakDistance(AB_CTX_ARG f.uv.y, b.z, b.w) / max(f.uvGrad.y, 1e-20f);
-    color = mix(color, rgbOf(AB_PARAMS.spanColor), lineCoverage(min(du, dv), AB_PARAMS.lineWidths.y));
+    float cu = lineCoverage(du, AB_PARAMS.lineWidths.y), cv = lineCoverage(dv, AB_PARAMS.lineWidths.y);
+    if (AB_PARAMS.overlays.w > 0) {
+      // Dashed: overlays.w dashes per face side along the line (u = const lines run along t).
+      float n = float(AB_PARAMS.overlays.w);
+      cu *= step(fract(f.st.y * n), 0.6f);
+      cv *= step(fract(f.st.x * n), 0.6f);
+    }
+    color = mix(color, rgbOf(AB_PARAMS.spanColor), max(cu, cv));
   }
   if (AB_PARAMS.overlays.x != 0) {
     float c = lineCoverage(edgeDistancePx(f.bary, f.baryGrad), AB_PARAMS.lineWidths.x);

@@ -45,7 +45,7 @@ struct BlockParams {
   vec4 tiling;        // blocks per face in u, v (parameter space) or block size in px x, y (pixel); lens size
   vec4 phase;         // lens-array offset in cells along u|x and v|y; viewport width, height in px
   ivec4 shading;      // background mode, background slot, lighting on, slot count
-  ivec4 overlays;     // polygon edges on, span boundaries on, iso lines per face and direction, unused
+  ivec4 overlays;     // polygon edges on, span boundaries on, iso lines per face and direction, span dashes per face side (0: solid)
   vec4 lineWidths;    // edge, span, iso line width in px, unused
   vec4 baseColor;     // surface colour of the shaded background
   vec4 noDataColor;   // NaN and out-of-scale values
@@ -61,6 +61,8 @@ struct FaceParams {
   ivec4 offsets;  // first u knot, first v knot (into knots), first control point, unused
   ivec4 breaks;   // first u break, u break count, first v break, v break count (into breaks)
   vec4 domain;    // u0, u1, v0, v1
+  ivec4 maps;     // native -> NURBS parameter maps (half-angle, geometry/reparam_nurbs_surface.h): first u
+                  // break, u break count (0: identity), first v break, v break count (into knots)
 };
 
 #if defined(__cplusplus)

@@ -101,6 +101,24 @@ AB_FUNC void basisDerivatives(AB_CTX int first, int span, int p, double t, AB_OU
 
 AB_FUNC dvec3 xyzOf(dvec4 c) { return dvec3(c.x, c.y, c.z); }
 
+// geometry's ParamMap: native parameter t -> NURBS parameter s with ds/dt and d2s/dt2; per span [a,b] of the
+// `count` breaks at AB_KNOT(first..) s = m + (b-a) tan((t-m)/2) / (2 tan((b-a)/4)); count 0: identity. The
+// tangents are single precision (GLSL has no double tan): about 1e-7 relative.
+AB_FUNC double mapParameter(AB_CTX int first, int count, double t, AB_OUT(double) ds, AB_OUT(double) dds) {
+  ds = 1.0;
+  dds = 0.0;
+  if (count < 2) return t;
+  int i = 1;
+  while (i < count - 1 && AB_KNOT(first + i) <= t) i += 1;
+  double a = AB_KNOT(first + i - 1), b = AB_KNOT(first + i);
+  double d = b - a, mid = 0.5 * (a + b);
+  double c = double(tan(float(0.25 * d)));
+  double tx = double(tan(float(0.5 * (t - mid))));
+  ds = d / (4.0 * c) * (1.0 + tx * tx);
+  dds = ds * tx;
+  return mid + d * tx / (2.0 * c);
+}
+
 // A4.4 up to order two for face f at native (u,v). Returns false when the face is not a NURBS the shader
 // can evaluate (degree 0 or above kMaxShaderDegree).
 AB_FUNC bool evaluateFace(AB_CTX int face, double u, double v, AB_OUT(SurfaceDerivs) s) {
@@ -108,6 +126,10 @@ AB_FUNC bool evaluateFace(AB_CTX int face, double u, double v, AB_OUT(SurfaceDer
   ivec4 offs = AB_FACE(face).offsets;
   int p = shape.x, q = shape.y, nu = shape.z;
   if (p < 1 || q < 1 || p > kMaxShaderDegree || q > kMaxShaderDegree) return false;
+  ivec4 maps = AB_FACE(face).maps;
+  double dsu, ddsu, dsv, ddsv;
+  u = mapParameter(AB_CTX_ARG maps.x, maps.y, u, dsu, ddsu);
+  v = mapParameter(AB_CTX_ARG maps.z, maps.w, v, dsv, ddsv);
   int spanU = findSpan(AB_CTX_ARG offs.x, p, shape.z - 1, u);
   int spanV = findSpan(AB_CTX_ARG offs.y, q, shape.w - 1, v);
   double nu0[kBasisSize], nu1[kBasisSize], nu2[kBasisSize];
@@ -139,6 +161,12 @@ AB_FUNC bool evaluateFace(AB_CTX int face, double u, double v, AB_OUT(SurfaceDer
   s.suu = (xyzOf(a20) - 2.0 * a10.w * s.su - a20.w * s.p) / w;
   s.suv = (xyzOf(a11) - a10.w * s.sv - a01.w * s.su - a11.w * s.p) / w;
   s.svv = (xyzOf(a02) - 2.0 * a01.w * s.sv - a02.w * s.p) / w;
+  // Chain rule back to the native parameters.
+  s.suu = s.suu * (dsu * dsu) + s.su * ddsu;
+  s.svv = s.svv * (dsv * dsv) + s.sv * ddsv;
+  s.suv = s.suv * (dsu * dsv);
+  s.su = s.su * dsu;
+  s.sv = s.sv * dsv;
   return true;
 }
 

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -69,10 +70,51 @@ TEST(ExportCli, WritesPlyVtuAndCsv) {
   EXPECT_EQ(listDir(dir), (std::vector<std::string>{"g.csv", "t.ply", "t.vtu"}));
 }
 
+std::vector<std::string> splitCsv(const std::string& line) {
+  std::vector<std::string> cells;
+  std::stringstream ss(line);
+  std::string cell;
+  while (std::getline(ss, cell, ',')) cells.push_back(cell);
+  return cells;
+}
+
+TEST(ExportCli, CsvGridAgreesWithProbeDigitForDigit) {
+  const fs::path dir = scratchDir();
+  const std::string bicubic = std::string(AB_SOURCE_DIR) + "/examples/bicubic.obj";
+  const CliResult e = runCli({"export", bicubic, "-o", (dir / "g.csv").string(), "--grid", "4,3"});
+  ASSERT_EQ(e.status, 0) << e.err;
+  std::istringstream grid(slurp(dir / "g.csv"));
+  std::string line;
+  std::getline(grid, line);
+  const std::vector<std::string> header = splitCsv(line);
+  std::vector<std::vector<std::string>> rows;
+  std::string uvText;
+  while (std::getline(grid, line)) {
+    rows.push_back(splitCsv(line));
+    uvText += rows.back()[0] + " " + rows.back()[1] + " " + rows.back()[2] + "\n";
+  }
+  ASSERT_EQ(rows.size(), 12u);
+  const CliResult p = runCli({"probe", bicubic, "--uv-file", writeFile(dir, "uv.txt", uvText), "--format", "csv"});
+  ASSERT_EQ(p.status, 0) << p.err;
+  std::istringstream probe(p.out);
+  std::getline(probe, line);
+  const std::vector<std::string> probeHeader = splitCsv(line);
+  for (const auto& row : rows) {
+    ASSERT_TRUE(std::getline(probe, line));
+    const std::vector<std::string> want = splitCsv(line);
+    for (size_t c = 0; c < header.size(); ++c) {
+      const size_t k =
+          static_cast<size_t>(std::find(probeHeader.begin(), probeHeader.end(), header[c]) - probeHeader.begin());
+      ASSERT_LT(k, probeHeader.size()) << header[c];
+      EXPECT_EQ(row[c], want[k]) << header[c];
+    }
+  }
+}
+
 TEST(ExportCli, SceneFileStandsForItsSurfacesAndAttributes) {
   const fs::path dir = scratchDir();
-  const CliResult r = runCli({"export", std::string(AB_SOURCE_DIR) + "/examples/torus_2x2.scene.json", "-o",
-                              (dir / "s.ply").string()});
+  const CliResult r =
+      runCli({"export", std::string(AB_SOURCE_DIR) + "/examples/torus_2x2.scene.json", "-o", (dir / "s.ply").string()});
   ASSERT_EQ(r.status, 0) << r.err;
   const std::string header = plyHeader(dir / "s.ply");
   for (const char* p : {"property float K", "property float H", "property float su", "property float sv"})
@@ -84,22 +126,22 @@ TEST(ExportCli, BadInputExitsTwoAndLeavesNoFile) {
   const fs::path dir = scratchDir();
   const std::string ply = (dir / "o.ply").string(), csv = (dir / "o.csv").string();
   const std::vector<std::vector<std::string>> cases = {
-      {"export", kTorus, "-o", ply, "--attributes", "K,curvature"},     // unknown attribute
-      {"export", kTorus, "-o", ply, "--attributes", "K,"},              // empty name
-      {"export", kTorus, "-o", csv, "--grid", "1,5"},                   // grid too small
-      {"export", kTorus, "-o", csv, "--grid", "5"},                     // one number
-      {"export", kTorus, "-o", csv, "--grid", "5,x"},                   // not a number
-      {"export", kTorus, "-o", csv, "--grid", "2.5,4"},                 // not an integer
-      {"export", kTorus, "-o", csv},                                    // CSV needs a grid
-      {"export", kTorus, "-o", ply, "--grid", "5,5"},                   // grid is for CSV
-      {"export", kTorus, "-o", ply, "--tolerance", "-1"},               // bad tolerance
+      {"export", kTorus, "-o", ply, "--attributes", "K,curvature"},  // unknown attribute
+      {"export", kTorus, "-o", ply, "--attributes", "K,"},           // empty name
+      {"export", kTorus, "-o", csv, "--grid", "1,5"},                // grid too small
+      {"export", kTorus, "-o", csv, "--grid", "5"},                  // one number
+      {"export", kTorus, "-o", csv, "--grid", "5,x"},                // not a number
+      {"export", kTorus, "-o", csv, "--grid", "2.5,4"},              // not an integer
+      {"export", kTorus, "-o", csv},                                 // CSV needs a grid
+      {"export", kTorus, "-o", ply, "--grid", "5,5"},                // grid is for CSV
+      {"export", kTorus, "-o", ply, "--tolerance", "-1"},            // bad tolerance
       {"export", kTorus, "-o", ply, "--tolerance", "0"},
       {"export", kTorus, "-o", ply, "--max-triangles", "1"},
       {"export", kTorus, "-o", ply, "--max-edge", "-0.5"},
-      {"export", kTorus, "-o", (dir / "o.stl").string()},               // unknown extension
-      {"export", kTorus, "-o", (dir / "missing" / "o.ply").string()},   // unwritable path
-      {"export", kTorus, "-o", dir.string()},                           // a directory
-      {"export", (dir / "nothing.obj").string(), "-o", ply},            // missing input
+      {"export", kTorus, "-o", (dir / "o.stl").string()},              // unknown extension
+      {"export", kTorus, "-o", (dir / "missing" / "o.ply").string()},  // unwritable path
+      {"export", kTorus, "-o", dir.string()},                          // a directory
+      {"export", (dir / "nothing.obj").string(), "-o", ply},           // missing input
   };
   for (const auto& args : cases) {
     const CliResult r = runCli(args);

@@ -150,6 +150,32 @@ TEST(NurbsBatch, GridMatchesReferenceBitForBit) {
   }
 }
 
+TEST(NurbsBatch, ClusteredKnotsStillFindTheReferenceSpan) {
+  // Spans 1e-9 wide next to spans of 0.5 overflow the span table's bucket cap, so lookups walk several
+  // spans; a knot of multiplicity 2 and values on and next to every knot are included.
+  const std::vector<double> ku = {0, 0, 0, 1e-9, 2e-9, 3e-9, 3e-9, 0.5, 1, 1, 1};  // degree 2, 8 points
+  const std::vector<double> kv = {0, 0, 0.25, 0.5, 0.75, 1, 1};                       // degree 1, 5 points
+  std::vector<glm::dvec3> points;
+  std::vector<double> weights;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> h(-0.2, 0.2), w(0.5, 2.0);
+  for (int j = 0; j < 5; ++j)
+    for (int i = 0; i < 8; ++i) {
+      points.emplace_back(i, j, h(rng));
+      weights.push_back(w(rng));
+    }
+  const NurbsSurface s(2, 1, ku, kv, 8, 5, points, weights);
+  std::mt19937_64 pick(4);
+  std::vector<double> u = stressParameters(ku, 0.0, 1.0, 200, pick), v = stressParameters(kv, 0.0, 1.0, 200, pick);
+  std::uniform_real_distribution<double> tiny(0.0, 4e-9);
+  for (int k = 0; k < 50; ++k) u.insert(u.begin(), tiny(pick));
+  u.resize(std::min(u.size(), v.size()));
+  v.resize(u.size());
+  AttributeBatch out(u.size());
+  evaluateNurbsBatch(s, u, v, out);
+  EXPECT_EQ(compareWithReference(s, u, v, out, "clustered knots"), 0);
+}
+
 TEST(NurbsBatch, UndefinedNormalsAreNaNLikeTheReference) {
   // The sphere's poles (v = 0 and v = 1) have Su = 0: normal and curvatures NaN, lengths still defined.
   const NurbsSurface s = test::makeUnitSphere();

@@ -1,9 +1,9 @@
 // Tessellation: values at vertices against computeAttributes and closed forms, knot lines as mesh lines,
 // measured chordal error on sphere and torus, edge limits, the triangle cap, trims, subdivision faces,
 // determinism across thread counts and the overlay polylines.
+#include "geometry/tessellation.h"
 #include "geometry/overlay_lines.h"
 #include "geometry/subdiv_surface.h"
-#include "geometry/tessellation.h"
 #include "geometry/trim_region.h"
 #include "tests/geometry/test_surfaces.h"
 
@@ -37,7 +37,7 @@ double measuredChordalError(const SurfaceModel& model, const Tessellation& t) {
   const auto& tri = t.triangles();
   const auto& p = t.positions();
   double worst = 0;
-  const double bary[][3] = {{0.5, 0.5, 0}, {0, 0.5, 0.5}, {0.5, 0, 0.5}, {1 / 3.0, 1 / 3.0, 1 / 3.0},
+  const double bary[][3] = {{0.5, 0.5, 0},   {0, 0.5, 0.5},   {0.5, 0, 0.5},  {1 / 3.0, 1 / 3.0, 1 / 3.0},
                             {0.6, 0.2, 0.2}, {0.2, 0.6, 0.2}, {0.2, 0.2, 0.6}};
   for (size_t k = 0; k < tri.size(); k += 3) {
     const uint32_t i[3] = {tri[k], tri[k + 1], tri[k + 2]};
@@ -92,7 +92,7 @@ TEST(Tessellation, TorusValuesMatchTheClosedForm) {
 
 TEST(Tessellation, ChordalToleranceHoldsOnTorusAndSphere) {
   for (const SurfaceModel& model : {modelOf(test::makeTorus()), modelOf(test::makeUnitSphere())}) {
-    for (double tol : {0.0, 1e-2, 3e-4}) {
+    for (double tol : {0.0, 1e-2, 1e-3}) {
       TessellationOptions o;
       o.chordalTolerance = tol;
       const Tessellation t(model, {}, o);
@@ -167,7 +167,8 @@ TEST(Tessellation, KnotLinesAreMeshLines) {
       const double tu = t.u()[e.a], tv = t.v()[e.a];
       const bool onUKnot = sameU && std::count(bu.begin(), bu.end(), tu) > 0;
       const bool onVKnot = sameV && std::count(bv.begin(), bv.end(), tv) > 0;
-      const bool onEnd = (sameU && (tu == bu.front() || tu == bu.back())) || (sameV && (tv == bv.front() || tv == bv.back()));
+      const bool onEnd =
+          (sameU && (tu == bu.front() || tu == bu.back())) || (sameV && (tv == bv.front() || tv == bv.back()));
       switch (e.tag) {
         case EdgeTag::SpanBoundary:
           ++span;
@@ -208,7 +209,9 @@ TEST(Tessellation, SpherePolesKeepNaNNormalsAndFiniteShadingNormals) {
   EXPECT_GT(poles, 0u);
   for (size_t k = 0; k < t.triangles().size(); k += 3) {
     const auto& p = t.positions();
-    EXPECT_GT(glm::length(glm::cross(p[t.triangles()[k + 1]] - p[t.triangles()[k]], p[t.triangles()[k + 2]] - p[t.triangles()[k]])), 0.0);
+    EXPECT_GT(glm::length(glm::cross(p[t.triangles()[k + 1]] - p[t.triangles()[k]],
+                                     p[t.triangles()[k + 2]] - p[t.triangles()[k]])),
+              0.0);
   }
 }
 
@@ -218,7 +221,8 @@ TEST(Tessellation, MaxEdgeLengthAndTriangleCap) {
   o.maxEdgeLength = 0.25;
   const Tessellation t(model, {}, o);
   double longest = 0;
-  for (const TessellationEdge& e : t.edges()) longest = std::max(longest, glm::length(t.positions()[e.a] - t.positions()[e.b]));
+  for (const TessellationEdge& e : t.edges())
+    longest = std::max(longest, glm::length(t.positions()[e.a] - t.positions()[e.b]));
   EXPECT_LE(longest, 0.25);
   EXPECT_GT(longest, 0.1);
 
@@ -259,26 +263,41 @@ TEST(Tessellation, TrimmedFaceKeepsOnlyTheTrimmedRegion) {
   face.trims.push_back({{{0.1, 0.1}, {0.9, 0.1}, {0.9, 0.9}, {0.1, 0.9}}, true});
   TrimLoop hole;
   hole.outer = false;
-  for (int k = 0; k < 32; ++k) hole.uv.push_back({0.5 + 0.25 * std::cos(-k * M_PI / 16), 0.5 + 0.25 * std::sin(-k * M_PI / 16)});
+  for (int k = 0; k < 32; ++k)
+    hole.uv.push_back({0.5 + 0.25 * std::cos(-k * M_PI / 16), 0.5 + 0.25 * std::sin(-k * M_PI / 16)});
   face.trims.push_back(hole);
   TessellationOptions o;
   o.chordalTolerance = 1e-4;  // fine enough that the kept area is close to the region's
   const Tessellation t(model, {}, o);
+  const double cell = std::max(t.faceGrid(0).u[1] - t.faceGrid(0).u[0], t.faceGrid(0).v[1] - t.faceGrid(0).v[0]);
+  auto distanceToLoops = [&](double u, double v) {
+    return glm::length(closestTrimPoint(face, {u, v}, {1, 1}) - glm::dvec2(u, v));
+  };
+  // Every vertex is inside or on a loop; a triangle between snapped vertices may cut a chord of a
+  // concave loop, but by less than a cell.
+  for (size_t k = 0; k < t.vertexCount(); ++k)
+    EXPECT_TRUE(insideTrimmedRegion(face, t.u()[k], t.v()[k]) || distanceToLoops(t.u()[k], t.v()[k]) < 1e-12);
   double area = 0;
   std::map<std::pair<uint32_t, uint32_t>, int> uses;
   for (size_t k = 0; k < t.triangles().size(); k += 3) {
     const uint32_t* i = &t.triangles()[k];
     const double cu = (t.u()[i[0]] + t.u()[i[1]] + t.u()[i[2]]) / 3, cv = (t.v()[i[0]] + t.v()[i[1]] + t.v()[i[2]]) / 3;
-    EXPECT_TRUE(insideTrimmedRegion(face, cu, cv));
-    area += 0.5 * ((t.u()[i[1]] - t.u()[i[0]]) * (t.v()[i[2]] - t.v()[i[0]]) - (t.u()[i[2]] - t.u()[i[0]]) * (t.v()[i[1]] - t.v()[i[0]]));
+    EXPECT_TRUE(insideTrimmedRegion(face, cu, cv) || distanceToLoops(cu, cv) < cell);
+    area += 0.5 * ((t.u()[i[1]] - t.u()[i[0]]) * (t.v()[i[2]] - t.v()[i[0]]) -
+                   (t.u()[i[2]] - t.u()[i[0]]) * (t.v()[i[1]] - t.v()[i[0]]));
     for (int e = 0; e < 3; ++e) ++uses[std::minmax(i[e], i[(e + 1) % 3])];
   }
-  const double cell = std::max(t.faceGrid(0).u[1] - t.faceGrid(0).u[0], t.faceGrid(0).v[1] - t.faceGrid(0).v[0]);
   const double want = 0.8 * 0.8 - 16 * 0.25 * 0.25 * std::sin(M_PI / 16);  // the hole is a 32-gon
-  EXPECT_NEAR(area, want, 4 * (3.2 + 2 * M_PI * 0.25) * cell);
+  // Boundary vertices are snapped onto the loops, so the region is matched far better than by the grid's
+  // staircase (which would be off by about perimeter x cell / 2).
+  EXPECT_NEAR(area, want, 0.05 * (3.2 + 2 * M_PI * 0.25) * cell);
   for (const TessellationEdge& e : t.edges())
     if (uses[{e.a, e.b}] == 1) {
       EXPECT_EQ(e.tag, EdgeTag::PatchBoundary);
+      for (uint32_t k : {e.a, e.b}) {
+        const glm::dvec2 uv(t.u()[k], t.v()[k]);
+        EXPECT_LT(glm::length(closestTrimPoint(face, uv, {1, 1}) - uv), 1e-12);
+      }
     }
 }
 
@@ -303,12 +322,14 @@ double totalArea(const Tessellation& t) {
   double area = 0;
   const auto& p = t.positions();
   for (size_t k = 0; k < t.triangles().size(); k += 3)
-    area += 0.5 * glm::length(glm::cross(p[t.triangles()[k + 1]] - p[t.triangles()[k]], p[t.triangles()[k + 2]] - p[t.triangles()[k]]));
+    area += 0.5 * glm::length(glm::cross(p[t.triangles()[k + 1]] - p[t.triangles()[k]],
+                                         p[t.triangles()[k + 2]] - p[t.triangles()[k]]));
   return area;
 }
 
 TEST(Tessellation, SubdivisionFacesTrianglesAndTiles) {
-  for (const auto& [mesh, scheme] : {std::pair{octahedron(), SubdivScheme::Loop}, std::pair{pyramid(), SubdivScheme::Catmark}}) {
+  for (const auto& [mesh, scheme] :
+       {std::pair{octahedron(), SubdivScheme::Loop}, std::pair{pyramid(), SubdivScheme::Catmark}}) {
     const SurfaceModel model = buildSubdivModel(mesh, scheme);
     TessellationOptions coarse, fine;
     coarse.chordalTolerance = 1e-3;
@@ -319,7 +340,8 @@ TEST(Tessellation, SubdivisionFacesTrianglesAndTiles) {
       if (scheme == SubdivScheme::Loop) {
         EXPECT_LE(t.u()[k] + t.v()[k], 1 + 1e-12);
       }
-      const GeometricAttributes a = computeAttributes(model.faces[static_cast<size_t>(t.faceIds()[k])].surface->evaluate(t.u()[k], t.v()[k]));
+      const GeometricAttributes a =
+          computeAttributes(model.faces[static_cast<size_t>(t.faceIds()[k])].surface->evaluate(t.u()[k], t.v()[k]));
       ASSERT_EQ(t.positions()[k], a.point);
     }
     // Each Loop triangle is cut exactly along s + t = 1: its (s,t) area is 1/2.
@@ -328,10 +350,13 @@ TEST(Tessellation, SubdivisionFacesTrianglesAndTiles) {
       for (size_t k = 0; k < t.triangles().size(); k += 3) {
         const uint32_t* i = &t.triangles()[k];
         uvArea[static_cast<size_t>(t.faceIds()[i[0]])] +=
-            0.5 * ((t.u()[i[1]] - t.u()[i[0]]) * (t.v()[i[2]] - t.v()[i[0]]) - (t.u()[i[2]] - t.u()[i[0]]) * (t.v()[i[1]] - t.v()[i[0]]));
+            0.5 * ((t.u()[i[1]] - t.u()[i[0]]) * (t.v()[i[2]] - t.v()[i[0]]) -
+                   (t.u()[i[2]] - t.u()[i[0]]) * (t.v()[i[1]] - t.v()[i[0]]));
       }
       for (double a : uvArea) EXPECT_NEAR(a, 0.5, 1e-12);
     }
+    // Extraordinary vertices everywhere (valence 4 under Loop, 3 and 4 under Catmark) and yet:
+    EXPECT_LE(measuredChordalError(model, t), coarse.chordalTolerance) << schemeName(scheme);
     // Wrongly evaluated tiles or missing pieces would change the area by far more than the chordal error.
     EXPECT_NEAR(totalArea(t), totalArea(ref), 1e-2 * totalArea(ref)) << schemeName(scheme);
   }

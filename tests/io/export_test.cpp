@@ -7,9 +7,9 @@
 #include "io/input_error.h"
 #include "io/model_loader.h"
 
+#include <gtest/gtest.h>
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
-#include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdlib>
@@ -26,7 +26,8 @@ namespace fs = std::filesystem;
 
 fs::path scratch() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  const fs::path dir = fs::temp_directory_path() / (std::string("ab_export_") + info->test_suite_name() + "_" + info->name());
+  const fs::path dir =
+      fs::temp_directory_path() / (std::string("ab_export_") + info->test_suite_name() + "_" + info->name());
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -98,10 +99,14 @@ PlyData readPly(const std::string& bytes) {
   for (size_t k = 0; k < d.vertices; ++k) {
     std::map<std::string, double> v;
     for (const auto& p : d.vertexProperties) {
-      if (p.type == "float") v[p.name] = take(float{});
-      else if (p.type == "double") v[p.name] = take(double{});
-      else if (p.type == "int") v[p.name] = take(std::int32_t{});
-      else ADD_FAILURE() << "type " << p.type;
+      if (p.type == "float")
+        v[p.name] = take(float{});
+      else if (p.type == "double")
+        v[p.name] = take(double{});
+      else if (p.type == "int")
+        v[p.name] = take(std::int32_t{});
+      else
+        ADD_FAILURE() << "type " << p.type;
     }
     d.vertex.push_back(v);
   }
@@ -138,13 +143,16 @@ TEST(ExportPly, ReadBackValuesAreComputeAttributesAtTheStatedLocation) {
       const glm::dvec3 n = a.normal;
       nanNormals += std::isnan(n.x) ? 1 : 0;
       const double xyz[6] = {a.point.x, a.point.y, a.point.z, n.x, n.y, n.z};
-      for (int c = 0; c < 6; ++c) expectValue(v.at(want[static_cast<size_t>(c)]), xyz[c], true, want[static_cast<size_t>(c)]);
-      for (Attribute attr : kAllAttributes) expectValue(v.at(std::string(attributeName(attr))), a.value(attr), true, std::string(attributeName(attr)));
+      for (int c = 0; c < 6; ++c)
+        expectValue(v.at(want[static_cast<size_t>(c)]), xyz[c], true, want[static_cast<size_t>(c)]);
+      for (Attribute attr : kAllAttributes)
+        expectValue(v.at(std::string(attributeName(attr))), a.value(attr), true, std::string(attributeName(attr)));
     }
     EXPECT_EQ(nanNormals > 0, std::string(name) == "sphere.obj");  // the poles
     for (size_t k = 0; k < d.faces; ++k)
-      ASSERT_EQ(d.face[k], (std::vector<int>{static_cast<int>(t.triangles()[3 * k]), static_cast<int>(t.triangles()[3 * k + 1]),
-                                             static_cast<int>(t.triangles()[3 * k + 2])}));
+      ASSERT_EQ(d.face[k],
+                (std::vector<int>{static_cast<int>(t.triangles()[3 * k]), static_cast<int>(t.triangles()[3 * k + 1]),
+                                  static_cast<int>(t.triangles()[3 * k + 2])}));
   }
 }
 
@@ -176,7 +184,8 @@ TEST(ExportVtu, VtkReadsEveryArrayBack) {
   const std::string path = (dir / "sphere.vtu").string();
   writeVtuFile(t, path);
   const std::string listing = (dir / "listing.txt").string();
-  const std::string cmd = "/usr/bin/python3 '" + std::string(AB_SOURCE_DIR) + "/tests/io/read_vtu.py' '" + path + "' > '" + listing + "'";
+  const std::string cmd =
+      "/usr/bin/python3 '" + std::string(AB_SOURCE_DIR) + "/tests/io/read_vtu.py' '" + path + "' > '" + listing + "'";
   const int raw = std::system(cmd.c_str());
   if (WIFEXITED(raw) && WEXITSTATUS(raw) == 3) GTEST_SKIP() << "python3-vtk is not installed";
   ASSERT_TRUE(WIFEXITED(raw) && WEXITSTATUS(raw) == 0) << cmd;
@@ -225,8 +234,11 @@ TEST(ExportVtu, VtkReadsEveryArrayBack) {
     ASSERT_EQ(face, 0);
     const GeometricAttributes a = computeAttributes(model.faces[0].surface->evaluate(u, v));
     EXPECT_EQ(glm::dvec3(xyz[k]), a.point);
-    for (int c = 0; c < 3; ++c) expectValue(arrays.at("Normals")[k][static_cast<size_t>(c)], a.normal[c], false, "normal");
-    for (Attribute attr : attrs) expectValue(arrays.at(std::string(attributeName(attr)))[k][0], a.value(attr), true, std::string(attributeName(attr)));
+    for (int c = 0; c < 3; ++c)
+      expectValue(arrays.at("Normals")[k][static_cast<size_t>(c)], a.normal[c], false, "normal");
+    for (Attribute attr : attrs)
+      expectValue(arrays.at(std::string(attributeName(attr)))[k][0], a.value(attr), true,
+                  std::string(attributeName(attr)));
   }
   EXPECT_EQ(arrays.size(), 4 + attrs.size());
 }
@@ -264,7 +276,8 @@ TEST(ExportCsv, GridRowsAreExactEvaluations) {
     EXPECT_DOUBLE_EQ(x[2], d.v0 + (d.v1 - d.v0) * static_cast<double>(j) / 2);
     const GeometricAttributes a = computeAttributes(model.faces[0].surface->evaluate(x[1], x[2]));
     const double want[6] = {a.point.x, a.point.y, a.point.z, a.H, a.suv, a.k1};
-    for (int c = 0; c < 6; ++c) expectValue(x[static_cast<size_t>(3 + c)], want[c], false, rows[0][static_cast<size_t>(3 + c)]);
+    for (int c = 0; c < 6; ++c)
+      expectValue(x[static_cast<size_t>(3 + c)], want[c], false, rows[0][static_cast<size_t>(3 + c)]);
   }
   // The domain corners are in the grid exactly.
   EXPECT_EQ(std::strtod(rows.back()[1].c_str(), nullptr), d.u1);
@@ -295,10 +308,11 @@ TEST(AtomicFile, ReplacesOnlyOnSuccessAndLeavesNothingOnFailure) {
   const std::string path = (dir / "out.txt").string();
   writeStreamAtomically(path, [](std::ostream& o) { o << "first"; });
   EXPECT_EQ(slurp(path), "first");
-  EXPECT_THROW(writeStreamAtomically(path, [](std::ostream& o) {
-                 o << "partial";
-                 throw std::runtime_error("writer failed");
-               }),
+  EXPECT_THROW(writeStreamAtomically(path,
+                                     [](std::ostream& o) {
+                                       o << "partial";
+                                       throw std::runtime_error("writer failed");
+                                     }),
                std::runtime_error);
   EXPECT_EQ(slurp(path), "first");
   writeFileAtomically(path, [](const std::string& temp) {

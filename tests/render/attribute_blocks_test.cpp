@@ -10,6 +10,7 @@
 #include "geometry/attributes.h"
 #include "geometry/nurbs_surface.h"
 #include "io/model_loader.h"
+#include "render/prepared_scene.h"
 
 #include <gtest/gtest.h>
 
@@ -248,6 +249,55 @@ TEST(SharedHeaderGlsl, ExactNurbsAttributesMatchGeometry) {
     const double glsl = static_cast<double>(got[i].x) + static_cast<double>(got[i].y);
     EXPECT_EQ(got[i].z, 1.0f);
     EXPECT_NEAR(glsl, want[i], 1e-9 * std::max(1.0, std::abs(want[i]))) << "GLSL case " << i;
+  }
+}
+
+}  // namespace
+}  // namespace ab
+
+namespace ab {
+namespace {
+
+// CAD faces keep their native (angle) parameters through a half-angle map onto the NURBS; exact mode maps
+// them in the shader too. Every reparameterized face of the STEP sample against geometry's evaluator.
+TEST(SharedHeaderGlsl, ReparameterizedCadFacesMatchGeometry) {
+  const Scene scene = parseScene(R"({"surface": "cad_sample.step", "attributes": ["K"]})",
+                                 std::string(AB_TEST_DATA_DIR) + "/cad.scene.json");
+  const SurfaceModel model = test::sceneModel(scene);
+  PrepareOptions coarse;
+  coarse.tolerance = 1.0;
+  const PreparedScene p = prepareScene(scene, model, coarse);
+  const shared::UniformBlock block = makeUniformBlock(p, 64, 64, 0.0);
+  const shared::Context ctx = makeContext(p, block);
+  std::vector<Case> cs;
+  std::vector<double> want;
+  int mapped = 0;
+  for (std::size_t f = 0; f < model.faces.size(); ++f) {
+    if (p.faces[f].shape.x == 0) continue;
+    mapped += p.faces[f].maps.y > 0 || p.faces[f].maps.w > 0;
+    const ParamDomain& d = model.faces[f].domain;
+    for (double a : {0.2, 0.5, 0.8})
+      for (double b : {0.3, 0.7}) {
+        const float u = static_cast<float>(d.u0 + a * (d.u1 - d.u0)), v = static_cast<float>(d.v0 + b * (d.v1 - d.v0));
+        for (Attribute attr : {Attribute::Su, Attribute::Sv, Attribute::Suu, Attribute::H}) {
+          const double x = computeAttributes(model.faces[f].surface->evaluate(u, v)).value(attr);
+          if (!std::isfinite(x)) continue;
+          cs.push_back({{u, v, 0.0f, 0.0f}, {4, static_cast<int>(f), static_cast<int>(attr), 0}});
+          want.push_back(x);
+        }
+      }
+  }
+  ASSERT_GT(mapped, 0) << "the sample should have faces with angle parameters";
+  ASSERT_GT(cs.size(), 20u);
+  const std::vector<glm::vec4> got = runGlsl(block, cs, p.faces, p.knots, p.controlPoints);
+  for (std::size_t i = 0; i < cs.size(); ++i) {
+    shared::SurfaceDerivs s;
+    ASSERT_TRUE(shared::evaluateFace(ctx, cs[i].mode.y, cs[i].args.x, cs[i].args.y, s));
+    bool defined = false;
+    const double cpp = shared::geometricAttribute(s, cs[i].mode.z, defined);
+    const double scale = std::max(std::abs(want[i]), 1e-3 * std::abs(want[i]) + 1e-9);
+    EXPECT_NEAR(cpp, want[i], 2e-5 * scale) << "C++ face " << cs[i].mode.y << " attribute " << cs[i].mode.z;
+    EXPECT_NEAR(static_cast<double>(got[i].x) + got[i].y, want[i], 2e-5 * scale) << "GLSL face " << cs[i].mode.y;
   }
 }
 

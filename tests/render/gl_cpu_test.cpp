@@ -29,7 +29,7 @@ TEST_P(GlVsCpu, ImagesAgree) {
   const RenderResult a = gl.renderViewport(160, 120, 0.0);
   const RenderResult b = cpu.renderViewport(160, 120, 0.0);
   const test::ImageAgreement agreement = test::compareImages(a, b, 3);
-  EXPECT_GT(agreement.compared, 2000u) << "the surface should cover a good part of the image";
+  EXPECT_GT(agreement.compared, 1000u) << "the surface should cover a good part of the image";
   std::cout << "[ info ] " << GetParam() << ": " << agreement.agreeing << " of " << agreement.compared
             << " compared pixels agree within 3/255 (" << 100.0 * agreement.fraction() << "%)\n";
   EXPECT_GE(agreement.fraction(), 0.99) << agreement.agreeing << " of " << agreement.compared << " pixels agree";

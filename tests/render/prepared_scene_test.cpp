@@ -39,12 +39,20 @@ TEST(Ranges, ExplicitPercentileAndLog) {
   const PreparedScene p = prepareScene(s, test::sceneModel(s));
   EXPECT_EQ(p.ranges[0].lo, -2.0);
   EXPECT_EQ(p.ranges[0].hi, 3.0);
-  // H = -(R + 2 cos(phi)) / (2 (R + cos(phi))) with the normal along Su x Sv pointing inward on this torus:
-  // the vertex values include phi = 0 and pi.
-  EXPECT_NEAR(std::min(std::abs(p.ranges[1].lo), std::abs(p.ranges[1].hi)), 5.0 / 8.0, 1e-6);
-  EXPECT_NEAR(std::max(std::abs(p.ranges[1].lo), std::abs(p.ranges[1].hi)), 1.0 / 4.0 + 0.5, 1e-6);
+  // |H| = (R + 2 cos(phi)) / (2 (R + cos(phi))) (the sign depends on the normal's side): 5/8 at phi = 0,
+  // 1/4 at phi = pi; the 0..100 percentiles of the vertex values, which include both, are the extremes.
+  EXPECT_NEAR(std::min(std::abs(p.ranges[1].lo), std::abs(p.ranges[1].hi)), 1.0 / 4.0, 1e-6);
+  EXPECT_NEAR(std::max(std::abs(p.ranges[1].lo), std::abs(p.ranges[1].hi)), 5.0 / 8.0, 1e-6);
   EXPECT_GT(p.ranges[2].lo, 0.0);
-  EXPECT_GT(p.ranges[3].lo, *std::min_element(p.values.begin() + 3, p.values.end()) - 1e-3);
+  // 10..90 percentiles of |Sv|: at most 10% of the vertex values lie below lo and at most 10% above hi.
+  std::size_t below = 0, above = 0, n = 0;
+  for (std::size_t i = 3; i < p.values.size(); i += 4, ++n) {
+    below += p.values[i] < p.ranges[3].lo - 1e-6;
+    above += p.values[i] > p.ranges[3].hi + 1e-6;
+  }
+  EXPECT_LE(below, n / 10);
+  EXPECT_LE(above, n / 10);
+  EXPECT_GT(below + above, 0u) << "the percentile range should cut off some values";
   EXPECT_LT(p.ranges[3].lo, p.ranges[3].hi);
 }
 
