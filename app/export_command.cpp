@@ -131,7 +131,8 @@ void runExport(const ExportOptions& o, const CLI::App& sub) {
 void addExportCommand(CLI::App& app) {
   auto o = std::make_shared<ExportOptions>();
   CLI::App* sub = app.add_subcommand(
-      "export",
+      "export", "Tessellation with attributes as vertex data (PLY, VTU for ParaView, CSV grids)");
+  sub->footer(
       "Tessellation with attributes as vertex data, for ParaView, mesh tools and scripts.\n"
       ".ply: binary little-endian PLY, vertex x y z nx ny nz (float), face (int), u v (double), one float per\n"
       "attribute. .vtu: VTK XML UnstructuredGrid with point arrays Normals, face, u, v and one per attribute.\n"

@@ -88,8 +88,11 @@ void runInfo(const InfoOptions& o) {
 void addInfoCommand(CLI::App& app) {
   auto o = std::make_shared<InfoOptions>();
   CLI::App* sub = app.add_subcommand(
-      "info", "Summary of a surface file: faces, degrees, control point counts, knot vectors, domains,\n"
-              "trimming, mesh counts and subdivision scheme, bounding box and length unit.");
+      "info", "Summary of a surface file: faces, degrees, knots, domains, trims, bounding box, unit");
+  sub->footer(
+      "Per face: surface type, degrees, control point counts, rational or not, knot vectors (--no-knots\n"
+      "omits them), parameter domain, trimming loops. Control meshes: vertex and face counts and the\n"
+      "subdivision scheme. The bounding box is that of the surface points on a 17 x 17 grid per face.");
   sub->add_option("file", o->file, "Surface file: OBJ (free-form or control mesh), OFF, PLY, STL, IGES, STEP")
       ->required();
   addSchemeOption(*sub, o->scheme);

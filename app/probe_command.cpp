@@ -135,8 +135,9 @@ void runProbe(const ProbeOptions& o) {
 void addProbeCommand(CLI::App& app) {
   auto o = std::make_shared<ProbeOptions>();
   CLI::App* sub = app.add_subcommand(
-      "probe",
-      "Exact attributes at surface locations. One record per query with keys\n"
+      "probe", "Exact attributes (|Su|..|Svv|, |N|, K, H, k1, k2) at (u,v) locations or projected points");
+  sub->footer(
+      "One record per query with keys\n"
       "face,u,v,point,normal,su,sv,suv,suu,svv,n,K,H,k1,k2: su..svv are |Su|,|Sv|,|Suv|,|Suu|,|Svv|, n is\n"
       "|Su x Sv|, normal is the unit normal along Su x Sv, K Gaussian and H mean curvature with that normal,\n"
       "k1 >= k2 principal curvatures. Undefined values (e.g. at poles) are null in JSON, nan in CSV.\n"

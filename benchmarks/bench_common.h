@@ -14,6 +14,7 @@ struct BenchConfig {
 };
 
 // Called from main() before benchmark::Initialize; each file registers its cases.
+void registerControlBenchmarks(const BenchConfig& config);  // bench_main.cpp
 void registerNurbsBenchmarks(const BenchConfig& config);
 void registerSubdivBenchmarks(const BenchConfig& config);
 void registerTessellationBenchmarks(const BenchConfig& config);

@@ -6,6 +6,9 @@
 
 #include <Standard_Version.hxx>
 
+#include "geometry/parallel_for.h"
+
+#include <cstdint>
 #include <cstdio>
 #include <cstring>
 #include <mutex>
@@ -34,6 +37,33 @@ bool anyMismatch() {
   return !mismatches().empty();
 }
 
+namespace {
+
+// Control for the thread-scaling numbers: an embarrassingly parallel arithmetic loop (no memory traffic)
+// on 1 and 2 threads. On a shared machine its 2-thread speed-up is what any code could get at that time.
+void parallelControl(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  const std::int64_t steps = state.range(1);
+  std::vector<double> sums(static_cast<std::size_t>(threads));
+  for (auto _ : state) {
+    parallelFor(static_cast<std::size_t>(threads), threads, [&](std::size_t w) {
+      double x = 1.0;
+      for (std::int64_t i = 0; i < steps; ++i) x = x * 0.999999 + 1e-7;
+      sums[w] = x;
+    });
+    benchmark::DoNotOptimize(sums.data());
+  }
+  state.SetItemsProcessed(state.iterations() * steps * threads);
+}
+
+}  // namespace
+
+void registerControlBenchmarks(const BenchConfig& config) {
+  auto* b = benchmark::RegisterBenchmark("BM_ParallelControl/spin", parallelControl);
+  b->ArgNames({"threads", "steps"})->UseRealTime()->Unit(benchmark::kMillisecond);
+  for (int t : kThreadCounts) b->Args({t, config.smoke ? 1000 : 20'000'000});
+}
+
 }  // namespace ab::bench
 
 int main(int argc, char** argv) {
@@ -47,6 +77,7 @@ int main(int argc, char** argv) {
       argv[kept++] = argv[i];
   }
   argc = kept;
+  ab::bench::registerControlBenchmarks(config);
   ab::bench::registerNurbsBenchmarks(config);
   ab::bench::registerSubdivBenchmarks(config);
   ab::bench::registerInversionBenchmarks(config);

@@ -162,7 +162,7 @@ RenderResult CpuRenderer::render(const CameraView& view, const shared::UniformBl
         out.covered[k] = 1;
         std::uint8_t* px = out.color.pixel(x, y);
         for (int c = 0; c < 3; ++c) px[c] = static_cast<std::uint8_t>(std::lround(color[c] * 255.0f));
-        if (readData) out.data[k] = glm::vec4(value, here.uv.x, here.uv.y, static_cast<float>(slot));
+        if (readData) out.data[k] = glm::vec4(value, here.uv.x, here.uv.y, static_cast<float>(f.face) + (slot + 1) / 16.0f);
         break;
       }
     }

@@ -22,7 +22,12 @@ struct Image {
 struct RenderResult {
   Image color;                    // surface over a white background
   std::vector<std::uint8_t> covered;  // 1 where the surface was drawn
-  std::vector<glm::vec4> data;    // shown value, u, v, slot (-1 background) where covered
+  // Where covered: shown value, u, v, and face + (slot + 1) / 16 (slot -1: background), see below.
+  std::vector<glm::vec4> data;
 };
+
+// The face and the slot packed into RenderResult::data[k].w (exact in float for faces below 2^19).
+inline int dataFace(const glm::vec4& d) { return static_cast<int>(d.w); }
+inline int dataSlot(const glm::vec4& d) { return static_cast<int>((d.w - static_cast<float>(dataFace(d))) * 16.0f + 0.5f) - 1; }
 
 }  // namespace ab

@@ -8,6 +8,8 @@
 #include "geometry/reparam_nurbs_surface.h"
 #include "geometry/tessellation.h"
 
+#include <glm/matrix.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -77,6 +79,51 @@ ResolvedRange resolveRange(const AttributeSpec& spec, const std::vector<float>& 
     r = {r.lo - d, r.hi + d};
   }
   return r;
+}
+
+// A limit-surface quad whose (s,t) parameterization is one bicubic polynomial (regular Catmull-Clark
+// patches are uniform bicubic B-splines) is exactly a degree 3 x 3 Bezier patch: interpolate it at the
+// 4 x 4 nodes {0, 1/3, 2/3, 1}^2 through the inverse Bernstein matrix, then confirm at other points.
+// Returns false (the face keeps per-vertex values) when the confirmation fails, e.g. near an
+// extraordinary vertex where the limit surface is not polynomial.
+bool fitBezierPatch(const Surface& surface, std::vector<glm::dvec4>& controlPoints) {
+  const glm::dmat4 bernstein = [] {
+    glm::dmat4 m(0.0);
+    const double binomial[4] = {1.0, 3.0, 3.0, 1.0};
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        const double x = i / 3.0;
+        m[j][i] = binomial[j] * std::pow(x, j) * std::pow(1.0 - x, 3 - j);  // row i (node), column j (basis)
+      }
+    return m;
+  }();
+  const glm::dmat4 inv = glm::inverse(bernstein);
+  glm::dvec3 samples[4][4];
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) samples[i][j] = surface.evaluate(i / 3.0, j / 3.0).p;
+  glm::dvec3 c[4][4];
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 4; ++b) {
+      c[a][b] = glm::dvec3(0.0);
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) c[a][b] += inv[i][a] * inv[j][b] * samples[i][j];
+    }
+  // Confirm away from the nodes, relative to the patch size.
+  double size = 0.0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) size = std::max(size, glm::length(samples[i][j] - samples[0][0]));
+  for (const glm::dvec2 st : {glm::dvec2(0.17, 0.61), glm::dvec2(0.83, 0.29), glm::dvec2(0.5, 0.05)}) {
+    glm::dvec3 p(0.0);
+    const double bs[4] = {std::pow(1 - st.x, 3), 3 * st.x * std::pow(1 - st.x, 2), 3 * st.x * st.x * (1 - st.x), std::pow(st.x, 3)};
+    const double bt[4] = {std::pow(1 - st.y, 3), 3 * st.y * std::pow(1 - st.y, 2), 3 * st.y * st.y * (1 - st.y), std::pow(st.y, 3)};
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) p += bs[a] * bt[b] * c[a][b];
+    const glm::dvec3 q = surface.evaluate(st.x, st.y).p;
+    if (!(glm::length(p - q) <= 1e-9 * std::max(size, 1e-300))) return false;
+  }
+  for (int b = 0; b < 4; ++b)
+    for (int a = 0; a < 4; ++a) controlPoints.emplace_back(c[a][b], 1.0);  // u (s) index fastest
+  return true;
 }
 
 }  // namespace
@@ -161,6 +208,12 @@ PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const 
       out.knots.insert(out.knots.end(), nurbs->knotsV().begin(), nurbs->knotsV().end());
       out.controlPoints.insert(out.controlPoints.end(), nurbs->homogeneousControlPoints().begin(),
                                nurbs->homogeneousControlPoints().end());
+    } else if (!dynamic_cast<const NurbsSurface*>(&surface) && d.u0 == 0.0 && d.u1 == 1.0 && d.v0 == 0.0 && d.v1 == 1.0 &&
+               fitBezierPatch(surface, out.controlPoints)) {
+      fp.shape = glm::ivec4(3, 3, 4, 4);
+      fp.offsets = glm::ivec4(static_cast<int>(out.knots.size()), static_cast<int>(out.knots.size()) + 8,
+                              static_cast<int>(out.controlPoints.size()) - 16, 0);
+      for (int k = 0; k < 2; ++k) out.knots.insert(out.knots.end(), {0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0});
     } else {
       out.allFacesExact = false;
     }

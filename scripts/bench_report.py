@@ -15,6 +15,7 @@ import re
 import shutil
 import subprocess
 import sys
+import tempfile
 from collections import defaultdict
 
 # Floating-point operations of one bicubic rational point on the scattered path, counted from
@@ -126,7 +127,13 @@ def write_dat(path, lines):
 
 
 def plots(rows, outdir):
+    """PNGs under outdir (the gnuplot data files are temporary)."""
     os.makedirs(outdir, exist_ok=True)
+    with tempfile.TemporaryDirectory() as datadir:
+        return make_plots(rows, outdir, datadir)
+
+
+def make_plots(rows, outdir, datadir):
     made = []
     term = "set terminal pngcairo size 900,560 font 'DejaVu Sans,11'\n"
     # Points per second vs degree (p = q), scattered points, one thread.
@@ -139,7 +146,7 @@ def plots(rows, outdir):
         if o or c:
             degree_lines.append(f"{d} {o or 'NaN'} {c or 'NaN'} {og or 'NaN'} {cg or 'NaN'}")
     if degree_lines:
-        dat = os.path.join(outdir, "degree.dat")
+        dat = os.path.join(datadir, "degree.dat")
         png = os.path.join(outdir, "points_per_second_vs_degree.png")
         write_dat(dat, degree_lines)
         if gnuplot(term + f"""set output '{png}'
@@ -166,7 +173,7 @@ plot '{dat}' u 1:2 w lp lw 2 pt 7 t 'ours, random points', \\
     if size_lines:
         plot_cmds = []
         for (case, impl), pts in sorted(size_lines.items()):
-            dat = os.path.join(outdir, f"size_{case[3:]}_{impl}.dat")
+            dat = os.path.join(datadir, f"size_{case[3:]}_{impl}.dat")
             write_dat(dat, [f"{n} {t}" for n, t in sorted(pts)])
             label = ("grid" if "Grid" in case else "random") + (", ours" if impl == "ours" else ", OCCT")
             plot_cmds.append(f"'{dat}' u 1:2 w lp lw 2 t '{label}'")
@@ -194,7 +201,7 @@ plot {', '.join(plot_cmds)}, 1e-7*x dt 2 lc rgb 'gray' t 'slope 1'
     if frame:
         cmds = []
         for mode, pts in sorted(frame.items()):
-            dat = os.path.join(outdir, f"frame_{mode}.dat")
+            dat = os.path.join(datadir, f"frame_{mode}.dat")
             write_dat(dat, [f"{a} {t}" for a, t in sorted(pts)])
             cmds.append(f"'{dat}' u 1:2 w lp lw 2 t '{mode}'")
         png = os.path.join(outdir, "frame_time_vs_attributes.png")
@@ -291,6 +298,8 @@ def main():
     g1 = rate(rows, "BM_NurbsGrid", "ours", p=3, q=3, threads=1)
     g2 = rate(rows, "BM_NurbsGrid", "ours", p=3, q=3, threads=2)
     gc1 = rate(rows, "BM_NurbsGrid", "occt", p=3, q=3, threads=1)
+    s1 = rate(rows, "BM_ParallelControl", "spin", threads=1)
+    s2 = rate(rows, "BM_ParallelControl", "spin", threads=2)
     ghz = (mhz or 0) / 1000
     # Peak: 2 multiply + 2 add pipes of 8 doubles (AVX-512, Zen 5 class) per cycle, no FMA (we do not
     # contract, to stay bit-identical with the reference path).
@@ -320,7 +329,9 @@ def main():
              f"| >= 20x OCCT on grids | {ratio(g1, gc1)} ({fmt_rate(g1)} vs {fmt_rate(gc1)}, 1 thread) | "
              f"{met(g1 / gc1 if g1 and gc1 else None, 20)} |",
              f"| >= 1.8x from 1 to 2 threads (random) | {ratio(r2, r1)} | {met(r2 / r1 if r1 and r2 else None, 1.8)} |",
-             f"| (same, grid) | {ratio(g2, g1)} | {met(g2 / g1 if g1 and g2 else None, 1.8)} |", ""]
+             f"| (same, grid) | {ratio(g2, g1)} | {met(g2 / g1 if g1 and g2 else None, 1.8)} |",
+             f"| (control: a trivially parallel spin loop in the same run) | {ratio(s2, s1)} | what the machine "
+             "allowed |", ""]
     if r1:
         achieved = r1 * FLOPS_RANDOM_BICUBIC
         lines += ["## Distance from the flop floor", "",

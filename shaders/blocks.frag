@@ -9,7 +9,7 @@ flat in int vFace;
 in float vValues[kMaxSlots];
 
 layout(location = 0) out vec4 outColor;
-layout(location = 1) out vec4 outData;  // shown value, u, v, slot (-1: background)
+layout(location = 1) out vec4 outData;  // shown value, u, v, face + (slot + 1) / 16 (slot -1: background)
 
 float gradLength(float x) { return length(vec2(dFdx(x), dFdy(x))); }
 
@@ -31,5 +31,5 @@ void main() {
   vec4 color = shadeFragment(f, slot, value);
   if (color.a == 0.0) discard;
   outColor = color;
-  outData = vec4(value, vUv, float(slot));
+  outData = vec4(value, vUv, float(vFace) + float(slot + 1) / 16.0);
 }

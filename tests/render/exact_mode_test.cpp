@@ -38,7 +38,8 @@ std::pair<double, std::size_t> maxRelativeError(Backend backend, Evaluation eval
   for (std::size_t k = 0; k < r.covered.size(); ++k) {
     if (!r.covered[k]) continue;
     const glm::vec4 d = r.data[k];
-    EXPECT_EQ(d.w, 0.0f) << "every covered pixel shows slot 0";
+    EXPECT_EQ(dataSlot(d), 0) << "every covered pixel shows slot 0";
+    EXPECT_EQ(dataFace(d), 0);
     const double h = computeAttributes(model.faces[0].surface->evaluate(d.y, d.z)).H;
     worst = std::max(worst, std::abs(d.x - h) / std::abs(h));
     ++n;
@@ -61,6 +62,46 @@ TEST(ExactMode, CpuShowsTheAnalyticValue) {
   EXPECT_LT(exact, 1e-5);
   const auto [interpolated, m] = maxRelativeError(Backend::Cpu, Evaluation::Interpolated);
   EXPECT_GT(interpolated, 1e-3);
+}
+
+}  // namespace
+}  // namespace ab
+
+namespace ab {
+namespace {
+
+// Catmull-Clark: regular limit patches are bicubic polynomials, which exact mode evaluates per pixel as
+// fitted Bezier patches; the read-back value equals OpenSubdiv's limit K at the pixel's (face, s, t).
+TEST(ExactMode, SubdivisionLimitCurvatureMatchesOpenSubdiv) {
+  Scene scene = test::exampleScene("quad_mesh_curvature.scene.json");
+  scene.evaluation = Evaluation::Exact;
+  scene.lensSize = 1.0;
+  scene.attributes.resize(1);  // K only
+  scene.cells = {{0}};
+  const SurfaceModel model = test::sceneModel(scene);
+  PrepareOptions coarse;
+  coarse.tolerance = 0.05;
+  for (Backend backend : {Backend::Gl, Backend::Cpu}) {
+    SceneRenderer renderer(scene, model, backend, coarse);
+    int exactFaces = 0;
+    for (const auto& f : renderer.prepared().faces) exactFaces += f.shape.x == 3;
+    EXPECT_GT(exactFaces, static_cast<int>(model.faces.size()) / 2) << "most faces of a grid mesh are regular";
+    const RenderResult r = renderer.renderViewport(96, 72, 0.0, true);
+    double worst = 0.0, scale = 0.0;
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < r.covered.size(); ++k) {
+      if (!r.covered[k]) continue;
+      const glm::vec4 d = r.data[k];
+      const int face = dataFace(d);
+      if (renderer.prepared().faces[face].shape.x != 3) continue;  // irregular faces stay per-vertex
+      const double K = computeAttributes(model.faces[face].surface->evaluate(d.y, d.z)).K;
+      worst = std::max(worst, std::abs(d.x - K));
+      scale = std::max(scale, std::abs(K));
+      ++n;
+    }
+    EXPECT_GT(n, 1000u);
+    EXPECT_LT(worst, 1e-5 * scale) << "backend " << static_cast<int>(backend);
+  }
 }
 
 }  // namespace

@@ -91,8 +91,8 @@ void expectSlotsFollowTheLayout(const std::string& name, bool pixelSpace) {
           cell = shared::parameterCellCoord(st, block.params);
         }
         ++checked;
-        seen.insert(static_cast<int>(d.w));
-        if (shared::lensSlot(cell, block.params) != static_cast<int>(d.w)) ++mismatched;
+        seen.insert(dataSlot(d));
+        if (shared::lensSlot(cell, block.params) != dataSlot(d)) ++mismatched;
       }
     EXPECT_GT(checked, 3000u);
     EXPECT_LE(mismatched, checked / 500) << name << " backend " << static_cast<int>(backend);
