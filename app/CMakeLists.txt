@@ -1,9 +1,12 @@
 # app: the attrblocks executable (CLI subcommands; later the interactive viewer). Wires every layer.
 add_executable(attrblocks
   main.cpp
+  attribute_records.cpp
   cli_values.cpp
   export_command.cpp
   info_command.cpp
+  pick_command.cpp
+  pick_record.cpp
   probe_command.cpp
   render_command.cpp
   scene_model.cpp

@@ -11,5 +11,6 @@ void addProbeCommand(CLI::App& app);
 void addInfoCommand(CLI::App& app);
 void addExportCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
+void addPickCommand(CLI::App& app);
 
 }  // namespace ab

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   ab::addInfoCommand(app);
   ab::addExportCommand(app);
   ab::addRenderCommand(app);
+  ab::addPickCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

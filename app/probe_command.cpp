@@ -1,4 +1,5 @@
 // `attrblocks probe`: exact geometric attributes at given (face, u, v) locations, one record per query.
+#include "app/attribute_records.h"
 #include "app/cli_values.h"
 #include "app/commands.h"
 #include "geometry/attributes.h"
@@ -29,8 +30,6 @@ struct ProbeOptions {
   std::string scheme;
 };
 
-nlohmann::json vec3Json(const glm::dvec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); }
-
 // One query: a location to evaluate, and for --point queries the distance from the query point.
 struct Query {
   SurfaceLocation loc;
@@ -38,30 +37,15 @@ struct Query {
 };
 
 void printJson(const SurfaceLocation& loc, const GeometricAttributes& a, std::optional<double> distance) {
-  // nlohmann::json writes NaN as null and doubles with round-trip precision.
   nlohmann::ordered_json j;
-  j["face"] = loc.face;
-  j["u"] = loc.u;
-  j["v"] = loc.v;
-  j["point"] = vec3Json(a.point);
-  j["normal"] = vec3Json(a.normal);
-  for (Attribute attr : kAllAttributes) j[std::string(attributeName(attr))] = a.value(attr);
+  addAttributeRecord(j, loc, a);
   if (distance) j["distance"] = *distance;
   std::cout << j.dump() << '\n';
 }
 
-void printCsvHeader(bool withDistance) {
-  std::cout << "face,u,v,x,y,z,nx,ny,nz";
-  for (Attribute attr : kAllAttributes) std::cout << ',' << attributeName(attr);
-  std::cout << (withDistance ? ",distance\n" : "\n");
-}
-
 void printCsv(const SurfaceLocation& loc, const GeometricAttributes& a, bool withDistance,
               std::optional<double> distance) {
-  std::cout << loc.face << ',' << formatNumber(loc.u) << ',' << formatNumber(loc.v);
-  for (double x : {a.point.x, a.point.y, a.point.z, a.normal.x, a.normal.y, a.normal.z})
-    std::cout << ',' << formatNumber(x);
-  for (Attribute attr : kAllAttributes) std::cout << ',' << formatNumber(a.value(attr));
+  std::cout << attributeCsvFields(loc, a);
   if (withDistance) std::cout << ',' << (distance ? formatNumber(*distance) : "");
   std::cout << '\n';
 }
@@ -117,12 +101,9 @@ void runProbe(const ProbeOptions& o) {
   }
 
   const bool withDistance = !pointQueries.empty();
-  if (o.format == "csv") printCsvHeader(withDistance);
+  if (o.format == "csv") std::cout << attributeCsvHeader() << (withDistance ? ",distance\n" : "\n");
   for (const Query& q : queries) {
-    const ModelFace& face = model.faces[static_cast<size_t>(q.loc.face)];
-    const ParamDomain& d = face.domain;
-    const SurfaceSample s = face.surface->evaluate(std::clamp(q.loc.u, d.u0, d.u1), std::clamp(q.loc.v, d.v0, d.v1));
-    const GeometricAttributes a = computeAttributes(s);
+    const GeometricAttributes a = evaluateAttributes(model, q.loc);
     if (o.format == "csv")
       printCsv(q.loc, a, withDistance, q.distance);
     else

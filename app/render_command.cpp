@@ -12,6 +12,7 @@
 #include <CLI/CLI.hpp>
 #include <stb_image_write.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -72,7 +73,12 @@ void runRender(const RenderOptions& o) {
   } catch (const SceneError& e) {
     throw InputError(e.file(), e.line(), e.message());
   }
-  if (o.verbose) std::cerr << "render: " << renderer->backendDescription() << "\n";
+  if (o.verbose) {
+    const PreparedScene& p = renderer->prepared();
+    const auto exact = std::count_if(p.faces.begin(), p.faces.end(), [](const auto& f) { return f.shape.x > 0; });
+    std::cerr << "render: " << renderer->backendDescription() << "; " << p.indices.size() / 3 << " triangles; "
+              << exact << " of " << p.faces.size() << " faces can be evaluated per pixel\n";
+  }
   if (o.frames <= 0) {
     writePng(o.output, renderer->render(width, height));
     return;

@@ -1,6 +1,7 @@
 #include "app/scene_model.h"
 
 #include "io/input_error.h"
+#include "render/default_scene.h"
 #include "render/scene.h"
 
 #include <algorithm>
@@ -15,6 +16,33 @@ bool isSceneFile(const std::string& path) {
   return ext == ".json";
 }
 
+SurfaceModel loadSceneSurfaces(const Scene& scene, const LoadOptions& load) {
+  SurfaceModel model;
+  for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
+    const std::string path = surfacePath(scene, i);
+    if (!std::filesystem::exists(path)) throw InputError(scene.file, 0, "surface file '" + path + "' does not exist");
+    SurfaceModel part = loadModel(path, load);
+    model.source = model.source.empty() ? part.source : model.source + ";" + part.source;
+    for (ModelFace& f : part.faces) model.faces.push_back(std::move(f));
+  }
+  return model;
+}
+
+LoadedScene loadSceneOrSurface(const std::string& path, const LoadOptions& load) {
+  LoadedScene out;
+  if (isSceneFile(path)) {
+    try {
+      out.scene = loadScene(path);
+    } catch (const SceneError& e) {
+      throw InputError(e.file(), e.line(), e.message());
+    }
+  } else {
+    out.scene = defaultScene(path);
+  }
+  out.model = loadSceneSurfaces(out.scene, load);
+  return out;
+}
+
 SceneModel loadSceneModel(const std::string& scenePath, const LoadOptions& load) {
   Scene scene;
   try {
@@ -23,13 +51,7 @@ SceneModel loadSceneModel(const std::string& scenePath, const LoadOptions& load)
     throw InputError(e.file(), e.line(), e.message());
   }
   SceneModel out;
-  for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
-    const std::string path = surfacePath(scene, i);
-    if (!std::filesystem::exists(path)) throw InputError(scenePath, 0, "surface file '" + path + "' does not exist");
-    SurfaceModel part = loadModel(path, load);
-    out.model.source = out.model.source.empty() ? part.source : out.model.source + ";" + part.source;
-    for (ModelFace& f : part.faces) out.model.faces.push_back(std::move(f));
-  }
+  out.model = loadSceneSurfaces(scene, load);
   for (const AttributeSpec& a : scene.attributes)
     if (std::find(out.attributes.begin(), out.attributes.end(), a.attribute) == out.attributes.end())
       out.attributes.push_back(a.attribute);

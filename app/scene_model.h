@@ -4,6 +4,7 @@
 #include "geometry/attributes.h"
 #include "geometry/surface_model.h"
 #include "io/model_loader.h"
+#include "render/scene.h"
 
 #include <string>
 #include <vector>
@@ -22,5 +23,15 @@ bool isSceneFile(const std::string& path);
 
 // Throws InputError for a bad scene or a missing or bad surface file.
 SceneModel loadSceneModel(const std::string& scenePath, const LoadOptions& load = {});
+
+// The surfaces a scene names, read into one model (faces in file order). Throws InputError.
+SurfaceModel loadSceneSurfaces(const Scene& scene, const LoadOptions& load = {});
+
+// What `pick` and `view` show: a scene file with its model, or a bare surface file with defaultScene().
+struct LoadedScene {
+  Scene scene;
+  SurfaceModel model;
+};
+LoadedScene loadSceneOrSurface(const std::string& path, const LoadOptions& load = {});
 
 }  // namespace ab

@@ -4,6 +4,8 @@
 // results and OpenCASCADE's into a non-zero exit status (so the smoke test checks more than "it runs").
 #include <benchmark/benchmark.h>
 
+#include <sys/resource.h>
+
 #include <string>
 #include <vector>
 
@@ -24,6 +26,15 @@ void registerRenderBenchmarks(const BenchConfig& config);  // only with AB_BENCH
 // Records a failed cross-check (printed at the end; main returns 1).
 void reportMismatch(const std::string& what);
 bool anyMismatch();
+
+// CPU seconds used by the whole process (all threads) so far. Google Benchmark's cpu_time covers the main
+// thread only; items per process CPU-second show whether extra threads do extra work or just wait.
+inline double processCpuSeconds() {
+  rusage r{};
+  getrusage(RUSAGE_SELF, &r);
+  return static_cast<double>(r.ru_utime.tv_sec + r.ru_stime.tv_sec) +
+         1e-6 * static_cast<double>(r.ru_utime.tv_usec + r.ru_stime.tv_usec);
+}
 
 // Thread counts the cases run with.
 inline const std::vector<int> kThreadCounts = {1, 2};

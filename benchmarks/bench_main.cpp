@@ -8,6 +8,7 @@
 
 #include "geometry/parallel_for.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>
@@ -45,6 +46,7 @@ void parallelControl(benchmark::State& state) {
   const int threads = static_cast<int>(state.range(0));
   const std::int64_t steps = state.range(1);
   std::vector<double> sums(static_cast<std::size_t>(threads));
+  const double cpu0 = processCpuSeconds();
   for (auto _ : state) {
     parallelFor(static_cast<std::size_t>(threads), threads, [&](std::size_t w) {
       double x = 1.0;
@@ -54,6 +56,8 @@ void parallelControl(benchmark::State& state) {
     benchmark::DoNotOptimize(sums.data());
   }
   state.SetItemsProcessed(state.iterations() * steps * threads);
+  state.counters["items_per_cpu_second"] =
+      static_cast<double>(state.iterations() * steps * threads) / std::max(processCpuSeconds() - cpu0, 1e-9);
 }
 
 }  // namespace

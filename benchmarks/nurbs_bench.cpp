@@ -43,7 +43,7 @@ void put(AttributeBatch& out, BatchField f, std::size_t i, const gp_XYZ& x) {
 }
 
 // The OpenCASCADE peer: the same fields for points [begin, end) into out[begin, end).
-void occtRange(const Handle(Geom_BSplineSurface)& surface, const double* u, const double* v, std::size_t begin,
+void occtRange(const Handle(Geom_BSplineSurface) & surface, const double* u, const double* v, std::size_t begin,
                std::size_t end, AttributeBatch& out) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   GeomLProp_SLProps props(surface, 2, 1e-12);
@@ -72,7 +72,7 @@ void occtRange(const Handle(Geom_BSplineSurface)& surface, const double* u, cons
   }
 }
 
-void occtEvaluate(const Handle(Geom_BSplineSurface)& surface, const std::vector<double>& u,
+void occtEvaluate(const Handle(Geom_BSplineSurface) & surface, const std::vector<double>& u,
                   const std::vector<double>& v, AttributeBatch& out, int threads) {
   const std::size_t n = u.size(), workers = static_cast<std::size_t>(threads);
   parallelFor(workers, threads, [&](std::size_t w) {
@@ -87,8 +87,8 @@ void crossCheck(const std::string& name, const AttributeBatch& ours, const Attri
     const GeometricAttributes a = ours.attributes(i), b = occt.attributes(i);
     const double scale = 1.0 + std::abs(b.k1) + std::abs(b.k2);
     const bool ok = glm::length(a.point - b.point) < 1e-9 && glm::length(a.normal - b.normal) < 1e-8 &&
-                    std::abs(a.K - b.K) < 1e-7 * scale * scale && std::abs(std::abs(a.H) - std::abs(b.H)) < 1e-7 * scale &&
-                    std::abs(a.n - b.n) < 1e-9 * (1.0 + b.n);
+                    std::abs(a.K - b.K) < 1e-7 * scale * scale &&
+                    std::abs(std::abs(a.H) - std::abs(b.H)) < 1e-7 * scale && std::abs(a.n - b.n) < 1e-9 * (1.0 + b.n);
     if (!ok) {
       reportMismatch(name + ": point " + std::to_string(i) + " K " + std::to_string(a.K) + " vs " +
                      std::to_string(b.K) + ", H " + std::to_string(a.H) + " vs " + std::to_string(b.H));
@@ -165,11 +165,12 @@ void runCase(benchmark::State& state, bool ours, bool grid) {
     else
       e.evaluate(sub.u, sub.v, a, 0, threads);
     occtEvaluate(in.occt, sub.u, sub.v, b, threads);
-    const std::string what = std::string(grid ? "grid" : "random") + " p=" + std::to_string(p) + " q=" +
-                             std::to_string(q) + " size=" + std::to_string(size);
+    const std::string what = std::string(grid ? "grid" : "random") + " p=" + std::to_string(p) +
+                             " q=" + std::to_string(q) + " size=" + std::to_string(size);
     crossCheck(what, a, b, sub.u.size());
   }
   AttributeBatch out(n);
+  const double cpu0 = processCpuSeconds();
   for (auto _ : state) {
     if (ours)
       runOurs(out);
@@ -178,6 +179,8 @@ void runCase(benchmark::State& state, bool ours, bool grid) {
     benchmark::DoNotOptimize(out.field(BatchField::K));
     benchmark::ClobberMemory();
   }
+  const double items = static_cast<double>(state.iterations()) * static_cast<double>(n);
+  state.counters["items_per_cpu_second"] = items / std::max(processCpuSeconds() - cpu0, 1e-9);
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(n));
   state.SetBytesProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(n) *
                           static_cast<int64_t>(sizeof(double) * kBatchFieldCount));
@@ -207,7 +210,7 @@ void registerNurbsBenchmarks(const BenchConfig& config) {
       grid.push_back({p, q, side, t});
     }
   // Problem-size sweeps (bicubic, one thread) for the log-log plot.
-  for (int64_t n : config.smoke ? std::vector<int64_t>{64} : std::vector<int64_t>{1024, 4096, 16384, 65536, 262144})
+  for (int64_t n : config.smoke ? std::vector<int64_t>{64} : std::vector<int64_t>{1024, 4096, 16384, 65536, 262144, 1048576})
     randomSizes.push_back({3, 3, n, 1});
   for (int64_t s : config.smoke ? std::vector<int64_t>{8} : std::vector<int64_t>{32, 64, 128, 256, 512, 1000})
     gridSizes.push_back({3, 3, s, 1});

@@ -21,7 +21,8 @@ std::string sceneText(int side, bool exact) {
   for (int r = 0; r < side; ++r) {
     rows += r ? ",[" : "[";
     for (int c = 0; c < side; ++c)
-      rows += std::string(c ? "," : "") + "\"" + std::string(attributeName(kAllAttributes[(r * side + c) % distinct])) + "\"";
+      rows += std::string(c ? "," : "") + "\"" + std::string(attributeName(kAllAttributes[(r * side + c) % distinct])) +
+              "\"";
     rows += "]";
   }
   return "{\"surface\": \"torus.obj\", \"attributes\": [" + attrs + "], \"layout\": {\"cells\": [" + rows +

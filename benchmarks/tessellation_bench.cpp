@@ -24,7 +24,8 @@
 namespace ab::bench {
 namespace {
 
-constexpr double kTolerance = 5e-2;  // model units; the patches span about [-1,1]^2 x [-0.5,0.5] the patches span about [-1,1]^2 x [-0.5,0.5] the patches span about [-1,1]^2 x [-0.5,0.5]
+// Model units: the patches span about [-1,1]^2 x [-0.5,0.5].
+constexpr double kTolerance = 5e-2;
 
 std::vector<NurbsSurface> patches(int count) {
   std::vector<NurbsSurface> out;
@@ -89,7 +90,8 @@ void tessellateOcct(benchmark::State& state) {
 
 void registerTessellationBenchmarks(const BenchConfig& config) {
   const int faces = config.smoke ? 1 : 200;
-  for (auto [name, fn] : {std::pair{"BM_Tessellate/ours", &tessellateOurs}, std::pair{"BM_Tessellate/occt", &tessellateOcct}}) {
+  for (auto [name, fn] :
+       {std::pair{"BM_Tessellate/ours", &tessellateOurs}, std::pair{"BM_Tessellate/occt", &tessellateOcct}}) {
     auto* b = benchmark::RegisterBenchmark(name, fn);
     b->ArgNames({"faces", "threads"})->UseRealTime()->Unit(benchmark::kMillisecond);
     for (int t : kThreadCounts) b->Args({faces, t});

@@ -14,16 +14,16 @@ struct AttributeInfo {
 };
 
 constexpr AttributeInfo kInfo[kAttributeCount] = {
-    {Attribute::Su, "su", "|Su|, length of the first u derivative"},
-    {Attribute::Sv, "sv", "|Sv|, length of the first v derivative"},
-    {Attribute::Suv, "suv", "|Suv|, length of the mixed second derivative"},
-    {Attribute::Suu, "suu", "|Suu|, length of the second u derivative"},
-    {Attribute::Svv, "svv", "|Svv|, length of the second v derivative"},
+    {Attribute::Su, "su", "|Su|"},
+    {Attribute::Sv, "sv", "|Sv|"},
+    {Attribute::Suv, "suv", "|Suv|"},
+    {Attribute::Suu, "suu", "|Suu|"},
+    {Attribute::Svv, "svv", "|Svv|"},
     {Attribute::N, "n", "|Su x Sv|, area element"},
     {Attribute::K, "K", "Gaussian curvature"},
-    {Attribute::H, "H", "mean curvature (normal along Su x Sv)"},
-    {Attribute::K1, "k1", "maximum principal curvature"},
-    {Attribute::K2, "k2", "minimum principal curvature"},
+    {Attribute::H, "H", "mean curvature"},
+    {Attribute::K1, "k1", "max. principal curvature"},
+    {Attribute::K2, "k2", "min. principal curvature"},
 };
 
 }  // namespace

@@ -21,7 +21,7 @@ inline constexpr std::array<Attribute, kAttributeCount> kAllAttributes = {
 std::string_view attributeName(Attribute a);
 // Inverse of attributeName (exact match).
 std::optional<Attribute> attributeFromName(std::string_view name);
-// Human-readable description, e.g. "Gaussian curvature".
+// Short human-readable description for legends, e.g. "Gaussian curvature" or "|Su|".
 std::string_view attributeDescription(Attribute a);
 
 struct GeometricAttributes {

@@ -1,20 +1,25 @@
 #include "geometry/nurbs_batch.h"
 
 #include "geometry/nurbs_batch_kernels.h"
-#include "geometry/parallel_for.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <thread>
+#include <vector>
 
 namespace ab {
 
 const char* batchIsaName(BatchIsa isa) {
   switch (isa) {
-    case BatchIsa::Best: return "best";
-    case BatchIsa::Baseline: return "baseline";
-    case BatchIsa::Avx2: return "avx2";
-    case BatchIsa::Avx512: return "avx512";
+    case BatchIsa::Best:
+      return "best";
+    case BatchIsa::Baseline:
+      return "baseline";
+    case BatchIsa::Avx2:
+      return "avx2";
+    case BatchIsa::Avx512:
+      return "avx512";
   }
   return "?";
 }
@@ -93,6 +98,28 @@ const detail::BatchKernels& pickKernels(BatchIsa wanted) {
   return detail::batchKernelsBaseline();
 }
 
+// Runs `work` on `threads` threads, the calling thread being one of them, and hands out the items [0, count)
+// in blocks of `block` from a shared counter, so that a thread that started late or runs slower simply
+// takes fewer blocks. (parallelFor starts a new thread per share and splits statically; on a busy 2-core
+// machine waiting for the extra thread to be scheduled costs up to a millisecond per call.) Every item
+// writes its own outputs, so the results do not depend on who computes what.
+template <class Work>
+void shareWork(std::size_t count, std::size_t block, int threads, const Work& work) {
+  const std::size_t blocks = (count + block - 1) / block;
+  const std::size_t wanted = threads > 0 ? static_cast<std::size_t>(threads) : std::thread::hardware_concurrency();
+  const std::size_t workers = std::max<std::size_t>(1, std::min(blocks, wanted));
+  std::atomic<std::size_t> next{0};
+  auto run = [&] {
+    for (std::size_t b; (b = next.fetch_add(1, std::memory_order_relaxed)) < blocks;)
+      work(b * block, std::min(count, (b + 1) * block));
+  };
+  std::vector<std::thread> helpers;
+  helpers.reserve(workers - 1);
+  for (std::size_t w = 1; w < workers; ++w) helpers.emplace_back(run);
+  run();
+  for (std::thread& t : helpers) t.join();
+}
+
 }  // namespace
 
 NurbsBatchEvaluator::NurbsBatchEvaluator(const NurbsSurface& surface, BatchIsa isa)
@@ -106,22 +133,17 @@ BatchIsa NurbsBatchEvaluator::isa() const { return kernels_->isa; }
 
 void NurbsBatchEvaluator::evaluate(std::span<const double> u, std::span<const double> v, AttributeBatch& out,
                                    std::size_t first, int threads) const {
-  const std::size_t count = std::min(u.size(), v.size()), chunk = detail::kBatchTile;
-  // Whole chunks per worker, so that no two workers share a chunk.
-  const std::size_t chunks = (count + chunk - 1) / chunk;
-  const std::size_t wanted = threads > 0 ? static_cast<std::size_t>(threads) : std::thread::hardware_concurrency();
-  const std::size_t workers = std::max<std::size_t>(1, std::min(chunks, wanted));
-  parallelFor(workers, static_cast<int>(workers), [&](std::size_t w) {
-    const std::size_t b = std::min(count, chunks * w / workers * chunk);
-    const std::size_t e = std::min(count, chunks * (w + 1) / workers * chunk);
-    if (e > b) kernels_->scattered(surface_, spansU_, spansV_, u.data() + b, v.data() + b, e - b, out, first + b);
+  // Blocks of 16 chunks (1024 points): whole chunks, so no two threads share one, and few enough
+  // counter updates not to matter.
+  shareWork(std::min(u.size(), v.size()), 16 * detail::kBatchTile, threads, [&](std::size_t b, std::size_t e) {
+    kernels_->scattered(surface_, spansU_, spansV_, u.data() + b, v.data() + b, e - b, out, first + b);
   });
 }
 
 void NurbsBatchEvaluator::evaluateGrid(std::span<const double> us, std::span<const double> vs, AttributeBatch& out,
                                        std::size_t first, int threads) const {
   const std::size_t t = detail::kBatchTile, tilesU = (us.size() + t - 1) / t, tilesV = (vs.size() + t - 1) / t;
-  parallelFor(tilesU * tilesV, threads, [&](std::size_t k) {
+  shareWork(tilesU * tilesV, 1, threads, [&](std::size_t k, std::size_t) {
     const std::size_t ti = k % tilesU, tj = k / tilesU;
     kernels_->tile(surface_, spansU_, spansV_, us, vs, ti * t, std::min(us.size(), (ti + 1) * t), tj * t,
                    std::min(vs.size(), (tj + 1) * t), out, first);

@@ -24,10 +24,12 @@ namespace ab {
 
 // The arrays of an AttributeBatch, one double per point each: P, Su, Sv, Suu, Suv, Svv, unit normal (x, y,
 // z each), then the scalar attributes of GeometricAttributes.
+// clang-format off
 enum class BatchField : int {
   Px, Py, Pz, SuX, SuY, SuZ, SvX, SvY, SvZ, SuuX, SuuY, SuuZ, SuvX, SuvY, SuvZ, SvvX, SvvY, SvvZ,
   NormalX, NormalY, NormalZ, LenSu, LenSv, LenSuv, LenSuu, LenSvv, N, K, H, K1, K2
 };
+// clang-format on
 inline constexpr int kBatchFieldCount = 31;
 
 // AttributeBatch: structure-of-arrays results for `size()` points, one contiguous array per BatchField
@@ -80,8 +82,8 @@ class NurbsBatchEvaluator {
 
   // Tensor grid: out[first + j * us.size() + i] = attributes at (us[i], vs[j]) (u index fastest, as the
   // control net). us and vs may be in any order; sorted values give the best reuse.
-  void evaluateGrid(std::span<const double> us, std::span<const double> vs, AttributeBatch& out,
-                    std::size_t first = 0, int threads = 1) const;
+  void evaluateGrid(std::span<const double> us, std::span<const double> vs, AttributeBatch& out, std::size_t first = 0,
+                    int threads = 1) const;
 
   const NurbsSurface& surface() const { return surface_; }
   // Whether a degree-specialised tensor-product loop serves this surface (else the generic loop).

@@ -20,9 +20,9 @@ struct BatchKernels {
                     AttributeBatch& out, std::size_t first);
   // Grid tile: columns [i0, i1) of us and rows [j0, j1) of vs (at most kBatchTile each) into
   // out[first + j * us.size() + i].
-  void (*tile)(const NurbsSurface& s, const NurbsBatchEvaluator::SpanTable& su, const NurbsBatchEvaluator::SpanTable& sv,
-               std::span<const double> us, std::span<const double> vs, std::size_t i0, std::size_t i1, std::size_t j0,
-               std::size_t j1, AttributeBatch& out, std::size_t first);
+  void (*tile)(const NurbsSurface& s, const NurbsBatchEvaluator::SpanTable& su,
+               const NurbsBatchEvaluator::SpanTable& sv, std::span<const double> us, std::span<const double> vs,
+               std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1, AttributeBatch& out, std::size_t first);
 };
 
 inline constexpr std::size_t kBatchTile = 64;

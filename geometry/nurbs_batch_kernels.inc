@@ -24,8 +24,8 @@ namespace ab::detail {
 namespace {
 
 constexpr int kChunk = static_cast<int>(kBatchTile);  // points per structure-of-arrays chunk, grid tile width
-constexpr int kM = kMaxNurbsDegree + 1;  // basis functions per direction, at most
-constexpr int kHomogeneous = 24;       // A^(k,l) for k+l <= 2, 4 components each
+constexpr int kM = kMaxNurbsDegree + 1;               // basis functions per direction, at most
+constexpr int kHomogeneous = 24;                      // A^(k,l) for k+l <= 2, 4 components each
 
 // Order of the homogeneous derivatives in a chunk: A00, A10, A01, A20, A11, A02.
 enum { kA00 = 0, kA10 = 4, kA01 = 8, kA20 = 12, kA11 = 16, kA02 = 20 };
@@ -106,23 +106,23 @@ static_assert(kMaxNurbsDegree == 10, "basisFor instantiates degrees 1..10");
 
 BasisFn basisKernel(int degree) { return basisFor(degree, std::make_integer_sequence<int, kMaxNurbsDegree>{}); }
 
-// Rational quotient rule (NurbsSurface::evaluate, A4.4) and computeAttributes for n points whose
-// homogeneous derivatives are h[kA..+component][i]; results go to res[field][i]. The two NaN branches of
-// computeAttributes become selects so that the loop vectorises; every value is still the reference's.
 struct V3 {
   double x, y, z;
 };
 // glm::dot(a, b) is (ax*bx + ay*by) + az*bz and glm::length is sqrt(dot(a, a)): same order here.
 inline double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
-// Field f of point i goes to dst[f * stride + i]. __restrict: h and dst never overlap, which the vectoriser cannot prove.
+// Rational quotient rule (NurbsSurface::evaluate, A4.4) and computeAttributes for n points whose
+// homogeneous derivatives are h[kA.. + component][i]; field f of point i goes to dst[f * stride + i]. The
+// NaN branch of computeAttributes becomes selects so that the loop vectorises; every value is still the
+// reference's. __restrict: h and dst never overlap, which the vectoriser cannot prove.
 void finishChunk(const double (*__restrict h)[kChunk], int n, double* __restrict dst, std::size_t stride) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   constexpr double kMax = std::numeric_limits<double>::max();
   constexpr double kInf = std::numeric_limits<double>::infinity();
   auto vec = [&](int a, int i) { return V3{h[a][i], h[a + 1][i], h[a + 2][i]}; };
   auto put = [&](BatchField f, int i, const V3& x) {
-    dst[(int(f)) * stride + i] = x.x;
+    dst[int(f) * stride + i] = x.x;
     dst[(int(f) + 1) * stride + i] = x.y;
     dst[(int(f) + 2) * stride + i] = x.z;
   };
@@ -154,14 +154,14 @@ void finishChunk(const double (*__restrict h)[kChunk], int n, double* __restrict
 
     // computeAttributes.
     const double e = dot(su, su), f = dot(su, sv), g = dot(sv, sv);
-    dst[(int(BatchField::LenSu)) * stride + i] = std::sqrt(e);
-    dst[(int(BatchField::LenSv)) * stride + i] = std::sqrt(g);
-    dst[(int(BatchField::LenSuv)) * stride + i] = std::sqrt(dot(suv, suv));
-    dst[(int(BatchField::LenSuu)) * stride + i] = std::sqrt(dot(suu, suu));
-    dst[(int(BatchField::LenSvv)) * stride + i] = std::sqrt(dot(svv, svv));
+    dst[int(BatchField::LenSu) * stride + i] = std::sqrt(e);
+    dst[int(BatchField::LenSv) * stride + i] = std::sqrt(g);
+    dst[int(BatchField::LenSuv) * stride + i] = std::sqrt(dot(suv, suv));
+    dst[int(BatchField::LenSuu) * stride + i] = std::sqrt(dot(suu, suu));
+    dst[int(BatchField::LenSvv) * stride + i] = std::sqrt(dot(svv, svv));
     const V3 cross{su.y * sv.z - sv.y * su.z, su.z * sv.x - sv.z * su.x, su.x * sv.y - sv.x * su.y};
     const double len = std::sqrt(dot(cross, cross));
-    dst[(int(BatchField::N)) * stride + i] = len;
+    dst[int(BatchField::N) * stride + i] = len;
     // computeAttributes' test !(n > 1e-14 (e+g)) || !isfinite(n) as one comparison (infinite n: never).
     const double threshold = len <= kMax ? 1e-14 * (e + g) : kInf;
     const V3 normal{cross.x / len, cross.y / len, cross.z / len};
@@ -173,13 +173,13 @@ void finishChunk(const double (*__restrict h)[kChunk], int n, double* __restrict
     // t1 = Su/|Su|, t2 = N x t1, exactly as computeAttributes takes it.
     const double h11 = l / e, h12 = (m - f * h11) / len, h22 = (e * nn - f * (2.0 * m - f * h11)) / det;
     const double half = 0.5 * (h11 - h22), disc = std::sqrt(half * half + h12 * h12);
-    dst[(int(BatchField::NormalX)) * stride + i] = len > threshold ? normal.x : kNaN;
-    dst[(int(BatchField::NormalY)) * stride + i] = len > threshold ? normal.y : kNaN;
-    dst[(int(BatchField::NormalZ)) * stride + i] = len > threshold ? normal.z : kNaN;
-    dst[(int(BatchField::K)) * stride + i] = len > threshold ? kGauss : kNaN;
-    dst[(int(BatchField::H)) * stride + i] = len > threshold ? hMean : kNaN;
-    dst[(int(BatchField::K1)) * stride + i] = len > threshold ? hMean + disc : kNaN;
-    dst[(int(BatchField::K2)) * stride + i] = len > threshold ? hMean - disc : kNaN;
+    dst[int(BatchField::NormalX) * stride + i] = len > threshold ? normal.x : kNaN;
+    dst[int(BatchField::NormalY) * stride + i] = len > threshold ? normal.y : kNaN;
+    dst[int(BatchField::NormalZ) * stride + i] = len > threshold ? normal.z : kNaN;
+    dst[int(BatchField::K) * stride + i] = len > threshold ? kGauss : kNaN;
+    dst[int(BatchField::H) * stride + i] = len > threshold ? hMean : kNaN;
+    dst[int(BatchField::K1) * stride + i] = len > threshold ? hMean + disc : kNaN;
+    dst[int(BatchField::K2) * stride + i] = len > threshold ? hMean - disc : kNaN;
   }
 }
 
@@ -312,10 +312,9 @@ struct KernelEntry {
 };
 // The degree pairs of most data: bilinear to bicubic in any mix, biquartic, biquintic.
 constexpr KernelEntry kKernels[] = {
-    {1, 1, &tensorChunk<1, 1>}, {1, 2, &tensorChunk<1, 2>}, {1, 3, &tensorChunk<1, 3>},
-    {2, 1, &tensorChunk<2, 1>}, {2, 2, &tensorChunk<2, 2>}, {2, 3, &tensorChunk<2, 3>},
-    {3, 1, &tensorChunk<3, 1>}, {3, 2, &tensorChunk<3, 2>}, {3, 3, &tensorChunk<3, 3>},
-    {4, 4, &tensorChunk<4, 4>}, {5, 5, &tensorChunk<5, 5>},
+    {1, 1, &tensorChunk<1, 1>}, {1, 2, &tensorChunk<1, 2>}, {1, 3, &tensorChunk<1, 3>}, {2, 1, &tensorChunk<2, 1>},
+    {2, 2, &tensorChunk<2, 2>}, {2, 3, &tensorChunk<2, 3>}, {3, 1, &tensorChunk<3, 1>}, {3, 2, &tensorChunk<3, 2>},
+    {3, 3, &tensorChunk<3, 3>}, {4, 4, &tensorChunk<4, 4>}, {5, 5, &tensorChunk<5, 5>},
 };
 
 TensorKernel tensorKernel(int p, int q) {
@@ -356,8 +355,8 @@ void scattered(const NurbsSurface& s, const SpanTable& spansU, const SpanTable& 
 // row only; it is computed once per tile and reused for every grid row. The v pass then runs across the
 // tile's columns with the row's basis values as scalars, so it vectorises without gathers.
 void tile(const NurbsSurface& s, const SpanTable& spansU, const SpanTable& spansV, std::span<const double> us,
-          std::span<const double> vs, std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1, AttributeBatch& out,
-          std::size_t first) {
+          std::span<const double> vs, std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1,
+          AttributeBatch& out, std::size_t first) {
   Chunk& c = chunkScratch();
   thread_local std::vector<double> tSlot;  // the u pass T, grown to the largest tile seen
   const int p = s.degreeU(), q = s.degreeV(), nu = s.countU();

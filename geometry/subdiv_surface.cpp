@@ -28,6 +28,8 @@ struct SubdivLimit {
   std::vector<size_t> patchOffset;       // first double of face f's patch points in patchPoints
   std::vector<double> patchPoints;
   std::vector<int> faceSizes;
+  std::vector<size_t> faceVertexOffset;  // first entry of face f in faceVertices
+  std::vector<int> faceVertices;         // base-mesh vertex indices, as in ControlMesh
   std::vector<int> subFaceColumns;       // U of the sub-face tiling (0 for faces without sub-faces)
 };
 
@@ -212,6 +214,10 @@ SurfaceModel buildSubdivModel(const ControlMesh& mesh, SubdivScheme scheme) {
   limit->surfaces.resize(numFaces);
   limit->patchOffset.assign(numFaces, 0);
   limit->faceSizes = mesh.faceSizes;
+  limit->faceVertices = mesh.faceVertices;
+  limit->faceVertexOffset.reserve(mesh.faceSizes.size());
+  for (size_t f = 0, offset = 0; f < mesh.faceSizes.size(); offset += static_cast<size_t>(mesh.faceSizes[f++]))
+    limit->faceVertexOffset.push_back(offset);
   limit->subFaceColumns.assign(numFaces, 0);
 
   // Surfaces keep what they need (irregular patches are shared pointers), so the factory and the refiner
@@ -247,6 +253,12 @@ SubdivFace::SubdivFace(std::shared_ptr<const SubdivLimit> limit, int face) : lim
 std::string SubdivFace::kind() const { return schemeName(limit_->scheme); }
 
 int SubdivFace::faceSize() const { return limit_->faceSizes[face_]; }
+
+int SubdivFace::cornerVertex(int k) const {
+  return limit_->faceVertices[limit_->faceVertexOffset[static_cast<size_t>(face_)] + static_cast<size_t>(k)];
+}
+
+const void* SubdivFace::meshId() const { return limit_.get(); }
 
 bool SubdivFace::hasLimitSurface() const { return limit_->surfaces[face_].IsValid(); }
 

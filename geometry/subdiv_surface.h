@@ -70,6 +70,10 @@ class SubdivFace final : public Surface {
   int baseFace() const { return face_; }
   // Number of corners of the base face.
   int faceSize() const;
+  // Base-mesh vertex index of corner k (0 <= k < faceSize()), so neighbours can be found by shared edges.
+  int cornerVertex(int k) const;
+  // Identifies the control mesh the face belongs to (faces of one mesh share it).
+  const void* meshId() const;
   // Whether OpenSubdiv gave this face a limit surface (false: every evaluation is NaN).
   bool hasLimitSurface() const;
   // Whether the face is one regular B-spline (Catmark) or box-spline (Loop) patch.

@@ -9,6 +9,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <map>
+#include <tuple>
 
 namespace ab {
 namespace {
@@ -173,6 +175,75 @@ void chooseCounts(const ModelFace& face, FaceSpans& f, double tol, double maxEdg
   }
 }
 
+// Neighbouring subdivision faces meet without cracks only if they cut their shared base edge alike.
+// A quad's tensor grid gives opposite edges the same count, so counts are equalised over quad strips:
+// union-find over base edges with the opposite edges of every quad joined. Other faces (Loop triangles,
+// n-gons made of sub-face tiles) join all their edges into one class. Each class takes the largest count
+// any of its faces asked for, so no face gets coarser than its own estimate.
+void conformSubdivisionEdges(const SurfaceModel& model, std::vector<FaceSpans>& faces) {
+  std::map<std::tuple<const void*, int, int>, int> edgeIds;
+  std::vector<int> parent;
+  auto find = [&](int e) {
+    while (parent[static_cast<size_t>(e)] != e)
+      e = parent[static_cast<size_t>(e)] = parent[static_cast<size_t>(parent[static_cast<size_t>(e)])];
+    return e;
+  };
+  auto join = [&](int a, int b) { parent[static_cast<size_t>(find(a))] = find(b); };
+  std::vector<std::vector<int>> faceEdges(faces.size());
+  for (size_t f = 0; f < faces.size(); ++f) {
+    const auto* sub = dynamic_cast<const SubdivFace*>(model.faces[f].surface.get());
+    if (!sub) continue;
+    const int n = sub->faceSize();
+    for (int k = 0; k < n; ++k) {
+      int a = sub->cornerVertex(k), b = sub->cornerVertex((k + 1) % n);
+      auto [it, added] =
+          edgeIds.try_emplace({sub->meshId(), std::min(a, b), std::max(a, b)}, static_cast<int>(parent.size()));
+      if (added) parent.push_back(it->second);
+      faceEdges[f].push_back(it->second);
+    }
+    const std::vector<int>& e = faceEdges[f];
+    const bool tensorQuad = n == 4 && !faces[f].layout.seams && !faces[f].layout.triangular;
+    if (tensorQuad) {
+      join(e[0], e[2]);
+      join(e[1], e[3]);
+    } else {
+      for (int k = 1; k < n; ++k) join(e[0], e[static_cast<size_t>(k)]);
+    }
+  }
+  if (parent.empty()) return;
+  std::vector<double> need(parent.size(), 1.0);
+  auto largest = [](const std::vector<double>& c) { return *std::max_element(c.begin(), c.end()); };
+  auto isTensorQuad = [&](size_t f) {
+    return faceEdges[f].size() == 4 && faces[f].cellsU.size() == 1 && faces[f].cellsV.size() == 1 &&
+           !faces[f].layout.triangular && !faces[f].layout.seams;
+  };
+  for (size_t f = 0; f < faces.size(); ++f) {
+    if (faceEdges[f].empty()) continue;
+    const std::vector<int>& e = faceEdges[f];
+    if (isTensorQuad(f)) {
+      double& nu = need[static_cast<size_t>(find(e[0]))];
+      nu = std::max(nu, faces[f].cellsU[0]);
+      double& nv = need[static_cast<size_t>(find(e[1]))];
+      nv = std::max(nv, faces[f].cellsV[0]);
+    } else {
+      double& n = need[static_cast<size_t>(find(e[0]))];
+      n = std::max({n, largest(faces[f].cellsU), largest(faces[f].cellsV)});
+    }
+  }
+  for (size_t f = 0; f < faces.size(); ++f) {
+    if (faceEdges[f].empty()) continue;
+    const std::vector<int>& e = faceEdges[f];
+    if (isTensorQuad(f)) {
+      faces[f].cellsU[0] = need[static_cast<size_t>(find(e[0]))];
+      faces[f].cellsV[0] = need[static_cast<size_t>(find(e[1]))];
+    } else {
+      const double n = need[static_cast<size_t>(find(e[0]))];
+      faces[f].cellsU.assign(faces[f].cellsU.size(), n);
+      faces[f].cellsV.assign(faces[f].cellsV.size(), n);
+    }
+  }
+}
+
 double totalTriangles(const std::vector<FaceSpans>& faces) {
   double total = 0;
   for (const FaceSpans& f : faces) {
@@ -276,6 +347,7 @@ GridPlan planFaceGrids(const SurfaceModel& model, const TessellationOptions& opt
   if (!(tol > 0) || !std::isfinite(tol)) tol = 1e-3 * plan.bboxDiagonal;
   if (!(tol > 0)) tol = 1e-3;  // a model collapsed to a point: any grid will do
   for (size_t f = 0; f < faces.size(); ++f) chooseCounts(model.faces[f], faces[f], tol, options.maxEdgeLength);
+  conformSubdivisionEdges(model, faces);
 
   // The cap coarsens every span by the same factor; the chordal error grows like 1 / triangle count.
   const double cap = std::max<double>(static_cast<double>(options.maxTriangles), 2.0);

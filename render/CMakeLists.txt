@@ -13,15 +13,18 @@ target_link_libraries(ab_stb INTERFACE ${STB_LIBRARY})
 add_library(ab_render
   camera.cpp
   cpu_renderer.cpp
+  default_scene.cpp
   gl_context.cpp
   gl_program.cpp
   gl_renderer.cpp
   json_locations.cpp
   legend.cpp
+  picking.cpp
   prepared_scene.cpp
   ramps.cpp
   scene.cpp
   scene_renderer.cpp
+  scene_writer.cpp
 )
 target_link_libraries(ab_render
   PUBLIC ab_geometry ab_shaders

@@ -26,6 +26,8 @@ GlRenderer::GlRenderer(GlContext& context) {
   impl_ = std::make_unique<Impl>();
 }
 
+GlRenderer::GlRenderer() : impl_(std::make_unique<Impl>()) {}
+
 GlRenderer::~GlRenderer() = default;
 
 void GlRenderer::setScene(const PreparedScene& scene) {

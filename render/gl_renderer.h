@@ -13,6 +13,8 @@ class GlRenderer final : public ViewportRenderer {
  public:
   // Compiles the programs; throws std::runtime_error on GLSL errors. The context must stay current.
   explicit GlRenderer(GlContext& context);
+  // Uses the OpenGL 4.5 core context current on the calling thread (e.g. a window's); it must stay current.
+  GlRenderer();
   ~GlRenderer();
 
   void setScene(const PreparedScene& scene) override;

@@ -84,9 +84,12 @@ std::vector<double> legendTicks(double lo, double hi, bool logScale) {
 
 namespace {
 
-std::string formatTick(double v) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", v);
+// Enough significant digits that the ticks of a narrow range (a nearly constant attribute) differ.
+std::string formatTick(double v, double lo, double hi) {
+  const double spread = std::max(std::abs(lo), std::abs(hi)) / std::max(hi - lo, 1e-300);
+  const int digits = std::clamp(3 + static_cast<int>(std::ceil(std::log10(std::max(spread, 1.0)))) - 1, 3, 12);
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;
 }
 
@@ -146,10 +149,26 @@ void drawLegends(Image& image, int x0, int panelWidth, const PreparedScene& prep
     }
     frameRect(image, x0 + margin - 1, barY - 1, barW + 2, barH + 2, glm::vec3(0.3f));
     const float tickPx = px * 0.85f;
-    for (double t : legendTicks(range.lo, range.hi, spec.logScale)) {
+    std::vector<double> ticks = legendTicks(range.lo, range.hi, spec.logScale);
+    // Thin out labels that would collide (every other tick), keeping at least three.
+    auto crowded = [&] {
+      int right = -1 << 30;
+      for (double t : ticks) {
+        const int lw = font.width(formatTick(t, range.lo, range.hi), tickPx);
+        if (xOf(t) - lw / 2 < right + 4) return true;
+        right = xOf(t) + lw / 2;
+      }
+      return false;
+    };
+    while (ticks.size() > 3 && crowded()) {
+      std::vector<double> half;
+      for (std::size_t i = 0; i < ticks.size(); i += 2) half.push_back(ticks[i]);
+      ticks = half;
+    }
+    for (double t : ticks) {
       const int tx = xOf(t);
       fillRect(image, tx, barY + barH, 1, static_cast<int>(px * 0.35f), ink);
-      const std::string label = formatTick(t);
+      const std::string label = formatTick(t, range.lo, range.hi);
       const int lw = font.width(label, tickPx);
       const int lx = std::clamp(tx - lw / 2, x0 + 2, x0 + panelWidth - lw - 2);
       font.draw(image, lx, barY + barH + static_cast<int>(px * 0.35f + tickPx), label, tickPx, ink);

@@ -73,10 +73,12 @@ ResolvedRange resolveRange(const AttributeSpec& spec, const std::vector<float>& 
     const double half = std::max(spec.center - r.lo, r.hi - spec.center);
     r = {spec.center - half, spec.center + half};
   }
-  if (!(r.hi > r.lo)) {
-    // A constant attribute: widen a little so the ramp is defined (values sit in its middle).
-    const double d = std::max(1e-6 * std::abs(r.lo), 1e-12);
-    r = {r.lo - d, r.hi + d};
+  const double mid = 0.5 * (r.lo + r.hi);
+  if (!(r.hi - r.lo > 1e-9 * std::abs(mid))) {
+    // A constant attribute (up to rounding): widen by 0.1% so the ramp and its ticks are defined and the
+    // value sits in the middle of the ramp.
+    const double d = std::max(1e-3 * std::abs(mid), 1e-12);
+    r = {mid - d, mid + d};
   }
   return r;
 }
@@ -139,7 +141,7 @@ PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const 
   } else {
     for (int f : scene.faces) {
       if (f < 0 || f >= static_cast<int>(model.faces.size()))
-        throw SceneError(scene.file, 0, "face " + std::to_string(f) + " out of range (the model has " +
+        throw SceneError(scene.file, scene.facesLine, "face " + std::to_string(f) + " out of range (the model has " +
                                             std::to_string(model.faces.size()) + " faces)");
       visible.faces.push_back(model.faces[f]);
     }

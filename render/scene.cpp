@@ -46,6 +46,7 @@ class SceneReader {
     if (!j.is_number()) fail(pointer, "'" + name(pointer) + "' must be a number");
     return j.get<double>();
   }
+  int line(const std::string& pointer) const { return locations_.line(pointer); }
   int integer(const Json& j, const std::string& pointer, int lo, int hi) const {
     if (!j.is_number_integer() || j.get<long long>() < lo || j.get<long long>() > hi)
       fail(pointer, "'" + name(pointer) + "' must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
@@ -327,6 +328,7 @@ Scene parseScene(const std::string& text, const std::string& file) {
   }
   if (j.contains("faces")) {
     const Json& f = j["faces"];
+    s.facesLine = r.line("/faces");
     if (f.is_string() && f.get<std::string>() == "all") {
     } else if (f.is_array()) {
       for (std::size_t i = 0; i < f.size(); ++i) s.faces.push_back(r.integer(f[i], "/faces/" + std::to_string(i), 0, 1 << 30));

@@ -73,6 +73,7 @@ struct Scene {
   std::string file;                   // the scene file (errors, relative paths)
   std::vector<std::string> surfaces;  // as written: relative to the scene file's folder
   std::vector<int> faces;             // empty: all faces
+  int facesLine = 0;                  // line of "faces" in the file (errors found later name it)
   std::vector<AttributeSpec> attributes;
   std::vector<std::vector<int>> cells = {{0}};  // layout: attribute index per cell, -1 blank; [row][column]
   TilingSpace space = TilingSpace::Parameter;

@@ -81,7 +81,7 @@ def tables(rows):
         impls = sorted({i for e in entries.values() for i in e})
         has_peer = "occt" in impls
         keys = [k for k, _ in next(iter(entries))]
-        head = keys + ["ours time", "ours items/s"]
+        head = keys + (["ours time", "ours items/s"] if "ours" in impls else ["time", "items/s"])
         if has_peer:
             head += ["occt time", "occt items/s", "ours/occt"]
         extra = sorted({c for e in entries.values() for b in e.values() for c in ("triangles", "faces")
@@ -91,7 +91,8 @@ def tables(rows):
         out.append("| " + " | ".join(head) + " |")
         out.append("|" + "---|" * len(head))
         for k, e in entries.items():
-            o, c = e.get("ours"), e.get("occt")
+            # Cases without a peer (subdivision, render, the control) have one implementation.
+            o, c = e.get("ours") or next(iter(e.values())), e.get("occt")
             cells = [v for _, v in k]
             cells += [fmt_time(o) if o else "-", fmt_rate(o.get("items_per_second")) if o else "-"]
             if has_peer:
@@ -106,10 +107,10 @@ def tables(rows):
     return "\n".join(out)
 
 
-def rate(rows, case, impl, **want):
+def rate(rows, case, impl, key="items_per_second", **want):
     for r in rows:
         if r["case"] == case and r["impl"] == impl and all(r["params"].get(k) == str(v) for k, v in want.items()):
-            return r["bench"].get("items_per_second")
+            return r["bench"].get(key)
     return None
 
 
@@ -206,8 +207,8 @@ plot {', '.join(plot_cmds)}, 1e-7*x dt 2 lc rgb 'gray' t 'slope 1'
             cmds.append(f"'{dat}' u 1:2 w lp lw 2 t '{mode}'")
         png = os.path.join(outdir, "frame_time_vs_attributes.png")
         if gnuplot(term + f"""set output '{png}'
-set title '1920 x 1080 frame, 3 x 3 lens array'
-set xlabel 'attributes shown'
+set title '1920 x 1080 frame of the torus, kr x kr lens array (llvmpipe unless run with --gpu)'
+set xlabel 'lens cells (attributes shown; at most 10 distinct)'
 set ylabel 'ms per frame'
 set yrange [0:*]
 set grid
@@ -300,6 +301,13 @@ def main():
     gc1 = rate(rows, "BM_NurbsGrid", "occt", p=3, q=3, threads=1)
     s1 = rate(rows, "BM_ParallelControl", "spin", threads=1)
     s2 = rate(rows, "BM_ParallelControl", "spin", threads=2)
+    # Work per CPU-second of the whole process: equal at 1 and 2 threads means the second thread did its
+    # full share whenever it ran, i.e. the wall-clock scaling is bounded by free cores, not by the code.
+    cpu = "items_per_cpu_second"
+    e1 = rate(rows, "BM_NurbsRandom", "ours", key=cpu, p=3, q=3, threads=1)
+    e2 = rate(rows, "BM_NurbsRandom", "ours", key=cpu, p=3, q=3, threads=2)
+    eg1 = rate(rows, "BM_NurbsGrid", "ours", key=cpu, p=3, q=3, threads=1)
+    eg2 = rate(rows, "BM_NurbsGrid", "ours", key=cpu, p=3, q=3, threads=2)
     ghz = (mhz or 0) / 1000
     # Peak: 2 multiply + 2 add pipes of 8 doubles (AVX-512, Zen 5 class) per cycle, no FMA (we do not
     # contract, to stay bit-identical with the reference path).
@@ -331,7 +339,9 @@ def main():
              f"| >= 1.8x from 1 to 2 threads (random) | {ratio(r2, r1)} | {met(r2 / r1 if r1 and r2 else None, 1.8)} |",
              f"| (same, grid) | {ratio(g2, g1)} | {met(g2 / g1 if g1 and g2 else None, 1.8)} |",
              f"| (control: a trivially parallel spin loop in the same run) | {ratio(s2, s1)} | what the machine "
-             "allowed |", ""]
+             "allowed |",
+             f"| (points per process CPU-second, 2 threads / 1 thread: random, grid) | {ratio(e2, e1)}, "
+             f"{ratio(eg2, eg1)} | 1.0x = no parallel overhead |", ""]
     if r1:
         achieved = r1 * FLOPS_RANDOM_BICUBIC
         lines += ["## Distance from the flop floor", "",
@@ -349,8 +359,9 @@ def main():
                   "multiply and two add pipes of 8 doubles; no FMA, since contraction would change the last bits "
                   "and we are bit-identical to the reference path)." if peak else "", ""]
     lines += ["## Results", "",
-              "Median of the repetitions; items/s are points/s (NURBS, subdivision) or faces/s (tessellation). "
-              "`ours/occt` compares equal thread counts, so at threads:1 it is the per-core ratio.", "",
+              "Median of the repetitions. items/s are points/s (NURBS, subdivision, inversion), faces/s "
+              "(tessellation), pixels/s (render: 1920 x 1080 per frame) or loop steps/s (control). `ours/occt` "
+              "compares equal thread counts, so at threads:1 it is the per-core ratio.", "",
               tables(rows)]
     if made:
         lines += ["## Plots", ""] + [f"![{os.path.basename(p)}]({p})" for p in made] + [""]

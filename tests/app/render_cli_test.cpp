@@ -64,6 +64,7 @@ TEST(RenderCli, BadScenesNameFileAndLine) {
   "lightning": true)", "unknown key 'lightning'"},
       {R"("background": "temperature")", "unknown attribute 'temperature'"},
       {R"("tiling": {"space": "screen"})", "bad tiling space"},
+      {R"("faces": [0, 7])", "face 7 out of range"},
   };
   for (const Bad& b : cases) {
     const std::string scene = writeFile(dir, "bad.scene.json", sceneText(b.extra));

@@ -30,10 +30,9 @@ bool sameBits(double a, double b) {
 std::array<double, kBatchFieldCount> referenceFields(const NurbsSurface& s, double u, double v) {
   const SurfaceSample x = s.evaluate(u, v);
   const GeometricAttributes a = computeAttributes(x);
-  return {x.p.x,     x.p.y,     x.p.z,     x.su.x,     x.su.y,     x.su.z,     x.sv.x,     x.sv.y,
-          x.sv.z,    x.suu.x,   x.suu.y,   x.suu.z,    x.suv.x,    x.suv.y,    x.suv.z,    x.svv.x,
-          x.svv.y,   x.svv.z,   a.normal.x, a.normal.y, a.normal.z, a.su,       a.sv,       a.suv,
-          a.suu,     a.svv,     a.n,       a.K,        a.H,        a.k1,       a.k2};
+  return {x.p.x,   x.p.y,   x.p.z,   x.su.x,  x.su.y,  x.su.z,  x.sv.x,  x.sv.y,     x.sv.z,     x.suu.x,    x.suu.y,
+          x.suu.z, x.suv.x, x.suv.y, x.suv.z, x.svv.x, x.svv.y, x.svv.z, a.normal.x, a.normal.y, a.normal.z, a.su,
+          a.sv,    a.suv,   a.suu,   a.svv,   a.n,     a.K,     a.H,     a.k1,       a.k2};
 }
 
 // Counts mismatching points and reports the first few.
@@ -77,9 +76,9 @@ struct Case {
   bool rational, clamped;
 };
 const Case kCases[] = {
-    {1, 1, false, true}, {1, 3, true, true}, {2, 2, true, false}, {2, 3, true, true}, {3, 1, true, true},
-    {3, 3, true, true},  {3, 3, false, false}, {4, 4, true, true}, {5, 5, true, true}, {5, 2, true, false},
-    {6, 3, true, true},  {7, 7, true, false}, {10, 1, true, true},
+    {1, 1, false, true}, {1, 3, true, true},   {2, 2, true, false}, {2, 3, true, true}, {3, 1, true, true},
+    {3, 3, true, true},  {3, 3, false, false}, {4, 4, true, true},  {5, 5, true, true}, {5, 2, true, false},
+    {6, 3, true, true},  {7, 7, true, false},  {10, 1, true, true},
 };
 
 NurbsSurface caseSurface(const Case& c, std::uint64_t seed) {
@@ -105,22 +104,65 @@ TEST(NurbsBatch, ScatteredPointsMatchReferenceBitForBit) {
       u.resize(n);
       v.resize(n);
       for (BatchIsa isa : kIsas) {
-      const NurbsBatchEvaluator e(s, isa);
-      EXPECT_EQ(e.specialised(), (c.p <= 3 && c.q <= 3) || (c.p == c.q && c.p <= 5));
-      for (int threads : {1, 2}) {
-        // Offset output and a batch size that is not a multiple of the chunk size.
-        AttributeBatch out(n + 3);
-        e.evaluate(u, v, out, 3, threads);
-        AttributeBatch shifted(n);
-        for (int f = 0; f < kBatchFieldCount; ++f)
-          std::copy_n(out.field(static_cast<BatchField>(f)) + 3, n, shifted.field(static_cast<BatchField>(f)));
-        const std::string what = "degree " + std::to_string(c.p) + "x" + std::to_string(c.q) + " seed " +
-                                 std::to_string(seed) + " threads " + std::to_string(threads) + " " +
-                                 batchIsaName(e.isa());
-        EXPECT_EQ(compareWithReference(s, u, v, shifted, what), 0) << what;
-      }
+        const NurbsBatchEvaluator e(s, isa);
+        EXPECT_EQ(e.specialised(), (c.p <= 3 && c.q <= 3) || (c.p == c.q && c.p <= 5));
+        for (int threads : {1, 2}) {
+          // Offset output and a batch size that is not a multiple of the chunk size.
+          AttributeBatch out(n + 3);
+          e.evaluate(u, v, out, 3, threads);
+          AttributeBatch shifted(n);
+          for (int f = 0; f < kBatchFieldCount; ++f)
+            std::copy_n(out.field(static_cast<BatchField>(f)) + 3, n, shifted.field(static_cast<BatchField>(f)));
+          const std::string what = "degree " + std::to_string(c.p) + "x" + std::to_string(c.q) + " seed " +
+                                   std::to_string(seed) + " threads " + std::to_string(threads) + " " +
+                                   batchIsaName(e.isa());
+          EXPECT_EQ(compareWithReference(s, u, v, shifted, what), 0) << what;
+        }
       }
     }
+}
+
+TEST(NurbsBatch, LargeBatchesSplitAcrossThreadsMatchReference) {
+  // Threads take blocks of 1024 points: 5000 points keep two and three threads busy, with a short
+  // last block, an offset output, and the output big enough to stay below the streaming threshold.
+  const NurbsSurface s = caseSurface({3, 3, true, true}, 99);
+  std::vector<double> u, v;
+  for (const auto& [a, b] : test::randomParameters(s.domain(), 5000, 8)) {
+    u.push_back(a);
+    v.push_back(b);
+  }
+  for (int threads : {2, 3}) {
+    AttributeBatch out(u.size() + 1);
+    NurbsBatchEvaluator(s).evaluate(u, v, out, 1, threads);
+    AttributeBatch shifted(u.size());
+    for (int f = 0; f < kBatchFieldCount; ++f)
+      std::copy_n(out.field(static_cast<BatchField>(f)) + 1, u.size(), shifted.field(static_cast<BatchField>(f)));
+    EXPECT_EQ(compareWithReference(s, u, v, shifted, "threads " + std::to_string(threads)), 0);
+  }
+}
+
+TEST(NurbsBatch, StreamedOutputMatchesReference) {
+  // Outputs above 16 MB go out through non-temporal stores; check a sample of such a batch.
+  const NurbsSurface s = caseSurface({2, 3, true, false}, 5);
+  const ParamDomain d = s.domain();
+  std::vector<double> us, vs;
+  for (int i = 0; i < 300; ++i) us.push_back(d.u0 + (d.u1 - d.u0) * i / 299);
+  for (int j = 0; j < 250; ++j) vs.push_back(d.v0 + (d.v1 - d.v0) * j / 249);
+  AttributeBatch out(us.size() * vs.size());  // 75000 points x 248 bytes
+  ASSERT_GT(out.size() * kBatchFieldCount * sizeof(double), std::size_t{16} << 20);
+  NurbsBatchEvaluator(s).evaluateGrid(us, vs, out, 0, 2);
+  std::vector<double> u, v;
+  AttributeBatch sample(0);
+  std::vector<std::size_t> picked;
+  for (std::size_t k = 0; k < out.size(); k += 37) picked.push_back(k);
+  sample.resize(picked.size());
+  for (std::size_t k = 0; k < picked.size(); ++k) {
+    u.push_back(us[picked[k] % us.size()]);
+    v.push_back(vs[picked[k] / us.size()]);
+    for (int f = 0; f < kBatchFieldCount; ++f)
+      sample.field(static_cast<BatchField>(f))[k] = out.value(static_cast<BatchField>(f), picked[k]);
+  }
+  EXPECT_EQ(compareWithReference(s, u, v, sample, "streamed grid"), 0);
 }
 
 TEST(NurbsBatch, GridMatchesReferenceBitForBit) {
@@ -154,7 +196,7 @@ TEST(NurbsBatch, ClusteredKnotsStillFindTheReferenceSpan) {
   // Spans 1e-9 wide next to spans of 0.5 overflow the span table's bucket cap, so lookups walk several
   // spans; a knot of multiplicity 2 and values on and next to every knot are included.
   const std::vector<double> ku = {0, 0, 0, 1e-9, 2e-9, 3e-9, 3e-9, 0.5, 1, 1, 1};  // degree 2, 8 points
-  const std::vector<double> kv = {0, 0, 0.25, 0.5, 0.75, 1, 1};                       // degree 1, 5 points
+  const std::vector<double> kv = {0, 0, 0.25, 0.5, 0.75, 1, 1};                    // degree 1, 5 points
   std::vector<glm::dvec3> points;
   std::vector<double> weights;
   std::mt19937_64 rng(3);

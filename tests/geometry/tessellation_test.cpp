@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <map>
 #include <memory>
@@ -360,6 +361,54 @@ TEST(Tessellation, SubdivisionFacesTrianglesAndTiles) {
     // Wrongly evaluated tiles or missing pieces would change the area by far more than the chordal error.
     EXPECT_NEAR(totalArea(t), totalArea(ref), 1e-2 * totalArea(ref)) << schemeName(scheme);
   }
+}
+
+// A bumpy quad grid whose faces want very different densities: neighbours must still cut their shared
+// base edges at the same points, so the merged mesh has no open edge except on the outer border.
+TEST(Tessellation, SubdivisionFacesMeetWithoutCracks) {
+  ControlMesh mesh;
+  constexpr int kN = 8;
+  for (int j = 0; j <= kN; ++j)
+    for (int i = 0; i <= kN; ++i) mesh.points.emplace_back(i, j, (i == 3 && j == 4) ? 4.0 : 0.1 * ((i * 7 + j * 3) % 5));
+  for (int j = 0; j < kN; ++j)
+    for (int i = 0; i < kN; ++i) {
+      const int a = j * (kN + 1) + i;
+      mesh.faceSizes.push_back(4);
+      mesh.faceVertices.insert(mesh.faceVertices.end(), {a, a + 1, a + kN + 2, a + kN + 1});
+    }
+  const SurfaceModel model = buildSubdivModel(mesh, SubdivScheme::Catmark);
+  TessellationOptions options;
+  options.chordalTolerance = 2e-3;
+  const Tessellation t(model, {}, options);
+  // Weld by position (limit points of a shared edge agree to rounding), then count edge uses.
+  std::map<std::array<long long, 3>, uint32_t> weld;
+  std::vector<uint32_t> welded(t.vertexCount());
+  for (size_t k = 0; k < t.vertexCount(); ++k) {
+    const glm::dvec3& p = t.positions()[k];
+    std::array<long long, 3> key{std::llround(p.x * 1e8), std::llround(p.y * 1e8), std::llround(p.z * 1e8)};
+    welded[k] = weld.try_emplace(key, static_cast<uint32_t>(weld.size())).first->second;
+  }
+  std::map<std::pair<uint32_t, uint32_t>, int> uses;
+  for (size_t k = 0; k < t.triangles().size(); k += 3)
+    for (int e = 0; e < 3; ++e) {
+      uint32_t a = welded[t.triangles()[k + e]], b = welded[t.triangles()[k + (e + 1) % 3]];
+      ++uses[{std::min(a, b), std::max(a, b)}];
+    }
+  std::set<uint32_t> border;  // welded vertices on the outer border of the grid
+  for (size_t k = 0; k < t.vertexCount(); ++k) {
+    const int f = t.faceIds()[k], i = f % kN, j = f / kN;
+    const double u = t.u()[k], v = t.v()[k];
+    if ((i == 0 && u == 0) || (i == kN - 1 && u == 1) || (j == 0 && v == 0) || (j == kN - 1 && v == 1))
+      border.insert(welded[k]);
+  }
+  int open = 0;
+  for (const auto& [edge, count] : uses)
+    if (count == 1 && !(border.count(edge.first) && border.count(edge.second))) ++open;
+  EXPECT_EQ(open, 0);
+  // The faces did ask for different densities: the grid is not uniform everywhere.
+  std::set<size_t> sizes;
+  for (int f = 0; f < t.faceCount(); ++f) sizes.insert(t.faceGrid(f).u.size());
+  EXPECT_GT(sizes.size(), 1u);
 }
 
 TEST(OverlayLines, SpanBoundariesRunAlongMeshVertices) {

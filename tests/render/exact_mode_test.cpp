@@ -10,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <iostream>
 
 namespace ab {
 namespace {
@@ -72,35 +73,51 @@ namespace {
 
 // Catmull-Clark: regular limit patches are bicubic polynomials, which exact mode evaluates per pixel as
 // fitted Bezier patches; the read-back value equals OpenSubdiv's limit K at the pixel's (face, s, t).
-TEST(ExactMode, SubdivisionLimitCurvatureMatchesOpenSubdiv) {
+// Largest |shown K - limit K| over the pixels on fitted (regular) faces, and max |K| there.
+struct SubdivError {
+  double worst = 0.0, scale = 0.0;
+  std::size_t pixels = 0;
+  int exactFaces = 0;
+};
+
+SubdivError subdivError(Backend backend, Evaluation evaluation) {
   Scene scene = test::exampleScene("quad_mesh_curvature.scene.json");
-  scene.evaluation = Evaluation::Exact;
+  scene.evaluation = evaluation;
   scene.lensSize = 1.0;
   scene.attributes.resize(1);  // K only
   scene.cells = {{0}};
   const SurfaceModel model = test::sceneModel(scene);
   PrepareOptions coarse;
   coarse.tolerance = 0.05;
+  SceneRenderer renderer(scene, model, backend, coarse);
+  SubdivError e;
+  for (const auto& f : renderer.prepared().faces) e.exactFaces += f.shape.x == 3;
+  const RenderResult r = renderer.renderViewport(96, 72, 0.0, true);
+  for (std::size_t k = 0; k < r.covered.size(); ++k) {
+    if (!r.covered[k]) continue;
+    const glm::vec4 d = r.data[k];
+    const int face = dataFace(d);
+    if (renderer.prepared().faces[face].shape.x != 3) continue;  // irregular faces stay per-vertex
+    const double K = computeAttributes(model.faces[face].surface->evaluate(d.y, d.z)).K;
+    e.worst = std::max(e.worst, std::abs(d.x - K));
+    e.scale = std::max(e.scale, std::abs(K));
+    ++e.pixels;
+  }
+  return e;
+}
+
+// Catmull-Clark: regular limit patches are bicubic polynomials, which exact mode evaluates per pixel as
+// fitted Bezier patches; the read-back value equals OpenSubdiv's limit K at the pixel's (face, s, t).
+TEST(ExactMode, SubdivisionLimitCurvatureMatchesOpenSubdiv) {
   for (Backend backend : {Backend::Gl, Backend::Cpu}) {
-    SceneRenderer renderer(scene, model, backend, coarse);
-    int exactFaces = 0;
-    for (const auto& f : renderer.prepared().faces) exactFaces += f.shape.x == 3;
-    EXPECT_GT(exactFaces, static_cast<int>(model.faces.size()) / 2) << "most faces of a grid mesh are regular";
-    const RenderResult r = renderer.renderViewport(96, 72, 0.0, true);
-    double worst = 0.0, scale = 0.0;
-    std::size_t n = 0;
-    for (std::size_t k = 0; k < r.covered.size(); ++k) {
-      if (!r.covered[k]) continue;
-      const glm::vec4 d = r.data[k];
-      const int face = dataFace(d);
-      if (renderer.prepared().faces[face].shape.x != 3) continue;  // irregular faces stay per-vertex
-      const double K = computeAttributes(model.faces[face].surface->evaluate(d.y, d.z)).K;
-      worst = std::max(worst, std::abs(d.x - K));
-      scale = std::max(scale, std::abs(K));
-      ++n;
-    }
-    EXPECT_GT(n, 1000u);
-    EXPECT_LT(worst, 1e-5 * scale) << "backend " << static_cast<int>(backend);
+    const SubdivError exact = subdivError(backend, Evaluation::Exact);
+    std::cout << "[ info ] " << exact.exactFaces << " faces evaluated per pixel, max |K| error " << exact.worst
+              << " (max |K| " << exact.scale << ")\n";
+    EXPECT_GT(exact.exactFaces, 12) << "most faces of the 5 x 5 grid mesh are regular";
+    EXPECT_GT(exact.pixels, 1000u);
+    EXPECT_LT(exact.worst, 1e-5 * exact.scale) << "backend " << static_cast<int>(backend);
+    const SubdivError interpolated = subdivError(backend, Evaluation::Interpolated);
+    EXPECT_GT(interpolated.worst, 1e-3 * interpolated.scale) << "per-vertex values on a coarse mesh are visibly off";
   }
 }
 

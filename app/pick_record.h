@@ -1,0 +1,33 @@
+#pragma once
+// What `pick` prints and the viewer's pick panel shows for one pixel: the surface location under it (from
+// the renderer's data target), the exact attributes there (the same record as `probe`), and which lens
+// attribute the pixel shows with the value its ramp maps. One code path for both, so they cannot differ.
+#include "render/picking.h"
+
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+
+namespace ab {
+
+struct PickRecord {
+  int x = 0, y = 0;              // pixel, from the top-left corner of the image
+  std::optional<PixelHit> hit;   // none: background or legend panel
+  GeometricAttributes attributes;  // exact, at hit->location
+  std::string attribute;         // name of the lens attribute at the pixel; empty outside the lenses
+};
+
+// (x, y) is a pixel of the image whose left `viewport.color.width` columns are the viewport (the legend
+// panel, if any, lies right of it and hits nothing).
+PickRecord pickRecord(const PreparedScene& prepared, const SurfaceModel& model, const RenderResult& viewport, int x,
+                      int y);
+
+// {"pixel":[x,y],"hit":true, face..k2 as in probe, "attribute":name|null, "shown":value|null}, or
+// {"pixel":[x,y],"hit":false}.
+nlohmann::ordered_json pickJson(const PickRecord& record);
+// CSV: pixel_x,pixel_y,hit, the probe columns, attribute,shown (a miss leaves the rest empty).
+std::string pickCsvHeader();
+std::string pickCsv(const PickRecord& record);
+
+}  // namespace ab

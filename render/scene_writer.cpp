@@ -1,0 +1,94 @@
+#include "render/scene_writer.h"
+
+#include <nlohmann/json.hpp>
+
+#include <filesystem>
+
+namespace ab {
+
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+Json triple(const glm::dvec3& v) { return Json::array({v.x, v.y, v.z}); }
+Json pair(const glm::dvec2& v) { return Json::array({v.x, v.y}); }
+Json color(const glm::vec3& c) { return Json::array({c.r, c.g, c.b}); }
+
+Json rangeJson(const RangeSpec& r) {
+  switch (r.kind) {
+    case RangeKind::Explicit: return Json::array({r.a, r.b});
+    case RangeKind::Percentile: return Json{{"percentile", Json::array({r.a, r.b})}};
+    case RangeKind::Auto: break;
+  }
+  return "auto";
+}
+
+Json attributeJson(const AttributeSpec& a) {
+  Json j;
+  j["name"] = a.name;
+  if (a.ramp == "colors") {
+    j["colors"] = Json::array();
+    for (const glm::vec3& c : a.colors) j["colors"].push_back(color(c));
+  } else if (a.ramp == "stops") {
+    j["stops"] = Json::array();
+    for (const ColorStop& s : a.stops) j["stops"].push_back(Json::array({s.value, color(s.color)}));
+  } else {
+    j["ramp"] = a.ramp;
+  }
+  if (a.diverging) {
+    j["center"] = a.center;
+    j["symmetric"] = a.symmetric;
+  }
+  j["range"] = rangeJson(a.range);
+  j["scale"] = a.logScale ? "log" : "linear";
+  j["steps"] = a.steps;
+  return j;
+}
+
+// A surface path as seen from `folder`: relative where possible.
+std::string relativeTo(const std::string& path, const std::filesystem::path& folder) {
+  namespace fs = std::filesystem;
+  const fs::path absolute = fs::absolute(path).lexically_normal();
+  const fs::path relative = absolute.lexically_relative(fs::absolute(folder).lexically_normal());
+  return relative.empty() ? absolute.string() : relative.string();
+}
+
+}  // namespace
+
+std::string sceneToJson(const Scene& s, const std::string& targetFile) {
+  Json j;
+  const std::filesystem::path folder = std::filesystem::path(targetFile).parent_path();
+  Json surfaces = Json::array();
+  for (std::size_t i = 0; i < s.surfaces.size(); ++i) surfaces.push_back(relativeTo(surfacePath(s, i), folder));
+  j["surface"] = surfaces.size() == 1 ? surfaces[0] : surfaces;
+  j["faces"] = s.faces.empty() ? Json("all") : Json(s.faces);
+  j["attributes"] = Json::array();
+  for (const AttributeSpec& a : s.attributes) j["attributes"].push_back(attributeJson(a));
+  Json rows = Json::array();
+  for (const std::vector<int>& row : s.cells) {
+    Json r = Json::array();
+    for (int slot : row) r.push_back(slot < 0 ? Json(nullptr) : Json(s.attributes.at(static_cast<std::size_t>(slot)).name));
+    rows.push_back(r);
+  }
+  j["layout"] = {{"cells", rows}};
+  const bool pixel = s.space == TilingSpace::Pixel;
+  j["tiling"] = {{"space", pixel ? "pixel" : "parameter"}, {pixel ? "size" : "blocks", pair(s.blocks)}};
+  j["lens"] = {{"size", s.lensSize}, {"phase", pair(s.phase)}, {"crawl", pair(s.crawl)}};
+  j["background"] = s.background == BackgroundMode::Shaded ? "shaded"
+                    : s.background == BackgroundMode::None ? "none"
+                                                           : s.attributes.at(static_cast<std::size_t>(s.backgroundAttribute)).name;
+  j["lighting"] = s.lighting;
+  j["overlays"] = {{"edges", s.edges}, {"spans", s.spans}, {"dashes", s.spanDashes}, {"isolines", s.isolines},
+                   {"width", s.lineWidth}};
+  j["evaluation"] = s.evaluation == Evaluation::Exact ? "exact" : "interpolated";
+  const CameraSpec& c = s.camera;
+  if (c.autoFrame)
+    j["camera"] = {{"auto", true}, {"azimuth", c.azimuth}, {"elevation", c.elevation}, {"fov", c.fov}, {"zoom", c.zoom}};
+  else
+    j["camera"] = {{"auto", false}, {"eye", triple(c.eye)}, {"target", triple(c.target)}, {"up", triple(c.up)}, {"fov", c.fov}};
+  j["image"] = {{"width", s.width}, {"height", s.height}, {"legend", s.legend}};
+  j["tessellation"] = {{"tolerance", s.tolerance}, {"max_triangles", s.maxTriangles}};
+  return j.dump(2) + "\n";
+}
+
+}  // namespace ab

@@ -1,0 +1,129 @@
+// `attrblocks pick`: the record at a pixel equals `probe` at the (face, u, v) it reports, its point projects
+// back onto the pixel through an independently built camera, background and legend pixels hit nothing, and
+// pixels outside the image are bad input (one line, exit status 2).
+#include "tests/app/run_cli.h"
+
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/trigonometric.hpp>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+namespace ab::test {
+namespace {
+
+using Json = nlohmann::json;
+
+const std::string kExamples = std::string(AB_SOURCE_DIR) + "/examples/";
+constexpr int kWidth = 240, kHeight = 180;
+constexpr double kFov = 35.0;
+
+// A scene looking from `eye` at `target` (z up); lens size 1 so every surface pixel shows an attribute.
+std::string sceneText(const std::string& surface, const std::string& eye, const std::string& target, bool legend) {
+  return R"({"surface": ")" + kExamples + surface + R"(", "attributes": ["K", "H"], "layout": {"cells": [["K", "H"]]},
+    "tiling": {"blocks": [3, 3]}, "lens": {"size": 1.0}, "camera": {"eye": )" + eye + R"(, "target": )" + target +
+         R"(, "fov": 35}, "image": {"width": 240, "height": 180, "legend": )" + (legend ? "true" : "false") + "}}";
+}
+
+std::vector<Json> jsonLines(const std::string& text) {
+  std::vector<Json> out;
+  std::istringstream in(text);
+  for (std::string line; std::getline(in, line);)
+    if (!line.empty()) out.push_back(Json::parse(line));
+  return out;
+}
+
+// Pixel coordinates (from the top-left corner, pixel centres at +0.5) of `p` seen from eye toward target.
+glm::dvec2 projectToPixel(const glm::dvec3& p, const glm::dvec3& eye, const glm::dvec3& target) {
+  const glm::dmat4 clipFromWorld = glm::perspective(glm::radians(kFov), double(kWidth) / kHeight, 0.1, 100.0) *
+                                   glm::lookAt(eye, target, glm::dvec3(0.0, 0.0, 1.0));
+  const glm::dvec4 c = clipFromWorld * glm::dvec4(p, 1.0);
+  return {(c.x / c.w + 1.0) * 0.5 * kWidth, (1.0 - c.y / c.w) * 0.5 * kHeight};
+}
+
+glm::dvec3 vec3(const Json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
+
+struct Case {
+  std::string surface;
+  glm::dvec3 eye, target;
+};
+
+TEST(PickCli, CentrePixelEqualsProbeAndProjectsBack) {
+  const auto dir = scratchDir();
+  const Case cases[] = {{"sphere.obj", {4.0, 1.5, 2.0}, {0.0, 0.0, 0.0}}, {"torus.obj", {9.0, 4.0, 6.0}, {3.0, 0.0, 0.0}}};
+  auto text = [](const glm::dvec3& v) {
+    return "[" + std::to_string(v.x) + ", " + std::to_string(v.y) + ", " + std::to_string(v.z) + "]";
+  };
+  for (const Case& c : cases) {
+    const std::string scene = writeFile(dir, c.surface + ".scene.json", sceneText(c.surface, text(c.eye), text(c.target), false));
+    for (const char* backend : {"gl", "cpu"}) {
+      SCOPED_TRACE(c.surface + " " + backend);
+      const CliResult r = runCli({"pick", scene, "--pixel", "120,90", "--backend", backend});
+      ASSERT_EQ(r.status, 0) << r.err;
+      const std::vector<Json> records = jsonLines(r.out);
+      ASSERT_EQ(records.size(), 1u);
+      const Json& rec = records[0];
+      ASSERT_TRUE(rec["hit"].get<bool>()) << rec.dump();
+      EXPECT_EQ(rec["pixel"], Json::array({120, 90}));
+      // The same record as probe at the reported location, bit for bit.
+      const CliResult p = runCli({"probe", kExamples + c.surface, "--face", rec["face"].dump(), "--uv",
+                                  rec["u"].dump() + "," + rec["v"].dump()});
+      ASSERT_EQ(p.status, 0) << p.err;
+      const Json probe = jsonLines(p.out).at(0);
+      for (const auto& [key, value] : probe.items()) {
+        EXPECT_EQ(rec[key], value) << key;
+      }
+      // The exact point lies under the pixel.
+      const glm::dvec2 px = projectToPixel(vec3(rec["point"]), c.eye, c.target);
+      EXPECT_NEAR(px.x, 120.5, 1.0);
+      EXPECT_NEAR(px.y, 90.5, 1.0);
+      // The lens shows K or H, and the value its ramp maps (float, per pixel) is that attribute's exact value.
+      const std::string attribute = rec["attribute"].get<std::string>();
+      ASSERT_TRUE(attribute == "K" || attribute == "H") << attribute;
+      EXPECT_NEAR(rec["shown"].get<double>(), rec[attribute].get<double>(), 1e-5 * (1.0 + std::abs(rec[attribute].get<double>())));
+      if (c.surface == "sphere.obj") {
+        EXPECT_NEAR(rec["K"].get<double>(), 1.0, 1e-9);  // unit sphere
+      }
+    }
+  }
+}
+
+TEST(PickCli, BackgroundAndLegendPixelsHitNothing) {
+  const auto dir = scratchDir();
+  const std::string scene = writeFile(dir, "s.scene.json", sceneText("sphere.obj", "[4, 1.5, 2]", "[0, 0, 0]", true));
+  const CliResult r = runCli({"pick", scene, "--pixel", "0,0", "--pixel", "239,90", "--pixel", "60,90", "--format", "json"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::vector<Json> records = jsonLines(r.out);
+  ASSERT_EQ(records.size(), 3u);
+  EXPECT_EQ(records[0], Json::parse(R"({"pixel":[0,0],"hit":false})"));
+  EXPECT_EQ(records[1], Json::parse(R"({"pixel":[239,90],"hit":false})"));  // legend panel
+  EXPECT_TRUE(records[2]["hit"].get<bool>());                               // the sphere, left of the panel
+}
+
+TEST(PickCli, SurfaceFileGetsTheDefaultBlock) {
+  const CliResult r = runCli({"pick", kExamples + "torus.obj", "--width", "320", "--height", "240", "--pixel",
+                              "120,150", "--format", "csv"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  std::istringstream in(r.out);
+  std::string header, row;
+  std::getline(in, header);
+  std::getline(in, row);
+  EXPECT_EQ(header.rfind("pixel_x,pixel_y,hit,face,u,v,x,y,z,nx,ny,nz,su,sv,suv,suu,svv,n,K,H,k1,k2,attribute,shown", 0), 0u);
+  EXPECT_EQ(row.rfind("120,150,", 0), 0u) << row;
+}
+
+TEST(PickCli, PixelsOutsideTheImageAreBadInput) {
+  for (const std::string& pixel : {std::string("240,0"), std::string("0,180"), std::string("-1,5"), std::string("1.5,2"),
+                                   std::string("3")}) {
+    const CliResult r = runCli({"pick", kExamples + "sphere.obj", "--width", "240", "--height", "180", "--pixel", pixel});
+    EXPECT_EQ(r.status, 2) << pixel;
+    EXPECT_TRUE(r.out.empty()) << pixel;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+}
+
+}  // namespace
+}  // namespace ab::test
