@@ -7,10 +7,24 @@ add_executable(attrblocks
   info_command.cpp
   pick_command.cpp
   pick_record.cpp
+  png_output.cpp
   probe_command.cpp
   render_command.cpp
   scene_model.cpp
+  view_command.cpp
+  viewer/orbit_camera.cpp
+  viewer/viewer_app.cpp
+  viewer/viewer_panels.cpp
+  viewer/viewer_state.cpp
 )
 target_link_libraries(attrblocks PRIVATE ab_io ab_geometry CLI11::CLI11 nlohmann_json::nlohmann_json)
 target_link_libraries(attrblocks PRIVATE ab_render ab_stb)
 set_target_properties(attrblocks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# Debian's libimgui-dev: one static library with the GLFW and OpenGL 3 backends included.
+find_package(glfw3 3.3 REQUIRED)
+find_library(IMGUI_LIBRARY NAMES imgui REQUIRED)
+find_path(IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
+add_library(ab_imgui INTERFACE)
+target_include_directories(ab_imgui SYSTEM INTERFACE ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends)
+target_link_libraries(ab_imgui INTERFACE ${IMGUI_LIBRARY} glfw ${CMAKE_DL_LIBS})
+target_link_libraries(attrblocks PRIVATE ab_imgui)

@@ -12,5 +12,6 @@ void addInfoCommand(CLI::App& app);
 void addExportCommand(CLI::App& app);
 void addRenderCommand(CLI::App& app);
 void addPickCommand(CLI::App& app);
+void addViewCommand(CLI::App& app);
 
 }  // namespace ab

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   ab::addExportCommand(app);
   ab::addRenderCommand(app);
   ab::addPickCommand(app);
+  ab::addViewCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

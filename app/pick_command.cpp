@@ -38,8 +38,9 @@ void runPick(const PickOptions& o) {
   for (const std::string& text : o.pixels) {
     const std::vector<double> p = parseNumberList(text, 2, "--pixel");
     if (p[0] != std::floor(p[0]) || p[1] != std::floor(p[1]) || p[0] < 0 || p[1] < 0 || p[0] >= width || p[1] >= height)
-      throw InputError(o.input, 0, "--pixel " + text + " is not a pixel of the " + std::to_string(width) + " x " +
-                                       std::to_string(height) + " image (0 <= X < width, 0 <= Y < height)");
+      throw InputError(o.input, 0,
+                       "--pixel " + text + " is not a pixel of the " + std::to_string(width) + " x " +
+                           std::to_string(height) + " image (0 <= X < width, 0 <= Y < height)");
     pixels.emplace_back(static_cast<int>(p[0]), static_cast<int>(p[1]));
   }
   std::unique_ptr<SceneRenderer> renderer;

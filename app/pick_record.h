@@ -12,10 +12,10 @@
 namespace ab {
 
 struct PickRecord {
-  int x = 0, y = 0;              // pixel, from the top-left corner of the image
-  std::optional<PixelHit> hit;   // none: background or legend panel
+  int x = 0, y = 0;                // pixel, from the top-left corner of the image
+  std::optional<PixelHit> hit;     // none: background or legend panel
   GeometricAttributes attributes;  // exact, at hit->location
-  std::string attribute;         // name of the lens attribute at the pixel; empty outside the lenses
+  std::string attribute;           // name of the lens attribute at the pixel; empty outside the lenses
 };
 
 // (x, y) is a pixel of the image whose left `viewport.color.width` columns are the viewport (the legend

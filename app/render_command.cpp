@@ -3,6 +3,8 @@
 // and writes the PNG atomically. With --frames, writes OUT_0000.png ... with the lens phase advanced by
 // the scene's crawl (cells per second) at F frames per second.
 #include "app/commands.h"
+#include "app/png_output.h"
+#include "app/scene_model.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
 #include "io/model_loader.h"
@@ -10,7 +12,6 @@
 #include "render/scene_renderer.h"
 
 #include <CLI/CLI.hpp>
-#include <stb_image_write.h>
 
 #include <algorithm>
 #include <cstdio>
@@ -31,16 +32,6 @@ struct RenderOptions {
   bool verbose = false;
 };
 
-void writePng(const std::string& path, const Image& image) {
-  writeStreamAtomically(path, [&](std::ostream& out) {
-    auto append = [](void* context, void* data, int size) {
-      static_cast<std::ostream*>(context)->write(static_cast<const char*>(data), size);
-    };
-    if (!stbi_write_png_to_func(append, &out, image.width, image.height, 4, image.rgba.data(), image.width * 4))
-      throw InputError(path, 0, "cannot encode the PNG");
-  });
-}
-
 std::string framePath(const std::string& output, int frame) {
   const std::filesystem::path p(output);
   char suffix[16];
@@ -49,21 +40,10 @@ std::string framePath(const std::string& output, int frame) {
 }
 
 void runRender(const RenderOptions& o) {
-  Scene scene;
-  try {
-    scene = loadScene(o.scene);
-  } catch (const SceneError& e) {
-    throw InputError(e.file(), e.line(), e.message());
-  }
-  // One model from all the scene's surface files (e.g. the patches of a fuselage), faces in file order.
-  SurfaceModel model;
-  for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
-    const std::string path = surfacePath(scene, i);
-    if (!std::filesystem::exists(path)) throw InputError(o.scene, 0, "surface file '" + path + "' does not exist");
-    SurfaceModel part = loadModel(path);
-    model.source = model.source.empty() ? part.source : model.source + ";" + part.source;
-    for (ModelFace& f : part.faces) model.faces.push_back(std::move(f));
-  }
+  // A bare surface file stands for the default scene (all faces, K, H, su, sv in a 2 x 2 layout).
+  const LoadedScene loaded = loadSceneOrSurface(o.scene);
+  const Scene& scene = loaded.scene;
+  const SurfaceModel& model = loaded.model;
   checkOutputLocation(o.frames > 0 ? framePath(o.output, 0) : o.output);
   const int width = o.width > 0 ? o.width : scene.width, height = o.height > 0 ? o.height : scene.height;
   const Backend backend = o.backend == "cpu" ? Backend::Cpu : Backend::Gl;
@@ -80,10 +60,10 @@ void runRender(const RenderOptions& o) {
               << exact << " of " << p.faces.size() << " faces can be evaluated per pixel\n";
   }
   if (o.frames <= 0) {
-    writePng(o.output, renderer->render(width, height));
+    writePngFile(o.output, renderer->render(width, height));
     return;
   }
-  for (int i = 0; i < o.frames; ++i) writePng(framePath(o.output, i), renderer->render(width, height, i / o.fps));
+  for (int i = 0; i < o.frames; ++i) writePngFile(framePath(o.output, i), renderer->render(width, height, i / o.fps));
 }
 
 }  // namespace
@@ -91,7 +71,9 @@ void runRender(const RenderOptions& o) {
 void addRenderCommand(CLI::App& app) {
   auto o = std::make_shared<RenderOptions>();
   CLI::App* cmd = app.add_subcommand("render", "Render an Attribute Blocks scene (JSON) to a PNG, headless");
-  cmd->add_option("scene", o->scene, "Scene file (docs/scene-format.md)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("scene", o->scene,
+                  "Scene file (docs/scene-format.md), or a surface file for the default scene (K, H, su, sv)")
+      ->required();
   cmd->add_option("-o,--output", o->output, "Output PNG (with --frames: OUT_0000.png, ...)")->required();
   cmd->add_option("--width", o->width, "Image width in px (default: the scene's)")->check(CLI::Range(16, 16384));
   cmd->add_option("--height", o->height, "Image height in px (default: the scene's)")->check(CLI::Range(16, 16384));

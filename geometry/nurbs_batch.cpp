@@ -104,14 +104,19 @@ const detail::BatchKernels& pickKernels(BatchIsa wanted) {
 // machine waiting for the extra thread to be scheduled costs up to a millisecond per call.) Every item
 // writes its own outputs, so the results do not depend on who computes what.
 template <class Work>
-void shareWork(std::size_t count, std::size_t block, int threads, const Work& work) {
+void shareWork(std::size_t count, std::size_t block, int threads, const AttributeBatch& out, const Work& work) {
   const std::size_t blocks = (count + block - 1) / block;
   const std::size_t wanted = threads > 0 ? static_cast<std::size_t>(threads) : std::thread::hardware_concurrency();
   const std::size_t workers = std::max<std::size_t>(1, std::min(blocks, wanted));
+  // Non-temporal stores skip the read-for-ownership of each output line. Measured on the benchmark
+  // machine (316 x 316 grid, 25 MB out) they pay once several threads share the memory bus (2 threads:
+  // 69 instead of 59 M points/s) and cost a single thread (38 instead of 53), so only that case streams.
+  constexpr std::size_t kStreamBytes = std::size_t{16} << 20;
+  const bool stream = workers > 1 && out.size() * kBatchFieldCount * sizeof(double) > kStreamBytes;
   std::atomic<std::size_t> next{0};
   auto run = [&] {
     for (std::size_t b; (b = next.fetch_add(1, std::memory_order_relaxed)) < blocks;)
-      work(b * block, std::min(count, (b + 1) * block));
+      work(b * block, std::min(count, (b + 1) * block), stream);
   };
   std::vector<std::thread> helpers;
   helpers.reserve(workers - 1);
@@ -135,18 +140,22 @@ void NurbsBatchEvaluator::evaluate(std::span<const double> u, std::span<const do
                                    std::size_t first, int threads) const {
   // Blocks of 16 chunks (1024 points): whole chunks, so no two threads share one, and few enough
   // counter updates not to matter.
-  shareWork(std::min(u.size(), v.size()), 16 * detail::kBatchTile, threads, [&](std::size_t b, std::size_t e) {
-    kernels_->scattered(surface_, spansU_, spansV_, u.data() + b, v.data() + b, e - b, out, first + b);
-  });
+  shareWork(std::min(u.size(), v.size()), 16 * detail::kBatchTile, threads, out,
+            [&](std::size_t b, std::size_t e, bool stream) {
+              kernels_->scattered(surface_, spansU_, spansV_, u.data() + b, v.data() + b, e - b, out, first + b,
+                                  stream);
+            });
 }
 
 void NurbsBatchEvaluator::evaluateGrid(std::span<const double> us, std::span<const double> vs, AttributeBatch& out,
                                        std::size_t first, int threads) const {
   const std::size_t t = detail::kBatchTile, tilesU = (us.size() + t - 1) / t, tilesV = (vs.size() + t - 1) / t;
-  shareWork(tilesU * tilesV, 1, threads, [&](std::size_t k, std::size_t) {
-    const std::size_t ti = k % tilesU, tj = k / tilesU;
+  // Tiles column by column: threads then work on tiles above one another, which share no output cache
+  // lines, rather than side by side, which share a line at every row of their common edge.
+  shareWork(tilesU * tilesV, 1, threads, out, [&](std::size_t k, std::size_t, bool stream) {
+    const std::size_t ti = k / tilesV, tj = k % tilesV;
     kernels_->tile(surface_, spansU_, spansV_, us, vs, ti * t, std::min(us.size(), (ti + 1) * t), tj * t,
-                   std::min(vs.size(), (tj + 1) * t), out, first);
+                   std::min(vs.size(), (tj + 1) * t), out, first, stream);
   });
 }
 

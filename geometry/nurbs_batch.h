@@ -17,6 +17,7 @@
 #include "geometry/nurbs_surface.h"
 
 #include <cstddef>
+#include <new>
 #include <span>
 #include <vector>
 
@@ -31,6 +32,22 @@ enum class BatchField : int {
 };
 // clang-format on
 inline constexpr int kBatchFieldCount = 31;
+
+// std::allocator with 64-byte (cache line) alignment, so that threads writing neighbouring blocks of an
+// AttributeBatch share no cache lines beyond the block edges.
+template <class T>
+struct CacheLineAllocator {
+  using value_type = T;
+  CacheLineAllocator() = default;
+  template <class U>
+  CacheLineAllocator(const CacheLineAllocator<U>&) {}
+  T* allocate(std::size_t n) { return static_cast<T*>(::operator new(n * sizeof(T), std::align_val_t{64})); }
+  void deallocate(T* p, std::size_t) { ::operator delete(p, std::align_val_t{64}); }
+  template <class U>
+  bool operator==(const CacheLineAllocator<U>&) const {
+    return true;
+  }
+};
 
 // AttributeBatch: structure-of-arrays results for `size()` points, one contiguous array per BatchField
 // (all in a single allocation, see stride()). Undefined normals and curvatures are NaN, as in computeAttributes.
@@ -55,7 +72,7 @@ class AttributeBatch {
   GeometricAttributes attributes(std::size_t i) const;
 
  private:
-  std::vector<double> data_;
+  std::vector<double, CacheLineAllocator<double>> data_;
   std::size_t count_ = 0, stride_ = 0;
 };
 

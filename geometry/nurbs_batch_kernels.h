@@ -14,15 +14,16 @@ struct BatchKernels {
   BatchIsa isa;
   // Whether the tensor product has a degree-specialised loop for (p, q).
   bool (*specialised)(int p, int q);
-  // Points [0, count) of (u, v) into out[first ..].
+  // Points [0, count) of (u, v) into out[first ..]. stream: write with non-temporal stores.
   void (*scattered)(const NurbsSurface& s, const NurbsBatchEvaluator::SpanTable& su,
                     const NurbsBatchEvaluator::SpanTable& sv, const double* u, const double* v, std::size_t count,
-                    AttributeBatch& out, std::size_t first);
+                    AttributeBatch& out, std::size_t first, bool stream);
   // Grid tile: columns [i0, i1) of us and rows [j0, j1) of vs (at most kBatchTile each) into
   // out[first + j * us.size() + i].
   void (*tile)(const NurbsSurface& s, const NurbsBatchEvaluator::SpanTable& su,
                const NurbsBatchEvaluator::SpanTable& sv, std::span<const double> us, std::span<const double> vs,
-               std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1, AttributeBatch& out, std::size_t first);
+               std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1, AttributeBatch& out, std::size_t first,
+               bool stream);
 };
 
 inline constexpr std::size_t kBatchTile = 64;

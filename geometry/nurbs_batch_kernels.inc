@@ -183,38 +183,6 @@ void finishChunk(const double (*__restrict h)[kChunk], int n, double* __restrict
   }
 }
 
-// Outputs larger than this go to memory with non-temporal stores: they cannot stay in the caches anyway,
-// and streaming them saves the read-for-ownership of every line (the policy memcpy has for large copies).
-constexpr std::size_t kStreamBytes = std::size_t{16} << 20;
-
-bool streamOutput(const AttributeBatch& out) { return out.size() * kBatchFieldCount * sizeof(double) > kStreamBytes; }
-
-void storeChunk(const double (&res)[kBatchFieldCount][kChunk], int n, AttributeBatch& out, std::size_t at,
-                bool stream) {
-  for (int f = 0; f < kBatchFieldCount; ++f) {
-    double* dst = out.field(static_cast<BatchField>(f)) + at;
-#if defined(__SSE2__)
-    if (stream) {
-      int i = 0;
-      if (reinterpret_cast<std::uintptr_t>(dst) % 16 != 0 && n > 0) dst[i++] = res[f][0];
-      for (; i + 1 < n; i += 2) _mm_stream_pd(dst + i, _mm_loadu_pd(res[f] + i));
-      if (i < n) dst[i] = res[f][i];
-      continue;
-    }
-#endif
-    std::memcpy(dst, res[f], sizeof(double) * static_cast<std::size_t>(n));
-  }
-}
-
-// Non-temporal stores are weakly ordered: fence them before the results are handed to another thread.
-void endStreaming(bool stream) {
-#if defined(__SSE2__)
-  if (stream) _mm_sfence();
-#else
-  (void)stream;
-#endif
-}
-
 // Four doubles (x, y, z, w of a homogeneous point) as one value with element-wise IEEE operations, so the
 // same results as four scalar lines: one AVX register where the build has AVX, two SSE2 registers otherwise.
 #if defined(__AVX__)
@@ -240,14 +208,14 @@ inline Quad load(const glm::dvec4& p) {
   return q;
 }
 
-// Scratch for one chunk of scattered points or one grid tile (about 80 KB).
+// Scratch for one chunk of scattered points or one grid tile (about 65 KB).
 struct Chunk {
   int n = 0;
   double u[kChunk], v[kChunk];
   int spanU[kChunk], spanV[kChunk];
   BasisChunk bu, bv;
   double h[kHomogeneous][kChunk];
-  double res[kBatchFieldCount][kChunk];
+  double res[kBatchFieldCount][kChunk];  // staging for non-temporal stores
 };
 
 // The tensor product of NurbsSurface::evaluate for each point of a chunk: first along u for each control
@@ -287,15 +255,33 @@ void tensorChunk(const NurbsSurface& s, Chunk& c) {
 }
 
 // Finishes a chunk into out[at, at + n): straight into the batch (its padded stride keeps the 31 output
-// streams off each other's cache sets), or for outputs beyond the caches through the scratch and
-// non-temporal stores.
+// streams off each other's cache sets), or through the scratch and non-temporal stores when asked to.
 void finishInto(Chunk& c, int n, AttributeBatch& out, std::size_t at, bool stream) {
-  if (!stream) {
-    finishChunk(c.h, n, out.field(BatchField::Px) + at, out.stride());
+#if defined(__SSE2__)
+  if (stream) {
+    finishChunk(c.h, n, &c.res[0][0], kChunk);
+    for (int f = 0; f < kBatchFieldCount; ++f) {
+      double* dst = out.field(static_cast<BatchField>(f)) + at;
+      int i = 0;
+      if (reinterpret_cast<std::uintptr_t>(dst) % 16 != 0 && n > 0) dst[i++] = c.res[f][0];
+      for (; i + 1 < n; i += 2) _mm_stream_pd(dst + i, _mm_loadu_pd(c.res[f] + i));
+      if (i < n) dst[i] = c.res[f][i];
+    }
     return;
   }
-  finishChunk(c.h, n, &c.res[0][0], kChunk);
-  storeChunk(c.res, n, out, at, stream);
+#else
+  (void)stream;
+#endif
+  finishChunk(c.h, n, out.field(BatchField::Px) + at, out.stride());
+}
+
+// Non-temporal stores are weakly ordered: fence them before the results are handed to another thread.
+void endStreaming(bool stream) {
+#if defined(__SSE2__)
+  if (stream) _mm_sfence();
+#else
+  (void)stream;
+#endif
 }
 
 // One scratch chunk per thread, allocated on first use.
@@ -328,12 +314,11 @@ bool specialised(int p, int q) { return tensorKernel(p, q) != &tensorChunk<-1, -
 using SpanTable = NurbsBatchEvaluator::SpanTable;
 
 void scattered(const NurbsSurface& s, const SpanTable& spansU, const SpanTable& spansV, const double* u,
-               const double* v, std::size_t count, AttributeBatch& out, std::size_t first) {
+               const double* v, std::size_t count, AttributeBatch& out, std::size_t first, bool stream) {
   Chunk& c = chunkScratch();
   const BasisFn basisU = basisKernel(s.degreeU()), basisV = basisKernel(s.degreeV());
   const TensorKernel tensor = tensorKernel(s.degreeU(), s.degreeV());
   const double *knotsU = s.knotsU().data(), *knotsV = s.knotsV().data();
-  const bool stream = streamOutput(out);
   for (std::size_t start = 0; start < count; start += kChunk) {
     c.n = static_cast<int>(std::min<std::size_t>(kChunk, count - start));
     for (int i = 0; i < c.n; ++i) {
@@ -356,12 +341,11 @@ void scattered(const NurbsSurface& s, const SpanTable& spansU, const SpanTable& 
 // tile's columns with the row's basis values as scalars, so it vectorises without gathers.
 void tile(const NurbsSurface& s, const SpanTable& spansU, const SpanTable& spansV, std::span<const double> us,
           std::span<const double> vs, std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1,
-          AttributeBatch& out, std::size_t first) {
+          AttributeBatch& out, std::size_t first, bool stream) {
   Chunk& c = chunkScratch();
   thread_local std::vector<double> tSlot;  // the u pass T, grown to the largest tile seen
   const int p = s.degreeU(), q = s.degreeV(), nu = s.countU();
   const int nx = static_cast<int>(i1 - i0), ny = static_cast<int>(j1 - j0);
-  const bool stream = streamOutput(out);
   for (int i = 0; i < nx; ++i) {
     c.u[i] = us[i0 + i];
     c.spanU[i] = spansU.find(c.u[i]);

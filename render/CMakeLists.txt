@@ -4,6 +4,7 @@ add_subdirectory(${PROJECT_SOURCE_DIR}/shaders ${PROJECT_BINARY_DIR}/shaders)
 
 find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 find_package(embree 3 REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
 find_library(STB_LIBRARY NAMES stb REQUIRED)
 find_path(STB_INCLUDE_DIR stb_truetype.h PATH_SUFFIXES stb REQUIRED)
 add_library(ab_stb INTERFACE)
@@ -25,9 +26,10 @@ add_library(ab_render
   scene.cpp
   scene_renderer.cpp
   scene_writer.cpp
+  window_context.cpp
 )
 target_link_libraries(ab_render
   PUBLIC ab_geometry ab_shaders
-  PRIVATE OpenGL::OpenGL OpenGL::EGL embree ab_stb nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE OpenGL::OpenGL OpenGL::EGL embree glfw ab_stb nlohmann_json::nlohmann_json Threads::Threads)
 # Where the legends find their font (fonts-dejavu-core).
 target_compile_definitions(ab_render PRIVATE AB_LEGEND_FONT="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")

@@ -6,8 +6,8 @@
 
 namespace ab {
 
-std::optional<PixelHit> pickPixel(const PreparedScene& prepared, const SurfaceModel& model, const RenderResult& viewport,
-                                  int x, int y) {
+std::optional<PixelHit> pickPixel(const PreparedScene& prepared, const SurfaceModel& model,
+                                  const RenderResult& viewport, int x, int y) {
   const int w = viewport.color.width, h = viewport.color.height;
   if (x < 0 || y < 0 || x >= w || y >= h) throw std::out_of_range("pickPixel: pixel outside the viewport");
   if (viewport.data.size() != static_cast<std::size_t>(w) * h) throw std::logic_error("pickPixel: render without data");

@@ -21,7 +21,7 @@ struct PixelHit {
 
 // `viewport` must come from rendering `prepared` with readData. Returns nothing for a pixel without
 // surface; (x, y) must lie inside the viewport.
-std::optional<PixelHit> pickPixel(const PreparedScene& prepared, const SurfaceModel& model, const RenderResult& viewport,
-                                  int x, int y);
+std::optional<PixelHit> pickPixel(const PreparedScene& prepared, const SurfaceModel& model,
+                                  const RenderResult& viewport, int x, int y);
 
 }  // namespace ab

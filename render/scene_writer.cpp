@@ -16,9 +16,12 @@ Json color(const glm::vec3& c) { return Json::array({c.r, c.g, c.b}); }
 
 Json rangeJson(const RangeSpec& r) {
   switch (r.kind) {
-    case RangeKind::Explicit: return Json::array({r.a, r.b});
-    case RangeKind::Percentile: return Json{{"percentile", Json::array({r.a, r.b})}};
-    case RangeKind::Auto: break;
+    case RangeKind::Explicit:
+      return Json::array({r.a, r.b});
+    case RangeKind::Percentile:
+      return Json{{"percentile", Json::array({r.a, r.b})}};
+    case RangeKind::Auto:
+      break;
   }
   return "auto";
 }
@@ -67,7 +70,8 @@ std::string sceneToJson(const Scene& s, const std::string& targetFile) {
   Json rows = Json::array();
   for (const std::vector<int>& row : s.cells) {
     Json r = Json::array();
-    for (int slot : row) r.push_back(slot < 0 ? Json(nullptr) : Json(s.attributes.at(static_cast<std::size_t>(slot)).name));
+    for (int slot : row)
+      r.push_back(slot < 0 ? Json(nullptr) : Json(s.attributes.at(static_cast<std::size_t>(slot)).name));
     rows.push_back(r);
   }
   j["layout"] = {{"cells", rows}};
@@ -75,17 +79,23 @@ std::string sceneToJson(const Scene& s, const std::string& targetFile) {
   j["tiling"] = {{"space", pixel ? "pixel" : "parameter"}, {pixel ? "size" : "blocks", pair(s.blocks)}};
   j["lens"] = {{"size", s.lensSize}, {"phase", pair(s.phase)}, {"crawl", pair(s.crawl)}};
   j["background"] = s.background == BackgroundMode::Shaded ? "shaded"
-                    : s.background == BackgroundMode::None ? "none"
-                                                           : s.attributes.at(static_cast<std::size_t>(s.backgroundAttribute)).name;
+                    : s.background == BackgroundMode::None
+                        ? "none"
+                        : s.attributes.at(static_cast<std::size_t>(s.backgroundAttribute)).name;
   j["lighting"] = s.lighting;
-  j["overlays"] = {{"edges", s.edges}, {"spans", s.spans}, {"dashes", s.spanDashes}, {"isolines", s.isolines},
+  j["overlays"] = {{"edges", s.edges},
+                   {"spans", s.spans},
+                   {"dashes", s.spanDashes},
+                   {"isolines", s.isolines},
                    {"width", s.lineWidth}};
   j["evaluation"] = s.evaluation == Evaluation::Exact ? "exact" : "interpolated";
   const CameraSpec& c = s.camera;
   if (c.autoFrame)
-    j["camera"] = {{"auto", true}, {"azimuth", c.azimuth}, {"elevation", c.elevation}, {"fov", c.fov}, {"zoom", c.zoom}};
+    j["camera"] = {
+        {"auto", true}, {"azimuth", c.azimuth}, {"elevation", c.elevation}, {"fov", c.fov}, {"zoom", c.zoom}};
   else
-    j["camera"] = {{"auto", false}, {"eye", triple(c.eye)}, {"target", triple(c.target)}, {"up", triple(c.up)}, {"fov", c.fov}};
+    j["camera"] = {
+        {"auto", false}, {"eye", triple(c.eye)}, {"target", triple(c.target)}, {"up", triple(c.up)}, {"fov", c.fov}};
   j["image"] = {{"width", s.width}, {"height", s.height}, {"legend", s.legend}};
   j["tessellation"] = {{"tolerance", s.tolerance}, {"max_triangles", s.maxTriangles}};
   return j.dump(2) + "\n";

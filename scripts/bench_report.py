@@ -304,6 +304,9 @@ def main():
     # Work per CPU-second of the whole process: equal at 1 and 2 threads means the second thread did its
     # full share whenever it ran, i.e. the wall-clock scaling is bounded by free cores, not by the code.
     cpu = "items_per_cpu_second"
+    o2 = rate(rows, "BM_NurbsRandom", "occt", p=3, q=3, threads=2)
+    og1 = rate(rows, "BM_NurbsGrid", "occt", p=3, q=3, threads=1)
+    og2 = rate(rows, "BM_NurbsGrid", "occt", p=3, q=3, threads=2)
     e1 = rate(rows, "BM_NurbsRandom", "ours", key=cpu, p=3, q=3, threads=1)
     e2 = rate(rows, "BM_NurbsRandom", "ours", key=cpu, p=3, q=3, threads=2)
     eg1 = rate(rows, "BM_NurbsGrid", "ours", key=cpu, p=3, q=3, threads=1)
@@ -314,7 +317,7 @@ def main():
     peak = ghz * 32 * 1e9 if ghz else None
 
     def ratio(a, b):
-        return f"{a / b:.1f}x" if a and b else "n/a"
+        return f"{a / b:.2f}x" if a and b else "n/a"
 
     def met(value, target):
         return "met" if value is not None and value >= target else "**missed**"
@@ -340,6 +343,8 @@ def main():
              f"| (same, grid) | {ratio(g2, g1)} | {met(g2 / g1 if g1 and g2 else None, 1.8)} |",
              f"| (control: a trivially parallel spin loop in the same run) | {ratio(s2, s1)} | what the machine "
              "allowed |",
+             f"| (control: OCCT's own 1 -> 2 thread scaling, random, grid) | {ratio(o2, c1)}, {ratio(og2, og1)} | "
+             "compute-bound peer |",
              f"| (points per process CPU-second, 2 threads / 1 thread: random, grid) | {ratio(e2, e1)}, "
              f"{ratio(eg2, eg1)} | 1.0x = no parallel overhead |", ""]
     if r1:

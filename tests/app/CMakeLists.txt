@@ -5,8 +5,9 @@ ab_add_test(app_tests
     cli_test.cpp
     export_cli_test.cpp
     pick_cli_test.cpp
+    view_cli_test.cpp
     render_cli_test.cpp
     run_cli.cpp
-  LIBS nlohmann_json::nlohmann_json glm::glm)
+  LIBS nlohmann_json::nlohmann_json glm::glm ab_stb)
 target_compile_definitions(app_tests PRIVATE AB_EXECUTABLE="$<TARGET_FILE:attrblocks>")
 add_dependencies(app_tests attrblocks)

@@ -3,9 +3,9 @@
 // pixels outside the image are bad input (one line, exit status 2).
 #include "tests/app/run_cli.h"
 
+#include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/trigonometric.hpp>
-#include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -24,8 +24,9 @@ constexpr double kFov = 35.0;
 // A scene looking from `eye` at `target` (z up); lens size 1 so every surface pixel shows an attribute.
 std::string sceneText(const std::string& surface, const std::string& eye, const std::string& target, bool legend) {
   return R"({"surface": ")" + kExamples + surface + R"(", "attributes": ["K", "H"], "layout": {"cells": [["K", "H"]]},
-    "tiling": {"blocks": [3, 3]}, "lens": {"size": 1.0}, "camera": {"eye": )" + eye + R"(, "target": )" + target +
-         R"(, "fov": 35}, "image": {"width": 240, "height": 180, "legend": )" + (legend ? "true" : "false") + "}}";
+    "tiling": {"blocks": [3, 3]}, "lens": {"size": 1.0}, "camera": {"eye": )" +
+         eye + R"(, "target": )" + target + R"(, "fov": 35}, "image": {"width": 240, "height": 180, "legend": )" +
+         (legend ? "true" : "false") + "}}";
 }
 
 std::vector<Json> jsonLines(const std::string& text) {
@@ -53,12 +54,14 @@ struct Case {
 
 TEST(PickCli, CentrePixelEqualsProbeAndProjectsBack) {
   const auto dir = scratchDir();
-  const Case cases[] = {{"sphere.obj", {4.0, 1.5, 2.0}, {0.0, 0.0, 0.0}}, {"torus.obj", {9.0, 4.0, 6.0}, {3.0, 0.0, 0.0}}};
+  const Case cases[] = {{"sphere.obj", {4.0, 1.5, 2.0}, {0.0, 0.0, 0.0}},
+                        {"torus.obj", {9.0, 4.0, 6.0}, {3.0, 0.0, 0.0}}};
   auto text = [](const glm::dvec3& v) {
     return "[" + std::to_string(v.x) + ", " + std::to_string(v.y) + ", " + std::to_string(v.z) + "]";
   };
   for (const Case& c : cases) {
-    const std::string scene = writeFile(dir, c.surface + ".scene.json", sceneText(c.surface, text(c.eye), text(c.target), false));
+    const std::string scene =
+        writeFile(dir, c.surface + ".scene.json", sceneText(c.surface, text(c.eye), text(c.target), false));
     for (const char* backend : {"gl", "cpu"}) {
       SCOPED_TRACE(c.surface + " " + backend);
       const CliResult r = runCli({"pick", scene, "--pixel", "120,90", "--backend", backend});
@@ -83,7 +86,8 @@ TEST(PickCli, CentrePixelEqualsProbeAndProjectsBack) {
       // The lens shows K or H, and the value its ramp maps (float, per pixel) is that attribute's exact value.
       const std::string attribute = rec["attribute"].get<std::string>();
       ASSERT_TRUE(attribute == "K" || attribute == "H") << attribute;
-      EXPECT_NEAR(rec["shown"].get<double>(), rec[attribute].get<double>(), 1e-5 * (1.0 + std::abs(rec[attribute].get<double>())));
+      EXPECT_NEAR(rec["shown"].get<double>(), rec[attribute].get<double>(),
+                  1e-5 * (1.0 + std::abs(rec[attribute].get<double>())));
       if (c.surface == "sphere.obj") {
         EXPECT_NEAR(rec["K"].get<double>(), 1.0, 1e-9);  // unit sphere
       }
@@ -94,7 +98,8 @@ TEST(PickCli, CentrePixelEqualsProbeAndProjectsBack) {
 TEST(PickCli, BackgroundAndLegendPixelsHitNothing) {
   const auto dir = scratchDir();
   const std::string scene = writeFile(dir, "s.scene.json", sceneText("sphere.obj", "[4, 1.5, 2]", "[0, 0, 0]", true));
-  const CliResult r = runCli({"pick", scene, "--pixel", "0,0", "--pixel", "239,90", "--pixel", "60,90", "--format", "json"});
+  const CliResult r =
+      runCli({"pick", scene, "--pixel", "0,0", "--pixel", "239,90", "--pixel", "60,90", "--format", "json"});
   ASSERT_EQ(r.status, 0) << r.err;
   const std::vector<Json> records = jsonLines(r.out);
   ASSERT_EQ(records.size(), 3u);
@@ -104,21 +109,23 @@ TEST(PickCli, BackgroundAndLegendPixelsHitNothing) {
 }
 
 TEST(PickCli, SurfaceFileGetsTheDefaultBlock) {
-  const CliResult r = runCli({"pick", kExamples + "torus.obj", "--width", "320", "--height", "240", "--pixel",
-                              "120,150", "--format", "csv"});
+  const CliResult r = runCli(
+      {"pick", kExamples + "torus.obj", "--width", "320", "--height", "240", "--pixel", "120,150", "--format", "csv"});
   ASSERT_EQ(r.status, 0) << r.err;
   std::istringstream in(r.out);
   std::string header, row;
   std::getline(in, header);
   std::getline(in, row);
-  EXPECT_EQ(header.rfind("pixel_x,pixel_y,hit,face,u,v,x,y,z,nx,ny,nz,su,sv,suv,suu,svv,n,K,H,k1,k2,attribute,shown", 0), 0u);
+  EXPECT_EQ(
+      header.rfind("pixel_x,pixel_y,hit,face,u,v,x,y,z,nx,ny,nz,su,sv,suv,suu,svv,n,K,H,k1,k2,attribute,shown", 0), 0u);
   EXPECT_EQ(row.rfind("120,150,", 0), 0u) << row;
 }
 
 TEST(PickCli, PixelsOutsideTheImageAreBadInput) {
-  for (const std::string& pixel : {std::string("240,0"), std::string("0,180"), std::string("-1,5"), std::string("1.5,2"),
-                                   std::string("3")}) {
-    const CliResult r = runCli({"pick", kExamples + "sphere.obj", "--width", "240", "--height", "180", "--pixel", pixel});
+  for (const std::string& pixel :
+       {std::string("240,0"), std::string("0,180"), std::string("-1,5"), std::string("1.5,2"), std::string("3")}) {
+    const CliResult r =
+        runCli({"pick", kExamples + "sphere.obj", "--width", "240", "--height", "180", "--pixel", pixel});
     EXPECT_EQ(r.status, 2) << pixel;
     EXPECT_TRUE(r.out.empty()) << pixel;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;

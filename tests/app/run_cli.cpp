@@ -39,12 +39,16 @@ std::string writeFile(const std::filesystem::path& dir, const std::string& name,
   return p.string();
 }
 
-CliResult runCli(const std::vector<std::string>& args) {
+CliResult runCli(const std::vector<std::string>& args) { return runCliWith({}, args); }
+
+CliResult runCliWith(const std::vector<std::string>& prefix, const std::vector<std::string>& args) {
   static int counter = 0;
   auto dir = std::filesystem::temp_directory_path();
   const std::string tag = std::to_string(::getpid()) + "_" + std::to_string(counter++);
   auto outPath = dir / ("ab_cli_out_" + tag), errPath = dir / ("ab_cli_err_" + tag);
-  std::string cmd = quote(AB_EXECUTABLE);
+  std::string cmd;
+  for (const auto& p : prefix) cmd += quote(p) + " ";
+  cmd += quote(AB_EXECUTABLE);
   for (const auto& a : args) cmd += " " + quote(a);
   cmd += " </dev/null >" + quote(outPath.string()) + " 2>" + quote(errPath.string());
   int raw = std::system(cmd.c_str());

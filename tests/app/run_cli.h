@@ -14,6 +14,8 @@ struct CliResult {
 
 // Arguments are single-quoted for the shell; the executable is AB_EXECUTABLE.
 CliResult runCli(const std::vector<std::string>& args);
+// The same with a command in front of the executable, e.g. {"xvfb-run", "-a"}.
+CliResult runCliWith(const std::vector<std::string>& prefix, const std::vector<std::string>& args);
 
 // A fresh empty directory under the system temp dir, unique per test (named after the current test).
 std::filesystem::path scratchDir();

@@ -124,7 +124,7 @@ TEST(NurbsBatch, ScatteredPointsMatchReferenceBitForBit) {
 
 TEST(NurbsBatch, LargeBatchesSplitAcrossThreadsMatchReference) {
   // Threads take blocks of 1024 points: 5000 points keep two and three threads busy, with a short
-  // last block, an offset output, and the output big enough to stay below the streaming threshold.
+  // last block and an offset output.
   const NurbsSurface s = caseSurface({3, 3, true, true}, 99);
   std::vector<double> u, v;
   for (const auto& [a, b] : test::randomParameters(s.domain(), 5000, 8)) {
@@ -141,15 +141,15 @@ TEST(NurbsBatch, LargeBatchesSplitAcrossThreadsMatchReference) {
   }
 }
 
-TEST(NurbsBatch, StreamedOutputMatchesReference) {
-  // Outputs above 16 MB go out through non-temporal stores; check a sample of such a batch.
+TEST(NurbsBatch, LargeGridOnTwoThreadsMatchesReference) {
+  // A grid of 5 x 4 tiles (some partial) shared by two threads, into a batch larger than the caches;
+  // a sample of every 37th point is compared.
   const NurbsSurface s = caseSurface({2, 3, true, false}, 5);
   const ParamDomain d = s.domain();
   std::vector<double> us, vs;
   for (int i = 0; i < 300; ++i) us.push_back(d.u0 + (d.u1 - d.u0) * i / 299);
   for (int j = 0; j < 250; ++j) vs.push_back(d.v0 + (d.v1 - d.v0) * j / 249);
   AttributeBatch out(us.size() * vs.size());  // 75000 points x 248 bytes
-  ASSERT_GT(out.size() * kBatchFieldCount * sizeof(double), std::size_t{16} << 20);
   NurbsBatchEvaluator(s).evaluateGrid(us, vs, out, 0, 2);
   std::vector<double> u, v;
   AttributeBatch sample(0);
@@ -162,7 +162,7 @@ TEST(NurbsBatch, StreamedOutputMatchesReference) {
     for (int f = 0; f < kBatchFieldCount; ++f)
       sample.field(static_cast<BatchField>(f))[k] = out.value(static_cast<BatchField>(f), picked[k]);
   }
-  EXPECT_EQ(compareWithReference(s, u, v, sample, "streamed grid"), 0);
+  EXPECT_EQ(compareWithReference(s, u, v, sample, "large grid"), 0);
 }
 
 TEST(NurbsBatch, GridMatchesReferenceBitForBit) {

@@ -7,4 +7,5 @@ ab_add_test(render_tests
     prepared_scene_test.cpp
     render_fixtures.cpp
     scene_test.cpp
+    scene_writer_test.cpp
   LIBS ab_render ab_io OpenGL::OpenGL)

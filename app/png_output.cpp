@@ -1,0 +1,22 @@
+#include "app/png_output.h"
+
+#include "io/atomic_file.h"
+#include "io/input_error.h"
+
+#include <stb_image_write.h>
+
+#include <ostream>
+
+namespace ab {
+
+void writePngFile(const std::string& path, const Image& image) {
+  writeStreamAtomically(path, [&](std::ostream& out) {
+    auto append = [](void* context, void* data, int size) {
+      static_cast<std::ostream*>(context)->write(static_cast<const char*>(data), size);
+    };
+    if (!stbi_write_png_to_func(append, &out, image.width, image.height, 4, image.rgba.data(), image.width * 4))
+      throw InputError(path, 0, "cannot encode the PNG");
+  });
+}
+
+}  // namespace ab

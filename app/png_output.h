@@ -1,0 +1,12 @@
+#pragma once
+// PNG files of rendered pictures, written atomically (io/atomic_file.h): the viewer's "save PNG" and its
+// --screenshot. Throws InputError naming the path when it cannot be written.
+#include "render/image.h"
+
+#include <string>
+
+namespace ab {
+
+void writePngFile(const std::string& path, const Image& image);
+
+}  // namespace ab

@@ -1,0 +1,62 @@
+// `attrblocks view SCENE.json|SURFACE`: the interactive viewer (app/viewer/). With --screenshot it renders
+// a few frames, saves the window as a PNG and exits (tests run it under xvfb-run).
+#include "app/cli_values.h"
+#include "app/commands.h"
+#include "app/viewer/viewer_app.h"
+#include "io/input_error.h"
+
+#include <CLI/CLI.hpp>
+
+#include <cmath>
+#include <memory>
+
+namespace ab {
+
+namespace {
+
+struct ViewCommandOptions {
+  ViewerOptions viewer;
+  std::string pick;
+};
+
+void runView(ViewCommandOptions& o) {
+  if (!o.pick.empty()) {
+    const std::vector<double> p = parseNumberList(o.pick, 2, "--pick");
+    if (p[0] != std::floor(p[0]) || p[1] != std::floor(p[1]))
+      throw InputError(o.viewer.input, 0, "--pick " + o.pick + " is not a pixel (integers X,Y)");
+    o.viewer.pick = std::make_pair(static_cast<int>(p[0]), static_cast<int>(p[1]));
+  }
+  runViewer(o.viewer);
+}
+
+}  // namespace
+
+void addViewCommand(CLI::App& app) {
+  auto o = std::make_shared<ViewCommandOptions>();
+  CLI::App* sub = app.add_subcommand("view", "Interactive viewer (OpenGL window with a control panel)");
+  sub->footer(
+      "Left drag orbits, right or shift-left drag pans, the wheel zooms; a click picks the surface and the\n"
+      "panel shows face, u, v and the exact attributes there (as 'pick' prints them). The panel sets lens\n"
+      "size, phase, crawl, tiling, layout, ramps and ranges, lighting, background, overlays and exact or\n"
+      "interpolated evaluation; 'save scene' writes the view as a scene file for 'render', 'save PNG' the\n"
+      "picture right of the panel. A surface file instead of a scene shows all faces with K, H, su, sv in\n"
+      "a 2 x 2 block. Needs an X display (xvfb-run -a for a virtual one).");
+  sub->add_option("input", o->viewer.input, "Scene file (.json) or surface file")->required()->check(CLI::ExistingFile);
+  sub->add_option("--width", o->viewer.width, "Window width in px (the panel takes 380)")
+      ->check(CLI::Range(400, 16384))
+      ->capture_default_str();
+  sub->add_option("--height", o->viewer.height, "Window height in px")
+      ->check(CLI::Range(200, 16384))
+      ->capture_default_str();
+  sub->add_option("--screenshot", o->viewer.screenshot, "Render --frames frames, save the window to this PNG, exit");
+  sub->add_option("--frames", o->viewer.frames, "Frames before the screenshot")
+      ->check(CLI::Range(1, 10000))
+      ->capture_default_str();
+  sub->add_option("--pick", o->pick, "Pick pixel X,Y of the picture (right of the panel) at start");
+  sub->add_option("--save-scene", o->viewer.saveScene, "On exit, save the view as a scene file (as 'save scene')");
+  sub->add_option("--save-png", o->viewer.savePng, "On exit, save the picture right of the panel (as 'save PNG')");
+  addSchemeOption(*sub, o->viewer.scheme);
+  sub->callback([o] { runView(*o); });
+}
+
+}  // namespace ab

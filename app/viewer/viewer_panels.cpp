@@ -1,0 +1,245 @@
+#include "app/viewer/viewer_panels.h"
+
+#include "geometry/format.h"
+#include "render/ramps.h"
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include <algorithm>
+#include <sstream>
+
+namespace ab {
+
+namespace {
+
+std::vector<std::string> rampNames() {
+  std::vector<std::string> names;
+  std::istringstream in(namedRampList());
+  for (std::string name; std::getline(in, name, ',');) names.push_back(name.substr(name.find_first_not_of(' ')));
+  return names;
+}
+
+bool dragDouble2(const char* label, glm::dvec2& v, float speed, double lo, double hi) {
+  return ImGui::DragScalarN(label, ImGuiDataType_Double, &v.x, 2, speed, &lo, &hi, "%.3f");
+}
+
+void lensPanel(ViewerState& st) {
+  Scene& s = st.prepared.scene;
+  float size = static_cast<float>(s.lensSize);
+  if (ImGui::SliderFloat("lens size", &size, 0.0f, 1.0f)) {
+    s.lensSize = size;
+    st.dirty = true;
+  }
+  if (dragDouble2("phase", s.phase, 0.01f, -100.0, 100.0)) st.dirty = true;
+  if (ImGui::Checkbox("crawl", &st.crawling)) st.dirty = true;
+  ImGui::SameLine();
+  ImGui::Text("t = %.2f s", st.seconds);
+  if (dragDouble2("crawl speed", s.crawl, 0.01f, -20.0, 20.0)) st.dirty = true;
+}
+
+void layoutPanel(ViewerState& st) {
+  Scene& s = st.prepared.scene;
+  int space = s.space == TilingSpace::Pixel ? 1 : 0;
+  bool changed = ImGui::RadioButton("parameter", &space, 0);
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("pixel space", &space, 1);
+  if (changed && (space == 1) != (s.space == TilingSpace::Pixel)) {
+    s.space = space == 1 ? TilingSpace::Pixel : TilingSpace::Parameter;
+    s.blocks = space == 1 ? glm::dvec2(160.0) : glm::dvec2(6.0);  // the scene format's defaults
+    st.dirty = true;
+  }
+  if (dragDouble2(space == 1 ? "block size px" : "blocks per face", s.blocks, space == 1 ? 1.0f : 0.05f, 0.1, 4096.0))
+    st.dirty = true;
+  int rows = s.rows(), columns = s.columns();
+  bool resized = ImGui::SliderInt("rows", &rows, 1, 8);
+  resized |= ImGui::SliderInt("columns", &columns, 1, 8);
+  if (resized) {
+    std::vector<std::vector<int>> cells(static_cast<std::size_t>(rows),
+                                        std::vector<int>(static_cast<std::size_t>(columns)));
+    for (int r = 0; r < rows; ++r)
+      for (int c = 0; c < columns; ++c)
+        cells[r][c] = r < s.rows() && c < s.columns() ? s.cells[r][c] : (r * columns + c) % st.prepared.slotCount;
+    s.cells = cells;
+    st.dirty = true;
+  }
+  for (int r = 0; r < s.rows(); ++r)
+    for (int c = 0; c < s.columns(); ++c) {
+      ImGui::PushID(r * 64 + c);
+      if (c > 0) ImGui::SameLine();
+      ImGui::SetNextItemWidth(60.0f);
+      const int slot = s.cells[r][c];
+      if (ImGui::BeginCombo("##cell", slot < 0 ? "-" : s.attributes[static_cast<std::size_t>(slot)].name.c_str())) {
+        for (int k = -1; k < st.prepared.slotCount; ++k)
+          if (ImGui::Selectable(k < 0 ? "- (blank)" : s.attributes[static_cast<std::size_t>(k)].name.c_str(),
+                                k == slot)) {
+            s.cells[r][c] = k;
+            st.dirty = true;
+          }
+        ImGui::EndCombo();
+      }
+      ImGui::PopID();
+    }
+}
+
+void attributePanel(ViewerState& st) {
+  const std::vector<std::string> names = rampNames();
+  bool changed = false;
+  for (int k = 0; k < st.prepared.slotCount; ++k) {
+    AttributeSpec& a = st.prepared.scene.attributes[static_cast<std::size_t>(k)];
+    SlotRange& r = st.ranges[static_cast<std::size_t>(k)];
+    ImGui::PushID(k);
+    ImGui::Text("%s", a.name.c_str());
+    ImGui::SameLine(60.0f);
+    ImGui::SetNextItemWidth(100.0f);
+    if (ImGui::BeginCombo("ramp", a.ramp.c_str())) {
+      for (const std::string& name : names)
+        if (ImGui::Selectable(name.c_str(), name == a.ramp)) {
+          a.ramp = name;
+          a.colors.clear();
+          a.stops.clear();
+          a.diverging = isDivergingRamp(name);
+          changed = true;
+        }
+      ImGui::EndCombo();
+    }
+    ImGui::SameLine();
+    changed |= ImGui::Checkbox("manual", &r.manual);
+    if (r.manual) {
+      double range[2] = {r.lo, r.hi};
+      const double step = std::max(1e-6, 0.002 * (r.autoHi - r.autoLo));
+      if (ImGui::DragScalarN("range", ImGuiDataType_Double, range, 2, static_cast<float>(step), nullptr, nullptr,
+                             "%.4g")) {
+        r.lo = range[0];
+        r.hi = std::max(range[1], range[0]);
+        changed = true;
+      }
+      if (a.diverging && !(r.lo < a.center && a.center < r.hi))
+        ImGui::TextColored({0.8f, 0.2f, 0.1f, 1.0f}, "centre %g is outside the range", a.center);
+    } else {
+      ImGui::TextDisabled("auto [%.4g, %.4g]", r.autoLo, r.autoHi);
+    }
+    ImGui::PopID();
+  }
+  if (changed) st.updateRamps();
+}
+
+void lookPanel(ViewerState& st) {
+  Scene& s = st.prepared.scene;
+  if (ImGui::Checkbox("lighting", &s.lighting)) st.dirty = true;
+  const char* current = s.background == BackgroundMode::Shaded ? "shaded"
+                        : s.background == BackgroundMode::None
+                            ? "none"
+                            : s.attributes[static_cast<std::size_t>(s.backgroundAttribute)].name.c_str();
+  if (ImGui::BeginCombo("background", current)) {
+    if (ImGui::Selectable("shaded", s.background == BackgroundMode::Shaded)) {
+      s.background = BackgroundMode::Shaded;
+      st.dirty = true;
+    }
+    if (ImGui::Selectable("none", s.background == BackgroundMode::None)) {
+      s.background = BackgroundMode::None;
+      st.dirty = true;
+    }
+    for (int k = 0; k < st.prepared.slotCount; ++k)
+      if (ImGui::Selectable(s.attributes[static_cast<std::size_t>(k)].name.c_str(),
+                            s.background == BackgroundMode::Attribute && s.backgroundAttribute == k)) {
+        s.background = BackgroundMode::Attribute;
+        s.backgroundAttribute = k;
+        st.dirty = true;
+      }
+    ImGui::EndCombo();
+  }
+  int exact = s.evaluation == Evaluation::Exact ? 1 : 0;
+  bool changed = ImGui::RadioButton("exact", &exact, 1);
+  ImGui::SameLine();
+  changed |= ImGui::RadioButton("interpolated", &exact, 0);
+  if (changed) {
+    s.evaluation = exact ? Evaluation::Exact : Evaluation::Interpolated;
+    st.dirty = true;
+  }
+  if (!st.prepared.allFacesExact) ImGui::TextDisabled("(some faces: per-vertex values only)");
+  if (ImGui::Checkbox("edges", &s.edges)) st.dirty = true;
+  ImGui::SameLine();
+  if (ImGui::Checkbox("spans", &s.spans)) st.dirty = true;
+  if (ImGui::SliderInt("dashes", &s.spanDashes, 0, 64)) st.dirty = true;
+  if (ImGui::SliderInt("isolines", &s.isolines, 0, 64)) st.dirty = true;
+  float width = static_cast<float>(s.lineWidth);
+  if (ImGui::SliderFloat("line width", &width, 0.5f, 8.0f)) {
+    s.lineWidth = width;
+    st.dirty = true;
+  }
+}
+
+}  // namespace
+
+void drawPickPanel(const ViewerState& st, float left, float bottom) {
+  ImGui::SetNextWindowPos(ImVec2(left, bottom), ImGuiCond_Always, ImVec2(0.0f, 1.0f));
+  ImGui::SetNextWindowBgAlpha(0.85f);
+  ImGui::Begin("Pick (exact values)", nullptr, ImGuiWindowFlags_AlwaysAutoResize | ImGuiWindowFlags_NoMove);
+  if (!st.pick) {
+    ImGui::TextDisabled("click the surface");
+    ImGui::End();
+    return;
+  }
+  // The record `pick` prints, laid out compactly: scalars at full (round-trip) precision.
+  const nlohmann::ordered_json j = pickJson(*st.pick);
+  auto number = [](const nlohmann::ordered_json& x) {
+    return x.is_number() ? formatNumber(x.get<double>()) : x.dump();
+  };
+  ImGui::Text("pixel %s", j["pixel"].dump().c_str());
+  if (!st.pick->hit) {
+    ImGui::TextDisabled("no surface here");
+    ImGui::End();
+    return;
+  }
+  ImGui::SameLine();
+  ImGui::Text("  face %d   attribute %s   shown %s", j["face"].get<int>(), j["attribute"].dump().c_str(),
+              number(j["shown"]).c_str());
+  ImGui::Text("u %s   v %s", number(j["u"]).c_str(), number(j["v"]).c_str());
+  for (const char* key : {"point", "normal"}) {
+    const nlohmann::ordered_json& v = j[key];
+    ImGui::Text("%-6s %.9g, %.9g, %.9g", key, v[0].get<double>(), v[1].get<double>(), v[2].get<double>());
+  }
+  if (ImGui::BeginTable("attributes", 4, ImGuiTableFlags_SizingFixedFit)) {
+    for (Attribute a : kAllAttributes) {
+      const std::string key(attributeName(a));
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(key.c_str());
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted((number(j[key]) + "   ").c_str());
+    }
+    ImGui::EndTable();
+  }
+  ImGui::End();
+}
+
+PanelRequests drawPanels(ViewerState& st, int width, int height) {
+  PanelRequests requests;
+  ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(width), static_cast<float>(height)));
+  ImGui::Begin("Attribute Blocks", nullptr,
+               ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
+  ImGui::PushItemWidth(-90.0f);
+  if (ImGui::CollapsingHeader("Lenses", ImGuiTreeNodeFlags_DefaultOpen)) lensPanel(st);
+  if (ImGui::CollapsingHeader("Tiling and blocks", ImGuiTreeNodeFlags_DefaultOpen)) layoutPanel(st);
+  if (ImGui::CollapsingHeader("Attributes", ImGuiTreeNodeFlags_DefaultOpen)) attributePanel(st);
+  if (ImGui::CollapsingHeader("Look and overlays", ImGuiTreeNodeFlags_DefaultOpen)) lookPanel(st);
+  if (ImGui::CollapsingHeader("Camera")) {
+    ImGui::TextDisabled("drag: orbit, right/shift-drag: pan, wheel: zoom");
+    requests.resetCamera = ImGui::Button("reset camera");
+  }
+  if (ImGui::CollapsingHeader("Save", ImGuiTreeNodeFlags_DefaultOpen)) {
+    ImGui::InputText("##scene", &st.scenePath);
+    ImGui::SameLine();
+    requests.saveScene = ImGui::Button("save scene");
+    ImGui::InputText("##png", &st.pngPath);
+    ImGui::SameLine();
+    requests.savePng = ImGui::Button("save PNG");
+    if (!st.message.empty()) ImGui::TextWrapped("%s", st.message.c_str());
+  }
+  ImGui::PopItemWidth();
+  ImGui::End();
+  return requests;
+}
+
+}  // namespace ab

@@ -1,0 +1,95 @@
+#include "app/viewer/viewer_state.h"
+
+#include "render/ramps.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <limits>
+
+namespace ab {
+
+namespace {
+
+// The extent of a slot's per-vertex values (finite, positive for log scales), symmetric about the centre
+// of diverging ramps: the automatic range of an attribute whose scene range was not automatic.
+ResolvedRange vertexRange(const PreparedScene& p, int slot) {
+  const AttributeSpec& spec = p.scene.attributes[static_cast<std::size_t>(slot)];
+  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+  for (std::size_t i = static_cast<std::size_t>(slot); i < p.values.size();
+       i += static_cast<std::size_t>(p.slotCount)) {
+    const double x = p.values[i];
+    if (!std::isfinite(x) || (spec.logScale && x <= 0.0)) continue;
+    lo = std::min(lo, x);
+    hi = std::max(hi, x);
+  }
+  if (!(lo < hi)) return p.ranges[static_cast<std::size_t>(slot)];
+  if (spec.diverging && spec.symmetric) {
+    const double half = std::max(spec.center - lo, hi - spec.center);
+    return {spec.center - half, spec.center + half};
+  }
+  return {lo, hi};
+}
+
+// "torus_2x2.scene.json" -> "torus_2x2", "torus.obj" -> "torus".
+std::string stem(const std::string& path) {
+  std::string s = std::filesystem::path(path).stem().string();
+  if (s.size() > 6 && s.ends_with(".scene")) s.resize(s.size() - 6);
+  return s;
+}
+
+}  // namespace
+
+ViewerState::ViewerState(LoadedScene loaded) : input(std::move(loaded)) {
+  prepared = prepareScene(input.scene, input.model);
+  for (int s = 0; s < prepared.slotCount; ++s) {
+    const AttributeSpec& spec = prepared.scene.attributes[static_cast<std::size_t>(s)];
+    SlotRange r;
+    const ResolvedRange resolved = prepared.ranges[static_cast<std::size_t>(s)];
+    const ResolvedRange automatic = spec.range.kind == RangeKind::Auto ? resolved : vertexRange(prepared, s);
+    r.autoLo = automatic.lo;
+    r.autoHi = automatic.hi;
+    r.manual = spec.range.kind != RangeKind::Auto;
+    r.lo = resolved.lo;
+    r.hi = resolved.hi;
+    ranges.push_back(r);
+  }
+  const std::string base = stem(input.scene.file.empty() ? std::string("view") : input.scene.file);
+  scenePath = base + ".view.scene.json";
+  pngPath = base + ".view.png";
+}
+
+CameraSpec ViewerState::cameraSpec() const { return cameraMoved ? camera.spec() : prepared.scene.camera; }
+
+Scene ViewerState::currentScene(int width, int height) const {
+  Scene s = prepared.scene;
+  s.camera = cameraSpec();
+  s.phase += s.crawl * seconds;
+  s.width = width;
+  s.height = height;
+  for (std::size_t i = 0; i < ranges.size(); ++i) {
+    AttributeSpec& a = s.attributes[i];
+    if (ranges[i].manual) {
+      a.range = {RangeKind::Explicit, ranges[i].lo, ranges[i].hi};
+    } else if (a.range.kind != RangeKind::Auto) {
+      // The viewer's automatic range is the vertex extent: write it so `render` shows the same colours.
+      a.range = {RangeKind::Explicit, ranges[i].autoLo, ranges[i].autoHi};
+    }
+  }
+  return s;
+}
+
+void ViewerState::updateRamps() {
+  for (int s = 0; s < prepared.slotCount; ++s) {
+    AttributeSpec& spec = prepared.scene.attributes[static_cast<std::size_t>(s)];
+    const SlotRange& r = ranges[static_cast<std::size_t>(s)];
+    ResolvedRange range = r.manual ? ResolvedRange{r.lo, r.hi} : ResolvedRange{r.autoLo, r.autoHi};
+    if (!(range.lo < range.hi)) range.hi = range.lo + std::max(1e-12, 1e-6 * std::abs(range.lo));
+    prepared.ranges[static_cast<std::size_t>(s)] = range;
+    prepared.ramps[static_cast<std::size_t>(s)] =
+        makeRampParams(spec, range.lo, range.hi, static_cast<int>(spec.attribute));
+  }
+  dirty = true;
+}
+
+}  // namespace ab
