@@ -22,8 +22,8 @@ constexpr AttributeInfo kInfo[kAttributeCount] = {
     {Attribute::N, "n", "|Su x Sv|, area element"},
     {Attribute::K, "K", "Gaussian curvature"},
     {Attribute::H, "H", "mean curvature"},
-    {Attribute::K1, "k1", "max. principal curvature"},
-    {Attribute::K2, "k2", "min. principal curvature"},
+    {Attribute::K1, "k1", "max principal"},
+    {Attribute::K2, "k2", "min principal"},
 };
 
 }  // namespace

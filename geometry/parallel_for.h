@@ -18,14 +18,17 @@ void parallelFor(std::size_t count, int threads, const Body& body) {
     for (std::size_t i = 0; i < count; ++i) body(i);
     return;
   }
+  // The calling thread takes the first chunk itself: one thread fewer to start, and no idle wait for
+  // a new thread to be scheduled on a loaded machine.
   std::vector<std::thread> pool;
-  pool.reserve(workers);
-  for (std::size_t w = 0; w < workers; ++w) {
+  pool.reserve(workers - 1);
+  for (std::size_t w = 1; w < workers; ++w) {
     const std::size_t begin = count * w / workers, end = count * (w + 1) / workers;
     pool.emplace_back([&body, begin, end] {
       for (std::size_t i = begin; i < end; ++i) body(i);
     });
   }
+  for (std::size_t i = 0, end = count / workers; i < end; ++i) body(i);
   for (std::thread& t : pool) t.join();
 }
 
