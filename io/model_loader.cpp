@@ -42,6 +42,7 @@ SurfaceModel loadModel(const std::string& path, const LoadOptions& options) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) throw InputError(path, 0, "no such file");
   if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "is a directory, not a surface file");
+  if (std::filesystem::file_size(path, ec) == 0 && !ec) throw InputError(path, 0, "empty file");
   const std::string ext = lowerExtension(path);
   if (ext == ".obj") {
     std::ifstream in(path, std::ios::binary);

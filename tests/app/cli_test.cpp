@@ -172,6 +172,31 @@ TEST(ObjErrors, NonNumericToken) {
 
 TEST(ObjErrors, EmptyFile) { expectBadInput("", "empty file", 0); }
 
+TEST(InputErrors, EmptyFileOfAnyTypeIsOneLineExitTwo) {
+  auto dir = scratchDir();
+  for (const char* ext : {".obj", ".step", ".igs", ".stl", ".off", ".ply"}) {
+    std::string path = writeFile(dir, std::string("empty") + ext, "");
+    CliResult r = runCli({"info", path});
+    EXPECT_EQ(r.status, 2) << ext;
+    EXPECT_EQ(r.err, path + ": empty file\n") << ext;
+    EXPECT_TRUE(r.out.empty()) << ext;
+  }
+}
+
+TEST(InputErrors, GarbageIsOneLineExitTwo) {
+  auto dir = scratchDir();
+  std::string junk;
+  for (int i = 0; i < 4096; ++i) junk += static_cast<char>((i * 7919 + 13) % 251);
+  for (const char* ext : {".obj", ".step", ".iges", ".stl", ".off", ".ply"}) {
+    std::string path = writeFile(dir, std::string("junk") + ext, junk);
+    CliResult r = runCli({"probe", path, "--uv", "0,0"});
+    EXPECT_EQ(r.status, 2) << ext << ": " << r.err;
+    EXPECT_EQ(r.err.rfind(path + ":", 0), 0u) << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+    EXPECT_TRUE(r.out.empty()) << ext << ": " << r.out;
+  }
+}
+
 TEST(ObjErrors, MissingFile) {
   CliResult r = runCli({"probe", "/nonexistent/surface.obj", "--uv", "0,0"});
   EXPECT_EQ(r.status, 2);
