@@ -407,7 +407,9 @@ TEST(CadReader, BadFilesAreInputErrors) {
       ADD_FAILURE() << "no InputError";
     } catch (const InputError& e) {
       EXPECT_EQ(e.file(), path);
-      EXPECT_NE(std::string(e.what()).find("reader failure"), std::string::npos) << e.what();
+      // An empty file is caught before the CAD reader runs, for every file type alike.
+      const char* expected = path == empty ? "empty file" : "reader failure";
+      EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
     }
   }
 }
