@@ -254,6 +254,8 @@ std::string SubdivFace::kind() const { return schemeName(limit_->scheme); }
 
 int SubdivFace::faceSize() const { return limit_->faceSizes[face_]; }
 
+bool SubdivFace::isTriangle() const { return faceSize() == 3 && limit_->scheme == SubdivScheme::Loop; }
+
 int SubdivFace::cornerVertex(int k) const {
   return limit_->faceVertices[limit_->faceVertexOffset[static_cast<size_t>(face_)] + static_cast<size_t>(k)];
 }

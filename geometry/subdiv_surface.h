@@ -70,6 +70,8 @@ class SubdivFace final : public Surface {
   int baseFace() const { return face_; }
   // Number of corners of the base face.
   int faceSize() const;
+  // Whether the face is parameterized over the triangle s, t >= 0, s + t <= 1 (Loop triangles), not [0,1]^2.
+  bool isTriangle() const;
   // Base-mesh vertex index of corner k (0 <= k < faceSize()), so neighbours can be found by shared edges.
   int cornerVertex(int k) const;
   // Identifies the control mesh the face belongs to (faces of one mesh share it).

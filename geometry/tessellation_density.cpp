@@ -291,7 +291,7 @@ FaceSpanLayout faceSpanLayout(const ModelFace& face) {
     innerV = nurbs->spanBreaksV();
   } else if (const auto* sub = dynamic_cast<const SubdivFace*>(face.surface.get())) {
     const int n = sub->faceSize();
-    if (n == 3 && sub->kind() == "loop") {
+    if (sub->isTriangle()) {
       out.triangular = true;
     } else if (n != 4) {
       // Bfr's sub-face tiling as subdiv_surface.h documents it: U columns, V rows of unit-square tiles.

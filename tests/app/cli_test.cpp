@@ -197,6 +197,20 @@ TEST(InputErrors, GarbageIsOneLineExitTwo) {
   }
 }
 
+TEST(ProbeCli, LoopTriangleDomainIsTheTriangle) {
+  auto dir = scratchDir();
+  // Octahedron: all triangles, so the control mesh is a Loop surface with (s,t) on s + t <= 1.
+  std::string path = writeFile(dir, "octa.obj",
+                               "v 1 0 0\nv -1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nv 0 0 -1\n"
+                               "f 1 3 5\nf 3 2 5\nf 2 4 5\nf 4 1 5\nf 3 1 6\nf 2 3 6\nf 4 2 6\nf 1 4 6\n");
+  CliResult inside = runCli({"probe", path, "--face", "2", "--uv", "0.25,0.5"});
+  EXPECT_EQ(inside.status, 0) << inside.err;
+  CliResult outside = runCli({"probe", path, "--face", "2", "--uv", "0.75,0.5"});
+  EXPECT_EQ(outside.status, 2);
+  EXPECT_NE(outside.err.find("outside the triangle of face 2"), std::string::npos) << outside.err;
+  EXPECT_TRUE(outside.out.empty());
+}
+
 TEST(ObjErrors, MissingFile) {
   CliResult r = runCli({"probe", "/nonexistent/surface.obj", "--uv", "0,0"});
   EXPECT_EQ(r.status, 2);
