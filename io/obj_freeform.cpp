@@ -106,23 +106,34 @@ class Parser {
       if (n != 4 && n != 5) fail(st.line, "'v' needs x y z [w], found " + std::to_string(n - 1) + " values");
       vertices_.push_back({{number(st, 1), number(st, 2), number(st, 3)}, n == 5 ? number(st, 4) : 1.0, st.line});
     } else if (kw == "cstype") {
+      // Curves (curv, curv2 for trimming) may use other types; only a surf needs bspline, so the check
+      // waits for the surf, and names this line.
       bool rat = n >= 2 && st.tokens[1] == "rat";
       size_t typeIndex = rat ? 2 : 1;
       if (n != typeIndex + 1) fail(st.line, "'cstype' needs [rat] TYPE");
-      if (st.tokens[typeIndex] != "bspline")
-        fail(st.line, "unsupported cstype '" + st.tokens[typeIndex] + "' (only bspline and rat bspline are supported)");
+      const std::string& type = st.tokens[typeIndex];
+      if (type != "bspline" && type != "bezier" && type != "bmatrix" && type != "cardinal" && type != "taylor")
+        fail(st.line, "unknown cstype '" + type + "' (OBJ knows bmatrix, bezier, bspline, cardinal, taylor)");
+      cstype_ = type;
+      cstypeLine_ = st.line;
       rational_ = rat;
-      haveCstype_ = true;
     } else if (kw == "deg") {
-      if (n != 3) fail(st.line, "'deg' needs two degrees (du dv) for surfaces");
+      // One degree for curves, two for surfaces.
+      if (n != 2 && n != 3) fail(st.line, "'deg' needs du (curves) or du dv (surfaces)");
       degU_ = integer(st, 1);
-      degV_ = integer(st, 2);
-      if (degU_ < 1 || degU_ > kMaxNurbsDegree || degV_ < 1 || degV_ > kMaxNurbsDegree)
-        fail(st.line, "degree " + std::to_string(degU_) + " x " + std::to_string(degV_) + " out of range 1.." +
-                          std::to_string(kMaxNurbsDegree));
+      degV_ = n == 3 ? integer(st, 2) : 0;
+      if (degU_ < 1 || degU_ > kMaxNurbsDegree || (n == 3 && (degV_ < 1 || degV_ > kMaxNurbsDegree)))
+        fail(st.line, "degree " + std::to_string(degU_) + (n == 3 ? " x " + std::to_string(degV_) : "") +
+                          " out of range 1.." + std::to_string(kMaxNurbsDegree));
     } else if (kw == "surf") {
       beginSurface(st);
+    } else if (kw == "curv" || kw == "curv2") {
+      // Space and trimming curves do not change the surfaces: skip the block up to its 'end'.
+      if (pending_) fail(st.line, "'" + kw + "' inside a surf block (missing 'end' for line " +
+                                      std::to_string(pending_->line) + ")");
+      curveBlock_ = true;
     } else if (kw == "parm") {
+      if (curveBlock_) return;
       if (!pending_) fail(st.line, "'parm' outside a surf ... end block");
       if (n < 3 || (st.tokens[1] != "u" && st.tokens[1] != "v")) fail(st.line, "'parm' needs u|v and knot values");
       std::vector<double> knots;
@@ -132,6 +143,10 @@ class Parser {
       }
       (st.tokens[1] == "u" ? pending_->knotsU : pending_->knotsV) = std::move(knots);
     } else if (kw == "end") {
+      if (curveBlock_) {
+        curveBlock_ = false;
+        return;
+      }
       if (!pending_) fail(st.line, "'end' without a surf block");
       endSurface(st.line);
     } else if (kw == "trim" || kw == "hole" || kw == "scrv" || kw == "sp") {
@@ -147,8 +162,13 @@ class Parser {
   void beginSurface(const Statement& st) {
     if (pending_) fail(st.line, "'surf' inside another surf block (missing 'end' for line " +
                                     std::to_string(pending_->line) + ")");
-    if (!haveCstype_) fail(st.line, "'surf' before any 'cstype' statement");
+    if (curveBlock_) fail(st.line, "'surf' inside a curve block (missing 'end')");
+    if (cstype_.empty()) fail(st.line, "'surf' before any 'cstype' statement");
+    if (cstype_ != "bspline")
+      fail(cstypeLine_, "unsupported cstype '" + cstype_ + "' for the surf at line " + std::to_string(st.line) +
+                            " (only bspline and rat bspline surfaces are supported)");
     if (degU_ == 0) fail(st.line, "'surf' before any 'deg' statement");
+    if (degV_ == 0) fail(st.line, "'surf' needs a surface degree 'deg du dv' (the last 'deg' had one value)");
     if (st.tokens.size() < 6) fail(st.line, "'surf' needs s0 s1 t0 t1 and control point indices");
     PendingSurface s;
     s.line = st.line;
@@ -228,7 +248,9 @@ class Parser {
   const std::string& file_;
   int lineNo_ = 0;
   std::vector<Vertex> vertices_;
-  bool haveCstype_ = false, rational_ = false, warnedTrim_ = false;
+  std::string cstype_;  // of the last cstype statement; empty before the first
+  int cstypeLine_ = 0;
+  bool rational_ = false, warnedTrim_ = false, curveBlock_ = false;
   int degU_ = 0, degV_ = 0;
   std::optional<PendingSurface> pending_;
   SurfaceModel model_;

@@ -65,6 +65,35 @@ TEST(ObjFreeform, ReadsSeveralSurfacesWithContinuationsAndRelativeIndices) {
   EXPECT_EQ(s.p, glm::dvec3(1, 1, 1));
 }
 
+// Files from CAD tools carry trimming curves (curv2, with their own cstype, one-value deg, parm and end)
+// around the surfaces; they must not disturb the surfaces.
+TEST(ObjFreeform, CurveBlocksAroundSurfacesAreSkipped) {
+  SurfaceModel m = read(
+      "vp 0 0\nvp 1 0\nvp 1 1\nvp 0 0\n"
+      "cstype bezier\ndeg 1\ncurv2 1 2 3 4\nparm u 0 1 2 3\nend\n"
+      "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\n"
+      "cstype bspline\ndeg 1 1\nsurf 0 1 0 1 1 2 3 4\nparm u 0 0 1 1\nparm v 0 0 1 1\ntrim 0 1 1\nend\n"
+      "cstype bspline\ndeg 3\ncurv 0 1 1 2 3 4\nparm u 0 0 0 0 1 1 1 1\nend\n");
+  ASSERT_EQ(m.faces.size(), 1u);
+  EXPECT_EQ(m.faces[0].surface->evaluate(1, 1).p, glm::dvec3(1, 1, 0));
+}
+
+TEST(ObjFreeform, UnknownCstypeNamesItsLine) {
+  try {
+    read("v 0 0 0\ncstype nurbs\n");
+    FAIL() << "expected InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.line(), 2);
+    EXPECT_NE(std::string(e.what()).find("unknown cstype 'nurbs'"), std::string::npos) << e.what();
+  }
+}
+
+TEST(ObjFreeform, SurfAfterACurveDegreeNeedsTwoDegrees) {
+  EXPECT_THROW(read("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\ncstype bspline\ndeg 1\nsurf 0 1 0 1 1 2 3 4\n"
+                    "parm u 0 0 1 1\nparm v 0 0 1 1\nend\n"),
+               InputError);
+}
+
 TEST(ObjFreeform, NonRationalIgnoresWeights) {
   SurfaceModel m = read(
       "v 0 0 0 5\nv 1 0 0 5\nv 0 1 0 1\nv 1 1 0 1\ncstype bspline\ndeg 1 1\nsurf 0 1 0 1 1 2 3 4\n"
