@@ -294,6 +294,18 @@ TEST(CadReader, ShippedSamplesMatchOcct) {
   }
 }
 
+// Real-world files not made by us (shared/data: OCCT's screw.step, pythonocc's sample part): every face
+// against OCCT's own evaluation of the same face.
+TEST(CadReader, RealFilesMatchOcctOnEveryFace) {
+  for (const char* name : {"screw.step", "face_recognition_sample_part.stp"}) {
+    const std::string path = (fs::path(AB_TEST_DATA_DIR) / name).string();
+    SCOPED_TRACE(path);
+    const SurfaceModel m = loadModel(path);
+    EXPECT_GE(m.faces.size(), 10u);
+    compareModel(m, path);
+  }
+}
+
 TEST(CadReader, KeepsTheFilesLengthUnit) {
   // The writer converts from OCCT's millimetres to the file's inches: a 25.4 mm box is a 1 inch box.
   STEPControl_Controller::Init();  // registers write.step.unit
