@@ -36,10 +36,12 @@ LoadedScene loadSceneOrSurface(const std::string& path, const LoadOptions& load)
     } catch (const SceneError& e) {
       throw InputError(e.file(), e.line(), e.message());
     }
+    out.model = loadSceneSurfaces(out.scene, load);
   } else {
     out.scene = defaultScene(path);
+    out.model = loadSceneSurfaces(out.scene, load);
+    out.scene = defaultScene(path, out.model.faces.size());
   }
-  out.model = loadSceneSurfaces(out.scene, load);
   return out;
 }
 

@@ -4,7 +4,7 @@
 
 namespace ab {
 
-Scene defaultScene(const std::string& surfaceFile) {
+Scene defaultScene(const std::string& surfaceFile, std::size_t faceCount) {
   Scene s;
   // surfacePath() resolves surfaces against the folder of `file`, so the file name alone comes back as
   // the path the caller gave.
@@ -21,6 +21,10 @@ Scene defaultScene(const std::string& surfaceFile) {
   s.attributes = {attribute(Attribute::K, "coolwarm", true), attribute(Attribute::H, "RdBu", true),
                   attribute(Attribute::Su, "viridis", false), attribute(Attribute::Sv, "magma", false)};
   s.cells = {{0, 1}, {2, 3}};
+  if (faceCount > kDefaultSceneMaxParameterTiledFaces) {
+    s.space = TilingSpace::Pixel;
+    s.blocks = {96.0, 96.0};  // 48 px lens cells
+  }
   return s;
 }
 

@@ -135,6 +135,16 @@ TEST(SceneWriter, DefaultSceneOfASurfaceFile) {
   expectSameScene(s, roundTrip(s));
 }
 
+TEST(SceneWriter, DefaultSceneOfManyFacesTilesInPixelSpace) {
+  // One block per face of a fine control mesh would make sub-pixel lenses (a moire, not a picture).
+  const Scene few = defaultScene(test::examplePath("torus.obj"), 1);
+  const Scene many = defaultScene(test::examplePath("quad_mesh.obj"), kDefaultSceneMaxParameterTiledFaces + 1);
+  EXPECT_EQ(few.space, TilingSpace::Parameter);
+  EXPECT_EQ(many.space, TilingSpace::Pixel);
+  EXPECT_GE(many.blocks.x / many.columns(), 24.0);  // lens cells of at least 24 px
+  expectSameScene(many, roundTrip(many));
+}
+
 TEST(SceneWriter, WrittenSceneRendersTheSamePicture) {
   const Scene scene = test::exampleScene("torus_2x2.scene.json");
   const SurfaceModel model = test::sceneModel(scene);
