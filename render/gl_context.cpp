@@ -6,6 +6,7 @@
 #include <EGL/eglext.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <stdexcept>
 
 namespace ab {
@@ -45,23 +46,38 @@ std::string tryDisplay(EGLDisplay display, EGLContext& context) {
 }  // namespace
 
 // Mesa's surfaceless platform first (llvmpipe in CI, Mesa GPU drivers); then EGL devices, which is how
-// vendor drivers without surfaceless support (NVIDIA) offer headless contexts.
+// vendor drivers without surfaceless support (NVIDIA) offer headless contexts. AB_EGL_DEVICE=1 (any
+// non-empty value; scripts/bench --gpu sets it) tries the devices first, so a GPU wins over llvmpipe on a
+// machine that has both.
 GlContext::GlContext() : impl_(std::make_unique<Impl>()) {
   auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (!getPlatformDisplay)
     throw std::runtime_error("cannot create a headless OpenGL 4.5 context: eglGetPlatformDisplayEXT is not available");
-  std::string failures = "surfaceless: " +
-                         tryDisplay(impl_->display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr),
-                                    impl_->context);
-  if (impl_->context != EGL_NO_CONTEXT) return;
-  auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
-  EGLDeviceEXT devices[8];
-  EGLint count = 0;
-  if (queryDevices && queryDevices(8, devices, &count)) {
+  std::string failures;
+  auto trySurfaceless = [&] {
+    if (impl_->context != EGL_NO_CONTEXT) return;
+    impl_->display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
+    failures += (failures.empty() ? "" : "; ") + std::string("surfaceless: ") + tryDisplay(impl_->display, impl_->context);
+  };
+  auto tryDevices = [&] {
+    if (impl_->context != EGL_NO_CONTEXT) return;
+    auto queryDevices = reinterpret_cast<PFNEGLQUERYDEVICESEXTPROC>(eglGetProcAddress("eglQueryDevicesEXT"));
+    EGLDeviceEXT devices[8];
+    EGLint count = 0;
+    if (!queryDevices || !queryDevices(8, devices, &count)) return;
     for (EGLint i = 0; i < count && impl_->context == EGL_NO_CONTEXT; ++i) {
       impl_->display = getPlatformDisplay(EGL_PLATFORM_DEVICE_EXT, devices[i], nullptr);
-      failures += "; device " + std::to_string(i) + ": " + tryDisplay(impl_->display, impl_->context);
+      failures += (failures.empty() ? "" : "; ") + std::string("device ") + std::to_string(i) + ": " +
+                  tryDisplay(impl_->display, impl_->context);
     }
+  };
+  const char* preferDevice = std::getenv("AB_EGL_DEVICE");
+  if (preferDevice && *preferDevice) {
+    tryDevices();
+    trySurfaceless();
+  } else {
+    trySurfaceless();
+    tryDevices();
   }
   if (impl_->context == EGL_NO_CONTEXT)
     throw std::runtime_error("cannot create a headless OpenGL 4.5 context (" + failures +

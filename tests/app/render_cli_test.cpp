@@ -39,6 +39,26 @@ TEST(RenderCli, WritesAPngOfTheRequestedSize) {
   }
 }
 
+// AB_EGL_DEVICE puts EGL devices before Mesa's surfaceless platform (for GPUs beside llvmpipe). Without a
+// GPU either path reaches llvmpipe, and the picture must not change.
+TEST(RenderCli, EglDevicePreferenceStillRenders) {
+  const auto dir = scratchDir();
+  const std::string a = (dir / "default.png").string(), b = (dir / "device.png").string();
+  const std::vector<std::string> args = {"render", kExamples + "torus_2x2.scene.json", "--width", "160", "--height", "120", "-o"};
+  std::vector<std::string> first = args, second = args;
+  first.push_back(a);
+  second.push_back(b);
+  const CliResult r1 = runCli(first);
+  const CliResult r2 = runCliWith({"env", "AB_EGL_DEVICE=1"}, second);
+  ASSERT_EQ(r1.status, 0) << r1.err;
+  ASSERT_EQ(r2.status, 0) << r2.err;
+  auto bytes = [](const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), {});
+  };
+  EXPECT_EQ(bytes(a), bytes(b));
+}
+
 TEST(RenderCli, FramesAreNumbered) {
   const auto dir = scratchDir();
   const std::string scene = writeFile(dir, "s.scene.json", sceneText(R"("lens": {"crawl": [1, 0]})"));
