@@ -35,6 +35,7 @@ std::string lower(std::string s) {
 struct FileFacts {
   long vertices = -1;
   long faces = -1;
+  bool binary = false;                  // OFF only: a BINARY header
   std::vector<glm::dvec3> exactPoints;  // OBJ only: the `v` lines at full precision
   std::vector<int> faceLines;           // OBJ only: line of each `f`
 };
@@ -112,7 +113,10 @@ FileFacts scanOff(std::istream& in, const std::string& file) {
         if (tok.find('n') != std::string::npos) return facts;  // nOFF: dimension first; let OpenMesh judge
         continue;
       }
-      if (tok == "BINARY") return facts;
+      if (tok == "BINARY") {
+        facts.binary = true;
+        return facts;
+      }
       long x = 0;
       auto [end, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), x);
       if (ec != std::errc() || end != tok.data() + tok.size() || x < 0)
@@ -240,7 +244,18 @@ ControlMesh readControlMesh(const std::string& path) {
   bool ok;
   {
     QuietOpenMesh quiet;
-    ok = OpenMesh::IO::read_mesh(mesh, path, options);
+    if (ext == ".off" && !facts.binary) {
+      // OpenMesh's OFF reader stops at a comment line; '#' comments are common in OFF files, so strip them.
+      std::ifstream raw(path, std::ios::binary);
+      std::stringstream clean;
+      for (std::string line; std::getline(raw, line);) {
+        if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+        if (line.find_first_not_of(" \t\r") != std::string::npos) clean << line << '\n';
+      }
+      ok = OpenMesh::IO::read_mesh(mesh, clean, ".off", options);
+    } else {
+      ok = OpenMesh::IO::read_mesh(mesh, path, options);
+    }
   }
   if (!ok) throw InputError(path, 0, "cannot parse as " + format);
   if (facts.vertices > 0 && static_cast<long>(mesh.n_vertices()) < facts.vertices)

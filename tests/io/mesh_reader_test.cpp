@@ -148,6 +148,14 @@ TEST(MeshReader, OffPlyAndStlCounts) {
   EXPECT_EQ(off.faceSizes, std::vector<int>(8, 3));
   EXPECT_EQ(std::vector<int>(off.faceVertices.begin(), off.faceVertices.begin() + 3), (std::vector<int>{0, 2, 4}));
 
+  // '#' comments (whole lines and trailing) are common in OFF files; OpenMesh alone stops at them.
+  std::string commented = kOctahedronOff;
+  commented.insert(commented.find('\n') + 1, "# written by hand\n\n");
+  commented.insert(commented.rfind('\n', commented.size() - 2) + 1, "# the last face follows\n");
+  const ControlMesh offWithComments = readControlMesh(writeFile("commented.off", commented));
+  EXPECT_EQ(offWithComments.points, off.points);
+  EXPECT_EQ(offWithComments.faceVertices, off.faceVertices);
+
   const ControlMesh ply = readControlMesh(writeFile("pyramid.ply", kPyramidPly));
   EXPECT_EQ(ply.points.size(), 5u);
   EXPECT_EQ(ply.faceSizes, (std::vector<int>{4, 3, 3, 3, 3}));
