@@ -69,6 +69,13 @@ std::vector<double> parseNumberList(const std::string& text, size_t count, const
   return out;
 }
 
+std::pair<int, int> parsePixel(const std::string& text, const std::string& what, const std::string& file) {
+  const std::vector<double> p = parseNumberList(text, 2, what);
+  if (p[0] != std::floor(p[0]) || p[1] != std::floor(p[1]) || p[0] < 0 || p[1] < 0 || p[0] > 1e6 || p[1] > 1e6)
+    throw InputError(file, 0, what + " " + text + " is not a pixel (non-negative integers X,Y)");
+  return {static_cast<int>(p[0]), static_cast<int>(p[1])};
+}
+
 std::vector<NumberRow> readNumberRows(const std::string& path, size_t minCols, size_t maxCols) {
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "cannot open for reading");

@@ -9,6 +9,7 @@
 
 #include <array>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CLI {
@@ -24,6 +25,9 @@ std::optional<SubdivScheme> parseScheme(const std::string& name);
 
 // Parses `count` comma-separated numbers; throws InputError naming `what` (e.g. "--uv") on failure.
 std::vector<double> parseNumberList(const std::string& text, size_t count, const std::string& what);
+
+// Parses "X,Y" as a pixel (two non-negative integers); throws InputError naming `file` and `what`.
+std::pair<int, int> parsePixel(const std::string& text, const std::string& what, const std::string& file);
 
 // Reads rows of minCols..maxCols numbers (spaces or commas; blank lines and # comments skipped);
 // throws InputError with the file and line on a malformed row.

@@ -12,7 +12,6 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <cmath>
 #include <iostream>
 #include <memory>
 
@@ -36,12 +35,12 @@ void runPick(const PickOptions& o) {
   const int width = o.width > 0 ? o.width : scene.width, height = o.height > 0 ? o.height : scene.height;
   std::vector<std::pair<int, int>> pixels;
   for (const std::string& text : o.pixels) {
-    const std::vector<double> p = parseNumberList(text, 2, "--pixel");
-    if (p[0] != std::floor(p[0]) || p[1] != std::floor(p[1]) || p[0] < 0 || p[1] < 0 || p[0] >= width || p[1] >= height)
+    const auto [x, y] = parsePixel(text, "--pixel", o.input);
+    if (x >= width || y >= height)
       throw InputError(o.input, 0,
                        "--pixel " + text + " is not a pixel of the " + std::to_string(width) + " x " +
                            std::to_string(height) + " image (0 <= X < width, 0 <= Y < height)");
-    pixels.emplace_back(static_cast<int>(p[0]), static_cast<int>(p[1]));
+    pixels.emplace_back(x, y);
   }
   std::unique_ptr<SceneRenderer> renderer;
   try {

@@ -7,7 +7,6 @@
 #include "app/scene_model.h"
 #include "io/atomic_file.h"
 #include "io/input_error.h"
-#include "io/model_loader.h"
 #include "render/scene.h"
 #include "render/scene_renderer.h"
 

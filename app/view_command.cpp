@@ -3,11 +3,9 @@
 #include "app/cli_values.h"
 #include "app/commands.h"
 #include "app/viewer/viewer_app.h"
-#include "io/input_error.h"
 
 #include <CLI/CLI.hpp>
 
-#include <cmath>
 #include <memory>
 
 namespace ab {
@@ -20,12 +18,7 @@ struct ViewCommandOptions {
 };
 
 void runView(ViewCommandOptions& o) {
-  if (!o.pick.empty()) {
-    const std::vector<double> p = parseNumberList(o.pick, 2, "--pick");
-    if (p[0] != std::floor(p[0]) || p[1] != std::floor(p[1]))
-      throw InputError(o.viewer.input, 0, "--pick " + o.pick + " is not a pixel (integers X,Y)");
-    o.viewer.pick = std::make_pair(static_cast<int>(p[0]), static_cast<int>(p[1]));
-  }
+  if (!o.pick.empty()) o.viewer.pick = parsePixel(o.pick, "--pick", o.viewer.input);
   runViewer(o.viewer);
 }
 

@@ -190,6 +190,7 @@ void conformSubdivisionEdges(const SurfaceModel& model, std::vector<FaceSpans>& 
   };
   auto join = [&](int a, int b) { parent[static_cast<size_t>(find(a))] = find(b); };
   std::vector<std::vector<int>> faceEdges(faces.size());
+  std::vector<char> tensorQuad(faces.size(), 0);  // one span, one tensor grid: opposite edges share a count
   for (size_t f = 0; f < faces.size(); ++f) {
     const auto* sub = dynamic_cast<const SubdivFace*>(model.faces[f].surface.get());
     if (!sub) continue;
@@ -202,8 +203,9 @@ void conformSubdivisionEdges(const SurfaceModel& model, std::vector<FaceSpans>& 
       faceEdges[f].push_back(it->second);
     }
     const std::vector<int>& e = faceEdges[f];
-    const bool tensorQuad = n == 4 && !faces[f].layout.seams && !faces[f].layout.triangular;
-    if (tensorQuad) {
+    tensorQuad[f] = n == 4 && faces[f].cellsU.size() == 1 && faces[f].cellsV.size() == 1 &&
+                    !faces[f].layout.seams && !faces[f].layout.triangular;
+    if (tensorQuad[f]) {
       join(e[0], e[2]);
       join(e[1], e[3]);
     } else {
@@ -213,14 +215,10 @@ void conformSubdivisionEdges(const SurfaceModel& model, std::vector<FaceSpans>& 
   if (parent.empty()) return;
   std::vector<double> need(parent.size(), 1.0);
   auto largest = [](const std::vector<double>& c) { return *std::max_element(c.begin(), c.end()); };
-  auto isTensorQuad = [&](size_t f) {
-    return faceEdges[f].size() == 4 && faces[f].cellsU.size() == 1 && faces[f].cellsV.size() == 1 &&
-           !faces[f].layout.triangular && !faces[f].layout.seams;
-  };
   for (size_t f = 0; f < faces.size(); ++f) {
     if (faceEdges[f].empty()) continue;
     const std::vector<int>& e = faceEdges[f];
-    if (isTensorQuad(f)) {
+    if (tensorQuad[f]) {
       double& nu = need[static_cast<size_t>(find(e[0]))];
       nu = std::max(nu, faces[f].cellsU[0]);
       double& nv = need[static_cast<size_t>(find(e[1]))];
@@ -233,7 +231,7 @@ void conformSubdivisionEdges(const SurfaceModel& model, std::vector<FaceSpans>& 
   for (size_t f = 0; f < faces.size(); ++f) {
     if (faceEdges[f].empty()) continue;
     const std::vector<int>& e = faceEdges[f];
-    if (isTensorQuad(f)) {
+    if (tensorQuad[f]) {
       faces[f].cellsU[0] = need[static_cast<size_t>(find(e[0]))];
       faces[f].cellsV[0] = need[static_cast<size_t>(find(e[1]))];
     } else {

@@ -66,6 +66,11 @@ def fmt_time(b):
     return f"{b['real_time']:.3g} {unit}"
 
 
+def real_seconds(b):
+    """A benchmark's real time in seconds, whatever its time unit."""
+    return b["real_time"] * {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b.get("time_unit", "ns")]
+
+
 def key_of(params, drop=()):
     return tuple((k, v) for k, v in params.items() if k not in drop)
 
@@ -169,7 +174,7 @@ plot '{dat}' u 1:2 w lp lw 2 pt 7 t 'ours, random points', \\
         if r["case"] in ("BM_NurbsRandomSize", "BM_NurbsGridSize"):
             b = r["bench"]
             n = int(r["params"].get("n") or int(r["params"]["side"]) ** 2)
-            seconds = b["real_time"] * {"ns": 1e-9, "us": 1e-6, "ms": 1e-3, "s": 1.0}[b.get("time_unit", "ns")]
+            seconds = real_seconds(b)
             size_lines[(r["case"], r["impl"])].append((n, seconds))
     if size_lines:
         plot_cmds = []
@@ -196,7 +201,7 @@ plot {', '.join(plot_cmds)}, 1e-7*x dt 2 lc rgb 'gray' t 'slope 1'
     for r in rows:
         if r["case"] == "BM_RenderFrame" and "side" in r["params"]:
             b = r["bench"]
-            ms = b["real_time"] * {"ns": 1e-6, "us": 1e-3, "ms": 1.0, "s": 1e3}[b.get("time_unit", "ns")]
+            ms = 1e3 * real_seconds(b)
             mode = "exact" if r["params"].get("exact") == "1" else "interpolated"
             frame[mode].append((int(r["params"]["side"]) ** 2, ms))
     if frame:
