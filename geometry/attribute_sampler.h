@@ -2,8 +2,9 @@
 // evaluateAttributes: geometric attributes at many locations of a model, for the product's bulk paths
 // (tessellation vertices, `export --grid`, the automatic-range samples of a scene). Runs of consecutive
 // locations on one plain NurbsSurface face go through NurbsBatchEvaluator (the fast structure-of-arrays
-// path, bit for bit the scalar reference: tests/geometry/nurbs_batch_test.cpp); other faces (subdivision,
-// reparameterized CAD faces, unconverted faces) are evaluated point by point through Surface::evaluate.
+// path, the scalar reference's values to 1e-14 relative: tests/geometry/nurbs_batch_test.cpp); other
+// faces (subdivision, reparameterized CAD faces, unconverted faces) are evaluated point by point through
+// Surface::evaluate.
 #include "geometry/attributes.h"
 #include "geometry/surface_model.h"
 

@@ -91,7 +91,8 @@ const detail::BatchKernels& pickKernels(BatchIsa wanted) {
   if ((any || wanted == BatchIsa::Avx512) && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512dq") &&
       __builtin_cpu_supports("avx512vl"))
     return detail::batchKernelsAvx512();
-  if ((any || wanted != BatchIsa::Baseline) && __builtin_cpu_supports("avx2")) return detail::batchKernelsAvx2();
+  if ((any || wanted != BatchIsa::Baseline) && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma"))
+    return detail::batchKernelsAvx2();
 #else
   (void)wanted;
 #endif

@@ -1,13 +1,14 @@
 #pragma once
 // The fast path for full geometric attributes of one NurbsSurface at many parameters: position, first and
-// second derivatives, unit normal, derivative lengths, K, H, k1, k2 -- the same numbers, bit for bit, as
-// NurbsSurface::evaluate followed by computeAttributes, because every value is computed by the same
-// floating-point operations in the same order. What is different is the shape of the work:
+// second derivatives, unit normal, derivative lengths, K, H, k1, k2 -- the values of NurbsSurface::evaluate
+// followed by computeAttributes to 1e-14 relative (tests/geometry/nurbs_batch_test.cpp says what relative
+// means there), not their bits: the kernels contract a*b+c into FMA where the CPU has it, multiply by
+// reciprocals instead of dividing, and sum in their own order. What is different is the shape of the work:
 //  - span lookup is a table lookup prepared once per surface (no binary search per point);
-//  - basis functions are computed for a chunk of points at a time in structure-of-arrays layout with the
-//    degree as a template parameter, so the compiler unrolls the Cox-de Boor recurrences and vectorises
-//    them across points (including the divisions);
-//  - the tensor product uses degree-specialised loops for common degree pairs, a generic loop otherwise;
+//  - basis functions are computed eight points at a time, lane i of a vector being point i, with the
+//    degree as a template parameter, so the Cox-de Boor recurrences are unrolled and live in registers;
+//  - the tensor product uses degree-specialised loops for common degree pairs (with AVX-512: two control
+//    rows per register), a generic loop otherwise;
 //  - the rational quotient rule and the attributes run over structure-of-arrays chunks (vectorised sqrt,
 //    divisions), and results go to structure-of-arrays output; nothing is allocated per point.
 // On a regular grid the u pass of the tensor product depends only on the grid column, so it is computed
@@ -76,8 +77,8 @@ class AttributeBatch {
   std::size_t count_ = 0, stride_ = 0;
 };
 
-// Instruction sets the inner loops are built for; Best picks the widest the CPU supports. All give the
-// same bits (no FMA contraction anywhere), so the choice only matters for speed and for tests.
+// Instruction sets the inner loops are built for; Best picks the widest the CPU supports. Avx2 includes
+// FMA. The builds round differently (FMA or not, vector widths), all within the 1e-14 contract.
 enum class BatchIsa { Best, Baseline, Avx2, Avx512 };
 const char* batchIsaName(BatchIsa isa);
 

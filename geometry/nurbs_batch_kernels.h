@@ -1,8 +1,9 @@
 #pragma once
 // Private to nurbs_batch.cpp and nurbs_batch_kernels*.cpp: the batch evaluator's inner loops, compiled once
 // per instruction set (baseline x86-64 / SSE2, AVX2, AVX-512) from nurbs_batch_kernels.inc, and chosen at
-// run time from what the CPU supports. None of the builds may contract a*b+c into FMA (-ffp-contract=off):
-// the reference path is compiled for baseline x86-64, and bitwise agreement with it is the contract.
+// run time from what the CPU supports. The contract is agreement with the reference path (NurbsSurface::
+// evaluate + computeAttributes) to 1e-14 relative, so the builds contract a*b+c into FMA where the target
+// has it (-ffp-contract=fast) and the kernels multiply by reciprocals.
 #include "geometry/nurbs_batch.h"
 
 #include <cstddef>

@@ -1,10 +1,10 @@
 // The batch evaluator's inner loops (what they compute and why: nurbs_batch.h; how they are built:
 // nurbs_batch_kernels.h). Included once per instruction set by nurbs_batch_kernels_*.cpp, which define
 // AB_BATCH_KERNELS_NAME and AB_BATCH_KERNELS_ISA; everything else here has internal linkage, so the builds
-// cannot mix. Bitwise agreement with NurbsSurface::evaluate + computeAttributes rests on doing the same
-// IEEE operations in the same order: every formula mirrors its reference line, and vectorising across
-// points or across x, y, z, w keeps that (each lane does the scalar operations); reassociation or FMA
-// contraction would not, hence no -ffast-math and -ffp-contract=off.
+// cannot mix. Every formula is its reference line's (NurbsSurface::evaluate + computeAttributes), but the
+// contract is agreement to 1e-14 relative, not bits: a*b+c contracts into FMA, quotients by the same
+// divisor multiply by one reciprocal, and sums may run in another order. No -ffast-math: NaN tests and
+// the selects of undefined normals must stay exact.
 #include "geometry/nurbs_batch_kernels.h"
 
 #include <algorithm>
@@ -16,7 +16,9 @@
 #include <utility>
 #include <vector>
 
-#if defined(__SSE2__)
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#elif defined(__SSE2__)
 #include <emmintrin.h>
 #endif
 
@@ -31,71 +33,87 @@ constexpr int kHomogeneous = 24;                      // A^(k,l) for k+l <= 2, 4
 enum { kA00 = 0, kA10 = 4, kA01 = 8, kA20 = 12, kA11 = 16, kA02 = 20 };
 
 using BasisChunk = double[3][kM][kChunk];
+// Knot windows in structure-of-arrays layout: window[m][i] = knots[span_i - p + 1 + m], m < 2p, the knots
+// that the basis functions of point i read.
+using KnotWindow = double[2 * kMaxNurbsDegree][kChunk];
 
-// basisFunctionDerivatives (Piegl & Tiller A2.3) for n <= kChunk points at once: ders[k][j][i] for point
-// i. The degree is a template parameter, so loop bounds are constants; the point loops are innermost so
-// that each statement of the recurrence vectorises across points.
+// Eight doubles with element-wise IEEE operations (a GCC vector extension): one AVX-512 register, two
+// AVX or four SSE2 registers, whatever the build targets. Chunks are padded to whole Vecs.
+typedef double Vec __attribute__((vector_size(64)));
+constexpr int kLanes = 8;
+inline Vec loadVec(const double* p) {
+  Vec v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+inline void storeVec(double* p, const Vec& v) { std::memcpy(p, &v, sizeof v); }
+
+// basisFunctionDerivatives (Piegl & Tiller A2.3) for points [0, n) at once (n a multiple of kLanes):
+// ders[k][j][i] for point i. The degree is a template parameter and every loop over it is unrolled, so
+// the recurrence of eight points at a time lives in registers, lane i being point i. The reference's
+// divisions by knot differences become multiplications by their reciprocals (P (P + 1) / 2 divisions
+// per point instead of about 3 P (P + 1) / 2).
 template <int P>
-void basisChunk(const double* knots, const int* span, const double* t, int n, BasisChunk& ders) {
-  double ndu[P + 1][P + 1][kChunk], left[P + 1][kChunk], right[P + 1][kChunk], saved[kChunk];
-  for (int i = 0; i < n; ++i) ndu[0][0][i] = 1.0;
-  for (int j = 1; j <= P; ++j) {
-    for (int i = 0; i < n; ++i) {
-      left[j][i] = t[i] - knots[span[i] + 1 - j];
-      right[j][i] = knots[span[i] + j] - t[i];
-      saved[i] = 0.0;
-    }
-    for (int r = 0; r < j; ++r)
-      for (int i = 0; i < n; ++i) {
-        ndu[j][r][i] = right[r + 1][i] + left[j - r][i];
-        const double temp = ndu[r][j - 1][i] / ndu[j][r][i];
-        ndu[r][j][i] = saved[i] + right[r + 1][i] * temp;
-        saved[i] = left[j - r][i] * temp;
-      }
-    for (int i = 0; i < n; ++i) ndu[j][j][i] = saved[i];
-  }
-  for (int j = 0; j <= P; ++j)
-    for (int i = 0; i < n; ++i) ders[0][j][i] = ndu[j][P][i];
+void basisChunk(const KnotWindow& window, const double* t, int n, BasisChunk& ders) {
   constexpr int kOrder = P < 2 ? P : 2;
-  double a[2][P + 1][kChunk], d[kChunk];
-  for (int r = 0; r <= P; ++r) {
-    int s1 = 0, s2 = 1;
-    for (int i = 0; i < n; ++i) a[0][0][i] = 1.0;
-    for (int k = 1; k <= kOrder; ++k) {
-      const int rk = r - k, pk = P - k;
-      for (int i = 0; i < n; ++i) d[i] = 0.0;
-      if (r >= k)
-        for (int i = 0; i < n; ++i) {
-          a[s2][0][i] = a[s1][0][i] / ndu[pk + 1][rk][i];
-          d[i] = a[s2][0][i] * ndu[rk][pk][i];
-        }
-      const int j1 = rk >= -1 ? 1 : -rk, j2 = (r - 1 <= pk) ? k - 1 : P - r;
-      for (int j = j1; j <= j2; ++j)
-        for (int i = 0; i < n; ++i) {
-          a[s2][j][i] = (a[s1][j][i] - a[s1][j - 1][i]) / ndu[pk + 1][rk + j][i];
-          d[i] += a[s2][j][i] * ndu[rk + j][pk][i];
-        }
-      if (r <= pk)
-        for (int i = 0; i < n; ++i) {
-          a[s2][k][i] = -a[s1][k - 1][i] / ndu[pk + 1][r][i];
-          d[i] += a[s2][k][i] * ndu[r][pk][i];
-        }
-      for (int i = 0; i < n; ++i) ders[k][r][i] = d[i];
-      std::swap(s1, s2);
+  for (int g = 0; g < n; g += kLanes) {
+    const Vec tt = loadVec(t + g);
+    Vec left[P + 1], right[P + 1], ndu[P + 1][P + 1], inv[P + 1][P + 1];
+#pragma GCC unroll 16
+    for (int j = 1; j <= P; ++j) {
+      left[j] = tt - loadVec(window[P - j] + g);
+      right[j] = loadVec(window[P - 1 + j] + g) - tt;
     }
-  }
-  double f = P;
-  for (int k = 1; k <= kOrder; ++k) {
-    for (int j = 0; j <= P; ++j)
-      for (int i = 0; i < n; ++i) ders[k][j][i] *= f;
-    f *= (P - k);
+    ndu[0][0] = tt - tt + 1.0;
+#pragma GCC unroll 16
+    for (int j = 1; j <= P; ++j) {
+      Vec saved = tt - tt;
+#pragma GCC unroll 16
+      for (int r = 0; r < j; ++r) {
+        ndu[j][r] = right[r + 1] + left[j - r];
+        inv[j][r] = 1.0 / ndu[j][r];
+        const Vec temp = ndu[r][j - 1] * inv[j][r];
+        ndu[r][j] = saved + right[r + 1] * temp;
+        saved = left[j - r] * temp;
+      }
+      ndu[j][j] = saved;
+    }
+#pragma GCC unroll 16
+    for (int j = 0; j <= P; ++j) storeVec(ders[0][j] + g, ndu[j][P]);
+#pragma GCC unroll 16
+    for (int r = 0; r <= P; ++r) {
+      Vec a[2][P + 1];
+      a[0][0] = tt - tt + 1.0;
+      double f = P;
+#pragma GCC unroll 4
+      for (int k = 1; k <= kOrder; ++k) {
+        const int s1 = (k - 1) % 2, s2 = k % 2, rk = r - k, pk = P - k;
+        Vec d = tt - tt;
+        if (r >= k) {
+          a[s2][0] = a[s1][0] * inv[pk + 1][rk];
+          d = a[s2][0] * ndu[rk][pk];
+        }
+        const int j1 = rk >= -1 ? 1 : -rk, j2 = (r - 1 <= pk) ? k - 1 : P - r;
+#pragma GCC unroll 16
+        for (int j = j1; j <= j2; ++j) {
+          a[s2][j] = (a[s1][j] - a[s1][j - 1]) * inv[pk + 1][rk + j];
+          d += a[s2][j] * ndu[rk + j][pk];
+        }
+        if (r <= pk) {
+          a[s2][k] = -a[s1][k - 1] * inv[pk + 1][r];
+          d += a[s2][k] * ndu[r][pk];
+        }
+        storeVec(ders[k][r] + g, d * f);
+        f *= (P - k);
+      }
+    }
   }
   for (int k = kOrder + 1; k <= 2; ++k)
     for (int j = 0; j <= P; ++j)
       for (int i = 0; i < n; ++i) ders[k][j][i] = 0.0;
 }
 
-using BasisFn = void (*)(const double*, const int*, const double*, int, BasisChunk&);
+using BasisFn = void (*)(const KnotWindow&, const double*, int, BasisChunk&);
 
 template <int... Ps>
 constexpr BasisFn basisFor(int degree, std::integer_sequence<int, Ps...>) {
@@ -164,14 +182,15 @@ void finishChunk(const double (*__restrict h)[kChunk], int n, double* __restrict
     dst[int(BatchField::N) * stride + i] = len;
     // computeAttributes' test !(n > 1e-14 (e+g)) || !isfinite(n) as one comparison (infinite n: never).
     const double threshold = len <= kMax ? 1e-14 * (e + g) : kInf;
-    const V3 normal{cross.x / len, cross.y / len, cross.z / len};
+    // Three divisions per point (1/w above, 1/|Su x Sv|, 1/E); the other quotients multiply by these.
+    const double invLen = 1.0 / len, invDet = invLen * invLen;
+    const V3 normal{cross.x * invLen, cross.y * invLen, cross.z * invLen};
     const double l = dot(suu, normal), m = dot(suv, normal), nn = dot(svv, normal);
-    const double det = len * len;
-    const double kGauss = (l * nn - m * m) / det;
-    const double hMean = (e * nn - 2.0 * f * m + g * l) / (2.0 * det);
+    const double kGauss = (l * nn - m * m) * invDet;
+    const double hMean = (e * nn - 2.0 * f * m + g * l) * (0.5 * invDet);
     // Half-difference of the principal curvatures from the second fundamental form in the frame
-    // t1 = Su/|Su|, t2 = N x t1, exactly as computeAttributes takes it.
-    const double h11 = l / e, h12 = (m - f * h11) / len, h22 = (e * nn - f * (2.0 * m - f * h11)) / det;
+    // t1 = Su/|Su|, t2 = N x t1, as computeAttributes takes it.
+    const double h11 = l * (1.0 / e), h12 = (m - f * h11) * invLen, h22 = (e * nn - f * (2.0 * m - f * h11)) * invDet;
     const double half = 0.5 * (h11 - h22), disc = std::sqrt(half * half + h12 * h12);
     dst[int(BatchField::NormalX) * stride + i] = len > threshold ? normal.x : kNaN;
     dst[int(BatchField::NormalY) * stride + i] = len > threshold ? normal.y : kNaN;
@@ -211,12 +230,54 @@ inline Quad load(const glm::dvec4& p) {
 // Scratch for one chunk of scattered points or one grid tile (about 65 KB).
 struct Chunk {
   int n = 0;
-  double u[kChunk], v[kChunk];
-  int spanU[kChunk], spanV[kChunk];
-  BasisChunk bu, bv;
-  double h[kHomogeneous][kChunk];
-  double res[kBatchFieldCount][kChunk];  // staging for non-temporal stores
+  alignas(64) double u[kChunk];
+  alignas(64) double v[kChunk];
+  alignas(64) int spanU[kChunk];
+  alignas(64) int spanV[kChunk];
+  alignas(64) KnotWindow windowU;
+  alignas(64) KnotWindow windowV;
+  alignas(64) BasisChunk bu;
+  alignas(64) BasisChunk bv;
+  alignas(64) double h[kHomogeneous][kChunk];
+  alignas(64) double res[kBatchFieldCount][kChunk];  // staging for non-temporal stores
 };
+
+using SpanTable = NurbsBatchEvaluator::SpanTable;
+
+// Spans and knot windows of the n parameters in t (one direction); pads t, span and window to a whole
+// number of Vecs with copies of the last point (whose padded results are computed and never stored) and
+// returns the padded count. The span table's fields are copied to locals, so that the stores here do not
+// make the compiler reload them for every point.
+int prepareDirection(const SpanTable& table, const double* knots, int degree, double* t, int n, int* span,
+                     KnotWindow& window) {
+  const double lo = table.lo, hi = table.hi, perUnit = table.bucketsPerUnit;
+  const int* first = table.firstSpan.data();
+  const std::size_t lastBucket = table.firstSpan.size() - 1;
+  const int last = table.last;
+  for (int i = 0; i < n; ++i) {
+    const double x = t[i];
+    int sp;
+    if (x > lo && x < hi) {  // as SpanTable::find
+      const auto bucket = static_cast<std::size_t>((x - lo) * perUnit);
+      sp = first[bucket < lastBucket ? bucket : lastBucket];
+      while (knots[sp] > x) --sp;
+      sp += (sp < last) & (knots[sp + 1] <= x);
+      while (sp < last && knots[sp + 1] <= x) ++sp;
+    } else {
+      sp = table.find(x);
+    }
+    span[i] = sp;
+    const double* k = knots + (sp - degree + 1);
+    for (int m = 0; m < 2 * degree; ++m) window[m][i] = k[m];
+  }
+  const int padded = (n + kLanes - 1) / kLanes * kLanes;
+  for (int i = n; i < padded; ++i) {
+    t[i] = t[n - 1];
+    span[i] = span[n - 1];
+    for (int m = 0; m < 2 * degree; ++m) window[m][i] = window[m][n - 1];
+  }
+  return padded;
+}
 
 // The tensor product of NurbsSurface::evaluate for each point of a chunk: first along u for each control
 // row, then along v, accumulating from zero in the reference's order. P, Q < 0: degrees known at run time.
@@ -253,6 +314,95 @@ void tensorChunk(const NurbsSurface& s, Chunk& c) {
     }
   }
 }
+
+#if defined(__AVX512F__)
+// GCC 12's AVX-512 intrinsics start from _mm512_undefined_pd(), which -Wmaybe-uninitialized reports once
+// they are inlined (GCC bug 105593); nothing here reads an undefined lane.
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+// Columns [col, col + 8) of rows[0..7] into dst[j * kChunk], j < 8: one 8 x 8 transpose (unpack pairs,
+// then 128-bit and 256-bit blocks).
+inline void transpose8(const double (&rows)[kLanes][kHomogeneous], int col, double* dst) {
+  __m512d r[8], t[8], x[8];
+  for (int e = 0; e < 8; ++e) r[e] = _mm512_load_pd(rows[e] + col);
+  for (int e = 0; e < 8; e += 2) {
+    t[e] = _mm512_unpacklo_pd(r[e], r[e + 1]);      // r_e[0] r_e+1[0] r_e[2] r_e+1[2] ...
+    t[e + 1] = _mm512_unpackhi_pd(r[e], r[e + 1]);  // r_e[1] r_e+1[1] r_e[3] r_e+1[3] ...
+  }
+  const __m512i even = _mm512_setr_epi64(0, 1, 8, 9, 4, 5, 12, 13), odd = _mm512_setr_epi64(2, 3, 10, 11, 6, 7, 14, 15);
+  for (int h = 0; h < 8; h += 4) {  // rows h .. h + 3: x[h + m] holds columns m and m + 4 (m = 0, 2, 1, 3)
+    x[h + 0] = _mm512_permutex2var_pd(t[h], even, t[h + 2]);      // columns 0 and 4
+    x[h + 1] = _mm512_permutex2var_pd(t[h], odd, t[h + 2]);       // columns 2 and 6
+    x[h + 2] = _mm512_permutex2var_pd(t[h + 1], even, t[h + 3]);  // columns 1 and 5
+    x[h + 3] = _mm512_permutex2var_pd(t[h + 1], odd, t[h + 3]);   // columns 3 and 7
+  }
+  const int column[4] = {0, 2, 1, 3};
+  for (int m = 0; m < 4; ++m) {
+    _mm512_store_pd(dst + column[m] * kChunk, _mm512_shuffle_f64x2(x[m], x[4 + m], 0x44));
+    _mm512_store_pd(dst + (column[m] + 4) * kChunk, _mm512_shuffle_f64x2(x[m], x[4 + m], 0xEE));
+  }
+}
+
+// The tensor product with AVX-512 for degrees known at compile time. Per point, one register holds a
+// control point of row l in its low half and of row l + 1 in its high half, so the u pass runs eight
+// doubles wide with the basis value broadcast, and the v pass multiplies by [N_l x 4 | N_l+1 x 4]; the
+// halves are summed once at the end. Eight points' results are transposed into the chunk's
+// structure-of-arrays h. Padded lanes (i >= c.n) repeat the chunk's last point.
+template <int P, int Q>
+void tensorChunkAvx512(const NurbsSurface& s, Chunk& c) {
+  const std::size_t nu = static_cast<std::size_t>(s.countU()), rowStride = 4 * nu;
+  const double* cw = &s.homogeneousControlPoints().data()->x;
+  alignas(64) double rows[kLanes][kHomogeneous];
+  for (int g = 0; g < c.n; g += kLanes) {
+    for (int e = 0; e < kLanes; ++e) {
+      const int i = g + e;
+      const double* base = cw + 4 * (static_cast<std::size_t>(c.spanV[i] - Q) * nu + (c.spanU[i] - P));
+      __m512d a00 = _mm512_setzero_pd(), a10 = a00, a20 = a00, a01 = a00, a11 = a00, a02 = a00;
+#pragma GCC unroll 8
+      for (int l = 0; l <= Q; l += 2) {
+        const bool pair = l + 1 <= Q;
+        const double* r0 = base + l * rowStride;
+        __m512d t0 = _mm512_setzero_pd(), t1 = t0, t2 = t0;
+#pragma GCC unroll 16
+        for (int k = 0; k <= P; ++k) {
+          // [row l | row l + 1] (or [row l | 0]) from two broadcast loads, no shuffle.
+          const __m256d lo = _mm256_loadu_pd(r0 + 4 * k);
+          const __m512d cp = pair ? _mm512_mask_broadcast_f64x4(_mm512_broadcast_f64x4(lo), 0xF0,
+                                                                _mm256_loadu_pd(r0 + rowStride + 4 * k))
+                                  : _mm512_maskz_broadcast_f64x4(0x0F, lo);
+          t0 = _mm512_fmadd_pd(_mm512_set1_pd(c.bu[0][k][i]), cp, t0);
+          t1 = _mm512_fmadd_pd(_mm512_set1_pd(c.bu[1][k][i]), cp, t1);
+          t2 = _mm512_fmadd_pd(_mm512_set1_pd(c.bu[2][k][i]), cp, t2);
+        }
+        // Without a second row the high halves of t are zero, so any high coefficient will do.
+        auto coefficient = [&](int d) {
+          const __m512d low = _mm512_set1_pd(c.bv[d][l][i]);
+          return pair ? _mm512_mask_blend_pd(0xF0, low, _mm512_set1_pd(c.bv[d][l + 1][i])) : low;
+        };
+        const __m512d n0 = coefficient(0), n1 = coefficient(1), n2 = coefficient(2);
+        a00 = _mm512_fmadd_pd(n0, t0, a00);
+        a01 = _mm512_fmadd_pd(n1, t0, a01);
+        a02 = _mm512_fmadd_pd(n2, t0, a02);
+        a10 = _mm512_fmadd_pd(n0, t1, a10);
+        a11 = _mm512_fmadd_pd(n1, t1, a11);
+        a20 = _mm512_fmadd_pd(n0, t2, a20);
+      }
+      // [x.low + x.high | y.low + y.high], in the order of h: A00 A10 | A01 A20 | A11 A02.
+      auto fold = [](__m512d x, __m512d y) {
+        return _mm512_add_pd(_mm512_shuffle_f64x2(x, y, 0x44), _mm512_shuffle_f64x2(x, y, 0xEE));
+      };
+      _mm512_store_pd(rows[e] + kA00, fold(a00, a10));
+      _mm512_store_pd(rows[e] + kA01, fold(a01, a20));
+      _mm512_store_pd(rows[e] + kA11, fold(a11, a02));
+    }
+    for (int b = 0; b < kHomogeneous; b += 8) transpose8(rows, b, &c.h[b][g]);
+  }
+}
+#pragma GCC diagnostic pop
+#define AB_TENSOR(P, Q) &tensorChunkAvx512<P, Q>
+#else
+#define AB_TENSOR(P, Q) &tensorChunk<P, Q>
+#endif
 
 // Finishes a chunk into out[at, at + n): straight into the batch (its padded stride keeps the 31 output
 // streams off each other's cache sets), or through the scratch and non-temporal stores when asked to.
@@ -298,10 +448,11 @@ struct KernelEntry {
 };
 // The degree pairs of most data: bilinear to bicubic in any mix, biquartic, biquintic.
 constexpr KernelEntry kKernels[] = {
-    {1, 1, &tensorChunk<1, 1>}, {1, 2, &tensorChunk<1, 2>}, {1, 3, &tensorChunk<1, 3>}, {2, 1, &tensorChunk<2, 1>},
-    {2, 2, &tensorChunk<2, 2>}, {2, 3, &tensorChunk<2, 3>}, {3, 1, &tensorChunk<3, 1>}, {3, 2, &tensorChunk<3, 2>},
-    {3, 3, &tensorChunk<3, 3>}, {4, 4, &tensorChunk<4, 4>}, {5, 5, &tensorChunk<5, 5>},
+    {1, 1, AB_TENSOR(1, 1)}, {1, 2, AB_TENSOR(1, 2)}, {1, 3, AB_TENSOR(1, 3)}, {2, 1, AB_TENSOR(2, 1)},
+    {2, 2, AB_TENSOR(2, 2)}, {2, 3, AB_TENSOR(2, 3)}, {3, 1, AB_TENSOR(3, 1)}, {3, 2, AB_TENSOR(3, 2)},
+    {3, 3, AB_TENSOR(3, 3)}, {4, 4, AB_TENSOR(4, 4)}, {5, 5, AB_TENSOR(5, 5)},
 };
+#undef AB_TENSOR
 
 TensorKernel tensorKernel(int p, int q) {
   for (const KernelEntry& k : kKernels)
@@ -311,8 +462,6 @@ TensorKernel tensorKernel(int p, int q) {
 
 bool specialised(int p, int q) { return tensorKernel(p, q) != &tensorChunk<-1, -1>; }
 
-using SpanTable = NurbsBatchEvaluator::SpanTable;
-
 void scattered(const NurbsSurface& s, const SpanTable& spansU, const SpanTable& spansV, const double* u,
                const double* v, std::size_t count, AttributeBatch& out, std::size_t first, bool stream) {
   Chunk& c = chunkScratch();
@@ -321,14 +470,12 @@ void scattered(const NurbsSurface& s, const SpanTable& spansU, const SpanTable& 
   const double *knotsU = s.knotsU().data(), *knotsV = s.knotsV().data();
   for (std::size_t start = 0; start < count; start += kChunk) {
     c.n = static_cast<int>(std::min<std::size_t>(kChunk, count - start));
-    for (int i = 0; i < c.n; ++i) {
-      c.u[i] = u[start + i];
-      c.v[i] = v[start + i];
-      c.spanU[i] = spansU.find(c.u[i]);
-      c.spanV[i] = spansV.find(c.v[i]);
-    }
-    basisU(knotsU, c.spanU, c.u, c.n, c.bu);
-    basisV(knotsV, c.spanV, c.v, c.n, c.bv);
+    std::copy_n(u + start, c.n, c.u);
+    std::copy_n(v + start, c.n, c.v);
+    const int padded = prepareDirection(spansU, knotsU, s.degreeU(), c.u, c.n, c.spanU, c.windowU);
+    prepareDirection(spansV, knotsV, s.degreeV(), c.v, c.n, c.spanV, c.windowV);
+    basisU(c.windowU, c.u, padded, c.bu);
+    basisV(c.windowV, c.v, padded, c.bv);
     tensor(s, c);
     finishInto(c, c.n, out, first + start, stream);
   }
@@ -346,19 +493,17 @@ void tile(const NurbsSurface& s, const SpanTable& spansU, const SpanTable& spans
   thread_local std::vector<double> tSlot;  // the u pass T, grown to the largest tile seen
   const int p = s.degreeU(), q = s.degreeV(), nu = s.countU();
   const int nx = static_cast<int>(i1 - i0), ny = static_cast<int>(j1 - j0);
-  for (int i = 0; i < nx; ++i) {
-    c.u[i] = us[i0 + i];
-    c.spanU[i] = spansU.find(c.u[i]);
-  }
+  std::copy_n(us.data() + i0, nx, c.u);
+  std::copy_n(vs.data() + j0, ny, c.v);
+  const int paddedX = prepareDirection(spansU, s.knotsU().data(), p, c.u, nx, c.spanU, c.windowU);
+  const int paddedY = prepareDirection(spansV, s.knotsV().data(), q, c.v, ny, c.spanV, c.windowV);
   int rowLo = s.countV(), rowHi = 0;
   for (int j = 0; j < ny; ++j) {
-    c.v[j] = vs[j0 + j];
-    c.spanV[j] = spansV.find(c.v[j]);
     rowLo = std::min(rowLo, c.spanV[j] - q);
     rowHi = std::max(rowHi, c.spanV[j]);
   }
-  basisKernel(p)(s.knotsU().data(), c.spanU, c.u, nx, c.bu);
-  basisKernel(q)(s.knotsV().data(), c.spanV, c.v, ny, c.bv);
+  basisKernel(p)(c.windowU, c.u, paddedX, c.bu);
+  basisKernel(q)(c.windowV, c.v, paddedY, c.bv);
 
   // T laid out as [row - rowLo][d * 4 + component][column].
   constexpr std::size_t kRowStride = 12 * kChunk;

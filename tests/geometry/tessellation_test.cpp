@@ -445,9 +445,12 @@ TEST(OverlayLines, SpanBoundariesRunAlongMeshVertices) {
   EXPECT_EQ(alongU, 4u);  // v = 0.2 .. 0.8
 }
 
-// The product evaluates vertices of plain NURBS faces through the batch evaluator; it must give the very
-// bits of the point-by-point reference, on random rational surfaces of several degrees and a trimmed face.
-TEST(Tessellation, BatchAndScalarEvaluationGiveTheSameBits) {
+// The product evaluates vertices of plain NURBS faces through the batch evaluator; it must give the
+// point-by-point reference's values to its contract (1e-14 relative, tests/geometry/nurbs_batch_test.cpp)
+// on random rational surfaces of several degrees and the sphere: positions to 1e-14 of the model's size,
+// unit normals to 1e-14, and the float attributes to one float rounding (plus 1e-10 of the attribute's
+// largest value, for values that cancel to about zero), with NaN exactly where the reference has NaN.
+TEST(Tessellation, BatchAndScalarEvaluationAgree) {
   SurfaceModel model;
   for (int k = 0; k < 6; ++k) {
     test::RandomSurfaceSpec spec;
@@ -463,16 +466,29 @@ TEST(Tessellation, BatchAndScalarEvaluationGiveTheSameBits) {
   const Tessellation a(model, allAttributes(), batch), b(model, allAttributes(), scalar);
   ASSERT_EQ(a.vertexCount(), b.vertexCount());
   ASSERT_GT(a.vertexCount(), 1000u);
+  double size = 0;
+  for (const glm::dvec3& p : b.positions()) size = std::max(size, glm::length(p));
   for (std::size_t i = 0; i < a.vertexCount(); ++i) {
-    ASSERT_EQ(a.positions()[i], b.positions()[i]) << i;
-    for (int c = 0; c < 3; ++c)
-      ASSERT_TRUE(a.normals()[i][c] == b.normals()[i][c] || (std::isnan(a.normals()[i][c]) && std::isnan(b.normals()[i][c])));
+    ASSERT_LE(glm::length(a.positions()[i] - b.positions()[i]), 1e-14 * size) << i;
+    for (int c = 0; c < 3; ++c) {
+      const double x = a.normals()[i][c], y = b.normals()[i][c];
+      ASSERT_TRUE(std::abs(x - y) <= 1e-14 || (std::isnan(x) && std::isnan(y))) << i << ": " << x << " vs " << y;
+    }
   }
-  for (int s = 0; s < kAttributeCount; ++s)
+  for (int s = 0; s < kAttributeCount; ++s) {
+    float largest = 0;
+    for (float y : b.attributeValues(s))
+      if (std::isfinite(y)) largest = std::max(largest, std::abs(y));
     for (std::size_t i = 0; i < a.vertexCount(); ++i) {
       const float x = a.attributeValues(s)[i], y = b.attributeValues(s)[i];
-      ASSERT_TRUE(x == y || (std::isnan(x) && std::isnan(y))) << "attribute " << s << " vertex " << i;
+      if (std::isnan(x) || std::isnan(y)) {
+        ASSERT_TRUE(std::isnan(x) && std::isnan(y)) << "attribute " << s << " vertex " << i;
+        continue;
+      }
+      const double allowed = std::max(std::abs(x), std::abs(y)) * 0x1p-23 + 1e-10 * largest;
+      ASSERT_LE(std::abs(static_cast<double>(x) - y), allowed) << "attribute " << s << " vertex " << i;
     }
+  }
 }
 
 }  // namespace

@@ -11,6 +11,8 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -266,30 +268,58 @@ TEST(ExportCsv, GridRowsAreExactEvaluations) {
   ASSERT_EQ(rows.size(), 1u + 5 * 3);
   EXPECT_EQ(rows[0], (std::vector<std::string>{"face", "u", "v", "x", "y", "z", "H", "suv", "k1", "inside"}));
   const ParamDomain& d = model.faces[0].domain;
+  // The values are the point-by-point reference's to the batch evaluator's contract (1e-14 relative,
+  // tests/geometry/nurbs_batch_test.cpp; plus 1e-12 of the column's largest value for values that cancel
+  // to about zero), printed so that they read back exactly.
+  std::vector<std::array<double, 6>> wants;
+  std::array<double, 6> largest{};
   for (size_t r = 1; r < rows.size(); ++r) {
     ASSERT_EQ(rows[r].size(), 10u);
-    EXPECT_EQ(rows[r][9], "1");  // untrimmed: every point is on the face
-    std::vector<double> x;
-    for (const std::string& s : rows[r]) x.push_back(std::strtod(s.c_str(), nullptr));
+    EXPECT_EQ(rows[r][9], "1");                     // untrimmed: every point is on the face
     const size_t i = (r - 1) % 5, j = (r - 1) / 5;  // u fastest
-    EXPECT_EQ(x[0], 0.0);
-    EXPECT_DOUBLE_EQ(x[1], d.u0 + (d.u1 - d.u0) * static_cast<double>(i) / 4);
-    EXPECT_DOUBLE_EQ(x[2], d.v0 + (d.v1 - d.v0) * static_cast<double>(j) / 2);
-    const GeometricAttributes a = computeAttributes(model.faces[0].surface->evaluate(x[1], x[2]));
-    const double want[6] = {a.point.x, a.point.y, a.point.z, a.H, a.suv, a.k1};
-    for (int c = 0; c < 6; ++c)
-      expectValue(x[static_cast<size_t>(3 + c)], want[c], false, rows[0][static_cast<size_t>(3 + c)]);
+    const double u = std::strtod(rows[r][1].c_str(), nullptr), v = std::strtod(rows[r][2].c_str(), nullptr);
+    EXPECT_EQ(std::strtod(rows[r][0].c_str(), nullptr), 0.0);
+    EXPECT_DOUBLE_EQ(u, d.u0 + (d.u1 - d.u0) * static_cast<double>(i) / 4);
+    EXPECT_DOUBLE_EQ(v, d.v0 + (d.v1 - d.v0) * static_cast<double>(j) / 2);
+    const GeometricAttributes a = computeAttributes(model.faces[0].surface->evaluate(u, v));
+    wants.push_back({a.point.x, a.point.y, a.point.z, a.H, a.suv, a.k1});
+    for (size_t c = 0; c < 6; ++c) largest[c] = std::max(largest[c], std::abs(wants.back()[c]));
   }
+  for (size_t r = 1; r < rows.size(); ++r)
+    for (size_t c = 0; c < 6; ++c) {
+      const double x = std::strtod(rows[r][3 + c].c_str(), nullptr), want = wants[r - 1][c];
+      EXPECT_LE(std::abs(x - want), 1e-14 * std::abs(want) + 1e-12 * largest[c])
+          << "row " << r << " " << rows[0][3 + c] << ": " << rows[r][3 + c] << " vs " << want;
+    }
   // The domain corners are in the grid exactly.
   EXPECT_EQ(std::strtod(rows.back()[1].c_str(), nullptr), d.u1);
   EXPECT_EQ(std::strtod(rows.back()[2].c_str(), nullptr), d.v1);
   std::ostringstream bad;
   EXPECT_THROW(writeGridCsv(model, attrs, 1, 3, bad), InputError);
-  // The batch evaluator (the default) and the point-by-point reference print the same text.
+  // The batch evaluator (the default) and the point-by-point reference print the same rows, the numbers
+  // equal to the batch contract (1e-14 relative, tests/geometry/nurbs_batch_test.cpp; plus 1e-12 of the
+  // column's largest value for values that cancel to about zero).
   std::ostringstream batch, scalar;
   writeGridCsv(model, allAttributes(), 17, 13, batch, 2, EvaluationPath::Batch);
   writeGridCsv(model, allAttributes(), 17, 13, scalar, 2, EvaluationPath::Scalar);
-  EXPECT_EQ(batch.str(), scalar.str());
+  const auto got = csvRows(batch.str()), want = csvRows(scalar.str());
+  ASSERT_EQ(got.size(), want.size());
+  ASSERT_EQ(got[0], want[0]);
+  std::vector<double> columnLargest(want[0].size(), 0.0);
+  for (size_t r = 1; r < want.size(); ++r)
+    for (size_t c = 0; c < want[r].size(); ++c) {
+      const double y = std::strtod(want[r][c].c_str(), nullptr);
+      if (std::isfinite(y)) columnLargest[c] = std::max(columnLargest[c], std::abs(y));
+    }
+  for (size_t r = 1; r < want.size(); ++r) {
+    ASSERT_EQ(got[r].size(), want[r].size()) << r;
+    for (size_t c = 0; c < want[r].size(); ++c) {
+      if (got[r][c] == want[r][c]) continue;
+      const double x = std::strtod(got[r][c].c_str(), nullptr), y = std::strtod(want[r][c].c_str(), nullptr);
+      EXPECT_LE(std::abs(x - y), 1e-14 * std::abs(y) + 1e-12 * columnLargest[c])
+          << "row " << r << " column " << want[0][c] << ": " << got[r][c] << " vs " << want[r][c];
+    }
+  }
 }
 
 // Trimmed faces keep all their grid points (no face is lost); `inside` says which lie in the trimmed region.
