@@ -79,8 +79,13 @@ NurbsBatchEvaluator::SpanTable makeSpanTable(const std::vector<double>& knots, i
   const int buckets = static_cast<int>(std::clamp(std::ceil(2.0 * (t.hi - t.lo) / narrowest), 16.0, 65536.0));
   t.bucketsPerUnit = buckets / (t.hi - t.lo);
   t.firstSpan.resize(buckets);
-  for (int b = 0; b < buckets; ++b)
-    t.firstSpan[b] = findKnotSpan(knots, degree, t.last, t.lo + (t.hi - t.lo) * b / buckets);
+  t.buckets.resize(buckets);
+  for (int b = 0; b < buckets; ++b) {
+    const int before = findKnotSpan(knots, degree, t.last, t.lo + (t.hi - t.lo) * b / buckets);
+    t.firstSpan[b] = before;
+    const double split = before < t.last ? knots[before + 1] : t.hi;
+    t.buckets[b] = {split, {before, findKnotSpan(knots, degree, t.last, split)}};
+  }
   return t;
 }
 

@@ -115,6 +115,14 @@ class NurbsBatchEvaluator {
     int degree = 0, last = 0;  // last = control point count - 1
     double lo = 0, hi = 0, bucketsPerUnit = 0;
     std::vector<int> firstSpan;
+    // What the kernels read instead of firstSpan: the span at the bucket's start (span[0]), the next knot
+    // value (split) and the span from there on (span[1]), so that a bucket holding one knot needs no
+    // search and no branch (span[t >= split]).
+    struct Bucket {
+      double split;
+      int span[2];
+    };
+    std::vector<Bucket> buckets;
     // Same result as findKnotSpan(*knots, degree, last, t). Inline: it runs once per point and direction.
     int find(double t) const {
       if (!(t > lo && t < hi)) return findKnotSpan(*knots, degree, last, t);  // ends and NaN: the reference

@@ -49,13 +49,18 @@ inline Vec loadVec(const double* p) {
 inline void storeVec(double* p, const Vec& v) { std::memcpy(p, &v, sizeof v); }
 
 // basisFunctionDerivatives (Piegl & Tiller A2.3) for points [0, n) at once (n a multiple of kLanes):
-// ders[k][j][i] for point i. The degree is a template parameter and every loop over it is unrolled, so
+// ders[k][j][i] for point i, whose span is span[i]; window is scratch for the knots each point reads. The degree is a template parameter and every loop over it is unrolled, so
 // the recurrence of eight points at a time lives in registers, lane i being point i. The reference's
 // divisions by knot differences become multiplications by their reciprocals (P (P + 1) / 2 divisions
 // per point instead of about 3 P (P + 1) / 2).
 template <int P>
-void basisChunk(const KnotWindow& window, const double* t, int n, BasisChunk& ders) {
+void basisChunk(const double* knots, const int* span, const double* t, int n, KnotWindow& window, BasisChunk& ders) {
   constexpr int kOrder = P < 2 ? P : 2;
+  for (int i = 0; i < n; ++i) {
+    const double* k = knots + (span[i] - P + 1);
+#pragma GCC unroll 32
+    for (int m = 0; m < 2 * P; ++m) window[m][i] = k[m];
+  }
   for (int g = 0; g < n; g += kLanes) {
     const Vec tt = loadVec(t + g);
     Vec left[P + 1], right[P + 1], ndu[P + 1][P + 1], inv[P + 1][P + 1];
@@ -113,7 +118,7 @@ void basisChunk(const KnotWindow& window, const double* t, int n, BasisChunk& de
       for (int i = 0; i < n; ++i) ders[k][j][i] = 0.0;
 }
 
-using BasisFn = void (*)(const KnotWindow&, const double*, int, BasisChunk&);
+using BasisFn = void (*)(const double*, const int*, const double*, int, KnotWindow&, BasisChunk&);
 
 template <int... Ps>
 constexpr BasisFn basisFor(int degree, std::integer_sequence<int, Ps...>) {
@@ -234,8 +239,7 @@ struct Chunk {
   alignas(64) double v[kChunk];
   alignas(64) int spanU[kChunk];
   alignas(64) int spanV[kChunk];
-  alignas(64) KnotWindow windowU;
-  alignas(64) KnotWindow windowV;
+  alignas(64) KnotWindow window;  // scratch of basisChunk
   alignas(64) BasisChunk bu;
   alignas(64) BasisChunk bv;
   alignas(64) double h[kHomogeneous][kChunk];
@@ -244,37 +248,36 @@ struct Chunk {
 
 using SpanTable = NurbsBatchEvaluator::SpanTable;
 
-// Spans and knot windows of the n parameters in t (one direction); pads t, span and window to a whole
-// number of Vecs with copies of the last point (whose padded results are computed and never stored) and
-// returns the padded count. The span table's fields are copied to locals, so that the stores here do not
-// make the compiler reload them for every point.
-int prepareDirection(const SpanTable& table, const double* knots, int degree, double* t, int n, int* span,
-                     KnotWindow& window) {
+// Spans of the n parameters in t (one direction); pads t and span to a whole number of Vecs with copies
+// of the last point (whose padded results are computed and never stored) and returns the padded count.
+// Inside the domain a span comes from the table's bucket (SpanTable::Bucket) without a search; a result
+// that does not bracket t (a bucket holding more than one knot, or rounding at a bucket edge) is walked
+// to the right span, so the result is always findKnotSpan's.
+int prepareDirection(const SpanTable& table, double* t, int n, int* span) {
   const double lo = table.lo, hi = table.hi, perUnit = table.bucketsPerUnit;
-  const int* first = table.firstSpan.data();
-  const std::size_t lastBucket = table.firstSpan.size() - 1;
+  const SpanTable::Bucket* buckets = table.buckets.data();
+  const double* knots = table.knots->data();
+  const std::size_t lastBucket = table.buckets.size() - 1;
   const int last = table.last;
   for (int i = 0; i < n; ++i) {
     const double x = t[i];
-    int sp;
-    if (x > lo && x < hi) {  // as SpanTable::find
-      const auto bucket = static_cast<std::size_t>((x - lo) * perUnit);
-      sp = first[bucket < lastBucket ? bucket : lastBucket];
+    if (!(x > lo && x < hi)) [[unlikely]] {
+      span[i] = table.find(x);
+      continue;
+    }
+    const auto index = static_cast<std::size_t>((x - lo) * perUnit);
+    const SpanTable::Bucket& b = buckets[index < lastBucket ? index : lastBucket];
+    int sp = b.span[x >= b.split];  // an index, not a branch: which side of the split is data
+    if (!(knots[sp] <= x && x < knots[sp + 1])) [[unlikely]] {
       while (knots[sp] > x) --sp;
-      sp += (sp < last) & (knots[sp + 1] <= x);
       while (sp < last && knots[sp + 1] <= x) ++sp;
-    } else {
-      sp = table.find(x);
     }
     span[i] = sp;
-    const double* k = knots + (sp - degree + 1);
-    for (int m = 0; m < 2 * degree; ++m) window[m][i] = k[m];
   }
   const int padded = (n + kLanes - 1) / kLanes * kLanes;
   for (int i = n; i < padded; ++i) {
     t[i] = t[n - 1];
     span[i] = span[n - 1];
-    for (int m = 0; m < 2 * degree; ++m) window[m][i] = window[m][n - 1];
   }
   return padded;
 }
@@ -472,10 +475,10 @@ void scattered(const NurbsSurface& s, const SpanTable& spansU, const SpanTable& 
     c.n = static_cast<int>(std::min<std::size_t>(kChunk, count - start));
     std::copy_n(u + start, c.n, c.u);
     std::copy_n(v + start, c.n, c.v);
-    const int padded = prepareDirection(spansU, knotsU, s.degreeU(), c.u, c.n, c.spanU, c.windowU);
-    prepareDirection(spansV, knotsV, s.degreeV(), c.v, c.n, c.spanV, c.windowV);
-    basisU(c.windowU, c.u, padded, c.bu);
-    basisV(c.windowV, c.v, padded, c.bv);
+    const int padded = prepareDirection(spansU, c.u, c.n, c.spanU);
+    prepareDirection(spansV, c.v, c.n, c.spanV);
+    basisU(knotsU, c.spanU, c.u, padded, c.window, c.bu);
+    basisV(knotsV, c.spanV, c.v, padded, c.window, c.bv);
     tensor(s, c);
     finishInto(c, c.n, out, first + start, stream);
   }
@@ -495,15 +498,15 @@ void tile(const NurbsSurface& s, const SpanTable& spansU, const SpanTable& spans
   const int nx = static_cast<int>(i1 - i0), ny = static_cast<int>(j1 - j0);
   std::copy_n(us.data() + i0, nx, c.u);
   std::copy_n(vs.data() + j0, ny, c.v);
-  const int paddedX = prepareDirection(spansU, s.knotsU().data(), p, c.u, nx, c.spanU, c.windowU);
-  const int paddedY = prepareDirection(spansV, s.knotsV().data(), q, c.v, ny, c.spanV, c.windowV);
+  const int paddedX = prepareDirection(spansU, c.u, nx, c.spanU);
+  const int paddedY = prepareDirection(spansV, c.v, ny, c.spanV);
   int rowLo = s.countV(), rowHi = 0;
   for (int j = 0; j < ny; ++j) {
     rowLo = std::min(rowLo, c.spanV[j] - q);
     rowHi = std::max(rowHi, c.spanV[j]);
   }
-  basisKernel(p)(c.windowU, c.u, paddedX, c.bu);
-  basisKernel(q)(c.windowV, c.v, paddedY, c.bv);
+  basisKernel(p)(s.knotsU().data(), c.spanU, c.u, paddedX, c.window, c.bu);
+  basisKernel(q)(s.knotsV().data(), c.spanV, c.v, paddedY, c.window, c.bv);
 
   // T laid out as [row - rowLo][d * 4 + component][column].
   constexpr std::size_t kRowStride = 12 * kChunk;
