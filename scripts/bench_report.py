@@ -366,8 +366,9 @@ def main():
     pick = next((r["bench"] for r in rows if r["case"] == "BM_Pick" and r["impl"] == "ours"), None)
     pick_s = real_seconds(pick) if pick else None
     ghz = (mhz or 0) / 1000
-    # Peak: 2 multiply + 2 add pipes of 8 doubles (AVX-512, Zen 5 class) per cycle, no FMA (we do not
-    # contract, to stay bit-identical with the reference path).
+    # Peak: 2 FMA pipes of 8 doubles (AVX-512, Zen 5 class) = 32 double flops per cycle. The kernels
+    # contract into FMA since issue 9 (the contract is 1e-14 relative agreement with the reference, not
+    # its bits); without FMA the same 32 came from 2 multiply + 2 add pipes.
     peak = ghz * 32 * 1e9 if ghz else None
 
     def ratio(a, b):
@@ -425,9 +426,11 @@ def main():
                   (f"- Grid, 1 thread: {fmt_rate(g1)} points/s x {FLOPS_GRID_BICUBIC} = "
                    f"{g1 * FLOPS_GRID_BICUBIC / 1e9:.1f} GFlop/s" + (f" = {100 * g1 * FLOPS_GRID_BICUBIC / peak:.0f}% of "
                                                                       "peak" if peak else "")) if g1 else "",
-                  f"- Peak estimate: {ghz:.2f} GHz (nominal, /proc/cpuinfo) x 32 double flops per cycle (two "
-                  "multiply and two add pipes of 8 doubles; no FMA, since contraction would change the last bits "
-                  "and we are bit-identical to the reference path)." if peak else "", ""]
+                  f"- Peak estimate: {ghz:.2f} GHz (nominal, /proc/cpuinfo) x 32 double flops per cycle (two FMA "
+                  "pipes of 8 doubles, an FMA counted as two flops; the kernels contract into FMA, and the flop "
+                  "count above counts the algorithm's multiplications and additions, fused or not). The two FADD "
+                  "pipes beside them could add 16 more per cycle for additions that do not fuse." if peak else "",
+                  ""]
     lines += render_section(rows)
     lines += ["## Results", "",
               "Median of the repetitions. items/s are points/s (NURBS, subdivision, inversion), faces/s "
