@@ -1,6 +1,7 @@
 # app: the attrblocks executable (CLI subcommands; later the interactive viewer). Wires every layer.
-add_executable(attrblocks
-  main.cpp
+# ab_app: every subcommand and the viewer, as a library, so that tests can drive pieces of them (e.g. the
+# viewer's panels in an ImGui context without a window); the executable is main.cpp on top.
+add_library(ab_app STATIC
   attribute_records.cpp
   cli_values.cpp
   continuity_command.cpp
@@ -25,8 +26,9 @@ add_executable(attrblocks
   viewer/viewer_panels.cpp
   viewer/viewer_state.cpp
 )
-target_link_libraries(attrblocks PRIVATE ab_io ab_geometry CLI11::CLI11 nlohmann_json::nlohmann_json)
-target_link_libraries(attrblocks PRIVATE ab_render ab_stb)
+target_link_libraries(ab_app PUBLIC ab_io ab_geometry ab_render ab_stb CLI11::CLI11 nlohmann_json::nlohmann_json)
+add_executable(attrblocks main.cpp)
+target_link_libraries(attrblocks PRIVATE ab_app)
 set_target_properties(attrblocks PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # Debian's libimgui-dev: one static library with the GLFW and OpenGL 3 backends included.
 find_package(glfw3 3.3 REQUIRED)
@@ -35,4 +37,4 @@ find_path(IMGUI_INCLUDE_DIR imgui.h PATH_SUFFIXES imgui REQUIRED)
 add_library(ab_imgui INTERFACE)
 target_include_directories(ab_imgui SYSTEM INTERFACE ${IMGUI_INCLUDE_DIR} ${IMGUI_INCLUDE_DIR}/backends)
 target_link_libraries(ab_imgui INTERFACE ${IMGUI_LIBRARY} glfw ${CMAKE_DL_LIBS})
-target_link_libraries(attrblocks PRIVATE ab_imgui)
+target_link_libraries(ab_app PUBLIC ab_imgui)

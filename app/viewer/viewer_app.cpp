@@ -36,8 +36,6 @@ namespace ab {
 
 namespace {
 
-constexpr int kSidebarWidth = 380;
-
 // ImGui's context and its GLFW and OpenGL 3 backends for one window, torn down in reverse order.
 class ImGuiSession {
  public:

@@ -13,6 +13,9 @@ struct PanelRequests {
   bool exportPicks = false;
 };
 
+// The sidebar's width in framebuffer pixels; the picture fills the rest of the window.
+inline constexpr int kSidebarWidth = 380;
+
 // Draws the sidebar at the window's left edge, `width` x `height` pixels, within an ImGui frame.
 PanelRequests drawPanels(ViewerState& state, int width, int height);
 

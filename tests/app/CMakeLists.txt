@@ -17,3 +17,11 @@ ab_add_test(app_tests
 target_compile_definitions(app_tests PRIVATE AB_EXECUTABLE="$<TARGET_FILE:attrblocks>"
                                             $<$<BOOL:${AB_SANITIZE}>:AB_SANITIZED>)
 add_dependencies(app_tests attrblocks)
+
+# The viewer's panels, laid out by ImGui on the CPU (no window).
+ab_add_test(viewer_panel_tests SOURCES viewer_panels_test.cpp LIBS ab_app)
+
+# The README's demo command: status 0, each example PNG listed once and written.
+add_test(NAME demo.lists_each_example_png_once
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_output_check.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+set_tests_properties(demo.lists_each_example_png_once PROPERTIES TIMEOUT 300)

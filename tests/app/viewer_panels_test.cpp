@@ -1,0 +1,82 @@
+// The viewer's sidebar drawn in an ImGui context without a window (ImGui lays out on the CPU): every widget
+// and its label must fit inside the sidebar, so that nothing a user reads ("blocks per face", "block size
+// px", ramp and range labels) is clipped at its right edge, for the scenes the viewer opens.
+#include "app/scene_model.h"
+#include "app/viewer/viewer_panels.h"
+#include "app/viewer/viewer_state.h"
+
+#include <gtest/gtest.h>
+#include <imgui.h>
+#include <imgui_internal.h>
+
+#include <string>
+
+namespace ab {
+namespace {
+
+// ImGui with its default font, as the viewer sets it up (the viewer's backends only upload the atlas).
+class ImGuiContextForTest {
+ public:
+  ImGuiContextForTest() {
+    ImGui::CreateContext();
+    ImGuiIO& io = ImGui::GetIO();
+    io.IniFilename = nullptr;
+    io.DisplaySize = ImVec2(1280.0f, 900.0f);
+    io.DeltaTime = 1.0f / 60.0f;
+    unsigned char* pixels = nullptr;
+    int w = 0, h = 0;
+    io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h);
+    ImGui::StyleColorsLight();
+  }
+  ~ImGuiContextForTest() { ImGui::DestroyContext(); }
+  ImGuiContextForTest(const ImGuiContextForTest&) = delete;
+  ImGuiContextForTest& operator=(const ImGuiContextForTest&) = delete;
+};
+
+// How far the widest item of the sidebar reaches past the sidebar's content area (<= 0: everything fits).
+// The second frame is measured: the first one opens the collapsing headers' default state.
+float overhang(ViewerState& st) {
+  float reach = 0.0f;
+  for (int frame = 0; frame < 2; ++frame) {
+    ImGui::NewFrame();
+    drawPanels(st, kSidebarWidth, 900);
+    ImGuiWindow* w = ImGui::FindWindowByName("Attribute Blocks");
+    EXPECT_NE(w, nullptr);
+    if (w != nullptr) reach = w->DC.CursorMaxPos.x - w->WorkRect.Max.x;
+    ImGui::EndFrame();
+  }
+  return reach;
+}
+
+std::string example(const std::string& name) { return std::string(AB_SOURCE_DIR) + "/examples/" + name; }
+
+TEST(ViewerPanels, EveryLabelFitsTheSidebarInParameterAndPixelSpace) {
+  ImGuiContextForTest context;
+  for (const char* file : {"torus_2x2.scene.json", "torus.obj", "quad_mesh_curvature.scene.json"}) {
+    SCOPED_TRACE(file);
+    ViewerState st(loadSceneOrSurface(example(file)));
+    st.prepared.scene.space = TilingSpace::Parameter;
+    EXPECT_LE(overhang(st), 0.5f) << "parameter space: a label is clipped at the sidebar's edge";
+    st.prepared.scene.space = TilingSpace::Pixel;
+    EXPECT_LE(overhang(st), 0.5f) << "pixel space: a label is clipped at the sidebar's edge";
+  }
+}
+
+// The measure itself: a label wider than the sidebar is seen.
+TEST(ViewerPanels, AClippedLabelIsMeasured) {
+  ImGuiContextForTest context;
+  ImGui::NewFrame();
+  ImGui::SetNextWindowPos(ImVec2(0.0f, 0.0f));
+  ImGui::SetNextWindowSize(ImVec2(static_cast<float>(kSidebarWidth), 200.0f));
+  ImGui::Begin("probe window");
+  float v = 0.0f;
+  ImGui::SliderFloat("a label that is far too long to sit right of a full-width slider", &v, 0.0f, 1.0f);
+  ImGuiWindow* w = ImGui::GetCurrentWindow();
+  const float reach = w->DC.CursorMaxPos.x - w->WorkRect.Max.x;
+  ImGui::End();
+  ImGui::EndFrame();
+  EXPECT_GT(reach, 10.0f);
+}
+
+}  // namespace
+}  // namespace ab
