@@ -2,10 +2,12 @@
 // input exits with status 2, one line on stderr, no output file and no temporary file left behind (an
 // existing output stays as it was).
 #include "tests/app/run_cli.h"
+#include "tests/geometry/batch_contract.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -80,7 +82,9 @@ std::vector<std::string> splitCsv(const std::string& line) {
   return cells;
 }
 
-TEST(ExportCli, CsvGridAgreesWithProbeDigitForDigit) {
+// export --grid evaluates through the batch evaluator, probe point by point: the same rows, the numbers
+// equal to the batch contract (tests/geometry/batch_contract.h).
+TEST(ExportCli, CsvGridAgreesWithProbe) {
   const fs::path dir = scratchDir();
   const std::string bicubic = std::string(AB_SOURCE_DIR) + "/examples/bicubic.obj";
   const CliResult e = runCli({"export", bicubic, "-o", (dir / "g.csv").string(), "--grid", "4,3"});
@@ -110,7 +114,10 @@ TEST(ExportCli, CsvGridAgreesWithProbeDigitForDigit) {
       const size_t k =
           static_cast<size_t>(std::find(probeHeader.begin(), probeHeader.end(), header[c]) - probeHeader.begin());
       ASSERT_LT(k, probeHeader.size()) << header[c];
-      EXPECT_EQ(row[c], want[k]) << header[c];
+      if (row[c] == want[k]) continue;
+      EXPECT_TRUE(
+          test::agreesWithReference(std::strtod(row[c].c_str(), nullptr), std::strtod(want[k].c_str(), nullptr)))
+          << header[c] << ": " << row[c] << " vs " << want[k];
     }
   }
 }

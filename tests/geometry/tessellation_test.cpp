@@ -5,6 +5,7 @@
 #include "geometry/overlay_lines.h"
 #include "geometry/subdiv_surface.h"
 #include "geometry/trim_region.h"
+#include "tests/geometry/batch_contract.h"
 #include "tests/geometry/test_surfaces.h"
 
 #include <gtest/gtest.h>
@@ -66,11 +67,14 @@ TEST(Tessellation, VertexValuesAreComputeAttributesAtTheirLocation) {
   for (size_t k = 0; k < t.vertexCount(); ++k) {
     const SurfaceLocation loc = t.location(k);
     ASSERT_EQ(loc.face, 0);
+    // To the batch evaluator's contract (tests/geometry/batch_contract.h), which computes the vertices.
     const GeometricAttributes a = computeAttributes(model.faces[0].surface->evaluate(loc.u, loc.v));
-    ASSERT_EQ(t.positions()[k], a.point);
-    ASSERT_EQ(t.normals()[k], a.normal);
+    for (int c = 0; c < 3; ++c) {
+      ASSERT_TRUE(test::agreesWithReference(t.positions()[k][c], a.point[c])) << "position at vertex " << k;
+      ASSERT_TRUE(test::agreesWithReference(t.normals()[k][c], a.normal[c])) << "normal at vertex " << k;
+    }
     for (size_t i = 0; i < t.attributes().size(); ++i)
-      ASSERT_TRUE(sameFloat(t.attributeValues(i)[k], a.value(t.attributes()[i])))
+      ASSERT_TRUE(test::floatAgreesWithReference(t.attributeValues(i)[k], a.value(t.attributes()[i])))
           << attributeName(t.attributes()[i]) << " at vertex " << k;
   }
 }

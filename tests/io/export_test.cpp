@@ -1,11 +1,12 @@
 // Exports read back by independent readers: PLY by a small reader written here from the PLY spec and by
 // OpenMesh, VTU by VTK's own XML reader (python3-vtk, tests/io/read_vtu.py), CSV by strtod. Every value is
 // compared with computeAttributes at the (face,u,v) the file states. Also the atomic write helper.
+#include "base/input_error.h"
 #include "geometry/tessellation.h"
 #include "io/atomic_file.h"
 #include "io/export_formats.h"
-#include "base/input_error.h"
 #include "io/model_loader.h"
+#include "tests/geometry/batch_contract.h"
 
 #include <gtest/gtest.h>
 #include <OpenMesh/Core/IO/MeshIO.hh>
@@ -46,16 +47,14 @@ SurfaceModel example(const std::string& name) { return loadModel(std::string(AB_
 
 std::vector<Attribute> allAttributes() { return {kAllAttributes.begin(), kAllAttributes.end()}; }
 
-// Float (or double) read back vs the double computed: NaN matches NaN, otherwise equal after rounding.
+// Float (or double) read back vs the double the point-by-point reference computes: NaN matches NaN,
+// otherwise equal to the batch evaluator's contract (tests/geometry/batch_contract.h), which computes the
+// exported values, after the rounding to float of a float field.
 void expectValue(double got, double want, bool isFloat, const std::string& what) {
-  if (std::isnan(want)) {
-    EXPECT_TRUE(std::isnan(got)) << what;
-    return;
-  }
   if (isFloat)
-    EXPECT_EQ(static_cast<float>(got), static_cast<float>(want)) << what;
+    EXPECT_TRUE(test::floatAgreesWithReference(static_cast<float>(got), want)) << what << ": " << got << " vs " << want;
   else
-    EXPECT_EQ(got, want) << what;
+    EXPECT_TRUE(test::agreesWithReference(got, want)) << what << ": " << got << " vs " << want;
 }
 
 // A PLY reader from the format description: header lines, then binary little-endian records.
@@ -235,9 +234,10 @@ TEST(ExportVtu, VtkReadsEveryArrayBack) {
     const double u = arrays.at("u")[k][0], v = arrays.at("v")[k][0];
     ASSERT_EQ(face, 0);
     const GeometricAttributes a = computeAttributes(model.faces[0].surface->evaluate(u, v));
-    EXPECT_EQ(glm::dvec3(xyz[k]), a.point);
-    for (int c = 0; c < 3; ++c)
+    for (int c = 0; c < 3; ++c) {
+      expectValue(xyz[k][c], a.point[c], false, "point");
       expectValue(arrays.at("Normals")[k][static_cast<size_t>(c)], a.normal[c], false, "normal");
+    }
     for (Attribute attr : attrs)
       expectValue(arrays.at(std::string(attributeName(attr)))[k][0], a.value(attr), true,
                   std::string(attributeName(attr)));
