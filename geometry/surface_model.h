@@ -20,15 +20,49 @@ struct TrimLoop {
   bool outer = true;
 };
 
+// One use of a B-rep edge in one face's boundary: the edge's pcurve on that face, sampled at the edge's
+// curve parameters (ModelEdge::t), so uv[k] on this face and ModelEdge::points[k] are the same place. A seam
+// edge of a closed face has two uses in that face (its two pcurves).
+struct EdgeUse {
+  int face = -1;
+  std::vector<glm::dvec2> uv;  // same size as ModelEdge::t
+};
+
+// A B-rep edge (CAD files): where it runs in 3D and on each face that uses it. Points are samples of the
+// edge's 3D curve at increasing curve parameters t, fine enough (a small fraction of the model size, see
+// docs/cad-import.md) that a tessellation picks its edge vertices among them; a degenerate edge (a pole of
+// a sphere, a collapsed side) has all points equal and uses whose uv run along the collapsed side.
+struct ModelEdge {
+  std::vector<double> t;
+  std::vector<glm::dvec3> points;
+  std::vector<EdgeUse> uses;  // one per face side; two or more: the faces meet along this edge
+  bool degenerate = false;
+};
+
+// One edge in a face's boundary loop, in loop order: edges[edge].uses[use] is its pcurve on this face,
+// traversed from t.front() to t.back(), or backwards when reversed.
+struct LoopEdge {
+  int edge = -1;
+  int use = -1;
+  bool reversed = false;
+};
+
 struct ModelFace {
   std::shared_ptr<const Surface> surface;
   ParamDomain domain;            // the part of surface->domain() in use
   std::vector<TrimLoop> trims;   // empty: the whole domain is used
   std::string name;
+  // CAD faces: the boundary as loops of model edges (SurfaceModel::edges), the outer loop and the holes,
+  // also when `trims` is empty (a face bounded by its natural rectangle). Empty for faces without B-rep
+  // topology (OBJ, subdivision); those are tessellated on their parameter grid alone.
+  std::vector<std::vector<LoopEdge>> boundary;
 };
 
 struct SurfaceModel {
   std::vector<ModelFace> faces;
+  // B-rep edges of CAD files (empty for other models). Faces refer to them in ModelFace::boundary; an edge
+  // with uses on two faces is a shared edge, the tessellation discretises it once for both.
+  std::vector<ModelEdge> edges;
   std::string lengthUnit;  // e.g. "mm" for CAD files; empty when the file does not say
   std::string source;      // file the model was read from
   // Reader-specific facts that `info` prints as "key: value" (e.g. scheme, control vertex count).

@@ -1,6 +1,7 @@
 #include "geometry/tessellation.h"
 
 #include "base/parallel_for.h"
+#include "geometry/brep_face_mesh.h"
 #include "geometry/tessellation_density.h"
 #include "geometry/trim_region.h"
 
@@ -13,6 +14,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <set>
 #include <stdexcept>
 #include <string>
 
@@ -60,9 +62,10 @@ namespace {
 // A grid vertex that some kept triangle uses, with what was evaluated there.
 struct Candidate {
   std::int32_t face;
-  std::uint32_t a, b;  // grid indices along u and v
+  std::uint32_t a, b;  // grid indices along u and v; kFree for vertices of B-rep faces (brep_face_mesh.h)
   double u, v;         // the grid point, or for trimmed faces its snap onto the trim loop when outside
 };
+constexpr std::uint32_t kFree = std::numeric_limits<std::uint32_t>::max();
 
 struct Evaluated {
   std::vector<glm::dvec3> position, normal;
@@ -167,22 +170,45 @@ void checkMemoryBudget(const GridPlan& plan, std::size_t attributes, const Tesse
 }
 
 // Step 1: the kept triangles of every face and the grid vertices they use, face by face, in grid order.
+// Faces meshed by meshBrepFace keep no grid triangles; their vertices follow as free candidates.
 struct CandidateSet {
   std::vector<std::vector<char>> keep;                // per face, keptTriangles
   std::vector<std::vector<std::int64_t>> candidateOf;  // per face: grid vertex -> candidate or -1
   std::vector<Candidate> candidates;
+  std::vector<std::vector<std::uint32_t>> brepTriangles;                 // per face, candidate indices
+  std::set<std::pair<std::uint32_t, std::uint32_t>> knotPairs;           // B-rep faces' knot-line edges
+  std::vector<std::pair<std::uint32_t, glm::dvec3>> edgePositions;     // candidates on B-rep edges
 };
 
-CandidateSet gatherCandidates(const SurfaceModel& model, const std::vector<FaceGrid>& grids, int threads) {
+void addBrepCandidates(CandidateSet& out, const BrepFaceMesh& mesh, std::int32_t face) {
+  const std::uint32_t first = static_cast<std::uint32_t>(out.candidates.size());
+  for (const BrepFaceMesh::Vertex& v : mesh.vertices) {
+    if (v.onEdge) out.edgePositions.emplace_back(static_cast<std::uint32_t>(out.candidates.size()), v.point);
+    out.candidates.push_back({face, kFree, kFree, v.u, v.v});
+  }
+  std::vector<std::uint32_t>& tri = out.brepTriangles[static_cast<size_t>(face)];
+  for (std::uint32_t k : mesh.triangles) tri.push_back(first + k);
+  for (const auto& [a, b] : mesh.knotEdges) out.knotPairs.emplace(std::min(a, b) + first, std::max(a, b) + first);
+}
+
+CandidateSet gatherCandidates(const SurfaceModel& model, const std::vector<FaceGrid>& grids, int threads,
+                              const std::vector<BrepFaceMesh>& brep) {
   CandidateSet out;
   std::vector<std::vector<char>>& keep = out.keep;
   std::vector<std::vector<std::int64_t>>& candidateOf = out.candidateOf;
   std::vector<Candidate>& candidates = out.candidates;
   keep.resize(model.faces.size());
   candidateOf.resize(model.faces.size());
+  out.brepTriangles.resize(model.faces.size());
   for (size_t f = 0; f < model.faces.size(); ++f) {
     const FaceGrid& g = grids[f];
     const size_t nu = g.u.size(), cu = nu - 1, cv = g.v.size() - 1;
+    if (brep[f].ok) {
+      keep[f].assign(2 * cu * cv, 0);
+      candidateOf[f].assign(nu * (cv + 1), -1);
+      addBrepCandidates(out, brep[f], static_cast<std::int32_t>(f));
+      continue;
+    }
     keep[f] = keptTriangles(model.faces[f], g, threads);
     std::vector<char> used(nu * (cv + 1), 0);
     for (size_t b = 0; b < cv; ++b)
@@ -294,6 +320,8 @@ std::vector<std::uint32_t> collectTriangles(const SurfaceModel& model, const std
           emit({c[(k + 1) % 4], c[(k + 2) % 4], c[(k + 3) % 4]}, trimmed);
         }
       }
+    const std::vector<std::uint32_t>& brep = set.brepTriangles[f];
+    for (size_t t = 0; t + 2 < brep.size(); t += 3) emit({brep[t], brep[t + 1], brep[t + 2]}, false);
   }
   return tri;
 }
@@ -348,8 +376,9 @@ std::vector<std::uint32_t> buildMesh(MeshData& m, const std::vector<Candidate>& 
 }
 
 // Step 5: edges tagged as patch boundary, span boundary or interior.
-void tagEdges(MeshData& m, const SurfaceModel& model, const std::vector<Candidate>& candidates,
+void tagEdges(MeshData& m, const SurfaceModel& model, const CandidateSet& set,
               const std::vector<std::uint32_t>& candidateOfVertex) {
+  const std::vector<Candidate>& candidates = set.candidates;
   TriMesh& mesh = m.mesh;
   m.edges.reserve(mesh.n_edges());
   for (TriMesh::EdgeHandle eh : mesh.edges()) {
@@ -359,6 +388,16 @@ void tagEdges(MeshData& m, const SurfaceModel& model, const std::vector<Candidat
     const Candidate& ca = candidates[candidateOfVertex[a]];
     const Candidate& cb = candidates[candidateOfVertex[b]];
     const size_t f = static_cast<size_t>(ca.face);
+    if (ca.a == kFree || cb.a == kFree) {  // B-rep face: its loops bound it, knot lines were constrained
+      const std::uint32_t p = candidateOfVertex[a], q = candidateOfVertex[b];
+      const EdgeTag tag = mesh.is_boundary(eh)                                   ? EdgeTag::PatchBoundary
+                          : set.knotPairs.count({std::min(p, q), std::max(p, q)}) ? EdgeTag::SpanBoundary
+                                                                                  : EdgeTag::Interior;
+      mesh.property(m.tag, eh) = tag;
+      if (a > b) std::swap(a, b);
+      m.edges.push_back({a, b, tag});
+      continue;
+    }
     EdgeTag tag = gridEdgeTag(m.grids[f], ca, cb);
     // Trim boundaries, and the cut through cells with an undefined corner (the only anti-diagonals), bound
     // the face too.
@@ -382,6 +421,27 @@ void computeShadingNormals(MeshData& m, int threads) {
                               ? glm::vec3(n)
                               : averagedNormal(mesh, mesh.vertex_handle(static_cast<unsigned>(k)), normal, position);
   });
+}
+
+// Step 0 for faces with B-rep topology: shared edge discretisation, then each face's constrained
+// triangulation (geometry/brep_face_mesh.h).
+std::vector<BrepFaceMesh> meshBrepFaces(const SurfaceModel& model, const std::vector<FaceGrid>& grids,
+                                        double tolerance, const TessellationOptions& options) {
+  std::vector<BrepFaceMesh> out(model.faces.size());
+  if (model.edges.empty()) return out;
+  if (!(tolerance > 0.0)) {  // reused grids without a tolerance: the default, 1e-3 of the edges' extent
+    glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
+    for (const ModelEdge& e : model.edges)
+      for (const glm::dvec3& p : e.points) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    tolerance = lo.x <= hi.x ? 1e-3 * glm::length(hi - lo) : 1e-3;
+  }
+  const std::vector<std::vector<std::uint32_t>> edgePoints =
+      discretiseEdges(model, grids, tolerance, options.maxEdgeLength, options.threads);
+  parallelFor(model.faces.size(), options.threads, [&](size_t f) {
+    if (!model.faces[f].boundary.empty())
+      out[f] = meshBrepFace(model, static_cast<int>(f), grids[f], edgePoints, tolerance);
+  });
+  return out;
 }
 
 }  // namespace
@@ -410,8 +470,11 @@ Tessellation::Tessellation(const SurfaceModel& model, std::vector<Attribute> att
     bboxDiagonal = plan.bboxDiagonal;
     m.grids = std::move(plan.grids);
   }
-  const CandidateSet set = gatherCandidates(model, m.grids, options.threads);
-  const Evaluated ev = evaluateCandidates(model, set.candidates, m.attributes, options);
+  const std::vector<BrepFaceMesh> brep = meshBrepFaces(model, m.grids, m.tolerance, options);
+  const CandidateSet set = gatherCandidates(model, m.grids, options.threads, brep);
+  Evaluated ev = evaluateCandidates(model, set.candidates, m.attributes, options);
+  // Points of B-rep edges take the edge's position, the same on every face along it (watertight).
+  for (const auto& [k, p] : set.edgePositions) ev.position[k] = p;
   if (bboxDiagonal < 0.0) {
     glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
     for (const glm::dvec3& p : ev.position)
@@ -424,7 +487,7 @@ Tessellation::Tessellation(const SurfaceModel& model, std::vector<Attribute> att
   std::vector<char> referenced;
   const std::vector<std::uint32_t> tri = collectTriangles(model, m.grids, set, ev, bboxDiagonal, referenced);
   const std::vector<std::uint32_t> candidateOfVertex = buildMesh(m, set.candidates, ev, tri, referenced);
-  tagEdges(m, model, set.candidates, candidateOfVertex);
+  tagEdges(m, model, set, candidateOfVertex);
   computeShadingNormals(m, options.threads);
 }
 

@@ -4,6 +4,7 @@
 #include "io/unconverted_surface.h"
 
 #include <cstring>
+#include <optional>
 #include <stdexcept>
 #include <type_traits>
 
@@ -131,6 +132,13 @@ std::shared_ptr<const Surface> getSurface(ByteReader& r, const ParamDomain& doma
   throw std::runtime_error("CAD transfer: unknown surface code");
 }
 
+std::vector<double> flatten(const std::vector<glm::dvec2>& p) {
+  std::vector<double> out;
+  out.reserve(2 * p.size());
+  for (const glm::dvec2& q : p) out.insert(out.end(), {q.x, q.y});
+  return out;
+}
+
 ByteWriter metaSection(const SurfaceModel& m) {
   ByteWriter w;
   w.putString(m.lengthUnit);
@@ -163,9 +171,7 @@ ByteWriter faceSection(const SurfaceModel& m) {
     w.putCount(f.trims.size());
     for (const TrimLoop& loop : f.trims) {
       w.put(static_cast<std::uint8_t>(loop.outer));
-      std::vector<double> uv;
-      for (const glm::dvec2& p : loop.uv) uv.insert(uv.end(), {p.x, p.y});
-      w.putDoubles(uv);
+      w.putDoubles(flatten(loop.uv));
     }
   }
   return w;
@@ -188,6 +194,77 @@ void readFaces(ByteReader r, SurfaceModel& m) {
   }
 }
 
+ByteWriter edgeSection(const SurfaceModel& m) {
+  ByteWriter w;
+  w.putCount(m.edges.size());
+  for (const ModelEdge& e : m.edges) {
+    w.put(static_cast<std::uint8_t>(e.degenerate));
+    w.putDoubles(e.t);
+    std::vector<double> xyz;
+    xyz.reserve(3 * e.points.size());
+    for (const glm::dvec3& p : e.points) xyz.insert(xyz.end(), {p.x, p.y, p.z});
+    w.putDoubles(xyz);
+    w.putCount(e.uses.size());
+    for (const EdgeUse& u : e.uses) {
+      w.put(static_cast<std::int32_t>(u.face));
+      w.putDoubles(flatten(u.uv));
+    }
+  }
+  w.putCount(m.faces.size());
+  for (const ModelFace& f : m.faces) {
+    w.putCount(f.boundary.size());
+    for (const std::vector<LoopEdge>& loop : f.boundary) {
+      w.putCount(loop.size());
+      for (const LoopEdge& le : loop) {
+        w.put(static_cast<std::int32_t>(le.edge));
+        w.put(static_cast<std::int32_t>(le.use));
+        w.put(static_cast<std::uint8_t>(le.reversed));
+      }
+    }
+  }
+  return w;
+}
+
+// Read after the faces (whatever the section order): references are checked against both.
+void readEdges(ByteReader r, SurfaceModel& m) {
+  for (std::size_t i = 0, n = r.getCount(); i < n; ++i) {
+    ModelEdge e;
+    e.degenerate = r.get<std::uint8_t>() != 0;
+    e.t = r.getDoubles();
+    const std::vector<double> xyz = r.getDoubles();
+    if (xyz.size() != 3 * e.t.size()) throw std::runtime_error("CAD transfer: edge points do not match parameters");
+    for (std::size_t j = 0; j < e.t.size(); ++j) e.points.emplace_back(xyz[3 * j], xyz[3 * j + 1], xyz[3 * j + 2]);
+    for (std::size_t k = 0, uses = r.getCount(); k < uses; ++k) {
+      EdgeUse u;
+      u.face = r.get<std::int32_t>();
+      const std::vector<double> uv = r.getDoubles();
+      if (uv.size() != 2 * e.t.size() || u.face < 0 || static_cast<std::size_t>(u.face) >= m.faces.size())
+        throw std::runtime_error("CAD transfer: bad edge use");
+      for (std::size_t j = 0; j < e.t.size(); ++j) u.uv.emplace_back(uv[2 * j], uv[2 * j + 1]);
+      e.uses.push_back(std::move(u));
+    }
+    m.edges.push_back(std::move(e));
+  }
+  if (r.getCount() != m.faces.size()) throw std::runtime_error("CAD transfer: edge section's face count differs");
+  for (std::size_t f = 0; f < m.faces.size(); ++f)
+    for (std::size_t k = 0, loops = r.getCount(); k < loops; ++k) {
+      std::vector<LoopEdge> loop;
+      for (std::size_t j = 0, n = r.getCount(); j < n; ++j) {
+        LoopEdge le;
+        le.edge = r.get<std::int32_t>();
+        le.use = r.get<std::int32_t>();
+        le.reversed = r.get<std::uint8_t>() != 0;
+        if (le.edge < 0 || static_cast<std::size_t>(le.edge) >= m.edges.size() || le.use < 0 ||
+            static_cast<std::size_t>(le.use) >= m.edges[static_cast<std::size_t>(le.edge)].uses.size() ||
+            m.edges[static_cast<std::size_t>(le.edge)].uses[static_cast<std::size_t>(le.use)].face !=
+                static_cast<int>(f))
+          throw std::runtime_error("CAD transfer: bad boundary edge reference");
+        loop.push_back(le);
+      }
+      m.faces[f].boundary.push_back(std::move(loop));
+    }
+}
+
 }  // namespace
 
 std::string encodeCadTransfer(const CadTransfer& t) {
@@ -200,9 +277,10 @@ std::string encodeCadTransfer(const CadTransfer& t) {
     fail.putString(*t.failure);
     out.putSection("FAIL", fail);
   } else {
-    out.put(std::uint32_t{2});
+    out.put(std::uint32_t{3});
     out.putSection("META", metaSection(t.model));
     out.putSection("FACE", faceSection(t.model));
+    out.putSection("EDGE", edgeSection(t.model));
   }
   return out.bytes();
 }
@@ -213,6 +291,7 @@ CadTransfer decodeCadTransfer(std::string_view bytes) {
     throw std::runtime_error("CAD transfer: not a model transfer");
   if (r.get<std::uint32_t>() != kCadModelVersion) throw std::runtime_error("CAD transfer: other version");
   CadTransfer t;
+  std::optional<ByteReader> edges;
   for (std::uint32_t i = 0, n = r.get<std::uint32_t>(); i < n; ++i) {
     const std::string_view tag = r.take(4);
     const std::uint64_t size = r.get<std::uint64_t>();
@@ -221,11 +300,14 @@ CadTransfer decodeCadTransfer(std::string_view bytes) {
       readMeta(payload, t.model);
     else if (tag == "FACE")
       readFaces(payload, t.model);
+    else if (tag == "EDGE")
+      edges = payload;
     else if (tag == "FAIL")
       t.failure = ByteReader(payload).getString();
     // other tags: sections of a later format revision that this reader does not use
   }
   if (!r.empty()) throw std::runtime_error("CAD transfer: bytes after the last section");
+  if (edges) readEdges(*edges, t.model);
   return t;
 }
 

@@ -10,6 +10,8 @@
 // section's payload bumps kCadModelVersion):
 //   "META"  length unit, properties (key/value strings), warnings
 //   "FACE"  faces: name, domain, surface (none | NURBS | NURBS through half-angle maps), trim loops
+//   "EDGE"  B-rep edges (version 2): per edge degenerate flag, t, points, uses (face, uv); per face its
+//           boundary loops (edge, use, reversed). Absent: no topology (the faces keep empty boundaries).
 //   "FAIL"  the reader refused the file: message (then no other section is needed)
 // Strings are u32 length + bytes; counts are u32; a surface is u8 kind + its data.
 #include "geometry/surface_model.h"
@@ -21,7 +23,7 @@
 
 namespace ab::cad {
 
-inline constexpr std::uint32_t kCadModelVersion = 1;
+inline constexpr std::uint32_t kCadModelVersion = 2;  // 2: "EDGE" section
 
 // What the child process sends: a model (its warnings included), or the reader's refusal.
 struct CadTransfer {

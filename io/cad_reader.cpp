@@ -186,12 +186,14 @@ SurfaceModel readCadFileInProcess(const std::string& path) {
   const cad::EdgeSharing sharing = cad::countSharedEdges(faces);
   model.properties.emplace_back("shared edges", std::to_string(sharing.shared) + " of " + std::to_string(sharing.total) +
                                                     " edges bound two faces");
+  std::vector<bool> converted;
   for (const TopoDS_Face& face : faces) {
     const int index = static_cast<int>(model.faces.size());
     cad::FaceConversion c = cad::convertFace(face);
     ++types[c.type];
     angular += c.angular;
     c.face.name = c.type;
+    converted.push_back(c.face.surface != nullptr);
     if (!c.face.surface) {
       model.warnings.push_back("warning: " + path + ": face " + std::to_string(index) + " (" + c.type +
                                ") skipped: " + c.skipReason);
@@ -203,6 +205,7 @@ SurfaceModel readCadFileInProcess(const std::string& path) {
     model.faces.push_back(std::move(c.face));
   }
   if (model.faces.empty()) throw InputError(path, 0, "reader failure: the file holds no faces");
+  cad::buildEdgeTopology(faces, converted, cad::edgeSampleDeflection(faces), model);
   model.properties.emplace_back("surface types", joinCounts(types));
   if (angular > 0)
     model.properties.emplace_back("angular parameters", std::to_string(angular) +

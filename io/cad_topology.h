@@ -3,6 +3,8 @@
 // surfaces that share no edges (each face has its own copy of every boundary curve); CAD viewers sew
 // them first, and so do we: BRepBuilderAPI_Sewing with the file's resolution as tolerance merges boundary
 // edges that coincide, so neighbouring faces use one edge. The face order stays that of the file.
+#include "geometry/surface_model.h"
+
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>
 
@@ -35,5 +37,19 @@ struct EdgeSharing {
   int total = 0;
 };
 EdgeSharing countSharedEdges(const std::vector<TopoDS_Face>& faces);
+
+// The deflection edges are sampled with: 1e-5 of the faces' bounding-box diagonal, 100 times finer than
+// the default tessellation tolerance (1e-3 of the diagonal).
+double edgeSampleDeflection(const std::vector<TopoDS_Face>& faces);
+
+// Fills model.edges and each converted face's ModelFace::boundary from the wires of `faces` (face k of
+// `faces` is model.faces[k]; faces with converted[k] false get no boundary and no edge uses). Each distinct
+// edge (TopoDS IsSame) becomes one ModelEdge, its 3D curve sampled by GCPnts_TangentialDeflection to
+// `deflection` (model units) and 0.05 rad, its ends set to its B-rep vertices' points so that every edge
+// meeting at a vertex ends at the same point; each (face, orientation) in which it bounds a face is one
+// EdgeUse with the pcurve evaluated at the same curve parameters. Never throws on OCCT failures: an edge
+// that cannot be sampled leaves its faces without boundary (they are tessellated on their grid alone).
+void buildEdgeTopology(const std::vector<TopoDS_Face>& faces, const std::vector<bool>& converted, double deflection,
+                       SurfaceModel& model);
 
 }  // namespace ab::cad

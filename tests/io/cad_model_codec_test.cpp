@@ -32,10 +32,31 @@ void expectSameModel(const SurfaceModel& a, const SurfaceModel& b) {
   EXPECT_EQ(a.lengthUnit, b.lengthUnit);
   EXPECT_EQ(a.properties, b.properties);
   EXPECT_EQ(a.warnings, b.warnings);
+  ASSERT_EQ(a.edges.size(), b.edges.size());
+  for (std::size_t i = 0; i < a.edges.size(); ++i) {
+    const ModelEdge &e = a.edges[i], &d = b.edges[i];
+    EXPECT_EQ(e.degenerate, d.degenerate) << "edge " << i;
+    EXPECT_EQ(e.t, d.t) << "edge " << i;
+    EXPECT_EQ(e.points, d.points) << "edge " << i;
+    ASSERT_EQ(e.uses.size(), d.uses.size()) << "edge " << i;
+    for (std::size_t k = 0; k < e.uses.size(); ++k) {
+      EXPECT_EQ(e.uses[k].face, d.uses[k].face) << "edge " << i;
+      EXPECT_EQ(e.uses[k].uv, d.uses[k].uv) << "edge " << i;
+    }
+  }
   ASSERT_EQ(a.faces.size(), b.faces.size());
   for (std::size_t i = 0; i < a.faces.size(); ++i) {
     const ModelFace &f = a.faces[i], &g = b.faces[i];
     const std::string at = "face " + std::to_string(i);
+    ASSERT_EQ(f.boundary.size(), g.boundary.size()) << at;
+    for (std::size_t k = 0; k < f.boundary.size(); ++k) {
+      ASSERT_EQ(f.boundary[k].size(), g.boundary[k].size()) << at;
+      for (std::size_t j = 0; j < f.boundary[k].size(); ++j) {
+        EXPECT_EQ(f.boundary[k][j].edge, g.boundary[k][j].edge) << at;
+        EXPECT_EQ(f.boundary[k][j].use, g.boundary[k][j].use) << at;
+        EXPECT_EQ(f.boundary[k][j].reversed, g.boundary[k][j].reversed) << at;
+      }
+    }
     EXPECT_EQ(f.name, g.name) << at;
     EXPECT_EQ(f.surface->kind(), g.surface->kind()) << at;
     EXPECT_TRUE(same(f.domain.u0, g.domain.u0) && same(f.domain.u1, g.domain.u1) && same(f.domain.v0, g.domain.v0) &&
@@ -81,6 +102,7 @@ TEST(CadModelCodec, RoundTripKeepsReparameterizedAndUnconvertedFaces) {
   t.model.warnings = {"warning: x: face 3 (offset) skipped: because"};
   ModelFace placeholder = t.model.faces[0];
   placeholder.surface = nullptr;  // what an unconverted face becomes on the wire
+  placeholder.boundary.clear();    // and it has no edges
   t.model.faces.push_back(placeholder);
   const cad::CadTransfer back = cad::decodeCadTransfer(cad::encodeCadTransfer(t));
   EXPECT_FALSE(back.failure);
@@ -96,10 +118,10 @@ TEST(CadModelCodec, UnknownSectionsAreSkippedAndBrokenTransfersRefused) {
   cad::CadTransfer t;
   t.model.lengthUnit = "inch";
   std::string bytes = cad::encodeCadTransfer(t);
-  // Append a section of a later revision ("EDGE") and raise the section count at offset 12.
-  const std::string payload = "shared edges of a later format";
+  // Append a section of a later revision ("XTRA") and raise the section count at offset 12.
+  const std::string payload = "data of a later format";
   const std::uint64_t size = payload.size();
-  bytes += "EDGE" + std::string(reinterpret_cast<const char*>(&size), sizeof size) + payload;
+  bytes += "XTRA" + std::string(reinterpret_cast<const char*>(&size), sizeof size) + payload;
   std::uint32_t count;
   std::memcpy(&count, bytes.data() + 12, 4);
   ++count;
@@ -107,6 +129,20 @@ TEST(CadModelCodec, UnknownSectionsAreSkippedAndBrokenTransfersRefused) {
   EXPECT_EQ(cad::decodeCadTransfer(bytes).model.lengthUnit, "inch");
   for (std::size_t cut : {std::size_t{0}, std::size_t{7}, std::size_t{20}, bytes.size() - 1})
     EXPECT_THROW(cad::decodeCadTransfer(std::string_view(bytes).substr(0, cut)), std::runtime_error) << cut;
+}
+
+TEST(CadModelCodec, EdgeTopologyTravelsAndBadReferencesAreRefused) {
+  cad::CadTransfer t;
+  t.model = readCadFileInProcess(kData + "/screw.step");
+  ASSERT_FALSE(t.model.edges.empty());
+  std::size_t shared = 0;
+  for (const ModelEdge& e : t.model.edges) shared += e.uses.size() >= 2 ? 1 : 0;
+  EXPECT_GT(shared, t.model.edges.size() / 2) << "a solid's edges bound two faces";
+  for (const ModelFace& f : t.model.faces) EXPECT_FALSE(f.boundary.empty());
+  expectSameModel(cad::decodeCadTransfer(cad::encodeCadTransfer(t)).model, t.model);
+  // A boundary that names an edge use of another face is a broken transfer.
+  t.model.faces[0].boundary = t.model.faces[1].boundary;
+  EXPECT_THROW(cad::decodeCadTransfer(cad::encodeCadTransfer(t)), std::runtime_error);
 }
 
 TEST(CadModelCodec, ReaderRefusalTravelsAsItsMessage) {

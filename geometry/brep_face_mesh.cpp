@@ -1,0 +1,328 @@
+#include "geometry/brep_face_mesh.h"
+
+#include "base/parallel_for.h"
+#include "geometry/uv_triangulation.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <exception>
+#include <set>
+
+namespace ab {
+namespace {
+
+double distanceToSegment(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b) {
+  const glm::dvec3 ab = b - a;
+  const double len2 = glm::dot(ab, ab);
+  const double t = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
+  return glm::length(a + t * ab - p);
+}
+
+bool finite(const glm::dvec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
+
+// Grid lines strictly inside (lo, hi), plus one: the cells a collapsed side spans along one direction.
+int cellsSpanned(const std::vector<double>& lines, double lo, double hi) {
+  const auto a = std::upper_bound(lines.begin(), lines.end(), lo), b = std::lower_bound(lines.begin(), lines.end(), hi);
+  return 1 + static_cast<int>(std::max<std::ptrdiff_t>(0, b - a));
+}
+
+std::vector<std::uint32_t> discretiseDegenerate(const SurfaceModel& model, const ModelEdge& edge,
+                                                const std::vector<FaceGrid>& grids) {
+  int segments = 1;
+  for (const EdgeUse& use : edge.uses) {
+    if (use.face < 0 || static_cast<std::size_t>(use.face) >= grids.size() || use.uv.empty()) continue;
+    const FaceGrid& g = grids[static_cast<std::size_t>(use.face)];
+    glm::dvec2 lo = use.uv.front(), hi = lo;
+    for (const glm::dvec2& p : use.uv) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    segments = std::max({segments, cellsSpanned(g.u, lo.x, hi.x), cellsSpanned(g.v, lo.y, hi.y)});
+  }
+  (void)model;
+  const std::size_t last = edge.t.size() - 1;
+  segments = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(segments), last));
+  std::vector<std::uint32_t> pick;
+  for (int i = 0; i <= segments; ++i)
+    pick.push_back(static_cast<std::uint32_t>(last * static_cast<std::size_t>(i) / static_cast<std::size_t>(segments)));
+  return pick;
+}
+
+std::vector<std::uint32_t> discretiseCurve(const SurfaceModel& model, const ModelEdge& edge, double tolerance,
+                                           double maxEdgeLength) {
+  const std::vector<glm::dvec3>& p = edge.points;
+  const std::size_t n = p.size();
+  auto fits = [&](std::size_t i, std::size_t j) {
+    if (maxEdgeLength > 0 && glm::length(p[j] - p[i]) > maxEdgeLength) return false;
+    for (std::size_t k = i + 1; k < j; ++k)
+      if (distanceToSegment(p[k], p[i], p[j]) > tolerance) return false;
+    const glm::dvec3 mid = 0.5 * (p[i] + p[j]);
+    for (const EdgeUse& use : edge.uses) {
+      const glm::dvec2 uv = 0.5 * (use.uv[i] + use.uv[j]);
+      const glm::dvec3 s = model.faces[static_cast<std::size_t>(use.face)].surface->evaluate(uv.x, uv.y).p;
+      if (finite(s) && glm::length(s - mid) > tolerance) return false;
+    }
+    return true;
+  };
+  std::vector<std::uint32_t> pick{0};
+  for (std::size_t i = 0; i + 1 < n;) {
+    std::size_t j = i + 1;
+    while (j + 1 < n && fits(i, j + 1)) ++j;
+    pick.push_back(static_cast<std::uint32_t>(j));
+    i = j;
+  }
+  // At least two segments (three for a closed edge), so that a loop of one or two edges is a polygon.
+  const bool closed = glm::length(p.front() - p.back()) <= 1e-12 * (1.0 + glm::length(p.front()));
+  const std::size_t minimum = std::min<std::size_t>(closed ? 3 : 2, n - 1);
+  while (pick.size() - 1 < minimum) {
+    std::size_t widest = 0;
+    for (std::size_t s = 1; s + 1 < pick.size(); ++s)
+      if (pick[s + 1] - pick[s] > pick[widest + 1] - pick[widest]) widest = s;
+    pick.insert(pick.begin() + static_cast<std::ptrdiff_t>(widest) + 1, (pick[widest] + pick[widest + 1]) / 2);
+  }
+  return pick;
+}
+
+using Vertex = BrepFaceMesh::Vertex;
+
+// The triangulation runs in (u * sx, v * sy) with sx, sy the median |Su|, |Sv| over the grid, so that
+// "Delaunay" means well-shaped in 3D rather than in a stretched parameter plane (a cylinder's angle
+// against its height).
+glm::dvec2 metricScale(const Surface& surface, const FaceGrid& g) {
+  std::vector<double> su, sv;
+  const std::size_t stepU = std::max<std::size_t>(1, g.u.size() / 8), stepV = std::max<std::size_t>(1, g.v.size() / 8);
+  for (std::size_t c = 0; c < g.u.size(); c += stepU)
+    for (std::size_t r = 0; r < g.v.size(); r += stepV) {
+      const SurfaceSample s = surface.evaluate(g.u[c], g.v[r]);
+      const double a = glm::length(s.su), b = glm::length(s.sv);
+      if (std::isfinite(a) && a > 0) su.push_back(a);
+      if (std::isfinite(b) && b > 0) sv.push_back(b);
+    }
+  auto median = [](std::vector<double>& x) {
+    if (x.empty()) return 1.0;
+    std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(x.size() / 2), x.end());
+    return x[x.size() / 2];
+  };
+  return {median(su), median(sv)};
+}
+
+// The planned grid splits each direction only as its own curvature needs, so a cylinder keeps one cell
+// along its straight lines, a sliver in 3D; the triangulation needs interior points there. Cells wider (in
+// the metric above) than twice the other direction's median cell are split evenly; new lines are not
+// span breaks.
+FaceGrid roundedCells(const FaceGrid& g, const glm::dvec2& metric) {
+  auto medianCell = [](const std::vector<double>& x, double scale) {
+    std::vector<double> w;
+    for (std::size_t i = 0; i + 1 < x.size(); ++i)
+      if (x[i + 1] > x[i]) w.push_back((x[i + 1] - x[i]) * scale);
+    if (w.empty()) return HUGE_VAL;
+    std::nth_element(w.begin(), w.begin() + static_cast<std::ptrdiff_t>(w.size() / 2), w.end());
+    return w[w.size() / 2];
+  };
+  auto split = [](const std::vector<double>& x, const std::vector<bool>& isBreak, double scale, double target,
+                  std::vector<double>& outX, std::vector<bool>& outBreak) {
+    constexpr double kMaxLines = 2048;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+      outX.push_back(x[i]);
+      outBreak.push_back(isBreak[i]);
+      if (i + 1 == x.size() || !(x[i + 1] > x[i])) continue;
+      const double pieces = std::min(kMaxLines, std::ceil((x[i + 1] - x[i]) * scale / target));
+      for (int k = 1; k < static_cast<int>(pieces); ++k) {
+        outX.push_back(x[i] + (x[i + 1] - x[i]) * k / pieces);
+        outBreak.push_back(false);
+      }
+    }
+  };
+  const double cu = medianCell(g.u, metric.x), cv = medianCell(g.v, metric.y);
+  FaceGrid out;
+  split(g.u, g.uIsBreak, metric.x, std::isfinite(cv) ? 2 * cv : HUGE_VAL, out.u, out.uIsBreak);
+  split(g.v, g.vIsBreak, metric.y, std::isfinite(cu) ? 2 * cu : HUGE_VAL, out.v, out.vIsBreak);
+  return out;
+}
+
+// Grid points that lie inside the loops and farther than kClearance cells from them (closer ones would
+// make slivers against the boundary points); their ids in the triangulation or -1.
+constexpr double kClearance = 0.35;
+
+std::vector<std::int64_t> insertGridPoints(const std::vector<std::vector<Vertex>>& loops, const FaceGrid& g,
+                                           const glm::dvec2& metric, UvTriangulation& cdt,
+                                           std::vector<Vertex>& vertices) {
+  const std::size_t nu = g.u.size(), nv = g.v.size();
+  std::vector<std::int64_t> id(nu * nv, -1);
+  if (nu < 2 || nv < 2) return id;
+  auto spacing = [](const std::vector<double>& x, std::size_t i) {
+    const double before = i > 0 ? x[i] - x[i - 1] : HUGE_VAL, after = i + 1 < x.size() ? x[i + 1] - x[i] : HUGE_VAL;
+    return std::min(before, after);
+  };
+  std::vector<char> near(nu * nv, 0);
+  std::vector<std::vector<double>> crossings(nv);
+  for (const std::vector<Vertex>& loop : loops)
+    for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
+      const glm::dvec2 a(loop[j].u, loop[j].v), b(loop[i].u, loop[i].v);
+      // Crossings with each grid row (half-open rule, so a shared vertex counts once).
+      const double vlo = std::min(a.y, b.y), vhi = std::max(a.y, b.y);
+      for (auto r = std::lower_bound(g.v.begin(), g.v.end(), vlo); r != g.v.end() && *r <= vhi; ++r)
+        if ((a.y > *r) != (b.y > *r))
+          crossings[static_cast<std::size_t>(r - g.v.begin())].push_back(a.x + (*r - a.y) / (b.y - a.y) * (b.x - a.x));
+      // Grid points near the segment: within one line of its bounding box.
+      const std::size_t a0 = static_cast<std::size_t>(std::max<std::ptrdiff_t>(
+                            0, std::lower_bound(g.u.begin(), g.u.end(), std::min(a.x, b.x)) - g.u.begin() - 1)),
+                        a1 = std::min<std::size_t>(
+                            nu - 1, static_cast<std::size_t>(
+                                        std::upper_bound(g.u.begin(), g.u.end(), std::max(a.x, b.x)) - g.u.begin())),
+                        b0 = static_cast<std::size_t>(std::max<std::ptrdiff_t>(
+                            0, std::lower_bound(g.v.begin(), g.v.end(), vlo) - g.v.begin() - 1)),
+                        b1 = std::min<std::size_t>(
+                            nv - 1,
+                            static_cast<std::size_t>(std::upper_bound(g.v.begin(), g.v.end(), vhi) - g.v.begin()));
+      for (std::size_t r = b0; r <= b1; ++r)
+        for (std::size_t c = a0; c <= a1; ++c) {
+          const glm::dvec2 scale(spacing(g.u, c), spacing(g.v, r)), q(g.u[c], g.v[r]);
+          const glm::dvec2 pa = (a - q) / scale, pb = (b - q) / scale, ab = pb - pa;
+          const double len2 = glm::dot(ab, ab);
+          const double t = len2 > 0 ? std::clamp(-glm::dot(pa, ab) / len2, 0.0, 1.0) : 0.0;
+          if (glm::length(pa + t * ab) < kClearance) near[c + r * nu] = 1;
+        }
+    }
+  for (std::size_t r = 0; r < nv; ++r) {
+    std::vector<double>& xs = crossings[r];
+    std::sort(xs.begin(), xs.end());
+    if (r > 0 && !(g.v[r] > g.v[r - 1])) continue;  // zero-width seam rows
+    for (std::size_t c = 0; c < nu; ++c) {
+      if (near[c + r * nu] || (c > 0 && !(g.u[c] > g.u[c - 1]))) continue;
+      const std::size_t left = static_cast<std::size_t>(std::lower_bound(xs.begin(), xs.end(), g.u[c]) - xs.begin());
+      if (left % 2 == 0) continue;  // even crossings to the left: outside
+      const std::uint32_t k = cdt.insertPoint(glm::dvec2(g.u[c], g.v[r]) * metric);
+      if (k == vertices.size()) vertices.push_back({g.u[c], g.v[r], false, glm::dvec3(0.0)});
+      id[c + r * nu] = k;
+    }
+  }
+  return id;
+}
+
+}  // namespace
+
+std::vector<std::vector<std::uint32_t>> discretiseEdges(const SurfaceModel& model, const std::vector<FaceGrid>& grids,
+                                                        double tolerance, double maxEdgeLength, int threads) {
+  std::vector<std::vector<std::uint32_t>> out(model.edges.size());
+  parallelFor(model.edges.size(), threads, [&](std::size_t e) {
+    const ModelEdge& edge = model.edges[e];
+    if (edge.t.size() < 2) {
+      for (std::uint32_t i = 0; i < edge.t.size(); ++i) out[e].push_back(i);
+      return;
+    }
+    out[e] = edge.degenerate ? discretiseDegenerate(model, edge, grids)
+                             : discretiseCurve(model, edge, tolerance, maxEdgeLength);
+  });
+  return out;
+}
+
+BrepFaceMesh meshBrepFace(const SurfaceModel& model, int faceIndex, const FaceGrid& planned,
+                          const std::vector<std::vector<std::uint32_t>>& edgePoints, double tolerance) {
+  BrepFaceMesh out;
+  const ModelFace& face = model.faces[static_cast<std::size_t>(faceIndex)];
+  std::vector<std::vector<Vertex>> loops;
+  for (const std::vector<LoopEdge>& loop : face.boundary) {
+    std::vector<Vertex> pts;
+    for (const LoopEdge& le : loop) {
+      const ModelEdge& e = model.edges[static_cast<std::size_t>(le.edge)];
+      const EdgeUse& use = e.uses[static_cast<std::size_t>(le.use)];
+      const std::vector<std::uint32_t>& pick = edgePoints[static_cast<std::size_t>(le.edge)];
+      // Each edge gives all its points but the last, which is the next edge's first.
+      for (std::size_t q = 0; q + 1 < pick.size(); ++q) {
+        const std::uint32_t k = pick[le.reversed ? pick.size() - 1 - q : q];
+        pts.push_back({use.uv[k].x, use.uv[k].y, true, e.points[k]});
+      }
+    }
+    if (pts.size() >= 3) loops.push_back(std::move(pts));
+  }
+  if (loops.empty()) return out;
+  try {
+    const Surface& surface = *face.surface;
+    const glm::dvec2 metric = metricScale(surface, planned);
+    const FaceGrid grid = roundedCells(planned, metric);
+    UvTriangulation cdt;
+    for (const std::vector<Vertex>& loop : loops) {
+      std::vector<glm::dvec2> uv;
+      for (const Vertex& p : loop) uv.push_back(glm::dvec2(p.u, p.v) * metric);
+      const std::vector<std::uint32_t> ids = cdt.insertLoop(uv);
+      for (std::size_t k = 0; k < ids.size(); ++k)
+        if (ids[k] == out.vertices.size()) out.vertices.push_back(loop[k]);
+    }
+    const std::vector<std::int64_t> gridId = insertGridPoints(loops, grid, metric, cdt, out.vertices);
+    // Knot lines: constrained segments between neighbouring inserted grid points on a span break.
+    const std::size_t nu = grid.u.size(), nv = grid.v.size();
+    auto constrain = [&](std::int64_t a, std::int64_t b) {
+      if (a < 0 || b < 0) return;
+      cdt.insertConstraint(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b));
+      out.knotEdges.emplace_back(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b));
+    };
+    for (std::size_t c = 0; c < nu; ++c)
+      if (grid.uIsBreak[c])
+        for (std::size_t r = 0; r + 1 < nv; ++r) constrain(gridId[c + r * nu], gridId[c + (r + 1) * nu]);
+    for (std::size_t r = 0; r < nv; ++r)
+      if (grid.vIsBreak[r])
+        for (std::size_t c = 0; c + 1 < nu; ++c) constrain(gridId[c + r * nu], gridId[c + 1 + r * nu]);
+
+    std::vector<glm::dvec3> position, gap;  // gap: how far an edge point lies off this face's surface
+    auto sync = [&] {
+      const std::vector<glm::dvec2>& uv = cdt.points();
+      for (std::size_t k = out.vertices.size(); k < uv.size(); ++k)
+        out.vertices.push_back({uv[k].x / metric.x, uv[k].y / metric.y, false, glm::dvec3(0.0)});
+      for (std::size_t k = position.size(); k < out.vertices.size(); ++k) {
+        Vertex& v = out.vertices[k];
+        const glm::dvec3 s = surface.evaluate(v.u, v.v).p;
+        if (!v.onEdge) v.point = s;
+        position.push_back(v.point);
+        gap.push_back(finite(s) && v.onEdge ? s - v.point : glm::dvec3(0.0));
+      }
+    };
+    std::vector<std::array<std::uint32_t, 3>> tris = cdt.insideTriangles();
+    sync();
+    // Refinement: the chordal error at the centroid and the inner edges' midpoints, measured beyond the gap
+    // that the corners' edge points already have (edge tolerance of the file), must stay within tolerance.
+    std::set<std::array<std::uint32_t, 3>> fine;
+    const std::size_t budget = 4 * out.vertices.size() + 64;
+    std::size_t added = 0;
+    for (int round = 0; round < 16 && added < budget; ++round) {
+      std::size_t inserted = 0;
+      for (const std::array<std::uint32_t, 3>& t : tris) {
+        std::array<std::uint32_t, 3> key = t;
+        std::sort(key.begin(), key.end());
+        if (fine.count(key)) continue;
+        double inherent = 0.0;
+        for (std::uint32_t i : t) inherent = std::max(inherent, glm::length(gap[i]));
+        auto error = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, double wa, double wb, double wc) {
+          const Vertex &va = out.vertices[a], &vb = out.vertices[b], &vc = out.vertices[c];
+          const glm::dvec3 s = surface.evaluate(wa * va.u + wb * vb.u + wc * vc.u, wa * va.v + wb * vb.v + wc * vc.v).p;
+          const glm::dvec3 m = wa * position[a] + wb * position[b] + wc * position[c];
+          return finite(s) && finite(m) ? glm::length(s - m) : 0.0;
+        };
+        double worst = error(t[0], t[1], t[2], 1.0 / 3, 1.0 / 3, 1.0 / 3);
+        for (int e = 0; e < 3; ++e) {
+          const std::uint32_t a = t[static_cast<std::size_t>(e)], b = t[static_cast<std::size_t>((e + 1) % 3)];
+          if (out.vertices[a].onEdge && out.vertices[b].onEdge && cdt.isConstrained(a, b)) continue;
+          worst = std::max(worst, error(a, b, a, 0.5, 0.5, 0.0));
+        }
+        if (worst <= tolerance + inherent || added >= budget) {
+          fine.insert(key);
+          continue;
+        }
+        const Vertex &va = out.vertices[t[0]], &vb = out.vertices[t[1]], &vc = out.vertices[t[2]];
+        cdt.insertPoint(glm::dvec2((va.u + vb.u + vc.u) / 3, (va.v + vb.v + vc.v) / 3) * metric);
+        ++inserted;
+        ++added;
+      }
+      if (inserted == 0) break;
+      tris = cdt.insideTriangles();
+      sync();
+    }
+    for (const std::array<std::uint32_t, 3>& t : tris) out.triangles.insert(out.triangles.end(), t.begin(), t.end());
+    out.ok = !out.triangles.empty();
+  } catch (const std::exception&) {
+    out = {};
+  }
+  return out;
+}
+
+}  // namespace ab

@@ -1,0 +1,43 @@
+#pragma once
+// Private to the tessellation: watertight meshes of CAD faces (faces with ModelFace::boundary). Every
+// B-rep edge is discretised once, in 3D (discretiseEdges), and every face that uses it takes the same
+// points through its pcurve; inside each face a constrained Delaunay triangulation in (u,v)
+// (geometry/uv_triangulation.h) of the boundary loops, the face's tensor grid points that lie inside
+// them, and its knot-line segments between those points; triangles whose chordal error at the centroid or
+// at an inner edge's midpoint exceeds the tolerance get their centroid inserted until none does (a few
+// rounds). See docs/architecture.md, "Tessellation of B-rep faces".
+#include "geometry/surface_model.h"
+#include "geometry/tessellation.h"
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <utility>
+#include <vector>
+
+namespace ab {
+
+// Per model edge: the indices into ModelEdge::t of the samples that become mesh vertices (first and last
+// included). Chosen so that the 3D polyline stays within `tolerance` of the edge's samples, and the
+// surface at each pcurve chord's midpoint within `tolerance` of the 3D chord's midpoint, on every face
+// using the edge; segments no longer than maxEdgeLength (0: no limit). Degenerate edges get as many
+// segments as the face's grid has cells along them.
+std::vector<std::vector<std::uint32_t>> discretiseEdges(const SurfaceModel& model, const std::vector<FaceGrid>& grids,
+                                                        double tolerance, double maxEdgeLength, int threads);
+
+struct BrepFaceMesh {
+  struct Vertex {
+    double u = 0.0, v = 0.0;
+    bool onEdge = false;  // a point of a B-rep edge: its position is the edge's, shared with the neighbours
+    glm::dvec3 point{0.0};
+  };
+  std::vector<Vertex> vertices;
+  std::vector<std::uint32_t> triangles;                            // 3 per triangle, counter-clockwise in (u,v)
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> knotEdges;  // mesh edges on knot lines
+  bool ok = false;  // false: the boundary could not be triangulated (the caller uses the grid path)
+};
+
+BrepFaceMesh meshBrepFace(const SurfaceModel& model, int face, const FaceGrid& grid,
+                          const std::vector<std::vector<std::uint32_t>>& edgePoints, double tolerance);
+
+}  // namespace ab

@@ -1,0 +1,119 @@
+// The only translation unit that includes CGAL (compile time): see uv_triangulation.h.
+#include "geometry/uv_triangulation.h"
+
+#include <CGAL/Constrained_Delaunay_triangulation_2.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Triangulation_face_base_with_info_2.h>
+#include <CGAL/Triangulation_vertex_base_with_info_2.h>
+
+#include <limits>
+#include <list>
+
+namespace ab {
+namespace {
+
+constexpr std::uint32_t kNoId = std::numeric_limits<std::uint32_t>::max();
+
+struct VertexInfo {
+  std::uint32_t id = kNoId;
+};
+struct FaceInfo {
+  int nesting = -1;
+};
+
+using K = CGAL::Exact_predicates_inexact_constructions_kernel;
+using Vb = CGAL::Triangulation_vertex_base_with_info_2<VertexInfo, K>;
+using Fbi = CGAL::Triangulation_face_base_with_info_2<FaceInfo, K>;
+using Fb = CGAL::Constrained_triangulation_face_base_2<K, Fbi>;
+using Tds = CGAL::Triangulation_data_structure_2<Vb, Fb>;
+// Exact_predicates_tag: crossing constraints (loops of a bad file that touch) are split, not refused.
+using Cdt = CGAL::Constrained_Delaunay_triangulation_2<K, Tds, CGAL::Exact_predicates_tag>;
+
+}  // namespace
+
+struct UvTriangulation::Impl {
+  Cdt cdt;
+  std::vector<Cdt::Vertex_handle> handles;
+  std::vector<glm::dvec2> points;
+
+  std::uint32_t idOf(Cdt::Vertex_handle v) {
+    if (v->info().id == kNoId) {
+      v->info().id = static_cast<std::uint32_t>(handles.size());
+      handles.push_back(v);
+      points.emplace_back(v->point().x(), v->point().y());
+    }
+    return v->info().id;
+  }
+
+  // Nesting depth of every finite face: 0 outside all loops, +1 across each constrained edge (CGAL's
+  // polygon-with-holes example).
+  void markDomains() {
+    for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting = -1;
+    std::list<Cdt::Edge> border;
+    auto flood = [&](Cdt::Face_handle start, int depth) {
+      if (start->info().nesting != -1) return;
+      std::list<Cdt::Face_handle> queue{start};
+      while (!queue.empty()) {
+        Cdt::Face_handle f = queue.front();
+        queue.pop_front();
+        if (f->info().nesting != -1) continue;
+        f->info().nesting = depth;
+        for (int i = 0; i < 3; ++i) {
+          Cdt::Face_handle n = f->neighbor(i);
+          if (n->info().nesting != -1) continue;
+          if (f->is_constrained(i))
+            border.emplace_back(f, i);
+          else
+            queue.push_back(n);
+        }
+      }
+    };
+    flood(cdt.infinite_face(), 0);
+    while (!border.empty()) {
+      const Cdt::Edge e = border.front();
+      border.pop_front();
+      Cdt::Face_handle n = e.first->neighbor(e.second);
+      if (n->info().nesting == -1) flood(n, e.first->info().nesting + 1);
+    }
+  }
+};
+
+UvTriangulation::UvTriangulation() : impl_(std::make_unique<Impl>()) {}
+UvTriangulation::~UvTriangulation() = default;
+
+std::uint32_t UvTriangulation::insertPoint(const glm::dvec2& uv) {
+  return impl_->idOf(impl_->cdt.insert(K::Point_2(uv.x, uv.y)));
+}
+
+void UvTriangulation::insertConstraint(std::uint32_t a, std::uint32_t b) {
+  if (a == b) return;
+  impl_->cdt.insert_constraint(impl_->handles.at(a), impl_->handles.at(b));
+}
+
+std::vector<std::uint32_t> UvTriangulation::insertLoop(const std::vector<glm::dvec2>& uv) {
+  std::vector<std::uint32_t> ids;
+  ids.reserve(uv.size());
+  for (const glm::dvec2& p : uv) ids.push_back(insertPoint(p));
+  for (std::size_t i = 0; i < ids.size(); ++i) insertConstraint(ids[i], ids[(i + 1) % ids.size()]);
+  return ids;
+}
+
+std::vector<std::array<std::uint32_t, 3>> UvTriangulation::insideTriangles() {
+  impl_->markDomains();
+  std::vector<std::array<std::uint32_t, 3>> out;
+  for (auto f = impl_->cdt.finite_faces_begin(); f != impl_->cdt.finite_faces_end(); ++f)
+    if (f->info().nesting % 2 == 1)
+      out.push_back({impl_->idOf(f->vertex(0)), impl_->idOf(f->vertex(1)), impl_->idOf(f->vertex(2))});
+  return out;
+}
+
+bool UvTriangulation::isConstrained(std::uint32_t a, std::uint32_t b) const {
+  Cdt::Face_handle f;
+  int i = 0;
+  if (!impl_->cdt.is_edge(impl_->handles.at(a), impl_->handles.at(b), f, i)) return false;
+  return impl_->cdt.is_constrained(Cdt::Edge(f, i));
+}
+
+const std::vector<glm::dvec2>& UvTriangulation::points() const { return impl_->points; }
+
+}  // namespace ab
