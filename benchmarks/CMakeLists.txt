@@ -11,7 +11,9 @@ add_executable(attrblocks_bench
   tessellation_bench.cpp
   ${PROJECT_SOURCE_DIR}/tests/geometry/occt_peer.cpp
   ${PROJECT_SOURCE_DIR}/tests/geometry/test_surfaces.cpp
+  ${PROJECT_SOURCE_DIR}/tests/io/mesh_welding.cpp
 )
+target_compile_definitions(attrblocks_bench PRIVATE AB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(attrblocks_bench PRIVATE ab_geometry ab_io ab_occt benchmark::benchmark ab_common)
 set_target_properties(attrblocks_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/benchmarks)
 # Frame benchmarks when the render library is part of the build.

@@ -8,6 +8,8 @@
 #include "geometry/tessellation.h"
 #include "tests/geometry/occt_peer.h"
 #include "tests/geometry/test_surfaces.h"
+#include "io/cad_reader.h"
+#include "tests/io/mesh_welding.h"
 
 #include <BRepBuilderAPI_MakeFace.hxx>
 #include <BRepMesh_IncrementalMesh.hxx>
@@ -20,6 +22,8 @@
 #include <TopoDS_Compound.hxx>
 
 #include <memory>
+#include <optional>
+#include <string>
 
 namespace ab::bench {
 namespace {
@@ -86,6 +90,61 @@ void tessellateOcct(benchmark::State& state) {
   state.counters["threads"] = threads;
 }
 
+// The watertight B-rep path on a real part: tests/data/as1_pe_203.stp (a STEP assembly, 160 faces, planes
+// and cylinders, every edge shared), ours with all ten attributes against BRepMesh_IncrementalMesh at the
+// same deflection (1e-3 of the bounding-box diagonal, our default; BRepMesh's angular deflection 0.5, its
+// default). Counters: triangles, and the naked edge length of each mesh welded at 1e-7 of the model size
+// (cracks plus the model's open boundary; 0 for a closed part).
+const std::string kBrepFile = std::string(AB_SOURCE_DIR) + "/tests/data/as1_pe_203.stp";
+
+void tessellateBrepOurs(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  const SurfaceModel model = readCadFileInProcess(kBrepFile);
+  const double diagonal = test::facesDiagonal(test::readOcctFaces(kBrepFile));
+  TessellationOptions options;
+  options.chordalTolerance = 1e-3 * diagonal;
+  options.threads = threads;
+  const std::vector<Attribute> attributes(kAllAttributes.begin(), kAllAttributes.end());
+  std::optional<Tessellation> last;
+  for (auto _ : state) {
+    last.reset();
+    last.emplace(model, attributes, options);
+    benchmark::DoNotOptimize(last->positions().data());
+  }
+  test::Soup soup{last->positions(), {}};
+  for (std::size_t k = 0; k < last->triangles().size(); k += 3)
+    soup.triangles.push_back({last->triangles()[k], last->triangles()[k + 1], last->triangles()[k + 2]});
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * last->triangleCount()));
+  state.counters["faces"] = static_cast<double>(model.faces.size());
+  state.counters["triangles"] = static_cast<double>(last->triangleCount());
+  state.counters["naked_length"] = test::nakedEdgeLength(soup, 1e-7 * diagonal);
+  state.counters["threads"] = threads;
+}
+
+void tessellateBrepOcct(benchmark::State& state) {
+  const int threads = static_cast<int>(state.range(0));
+  const std::vector<TopoDS_Face> faces = test::readOcctFaces(kBrepFile);
+  const double diagonal = test::facesDiagonal(faces);
+  BRep_Builder builder;
+  TopoDS_Compound compound;
+  builder.MakeCompound(compound);
+  for (const TopoDS_Face& f : faces) builder.Add(compound, f);
+  for (auto _ : state) {
+    state.PauseTiming();
+    BRepTools::Clean(compound);
+    state.ResumeTiming();
+    BRepMesh_IncrementalMesh mesh(compound, 1e-3 * diagonal, false, 0.5, threads > 1);
+    benchmark::DoNotOptimize(mesh.IsDone());
+  }
+  const test::Soup soup = test::brepMeshSoup(faces, std::vector<bool>(faces.size(), true), 0.0, false);
+  if (soup.triangles.empty()) reportMismatch("tessellation: OCCT produced no triangles on the B-rep part");
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * soup.triangles.size()));
+  state.counters["faces"] = static_cast<double>(faces.size());
+  state.counters["triangles"] = static_cast<double>(soup.triangles.size());
+  state.counters["naked_length"] = test::nakedEdgeLength(soup, 1e-7 * diagonal);
+  state.counters["threads"] = threads;
+}
+
 }  // namespace
 
 void registerTessellationBenchmarks(const BenchConfig& config) {
@@ -95,6 +154,12 @@ void registerTessellationBenchmarks(const BenchConfig& config) {
     auto* b = benchmark::RegisterBenchmark(name, fn);
     b->ArgNames({"faces", "threads"})->UseRealTime()->Unit(benchmark::kMillisecond);
     for (int t : kThreadCounts) b->Args({faces, t});
+  }
+  for (auto [name, fn] : {std::pair{"BM_TessellateBrep/ours", &tessellateBrepOurs},
+                          std::pair{"BM_TessellateBrep/occt", &tessellateBrepOcct}}) {
+    auto* b = benchmark::RegisterBenchmark(name, fn);
+    b->ArgNames({"threads"})->UseRealTime()->Unit(benchmark::kMillisecond);
+    for (int t : kThreadCounts) b->Args({t});
   }
 }
 

@@ -4,6 +4,7 @@ ab_add_test(io_tests
     cad_closest_point_test.cpp
     cad_reader_test.cpp
     watertight_test.cpp
+    mesh_welding.cpp
     export_test.cpp
     isolated_call_test.cpp
     mesh_reader_test.cpp
