@@ -222,8 +222,10 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, int faceIndex, const FaceGr
   BrepFaceMesh out;
   const ModelFace& face = model.faces[static_cast<std::size_t>(faceIndex)];
   std::vector<std::vector<Vertex>> loops;
+  std::vector<std::vector<std::pair<int, std::uint32_t>>> owners;  // per loop point: (edge, segment) it starts
   for (const std::vector<LoopEdge>& loop : face.boundary) {
     std::vector<Vertex> pts;
+    std::vector<std::pair<int, std::uint32_t>> own;
     for (const LoopEdge& le : loop) {
       const ModelEdge& e = model.edges[static_cast<std::size_t>(le.edge)];
       const EdgeUse& use = e.uses[static_cast<std::size_t>(le.use)];
@@ -232,9 +234,13 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, int faceIndex, const FaceGr
       for (std::size_t q = 0; q + 1 < pick.size(); ++q) {
         const std::uint32_t k = pick[le.reversed ? pick.size() - 1 - q : q];
         pts.push_back({use.uv[k].x, use.uv[k].y, true, e.points[k]});
+        own.emplace_back(le.edge, static_cast<std::uint32_t>(le.reversed ? pick.size() - 2 - q : q));
       }
     }
-    if (pts.size() >= 3) loops.push_back(std::move(pts));
+    if (pts.size() >= 3) {
+      loops.push_back(std::move(pts));
+      owners.push_back(std::move(own));
+    }
   }
   if (loops.empty()) return out;
   try {
@@ -277,8 +283,23 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, int faceIndex, const FaceGr
         gap.push_back(finite(s) && v.onEdge ? s - v.point : glm::dvec3(0.0));
       }
     };
+    const std::size_t inserted = out.vertices.size();
     std::vector<std::array<std::uint32_t, 3>> tris = cdt.insideTriangles();
     sync();
+    // Vertices CGAL made where constraints cross lie on boundary segments that the neighbouring face does
+    // not split: name those segments, so that the caller refines their edges and meshes again.
+    for (std::size_t k = inserted; k < out.vertices.size(); ++k) {
+      const glm::dvec2 c = glm::dvec2(out.vertices[k].u, out.vertices[k].v) * metric;
+      for (std::size_t l = 0; l < loops.size(); ++l)
+        for (std::size_t i = 0; i < loops[l].size(); ++i) {
+          const Vertex &a = loops[l][i], &b = loops[l][(i + 1) % loops[l].size()];
+          const glm::dvec2 pa = glm::dvec2(a.u, a.v) * metric, pb = glm::dvec2(b.u, b.v) * metric, ab = pb - pa;
+          const double len2 = glm::dot(ab, ab);
+          const double t = len2 > 0 ? std::clamp(glm::dot(c - pa, ab) / len2, 0.0, 1.0) : 0.0;
+          if (glm::length(pa + t * ab - c) <= 1e-9 * (1.0 + std::sqrt(len2) + glm::length(c)))
+            out.crossedSegments.push_back(owners[l][i]);
+        }
+    }
     // Refinement: the chordal error at the centroid and the inner edges' midpoints, measured beyond the gap
     // that the corners' edge points already have (edge tolerance of the file), must stay within tolerance.
     std::set<std::array<std::uint32_t, 3>> fine;

@@ -435,12 +435,31 @@ std::vector<BrepFaceMesh> meshBrepFaces(const SurfaceModel& model, const std::ve
       for (const glm::dvec3& p : e.points) lo = glm::min(lo, p), hi = glm::max(hi, p);
     tolerance = lo.x <= hi.x ? 1e-3 * glm::length(hi - lo) : 1e-3;
   }
-  const std::vector<std::vector<std::uint32_t>> edgePoints =
+  std::vector<std::vector<std::uint32_t>> edgePoints =
       discretiseEdges(model, grids, tolerance, options.maxEdgeLength, options.threads);
-  parallelFor(model.faces.size(), options.threads, [&](size_t f) {
-    if (!model.faces[f].boundary.empty())
-      out[f] = meshBrepFace(model, static_cast<int>(f), grids[f], edgePoints, tolerance);
-  });
+  std::vector<char> redo(model.faces.size(), 1);
+  // Boundary segments of one face that cross (coarse polylines of two loops close together) are split
+  // at the middle sample of their edge, for every face using it, until no segment crosses (or no sample
+  // is left between the two points).
+  for (int round = 0; round < 8; ++round) {
+    parallelFor(model.faces.size(), options.threads, [&](size_t f) {
+      if (redo[f] && !model.faces[f].boundary.empty())
+        out[f] = meshBrepFace(model, static_cast<int>(f), grids[f], edgePoints, tolerance);
+    });
+    std::fill(redo.begin(), redo.end(), 0);
+    std::set<std::pair<int, std::uint32_t>> crossed;
+    for (const BrepFaceMesh& m : out) crossed.insert(m.crossedSegments.begin(), m.crossedSegments.end());
+    bool refined = false;
+    for (auto it = crossed.rbegin(); it != crossed.rend(); ++it) {  // from the back: indices stay valid
+      std::vector<std::uint32_t>& pick = edgePoints[static_cast<size_t>(it->first)];
+      const std::uint32_t q = it->second;
+      if (q + 1 >= pick.size() || pick[q + 1] - pick[q] < 2) continue;
+      pick.insert(pick.begin() + q + 1, (pick[q] + pick[q + 1]) / 2);
+      for (const EdgeUse& use : model.edges[static_cast<size_t>(it->first)].uses) redo[static_cast<size_t>(use.face)] = 1;
+      refined = true;
+    }
+    if (!refined) break;
+  }
   return out;
 }
 

@@ -24,7 +24,6 @@
 
 namespace ab::test {
 
-
 // Welds points closer than eps (grid hashing, 27 neighbour cells) and returns the total length of the
 // edges that only one non-degenerate triangle uses.
 double nakedEdgeLength(const Soup& soup, double eps) {
