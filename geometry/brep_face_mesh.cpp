@@ -258,8 +258,29 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, int faceIndex, const FaceGr
     const std::vector<std::int64_t> gridId = insertGridPoints(loops, grid, metric, cdt, out.vertices);
     // Knot lines: constrained segments between neighbouring inserted grid points on a span break.
     const std::size_t nu = grid.u.size(), nv = grid.v.size();
+    // A knot segment that a loop crosses (a thin outside region between two inside grid points) is left
+    // out: CGAL would split the loop there, at a point the neighbouring face does not have.
+    auto crossesLoop = [&](const glm::dvec2& a, const glm::dvec2& b) {
+      const glm::dvec2 lo = glm::min(a, b), hi = glm::max(a, b);
+      auto side = [](const glm::dvec2& p, const glm::dvec2& q, const glm::dvec2& r) {
+        const double c = (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
+        return c > 0 ? 1 : c < 0 ? -1 : 0;
+      };
+      for (const std::vector<Vertex>& loop : loops)
+        for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
+          const glm::dvec2 c(loop[j].u, loop[j].v), d(loop[i].u, loop[i].v);
+          if (std::max(c.x, d.x) < lo.x || std::min(c.x, d.x) > hi.x || std::max(c.y, d.y) < lo.y ||
+              std::min(c.y, d.y) > hi.y)
+            continue;
+          if (side(a, b, c) * side(a, b, d) <= 0 && side(c, d, a) * side(c, d, b) <= 0) return true;
+        }
+      return false;
+    };
     auto constrain = [&](std::int64_t a, std::int64_t b) {
       if (a < 0 || b < 0) return;
+      const BrepFaceMesh::Vertex &va = out.vertices[static_cast<std::size_t>(a)],
+                                 &vb = out.vertices[static_cast<std::size_t>(b)];
+      if (crossesLoop({va.u, va.v}, {vb.u, vb.v})) return;
       cdt.insertConstraint(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b));
       out.knotEdges.emplace_back(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b));
     };

@@ -16,6 +16,7 @@ constexpr std::uint32_t kNoId = std::numeric_limits<std::uint32_t>::max();
 
 struct VertexInfo {
   std::uint32_t id = kNoId;
+  bool loop = false;  // a point of a loop (insertLoop)
 };
 struct FaceInfo {
   int nesting = -1;
@@ -45,7 +46,23 @@ struct UvTriangulation::Impl {
     return v->info().id;
   }
 
-  // Nesting depth of every finite face: 0 outside all loops, +1 across each constrained edge (CGAL's
+  // Vertices numbered here, not by insertPoint, are CGAL's, made where a constraint crossed a loop: they
+  // lie on the loop.
+  std::uint32_t createdId(Cdt::Vertex_handle v) {
+    if (v->info().id == kNoId) v->info().loop = true;
+    return idOf(v);
+  }
+
+  // A constrained edge that is part of a loop: both ends are loop points or points CGAL made where
+  // constraints cross (not yet numbered). Other constraints (knot lines) do not bound the region.
+  static bool loopEdge(Cdt::Face_handle f, int i) {
+    if (!f->is_constrained(i)) return false;
+    const Cdt::Vertex_handle a = f->vertex(Cdt::cw(i)), b = f->vertex(Cdt::ccw(i));
+    auto onLoop = [](Cdt::Vertex_handle v) { return v->info().loop || v->info().id == kNoId; };
+    return onLoop(a) && onLoop(b);
+  }
+
+  // Nesting depth of every finite face: 0 outside all loops, +1 across each loop edge (CGAL's
   // polygon-with-holes example).
   void markDomains() {
     for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting = -1;
@@ -61,7 +78,7 @@ struct UvTriangulation::Impl {
         for (int i = 0; i < 3; ++i) {
           Cdt::Face_handle n = f->neighbor(i);
           if (n->info().nesting != -1) continue;
-          if (f->is_constrained(i))
+          if (loopEdge(f, i))
             border.emplace_back(f, i);
           else
             queue.push_back(n);
@@ -93,7 +110,10 @@ void UvTriangulation::insertConstraint(std::uint32_t a, std::uint32_t b) {
 std::vector<std::uint32_t> UvTriangulation::insertLoop(const std::vector<glm::dvec2>& uv) {
   std::vector<std::uint32_t> ids;
   ids.reserve(uv.size());
-  for (const glm::dvec2& p : uv) ids.push_back(insertPoint(p));
+  for (const glm::dvec2& p : uv) {
+    ids.push_back(insertPoint(p));
+    impl_->handles[ids.back()]->info().loop = true;
+  }
   for (std::size_t i = 0; i < ids.size(); ++i) insertConstraint(ids[i], ids[(i + 1) % ids.size()]);
   return ids;
 }
@@ -103,7 +123,7 @@ std::vector<std::array<std::uint32_t, 3>> UvTriangulation::insideTriangles() {
   std::vector<std::array<std::uint32_t, 3>> out;
   for (auto f = impl_->cdt.finite_faces_begin(); f != impl_->cdt.finite_faces_end(); ++f)
     if (f->info().nesting % 2 == 1)
-      out.push_back({impl_->idOf(f->vertex(0)), impl_->idOf(f->vertex(1)), impl_->idOf(f->vertex(2))});
+      out.push_back({impl_->createdId(f->vertex(0)), impl_->createdId(f->vertex(1)), impl_->createdId(f->vertex(2))});
   return out;
 }
 

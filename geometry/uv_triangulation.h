@@ -2,8 +2,9 @@
 // UvTriangulation: a constrained Delaunay triangulation in a face's (u,v) plane (CGAL's
 // Constrained_Delaunay_triangulation_2, kept inside uv_triangulation.cpp so that only that file compiles
 // CGAL). The tessellation gives it a face's boundary loops as constraints, then interior points and
-// knot-line segments, and takes back the triangles of the region the loops bound (odd nesting depth, so
-// holes stay out, whatever the loops' orientation), counter-clockwise in (u,v).
+// knot-line segments, and takes back the triangles of the region the loops bound (odd nesting depth counted
+// across loop edges only, so holes stay out whatever the loops' orientation, and knot-line constraints do
+// not cut the region), counter-clockwise in (u,v).
 #include <glm/vec2.hpp>
 
 #include <array>
