@@ -60,7 +60,9 @@ class ByteReader {
   std::vector<double> getDoubles() {
     const std::size_t n = getCount();
     std::vector<double> v(n);
-    std::memcpy(v.data(), take(n * sizeof(double)).data(), n * sizeof(double));
+    const std::string_view bytes = take(n * sizeof(double));
+    // An empty vector's data() may be null, and memcpy from or to null is undefined even for 0 bytes.
+    if (n > 0) std::memcpy(v.data(), bytes.data(), n * sizeof(double));
     return v;
   }
   std::string_view take(std::size_t n) {

@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -75,7 +76,7 @@ OffShape checkOff(std::istream& in, const std::string& file, std::uintmax_t file
   std::string tok = t.next();
   if (tok == "BINARY") {
     shape.binary = true;
-    return shape;  // counts follow as binary integers; checked by checkOffBinary
+    return shape;  // counts follow as binary integers: checkOffBinary on the raw file
   }
   long counts[3] = {0, 0, 0};
   for (int k = 0; k < 3; ++k) {
@@ -130,6 +131,94 @@ OffShape checkOff(std::istream& in, const std::string& file, std::uintmax_t file
     }
     // The rest of the line (a face colour) is OpenMesh's; skip it.
     while (in.peek() != '\n' && in.peek() != EOF) in.get();
+  }
+  return shape;
+}
+
+OffShape checkOffBinary(std::istream& raw, const std::string& file, std::uintmax_t fileSize) {
+  std::string headerLine;
+  std::getline(raw, headerLine);
+  std::istringstream words(headerLine);
+  std::string header, binary;
+  words >> header >> binary;
+  if (header.size() < 3 || header.compare(header.size() - 3, 3, "OFF") != 0 || binary != "BINARY")
+    throw InputError(file, 1, "cannot parse as OFF: expected an `OFF BINARY` header line");
+  const bool colours = header.find('C') != std::string::npos, normals = header.find('N') != std::string::npos;
+  const bool texture = header.find("ST") != std::string::npos;
+  if (header.find('n') != std::string::npos || header.find('4') != std::string::npos)
+    throw InputError(file, 1, "cannot parse as OFF: nOFF and 4OFF (dimension other than 3) are not supported");
+  const std::uintmax_t start = headerLine.size() + 1;
+  std::uintmax_t at = start;
+  // Little-endian int32 / float32, as OpenMesh reads them on this machine; false at the end of the file.
+  auto read4 = [&](unsigned char(&b)[4]) {
+    if (!raw.read(reinterpret_cast<char*>(b), 4)) return false;
+    at += 4;
+    return true;
+  };
+  auto readInt = [&](long& x) {
+    unsigned char b[4];
+    if (!read4(b)) return false;
+    const std::uint32_t u = b[0] | (b[1] << 8) | (std::uint32_t{b[2]} << 16) | (std::uint32_t{b[3]} << 24);
+    x = static_cast<std::int32_t>(u);
+    return true;
+  };
+  auto readFloat = [&](float& x) {
+    unsigned char b[4];
+    if (!read4(b)) return false;
+    const std::uint32_t u = b[0] | (b[1] << 8) | (std::uint32_t{b[2]} << 16) | (std::uint32_t{b[3]} << 24);
+    std::memcpy(&x, &u, 4);
+    return true;
+  };
+  long counts[3] = {0, 0, 0};
+  for (long& c : counts)
+    if (!readInt(c)) throw InputError(file, 0, "cannot parse as OFF: the binary file ends inside its counts");
+  const long nv = counts[0], nf = counts[1];
+  if (nv < 0 || nf < 0)
+    throw InputError(file, 0,
+                     "cannot parse as OFF: negative binary vertex or face count (" + std::to_string(nv) + ", " +
+                         std::to_string(nf) + ")");
+  const int perVertex = 3 + (normals ? 3 : 0) + (texture ? 2 : 0);
+  const std::uintmax_t body = fileSize > at ? fileSize - at : 0;
+  // Smallest binary vertex: its floats; smallest face: a size and three indices.
+  if (static_cast<std::uintmax_t>(nv) > body / (4u * perVertex))
+    throw InputError(file, 0, tooLarge(nv, "vertices", fileSize));
+  if (static_cast<std::uintmax_t>(nf) > body / 16) throw InputError(file, 0, tooLarge(nf, "faces", fileSize));
+  OffShape shape;
+  shape.binary = true;
+  shape.vertices = nv;
+  shape.faces = nf;
+  if (colours) return shape;
+  for (long v = 0; v < nv; ++v)
+    for (int k = 0; k < perVertex; ++k) {
+      float x = 0.0f;
+      if (!readFloat(x))
+        throw InputError(
+            file, 0,
+            "cannot parse as OFF: the binary file ends in vertex " + std::to_string(v) + " of " + std::to_string(nv));
+      if (!std::isfinite(x))
+        throw InputError(file, 0, "vertex " + std::to_string(v) + " has a value that is not finite");
+    }
+  for (long f = 0; f < nf; ++f) {
+    long n = 0;
+    if (!readInt(n))
+      throw InputError(
+          file, 0,
+          "cannot parse as OFF: the binary file ends before face " + std::to_string(f) + " of " + std::to_string(nf));
+    if (n < 3 || n > nv)
+      throw InputError(file, 0,
+                       "face " + std::to_string(f) + " has " + std::to_string(n) +
+                           " vertices (needs 3 to the vertex count " + std::to_string(nv) + ")");
+    for (long k = 0; k < n; ++k) {
+      long i = 0;
+      if (!readInt(i))
+        throw InputError(
+            file, 0,
+            "cannot parse as OFF: the binary file ends in face " + std::to_string(f) + " of " + std::to_string(nf));
+      if (i < 0 || i >= nv)
+        throw InputError(file, 0,
+                         "face " + std::to_string(f) + ": vertex index " + std::to_string(i) + " out of range (" +
+                             std::to_string(nv) + " vertices)");
+    }
   }
   return shape;
 }

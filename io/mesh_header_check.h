@@ -17,8 +17,16 @@ struct OffShape {
 
 // ASCII OFF (comments already stripped by the caller, `line numbers` are those of `in`): header, counts
 // bounded by the file size, every vertex three finite numbers, every face a size >= 3 and that many
-// indices in range. BINARY OFF: counts against the file size. Throws InputError(file, line, ...).
+// indices in range. A BINARY header returns with `binary` set: the caller then runs checkOffBinary on the
+// raw bytes. Throws InputError(file, line, ...).
 OffShape checkOff(std::istream& in, const std::string& file, std::uintmax_t fileSize);
+
+// BINARY OFF as OpenMesh reads it (`[ST][C][N]OFF BINARY` line, then little-endian int32 vertex, face and
+// edge counts, float32 vertex records, per face an int32 size and that many int32 indices): counts
+// bounded by the file size, every coordinate finite, every face a size 3..V with indices in range and all
+// of it inside the file. With vertex colours (C) only the counts are checked (the colour layout is
+// OpenMesh's). `raw` is the unmodified file opened in binary mode. Throws InputError(file, 0, ...).
+OffShape checkOffBinary(std::istream& raw, const std::string& file, std::uintmax_t fileSize);
 
 struct PlyShape {
   long vertices = -1, faces = -1;

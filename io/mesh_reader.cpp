@@ -11,11 +11,12 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cctype>
 #include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <cstdint>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -159,6 +160,30 @@ class QuietOpenMesh {
   int saved_ = -1;
 };
 
+// A file in the temporary directory holding `content`, removed when this goes out of scope.
+class TempFile {
+ public:
+  TempFile(const std::string& content, const std::string& extension) {
+    static std::atomic<int> counter{0};
+    path_ = (std::filesystem::temp_directory_path() /
+             ("attrblocks_" + std::to_string(::getpid()) + "_" + std::to_string(counter++) + extension))
+                .string();
+    std::ofstream out(path_, std::ios::binary);
+    out << content;
+    if (!out) throw InputError(path_, 0, "cannot write a temporary file");
+  }
+  ~TempFile() {
+    std::error_code ec;
+    std::filesystem::remove(path_, ec);
+  }
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
 // OpenMesh cannot represent a face that makes an edge non-manifold or disagrees in orientation with its
 // neighbour; its importer then gives that face fresh copies of its vertices (appended at the end), which
 // tears the control mesh apart. Returns the first such face, or -1.
@@ -210,7 +235,12 @@ ControlMesh readControlMesh(const std::string& path, ObjTagReport* tags) {
       numbered << line << '\n';
       if (line.find_first_not_of(" \t\r") != std::string::npos) offText << line << '\n';
     }
-    const mesh_check::OffShape off = mesh_check::checkOff(numbered, path, size);
+    mesh_check::OffShape off = mesh_check::checkOff(numbered, path, size);
+    if (off.binary) {
+      in.clear();
+      in.seekg(0);
+      off = mesh_check::checkOffBinary(in, path, size);
+    }
     facts.vertices = off.vertices;
     facts.faces = off.faces;
     facts.binary = off.binary;
@@ -231,7 +261,11 @@ ControlMesh readControlMesh(const std::string& path, ObjTagReport* tags) {
   {
     QuietOpenMesh quiet;
     if (ext == ".off" && !facts.binary) {
-      ok = OpenMesh::IO::read_mesh(mesh, offText, ".off", options);
+      // Through a file, not OpenMesh's stream API: its OFF reader is a singleton whose header flags
+      // (BINARY, colours, normals) are set only when it opens a file, so a stream read after a binary or
+      // COFF file reused them (a binary OFF, then an ASCII one: bad_alloc).
+      const TempFile stripped(offText.str(), ".off");
+      ok = OpenMesh::IO::read_mesh(mesh, stripped.path(), options);
     } else {
       ok = OpenMesh::IO::read_mesh(mesh, path, options);
     }

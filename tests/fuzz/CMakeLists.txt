@@ -15,3 +15,4 @@ ab_add_fuzzer(fuzz_scene
   SOURCES fuzz_scene.cpp ${PROJECT_SOURCE_DIR}/render/scene.cpp ${PROJECT_SOURCE_DIR}/render/json_locations.cpp
           ${PROJECT_SOURCE_DIR}/render/ramps.cpp
   LIBS ab_geometry nlohmann_json::nlohmann_json glm::glm)
+ab_add_fuzzer(fuzz_sample_file SOURCES fuzz_sample_file.cpp LIBS ab_io)

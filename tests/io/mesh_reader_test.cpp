@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <filesystem>
@@ -198,6 +199,42 @@ TEST(MeshReader, BadFilesAreInputErrorsNamingTheFile) {
   expectInputError(writeFile("huge.ply", std::string(ply).replace(ply.find("vertex 3"), 8, "vertex 2000000000")),
                    "element 'vertex' declares 2000000000 items", 3);
   expectInputError(writeFile("type.ply", std::string(ply).replace(ply.find("float z"), 7, "quad z")), "unknown property type 'quad'", 6);
+}
+
+// BINARY OFF as OpenMesh reads it: little-endian int32 counts, float32 vertices, int32 face sizes and indices.
+std::string binaryOff(std::int32_t nv, std::int32_t nf, const std::vector<float>& xyz,
+                      const std::vector<std::int32_t>& faces) {
+  std::string b = "OFF BINARY\n";
+  auto put = [&b](const void* p) { b.append(static_cast<const char*>(p), 4); };
+  const std::int32_t counts[3] = {nv, nf, 0};
+  for (const std::int32_t& c : counts) put(&c);
+  for (const float& x : xyz) put(&x);
+  for (const std::int32_t& i : faces) put(&i);
+  return b;
+}
+
+TEST(MeshReader, BinaryOffIsReadAndItsCountsChecked) {
+  const std::vector<float> tet = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0, 0, 1};
+  const std::vector<std::int32_t> faces = {3, 0, 2, 1, 3, 0, 1, 3, 3, 0, 3, 2, 3, 1, 2, 3};
+  const ControlMesh m = readControlMesh(writeFile("tet_binary.off", binaryOff(4, 4, tet, faces)));
+  ASSERT_EQ(m.points.size(), 4u);
+  EXPECT_EQ(m.points[3], glm::dvec3(0, 0, 1));
+  EXPECT_EQ(m.faceSizes, std::vector<int>(4, 3));
+  // OpenMesh's OFF reader kept the BINARY flag of the last file for the next one it read from a stream.
+  EXPECT_EQ(readControlMesh(writeFile("octahedron_after_binary.off", kOctahedronOff)).points.size(), 6u);
+  expectInputError(writeFile("b_many.off", binaryOff(4, 2000000000, tet, faces)), "declares 2000000000 faces");
+  expectInputError(writeFile("b_neg.off", binaryOff(-4, 4, tet, faces)), "negative binary vertex or face count");
+  std::vector<std::int32_t> bad = faces;
+  bad[4] = -1;
+  expectInputError(writeFile("b_minus.off", binaryOff(4, 4, tet, bad)), "face 1 has -1 vertices");
+  bad = faces;
+  bad[15] = 4;
+  expectInputError(writeFile("b_index.off", binaryOff(4, 4, tet, bad)), "face 3: vertex index 4 out of range");
+  std::vector<float> nan = tet;
+  nan[4] = std::nanf("");
+  expectInputError(writeFile("b_nan.off", binaryOff(4, 4, nan, faces)), "vertex 1 has a value that is not finite");
+  expectInputError(writeFile("b_short.off", binaryOff(4, 4, tet, faces).substr(0, 111)),
+                   "the binary file ends in face 2 of 4");
 }
 
 TEST(MeshReader, LoadModelBuildsTheSubdivisionSurfaceWithProperties) {

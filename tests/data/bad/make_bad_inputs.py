@@ -65,6 +65,22 @@ w('off_index_out_of_range.off', 'OFF\n8 6 0\n' + off_v + off_f.replace('4 1 2 6 
 w('off_truncated.off', 'OFF\n8 6 0\n' + off_v + off_f[:30])
 w('off_garbage.off', bytes((i * 73 + 11) % 256 for i in range(700)))
 w('off_no_counts.off', 'OFF\n')
+# BINARY OFF as OpenMesh reads it: little-endian int32 counts, float32 vertices, int32 face sizes and indices.
+def off_binary(nv=8, nf=6, verts=None, faces=None, cut=None):
+    verts = verts or [tuple(map(float, l.split())) for l in off_v.splitlines()]
+    faces = faces or [tuple(map(int, l.split())) for l in off_f.splitlines()]
+    b = b'OFF BINARY\n' + struct.pack('<3i', nv, nf, 0)
+    b += b''.join(struct.pack('<3f', *v) for v in verts)
+    b += b''.join(struct.pack(f'<{len(f)}i', *f) for f in faces)
+    return b[:cut] if cut else b
+cube_faces = [tuple(map(int, l.split())) for l in off_f.splitlines()]
+w('off_binary_declares_2e9_faces.off', off_binary(nf=2000000000))
+w('off_binary_negative_count.off', off_binary(nv=-8))
+w('off_binary_face_size_minus_1.off', off_binary(faces=[(-1, 4, 5, 6, 7)] + cube_faces[1:]))
+w('off_binary_index_out_of_range.off', off_binary(faces=cube_faces[:3] + [(4, 1, 2, 6, 12)] + cube_faces[4:]))
+w('off_binary_nan_vertex.off', off_binary(verts=[(0, 0, 0), (1, 0, 0), (1, 1, 0), (0, 1, 0), (0, 0, 1), (1, 0, 1),
+                                                 (1, float('nan'), 1), (0, 1, 1)]))
+w('off_binary_truncated.off', off_binary(cut=150))
 ply_head = 'ply\nformat ascii 1.0\nelement vertex 8\nproperty float x\nproperty float y\nproperty float z\n' \
            'element face 6\nproperty list uchar int vertex_indices\nend_header\n'
 ply_body = off_v + off_f
