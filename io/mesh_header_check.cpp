@@ -149,29 +149,22 @@ OffShape checkOffBinary(std::istream& raw, const std::string& file, std::uintmax
     throw InputError(file, 1, "cannot parse as OFF: nOFF and 4OFF (dimension other than 3) are not supported");
   const std::uintmax_t start = headerLine.size() + 1;
   std::uintmax_t at = start;
-  // Little-endian int32 / float32, as OpenMesh reads them on this machine; false at the end of the file.
-  auto read4 = [&](unsigned char(&b)[4]) {
-    if (!raw.read(reinterpret_cast<char*>(b), 4)) return false;
+  // Little-endian 32-bit words, as OpenMesh reads them on this machine; at the end of the file: InputError.
+  // `where` names what is read, `item`/`of` which one ("in vertex 3 of 8"; `of` < 0: no number).
+  auto word = [&](const char* where, long item = 0, long of = -1) {
+    unsigned char b[4];
+    if (!raw.read(reinterpret_cast<char*>(b), 4))
+      throw InputError(file, 0,
+                       std::string("cannot parse as OFF: the binary file ends ") + where +
+                           (of < 0 ? "" : " " + std::to_string(item) + " of " + std::to_string(of)));
     at += 4;
-    return true;
+    return b[0] | (b[1] << 8) | (std::uint32_t{b[2]} << 16) | (std::uint32_t{b[3]} << 24);
   };
-  auto readInt = [&](long& x) {
-    unsigned char b[4];
-    if (!read4(b)) return false;
-    const std::uint32_t u = b[0] | (b[1] << 8) | (std::uint32_t{b[2]} << 16) | (std::uint32_t{b[3]} << 24);
-    x = static_cast<std::int32_t>(u);
-    return true;
-  };
-  auto readFloat = [&](float& x) {
-    unsigned char b[4];
-    if (!read4(b)) return false;
-    const std::uint32_t u = b[0] | (b[1] << 8) | (std::uint32_t{b[2]} << 16) | (std::uint32_t{b[3]} << 24);
-    std::memcpy(&x, &u, 4);
-    return true;
+  auto readInt = [&](const char* where, long item = 0, long of = -1) {
+    return long{static_cast<std::int32_t>(word(where, item, of))};
   };
   long counts[3] = {0, 0, 0};
-  for (long& c : counts)
-    if (!readInt(c)) throw InputError(file, 0, "cannot parse as OFF: the binary file ends inside its counts");
+  for (long& c : counts) c = readInt("inside its counts");
   const long nv = counts[0], nf = counts[1];
   if (nv < 0 || nf < 0)
     throw InputError(file, 0,
@@ -190,30 +183,20 @@ OffShape checkOffBinary(std::istream& raw, const std::string& file, std::uintmax
   if (colours) return shape;
   for (long v = 0; v < nv; ++v)
     for (int k = 0; k < perVertex; ++k) {
+      const std::uint32_t u = word("in vertex", v, nv);
       float x = 0.0f;
-      if (!readFloat(x))
-        throw InputError(
-            file, 0,
-            "cannot parse as OFF: the binary file ends in vertex " + std::to_string(v) + " of " + std::to_string(nv));
+      std::memcpy(&x, &u, 4);
       if (!std::isfinite(x))
         throw InputError(file, 0, "vertex " + std::to_string(v) + " has a value that is not finite");
     }
   for (long f = 0; f < nf; ++f) {
-    long n = 0;
-    if (!readInt(n))
-      throw InputError(
-          file, 0,
-          "cannot parse as OFF: the binary file ends before face " + std::to_string(f) + " of " + std::to_string(nf));
+    const long n = readInt("before face", f, nf);
     if (n < 3 || n > nv)
       throw InputError(file, 0,
                        "face " + std::to_string(f) + " has " + std::to_string(n) +
                            " vertices (needs 3 to the vertex count " + std::to_string(nv) + ")");
     for (long k = 0; k < n; ++k) {
-      long i = 0;
-      if (!readInt(i))
-        throw InputError(
-            file, 0,
-            "cannot parse as OFF: the binary file ends in face " + std::to_string(f) + " of " + std::to_string(nf));
+      const long i = readInt("in face", f, nf);
       if (i < 0 || i >= nv)
         throw InputError(file, 0,
                          "face " + std::to_string(f) + ": vertex index " + std::to_string(i) + " out of range (" +
