@@ -4,6 +4,7 @@
 #include <stb_image.h>
 
 #include <sys/wait.h>
+#include <unistd.h>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -29,7 +30,8 @@ std::string slurp(const std::filesystem::path& p) {
 std::filesystem::path scratchDir() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   std::string name = info ? std::string(info->test_suite_name()) + "." + info->name() : "attrblocks_test";
-  auto dir = std::filesystem::temp_directory_path() / ("attrblocks_" + name);
+  // The process id keeps concurrent runs of the same test (several checkouts on one machine) apart.
+  auto dir = std::filesystem::temp_directory_path() / ("attrblocks_" + std::to_string(::getpid()) + "_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
