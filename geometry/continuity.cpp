@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <optional>
 
 namespace ab {
 namespace {
@@ -56,28 +57,66 @@ std::array<double, 3> jumpFloors(double size, double extent) {
   return {1e-12 * l / h, 1e-12 * l / (h * h), 1e-12 * l / (h * h * h)};
 }
 
-// Fills `record.measures` by maximizing each measure of `at(t)` over the breaks.
-void maximizeMeasures(
-    ContinuityRecord& record, const std::vector<double>& breaks,
-    const std::function<bool(double, CrossingSide&, CrossingSide&, SurfaceLocation&, SurfaceLocation&)>& at,
-    const std::array<double, 3>& floors) {
+// One line to measure: its record (identity, flags), the breaks of its parameter interval (the first and
+// last are the ends), the denominator floors and `at`, which gives both sides of the crossing at t.
+using CrossingAt = std::function<void(double, CrossingSide&, CrossingSide&, SurfaceLocation&, SurfaceLocation&)>;
+struct LineSetup {
+  ContinuityRecord record;
+  std::vector<double> breaks;
+  std::array<double, 3> floors{};
+  ParamSegment segment{};  // the line in the face's parameter plane, from t = breaks.front() to breaks.back()
+  CrossingAt at;
+};
+
+// Whether measure m is reported without evaluation: 0 where the knot multiplicity guarantees it, NaN where
+// parametric jumps are undefined (shared edges whose parameterizations differ).
+std::optional<double> presetValue(const ContinuityRecord& r, int m) {
+  const bool parametric = m <= kC3Jump;
+  if (parametric && !r.sharedEdge && m + 1 <= r.continuityClass()) return 0.0;
+  if (parametric && !r.parameterizationsMatch) return kNaN;
+  return std::nullopt;
+}
+
+// The record of a line: each measure maximized along it.
+ContinuityRecord maximizeMeasures(const LineSetup& line) {
+  ContinuityRecord record = line.record;
   for (int m = 0; m < kContinuityMeasureCount; ++m) {
     MeasureMaximum& out = record.measures[m];
-    const bool parametric = m <= kC3Jump;
-    if (parametric && !record.sharedEdge && m + 1 <= record.continuityClass()) out.guaranteed = true;
-    if (parametric && !record.parameterizationsMatch) continue;
+    const std::optional<double> preset = presetValue(record, m);
+    out.guaranteed = preset && *preset == 0.0;
+    if (preset && !out.guaranteed) continue;
     const auto f = [&](double t) {
       CrossingSide a, b;
       SurfaceLocation la, lb;
-      if (!at(t, a, b, la, lb)) return kNaN;
-      return crossingMeasures(a, b, floors)[m];
+      line.at(t, a, b, la, lb);
+      return crossingMeasures(a, b, line.floors)[m];
     };
-    const LineMaximum best = maximizeAlongLine(f, breaks);
+    const LineMaximum best = maximizeAlongLine(f, line.breaks);
     CrossingSide a, b;
-    at(best.t, a, b, out.where, out.whereOther);
+    line.at(best.t, a, b, out.where, out.whereOther);
     out.measured = best.value;
     out.value = out.guaranteed ? 0.0 : best.value;
   }
+  return record;
+}
+
+// The reported values (presets applied) at `count` evenly spaced points of the line, ends included.
+ContinuityProfile sampleProfile(const LineSetup& line, int count) {
+  ContinuityProfile out;
+  out.face = line.record.face;
+  out.sharedEdge = line.record.sharedEdge;
+  out.line = line.record.line;
+  out.segment = line.segment;
+  out.values.resize(static_cast<std::size_t>(std::max(count, 2)));
+  const double lo = line.breaks.front(), hi = line.breaks.back();
+  for (std::size_t i = 0; i < out.values.size(); ++i) {
+    CrossingSide a, b;
+    SurfaceLocation la, lb;
+    line.at(lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(out.values.size() - 1), a, b, la, lb);
+    const std::array<double, kContinuityMeasureCount> m = crossingMeasures(a, b, line.floors);
+    for (int k = 0; k < kContinuityMeasureCount; ++k) out.values[i][k] = presetValue(line.record, k).value_or(m[k]);
+  }
+  return out;
 }
 
 // Sorted distinct values of the face's knot lines in `direction` strictly inside (lo, hi), with lo and hi.
@@ -90,17 +129,19 @@ std::vector<double> lineBreaks(const Surface& s, int direction, double lo, doubl
   return out;
 }
 
-ContinuityRecord knotLineRecord(const SurfaceModel& model, int faceIndex, const KnotLine& line) {
+LineSetup knotLineSetup(const SurfaceModel& model, int faceIndex, const KnotLine& line) {
   const ModelFace& face = model.faces[static_cast<size_t>(faceIndex)];
   const Surface& s = *face.surface;
   const double size = faceSize(face);
   const ParamDomain& d = face.domain;
-  ContinuityRecord r;
+  LineSetup out;
+  ContinuityRecord& r = out.record;
   r.face = r.otherFace = faceIndex;
   r.line = line;
   const bool uLine = line.direction == 0;
   const glm::dvec2 cross = uLine ? glm::dvec2(1, 0) : glm::dvec2(0, 1), along(cross.y, cross.x);
-  const auto at = [&](double t, CrossingSide& a, CrossingSide& b, SurfaceLocation& la, SurfaceLocation& lb) {
+  out.at = [&s, faceIndex, line, uLine, cross, along](double t, CrossingSide& a, CrossingSide& b, SurfaceLocation& la,
+                                                     SurfaceLocation& lb) {
     const double u = uLine ? line.value : t, v = uLine ? t : line.value;
     la = lb = {faceIndex, u, v};
     a.d =
@@ -108,11 +149,11 @@ ContinuityRecord knotLineRecord(const SurfaceModel& model, int faceIndex, const 
     b.d = s.evaluateSided(u, v, ParamSide::Above, ParamSide::Above);
     a.cross = b.cross = cross;
     a.along = b.along = along;
-    return true;
   };
-  const std::vector<double> breaks = uLine ? lineBreaks(s, 1, d.v0, d.v1) : lineBreaks(s, 0, d.u0, d.u1);
-  maximizeMeasures(r, breaks, at, jumpFloors(size, uLine ? d.u1 - d.u0 : d.v1 - d.v0));
-  return r;
+  out.breaks = uLine ? lineBreaks(s, 1, d.v0, d.v1) : lineBreaks(s, 0, d.u0, d.u1);
+  out.floors = jumpFloors(size, uLine ? d.u1 - d.u0 : d.v1 - d.v0);
+  out.segment = uLine ? ParamSegment{line.value, d.v0, line.value, d.v1} : ParamSegment{d.u0, line.value, d.u1, line.value};
+  return out;
 }
 
 // A boundary segment of a face with its 3D samples at t = 0, 1/4, 1/2, 3/4, 1.
@@ -179,11 +220,11 @@ double modelSize(const SurfaceModel& model) {
   return size;
 }
 
-ContinuityRecord sharedEdgeRecord(const SurfaceModel& model, const BoundaryPiece& pa, const BoundaryPiece& pb,
-                                  bool reversed) {
+LineSetup sharedEdgeSetup(const SurfaceModel& model, const BoundaryPiece& pa, const BoundaryPiece& pb, bool reversed) {
   const Surface& sa = *model.faces[static_cast<size_t>(pa.face)].surface;
   const Surface& sb = *model.faces[static_cast<size_t>(pb.face)].surface;
-  ContinuityRecord r;
+  LineSetup out;
+  ContinuityRecord& r = out.record;
   r.sharedEdge = true;
   r.face = pa.face;
   r.otherFace = pb.face;
@@ -193,7 +234,9 @@ ContinuityRecord sharedEdgeRecord(const SurfaceModel& model, const BoundaryPiece
   const glm::dvec2 dirB(pb.seg.u1 - pb.seg.u0, pb.seg.v1 - pb.seg.v0);
   const glm::dvec2 outA = glm::normalize(glm::dvec2(dirA.y, -dirA.x));
   const glm::dvec2 outB = glm::normalize(glm::dvec2(dirB.y, -dirB.x));
-  const auto at = [&](double t, CrossingSide& a, CrossingSide& b, SurfaceLocation& la, SurfaceLocation& lb) {
+  const bool flipB = !r.sameOrientation;
+  out.at = [&model, &sa, &sb, pa, pb, reversed, outA, outB, dirA, dirB, flipB](
+               double t, CrossingSide& a, CrossingSide& b, SurfaceLocation& la, SurfaceLocation& lb) {
     a.d = evaluateInside(sa, pa.seg, t);
     const double tb = projectOnPiece(model, pb, a.d.d[0][0], reversed ? 1.0 - t : t);
     b.d = evaluateInside(sb, pb.seg, tb);
@@ -204,14 +247,13 @@ ContinuityRecord sharedEdgeRecord(const SurfaceModel& model, const BoundaryPiece
     b.cross = -outB;
     a.along = dirA;
     b.along = reversed ? -dirB : dirB;
-    b.flipNormal = !r.sameOrientation;
-    return true;
+    b.flipNormal = flipB;
   };
   // The parametric jumps need one parameterization across: equal derivatives along the edge.
   for (int i = 0; i <= 8 && r.parameterizationsMatch; ++i) {
     CrossingSide a, b;
     SurfaceLocation la, lb;
-    at(i / 8.0, a, b, la, lb);
+    out.at(i / 8.0, a, b, la, lb);
     const glm::dvec3 ta = directionalDerivative(a.d, a.along, 1), tb = directionalDerivative(b.d, b.along, 1);
     r.parameterizationsMatch = glm::length(ta - tb) <= 1e-7 * std::max(glm::length(ta), 1e-300);
   }
@@ -230,8 +272,10 @@ ContinuityRecord sharedEdgeRecord(const SurfaceModel& model, const BoundaryPiece
       }
     std::sort(breaks.begin(), breaks.end());
   }
-  maximizeMeasures(r, breaks, at, jumpFloors(size, extent));
-  return r;
+  out.breaks = breaks;
+  out.floors = jumpFloors(size, extent);
+  out.segment = pa.seg;
+  return out;
 }
 
 bool near(const glm::dvec3& a, const glm::dvec3& b, double tol) { return glm::length(a - b) <= tol; }
@@ -276,7 +320,11 @@ std::array<double, kContinuityMeasureCount> crossingMeasures(const CrossingSide&
   return out;
 }
 
-std::vector<ContinuityRecord> analyzeContinuity(const SurfaceModel& model, const ContinuityOptions& options) {
+namespace {
+
+// Every knot line strictly inside its face's domain and every matched shared edge (lower face first), in
+// face order. `bothSides`: each edge a second time from the other face (for drawing on both).
+std::vector<LineSetup> findLines(const SurfaceModel& model, const ContinuityOptions& options, bool bothSides) {
   const auto wanted = [&options](int f) { return options.face < 0 || options.face == f; };
   std::vector<std::pair<int, KnotLine>> lines;
   for (size_t f = 0; f < model.faces.size(); ++f) {
@@ -326,16 +374,30 @@ std::vector<ContinuityRecord> analyzeContinuity(const SurfaceModel& model, const
     return std::pair(x.a.face, x.b.face) < std::pair(y.a.face, y.b.face);
   });
 
+  std::vector<LineSetup> out;
+  for (const auto& [face, line] : lines) out.push_back(knotLineSetup(model, face, line));
+  for (const EdgeMatch& e : edges) {
+    out.push_back(sharedEdgeSetup(model, e.a, e.b, e.reversed));
+    if (bothSides) out.push_back(sharedEdgeSetup(model, e.b, e.a, e.reversed));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<ContinuityRecord> analyzeContinuity(const SurfaceModel& model, const ContinuityOptions& options) {
+  const std::vector<LineSetup> lines = findLines(model, options, false);
   // Each record writes only its own slot: the same output for any thread count.
-  std::vector<ContinuityRecord> out(lines.size() + edges.size());
-  parallelFor(out.size(), options.threads, [&](size_t i) {
-    if (i < lines.size()) {
-      out[i] = knotLineRecord(model, lines[i].first, lines[i].second);
-    } else {
-      const EdgeMatch& e = edges[i - lines.size()];
-      out[i] = sharedEdgeRecord(model, e.a, e.b, e.reversed);
-    }
-  });
+  std::vector<ContinuityRecord> out(lines.size());
+  parallelFor(out.size(), options.threads, [&](size_t i) { out[i] = maximizeMeasures(lines[i]); });
+  return out;
+}
+
+std::vector<ContinuityProfile> continuityProfiles(const SurfaceModel& model, const ContinuityOptions& options,
+                                                  int samples) {
+  const std::vector<LineSetup> lines = findLines(model, options, true);
+  std::vector<ContinuityProfile> out(lines.size());
+  parallelFor(out.size(), options.threads, [&](size_t i) { out[i] = sampleProfile(lines[i], samples); });
   return out;
 }
 

@@ -65,6 +65,21 @@ struct ContinuityOptions {
 // Knot lines (in face order, u lines then v lines) and then shared edges.
 std::vector<ContinuityRecord> analyzeContinuity(const SurfaceModel& model, const ContinuityOptions& options = {});
 
+// What the renderers draw along one line: the reported values (0 where guaranteed, NaN where undefined) of
+// every measure at `values.size()` evenly spaced points of `segment` (in the face's parameter plane, ends
+// included). A shared edge gives one profile on each of its two faces.
+struct ContinuityProfile {
+  int face = 0;
+  bool sharedEdge = false;
+  KnotLine line;  // knot lines only (multiplicity, degree)
+  ParamSegment segment{};
+  std::vector<std::array<double, kContinuityMeasureCount>> values;
+};
+
+// The lines of analyzeContinuity, each sampled at `samples` (>= 2) points by the same evaluation.
+std::vector<ContinuityProfile> continuityProfiles(const SurfaceModel& model, const ContinuityOptions& options,
+                                                  int samples);
+
 // One side of a crossing at one point: the face's one-sided derivatives, the unit parameter direction
 // that crosses the line (pointing from A into B on both sides), the parameter direction along the line
 // (the two sides' along directions describe the same motion in 3D) and whether its normal is flipped.

@@ -1,7 +1,8 @@
 // attribute_blocks.h: the Attribute Blocks logic of one pixel, compiled as GLSL for the fragment stage and
 // as C++ for the CPU reference renderer: which lens cell a point falls in (parameter or pixel tiling, with
 // phase), whether it is inside the lens, which attribute that cell shows, the attribute's colour ramp,
-// headlight shading and the analytic overlays (polygon edges, span boundaries, iso lines) whose distances
+// headlight shading and the analytic overlays (polygon edges, span boundaries, iso lines, continuity bands on
+// knot lines and shared edges) whose distances
 // are measured in pixels through screen-space gradients, so lines keep a constant width.
 #ifndef AB_KERNELS_ATTRIBUTE_BLOCKS_H
 #define AB_KERNELS_ATTRIBUTE_BLOCKS_H
@@ -173,6 +174,33 @@ AB_FUNC float isoDistancePx(vec2 st, vec2 stGrad, float n) {
   return min(d.x / max(stGrad.x, 1e-12f), d.y / max(stGrad.y, 1e-12f));
 }
 
+// The continuity band nearest to the fragment among its face's band lines: the band's anti-aliased coverage
+// (0: no band here) and, in `value`, the shown attribute interpolated linearly between the line's samples.
+// Distances across a line are measured in pixels through the screen-space gradient, like span lines.
+AB_FUNC float bandCoverage(AB_CTX AB_IN(FragmentInput) f, AB_OUT(float) value) {
+  int first = AB_FACE(f.face).firstBandLine, count = AB_FACE(f.face).bandLineCount;
+  float best = 0.0f;
+  value = AB_NAN;
+  for (int i = first; i < first + count; ++i) {
+    bool uLine = AB_BAND_LINE(i).direction == 0;
+    float across = uLine ? f.uv.x : f.uv.y, along = uLine ? f.uv.y : f.uv.x;
+    float grad = uLine ? f.uvGrad.x : f.uvGrad.y;
+    float from = AB_BAND_LINE(i).from, to = AB_BAND_LINE(i).to;
+    if (along < min(from, to) || along > max(from, to)) continue;
+    float c = lineCoverage(abs(across - AB_BAND_LINE(i).value) / max(grad, 1e-20f), AB_PARAMS.bandWidth);
+    if (c > best) {
+      best = c;
+      int n = AB_BAND_LINE(i).sampleCount;
+      float x = clamp((along - from) / (to - from), 0.0f, 1.0f) * float(n - 1);
+      int k = min(int(floor(x)), n - 2);
+      float a = x - float(k), lo = AB_BAND_SAMPLE(AB_BAND_LINE(i).firstSample + k);
+      float hi = AB_BAND_SAMPLE(AB_BAND_LINE(i).firstSample + k + 1);
+      value = a == 0.0f ? lo : a == 1.0f ? hi : mix(lo, hi, a);
+    }
+  }
+  return best;
+}
+
 // The surface normal at the fragment: exact (Su x Sv of the face's NURBS at the pixel's (u,v)) in exact mode
 // where the face allows it, else the interpolated shading normal.
 AB_FUNC vec3 fragmentNormal(AB_CTX AB_IN(FragmentInput) f) {
@@ -187,6 +215,7 @@ AB_FUNC vec3 fragmentNormal(AB_CTX AB_IN(FragmentInput) f) {
 // interpolated per-vertex value. NaN where the attribute is undefined (no-data colour).
 AB_FUNC float slotValue(AB_CTX AB_IN(FragmentInput) f, int slot) {
   int code = AB_RAMP(slot).attributeCode;
+  if (code >= kAttrC1Jump) return AB_NAN;  // continuity attributes live on lines (bandCoverage)
   if (code >= kAttrZebra) return highlightValue(AB_CTX_ARG code, fragmentNormal(AB_CTX_ARG f), f.toEye);
   if (AB_SWITCH_EVAL == kEvalExact && code != kAttrNone) {
     bool evaluated;
@@ -208,9 +237,11 @@ AB_FUNC vec4 shadeFragment(AB_CTX AB_IN(FragmentInput) f, AB_OUT(int) slotOut, A
   slotOut = slot;
   vec3 noData = rgbOf(AB_PARAMS.noDataColor);
   vec3 color = rgbOf(AB_PARAMS.baseColor);
+  float bandValue = 0.0f;
+  float band = AB_SWITCH_BANDS != 0 ? bandCoverage(AB_CTX_ARG f, bandValue) : 0.0f;
   if (slot < 0) {
     int mode = AB_SWITCH_BACKGROUND;
-    if (mode == kBackgroundNone) return vec4(0.0f);
+    if (mode == kBackgroundNone && band == 0.0f) return vec4(0.0f);
     if (mode == kBackgroundAttribute) slot = AB_PARAMS.backgroundSlot;
   }
   if (slot >= 0) {
@@ -234,6 +265,15 @@ AB_FUNC vec4 shadeFragment(AB_CTX AB_IN(FragmentInput) f, AB_OUT(int) slotOut, A
       cv *= step(fract(f.st.x * n), 0.6f);
     }
     color = mix(color, rgbOf(AB_PARAMS.spanColor), max(cu, cv));
+  }
+  if (AB_SWITCH_BANDS != 0 && band > 0.0f) {
+    // Unlit: the band's colour is its ramp colour, as the legend shows it. The data target and picks report
+    // the band where it covers at least half the pixel.
+    color = mix(color, rampColor(AB_CTX_ARG bandValue, AB_PARAMS.bandSlot, noData), band);
+    if (band >= 0.5f) {
+      slotOut = AB_PARAMS.bandSlot;
+      valueOut = bandValue;
+    }
   }
   if (AB_SWITCH_EDGES != 0) {
     float c = lineCoverage(edgeDistancePx(f.bary, f.baryGrad), AB_PARAMS.edgeWidth);

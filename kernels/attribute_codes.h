@@ -28,6 +28,16 @@ AB_CONST int kAttrNone = -1;  // a ramp without a geometric attribute (per-verte
 AB_CONST int kAttrZebra = 64;      // zebra stripes (reflected parallel light strips)
 AB_CONST int kAttrIsophotes = 65;  // isophote bands of N.L
 
+// Continuity attributes (geometry/continuity.h): defined on knot lines and shared edges only, drawn as bands
+// on them from values sampled along each line (BandLine in gpu_layout.h), never evaluated in a lens.
+AB_CONST int kAttrC1Jump = 80;
+AB_CONST int kAttrC2Jump = 81;
+AB_CONST int kAttrC3Jump = 82;
+AB_CONST int kAttrG1Angle = 83;
+AB_CONST int kAttrG2Jump = 84;
+AB_CONST int kAttrMultiplicity = 85;    // knot multiplicity m of the line
+AB_CONST int kAttrContinuityClass = 86;  // p - m: the C^k the knot guarantees
+
 AB_NAMESPACE_END
 
 #endif  // AB_KERNELS_ATTRIBUTE_CODES_H

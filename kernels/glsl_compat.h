@@ -41,6 +41,8 @@
 #define AB_CPS_ARG(pointer) pointer,
 #define AB_ZERO_INIT {0.0}
 #define AB_VALUE(i) ctx.values[i]
+#define AB_BAND_LINE(i) ctx.bandLines[i]
+#define AB_BAND_SAMPLE(i) ctx.bandSamples[i]
 #define AB_DEGREE_BOUND(p) (p)
 #define AB_NAN std::numeric_limits<float>::quiet_NaN()
 #define AB_DNAN std::numeric_limits<double>::quiet_NaN()
@@ -69,6 +71,8 @@
 #define AB_CPS_ARG(pointer)
 #define AB_ZERO_INIT
 #define AB_VALUE(i) abValues[i]
+#define AB_BAND_LINE(i) abBandLines[i]
+#define AB_BAND_SAMPLE(i) abBandSamples[i]
 // Loop bound of the NURBS kernels: the GL renderer defines AB_MAX_DEGREE as the scene's largest degree.
 #ifndef AB_MAX_DEGREE
 #define AB_MAX_DEGREE 7  // kMaxShaderDegree
@@ -103,6 +107,7 @@
 #define AB_SWITCH_SPANS AB_PARAMS.spans
 #define AB_SWITCH_ISOLINES (AB_PARAMS.isolines > 0 ? 1 : 0)
 #define AB_SWITCH_DASHES (AB_PARAMS.spanDashes > 0 ? 1 : 0)
+#define AB_SWITCH_BANDS (AB_PARAMS.bandSlot >= 0 ? 1 : 0)
 #endif
 
 #endif  // AB_KERNELS_GLSL_COMPAT_H

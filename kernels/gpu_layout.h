@@ -29,6 +29,8 @@ AB_CONST int kBindingIndices = 7;        // uint triangle corners
 AB_CONST int kBindingTestInput = 8;      // compute-shader tests only
 AB_CONST int kBindingTestOutput = 9;
 AB_CONST int kBindingTestFlags = 10;
+AB_CONST int kBindingBandLines = 11;    // BandLine: continuity bands on knot lines and shared edges
+AB_CONST int kBindingBandSamples = 12;  // float values along the band lines
 
 AB_CONST int kSpaceParameter = 0;  // lenses stick to the surface: blocks per face in (u,v)
 AB_CONST int kSpacePixel = 1;      // lenses are screen-aligned: block size in pixels
@@ -63,7 +65,8 @@ struct BlockParams {
   int background, backgroundSlot, lighting, slotCount;  // kBackground*, its slot, lighting on
   int edges, spans, isolines, spanDashes;  // overlays: on/off, on/off, iso lines per face and direction,
                                            // span dashes per face side (0: solid)
-  float edgeWidth, spanWidth, isoWidth, blockPad1;  // line widths in px
+  float edgeWidth, spanWidth, isoWidth, bandWidth;  // line widths in px
+  int bandSlot, blockPad2, blockPad3, blockPad4;    // slot of the continuity bands' ramp; -1: no bands
   float ambient, diffuse, specular, shininess;      // the headlight
   vec4 zebra;      // light strips' axis (world, unit), stripe pairs per half turn of reflected directions
   vec4 isophotes;  // light direction (world, unit), bands over N.L in [-1, 1]
@@ -84,6 +87,15 @@ struct FaceParams {
   // Native -> NURBS parameter maps (half-angle, geometry/reparam_nurbs_surface.h): the map's breaks in the
   // knot buffer; count 0: identity.
   int firstMapU, mapCountU, firstMapV, mapCountV;
+  int firstBandLine, bandLineCount, facePad1, facePad2;  // the face's continuity band lines
+};
+
+// One continuity band: a straight line of a face's parameter plane, u = value (direction 0, running along
+// v from `from` to `to`) or v = value (direction 1), and the shown attribute at sampleCount evenly spaced
+// points from `from` to `to` in the sample buffer.
+struct BandLine {
+  int direction, firstSample, sampleCount, bandLinePad0;
+  float value, from, to, bandLinePad1;
 };
 
 // One tessellation vertex as blocks.vert pulls it.
@@ -108,8 +120,9 @@ AB_FUNC int pixelSlot(vec4 d) { return int((d.w - float(pixelFace(d))) * 16.0f +
 
 #if defined(__cplusplus)
 static_assert(sizeof(RampParams) == 48 + 16 * kMaxRampStops);
-static_assert(sizeof(BlockParams) == 7 * 16 + 6 * 16 + 4 * kMaxCells);
-static_assert(sizeof(FaceParams) == 5 * 16);
+static_assert(sizeof(BlockParams) == 8 * 16 + 6 * 16 + 4 * kMaxCells);
+static_assert(sizeof(FaceParams) == 6 * 16);
+static_assert(sizeof(BandLine) == 2 * 16);
 static_assert(sizeof(RenderVertex) == 48);
 
 // The first shader storage block: parameters and ramps.
@@ -126,6 +139,8 @@ struct Context {
   const double* knots = nullptr;
   const dvec4* controlPoints = nullptr;  // homogeneous (w*x, w*y, w*z, w)
   const float* values = nullptr;         // per-vertex attribute values, slotCount per vertex
+  const BandLine* bandLines = nullptr;
+  const float* bandSamples = nullptr;
 };
 #endif
 

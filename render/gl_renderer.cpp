@@ -18,14 +18,14 @@ namespace ab {
 namespace {
 
 // The frame-constant switches of shadeFragment (kernels/glsl_compat.h) of one parameter block.
-std::array<int, 8> switchesOf(const shared::BlockParams& p) {
+std::array<int, 9> switchesOf(const shared::BlockParams& p) {
   return {p.space, p.evaluation, p.background, p.lighting, p.edges, p.spans, p.isolines > 0 ? 1 : 0,
-          p.spanDashes > 0 ? 1 : 0};
+          p.spanDashes > 0 ? 1 : 0, p.bandSlot >= 0 ? 1 : 0};
 }
 
-std::string switchDefines(const std::array<int, 8>& v) {
+std::string switchDefines(const std::array<int, 9>& v) {
   static const char* const names[] = {"SPACE", "EVAL",  "BACKGROUND", "LIGHTING",
-                                      "EDGES", "SPANS", "ISOLINES",   "DASHES"};
+                                      "EDGES", "SPANS", "ISOLINES",   "DASHES", "BANDS"};
   std::string s;
   for (std::size_t i = 0; i < v.size(); ++i)
     s += "#define AB_SWITCH_" + std::string(names[i]) + " " + std::to_string(v[i]) + "\n";
@@ -36,16 +36,17 @@ std::string switchDefines(const std::array<int, 8>& v) {
 
 struct GlRenderer::Impl {
   // One program per combination of switches, compiled when a frame first needs it.
-  std::map<std::array<int, 8>, std::unique_ptr<GlProgram>> programs;
+  std::map<std::array<int, 9>, std::unique_ptr<GlProgram>> programs;
   std::string sceneDefines;  // exact evaluation: loop bound (largest degree) and precision of the scene
   GLuint vao = 0;
   const PreparedScene* scene = nullptr;
-  std::optional<GlBuffer> params, faces, breaks, knots, controlPoints, vertices, values, indices;
+  std::optional<GlBuffer> params, faces, breaks, knots, controlPoints, vertices, values, indices, bandLines,
+      bandSamples;
   std::unique_ptr<GlFramebuffer> target;  // kept while frames keep its size and data choice
 
   Impl() { glCreateVertexArrays(1, &vao); }
   const GlProgram& program(const shared::BlockParams& p) {
-    const std::array<int, 8> key = switchesOf(p);
+    const std::array<int, 9> key = switchesOf(p);
     std::unique_ptr<GlProgram>& slot = programs[key];
     if (!slot)
       slot = std::make_unique<GlProgram>(
@@ -86,6 +87,8 @@ void GlRenderer::setScene(const PreparedScene& scene) {
   m.vertices.emplace(scene.vertices);
   m.values.emplace(scene.values);
   m.indices.emplace(scene.indices);
+  m.bandLines.emplace(scene.bandLines);
+  m.bandSamples.emplace(scene.bandSamples);
 }
 
 RenderResult GlRenderer::render(const CameraView& view, const shared::UniformBlock& block, bool readData) {
@@ -116,6 +119,8 @@ RenderResult GlRenderer::render(const CameraView& view, const shared::UniformBlo
   m.vertices->bindStorage(shared::kBindingVertices);
   m.values->bindStorage(shared::kBindingValues);
   m.indices->bindStorage(shared::kBindingIndices);
+  m.bandLines->bindStorage(shared::kBindingBandLines);
+  m.bandSamples->bindStorage(shared::kBindingBandSamples);
   glBindVertexArray(m.vao);
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(m.scene->indices.size()));
 

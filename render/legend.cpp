@@ -160,6 +160,8 @@ void drawLegends(Image& image, int x0, int panelWidth, const PreparedScene& prep
     for (int a : row)
       if (a >= 0 && seen.insert(a).second) shown.push_back(a);
   if (scene.backgroundAttribute >= 0 && seen.insert(scene.backgroundAttribute).second) shown.push_back(scene.backgroundAttribute);
+  if (scene.continuity.attribute >= 0 && seen.insert(scene.continuity.attribute).second)
+    shown.push_back(scene.continuity.attribute);
   const glm::vec3 ink(0.1f), noData(0.5f);
   const int margin = std::max(8, panelWidth / 16);
   const int barW = panelWidth - 2 * margin;

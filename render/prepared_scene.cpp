@@ -6,6 +6,7 @@
 #include "render/visible_triangles.h"
 
 #include "geometry/attributes.h"
+#include "geometry/continuity.h"
 #include "geometry/nurbs_surface.h"
 #include "geometry/attribute_sampler.h"
 #include "geometry/tessellation.h"
@@ -167,8 +168,73 @@ shared::FaceParams faceParams(const ModelFace& face, const FaceGrid& g, Prepared
   return fp;
 }
 
-// Ranges (render/auto_range.h) from samples of what a picture can show, and the ramps over them.
-void resolveRanges(const Scene& scene, const SurfaceModel& visible, const Tessellation& tess, PreparedScene& out) {
+// The value of a continuity attribute at sample i of a profile: a measure of geometry/continuity.h, or the
+// knot line's multiplicity or class (NaN on shared edges).
+double lineAttributeValue(LineAttribute a, const ContinuityProfile& profile, std::size_t i) {
+  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+  switch (a) {
+    case LineAttribute::Multiplicity:
+      return profile.sharedEdge ? kNaN : profile.line.multiplicity;
+    case LineAttribute::Class:
+      return profile.sharedEdge ? kNaN : profile.line.degree - profile.line.multiplicity;
+    case LineAttribute::None:
+      return kNaN;
+    default:
+      return profile.values[i][static_cast<int>(a) - static_cast<int>(LineAttribute::C1Jump)];
+  }
+}
+
+// The continuity profiles the scene's bands draw: the knot lines and shared edges it asks for among the
+// visible faces, in face order (the order FaceParams::firstBandLine needs), sampled by geometry/continuity.h
+// (what `attrblocks continuity` maximizes). None without bands.
+std::vector<ContinuityProfile> bandProfiles(const Scene& scene, const SurfaceModel& visible) {
+  const ContinuityBandSpec& spec = scene.continuity;
+  if (spec.attribute < 0) return {};
+  std::vector<ContinuityProfile> profiles = continuityProfiles(visible, {}, spec.samples);
+  std::erase_if(profiles, [&spec](const ContinuityProfile& p) { return p.sharedEdge ? !spec.sharedEdges : !spec.knotLines; });
+  std::stable_sort(profiles.begin(), profiles.end(),
+                   [](const ContinuityProfile& a, const ContinuityProfile& b) { return a.face < b.face; });
+  return profiles;
+}
+
+// BandLines and samples of the band attribute for each profile straight in u or v (others are counted in
+// bandLinesSkipped), linked from their faces.
+void flattenBands(const Scene& scene, const std::vector<ContinuityProfile>& profiles, PreparedScene& out) {
+  if (scene.continuity.attribute < 0) return;
+  const LineAttribute shown = scene.attributes[static_cast<std::size_t>(scene.continuity.attribute)].line;
+  for (shared::FaceParams& fp : out.faces) fp.firstBandLine = fp.bandLineCount = 0;
+  for (const ContinuityProfile& p : profiles) {
+    const ParamSegment& g = p.segment;
+    shared::BandLine line{};
+    if (g.u0 == g.u1) {
+      line.direction = 0;
+      line.value = static_cast<float>(g.u0);
+      line.from = static_cast<float>(g.v0);
+      line.to = static_cast<float>(g.v1);
+    } else if (g.v0 == g.v1) {
+      line.direction = 1;
+      line.value = static_cast<float>(g.v0);
+      line.from = static_cast<float>(g.u0);
+      line.to = static_cast<float>(g.u1);
+    } else {
+      ++out.bandLinesSkipped;
+      continue;
+    }
+    line.firstSample = static_cast<int>(out.bandSamples.size());
+    line.sampleCount = static_cast<int>(p.values.size());
+    for (std::size_t i = 0; i < p.values.size(); ++i)
+      out.bandSamples.push_back(static_cast<float>(lineAttributeValue(shown, p, i)));
+    shared::FaceParams& fp = out.faces[static_cast<std::size_t>(p.face)];
+    if (fp.bandLineCount == 0) fp.firstBandLine = static_cast<int>(out.bandLines.size());
+    ++fp.bandLineCount;
+    out.bandLines.push_back(line);
+  }
+}
+
+// Ranges (render/auto_range.h) from samples of what a picture can show, and the ramps over them. Continuity
+// attributes take theirs from the values along the band lines.
+void resolveRanges(const Scene& scene, const SurfaceModel& visible, const Tessellation& tess,
+                   const std::vector<ContinuityProfile>& profiles, PreparedScene& out) {
   // Only the outside of the model sets automatic ranges; a see-through picture (background none) shows all.
   const glm::dvec3 centre = 0.5 * (out.boundsMin + out.boundsMax);
   const std::vector<std::uint8_t> inView =
@@ -179,8 +245,14 @@ void resolveRanges(const Scene& scene, const SurfaceModel& visible, const Tessel
   const double modelSize = glm::length(out.boundsMax - out.boundsMin);
   for (int s = 0; s < out.slotCount; ++s) {
     const AttributeSpec& spec = scene.attributes[s];
-    out.ranges.push_back(
-        resolveAttributeRange(spec, samples[s], attributeNoiseFloor(spec.attribute, modelSize), scene.file));
+    std::vector<WeightedValue> lineSamples;
+    if (spec.line != LineAttribute::None)
+      for (const ContinuityProfile& p : profiles)
+        for (std::size_t i = 0; i < p.values.size(); ++i) lineSamples.push_back({lineAttributeValue(spec.line, p, i), 1.0});
+    const bool onLines = spec.line != LineAttribute::None;
+    out.ranges.push_back(resolveAttributeRange(spec, onLines ? lineSamples : samples[s],
+                                               onLines ? 0.0 : attributeNoiseFloor(spec.attribute, modelSize),
+                                               scene.file));
     out.ramps.push_back(makeRampParams(spec, out.ranges.back().lo, out.ranges.back().hi, rampAttributeCode(spec)));
   }
 }
@@ -230,12 +302,16 @@ PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const 
     out.exactInFloat = floatIsEnough(attributes, out.faces, out.knots);
   else
     out.exactInFloat = scene.precision == Precision::Float;
+  const std::vector<ContinuityProfile> profiles = bandProfiles(scene, visible);
+  flattenBands(scene, profiles, out);
   // Storage buffers may not be empty.
+  if (out.bandLines.empty()) out.bandLines.push_back({});
+  if (out.bandSamples.empty()) out.bandSamples.push_back(0.0f);
   if (out.breaks.empty()) out.breaks.push_back(0.0f);
   if (out.knots.empty()) out.knots.push_back(0.0);
   if (out.controlPoints.empty()) out.controlPoints.emplace_back(0.0);
 
-  resolveRanges(scene, visible, tess, out);
+  resolveRanges(scene, visible, tess, profiles, out);
   return out;
 }
 
@@ -270,6 +346,8 @@ shared::UniformBlock makeUniformBlock(const PreparedScene& prepared, int viewpor
   p.edgeWidth = w;
   p.spanWidth = w * 1.3f;
   p.isoWidth = w;
+  p.bandWidth = static_cast<float>(s.continuity.width);
+  p.bandSlot = s.continuity.attribute;
   p.baseColor = glm::vec4(0.66f, 0.66f, 0.64f, 1.0f);  // darker than the light ends of the ramps
   p.noDataColor = glm::vec4(0.4f, 0.4f, 0.4f, 1.0f);
   p.edgeColor = glm::vec4(0.15f, 0.15f, 0.15f, 1.0f);
@@ -324,6 +402,8 @@ shared::Context makeContext(const PreparedScene& prepared, const shared::Uniform
   c.knots = prepared.knots.data();
   c.controlPoints = prepared.controlPoints.data();
   c.values = prepared.values.data();
+  c.bandLines = prepared.bandLines.data();
+  c.bandSamples = prepared.bandSamples.data();
   return c;
 }
 

@@ -36,6 +36,11 @@ struct PreparedScene {
   int exactFaces = 0;         // faces evaluated per pixel in exact mode
   int exactDegree = 1;        // largest degree of those (the GL program's loop bound)
   bool exactInFloat = false;  // the scene's precision, "auto" resolved (docs/gpu-precision.md)
+  // Continuity bands (Scene::continuity): lines per face (FaceParams::firstBandLine) and their samples of
+  // the shown attribute; `bandLinesSkipped` counts lines that are not straight in u or v (not drawn).
+  std::vector<shared::BandLine> bandLines;
+  std::vector<float> bandSamples;
+  int bandLinesSkipped = 0;
   std::vector<FaceGrid> grids;  // the tessellation's grid per visible face (PrepareOptions::grids reuses them)
 };
 

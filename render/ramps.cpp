@@ -71,6 +71,8 @@ std::optional<glm::vec3> parseHexColor(const std::string& text) {
 }
 
 int rampAttributeCode(const AttributeSpec& spec) {
+  if (spec.line != LineAttribute::None)
+    return shared::kAttrC1Jump + static_cast<int>(spec.line) - static_cast<int>(LineAttribute::C1Jump);
   switch (spec.highlight) {
     case Highlight::Zebra:
       return shared::kAttrZebra;
@@ -83,6 +85,24 @@ int rampAttributeCode(const AttributeSpec& spec) {
 }
 
 std::string attributeLegendDescription(const AttributeSpec& spec) {
+  switch (spec.line) {
+    case LineAttribute::C1Jump:
+      return "jump of the 1st cross derivative (relative)";
+    case LineAttribute::C2Jump:
+      return "jump of the 2nd cross derivative (relative)";
+    case LineAttribute::C3Jump:
+      return "jump of the 3rd cross derivative (relative)";
+    case LineAttribute::G1Angle:
+      return "angle between the normals (degrees)";
+    case LineAttribute::G2Jump:
+      return "jump of the cross normal curvature";
+    case LineAttribute::Multiplicity:
+      return "knot multiplicity";
+    case LineAttribute::Class:
+      return "continuity class C^(p-m) of the knot";
+    case LineAttribute::None:
+      break;
+  }
   switch (spec.highlight) {
     case Highlight::Zebra:
       return "zebra (reflected light strips)";

@@ -121,7 +121,17 @@ std::string knownAttributes() {
   return names;
 }
 
-// Geometric attribute or highlight of a.name. Highlights default to hard black/white stripes over their
+constexpr const char* kLineAttributeNames = "c1jump c2jump c3jump g1angle g2jump multiplicity class";
+
+LineAttribute lineAttributeFromName(const std::string& name) {
+  static const char* const names[] = {"c1jump", "c2jump", "c3jump", "g1angle", "g2jump", "multiplicity", "class"};
+  for (int i = 0; i < 7; ++i)
+    if (name == names[i]) return static_cast<LineAttribute>(i + 1);
+  return LineAttribute::None;
+}
+
+// Geometric attribute, highlight or continuity attribute of a.name. Continuity attributes default to magma
+// over the sampled range. Highlights default to hard black/white stripes over their
 // fixed range [0, 1] (black below 0.5, white above), which an explicit ramp, steps or range overrides.
 void resolveAttributeName(const SceneReader& r, AttributeSpec& a, const std::string& p) {
   if (a.name == "zebra" || a.name == "isophotes") {
@@ -133,8 +143,17 @@ void resolveAttributeName(const SceneReader& r, AttributeSpec& a, const std::str
     a.range = {RangeKind::Explicit, 0.0, 1.0};
     return;
   }
+  if (const LineAttribute line = lineAttributeFromName(a.name); line != LineAttribute::None) {
+    a.line = line;
+    a.attribute = Attribute::N;  // stand-in that fills the per-vertex slot
+    a.ramp = "magma";
+    a.range.kind = RangeKind::Minmax;
+    return;
+  }
   auto attr = attributeFromName(a.name);
-  if (!attr) r.fail(p, "unknown attribute '" + a.name + "' (known: " + knownAttributes() + " zebra isophotes)");
+  if (!attr)
+    r.fail(p, "unknown attribute '" + a.name + "' (known: " + knownAttributes() + " zebra isophotes " +
+                  kLineAttributeNames + ")");
   a.attribute = *attr;
 }
 
@@ -232,9 +251,15 @@ FieldSpec readField(const SceneReader& r, const Json& j, const std::string& p) {
   return f;
 }
 
+// Index of a lens attribute (layout cells, background): continuity attributes are refused.
 int attributeIndex(const SceneReader& r, const Scene& s, const std::string& name, const std::string& p) {
   for (std::size_t i = 0; i < s.attributes.size(); ++i)
-    if (s.attributes[i].name == name) return static_cast<int>(i);
+    if (s.attributes[i].name == name) {
+      if (s.attributes[i].line != LineAttribute::None)
+        r.fail(p, "'" + name + "' is defined on knot lines and shared edges only: draw it with \"continuity\": "
+                  "{\"attribute\": \"" + name + "\"}, not in a lens");
+      return static_cast<int>(i);
+    }
   for (const FieldSpec& f : s.fields)
     if (f.name == name)
       r.fail(p, "attribute '" + name + "' is non-geometric: probe reports it, the lens layout cannot show it yet");
@@ -416,6 +441,41 @@ void readHighlights(const SceneReader& r, const Json& j, Scene& s) {
   }
 }
 
+// The "continuity" section: which continuity attribute the bands show (added to the attributes with its
+// default ramp when they do not list it), band width, which lines, samples per line.
+void readContinuity(const SceneReader& r, const Json& j, Scene& s) {
+  const Json& c = j["continuity"];
+  r.allowKeys(c, "/continuity", {"attribute", "width", "lines", "samples"});
+  if (!c.contains("attribute")) r.fail("/continuity", "'continuity' needs an 'attribute' (" + std::string(kLineAttributeNames) + ")");
+  const std::string name = r.string(c["attribute"], "/continuity/attribute");
+  if (lineAttributeFromName(name) == LineAttribute::None)
+    r.fail("/continuity/attribute", "'" + name + "' is not a continuity attribute (" + kLineAttributeNames + ")");
+  const auto listed = std::find_if(s.attributes.begin(), s.attributes.end(),
+                                   [&name](const AttributeSpec& a) { return a.name == name; });
+  if (listed == s.attributes.end()) {
+    if (s.attributes.size() >= static_cast<std::size_t>(shared::kMaxSlots))
+      r.fail("/continuity/attribute", "no room for '" + name + "': 'attributes' already has " +
+                                          std::to_string(shared::kMaxSlots) + " entries");
+    AttributeSpec a;
+    a.name = name;
+    resolveAttributeName(r, a, "/continuity/attribute");
+    s.attributes.push_back(a);
+    s.continuity.attribute = static_cast<int>(s.attributes.size()) - 1;
+  } else {
+    s.continuity.attribute = static_cast<int>(listed - s.attributes.begin());
+  }
+  if (c.contains("width")) s.continuity.width = r.number(c["width"], "/continuity/width");
+  if (!(s.continuity.width > 0.0 && s.continuity.width <= 64.0))
+    r.fail("/continuity/width", "'width' must lie in (0, 64] px");
+  if (c.contains("lines")) {
+    const std::string l = r.string(c["lines"], "/continuity/lines");
+    if (l != "all" && l != "knots" && l != "edges") r.fail("/continuity/lines", "bad lines '" + l + "' (all, knots or edges)");
+    s.continuity.knotLines = l != "edges";
+    s.continuity.sharedEdges = l != "knots";
+  }
+  if (c.contains("samples")) s.continuity.samples = r.integer(c["samples"], "/continuity/samples", 2, 4097);
+}
+
 // Everything after the attributes and the layout: one reader per section.
 void readRest(const SceneReader& r, const Json& j, Scene& s) {
   if (j.contains("tiling")) readTiling(r, j, s);
@@ -429,6 +489,7 @@ void readRest(const SceneReader& r, const Json& j, Scene& s) {
   if (j.contains("image")) readImage(r, j, s);
   if (j.contains("tessellation")) readTessellationSettings(r, j, s);
   if (j.contains("highlights")) readHighlights(r, j, s);
+  if (j.contains("continuity")) readContinuity(r, j, s);
 }
 
 }  // namespace
@@ -458,7 +519,8 @@ Scene parseScene(const std::string& text, const std::string& file) {
   }
   SceneReader r(text, file);
   r.allowKeys(j, "", {"surface", "faces", "attributes", "layout", "tiling", "lens", "background", "lighting",
-                      "overlays", "evaluation", "precision", "camera", "image", "tessellation", "highlights"});
+                      "overlays", "evaluation", "precision", "camera", "image", "tessellation", "highlights",
+                      "continuity"});
   Scene s;
   s.file = file;
   if (!j.contains("surface")) r.fail("", "the scene needs a 'surface'");
@@ -496,13 +558,18 @@ Scene parseScene(const std::string& text, const std::string& file) {
     }
     if (!names.insert(name).second) r.fail(p, "attribute '" + name + "' is listed twice");
   }
-  if (s.attributes.empty())
+  const bool lensAttribute = std::any_of(s.attributes.begin(), s.attributes.end(),
+                                         [](const AttributeSpec& a) { return a.line == LineAttribute::None; });
+  if (!lensAttribute && !(j.contains("continuity") && !s.attributes.empty()))
     r.fail("/attributes", "list at least one geometric attribute (su sv suv suu svv n K H k1 k2) to show");
   if (j.contains("layout")) {
     readLayout(r, j["layout"], s);
   } else {
+    // Continuity attributes are drawn on lines, not in the default layout; with only those, no lenses.
     s.cells = {{}};
-    for (std::size_t i = 0; i < s.attributes.size(); ++i) s.cells[0].push_back(static_cast<int>(i));
+    for (std::size_t i = 0; i < s.attributes.size(); ++i)
+      if (s.attributes[i].line == LineAttribute::None) s.cells[0].push_back(static_cast<int>(i));
+    if (s.cells[0].empty()) s.cells[0].push_back(-1);
   }
   readRest(r, j, s);
   return s;

@@ -38,11 +38,16 @@ struct ColorStop {
 // (kernels/attribute_blocks.h highlightValue): zebra stripes and isophotes.
 enum class Highlight { None, Zebra, Isophotes };
 
+// Continuity attributes (geometry/continuity.h): defined on knot lines and shared edges only, so they are
+// drawn as bands on those lines ("continuity" in the scene file), never in a lens.
+enum class LineAttribute { None, C1Jump, C2Jump, C3Jump, G1Angle, G2Jump, Multiplicity, Class };
+
 // One entry of "attributes": a named attribute and its ramp.
 struct AttributeSpec {
   std::string name;
   Attribute attribute = Attribute::K;  // for highlights a stand-in that only fills the per-vertex slot
   Highlight highlight = Highlight::None;
+  LineAttribute line = LineAttribute::None;
   std::string ramp = "viridis";      // named ramp, or "colors" / "stops" when those keys define it
   std::vector<glm::vec3> colors;     // 2: single (lo..hi), 3: double (lo..center..hi)
   std::vector<ColorStop> stops;      // user-defined multi-stop ramp
@@ -86,6 +91,15 @@ struct HighlightSpec {
   int isophoteBands = 8;                // bands over N.L in [-1, 1]
 };
 
+// The "continuity" section: bands on knot lines and shared edges, coloured by one continuity attribute
+// through its ramp (an entry of `attributes`).
+struct ContinuityBandSpec {
+  int attribute = -1;  // index into Scene::attributes; -1: no bands
+  double width = 6.0;  // px
+  bool knotLines = true, sharedEdges = true;
+  int samples = 129;  // evaluation points per line (the band interpolates linearly between them)
+};
+
 struct Scene {
   std::string file;                   // the scene file (errors, relative paths)
   std::vector<std::string> surfaces;  // as written: relative to the scene file's folder
@@ -109,6 +123,7 @@ struct Scene {
   Precision precision = Precision::Auto;
   CameraSpec camera;
   HighlightSpec highlights;
+  ContinuityBandSpec continuity;
   int width = 1280, height = 960;
   bool legend = true;
   double tolerance = 0.0;             // tessellation chordal tolerance (0: default)

@@ -124,6 +124,11 @@ std::string sceneToJson(const Scene& s, const std::string& targetFile) {
   const HighlightSpec& h = s.highlights;
   j["highlights"] = {{"zebra", {{"axis", triple(h.zebraAxis)}, {"stripes", h.zebraStripes}}},
                      {"isophotes", {{"light", triple(h.light)}, {"bands", h.isophoteBands}}}};
+  if (const ContinuityBandSpec& b = s.continuity; b.attribute >= 0)
+    j["continuity"] = {{"attribute", s.attributes.at(static_cast<std::size_t>(b.attribute)).name},
+                       {"width", b.width},
+                       {"lines", b.knotLines && b.sharedEdges ? "all" : b.knotLines ? "knots" : "edges"},
+                       {"samples", b.samples}};
   j["image"] = {{"width", s.width}, {"height", s.height}, {"legend", s.legend}};
   j["tessellation"] = {{"tolerance", s.tolerance}, {"max_triangles", s.maxTriangles}};
   return j.dump(2) + "\n";

@@ -8,6 +8,7 @@ ab_add_test(render_tests
     ../geometry/test_surfaces.cpp
     exact_mode_test.cpp
     gl_cpu_test.cpp
+    continuity_band_test.cpp
     highlight_test.cpp
     precision_test.cpp
     picking_test.cpp
