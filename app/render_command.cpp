@@ -68,6 +68,14 @@ void runRender(const RenderOptions& o) {
               << (scene.evaluation == Evaluation::Exact ? "exact mode" : "interpolated mode, not used") << ", "
               << (backend == Backend::Cpu ? "double" : p.exactInFloat ? "float" : "double") << ")\n";
     for (int s = 0; s < p.slotCount; ++s) std::cerr << rangeReport(p.scene.attributes[s].name, p.ranges[s]) << "\n";
+    if (scene.continuity.attribute >= 0) {
+      long long lines = 0;
+      for (const shared::FaceParams& f : p.faces) lines += f.bandLineCount;
+      std::cerr << "continuity bands: " << countOf(lines, "line") << " ("
+                << scene.attributes[static_cast<std::size_t>(scene.continuity.attribute)].name << ")";
+      if (p.bandLinesSkipped > 0) std::cerr << "; " << p.bandLinesSkipped << " not straight in (u, v), not drawn";
+      std::cerr << "\n";
+    }
   }
   const double lens = renderer->lensPixels(width, height);
   if (lens < 1.0)
@@ -113,7 +121,8 @@ void addRenderCommand(CLI::App& app) {
           "FPS>0"));
   addSchemeOption(*cmd, o->scheme);
   cmd->add_flag("-v,--verbose", o->verbose,
-                "Print the backend, the exact coverage ('exact: N of M faces (mode, precision)') and one line per\n"
+                "Print the backend, the exact coverage ('exact: N of M faces (mode, precision)'), the continuity\n"
+                "band lines ('continuity bands: N lines (ATTRIBUTE)') and one line per\n"
                 "attribute: attribute NAME range [LO, HI] (RULE)");
   cmd->callback([o] { runRender(*o); });
 }
