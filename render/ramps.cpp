@@ -87,19 +87,19 @@ int rampAttributeCode(const AttributeSpec& spec) {
 std::string attributeLegendDescription(const AttributeSpec& spec) {
   switch (spec.line) {
     case LineAttribute::C1Jump:
-      return "jump of the 1st cross derivative (relative)";
+      return "1st derivative jump";
     case LineAttribute::C2Jump:
-      return "jump of the 2nd cross derivative (relative)";
+      return "2nd derivative jump";
     case LineAttribute::C3Jump:
-      return "jump of the 3rd cross derivative (relative)";
+      return "3rd derivative jump";
     case LineAttribute::G1Angle:
-      return "angle between the normals (degrees)";
+      return "normal angle (degrees)";
     case LineAttribute::G2Jump:
-      return "jump of the cross normal curvature";
+      return "normal curvature jump";
     case LineAttribute::Multiplicity:
       return "knot multiplicity";
     case LineAttribute::Class:
-      return "continuity class C^(p-m) of the knot";
+      return "continuity class p - m";
     case LineAttribute::None:
       break;
   }
