@@ -7,8 +7,8 @@
 // shows c1jump = 1/3, the ratio 1.5 of the cross tangents built into the file, on both faces.
 #include "render_fixtures.h"
 
-#include "render/scene_renderer.h"
 #include "kernels/attribute_blocks.h"
+#include "render/scene_renderer.h"
 
 #include "geometry/continuity.h"
 #include "geometry/nurbs_surface.h"
@@ -40,12 +40,15 @@ Scene bandScene(const std::string& attribute, const std::string& range, double w
   return parseScene(R"({"surface": "none.obj", "attributes": ["K", {"name": ")" + attribute +
                         R"(", "ramp": "viridis", "range": )" + range + R"(}],
     "lens": {"size": 0.0}, "lighting": false,
-    "continuity": {"attribute": ")" + attribute + R"(", "width": )" + std::to_string(width) + R"(},
-    "camera": )" + camera + R"(, "image": {"legend": false}})",
+    "continuity": {"attribute": ")" +
+                        attribute + R"(", "width": )" + std::to_string(width) + R"(},
+    "camera": )" + camera +
+                        R"(, "image": {"legend": false}})",
                     test::examplePath("band.scene.json"));
 }
 
-const std::string kTopView = R"({"auto": false, "eye": [1, 0.5, 60], "target": [1, 0.5, 0], "up": [0, 1, 0], "fov": 1.5})";
+const std::string kTopView =
+    R"({"auto": false, "eye": [1, 0.5, 60], "target": [1, 0.5, 0], "up": [0, 1, 0], "fov": 1.5})";
 
 struct Picture {
   RenderResult r;
@@ -164,8 +167,9 @@ TEST(ContinuityBands, C1KnotLineShowsTheRampColourOfItsC2JumpAtTheConfiguredWidt
 TEST(ContinuityBands, SharedEdgeOfTwoObjPatchesShowsTheBuiltInTangentRatioOnBothFaces) {
   const SurfaceModel model = loadModel(test::examplePath("continuity_demo.obj"));
   // The file builds patch 1's cross tangent 1.5 times patch 0's: c1jump = (1.5 - 1) / 1.5 along the edge.
-  const Scene scene = bandScene("c1jump", "[0, 0.5]", 12.0,
-                                R"({"auto": false, "eye": [2, 1, 100], "target": [2, 1, 0], "up": [0, 1, 0], "fov": 1.5})");
+  const Scene scene =
+      bandScene("c1jump", "[0, 0.5]", 12.0,
+                R"({"auto": false, "eye": [2, 1, 100], "target": [2, 1, 0], "up": [0, 1, 0], "fov": 1.5})");
   SceneRenderer gl(scene, model, Backend::Gl);
   const PreparedScene& prepared = gl.prepared();
   const int band = prepared.scene.continuity.attribute;
