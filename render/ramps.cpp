@@ -71,6 +71,8 @@ std::optional<glm::vec3> parseHexColor(const std::string& text) {
 }
 
 int rampAttributeCode(const AttributeSpec& spec) {
+  if (spec.line != LineAttribute::None)
+    return shared::kAttrC1Jump + static_cast<int>(spec.line) - static_cast<int>(LineAttribute::C1Jump);
   switch (spec.highlight) {
     case Highlight::Zebra:
       return shared::kAttrZebra;
@@ -83,6 +85,24 @@ int rampAttributeCode(const AttributeSpec& spec) {
 }
 
 std::string attributeLegendDescription(const AttributeSpec& spec) {
+  switch (spec.line) {
+    case LineAttribute::C1Jump:
+      return "1st derivative jump";
+    case LineAttribute::C2Jump:
+      return "2nd derivative jump";
+    case LineAttribute::C3Jump:
+      return "3rd derivative jump";
+    case LineAttribute::G1Angle:
+      return "normal angle (degrees)";
+    case LineAttribute::G2Jump:
+      return "normal curvature jump";
+    case LineAttribute::Multiplicity:
+      return "knot multiplicity";
+    case LineAttribute::Class:
+      return "continuity class p - m";
+    case LineAttribute::None:
+      break;
+  }
   switch (spec.highlight) {
     case Highlight::Zebra:
       return "zebra (reflected light strips)";
