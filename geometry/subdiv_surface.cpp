@@ -5,6 +5,9 @@
 #include <opensubdiv/bfr/refinerSurfaceFactory.h>
 #include <opensubdiv/bfr/surface.h>
 #include <opensubdiv/far/error.h>
+#include <opensubdiv/far/patchTableFactory.h>
+#include <opensubdiv/far/primvarRefiner.h>
+#include <opensubdiv/far/ptexIndices.h>
 #include <opensubdiv/far/topologyDescriptor.h>
 #include <opensubdiv/far/topologyRefinerFactory.h>
 
@@ -33,6 +36,7 @@ struct SubdivLimit {
   std::vector<size_t> faceVertexOffset;  // first entry of face f in faceVertices
   std::vector<int> faceVertices;         // base-mesh vertex indices, as in ControlMesh
   std::vector<int> subFaceColumns;       // U of the sub-face tiling (0 for faces without sub-faces)
+  ControlMesh mesh;                      // the input, for OpenSubdiv's patch table (meshLimitPatches)
 };
 
 namespace {
@@ -248,6 +252,7 @@ SurfaceModel buildSubdivModel(const ControlMesh& mesh, SubdivScheme scheme) {
   for (size_t f = 0, offset = 0; f < mesh.faceSizes.size(); offset += static_cast<size_t>(mesh.faceSizes[f++]))
     limit->faceVertexOffset.push_back(offset);
   limit->subFaceColumns.assign(numFaces, 0);
+  limit->mesh = mesh;
 
   // Surfaces keep what they need (irregular patches are shared pointers), so the factory and the refiner
   // can go once every face is prepared; that also keeps evaluation free of any lazy, mutable state.
@@ -339,6 +344,84 @@ std::vector<ParamSegment> SubdivFace::boundarySegments(const ParamDomain& inUse)
     const double s1 = double(k % cols + 1) / cols, t1 = double(k / cols + 1) / rows;
     out.push_back({s0, t0, s1, t0});  // ck -> midpoint of edge k (tile edge b = 0)
     out.push_back({s0, t1, s0, t0});  // midpoint of edge k-1 -> ck (tile edge a = 0)
+  }
+  return out;
+}
+
+int SubdivFace::subFaceColumns() const { return limit_->subFaceColumns[face_]; }
+
+namespace {
+
+// A point as Far::PrimvarRefiner and PatchTable::ComputeLocalPointValues combine them.
+struct FarPoint {
+  glm::dvec3 p{0.0};
+  void Clear() { p = glm::dvec3(0.0); }
+  void AddWithWeight(const FarPoint& src, double w) { p += w * src.p; }
+};
+
+}  // namespace
+
+std::vector<std::vector<LimitPatch>> SubdivFace::meshLimitPatches() const {
+  const ControlMesh& mesh = limit_->mesh;
+  const int numFaces = static_cast<int>(mesh.faceSizes.size());
+  std::vector<std::vector<LimitPatch>> out(static_cast<size_t>(numFaces));
+  if (limit_->scheme == SubdivScheme::Bilinear) return out;  // adaptive patch tables are Catmark and Loop only
+  std::unique_ptr<osd::Far::TopologyRefiner> refiner = createRefiner(mesh, limit_->scheme);
+  // The options of Bfr's patch trees (Bfr::SurfaceFactory at approximation level kApproxLevel): sharp
+  // features isolated like smooth ones, infinitely sharp patches, no legacy sharp corners.
+  using Factory = osd::Far::PatchTableFactory;
+  Factory::Options options(kApproxLevel);
+  options.SetEndCapType(Factory::Options::ENDCAP_GREGORY_BASIS);
+  options.SetPatchPrecision<double>();
+  options.useInfSharpPatch = true;
+  options.useSingleCreasePatch = false;
+  options.generateLegacySharpCornerPatches = false;
+  options.generateVaryingTables = false;
+  refiner->RefineAdaptive(options.GetRefineAdaptiveOptions());
+  std::unique_ptr<const osd::Far::PatchTable> table(Factory::Create(*refiner, options));
+
+  // Refined vertices of every level, then the end caps' local points.
+  const int refined = refiner->GetNumVerticesTotal();
+  std::vector<FarPoint> points(static_cast<size_t>(refined + table->GetNumLocalPoints()));
+  for (size_t i = 0; i < mesh.points.size(); ++i) points[i].p = mesh.points[i];
+  osd::Far::PrimvarRefinerReal<double> primvars(*refiner);
+  FarPoint* src = points.data();
+  for (int level = 1; level <= refiner->GetMaxLevel(); ++level) {
+    FarPoint* dst = src + refiner->GetLevel(level - 1).GetNumVertices();
+    primvars.Interpolate(level, src, dst);
+    src = dst;
+  }
+  // PatchTable::ComputeLocalPointValues reads the stencils as float whatever their precision: apply the
+  // double table itself.
+  if (table->GetNumLocalPoints() > 0) {
+    if (!table->LocalPointStencilPrecisionMatchesType<double>())
+      throw std::logic_error("OpenSubdiv built single-precision local point stencils");
+    table->GetLocalPointStencilTable<double>()->UpdateValues(points.data(), points.data() + refined);
+  }
+
+  // Ptex faces -> (base face, sub-face).
+  const osd::Far::PtexIndices ptex(*refiner);
+  std::vector<std::pair<int, int>> ptexFace;
+  for (int f = 0; f < numFaces; ++f) {
+    const int first = ptex.GetFaceId(f);
+    const int next = f + 1 < numFaces ? ptex.GetFaceId(f + 1) : ptex.GetNumFaces();
+    for (int k = first; k < next; ++k) ptexFace.emplace_back(f, k - first);
+  }
+  for (int array = 0; array < table->GetNumPatchArrays(); ++array) {
+    const int type = static_cast<int>(table->GetPatchArrayDescriptor(array).GetType());
+    for (int i = 0; i < table->GetNumPatches(array); ++i) {
+      const osd::Far::PatchParam param = table->GetPatchParam(array, i);
+      const osd::Far::ConstIndexArray cvs = table->GetPatchVertices(array, i);
+      const auto [face, subFace] = ptexFace[static_cast<size_t>(param.GetFaceId())];
+      if (!limit_->surfaces[static_cast<size_t>(face)].IsValid()) continue;
+      LimitPatch patch;
+      patch.type = type;
+      patch.subFace = subFace;
+      patch.field0 = param.field0;
+      patch.field1 = param.field1;
+      for (int c = 0; c < cvs.size(); ++c) patch.points.push_back(points[static_cast<size_t>(cvs[c])].p);
+      out[static_cast<size_t>(face)].push_back(std::move(patch));
+    }
   }
   return out;
 }

@@ -25,6 +25,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -68,6 +69,19 @@ const char* schemeName(SubdivScheme s);
 // The limit surfaces of all faces of one control mesh, prepared once (defined in subdiv_surface.cpp).
 struct SubdivLimit;
 
+// One patch of OpenSubdiv's adaptive patch table of a control mesh (Far::PatchTable: feature-adaptive
+// refinement to the level the faces are evaluated at (kApproxLevel in subdiv_surface.cpp, Bfr's approximation
+// level), infinitely sharp patches, Gregory-basis end caps, double precision), as the fragment stage
+// evaluates it through OpenSubdiv's GLSL patch basis (kernels/patch_eval.h). Bfr builds the same patches
+// per face, so both evaluate the same surface.
+struct LimitPatch {
+  int type = 0;     // Far::PatchDescriptor::Type: 5 LOOP, 6 REGULAR (B-spline), 9 GREGORY_BASIS, 10 GREGORY_TRIANGLE
+  int subFace = 0;  // the base face's sub-face (ptex face) it lies in: 0 for quads and Loop triangles, k for
+                    // sub-face k of an n-gon (the tile of SubdivFace's parameterization)
+  std::uint32_t field0 = 0, field1 = 0;  // Far::PatchParam: ptex face, transition, depth, (u,v), boundary bits
+  std::vector<glm::dvec3> points;        // control points (refined vertices and end-cap local points)
+};
+
 // SubdivFace: the limit surface over one base face of a control mesh, parameterized as described above.
 // Cheap to copy around: it holds the shared prepared mesh and its face index. evaluate() is const,
 // allocation-free for regular faces and safe to call from many threads.
@@ -103,6 +117,11 @@ class SubdivFace final : public Surface {
   bool coversParameter(double s, double t) const override;
   // Whether the face is one regular B-spline (Catmark) or box-spline (Loop) patch.
   bool isRegular() const;
+  // Bfr's sub-face tiling of an n-gon: U (columns; 0 for quads and Loop triangles).
+  int subFaceColumns() const;
+  // The patches of every base face of this face's control mesh (index: base face; empty: no limit surface).
+  // Builds OpenSubdiv's patch table on each call (milliseconds for small meshes): call once per mesh.
+  std::vector<std::vector<LimitPatch>> meshLimitPatches() const;
 
  private:
   std::shared_ptr<const SubdivLimit> limit_;

@@ -29,6 +29,10 @@ AB_CONST int kBindingIndices = 7;        // uint triangle corners
 AB_CONST int kBindingTestInput = 8;      // compute-shader tests only
 AB_CONST int kBindingTestOutput = 9;
 AB_CONST int kBindingTestFlags = 10;
+// Exact evaluation of subdivision faces that are not one polynomial patch (kernels/patch_eval.h); numbered
+// apart from the others so that later additions above do not collide.
+AB_CONST int kBindingPatchFaces = 16;  // PatchFace per visible face
+AB_CONST int kBindingSubPatches = 17;  // SubPatch: OpenSubdiv patch table entries
 
 AB_CONST int kSpaceParameter = 0;  // lenses stick to the surface: blocks per face in (u,v)
 AB_CONST int kSpacePixel = 1;      // lenses are screen-aligned: block size in pixels
@@ -86,6 +90,20 @@ struct FaceParams {
   int firstMapU, mapCountU, firstMapV, mapCountV;
 };
 
+// A visible face evaluated through OpenSubdiv's patch basis (kernels/patch_eval.h): its patches in the
+// SubPatch buffer (count 0: not such a face). `columns` > 0: an n-gon (faceSize corners) tiled into
+// Bfr's sub-faces, `columns` tiles per row (geometry/subdiv_surface.h).
+struct PatchFace {
+  int firstPatch, patchCount, faceSize, columns;
+};
+
+// One patch of OpenSubdiv's Far::PatchTable: descriptor type (OSD_PATCH_DESCRIPTOR_*), the sub-face it
+// lies in, Far::PatchParam bits and its control points (w = 1) in the control point buffer.
+struct SubPatch {
+  int type, subFace, field0, field1;
+  int firstControlPoint, controlPointCount, subPatchPad0, subPatchPad1;
+};
+
 // One tessellation vertex as blocks.vert pulls it.
 struct RenderVertex {
   vec3 position;
@@ -111,6 +129,13 @@ static_assert(sizeof(RampParams) == 48 + 16 * kMaxRampStops);
 static_assert(sizeof(BlockParams) == 7 * 16 + 6 * 16 + 4 * kMaxCells);
 static_assert(sizeof(FaceParams) == 5 * 16);
 static_assert(sizeof(RenderVertex) == 48);
+static_assert(sizeof(PatchFace) == 16);
+static_assert(sizeof(SubPatch) == 32);
+
+struct SurfaceDerivs;
+// The C++ side of patch faces: the CPU renderer evaluates them through Bfr (geometry/subdiv_surface.h),
+// the surface the patch table's GLSL evaluation agrees with.
+using PatchFaceEvaluator = bool (*)(const void* user, int face, double u, double v, SurfaceDerivs& s);
 
 // The first shader storage block: parameters and ramps.
 struct UniformBlock {
@@ -126,6 +151,8 @@ struct Context {
   const double* knots = nullptr;
   const dvec4* controlPoints = nullptr;  // homogeneous (w*x, w*y, w*z, w)
   const float* values = nullptr;         // per-vertex attribute values, slotCount per vertex
+  PatchFaceEvaluator evaluatePatchFace = nullptr;  // null: patch faces keep per-vertex values
+  const void* patchFaceUser = nullptr;
 };
 #endif
 

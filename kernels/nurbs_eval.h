@@ -8,6 +8,7 @@
 #include "kernels/attribute_formulas.h"
 #include "kernels/gpu_layout.h"
 #include "kernels/nurbs_basis.h"
+#include "kernels/patch_eval.h"
 #endif
 
 AB_NAMESPACE_BEGIN
@@ -30,10 +31,11 @@ AB_FUNC double mapParameter(AB_KNOTS_PARAM int first, int count, double t, AB_OU
   return mid + d * tx / (2.0 * c);
 }
 
-// P and derivatives up to order two of face `face` at native (u,v). Returns false when the face is not a
-// NURBS the shader can evaluate (degree 0 or above kMaxShaderDegree).
+// P and derivatives up to order two of face `face` at native (u,v). Returns false when the face is neither
+// a NURBS the shader can evaluate (degree 1..kMaxShaderDegree) nor a patch face (patch_eval.h).
 AB_FUNC bool evaluateFace(AB_CTX int face, double u, double v, AB_OUT(SurfaceDerivs) s) {
   FaceParams fp = AB_FACE(face);
+  if (fp.degreeU == 0) return evaluatePatchFace(AB_CTX_ARG face, u, v, s);
   if (fp.degreeU < 1 || fp.degreeV < 1 || fp.degreeU > kMaxShaderDegree || fp.degreeV > kMaxShaderDegree) return false;
   double dsu, ddsu, dsv, ddsv;
   u = mapParameter(AB_KNOTS_ARG(ctx.knots) fp.firstMapU, fp.mapCountU, u, dsu, ddsu);
@@ -51,7 +53,7 @@ AB_FUNC bool evaluateFace(AB_CTX int face, double u, double v, AB_OUT(SurfaceDer
 }
 
 // Geometric attribute `code` (attribute_codes.h) of face `face` at native (u,v); NaN where it is undefined
-// (vanishing area element); `evaluated` false when the face has no NURBS data.
+// (vanishing area element); `evaluated` false when the face has no exact data.
 AB_FUNC double faceAttribute(AB_CTX int face, double u, double v, int code, AB_OUT(bool) evaluated) {
   SurfaceDerivs s;
   evaluated = evaluateFace(AB_CTX_ARG face, u, v, s);

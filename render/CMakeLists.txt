@@ -36,6 +36,6 @@ add_library(ab_render
 )
 target_link_libraries(ab_render
   PUBLIC ab_geometry ab_shaders
-  PRIVATE OpenGL::OpenGL OpenGL::EGL glfw ab_stb nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE OpenGL::OpenGL OpenGL::EGL glfw opensubdiv_gpu ab_stb nlohmann_json::nlohmann_json Threads::Threads)
 # Where the legends find their font (fonts-dejavu-core).
 target_compile_definitions(ab_render PRIVATE AB_LEGEND_FONT="/usr/share/fonts/truetype/dejavu/DejaVuSans.ttf")

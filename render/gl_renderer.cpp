@@ -40,7 +40,7 @@ struct GlRenderer::Impl {
   std::string sceneDefines;  // exact evaluation: loop bound (largest degree) and precision of the scene
   GLuint vao = 0;
   const PreparedScene* scene = nullptr;
-  std::optional<GlBuffer> params, faces, breaks, knots, controlPoints, vertices, values, indices;
+  std::optional<GlBuffer> params, faces, breaks, knots, controlPoints, vertices, values, indices, patchFaces, subPatches;
   std::unique_ptr<GlFramebuffer> target;  // kept while frames keep its size and data choice
 
   Impl() { glCreateVertexArrays(1, &vao); }
@@ -86,6 +86,8 @@ void GlRenderer::setScene(const PreparedScene& scene) {
   m.vertices.emplace(scene.vertices);
   m.values.emplace(scene.values);
   m.indices.emplace(scene.indices);
+  m.patchFaces.emplace(scene.patchFaces);
+  m.subPatches.emplace(scene.subPatches);
 }
 
 RenderResult GlRenderer::render(const CameraView& view, const shared::UniformBlock& block, bool readData) {
@@ -116,6 +118,8 @@ RenderResult GlRenderer::render(const CameraView& view, const shared::UniformBlo
   m.vertices->bindStorage(shared::kBindingVertices);
   m.values->bindStorage(shared::kBindingValues);
   m.indices->bindStorage(shared::kBindingIndices);
+  m.patchFaces->bindStorage(shared::kBindingPatchFaces);
+  m.subPatches->bindStorage(shared::kBindingSubPatches);
   glBindVertexArray(m.vao);
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(m.scene->indices.size()));
 

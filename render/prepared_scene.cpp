@@ -8,6 +8,7 @@
 #include "geometry/attributes.h"
 #include "geometry/nurbs_surface.h"
 #include "geometry/attribute_sampler.h"
+#include "geometry/subdiv_surface.h"
 #include "geometry/tessellation.h"
 
 #include <glm/geometric.hpp>
@@ -17,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <map>
 #include <optional>
 #include <stdexcept>
 
@@ -161,10 +163,55 @@ shared::FaceParams faceParams(const ModelFace& face, const FaceGrid& g, Prepared
     fp.firstKnotV = fp.firstKnotU + 8;
     fp.firstControlPoint = static_cast<int>(out.controlPoints.size()) - 16;
     for (int k = 0; k < 2; ++k) out.knots.insert(out.knots.end(), {0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0});
-  } else {
-    out.allFacesExact = false;
   }
   return fp;
+}
+
+// A subdivision face that is not one polynomial patch: its patches of OpenSubdiv's adaptive patch table
+// (patches of each control mesh built once, in `meshPatches`) for the GLSL patch basis, and its surface for
+// the C++ evaluator. Returns false (per-vertex values) for other faces and faces without a limit surface.
+bool addPatchFace(const ModelFace& face, std::map<const void*, std::vector<std::vector<LimitPatch>>>& meshPatches,
+                  PreparedScene& out) {
+  shared::PatchFace& pf = out.patchFaces.emplace_back();
+  pf = {static_cast<int>(out.subPatches.size()), 0, 0, 0};
+  out.patchSurfaces.emplace_back();
+  const auto* subdiv = dynamic_cast<const SubdivFace*>(face.surface.get());
+  if (!subdiv || !subdiv->hasLimitSurface()) return false;
+  auto it = meshPatches.find(subdiv->meshId());
+  if (it == meshPatches.end()) it = meshPatches.emplace(subdiv->meshId(), subdiv->meshLimitPatches()).first;
+  const std::vector<LimitPatch>& patches = it->second[static_cast<std::size_t>(subdiv->baseFace())];
+  if (patches.empty()) return false;
+  for (const LimitPatch& p : patches) {
+    shared::SubPatch sp{};
+    sp.type = p.type;
+    sp.subFace = p.subFace;
+    sp.field0 = static_cast<int>(p.field0);
+    sp.field1 = static_cast<int>(p.field1);
+    sp.firstControlPoint = static_cast<int>(out.controlPoints.size());
+    sp.controlPointCount = static_cast<int>(p.points.size());
+    for (const glm::dvec3& x : p.points) out.controlPoints.emplace_back(x, 1.0);
+    out.subPatches.push_back(sp);
+  }
+  pf.patchCount = static_cast<int>(patches.size());
+  pf.faceSize = subdiv->faceSize();
+  pf.columns = subdiv->subFaceColumns();
+  out.patchSurfaces.back() = face.surface;
+  return true;
+}
+
+// The C++ evaluator of patch faces (shared::Context::evaluatePatchFace): Bfr through the face's surface.
+bool evaluatePatchSurface(const void* user, int face, double u, double v, shared::SurfaceDerivs& s) {
+  const auto& surfaces = *static_cast<const std::vector<std::shared_ptr<const Surface>>*>(user);
+  const Surface* surface = surfaces[static_cast<std::size_t>(face)].get();
+  if (!surface || !surface->coversParameter(u, v)) return false;
+  const SurfaceSample r = surface->evaluate(u, v);
+  s.p = r.p;
+  s.su = r.su;
+  s.sv = r.sv;
+  s.suu = r.suu;
+  s.suv = r.suv;
+  s.svv = r.svv;
+  return true;
 }
 
 // Ranges (render/auto_range.h) from samples of what a picture can show, and the ramps over them.
@@ -220,12 +267,21 @@ PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const 
                   "single-precision positions hold", extent);
     throw InputError(scene.file, 0, buf);
   }
-  for (int f = 0; f < tess.faceCount(); ++f) out.faces.push_back(faceParams(visible.faces[f], tess.faceGrid(f), out));
-  for (const shared::FaceParams& fp : out.faces)
+  std::map<const void*, std::vector<std::vector<LimitPatch>>> meshPatches;
+  for (int f = 0; f < tess.faceCount(); ++f) {
+    const shared::FaceParams fp = faceParams(visible.faces[f], tess.faceGrid(f), out);
+    out.faces.push_back(fp);
     if (fp.degreeU > 0) {
       out.exactFaces += 1;
       out.exactDegree = std::max({out.exactDegree, fp.degreeU, fp.degreeV});
+      out.patchFaces.push_back({static_cast<int>(out.subPatches.size()), 0, 0, 0});
+      out.patchSurfaces.emplace_back();
+    } else if (addPatchFace(visible.faces[f], meshPatches, out)) {
+      out.exactFaces += 1;
+    } else {
+      out.allFacesExact = false;
     }
+  }
   if (scene.precision == Precision::Auto)
     out.exactInFloat = floatIsEnough(attributes, out.faces, out.knots);
   else
@@ -234,6 +290,7 @@ PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const 
   if (out.breaks.empty()) out.breaks.push_back(0.0f);
   if (out.knots.empty()) out.knots.push_back(0.0);
   if (out.controlPoints.empty()) out.controlPoints.emplace_back(0.0);
+  if (out.subPatches.empty()) out.subPatches.push_back({});
 
   resolveRanges(scene, visible, tess, out);
   return out;
@@ -324,6 +381,8 @@ shared::Context makeContext(const PreparedScene& prepared, const shared::Uniform
   c.knots = prepared.knots.data();
   c.controlPoints = prepared.controlPoints.data();
   c.values = prepared.values.data();
+  c.evaluatePatchFace = evaluatePatchSurface;
+  c.patchFaceUser = &prepared.patchSurfaces;
   return c;
 }
 

@@ -12,6 +12,7 @@
 #include "geometry/tessellation.h"
 
 #include <cstdint>
+#include <memory>
 #include <vector>
 
 namespace ab {
@@ -28,11 +29,17 @@ struct PreparedScene {
   std::vector<float> breaks;
   std::vector<double> knots;
   std::vector<glm::dvec4> controlPoints;
+  // Subdivision faces evaluated through OpenSubdiv's patch table (kernels/patch_eval.h): one PatchFace per
+  // visible face (count 0 for the others), their patches, and the faces' surfaces for the C++ evaluator
+  // (makeContext: the CPU renderer and picking evaluate them through Bfr).
+  std::vector<shared::PatchFace> patchFaces;
+  std::vector<shared::SubPatch> subPatches;
+  std::vector<std::shared_ptr<const Surface>> patchSurfaces;
   glm::dvec3 boundsMin{0.0}, boundsMax{0.0};
   double radius = 0.0;  // largest vertex distance from the bounding-box centre (camera framing)
   std::vector<ResolvedRange> ranges;  // per attribute
   std::vector<shared::RampParams> ramps;
-  bool allFacesExact = true;  // every face is a NURBS the shader evaluates (else exact mode is per-vertex there)
+  bool allFacesExact = true;  // every face is evaluated per pixel in exact mode (else per-vertex values there)
   int exactFaces = 0;         // faces evaluated per pixel in exact mode
   int exactDegree = 1;        // largest degree of those (the GL program's loop bound)
   bool exactInFloat = false;  // the scene's precision, "auto" resolved (docs/gpu-precision.md)

@@ -7,6 +7,7 @@ set(AB_SHADER_SOURCES
   ../kernels/attribute_codes.h
   ../kernels/gpu_layout.h
   ../kernels/nurbs_basis.h
+  ../kernels/patch_eval.h
   ../kernels/attribute_formulas.h
   ../kernels/nurbs_eval.h
   ../kernels/attribute_blocks.h

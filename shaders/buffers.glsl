@@ -10,3 +10,5 @@ layout(std430, binding = kBindingBreaks) readonly buffer BreaksBuffer { float ab
 layout(std430, binding = kBindingKnots) readonly buffer KnotsBuffer { double abKnots[]; };
 layout(std430, binding = kBindingControlPoints) readonly buffer ControlPointsBuffer { dvec4 abControlPoints[]; };
 layout(std430, binding = kBindingValues) readonly buffer ValuesBuffer { float abValues[]; };
+layout(std430, binding = kBindingPatchFaces) readonly buffer PatchFacesBuffer { PatchFace abPatchFaces[]; };
+layout(std430, binding = kBindingSubPatches) readonly buffer SubPatchesBuffer { SubPatch abSubPatches[]; };

@@ -9,6 +9,7 @@ ab_add_test(render_tests
     exact_mode_test.cpp
     gl_cpu_test.cpp
     highlight_test.cpp
+    patch_eval_test.cpp
     precision_test.cpp
     picking_test.cpp
     prepared_scene_test.cpp

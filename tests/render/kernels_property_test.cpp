@@ -76,22 +76,6 @@ GlslValues runGlsl(const FaceBuffers& b, const std::vector<EvalCase>& cases) {
   return r;
 }
 
-// The scale an attribute's error is relative to: its family's magnitude at that point (so a component
-// that is zero up to rounding, e.g. Suv on a surface of revolution, is not judged relative to itself).
-double attributeScale(Attribute a, const GeometricAttributes& g) {
-  const double curvature = std::max({std::abs(g.k1), std::abs(g.k2), 1e-3});
-  switch (a) {
-    case Attribute::Su:
-    case Attribute::Sv: return std::max(g.su, g.sv);
-    case Attribute::Suv:
-    case Attribute::Suu:
-    case Attribute::Svv: return std::max({g.suu, g.suv, g.svv});
-    case Attribute::N: return std::max(g.su, g.sv) * std::max(g.su, g.sv);
-    case Attribute::K: return curvature * curvature;
-    default: return curvature;
-  }
-}
-
 TEST(KernelsProperty, GlslAgreesWithCppOnRandomSurfacesAndTheSphere) {
   constexpr int kSurfaces = 240, kPoints = 12;
   std::vector<NurbsSurface> surfaces;
@@ -141,7 +125,7 @@ TEST(KernelsProperty, GlslAgreesWithCppOnRandomSurfacesAndTheSphere) {
                         << attributeName(a) << ": C++ undefined, GLSL " << glsl.values[k];
         continue;
       }
-      const double scale = attributeScale(a, cpp);
+      const double scale = test::attributeScale(a, cpp);
       const double diff = std::abs(glsl.values[k] - want);
       const double err = !glsl.defined[k] ? INFINITY : diff == 0.0 ? 0.0 : diff / scale;
       worst = std::max(worst, err);

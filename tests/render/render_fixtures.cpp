@@ -54,7 +54,9 @@ GlContext& testContext() {
 
 std::vector<glm::vec4> runSharedCases(const shared::UniformBlock& block, const std::vector<SharedCase>& cs,
                                       const std::vector<shared::FaceParams>& faces, const std::vector<double>& knots,
-                                      const std::vector<glm::dvec4>& cps, bool inFloat) {
+                                      const std::vector<glm::dvec4>& cps, bool inFloat,
+                                      const std::vector<shared::PatchFace>& patchFaces,
+                                      const std::vector<shared::SubPatch>& subPatches) {
   const std::string defines = inFloat ? "#define AB_EXACT_FLOAT 1\n" : "";
   testContext();
   // Compiling on llvmpipe takes a while: one program per set of defines for the whole test binary.
@@ -73,6 +75,9 @@ std::vector<glm::vec4> runSharedCases(const shared::UniformBlock& block, const s
   breaks.bindStorage(shared::kBindingBreaks);
   knotsBuf.bindStorage(shared::kBindingKnots);
   cpsBuf.bindStorage(shared::kBindingControlPoints);
+  GlBuffer patchFacesBuf(patchFaces), subPatchesBuf(subPatches);
+  patchFacesBuf.bindStorage(shared::kBindingPatchFaces);
+  subPatchesBuf.bindStorage(shared::kBindingSubPatches);
   glUseProgram(program->id());
   // Work-group counts are limited (65535 guaranteed): dispatch in chunks of buffer ranges (offsets stay
   // multiples of 256 bytes, the largest storage-buffer offset alignment in use).
@@ -90,6 +95,22 @@ std::vector<glm::vec4> runSharedCases(const shared::UniformBlock& block, const s
   glGetNamedBufferSubData(output.id(), 0, static_cast<GLsizeiptr>(results.size() * sizeof(glm::vec4)), results.data());
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
   return results;
+}
+
+// The scale an attribute's error is relative to: its family's magnitude at that point (so a component
+// that is zero up to rounding, e.g. Suv on a surface of revolution, is not judged relative to itself).
+double attributeScale(Attribute a, const GeometricAttributes& g) {
+  const double curvature = std::max({std::abs(g.k1), std::abs(g.k2), 1e-3});
+  switch (a) {
+    case Attribute::Su:
+    case Attribute::Sv: return std::max(g.su, g.sv);
+    case Attribute::Suv:
+    case Attribute::Suu:
+    case Attribute::Svv: return std::max({g.suu, g.suv, g.svv});
+    case Attribute::N: return std::max(g.su, g.sv) * std::max(g.su, g.sv);
+    case Attribute::K: return curvature * curvature;
+    default: return curvature;
+  }
 }
 
 ImageAgreement compareImages(const RenderResult& a, const RenderResult& b, int tolerance) {

@@ -6,6 +6,7 @@
 #include "render/scene.h"
 #include "kernels/gpu_layout.h"
 
+#include "geometry/attributes.h"
 #include "geometry/surface_model.h"
 
 #include <gtest/gtest.h>
@@ -33,9 +34,16 @@ struct SharedCase {
 };
 // Runs the cases through shared_test.comp on the GPU (llvmpipe in CI) with these buffers; `inFloat`
 // compiles the kernels' float evaluation path (AB_EXACT_FLOAT 1; knots and control points go up in float).
+// Patch faces (kernels/patch_eval.h) need a PreparedScene's patchFaces and subPatches.
 std::vector<glm::vec4> runSharedCases(const shared::UniformBlock& block, const std::vector<SharedCase>& cases,
                                       const std::vector<shared::FaceParams>& faces, const std::vector<double>& knots,
-                                      const std::vector<glm::dvec4>& controlPoints, bool inFloat = false);
+                                      const std::vector<glm::dvec4>& controlPoints, bool inFloat = false,
+                                      const std::vector<shared::PatchFace>& patchFaces = {},
+                                      const std::vector<shared::SubPatch>& subPatches = {});
+
+// The scale an attribute's error is relative to: its family's magnitude at that point (so a component
+// that is zero up to rounding, e.g. Suv on a surface of revolution, is not judged relative to itself).
+double attributeScale(Attribute a, const GeometricAttributes& g);
 
 struct ImageAgreement {
   std::size_t compared = 0;  // covered in both images, 1-pixel erosion of the silhouette applied
