@@ -50,6 +50,12 @@ double quantile(std::vector<double> v, double q) {
   return v[static_cast<std::size_t>(q * static_cast<double>(v.size() - 1))];
 }
 
+// Degree of a patch-table face: bicubic (Catmull-Clark) or quartic (Loop box splines, Gregory triangles).
+int patchDegree(const PreparedScene& p, std::size_t f) {
+  const int type = p.subPatches[static_cast<std::size_t>(p.patchFaces[f].firstPatch)].type;
+  return type == 5 || type == 10 ? 4 : 3;  // Far::PatchDescriptor LOOP, GREGORY_TRIANGLE
+}
+
 // Evaluates `perFace` random points on every exact face of `model` in both GLSL precisions.
 SetErrors measure(const std::string& name, const SurfaceModel& model, int perFace, std::uint64_t seed) {
   SetErrors out;
@@ -65,9 +71,10 @@ SetErrors measure(const std::string& name, const SurfaceModel& model, int perFac
   std::vector<double> want;
   std::vector<int> faceOf;
   for (std::size_t f = 0; f < model.faces.size(); ++f) {
-    if (p.faces[f].degreeU == 0) continue;
+    const bool patchFace = p.patchFaces[f].patchCount > 0;  // OpenSubdiv patch table (bicubic / quartic)
+    if (p.faces[f].degreeU == 0 && !patchFace) continue;
     out.faces += 1;
-    out.maxDegree = std::max({out.maxDegree, p.faces[f].degreeU, p.faces[f].degreeV});
+    out.maxDegree = std::max({out.maxDegree, p.faces[f].degreeU, p.faces[f].degreeV, patchFace ? patchDegree(p, f) : 0});
     for (const auto& [u0, v0] : test::randomParameters(model.faces[f].domain, perFace, seed + f)) {
       // The fragment stage sees float (u,v): the reference is taken at the same point.
       const float u = static_cast<float>(u0), v = static_cast<float>(v0);
@@ -81,8 +88,9 @@ SetErrors measure(const std::string& name, const SurfaceModel& model, int perFac
   }
   if (cases.empty()) return out;
   const std::vector<glm::vec4> inFloat =
-      test::runSharedCases(block, cases, p.faces, p.knots, p.controlPoints, true);
-  const std::vector<glm::vec4> inDouble = test::runSharedCases(block, cases, p.faces, p.knots, p.controlPoints);
+      test::runSharedCases(block, cases, p.faces, p.knots, p.controlPoints, true, p.patchFaces, p.subPatches);
+  const std::vector<glm::vec4> inDouble =
+      test::runSharedCases(block, cases, p.faces, p.knots, p.controlPoints, false, p.patchFaces, p.subPatches);
   // The scale of each attribute on its face: its own largest |value| for su, sv, n; the largest second
   // derivative for suu, suv, svv; the largest |k1|, |k2| for H, k1, k2 and its square for K. So an
   // attribute that is zero on a face (suv or K of a cylinder) sits below the floor instead of being
@@ -179,6 +187,9 @@ TEST(GpuPrecision, FloatPathAgainstDoubleOnExamplesRandomSurfacesAndCad) {
   std::vector<SetErrors> sets;
   for (const char* example : {"torus.obj", "sphere.obj", "bicubic.obj", "quad_mesh.obj"})
     sets.push_back(measure(example, loadModel(test::examplePath(example)), 400, 11));
+  sets.push_back(measure("Catmull-Clark cube (patch table)", buildSubdivModel(test::cubeMesh(), SubdivScheme::Catmark), 200, 5));
+  sets.push_back(measure("Catmull-Clark n-gons (patch table)", buildSubdivModel(test::ngonMesh(), SubdivScheme::Catmark), 200, 5));
+  sets.push_back(measure("Loop octahedron (patch table)", buildSubdivModel(test::octahedronMesh(), SubdivScheme::Loop), 200, 5));
   for (int degree = 1; degree <= 6; ++degree) {
     SurfaceModel m;
     for (std::uint64_t seed = 0; seed < 4; ++seed) {

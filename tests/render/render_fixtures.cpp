@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cctype>
 #include <cstdlib>
 #include <filesystem>
@@ -111,6 +112,38 @@ double attributeScale(Attribute a, const GeometricAttributes& g) {
     case Attribute::K: return curvature * curvature;
     default: return curvature;
   }
+}
+
+ControlMesh cubeMesh() {
+  ControlMesh m;
+  m.points = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}, {-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}};
+  m.faceSizes = {4, 4, 4, 4, 4, 4};
+  m.faceVertices = {0, 3, 2, 1, 4, 5, 6, 7, 0, 1, 5, 4, 1, 2, 6, 5, 2, 3, 7, 6, 3, 0, 4, 7};
+  return m;
+}
+
+// A pentagonal prism (a little irregular): pentagon bottom, five quads around, the top fanned into three
+// triangles, so Catmull-Clark splits n = 5 and n = 3 faces into sub-faces.
+ControlMesh ngonMesh() {
+  ControlMesh m;
+  for (int z = 0; z < 2; ++z)
+    for (int k = 0; k < 5; ++k) {
+      const double a = 2.0 * M_PI * k / 5.0;
+      m.points.emplace_back(std::cos(a), std::sin(a) * (1.0 + 0.2 * k), z ? 1.3 : 0.0);
+    }
+  m.faceSizes = {5, 4, 4, 4, 4, 4, 3, 3, 3};
+  m.faceVertices = {4, 3, 2, 1, 0,  // bottom pentagon (outward: clockwise seen from above)
+                    0, 1, 6, 5, 1, 2, 7, 6, 2, 3, 8, 7, 3, 4, 9,
+                    8, 4, 0, 5, 9, 5, 6, 7, 5, 7, 8, 5, 8, 9};  // top: three triangles
+  return m;
+}
+
+ControlMesh octahedronMesh() {
+  ControlMesh m;
+  m.points = {{1, 0, 0}, {-1, 0, 0}, {0, 1.3, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -0.8}};
+  m.faceSizes = std::vector<int>(8, 3);
+  m.faceVertices = {0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5};
+  return m;
 }
 
 ImageAgreement compareImages(const RenderResult& a, const RenderResult& b, int tolerance) {

@@ -7,6 +7,7 @@
 #include "kernels/gpu_layout.h"
 
 #include "geometry/attributes.h"
+#include "geometry/subdiv_surface.h"
 #include "geometry/surface_model.h"
 
 #include <gtest/gtest.h>
@@ -44,6 +45,13 @@ std::vector<glm::vec4> runSharedCases(const shared::UniformBlock& block, const s
 // The scale an attribute's error is relative to: its family's magnitude at that point (so a component
 // that is zero up to rounding, e.g. Suv on a surface of revolution, is not judged relative to itself).
 double attributeScale(Attribute a, const GeometricAttributes& g);
+
+// Control meshes whose faces are not one polynomial patch (exact mode evaluates them through OpenSubdiv's
+// patch table): a cube (extraordinary vertices at every corner), a pentagonal prism with a fanned top
+// (Catmull-Clark n-gon sub-faces, n = 5 and 3) and an octahedron (Loop).
+ControlMesh cubeMesh();
+ControlMesh ngonMesh();
+ControlMesh octahedronMesh();
 
 struct ImageAgreement {
   std::size_t compared = 0;  // covered in both images, 1-pixel erosion of the silhouette applied
