@@ -2,6 +2,8 @@
 // Shared pieces of attrblocks_bench: the run configuration (full sizes or the tiny smoke-test sizes),
 // the registration hooks of each benchmark file, and a failure flag that turns disagreement between our
 // results and OpenCASCADE's into a non-zero exit status (so the smoke test checks more than "it runs").
+#include "geometry/subdiv_surface.h"
+
 #include <benchmark/benchmark.h>
 
 #include <sys/resource.h>
@@ -27,6 +29,10 @@ void registerEditBenchmarks(const BenchConfig& config);    // only with AB_BENCH
 void registerPickBenchmarks(const BenchConfig& config);    // only with AB_BENCH_RENDER
 
 // Records a failed cross-check (printed at the end; main returns 1).
+// A Catmull-Clark cage of the unit sphere: a cube with k x k quads per side projected onto the sphere
+// (extraordinary vertices of valence 3 at the cube's corners); subdiv_bench.cpp.
+ControlMesh cubeSphere(int k);
+
 void reportMismatch(const std::string& what);
 bool anyMismatch();
 

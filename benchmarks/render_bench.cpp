@@ -47,14 +47,12 @@ std::string sceneText(int side, bool exact, bool inFloat) {
          (inFloat ? "float" : "double") + "\", \"image\": {\"legend\": false}}";
 }
 
-void renderFrame(benchmark::State& state, int width, int height) {
+void renderFrame(benchmark::State& state, int width, int height, const SurfaceModel& model) {
   const bool exact = state.range(0) == 1;
   const int side = static_cast<int>(state.range(1));
   const bool inFloat = state.range(2) == 1;
   Scene scene = parseScene(sceneText(side, exact, inFloat), "bench.scene.json");
   scene.evaluation = exact ? Evaluation::Exact : Evaluation::Interpolated;
-  SurfaceModel model;
-  model.addFace(std::make_shared<NurbsSurface>(test::makeTorus()));
   std::unique_ptr<SceneRenderer> renderer;
   try {
     renderer = std::make_unique<SceneRenderer>(scene, model, Backend::Gl);
@@ -151,13 +149,26 @@ void registerRenderBenchmarks(const BenchConfig& config) {
       ->ArgNames({"samples"})
       ->Unit(benchmark::kMillisecond);
   const int w = config.smoke ? 64 : 1920, h = config.smoke ? 36 : 1080;
-  auto* b = benchmark::RegisterBenchmark("BM_RenderFrame/ours", [w, h](benchmark::State& s) { renderFrame(s, w, h); });
+  static const SurfaceModel torus = [] {
+    SurfaceModel m;
+    m.addFace(std::make_shared<NurbsSurface>(test::makeTorus()));
+    return m;
+  }();
+  auto* b = benchmark::RegisterBenchmark("BM_RenderFrame/ours", [w, h](benchmark::State& s) { renderFrame(s, w, h, torus); });
   b->ArgNames({"exact", "side", "float"})->UseRealTime()->Unit(benchmark::kMillisecond);
   for (int side : {1, 2, 3, 4}) {
     b->Args({0, side, 0});
     b->Args({1, side, 1});  // exact in float: what "precision": "auto" picks for the torus (degree 2)
     b->Args({1, side, 0});  // exact in double
   }
+  // Catmull-Clark limit of a cube-sphere cage with 2 x 2 quads per side: every face touches an
+  // extraordinary vertex, so exact mode evaluates all 24 through OpenSubdiv's patch table and GLSL patch
+  // basis (kernels/patch_eval.h) instead of one Bezier patch per face.
+  static const SurfaceModel sphere = buildSubdivModel(cubeSphere(2), SubdivScheme::Catmark);
+  auto* p = benchmark::RegisterBenchmark("BM_RenderFrame/subdiv_patches",
+                                         [w, h](benchmark::State& s) { renderFrame(s, w, h, sphere); });
+  p->ArgNames({"exact", "side", "float"})->UseRealTime()->Unit(benchmark::kMillisecond);
+  p->Args({0, 2, 0})->Args({1, 2, 1})->Args({1, 2, 0});
   benchmark::RegisterBenchmark("BM_RenderFrame/fill", [w, h](benchmark::State& s) { fillFrame(s, w, h); })
       ->UseRealTime()
       ->Unit(benchmark::kMillisecond);

@@ -14,7 +14,6 @@
 #include <random>
 
 namespace ab::bench {
-namespace {
 
 ControlMesh cubeSphere(int k) {
   ControlMesh m;
@@ -47,6 +46,9 @@ ControlMesh cubeSphere(int k) {
     }
   return m;
 }
+
+namespace {
+
 
 void subdivLimit(benchmark::State& state) {
   const int k = static_cast<int>(state.range(0));
