@@ -154,7 +154,8 @@ void registerRenderBenchmarks(const BenchConfig& config) {
     m.addFace(std::make_shared<NurbsSurface>(test::makeTorus()));
     return m;
   }();
-  auto* b = benchmark::RegisterBenchmark("BM_RenderFrame/ours", [w, h](benchmark::State& s) { renderFrame(s, w, h, torus); });
+  auto* b =
+      benchmark::RegisterBenchmark("BM_RenderFrame/ours", [w, h](benchmark::State& s) { renderFrame(s, w, h, torus); });
   b->ArgNames({"exact", "side", "float"})->UseRealTime()->Unit(benchmark::kMillisecond);
   for (int side : {1, 2, 3, 4}) {
     b->Args({0, side, 0});

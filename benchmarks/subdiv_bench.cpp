@@ -49,7 +49,6 @@ ControlMesh cubeSphere(int k) {
 
 namespace {
 
-
 void subdivLimit(benchmark::State& state) {
   const int k = static_cast<int>(state.range(0));
   const std::size_t n = static_cast<std::size_t>(state.range(1));

@@ -20,7 +20,8 @@ std::string patchBasisSource() {
     for (const char* name : {"OSD_REAL", "OSD_REAL_CAST"}) {
       const std::string from = "#define " + std::string(name) + " float";
       const std::size_t at = s.find(from);
-      if (at == std::string::npos) throw std::runtime_error("OpenSubdiv's GLSL patch basis does not define " + std::string(name));
+      if (at == std::string::npos)
+        throw std::runtime_error("OpenSubdiv's GLSL patch basis does not define " + std::string(name));
       s.replace(at, from.size(), "#define " + std::string(name) + " double");
     }
     // The deprecated low-level functions that follow the basis are written for float only; nothing here
@@ -46,8 +47,8 @@ std::string shaderPrelude(const std::string& defines) {
                                 shaders::kBuffersGlsl, shaders::kNurbsBasisH})
     s.append(part).append("\n");
   s.append(patchBasisSource()).append("\n");
-  for (std::string_view part : {shaders::kPatchEvalH, shaders::kAttributeFormulasH, shaders::kNurbsEvalH,
-                                shaders::kAttributeBlocksH})
+  for (std::string_view part :
+       {shaders::kPatchEvalH, shaders::kAttributeFormulasH, shaders::kNurbsEvalH, shaders::kAttributeBlocksH})
     s.append(part).append("\n");
   return s;
 }

@@ -40,7 +40,8 @@ struct GlRenderer::Impl {
   std::string sceneDefines;  // exact evaluation: loop bound (largest degree) and precision of the scene
   GLuint vao = 0;
   const PreparedScene* scene = nullptr;
-  std::optional<GlBuffer> params, faces, breaks, knots, controlPoints, vertices, values, indices, patchFaces, subPatches;
+  std::optional<GlBuffer> params, faces, breaks, knots, controlPoints, vertices, values, indices, patchFaces,
+      subPatches;
   std::unique_ptr<GlFramebuffer> target;  // kept while frames keep its size and data choice
 
   Impl() { glCreateVertexArrays(1, &vao); }

@@ -5,9 +5,9 @@
 #include "render/range_samples.h"
 #include "render/visible_triangles.h"
 
+#include "geometry/attribute_sampler.h"
 #include "geometry/attributes.h"
 #include "geometry/nurbs_surface.h"
-#include "geometry/attribute_sampler.h"
 #include "geometry/subdiv_surface.h"
 #include "geometry/tessellation.h"
 

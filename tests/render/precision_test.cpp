@@ -74,7 +74,8 @@ SetErrors measure(const std::string& name, const SurfaceModel& model, int perFac
     const bool patchFace = p.patchFaces[f].patchCount > 0;  // OpenSubdiv patch table (bicubic / quartic)
     if (p.faces[f].degreeU == 0 && !patchFace) continue;
     out.faces += 1;
-    out.maxDegree = std::max({out.maxDegree, p.faces[f].degreeU, p.faces[f].degreeV, patchFace ? patchDegree(p, f) : 0});
+    out.maxDegree =
+        std::max({out.maxDegree, p.faces[f].degreeU, p.faces[f].degreeV, patchFace ? patchDegree(p, f) : 0});
     for (const auto& [u0, v0] : test::randomParameters(model.faces[f].domain, perFace, seed + f)) {
       // The fragment stage sees float (u,v): the reference is taken at the same point.
       const float u = static_cast<float>(u0), v = static_cast<float>(v0);
@@ -187,9 +188,12 @@ TEST(GpuPrecision, FloatPathAgainstDoubleOnExamplesRandomSurfacesAndCad) {
   std::vector<SetErrors> sets;
   for (const char* example : {"torus.obj", "sphere.obj", "bicubic.obj", "quad_mesh.obj"})
     sets.push_back(measure(example, loadModel(test::examplePath(example)), 400, 11));
-  sets.push_back(measure("Catmull-Clark cube (patch table)", buildSubdivModel(test::cubeMesh(), SubdivScheme::Catmark), 200, 5));
-  sets.push_back(measure("Catmull-Clark n-gons (patch table)", buildSubdivModel(test::ngonMesh(), SubdivScheme::Catmark), 200, 5));
-  sets.push_back(measure("Loop octahedron (patch table)", buildSubdivModel(test::octahedronMesh(), SubdivScheme::Loop), 200, 5));
+  sets.push_back(
+      measure("Catmull-Clark cube (patch table)", buildSubdivModel(test::cubeMesh(), SubdivScheme::Catmark), 200, 5));
+  sets.push_back(
+      measure("Catmull-Clark n-gons (patch table)", buildSubdivModel(test::ngonMesh(), SubdivScheme::Catmark), 200, 5));
+  sets.push_back(
+      measure("Loop octahedron (patch table)", buildSubdivModel(test::octahedronMesh(), SubdivScheme::Loop), 200, 5));
   for (int degree = 1; degree <= 6; ++degree) {
     SurfaceModel m;
     for (std::uint64_t seed = 0; seed < 4; ++seed) {

@@ -8,8 +8,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -104,13 +104,18 @@ double attributeScale(Attribute a, const GeometricAttributes& g) {
   const double curvature = std::max({std::abs(g.k1), std::abs(g.k2), 1e-3});
   switch (a) {
     case Attribute::Su:
-    case Attribute::Sv: return std::max(g.su, g.sv);
+    case Attribute::Sv:
+      return std::max(g.su, g.sv);
     case Attribute::Suv:
     case Attribute::Suu:
-    case Attribute::Svv: return std::max({g.suu, g.suv, g.svv});
-    case Attribute::N: return std::max(g.su, g.sv) * std::max(g.su, g.sv);
-    case Attribute::K: return curvature * curvature;
-    default: return curvature;
+    case Attribute::Svv:
+      return std::max({g.suu, g.suv, g.svv});
+    case Attribute::N:
+      return std::max(g.su, g.sv) * std::max(g.su, g.sv);
+    case Attribute::K:
+      return curvature * curvature;
+    default:
+      return curvature;
   }
 }
 
