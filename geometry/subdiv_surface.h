@@ -25,6 +25,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <cstdint>
 #include <memory>
 #include <vector>
 
@@ -103,6 +104,12 @@ class SubdivFace final : public Surface {
   bool coversParameter(double s, double t) const override;
   // Whether the face is one regular B-spline (Catmark) or box-spline (Loop) patch.
   bool isRegular() const;
+  // Bfr's sub-face tiling of an n-gon: U (columns; 0 for quads and Loop triangles).
+  int subFaceColumns() const;
+  // The patches of every base face of this face's control mesh (index: base face; empty: no limit surface).
+  // Builds OpenSubdiv's patch table on each call (milliseconds for small meshes): call once per mesh.
+  std::vector<std::vector<LimitPatch>> meshLimitPatches() const;
+  std::optional<LimitPatchFace> limitPatchFace(LimitPatchCache& cache) const override;
 
  private:
   std::shared_ptr<const SubdivLimit> limit_;

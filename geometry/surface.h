@@ -9,6 +9,8 @@
 #include <glm/vec3.hpp>
 #include <glm/geometric.hpp>
 
+#include <cstdint>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -91,6 +93,28 @@ struct ControlFace {
   std::vector<int> corners;
 };
 
+// One patch of OpenSubdiv's adaptive patch table of a control mesh (Far::PatchTable: feature-adaptive
+// refinement to the level the faces are evaluated at (kApproxLevel in subdiv_surface.cpp, Bfr's approximation
+// level), infinitely sharp patches, Gregory-basis end caps, double precision), as the fragment stage
+// evaluates it through OpenSubdiv's GLSL patch basis (kernels/patch_eval.h). Bfr builds the same patches
+// per face, so both evaluate the same surface.
+struct LimitPatch {
+  int type = 0;     // Far::PatchDescriptor::Type: 5 LOOP, 6 REGULAR (B-spline), 9 GREGORY_BASIS, 10 GREGORY_TRIANGLE
+  int subFace = 0;  // the base face's sub-face (ptex face) it lies in: 0 for quads and Loop triangles, k for
+                    // sub-face k of an n-gon (the tile of SubdivFace's parameterization)
+  std::uint32_t field0 = 0, field1 = 0;  // Far::PatchParam: ptex face, transition, depth, (u,v), boundary bits
+  std::vector<glm::dvec3> points;        // control points (refined vertices and end-cap local points)
+};
+
+// The patches of one face for the fragment stage's exact evaluation through OpenSubdiv's patch basis: the
+// base face's size and its sub-face tiling columns (SubdivFace's parameterization) and its patches.
+struct LimitPatchFace {
+  int faceSize = 0, columns = 1;
+  std::vector<LimitPatch> patches;
+};
+// Patch tables built once per control mesh (keyed by the mesh's identity) while a scene is prepared.
+using LimitPatchCache = std::map<const void*, std::vector<std::vector<LimitPatch>>>;
+
 // What consumers ask a patch is answered here (span layout, triangle or not, NURBS data, control face), so
 // no consumer needs to know which implementation it holds.
 class Surface {
@@ -128,6 +152,8 @@ class Surface {
   // Whether (u,v) of the domain is on the surface: false in the unused sub-face tiles of an n-gon and
   // beyond s + t = 1 of a Loop triangle (evaluation gives NaN there).
   virtual bool coversParameter(double, double) const { return true; }
+  // Subdivision faces that are not one polynomial patch: their OpenSubdiv patches (exact mode), or none.
+  virtual std::optional<LimitPatchFace> limitPatchFace(LimitPatchCache&) const { return std::nullopt; }
 };
 
 // Copies the order-two partials of a sample into derivatives (third order NaN).

@@ -41,7 +41,7 @@ struct GlRenderer::Impl {
   GLuint vao = 0;
   const PreparedScene* scene = nullptr;
   std::optional<GlBuffer> params, faces, breaks, knots, controlPoints, vertices, values, indices, bandLines,
-      bandSamples;
+      bandSamples, patchFaces, subPatches;
   std::unique_ptr<GlFramebuffer> target;  // kept while frames keep its size and data choice
 
   Impl() { glCreateVertexArrays(1, &vao); }
@@ -89,6 +89,8 @@ void GlRenderer::setScene(const PreparedScene& scene) {
   m.indices.emplace(scene.indices);
   m.bandLines.emplace(scene.bandLines);
   m.bandSamples.emplace(scene.bandSamples);
+  m.patchFaces.emplace(scene.patchFaces);
+  m.subPatches.emplace(scene.subPatches);
 }
 
 RenderResult GlRenderer::render(const CameraView& view, const shared::UniformBlock& block, bool readData) {
@@ -121,6 +123,8 @@ RenderResult GlRenderer::render(const CameraView& view, const shared::UniformBlo
   m.indices->bindStorage(shared::kBindingIndices);
   m.bandLines->bindStorage(shared::kBindingBandLines);
   m.bandSamples->bindStorage(shared::kBindingBandSamples);
+  m.patchFaces->bindStorage(shared::kBindingPatchFaces);
+  m.subPatches->bindStorage(shared::kBindingSubPatches);
   glBindVertexArray(m.vao);
   glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(m.scene->indices.size()));
 

@@ -12,3 +12,5 @@ layout(std430, binding = kBindingControlPoints) readonly buffer ControlPointsBuf
 layout(std430, binding = kBindingValues) readonly buffer ValuesBuffer { float abValues[]; };
 layout(std430, binding = kBindingBandLines) readonly buffer BandLinesBuffer { BandLine abBandLines[]; };
 layout(std430, binding = kBindingBandSamples) readonly buffer BandSamplesBuffer { float abBandSamples[]; };
+layout(std430, binding = kBindingPatchFaces) readonly buffer PatchFacesBuffer { PatchFace abPatchFaces[]; };
+layout(std430, binding = kBindingSubPatches) readonly buffer SubPatchesBuffer { SubPatch abSubPatches[]; };

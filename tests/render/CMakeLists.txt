@@ -10,6 +10,7 @@ ab_add_test(render_tests
     gl_cpu_test.cpp
     continuity_band_test.cpp
     highlight_test.cpp
+    patch_eval_test.cpp
     precision_test.cpp
     picking_test.cpp
     prepared_scene_test.cpp

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -54,7 +55,9 @@ GlContext& testContext() {
 
 std::vector<glm::vec4> runSharedCases(const shared::UniformBlock& block, const std::vector<SharedCase>& cs,
                                       const std::vector<shared::FaceParams>& faces, const std::vector<double>& knots,
-                                      const std::vector<glm::dvec4>& cps, bool inFloat) {
+                                      const std::vector<glm::dvec4>& cps, bool inFloat,
+                                      const std::vector<shared::PatchFace>& patchFaces,
+                                      const std::vector<shared::SubPatch>& subPatches) {
   const std::string defines = inFloat ? "#define AB_EXACT_FLOAT 1\n" : "";
   testContext();
   // Compiling on llvmpipe takes a while: one program per set of defines for the whole test binary.
@@ -73,6 +76,9 @@ std::vector<glm::vec4> runSharedCases(const shared::UniformBlock& block, const s
   breaks.bindStorage(shared::kBindingBreaks);
   knotsBuf.bindStorage(shared::kBindingKnots);
   cpsBuf.bindStorage(shared::kBindingControlPoints);
+  GlBuffer patchFacesBuf(patchFaces), subPatchesBuf(subPatches);
+  patchFacesBuf.bindStorage(shared::kBindingPatchFaces);
+  subPatchesBuf.bindStorage(shared::kBindingSubPatches);
   glUseProgram(program->id());
   // Work-group counts are limited (65535 guaranteed): dispatch in chunks of buffer ranges (offsets stay
   // multiples of 256 bytes, the largest storage-buffer offset alignment in use).
@@ -90,6 +96,59 @@ std::vector<glm::vec4> runSharedCases(const shared::UniformBlock& block, const s
   glGetNamedBufferSubData(output.id(), 0, static_cast<GLsizeiptr>(results.size() * sizeof(glm::vec4)), results.data());
   EXPECT_EQ(glGetError(), static_cast<GLenum>(GL_NO_ERROR));
   return results;
+}
+
+// The scale an attribute's error is relative to: its family's magnitude at that point (so a component
+// that is zero up to rounding, e.g. Suv on a surface of revolution, is not judged relative to itself).
+double attributeScale(Attribute a, const GeometricAttributes& g) {
+  const double curvature = std::max({std::abs(g.k1), std::abs(g.k2), 1e-3});
+  switch (a) {
+    case Attribute::Su:
+    case Attribute::Sv:
+      return std::max(g.su, g.sv);
+    case Attribute::Suv:
+    case Attribute::Suu:
+    case Attribute::Svv:
+      return std::max({g.suu, g.suv, g.svv});
+    case Attribute::N:
+      return std::max(g.su, g.sv) * std::max(g.su, g.sv);
+    case Attribute::K:
+      return curvature * curvature;
+    default:
+      return curvature;
+  }
+}
+
+ControlMesh cubeMesh() {
+  ControlMesh m;
+  m.points = {{-1, -1, -1}, {1, -1, -1}, {1, 1, -1}, {-1, 1, -1}, {-1, -1, 1}, {1, -1, 1}, {1, 1, 1}, {-1, 1, 1}};
+  m.faceSizes = {4, 4, 4, 4, 4, 4};
+  m.faceVertices = {0, 3, 2, 1, 4, 5, 6, 7, 0, 1, 5, 4, 1, 2, 6, 5, 2, 3, 7, 6, 3, 0, 4, 7};
+  return m;
+}
+
+// A pentagonal prism (a little irregular): pentagon bottom, five quads around, the top fanned into three
+// triangles, so Catmull-Clark splits n = 5 and n = 3 faces into sub-faces.
+ControlMesh ngonMesh() {
+  ControlMesh m;
+  for (int z = 0; z < 2; ++z)
+    for (int k = 0; k < 5; ++k) {
+      const double a = 2.0 * M_PI * k / 5.0;
+      m.points.emplace_back(std::cos(a), std::sin(a) * (1.0 + 0.2 * k), z ? 1.3 : 0.0);
+    }
+  m.faceSizes = {5, 4, 4, 4, 4, 4, 3, 3, 3};
+  m.faceVertices = {4, 3, 2, 1, 0,  // bottom pentagon (outward: clockwise seen from above)
+                    0, 1, 6, 5, 1, 2, 7, 6, 2, 3, 8, 7, 3, 4, 9,
+                    8, 4, 0, 5, 9, 5, 6, 7, 5, 7, 8, 5, 8, 9};  // top: three triangles
+  return m;
+}
+
+ControlMesh octahedronMesh() {
+  ControlMesh m;
+  m.points = {{1, 0, 0}, {-1, 0, 0}, {0, 1.3, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -0.8}};
+  m.faceSizes = std::vector<int>(8, 3);
+  m.faceVertices = {0, 2, 4, 2, 1, 4, 1, 3, 4, 3, 0, 4, 2, 0, 5, 1, 2, 5, 3, 1, 5, 0, 3, 5};
+  return m;
 }
 
 ImageAgreement compareImages(const RenderResult& a, const RenderResult& b, int tolerance) {
