@@ -14,14 +14,15 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
-#include <stdexcept>
 #include <sstream>
+#include <stdexcept>
 
 #include <unistd.h>
 
@@ -37,21 +38,39 @@ struct ExportOptions {
 
 constexpr int kMaxGridPoints = 100000;
 
-std::vector<Attribute> parseAttributeList(const std::string& text) {
-  std::vector<Attribute> out;
+// What --attributes (or the scene) asks for: geometric keys and names of the scene's fields.
+struct AttributeChoice {
+  std::vector<Attribute> geometric;
+  std::vector<std::string> fields;
+  bool empty() const { return geometric.empty() && fields.empty(); }
+};
+
+AttributeChoice parseAttributeList(const std::string& text, const std::vector<std::string>& fieldNames) {
+  AttributeChoice out;
   std::stringstream ss(text);
   std::string name;
   while (std::getline(ss, name, ',')) {
+    if (std::find(fieldNames.begin(), fieldNames.end(), name) != fieldNames.end()) {
+      out.fields.push_back(name);
+      continue;
+    }
     const std::optional<Attribute> a = attributeFromName(name);
     if (!a) {
       std::string known;
       for (Attribute k : kAllAttributes) known += (known.empty() ? "" : " ") + std::string(attributeName(k));
+      for (const std::string& f : fieldNames) known += " " + f;
       throw InputError("", 0, "--attributes: unknown attribute '" + name + "' (known: " + known + ")");
     }
-    out.push_back(*a);
+    out.geometric.push_back(*a);
   }
   if (out.empty() || text.back() == ',') throw InputError("", 0, "--attributes '" + text + "': expected K,H,...");
   return out;
+}
+
+std::vector<std::string> fieldNamesOf(const Scene& scene) {
+  std::vector<std::string> names;
+  for (const FieldSpec& f : scene.fields) names.push_back(f.name);
+  return names;
 }
 
 void parseGrid(const std::string& text, int& nu, int& nv) {
@@ -81,8 +100,11 @@ void runExport(const ExportOptions& o, const CLI::App& sub) {
     throw InputError("", 0, "--max-edge must be a non-negative number (0: no limit)");
   if (given[2] && o.maxTriangles < 2) throw InputError("", 0, "--max-triangles must be at least 2");
   if (o.threads < 0) throw InputError("", 0, "--threads must be >= 0 (0: all cores)");
-  std::vector<Attribute> attributes;
-  if (!o.attributes.empty()) attributes = parseAttributeList(o.attributes);
+  const bool sceneInput = isSceneFile(o.file);
+  AttributeChoice attributes;
+  if (!o.attributes.empty())
+    attributes =
+        parseAttributeList(o.attributes, sceneInput ? fieldNamesOf(loadScene(o.file)) : std::vector<std::string>{});
   checkOutputLocation(o.output);
 
   // 2. The input: a surface file, or a scene standing for its surfaces.
@@ -90,10 +112,14 @@ void runExport(const ExportOptions& o, const CLI::App& sub) {
   load.scheme = parseScheme(o.scheme);
   TessellationOptions topt;
   SurfaceModel model;
-  if (isSceneFile(o.file)) {
-    const SceneModel scene = loadSceneModel(o.file, load);
+  SceneModel scene;  // fields of a scene input (they refer to `scene.model`'s faces by index only)
+  if (sceneInput) {
+    scene = loadSceneModel(o.file, load);
     model = scene.model;
-    if (o.attributes.empty()) attributes = scene.attributes;
+    if (o.attributes.empty()) {
+      attributes.geometric = scene.attributes;
+      for (const SceneField& f : scene.fields) attributes.fields.push_back(f.name);
+    }
     topt.chordalTolerance = scene.tolerance;
     if (scene.maxTriangles > 0) topt.maxTriangles = static_cast<std::size_t>(scene.maxTriangles);
   } else {
@@ -101,7 +127,11 @@ void runExport(const ExportOptions& o, const CLI::App& sub) {
   }
   WarningsOnSuccess warnings;
   warnings.add(model);
-  if (attributes.empty()) attributes.assign(kAllAttributes.begin(), kAllAttributes.end());
+  if (attributes.empty()) attributes.geometric.assign(kAllAttributes.begin(), kAllAttributes.end());
+  std::vector<NamedField> fields;
+  for (const std::string& name : attributes.fields)
+    for (const SceneField& f : scene.fields)
+      if (f.name == name) fields.push_back({f.name, f.field.get()});
   if (given[0]) topt.chordalTolerance = o.tolerance;
   if (given[1]) topt.maxEdgeLength = o.maxEdge;
   if (given[2]) topt.maxTriangles = static_cast<std::size_t>(o.maxTriangles);
@@ -111,18 +141,19 @@ void runExport(const ExportOptions& o, const CLI::App& sub) {
   const auto start = std::chrono::steady_clock::now();
   std::string summary;
   if (csv) {
-    writeGridCsvFile(model, attributes, nu, nv, o.output, o.threads);
+    writeGridCsvFile(model, attributes.geometric, nu, nv, o.output, o.threads, fields);
     summary = countOf(static_cast<long long>(model.faces.size()), "face") + " x " + std::to_string(nu) + " x " + std::to_string(nv) +
               " grid points";
   } else {
     std::optional<Tessellation> tessellation;
     try {
-      tessellation.emplace(model, attributes, topt);
+      tessellation.emplace(model, attributes.geometric, topt);
     } catch (const TessellationLimitError& e) {
       throw InputError(o.file, 0, e.what());
     } catch (const std::invalid_argument& e) {
       throw InputError(o.file, 0, std::string(given[2] ? "--max-triangles: " : "tessellation: ") + e.what());
     }
+    for (const NamedField& f : fields) tessellation->addField(f.name, *f.field, {}, o.threads);
     const Tessellation& t = *tessellation;
     if (format == ExportFormat::Ply)
       writePlyFile(t, o.output);
@@ -153,11 +184,13 @@ void addExportCommand(CLI::App& app) {
       "away: it is still evaluated on the untrimmed surface). Knot lines of NURBS faces are mesh lines;\n"
       "density follows --tolerance, and --max-triangles is a hard cap (an error when even one cell per knot\n"
       "span exceeds it). Normals are exact (nan where undefined, e.g. at poles). A scene file (.json) stands\n"
-      "for its surfaces, attributes, tolerance and triangle cap.");
+      "for its surfaces, attributes, tolerance and triangle cap; its non-geometric attributes (samples by IDW,\n"
+      "distance to a reference) are columns/arrays named by the scene, evaluated at every vertex or grid point.");
   sub->add_option("file", o->file, "Surface file (as for probe) or scene file (.json)")->required();
   sub->add_option("-o,--output", o->output, "Output file: .ply, .vtu or .csv")->required();
   sub->add_option("--attributes", o->attributes,
-                  "Comma-separated attribute keys (su,sv,suv,suu,svv,n,K,H,k1,k2); default: all (or the scene's)");
+                  "Comma-separated attribute keys (su,sv,suv,suu,svv,n,K,H,k1,k2, or a scene's field names); default:\n"
+                  "all (or the scene's)");
   sub->add_option("--tolerance", o->tolerance,
                   "Chordal tolerance in model units (default: 1e-3 of the bounding-box diagonal)");
   sub->add_option("--max-edge", o->maxEdge, "Longest edge in model units (default 0: no limit)");

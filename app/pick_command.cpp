@@ -47,13 +47,13 @@ void runPick(const PickOptions& o) {
   }
   // No renderer and no GL context: the picker intersects the triangles the renderers draw and shades the
   // pixel with their shared code. prepareScene throws InputError for scene/model mismatches.
-  const PreparedScene prepared = prepareScene(scene, input.model);
+  const PreparedScene prepared = prepareScene(scene, input.model, input.prepareOptions());
   const Picker picker(prepared, input.model);
   // The viewport of `render`'s picture: the legend panel takes the right part (SceneRenderer::render).
   const int viewportWidth = std::max(width - legendPanelWidth(scene, width), 16);
   const CameraView view = renderCameraView(prepared, viewportWidth, height);
   const shared::UniformBlock block = makeUniformBlock(prepared, viewportWidth, height, 0.0);
-  if (o.format == "csv") std::cout << pickCsvHeader() << '\n';
+  if (o.format == "csv") std::cout << pickCsvHeader(scene) << '\n';
   for (const auto& [x, y] : pixels) {
     const PickRecord r = pickRecord(picker, prepared, input.model, view, block, x, y);
     std::cout << (o.format == "csv" ? pickCsv(r) : pickJson(r).dump()) << '\n';

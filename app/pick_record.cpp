@@ -4,6 +4,7 @@
 #include "base/format.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace ab {
 
@@ -12,10 +13,13 @@ PickRecord pickRecord(const Picker& picker, const PreparedScene& prepared, const
   PickRecord r;
   r.x = x;
   r.y = y;
+  for (const FieldSpec& f : prepared.scene.fields) r.fields.emplace_back(f.name, std::nan(""));
   if (x >= view.width || y >= view.height) return r;
   r.hit = picker.pick(view, block, x, y);
   if (!r.hit) return r;
   r.attributes = evaluateAttributes(model, r.hit->location);
+  for (std::size_t i = 0; i < r.fields.size(); ++i)
+    r.fields[i].second = prepared.fields.at(i)->evaluate(r.hit->location, r.attributes.point);
   if (r.hit->slot >= 0) r.attribute = prepared.scene.attributes.at(static_cast<std::size_t>(r.hit->slot)).name;
   return r;
 }
@@ -26,6 +30,7 @@ nlohmann::ordered_json pickJson(const PickRecord& r) {
   j["hit"] = r.hit.has_value();
   if (!r.hit) return j;
   addAttributeRecord(j, r.hit->location, r.attributes);
+  for (const auto& [name, value] : r.fields) j[name] = value;  // NaN is written as null
   j["attribute"] = r.attribute.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.attribute);
   j["shown"] = r.hit->shown ? nlohmann::ordered_json(*r.hit->shown) : nlohmann::ordered_json(nullptr);
   j["color"] = r.hit->color;
@@ -34,26 +39,39 @@ nlohmann::ordered_json pickJson(const PickRecord& r) {
   return j;
 }
 
-std::string pickCsvHeader() {
-  return "pixel_x,pixel_y,hit," + attributeCsvHeader() + ",attribute,shown,r,g,b,span_i,span_j,refined";
+namespace {
+
+std::string csvHeader(const std::vector<std::pair<std::string, double>>& fields) {
+  std::string s = "pixel_x,pixel_y,hit," + attributeCsvHeader();
+  for (const auto& f : fields) s += "," + f.first;
+  return s + ",attribute,shown,r,g,b,span_i,span_j,refined";
+}
+
+}  // namespace
+
+std::string pickCsvHeader(const Scene& scene) {
+  std::vector<std::pair<std::string, double>> fields;
+  for (const FieldSpec& f : scene.fields) fields.emplace_back(f.name, 0.0);
+  return csvHeader(fields);
 }
 
 std::string pickCsv(const PickRecord& r) {
   std::string s = std::to_string(r.x) + "," + std::to_string(r.y) + "," + (r.hit ? "true" : "false");
   if (!r.hit) {
-    const std::string header = pickCsvHeader();
+    const std::string header = csvHeader(r.fields);
     return s + std::string(static_cast<std::size_t>(std::count(header.begin(), header.end(), ',')) - 2, ',');
   }
   const PixelHit& h = *r.hit;
-  s += "," + attributeCsvFields(h.location, r.attributes) + "," + r.attribute + "," +
-       (h.shown ? formatNumber(*h.shown) : "");
+  s += "," + attributeCsvFields(h.location, r.attributes);
+  for (const auto& f : r.fields) s += "," + formatNumber(f.second);
+  s += "," + r.attribute + "," + (h.shown ? formatNumber(*h.shown) : "");
   for (int c : h.color) s += "," + std::to_string(c);
   s += h.span ? "," + std::to_string((*h.span)[0]) + "," + std::to_string((*h.span)[1]) : std::string(",,");
   return s + "," + (h.refined ? "true" : "false");
 }
 
-std::string pickListCsv(const std::vector<PickRecord>& records) {
-  std::string out = pickCsvHeader() + "\n";
+std::string pickListCsv(const Scene& scene, const std::vector<PickRecord>& records) {
+  std::string out = pickCsvHeader(scene) + "\n";
   for (const PickRecord& r : records) out += pickCsv(r) + "\n";
   return out;
 }

@@ -11,6 +11,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace ab {
@@ -19,6 +20,8 @@ struct PickRecord {
   int x = 0, y = 0;                // pixel, from the top-left corner of the image
   std::optional<PixelHit> hit;     // none: background or legend panel
   GeometricAttributes attributes;  // exact, at hit->location
+  // The scene's non-geometric attributes at hit->location, in scene order (named also for a miss: NaN).
+  std::vector<std::pair<std::string, double>> fields;
   std::string attribute;           // name of the lens attribute at the pixel; empty outside the lenses
 };
 
@@ -27,14 +30,14 @@ struct PickRecord {
 PickRecord pickRecord(const Picker& picker, const PreparedScene& prepared, const SurfaceModel& model,
                       const CameraView& view, const shared::UniformBlock& block, int x, int y);
 
-// {"pixel":[x,y],"hit":true, face..k2 as in probe, "attribute":name|null, "shown":value|null,
-// "color":[r,g,b], "span":[i,j]|null, "refined":bool}, or {"pixel":[x,y],"hit":false}.
+// {"pixel":[x,y],"hit":true, face..k2 and the scene's field keys as in probe, "attribute":name|null,
+// "shown":value|null, "color":[r,g,b], "span":[i,j]|null, "refined":bool}, or {"pixel":[x,y],"hit":false}.
 nlohmann::ordered_json pickJson(const PickRecord& record);
-// CSV: pixel_x,pixel_y,hit, the probe columns, attribute,shown,r,g,b,span_i,span_j,refined (a miss leaves
-// the rest empty).
-std::string pickCsvHeader();
+// CSV: pixel_x,pixel_y,hit, the probe columns (with the scene's field columns), attribute,shown,r,g,b,
+// span_i,span_j,refined (a miss leaves the rest empty).
+std::string pickCsvHeader(const Scene& scene);
 std::string pickCsv(const PickRecord& record);
 // The header and one row per record, newline-terminated: what `pick --format csv` prints for those pixels.
-std::string pickListCsv(const std::vector<PickRecord>& records);
+std::string pickListCsv(const Scene& scene, const std::vector<PickRecord>& records);
 
 }  // namespace ab

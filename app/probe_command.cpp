@@ -61,13 +61,11 @@ void printCsv(const Query& q, const GeometricAttributes& a, bool withDistance, c
   std::cout << ',' << (q.inside ? "true" : "false") << '\n';
 }
 
-// The model to probe and, for a scene file, its non-geometric attributes (sample warnings go to stderr).
+// The model to probe and, for a scene file, its non-geometric attributes (sample warnings are the model's).
 SurfaceModel loadProbeModel(const std::string& file, const LoadOptions& load, std::vector<SceneField>& fields) {
   if (!isSceneFile(file)) return loadModel(file, load);
   LoadedScene scene = loadSceneOrSurface(file, load);
-  std::vector<std::string> warnings;
-  fields = loadSceneFields(scene.scene, scene.model, load, warnings);
-  for (const std::string& w : warnings) std::cerr << w << '\n';
+  fields = std::move(scene.fields);
   return std::move(scene.model);
 }
 

@@ -59,7 +59,7 @@ void runRender(const RenderOptions& o) {
   checkOutputLocation(o.frames > 0 ? framePath(o.output, 0) : o.output);
   const int width = o.width > 0 ? o.width : scene.width, height = o.height > 0 ? o.height : scene.height;
   const Backend backend = o.backend == "cpu" ? Backend::Cpu : Backend::Gl;
-  const auto renderer = std::make_unique<SceneRenderer>(scene, model, backend);
+  const auto renderer = std::make_unique<SceneRenderer>(scene, model, backend, loaded.prepareOptions());
   if (o.verbose) {
     const PreparedScene& p = renderer->prepared();
     std::cerr << "render: " << renderer->backendDescription() << "; " << p.indices.size() / 3 << " triangles\n";
@@ -67,7 +67,12 @@ void runRender(const RenderOptions& o) {
     std::cerr << "exact: " << p.exactFaces << " of " << countOf(static_cast<long long>(p.faces.size()), "face") << " ("
               << (scene.evaluation == Evaluation::Exact ? "exact mode" : "interpolated mode, not used") << ", "
               << (backend == Backend::Cpu ? "double" : p.exactInFloat ? "float" : "double") << ")\n";
-    for (int s = 0; s < p.slotCount; ++s) std::cerr << rangeReport(p.scene.attributes[s].name, p.ranges[s]) << "\n";
+    // Non-geometric attributes are evaluated at the vertices only (the shaders have neither the samples nor
+    // the reference), so exact mode interpolates them too.
+    for (int s = 0; s < p.slotCount; ++s) {
+      const AttributeSpec& a = p.scene.attributes[static_cast<std::size_t>(s)];
+      std::cerr << rangeReport(a.name, p.ranges[s]) << (a.field >= 0 ? " interpolated from vertices" : "") << "\n";
+    }
   }
   const double lens = renderer->lensPixels(width, height);
   if (lens < 1.0)
@@ -114,7 +119,8 @@ void addRenderCommand(CLI::App& app) {
   addSchemeOption(*cmd, o->scheme);
   cmd->add_flag("-v,--verbose", o->verbose,
                 "Print the backend, the exact coverage ('exact: N of M faces (mode, precision)') and one line per\n"
-                "attribute: attribute NAME range [LO, HI] (RULE)");
+                "attribute: attribute NAME range [LO, HI] (RULE), followed by 'interpolated from vertices' for the\n"
+                "non-geometric attributes (scene fields), which are evaluated at the tessellation's vertices only");
   cmd->callback([o] { runRender(*o); });
 }
 

@@ -35,4 +35,10 @@ std::vector<SceneField> loadSceneFields(const Scene& scene, const SurfaceModel& 
   return out;
 }
 
+std::vector<const ScalarField*> fieldPointers(const std::vector<SceneField>& fields) {
+  std::vector<const ScalarField*> out;
+  for (const SceneField& f : fields) out.push_back(f.field.get());
+  return out;
+}
+
 }  // namespace ab

@@ -24,4 +24,7 @@ struct SceneField {
 std::vector<SceneField> loadSceneFields(const Scene& scene, const SurfaceModel& model, const LoadOptions& load,
                                         std::vector<std::string>& warnings);
 
+// The fields as PrepareOptions::fields and the exports take them.
+std::vector<const ScalarField*> fieldPointers(const std::vector<SceneField>& fields);
+
 }  // namespace ab

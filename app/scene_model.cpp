@@ -34,6 +34,7 @@ LoadedScene loadSceneOrSurface(const std::string& path, const LoadOptions& load)
   if (isSceneFile(path)) {
     out.scene = loadScene(path);
     out.model = loadSceneSurfaces(out.scene, load);
+    out.fields = loadSceneFields(out.scene, out.model, load, out.model.warnings);
   } else {
     out.scene = defaultScene(path);
     out.model = loadSceneSurfaces(out.scene, load);
@@ -42,12 +43,19 @@ LoadedScene loadSceneOrSurface(const std::string& path, const LoadOptions& load)
   return out;
 }
 
+PrepareOptions LoadedScene::prepareOptions() const {
+  PrepareOptions options;
+  options.fields = fieldPointers(fields);
+  return options;
+}
+
 SceneModel loadSceneModel(const std::string& scenePath, const LoadOptions& load) {
   const Scene scene = loadScene(scenePath);
   SceneModel out;
   out.model = loadSceneSurfaces(scene, load);
+  out.fields = loadSceneFields(scene, out.model, load, out.model.warnings);
   for (const AttributeSpec& a : scene.attributes)
-    if (std::find(out.attributes.begin(), out.attributes.end(), a.attribute) == out.attributes.end())
+    if (a.field < 0 && std::find(out.attributes.begin(), out.attributes.end(), a.attribute) == out.attributes.end())
       out.attributes.push_back(a.attribute);
   out.tolerance = scene.tolerance;
   out.maxTriangles = scene.maxTriangles;

@@ -15,6 +15,7 @@ add_library(ab_geometry
   reparam_nurbs_surface.cpp
   continuity.cpp
   line_maximum.cpp
+  model_size.cpp
   subdiv_surface.cpp
   surface_newton.cpp
   tessellation.cpp

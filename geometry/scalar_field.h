@@ -7,6 +7,8 @@
 
 #include <glm/vec3.hpp>
 
+#include <string>
+
 namespace ab {
 
 class ScalarField {
@@ -14,6 +16,12 @@ class ScalarField {
   virtual ~ScalarField() = default;
   // NaN where the field is undefined there.
   virtual double evaluate(const SurfaceLocation& where, const glm::dvec3& point) const = 0;
+};
+
+// A field with the name it has in a scene (the key and column of every output).
+struct NamedField {
+  std::string name;
+  const ScalarField* field = nullptr;
 };
 
 }  // namespace ab

@@ -39,6 +39,8 @@ struct MeshData {
   OpenMesh::VPropHandleT<std::int32_t> face;
   OpenMesh::VPropHandleT<double> u, v;
   std::vector<OpenMesh::VPropHandleT<float>> values;
+  std::vector<OpenMesh::VPropHandleT<float>> fieldValues;  // Tessellation::addField
+  std::vector<std::string> fieldNames;
   OpenMesh::EPropHandleT<EdgeTag> tag;
   std::vector<glm::vec3> shadingNormals;
   std::vector<std::uint32_t> triangles;
@@ -457,6 +459,26 @@ std::optional<std::size_t> Tessellation::attributeIndex(Attribute a) const {
   for (size_t i = 0; i < impl_->attributes.size(); ++i)
     if (impl_->attributes[i] == a) return i;
   return std::nullopt;
+}
+std::size_t Tessellation::addField(const std::string& name, const ScalarField& field, std::span<const int> modelFaces,
+                                   int threads) {
+  Impl& m = *impl_;
+  OpenMesh::VPropHandleT<float> handle;
+  m.mesh.add_property(handle, "field:" + name);
+  std::vector<float>& out = m.mesh.property(handle).data_vector();
+  const std::vector<glm::dvec3>& p = positions();
+  parallelFor(out.size(), threads, [&](size_t k) {
+    SurfaceLocation at = location(k);
+    if (!modelFaces.empty()) at.face = modelFaces[static_cast<size_t>(at.face)];
+    out[k] = static_cast<float>(field.evaluate(at, p[k]));
+  });
+  m.fieldValues.push_back(handle);
+  m.fieldNames.push_back(name);
+  return m.fieldNames.size() - 1;
+}
+const std::vector<std::string>& Tessellation::fieldNames() const { return impl_->fieldNames; }
+const std::vector<float>& Tessellation::fieldValues(std::size_t i) const {
+  return impl_->mesh.property(impl_->fieldValues.at(i)).data_vector();
 }
 const std::vector<std::uint32_t>& Tessellation::triangles() const { return impl_->triangles; }
 const std::vector<TessellationEdge>& Tessellation::edges() const { return impl_->edges; }

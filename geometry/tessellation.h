@@ -15,6 +15,7 @@
 // options give the same arrays for any thread count.
 #include "geometry/attribute_sampler.h"
 #include "geometry/attributes.h"
+#include "geometry/scalar_field.h"
 #include "geometry/surface_model.h"
 
 #include <glm/vec3.hpp>
@@ -23,7 +24,9 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <span>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 namespace ab {
@@ -108,6 +111,15 @@ class Tessellation {
   const std::vector<float>& attributeValues(std::size_t attributeIndex) const;
   // Index into attributes() or nullopt when the attribute was not requested.
   std::optional<std::size_t> attributeIndex(Attribute a) const;
+
+  // Non-geometric attributes (geometry/scalar_field.h): addField evaluates `field` at every vertex (its
+  // location and position; threads as TessellationOptions) and keeps the values as one more vertex property
+  // named `name`; returns its index into fieldNames(). `modelFaces` maps the tessellated model's face indices
+  // to those the field knows (a tessellation of some faces of a larger model); empty: the same.
+  std::size_t addField(const std::string& name, const ScalarField& field, std::span<const int> modelFaces = {},
+                       int threads = 0);
+  const std::vector<std::string>& fieldNames() const;
+  const std::vector<float>& fieldValues(std::size_t fieldIndex) const;
 
   // 3 vertex indices per triangle.
   const std::vector<std::uint32_t>& triangles() const;

@@ -10,10 +10,11 @@
 namespace ab {
 
 void writeGridCsv(const SurfaceModel& model, const std::vector<Attribute>& attributes, int nu, int nv,
-                  std::ostream& out, int threads, EvaluationPath path) {
+                  std::ostream& out, int threads, EvaluationPath path, const std::vector<NamedField>& fields) {
   if (nu < 2 || nv < 2) throw InputError("", 0, "--grid: need at least 2 x 2 points per face");
   out << "face,u,v,x,y,z";
   for (Attribute a : attributes) out << ',' << attributeName(a);
+  for (const NamedField& f : fields) out << ',' << f.name;
   out << ",inside\n";
   // Rows of the grid are evaluated a block at a time (bounded memory): every point goes through
   // evaluateAttributes (points of a trimmed face outside its loops are still surface points, flagged rather
@@ -50,6 +51,8 @@ void writeGridCsv(const SurfaceModel& model, const std::vector<Attribute>& attri
               text = std::to_string(f);
               for (double x : {at.u, at.v, a.point.x, a.point.y, a.point.z}) text.append(",").append(formatNumber(x));
               for (Attribute attribute : attributes) text.append(",").append(formatNumber(a.value(attribute)));
+              for (const NamedField& field : fields)
+                text.append(",").append(formatNumber(field.field->evaluate(at, a.point)));
               text += inside[first + j] ? ",1\n" : ",0\n";
             }
           },

@@ -27,8 +27,10 @@ void writeVtuFile(const Tessellation& t, const std::string& path) {
 }
 
 void writeGridCsvFile(const SurfaceModel& model, const std::vector<Attribute>& attributes, int nu, int nv,
-                      const std::string& path, int threads) {
-  writeStreamAtomically(path, [&](std::ostream& out) { writeGridCsv(model, attributes, nu, nv, out, threads); });
+                      const std::string& path, int threads, const std::vector<NamedField>& fields) {
+  writeStreamAtomically(path, [&](std::ostream& out) {
+    writeGridCsv(model, attributes, nu, nv, out, threads, EvaluationPath::Batch, fields);
+  });
 }
 
 }  // namespace ab

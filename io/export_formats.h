@@ -4,10 +4,12 @@
 // writers go through writeStreamAtomically, so an existing output is replaced only on success.
 //
 // Per-vertex data in both mesh formats: position, the exact unit normal along Su x Sv (NaN where it is
-// undefined, e.g. at poles: the data is exact, not smoothed), face, u, v (native parameters, double) and
-// one float array per attribute, named by its CLI key (K, H, su, ...).
+// undefined, e.g. at poles: the data is exact, not smoothed), face, u, v (native parameters, double),
+// one float array per attribute, named by its CLI key (K, H, su, ...), and one per non-geometric attribute
+// (Tessellation::addField), named by its scene name.
 #include "geometry/attribute_sampler.h"
 #include "geometry/attributes.h"
+#include "geometry/scalar_field.h"
 #include "geometry/surface_model.h"
 #include "geometry/tessellation.h"
 
@@ -31,16 +33,17 @@ void writePly(const Tessellation& t, std::ostream& out);
 void writeVtu(const Tessellation& t, std::ostream& out);
 
 // A regular nu x nv grid of (u,v) over each face's domain (ends included; nu, nv >= 2), columns
-// face,u,v,x,y,z, one per attribute and `inside` (1, or 0 where a trimmed face's loops cut the point away;
-// such points are evaluated on the untrimmed surface all the same), every number with round-trip precision
-// (NaN as "nan"). Every face has nu x nv rows. Evaluation runs on `threads` threads (0: all), through the
-// batch evaluator for plain NURBS faces unless `path` says otherwise (the same numbers either way).
+// face,u,v,x,y,z, one per attribute, one per field (evaluated at the grid point) and `inside` (1, or 0 where a trimmed
+// face's loops cut the point away; such points are evaluated on the untrimmed surface all the same), every number with
+// round-trip precision (NaN as "nan"). Every face has nu x nv rows. Evaluation runs on `threads` threads (0: all),
+// through the batch evaluator for plain NURBS faces unless `path` says otherwise (the same numbers either way).
 void writeGridCsv(const SurfaceModel& model, const std::vector<Attribute>& attributes, int nu, int nv,
-                  std::ostream& out, int threads = 0, EvaluationPath path = EvaluationPath::Batch);
+                  std::ostream& out, int threads = 0, EvaluationPath path = EvaluationPath::Batch,
+                  const std::vector<NamedField>& fields = {});
 
 void writePlyFile(const Tessellation& t, const std::string& path);
 void writeVtuFile(const Tessellation& t, const std::string& path);
 void writeGridCsvFile(const SurfaceModel& model, const std::vector<Attribute>& attributes, int nu, int nv,
-                      const std::string& path, int threads = 0);
+                      const std::string& path, int threads = 0, const std::vector<NamedField>& fields = {});
 
 }  // namespace ab

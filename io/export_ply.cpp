@@ -14,6 +14,7 @@ void writePly(const Tessellation& t, std::ostream& out) {
   for (const char* name : {"x", "y", "z", "nx", "ny", "nz"}) out << "property float " << name << "\n";
   out << "property int face\nproperty double u\nproperty double v\n";
   for (Attribute a : t.attributes()) out << "property float " << attributeName(a) << "\n";
+  for (const std::string& name : t.fieldNames()) out << "property float " << name << "\n";
   out << "element face " << t.triangleCount() << "\nproperty list uchar int vertex_indices\nend_header\n";
 
   BinaryWriter w(out);
@@ -25,6 +26,7 @@ void writePly(const Tessellation& t, std::ostream& out) {
     w.put(t.u()[k]);
     w.put(t.v()[k]);
     for (std::size_t i = 0; i < t.attributes().size(); ++i) w.put(t.attributeValues(i)[k]);
+    for (std::size_t i = 0; i < t.fieldNames().size(); ++i) w.put(t.fieldValues(i)[k]);
   }
   const auto& tri = t.triangles();
   for (std::size_t k = 0; k < tri.size(); k += 3) {

@@ -46,6 +46,10 @@ void writeVtu(const Tessellation& t, std::ostream& out) {
     pointData.push_back({"Float32", std::string(attributeName(t.attributes()[i])), 1, nv * 4, [&t, i](BinaryWriter& w) {
                            for (float x : t.attributeValues(i)) w.put(x);
                          }});
+  for (std::size_t i = 0; i < t.fieldNames().size(); ++i)
+    pointData.push_back({"Float32", t.fieldNames()[i], 1, nv * 4, [&t, i](BinaryWriter& w) {
+                           for (float x : t.fieldValues(i)) w.put(x);
+                         }});
   const VtuArray points{"Float64", "Points", 3, nv * 24, vec3(t.positions())};
   std::vector<VtuArray> cells;
   cells.push_back({"Int64", "connectivity", 1, nt * 24, [&](BinaryWriter& w) {
@@ -69,7 +73,10 @@ void writeVtu(const Tessellation& t, std::ostream& out) {
       << "  <UnstructuredGrid>\n"
       << "    <Piece NumberOfPoints=\"" << nv << "\" NumberOfCells=\"" << nt << "\">\n"
       << "      <PointData Normals=\"Normals\"";
-  if (!t.attributes().empty()) out << " Scalars=\"" << attributeName(t.attributes()[0]) << "\"";
+  if (!t.attributes().empty())
+    out << " Scalars=\"" << attributeName(t.attributes()[0]) << "\"";
+  else if (!t.fieldNames().empty())
+    out << " Scalars=\"" << t.fieldNames()[0] << "\"";
   out << ">\n";
   for (const VtuArray& a : pointData) place(a);
   out << "      </PointData>\n      <Points>\n";

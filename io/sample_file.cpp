@@ -2,6 +2,7 @@
 
 #include "base/input_error.h"
 #include "geometry/closest_point.h"
+#include "geometry/model_size.h"
 
 #include <algorithm>
 #include <charconv>
@@ -38,24 +39,6 @@ double parseNumber(const std::string& field, const std::string& column, const st
   if (!std::isfinite(value))
     throw InputError(file, line, "column '" + column + "': value is not finite: '" + field + "'");
   return value;
-}
-
-// Diagonal of the model's bounding box from a coarse grid of points per face (1 when degenerate).
-double modelSize(const SurfaceModel& model) {
-  glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
-  for (const ModelFace& f : model.faces)
-    for (int i = 0; i <= 8; ++i)
-      for (int j = 0; j <= 8; ++j) {
-        const glm::dvec3 p = f.surface
-                                 ->evaluate(f.domain.u0 + (f.domain.u1 - f.domain.u0) * i / 8.0,
-                                            f.domain.v0 + (f.domain.v1 - f.domain.v0) * j / 8.0)
-                                 .p;
-        if (!std::isfinite(p.x + p.y + p.z)) continue;
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-      }
-  const double d = glm::length(hi - lo);
-  return std::isfinite(d) && d > 0.0 ? d : 1.0;
 }
 
 }  // namespace
@@ -145,7 +128,8 @@ std::vector<SurfaceDatum> placeSamples(const SampleTable& table, const SurfaceMo
     return out;
   }
   const ClosestPointFinder finder(model);
-  const double far = 0.01 * modelSize(model);
+  const double size = sampledModelSize(model);
+  const double far = 0.01 * (size > 0.0 ? size : 1.0);
   int farCount = 0;
   for (size_t i = 0; i < values.size(); ++i) {
     const std::optional<ClosestPoint> cp = finder.find(table.coords[i]);

@@ -184,11 +184,12 @@ AB_FUNC vec3 fragmentNormal(AB_CTX AB_IN(FragmentInput) f) {
 }
 
 // Value of slot `slot` at the fragment: exact from the face's NURBS when asked and possible, otherwise the
-// interpolated per-vertex value. NaN where the attribute is undefined (no-data colour).
+// interpolated per-vertex value (always for scene fields, kAttrField). NaN where the attribute is undefined
+// (no-data colour).
 AB_FUNC float slotValue(AB_CTX AB_IN(FragmentInput) f, int slot) {
   int code = AB_RAMP(slot).attributeCode;
   if (code >= kAttrZebra) return highlightValue(AB_CTX_ARG code, fragmentNormal(AB_CTX_ARG f), f.toEye);
-  if (AB_SWITCH_EVAL == kEvalExact && code != kAttrNone) {
+  if (AB_SWITCH_EVAL == kEvalExact && code >= 0 && code < kGeometricAttributeCount) {
     bool evaluated;
     double value = faceAttribute(AB_CTX_ARG f.face, double(f.uv.x), double(f.uv.y), code, evaluated);
     if (evaluated) return isnan(value) ? AB_NAN : float(value);

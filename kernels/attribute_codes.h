@@ -23,6 +23,11 @@ AB_CONST int kAttrK2 = 9;   // smaller principal curvature
 AB_CONST int kGeometricAttributeCount = 10;
 AB_CONST int kAttrNone = -1;  // a ramp without a geometric attribute (per-vertex values only)
 
+// A non-geometric attribute of the scene (scattered samples by inverse-distance weighting, signed distance
+// to a reference surface): its values are computed on the CPU at the tessellation's vertices and
+// interpolated from them in every evaluation mode (the shaders have neither the samples nor the reference).
+AB_CONST int kAttrField = 32;
+
 // Highlight attributes: not surface properties, computed per pixel from the normal and the view
 // (attribute_blocks.h highlightValue). Codes above every geometric one.
 AB_CONST int kAttrZebra = 64;      // zebra stripes (reflected parallel light strips)

@@ -50,7 +50,7 @@ AB_CONST int kScaleLog = 1;
 struct RampParams {
   float lo, hi, center, rampPad0;  // range of the values; centre of a diverging ramp
   int kind, scale, steps, stopCount;  // kRamp*, kScale*, bands (0: continuous), stops in use
-  int attributeCode, rampPad1, rampPad2, rampPad3;  // attribute_codes.h, kAttrNone: per-vertex values only
+  int attributeCode, rampPad1, rampPad2, rampPad3;  // attribute_codes.h; kAttrNone, kAttrField: per-vertex values only
   vec4 stops[kMaxRampStops];          // rgb in 0..1, position in 0..1 (increasing) in the fourth component
 };
 

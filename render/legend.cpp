@@ -176,7 +176,8 @@ void drawLegends(Image& image, int x0, int panelWidth, const PreparedScene& prep
     const AttributeSpec& spec = scene.attributes[a];
     const ResolvedRange& range = prepared.ranges[a];
     float titlePx = px;
-    const std::string title = fitLegendTitle(font, spec.name, attributeLegendDescription(spec), px, barW, titlePx);
+    const std::string title =
+        fitLegendTitle(font, spec.name, attributeLegendDescription(scene, spec), px, barW, titlePx);
     font.draw(image, x0 + margin, y + static_cast<int>(px), title, titlePx, ink);
     const int barY = y + static_cast<int>(px * 1.4f);
     auto valueAt = [&](double t) {

@@ -100,7 +100,9 @@ std::optional<PixelHit> Picker::pick(const CameraView& view, const shared::Unifo
     const int shownSlot = slot >= 0 ? slot : sc.scene.backgroundAttribute;
     if (attributeShown && std::isfinite(value)) {
       // Exact in double where refined; else what the shared code mapped.
-      const double e = exact.value(sc.scene.attributes.at(static_cast<std::size_t>(shownSlot)).attribute);
+      const AttributeSpec& spec = sc.scene.attributes.at(static_cast<std::size_t>(shownSlot));
+      const double e = spec.field >= 0 ? sc.fields.at(static_cast<std::size_t>(spec.field))->evaluate(r.location, s.p)
+                                       : exact.value(spec.attribute);
       out.shown = r.refined && std::isfinite(e) ? e : static_cast<double>(value);
     }
     for (int c = 0; c < 3; ++c) out.color[c] = static_cast<int>(std::lround(color[c] * 255.0f));

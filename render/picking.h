@@ -6,10 +6,10 @@
 // leaves the face the tessellation's hit is kept and `refined` says so. The colour is the shared
 // shadeFragment (kernels/attribute_blocks.h, compiled as C++) on the fragment the rasterizer makes
 // for that pixel (rasterFragment: its screen-space footprint, interpolated parameters and values), so it
-// is what `render` draws there; the shown value is the exact attribute at the refined location. (Shading
-// the refined (u,v) instead moves lens borders and overlay lines by the tessellation's parameter error,
-// up to about a pixel: 90-94% of the pixels then matched the PNG on the torus examples, against 100%.)
-// Pixel (0, 0) is the top-left pixel of the viewport. Thread-safe queries.
+// is what `render` draws there; the shown value is the exact attribute (a field: evaluated from its samples or
+// reference) at the refined location. (Shading the refined (u,v) instead moves lens borders and overlay lines by the
+// tessellation's parameter error, up to about a pixel: 90-94% of the pixels then matched the PNG on the torus examples,
+// against 100%.) Pixel (0, 0) is the top-left pixel of the viewport. Thread-safe queries.
 #include "render/camera.h"
 #include "render/prepared_scene.h"
 

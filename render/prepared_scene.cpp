@@ -6,6 +6,7 @@
 #include "render/visible_triangles.h"
 
 #include "geometry/attributes.h"
+#include "geometry/model_size.h"
 #include "geometry/nurbs_surface.h"
 #include "geometry/attribute_sampler.h"
 #include "geometry/tessellation.h"
@@ -86,8 +87,21 @@ SurfaceModel visibleFaces(const Scene& scene, const SurfaceModel& model) {
   return visible;
 }
 
+// Where the samples and vertex values of each slot come from: a geometric attribute of the tessellation
+// (index into attributes(), also into rangeSamples) or a field (rangeSamples index attributes().size() + i).
+struct SlotSource {
+  std::size_t sample = 0;  // index into rangeSamples' result
+  bool field = false;
+  std::size_t index = 0;  // into tess.attributes() or tess.fieldNames()
+};
+
+const std::vector<float>& slotValues(const Tessellation& tess, const SlotSource& src) {
+  return src.field ? tess.fieldValues(src.index) : tess.attributeValues(src.index);
+}
+
 // Vertices (position, face, shading normal, (s,t), (u,v)), per-vertex values, bounds and framing radius.
-void flattenVertices(const Tessellation& tess, const SurfaceModel& visible, PreparedScene& out) {
+void flattenVertices(const Tessellation& tess, const SurfaceModel& visible, const std::vector<SlotSource>& sources,
+                     PreparedScene& out) {
   const std::size_t nv = tess.vertexCount();
   out.vertices.resize(nv);
   out.values.resize(nv * static_cast<std::size_t>(out.slotCount));
@@ -106,7 +120,7 @@ void flattenVertices(const Tessellation& tess, const SurfaceModel& visible, Prep
     rv.normal = tess.shadingNormals()[i];
     rv.st = glm::vec2(static_cast<float>((u - d.u0) / (d.u1 - d.u0)), static_cast<float>((v - d.v0) / (d.v1 - d.v0)));
     rv.uv = glm::vec2(static_cast<float>(u), static_cast<float>(v));
-    for (int s = 0; s < out.slotCount; ++s) out.values[i * out.slotCount + s] = tess.attributeValues(s)[i];
+    for (int s = 0; s < out.slotCount; ++s) out.values[i * out.slotCount + s] = slotValues(tess, sources[s])[i];
   }
   out.indices = tess.triangles();
   const glm::dvec3 centre = 0.5 * (out.boundsMin + out.boundsMax);
@@ -168,7 +182,8 @@ shared::FaceParams faceParams(const ModelFace& face, const FaceGrid& g, Prepared
 }
 
 // Ranges (render/auto_range.h) from samples of what a picture can show, and the ramps over them.
-void resolveRanges(const Scene& scene, const SurfaceModel& visible, const Tessellation& tess, PreparedScene& out) {
+void resolveRanges(const Scene& scene, const SurfaceModel& visible, const Tessellation& tess,
+                   const std::vector<SlotSource>& sources, PreparedScene& out) {
   // Only the outside of the model sets automatic ranges; a see-through picture (background none) shows all.
   const glm::dvec3 centre = 0.5 * (out.boundsMin + out.boundsMax);
   const std::vector<std::uint8_t> inView =
@@ -179,8 +194,8 @@ void resolveRanges(const Scene& scene, const SurfaceModel& visible, const Tessel
   const double modelSize = glm::length(out.boundsMax - out.boundsMin);
   for (int s = 0; s < out.slotCount; ++s) {
     const AttributeSpec& spec = scene.attributes[s];
-    out.ranges.push_back(
-        resolveAttributeRange(spec, samples[s], attributeNoiseFloor(spec.attribute, modelSize), scene.file));
+    const double noiseFloor = spec.field >= 0 ? 0.0 : attributeNoiseFloor(spec.attribute, modelSize);
+    out.ranges.push_back(resolveAttributeRange(spec, samples[sources[s].sample], noiseFloor, scene.file));
     out.ramps.push_back(makeRampParams(spec, out.ranges.back().lo, out.ranges.back().hi, rampAttributeCode(spec)));
   }
 }
@@ -192,12 +207,30 @@ PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const 
   out.scene = scene;
   out.slotCount = static_cast<int>(scene.attributes.size());
   const SurfaceModel visible = visibleFaces(scene, model);
-  std::vector<Attribute> attributes;
-  for (const AttributeSpec& a : scene.attributes) attributes.push_back(a.attribute);
+  if (options.fields.size() != scene.fields.size() ||
+      std::find(options.fields.begin(), options.fields.end(), nullptr) != options.fields.end())
+    throw std::invalid_argument("prepareScene: " + std::to_string(scene.fields.size()) +
+                                " non-geometric attributes in the scene, " + std::to_string(options.fields.size()) +
+                                " fields given");
+  out.fields = options.fields;
+  std::vector<Attribute> attributes;  // the geometric ones, in slot order
+  std::vector<SlotSource> sources;
+  for (const AttributeSpec& a : scene.attributes) {
+    if (a.field >= 0) {
+      sources.push_back({0, true, static_cast<std::size_t>(a.field)});
+    } else {
+      sources.push_back({attributes.size(), false, attributes.size()});
+      attributes.push_back(a.attribute);
+    }
+  }
+  for (SlotSource& src : sources)
+    if (src.field) src.sample = attributes.size() + src.index;
   TessellationOptions topt;
   topt.chordalTolerance = options.tolerance >= 0.0 ? options.tolerance : scene.tolerance;
   topt.maxTriangles = static_cast<std::size_t>(options.maxTriangles > 0 ? options.maxTriangles : scene.maxTriangles);
   topt.grids = options.grids;
+  topt.maxEdgeLength = scene.maxEdge;
+  if (scene.maxEdge == 0.0 && !scene.fields.empty()) topt.maxEdgeLength = sampledModelSize(visible) / kFieldEdgeDivisions;
   std::optional<Tessellation> tessellation;
   try {
     tessellation.emplace(visible, attributes, topt);
@@ -206,9 +239,11 @@ PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const 
   } catch (const std::invalid_argument& e) {
     throw InputError(scene.file, 0, std::string("tessellation: ") + e.what());
   }
-  const Tessellation& tess = *tessellation;
+  Tessellation& tess = *tessellation;
+  for (std::size_t i = 0; i < scene.fields.size(); ++i)
+    tess.addField(scene.fields[i].name, *options.fields[i], scene.faces);
   for (int f = 0; f < tess.faceCount(); ++f) out.grids.push_back(tess.faceGrid(f));
-  flattenVertices(tess, visible, out);
+  flattenVertices(tess, visible, sources, out);
   // Positions go to the GPU and to Embree as floats, and the camera frames the bounds: a control point at
   // 1e300 would give infinite vertices and rays (Embree asserts on them), so such models are refused here.
   constexpr double kFloatSafe = 1e30;
@@ -235,7 +270,7 @@ PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const 
   if (out.knots.empty()) out.knots.push_back(0.0);
   if (out.controlPoints.empty()) out.controlPoints.emplace_back(0.0);
 
-  resolveRanges(scene, visible, tess, out);
+  resolveRanges(scene, visible, tess, sources, out);
   return out;
 }
 

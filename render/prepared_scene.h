@@ -8,6 +8,7 @@
 #include "render/scene.h"
 #include "kernels/gpu_layout.h"
 
+#include "geometry/scalar_field.h"
 #include "geometry/surface_model.h"
 #include "geometry/tessellation.h"
 
@@ -37,6 +38,9 @@ struct PreparedScene {
   int exactDegree = 1;        // largest degree of those (the GL program's loop bound)
   bool exactInFloat = false;  // the scene's precision, "auto" resolved (docs/gpu-precision.md)
   std::vector<FaceGrid> grids;  // the tessellation's grid per visible face (PrepareOptions::grids reuses them)
+  // The non-geometric attributes, one per Scene::fields entry (PrepareOptions::fields; not owned): picking
+  // evaluates them at the refined location.
+  std::vector<const ScalarField*> fields;
 };
 
 // Whether float evaluation meets the plan of docs/gpu-precision.md (p99 relative error < 1e-4 above the
@@ -56,10 +60,14 @@ struct PrepareOptions {
   // Tessellate on these grids (an earlier PreparedScene::grids of faces with the same span breaks): the
   // viewer's control point edits keep the triangles, so what did not change stays pixel for pixel.
   const std::vector<FaceGrid>* grids = nullptr;
+  // The non-geometric attributes of the scene, one per Scene::fields entry (app/scene_fields.h builds
+  // them from the sample and reference files); they must outlive the prepared scene.
+  std::vector<const ScalarField*> fields;
 };
 
-// Tessellates the scene's faces of `model` and resolves ranges. Throws InputError for a face index out of
-// range or a log-scale attribute without positive values.
+// Tessellates the scene's faces of `model`, evaluates the fields at the vertices and resolves ranges.
+// Throws InputError for a face index out of range or a log-scale attribute without positive values, and
+// std::invalid_argument when options.fields does not match the scene's fields.
 PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const PrepareOptions& options = {});
 
 // Parameters of one frame: viewport size in px and time in seconds (phase = phase + crawl * seconds).

@@ -1,10 +1,13 @@
 #include "render/ramps.h"
 
+#include "base/format.h"
+
 #include <algorithm>
-#include <cctype>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <vector>
 
 namespace ab {
@@ -71,6 +74,7 @@ std::optional<glm::vec3> parseHexColor(const std::string& text) {
 }
 
 int rampAttributeCode(const AttributeSpec& spec) {
+  if (spec.field >= 0) return shared::kAttrField;
   switch (spec.highlight) {
     case Highlight::Zebra:
       return shared::kAttrZebra;
@@ -82,7 +86,15 @@ int rampAttributeCode(const AttributeSpec& spec) {
   return attributeCode(spec.attribute);
 }
 
-std::string attributeLegendDescription(const AttributeSpec& spec) {
+std::string attributeLegendDescription(const Scene& scene, const AttributeSpec& spec) {
+  if (spec.field >= 0) {
+    const FieldSpec& f = scene.fields.at(static_cast<std::size_t>(spec.field));
+    // Short: the legend keeps what fits of "name: description".
+    if (f.samples.empty())
+      return "distance to " + std::filesystem::path(f.reference).stem().string() +
+             (f.scale == 1.0 ? std::string() : " x " + formatNumber(f.scale));
+    return "IDW samples" + (f.column == f.name ? std::string() : " (" + f.column + ")");
+  }
   switch (spec.highlight) {
     case Highlight::Zebra:
       return "zebra (reflected light strips)";

@@ -24,8 +24,9 @@ std::optional<glm::vec3> parseHexColor(const std::string& text);
 // exact evaluation (-1: per-vertex only).
 // The code the fragment stage evaluates for an attribute: its geometric attribute code, or the highlight code.
 int rampAttributeCode(const AttributeSpec& spec);
-// Legend text of an attribute: attributeDescription, or what a highlight shows.
-std::string attributeLegendDescription(const AttributeSpec& spec);
+// Legend text of an attribute of `scene`: attributeDescription, what a highlight shows, or what a
+// non-geometric attribute is computed from ("IDW samples", "distance to rest").
+std::string attributeLegendDescription(const Scene& scene, const AttributeSpec& spec);
 
 shared::RampParams makeRampParams(const AttributeSpec& spec, double lo, double hi, int code);
 

@@ -17,7 +17,7 @@ std::vector<std::vector<WeightedValue>> rangeSamples(const SurfaceModel& model, 
   const std::vector<std::uint32_t>& tri = tess.triangles();
   const std::vector<glm::dvec3>& p = tess.positions();
   const std::size_t nt = tri.size() / 3, nv = tess.vertexCount();
-  const std::size_t na = tess.attributes().size();
+  const std::size_t na = tess.attributes().size(), nf = tess.fieldNames().size();
   std::vector<double> area(nt, 0.0), vertexWeight(nv, 0.0);
   for (std::size_t t = 0; t < nt; ++t) {
     const std::uint32_t a = tri[3 * t], b = tri[3 * t + 1], c = tri[3 * t + 2];
@@ -33,6 +33,12 @@ std::vector<std::vector<WeightedValue>> rangeSamples(const SurfaceModel& model, 
     const std::vector<float>& values = tess.attributeValues(s);
     for (std::size_t i = 0; i < nv; ++i) out[s][i] = {values[i], vertexWeight[i]};
   }
+  for (std::size_t s = 0; s < nf; ++s) {
+    const std::vector<float>& values = tess.fieldValues(s);
+    std::vector<WeightedValue>& f = out.emplace_back(nv);
+    for (std::size_t i = 0; i < nv; ++i) f[i] = {values[i], 2.0 * vertexWeight[i]};
+  }
+  if (na == 0) return out;
   // Centroids in (u,v) of the sampled triangles with area (the others keep weight 0), evaluated in bulk
   // (geometry/attribute_sampler.h: the batch path for plain NURBS faces).
   const std::vector<double>& u = tess.u();

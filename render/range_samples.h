@@ -15,7 +15,11 @@
 
 namespace ab {
 
-// One sample vector per attribute of `tess` (in its order). `visible`: one flag per triangle
+// Non-geometric attributes (Tessellation::addField) are drawn interpolated from their vertex values, so
+// their samples are those values only, a third of each triangle's area per corner.
+//
+// One sample vector per attribute of `tess` (in its order), then one per field (fieldNames order).
+// `visible`: one flag per triangle
 // (visibleTriangles), empty for all. `maxCentroids` caps the exact evaluations (every k-th triangle then,
 // weighted k times).
 std::vector<std::vector<WeightedValue>> rangeSamples(const SurfaceModel& model, const Tessellation& tess,

@@ -9,12 +9,14 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
 #include <set>
 #include <sstream>
+#include <string_view>
 
 namespace ab {
 
@@ -31,10 +33,10 @@ class SceneReader {
     throw InputError(file_, locations_.line(pointer), message);
   }
 
-  void allowKeys(const Json& object, const std::string& pointer, std::initializer_list<const char*> keys) const {
+  void allowKeys(const Json& object, const std::string& pointer, const std::vector<std::string_view>& keys) const {
     if (!object.is_object()) fail(pointer, "'" + name(pointer) + "' must be an object");
     for (const auto& item : object.items()) {
-      if (std::none_of(keys.begin(), keys.end(), [&](const char* k) { return item.key() == k; }))
+      if (std::none_of(keys.begin(), keys.end(), [&](std::string_view k) { return item.key() == k; }))
         fail(pointer + "/" + item.key(), "unknown key '" + item.key() + "' in " + where(pointer));
     }
   }
@@ -138,18 +140,9 @@ void resolveAttributeName(const SceneReader& r, AttributeSpec& a, const std::str
   a.attribute = *attr;
 }
 
-AttributeSpec readAttribute(const SceneReader& r, const Json& j, const std::string& p) {
-  if (j.is_string()) {
-    AttributeSpec a;
-    a.name = j.get<std::string>();
-    resolveAttributeName(r, a, p);
-    return a;
-  }
-  r.allowKeys(j, p, {"name", "ramp", "center", "range", "scale", "colors", "steps", "stops", "symmetric"});
-  AttributeSpec a;
-  if (!j.contains("name")) r.fail(p, "attribute needs a 'name'");
-  a.name = r.string(j["name"], p + "/name");
-  resolveAttributeName(r, a, p + "/name");
+// The ramp keys of an attribute entry (geometric or not): ramp, colors, stops, center, symmetric, range,
+// steps and (`scaleKey`) the linear/log scale.
+void readRamp(const SceneReader& r, const Json& j, const std::string& p, AttributeSpec& a, const char* scaleKey) {
   const bool hasColors = j.contains("colors"), hasStops = j.contains("stops");
   if (j.contains("ramp")) {
     a.stops.clear();
@@ -185,11 +178,12 @@ AttributeSpec readAttribute(const SceneReader& r, const Json& j, const std::stri
   }
   if (j.contains("symmetric")) a.symmetric = r.boolean(j["symmetric"], p + "/symmetric");
   if (j.contains("range")) a.range = readRange(r, j["range"], p + "/range");
-  if (j.contains("scale")) {
-    const std::string s = r.string(j["scale"], p + "/scale");
-    if (s != "linear" && s != "log") r.fail(p + "/scale", "bad scale '" + s + "' (linear or log)");
+  const std::string scaleAt = p + "/" + (scaleKey ? scaleKey : "");
+  if (scaleKey && j.contains(scaleKey)) {
+    const std::string s = r.string(j[scaleKey], scaleAt);
+    if (s != "linear" && s != "log") r.fail(scaleAt, "bad scale '" + s + "' (linear or log)");
     a.logScale = s == "log";
-    if (a.logScale && a.diverging) r.fail(p + "/scale", "bad ramp: a log scale needs a sequential ramp");
+    if (a.logScale && a.diverging) r.fail(scaleAt, "bad ramp: a log scale needs a sequential ramp");
     if (a.logScale && a.range.kind == RangeKind::Explicit && !(a.range.a > 0.0))
       r.fail(p + "/range", "bad range: a log scale needs min > 0");
   }
@@ -198,20 +192,52 @@ AttributeSpec readAttribute(const SceneReader& r, const Json& j, const std::stri
     r.fail(p + "/range", "bad range: '" + a.name + "' has the fixed range [0, 1] (give [min, max] or leave it out)");
   if (a.range.kind == RangeKind::Explicit && a.diverging && !(a.range.a < a.center && a.center < a.range.b))
     r.fail(p + "/range", "bad range: the center must lie inside [min, max] of a diverging ramp");
+}
+
+// The keys of an entry: its own and the ramp keys readRamp reads.
+std::vector<std::string_view> keysWith(std::vector<std::string_view> keys) {
+  for (std::string_view k : {"ramp", "center", "range", "colors", "steps", "stops", "symmetric"}) keys.push_back(k);
+  return keys;
+}
+
+AttributeSpec readAttribute(const SceneReader& r, const Json& j, const std::string& p) {
+  AttributeSpec a;
+  if (j.is_string()) {
+    a.name = j.get<std::string>();
+    resolveAttributeName(r, a, p);
+    return a;
+  }
+  r.allowKeys(j, p, keysWith({"name", "scale"}));
+  if (!j.contains("name")) r.fail(p, "attribute needs a 'name'");
+  a.name = r.string(j["name"], p + "/name");
+  resolveAttributeName(r, a, p + "/name");
+  readRamp(r, j, p, a, "scale");
   return a;
 }
 
 bool isFieldEntry(const Json& j) { return j.is_object() && (j.contains("samples") || j.contains("reference")); }
 
-FieldSpec readField(const SceneReader& r, const Json& j, const std::string& p) {
+// A non-geometric entry: its inputs (FieldSpec) and, in `a`, its name and ramp. `scale` is the ramp's
+// linear/log scale for samples and the spring constant (a number) for a reference.
+FieldSpec readField(const SceneReader& r, const Json& j, const std::string& p, AttributeSpec& a) {
   FieldSpec f;
   f.line = r.line(p);
   if (!j.contains("name")) r.fail(p, "attribute needs a 'name'");
   f.name = r.string(j["name"], p + "/name");
   if (f.name.empty()) r.fail(p + "/name", "attribute name must not be empty");
   if (attributeFromName(f.name)) r.fail(p + "/name", "'" + f.name + "' is a geometric attribute's name");
+  // The name becomes a key of probe/pick records, a CSV column and a PLY/VTU property.
+  const bool plain = std::isalpha(static_cast<unsigned char>(f.name[0])) &&
+                     std::all_of(f.name.begin(), f.name.end(),
+                                 [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '-' || c == '.'; });
+  if (!plain)
+    r.fail(p + "/name", "attribute name '" + f.name + "' must be a letter followed by letters, digits, _ - .");
+  for (const char* reserved :
+       {"face",     "u",      "v",     "point", "normal",    "x",     "y",     "z",    "nx",      "ny",    "nz",
+        "distance", "inside", "pixel", "hit",   "attribute", "shown", "color", "span", "refined", "zebra", "isophotes"})
+    if (f.name == reserved) r.fail(p + "/name", "attribute name '" + f.name + "' is a reserved record key");
   if (j.contains("samples")) {
-    r.allowKeys(j, p, {"name", "samples", "column", "power", "neighbours", "space"});
+    r.allowKeys(j, p, keysWith({"name", "samples", "column", "power", "neighbours", "space", "scale"}));
     f.samples = r.string(j["samples"], p + "/samples");
     f.column = j.contains("column") ? r.string(j["column"], p + "/column") : f.name;
     if (j.contains("power")) {
@@ -225,19 +251,19 @@ FieldSpec readField(const SceneReader& r, const Json& j, const std::string& p) {
       f.parameterSpace = sp == "parameter";
     }
   } else {
-    r.allowKeys(j, p, {"name", "reference", "scale"});
+    r.allowKeys(j, p, keysWith({"name", "reference", "scale"}));
     f.reference = r.string(j["reference"], p + "/reference");
     if (j.contains("scale")) f.scale = r.number(j["scale"], p + "/scale");
   }
+  a.name = f.name;
+  a.attribute = Attribute::N;
+  readRamp(r, j, p, a, f.samples.empty() ? nullptr : "scale");
   return f;
 }
 
 int attributeIndex(const SceneReader& r, const Scene& s, const std::string& name, const std::string& p) {
   for (std::size_t i = 0; i < s.attributes.size(); ++i)
     if (s.attributes[i].name == name) return static_cast<int>(i);
-  for (const FieldSpec& f : s.fields)
-    if (f.name == name)
-      r.fail(p, "attribute '" + name + "' is non-geometric: probe reports it, the lens layout cannot show it yet");
   r.fail(p, "unknown attribute '" + name + "' (not in 'attributes')");
 }
 
@@ -381,7 +407,12 @@ void readImage(const SceneReader& r, const Json& j, Scene& s) {
 // The "tessellation" section.
 void readTessellationSettings(const SceneReader& r, const Json& j, Scene& s) {
   const Json& t = j["tessellation"];
-  r.allowKeys(t, "/tessellation", {"tolerance", "max_triangles"});
+  r.allowKeys(t, "/tessellation", {"tolerance", "max_triangles", "max_edge"});
+  if (t.contains("max_edge")) {
+    s.maxEdge = r.number(t["max_edge"], "/tessellation/max_edge");
+    if (!(s.maxEdge >= 0.0) || !std::isfinite(s.maxEdge))
+      r.fail("/tessellation/max_edge", "'max_edge' must be 0 (automatic) or a positive length");
+  }
   if (t.contains("tolerance")) {
     s.tolerance = r.number(t["tolerance"], "/tessellation/tolerance");
     // 0 means automatic; a subnormal tolerance would only make the triangle cap do all the work.
@@ -486,18 +517,17 @@ Scene parseScene(const std::string& text, const std::string& file) {
   std::set<std::string> names;
   for (std::size_t i = 0; i < attrs.size(); ++i) {
     const std::string p = "/attributes/" + std::to_string(i);
-    std::string name;
     if (isFieldEntry(attrs[i])) {
-      s.fields.push_back(readField(r, attrs[i], p));
-      name = s.fields.back().name;
+      AttributeSpec a;
+      a.field = static_cast<int>(s.fields.size());
+      s.fields.push_back(readField(r, attrs[i], p, a));
+      s.attributes.push_back(std::move(a));
     } else {
       s.attributes.push_back(readAttribute(r, attrs[i], p));
-      name = s.attributes.back().name;
     }
-    if (!names.insert(name).second) r.fail(p, "attribute '" + name + "' is listed twice");
+    if (!names.insert(s.attributes.back().name).second)
+      r.fail(p, "attribute '" + s.attributes.back().name + "' is listed twice");
   }
-  if (s.attributes.empty())
-    r.fail("/attributes", "list at least one geometric attribute (su sv suv suu svv n K H k1 k2) to show");
   if (j.contains("layout")) {
     readLayout(r, j["layout"], s);
   } else {

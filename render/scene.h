@@ -41,8 +41,9 @@ enum class Highlight { None, Zebra, Isophotes };
 // One entry of "attributes": a named attribute and its ramp.
 struct AttributeSpec {
   std::string name;
-  Attribute attribute = Attribute::K;  // for highlights a stand-in that only fills the per-vertex slot
+  Attribute attribute = Attribute::K;  // for highlights and fields a stand-in, not evaluated
   Highlight highlight = Highlight::None;
+  int field = -1;                    // >= 0: a non-geometric attribute, index into Scene::fields
   std::string ramp = "viridis";      // named ramp, or "colors" / "stops" when those keys define it
   std::vector<glm::vec3> colors;     // 2: single (lo..hi), 3: double (lo..center..hi)
   std::vector<ColorStop> stops;      // user-defined multi-stop ramp
@@ -54,10 +55,11 @@ struct AttributeSpec {
   int steps = 0;                     // 0: continuous; N: N bands
 };
 
-// One non-geometric entry of "attributes": scattered samples interpolated by inverse-distance weighting
-// (`samples`, a CSV file) or the signed distance to a reference surface (`reference`). Paths are as
-// written (relative to the scene file's folder: fieldPath resolves them). probe evaluates these; the lens
-// layout (render, pick, view, export) shows only the geometric attributes so far.
+// What a non-geometric entry of "attributes" is computed from: scattered samples interpolated by
+// inverse-distance weighting (`samples`, a CSV or PLY file) or the signed distance to a reference surface
+// (`reference`). Paths are as written (relative to the scene file's folder: scenePath resolves them). The
+// entry is also an AttributeSpec in Scene::attributes (its ramp, range and lens slot) whose `field` indexes
+// this list; the app builds the fields (app/scene_fields.h) and every output evaluates them.
 struct FieldSpec {
   std::string name;
   int line = 0;            // line of the entry in the scene file
@@ -86,13 +88,15 @@ struct HighlightSpec {
   int isophoteBands = 8;                // bands over N.L in [-1, 1]
 };
 
+inline constexpr double kFieldEdgeDivisions = 100.0;
+
 struct Scene {
   std::string file;                   // the scene file (errors, relative paths)
   std::vector<std::string> surfaces;  // as written: relative to the scene file's folder
   std::vector<int> faces;             // empty: all faces
   int facesLine = 0;                  // line of "faces" in the file (errors found later name it)
-  std::vector<AttributeSpec> attributes;
-  std::vector<FieldSpec> fields;      // the non-geometric entries of "attributes", in file order
+  std::vector<AttributeSpec> attributes;        // every entry of "attributes" in file order: the lens slots
+  std::vector<FieldSpec> fields;                // the inputs of the non-geometric entries, in file order
   std::vector<std::vector<int>> cells = {{0}};  // layout: attribute index per cell, -1 blank; [row][column]
   TilingSpace space = TilingSpace::Parameter;
   glm::dvec2 blocks{6.0, 6.0};        // per face (parameter) or block size in px (pixel)
@@ -113,6 +117,9 @@ struct Scene {
   bool legend = true;
   double tolerance = 0.0;             // tessellation chordal tolerance (0: default)
   int maxTriangles = 2'000'000;
+  // Longest tessellation edge in model units; 0: automatic (none, or 1/kFieldEdgeDivisions of the model's
+  // size when the scene has non-geometric attributes, which are interpolated from the vertices).
+  double maxEdge = 0.0;
 
   int rows() const { return static_cast<int>(cells.size()); }
   int columns() const { return cells.empty() ? 0 : static_cast<int>(cells[0].size()); }

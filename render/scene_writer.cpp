@@ -28,9 +28,8 @@ Json rangeJson(const RangeSpec& r) {
   return "auto";
 }
 
-Json attributeJson(const AttributeSpec& a) {
-  Json j;
-  j["name"] = a.name;
+// The ramp keys of an entry (after its own keys in `j`); `withScale`: also the linear/log scale.
+void addRampJson(const AttributeSpec& a, Json& j, bool withScale) {
   if (a.ramp == "colors") {
     j["colors"] = Json::array();
     for (const glm::vec3& c : a.colors) j["colors"].push_back(color(c));
@@ -45,9 +44,8 @@ Json attributeJson(const AttributeSpec& a) {
     j["symmetric"] = a.symmetric;
   }
   j["range"] = rangeJson(a.range);
-  j["scale"] = a.logScale ? "log" : "linear";
+  if (withScale) j["scale"] = a.logScale ? "log" : "linear";
   j["steps"] = a.steps;
-  return j;
 }
 
 // A non-geometric attribute entry, with its file as seen from the written scene's folder.
@@ -87,10 +85,18 @@ std::string sceneToJson(const Scene& s, const std::string& targetFile) {
   j["surface"] = surfaces.size() == 1 ? surfaces[0] : surfaces;
   j["faces"] = s.faces.empty() ? Json("all") : Json(s.faces);
   j["attributes"] = Json::array();
-  for (const AttributeSpec& a : s.attributes) j["attributes"].push_back(attributeJson(a));
-  for (const FieldSpec& f : s.fields)
-    j["attributes"].push_back(
-        fieldJson(f, relativeTo(scenePath(s, f.samples.empty() ? f.reference : f.samples), folder)));
+  for (const AttributeSpec& a : s.attributes) {
+    Json entry;
+    if (a.field >= 0) {
+      const FieldSpec& f = s.fields.at(static_cast<std::size_t>(a.field));
+      entry = fieldJson(f, relativeTo(scenePath(s, f.samples.empty() ? f.reference : f.samples), folder));
+      addRampJson(a, entry, !f.samples.empty());  // a reference's "scale" is its spring constant
+    } else {
+      entry["name"] = a.name;
+      addRampJson(a, entry, true);
+    }
+    j["attributes"].push_back(entry);
+  }
   Json rows = Json::array();
   for (const std::vector<int>& row : s.cells) {
     Json r = Json::array();
@@ -125,7 +131,7 @@ std::string sceneToJson(const Scene& s, const std::string& targetFile) {
   j["highlights"] = {{"zebra", {{"axis", triple(h.zebraAxis)}, {"stripes", h.zebraStripes}}},
                      {"isophotes", {{"light", triple(h.light)}, {"bands", h.isophoteBands}}}};
   j["image"] = {{"width", s.width}, {"height", s.height}, {"legend", s.legend}};
-  j["tessellation"] = {{"tolerance", s.tolerance}, {"max_triangles", s.maxTriangles}};
+  j["tessellation"] = {{"tolerance", s.tolerance}, {"max_triangles", s.maxTriangles}, {"max_edge", s.maxEdge}};
   return j.dump(2) + "\n";
 }
 

@@ -109,14 +109,25 @@ def main():
         "heated_plate.scene.json": {
             "surface": "heated_plate.obj",
             "attributes": [{"name": "K", "ramp": "coolwarm"}, {"name": "H", "ramp": "RdBu"},
-                           {"name": "T", "samples": "heated_plate_samples.csv", "column": "T", "power": 2},
-                           {"name": "strain", "samples": "heated_plate_samples.csv", "neighbours": 16}],
-            "layout": {"cells": [["K", "H"], ["H", "K"]]},
+                           {"name": "T", "samples": "heated_plate_samples.csv", "column": "T", "power": 2,
+                            "ramp": "magma"},
+                           {"name": "strain", "samples": "heated_plate_samples.csv", "neighbours": 16,
+                            "ramp": "viridis"}],
+            # Geometric and measured attributes in one lens array.
+            "layout": {"cells": [["K", "T"], ["strain", "H"]]},
+            "tiling": {"space": "parameter", "blocks": [8, 4]},
         },
         "bent_sheet.scene.json": {
             "surface": "bent_sheet.obj",
-            "attributes": [{"name": "K", "ramp": "coolwarm"},
-                           {"name": "gap", "reference": "sheet_rest.obj", "scale": 1.0}],
+            # The paper's Figure 16 set-up: an Attribute Column layout (one attribute per column) with the
+            # gap to the rest shape and the spring force k * gap (k = 40) next to the mean curvature.
+            "attributes": [{"name": "H", "ramp": "coolwarm", "center": 0},
+                           {"name": "gap", "reference": "sheet_rest.obj", "scale": 1.0, "ramp": "viridis"},
+                           {"name": "force", "reference": "sheet_rest.obj", "scale": 40.0, "ramp": "reds",
+                            "range": "minmax"}],
+            "layout": {"cells": [["H", "gap", "force"]]},
+            "tiling": {"space": "parameter", "blocks": [2, 6]},
+            "camera": {"azimuth": -60, "elevation": 30},
         },
     }
     for name, scene in scenes.items():

@@ -244,7 +244,7 @@ void saveScene(ViewerState& st, const PictureLayout& l) {
 
 // The pick list as the CSV `pick --format csv` prints. Throws InputError.
 void writePickList(const ViewerState& st, const std::string& path) {
-  const std::string text = pickListCsv(st.picks);
+  const std::string text = pickListCsv(st.prepared.scene, st.picks);
   writeStreamAtomically(path, [&](std::ostream& out) { out << text; });
 }
 
@@ -399,7 +399,7 @@ void runViewer(const ViewerOptions& o) {
     drawEditPanel(session, st, static_cast<float>(kSidebarWidth + l.viewportWidth - 8) / static_cast<float>(scale), 8.0f);
     if (session.compare != pictures.comparing()) {
       if (session.compare && !original) {
-        original = prepareScene(st.prepared.scene, session.original);
+        original = prepareScene(st.prepared.scene, session.original, st.input.prepareOptions());
         original->boundsMin = st.prepared.boundsMin;  // the same framing as the edited half
         original->boundsMax = st.prepared.boundsMax;
         original->radius = st.prepared.radius;

@@ -247,6 +247,12 @@ void drawPickPanel(const ViewerState& st, float left, float bottom) {
       ImGui::TableNextColumn();
       ImGui::TextUnformatted((number(j[key]) + "   ").c_str());
     }
+    for (const auto& [name, value] : st.pick->fields) {  // the scene's non-geometric attributes
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(name.c_str());
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted((formatNumber(value) + "   ").c_str());
+    }
     ImGui::EndTable();
   }
   ImGui::End();

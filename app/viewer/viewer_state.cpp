@@ -41,7 +41,7 @@ std::string stem(const std::string& path) {
 }  // namespace
 
 ViewerState::ViewerState(LoadedScene loaded) : input(std::move(loaded)) {
-  prepared = prepareScene(input.scene, input.model);
+  prepared = prepareScene(input.scene, input.model, input.prepareOptions());
   slots.resize(static_cast<std::size_t>(prepared.slotCount));
   resolveAutoRanges(true);
   const std::string base = stem(input.scene.file.empty() ? std::string("view") : input.scene.file);
@@ -67,7 +67,7 @@ void ViewerState::reprepare(bool keepGrid) {
   const glm::dvec3 lo = prepared.boundsMin, hi = prepared.boundsMax;
   const double radius = prepared.radius;
   const std::vector<FaceGrid> grids = keepGrid ? prepared.grids : std::vector<FaceGrid>{};
-  PrepareOptions options;
+  PrepareOptions options = input.prepareOptions();
   if (keepGrid) options.grids = &grids;
   prepared = prepareScene(prepared.scene, input.model, options);
   prepared.boundsMin = lo;

@@ -7,6 +7,7 @@ ab_add_test(app_tests
     continuity_cli_test.cpp
     edit_cli_test.cpp
     export_cli_test.cpp
+    fields_cli_test.cpp
     new_user_cli_test.cpp
     pick_cli_test.cpp
     view_cli_test.cpp

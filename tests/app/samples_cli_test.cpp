@@ -106,16 +106,5 @@ TEST(SamplesCli, FarSampleWarnsWithTheProjectedDistance) {
       << r.err;
 }
 
-TEST(SamplesCli, LayoutCannotShowANonGeometricAttributeYet) {
-  Fixture f("x,y,z,T\n0.5,0.5,0,1\n");
-  const std::string scene = writeFile(f.dir, "l.scene.json",
-                                      "{\"surface\": \"plane.obj\", \"attributes\": [\"K\",\n"
-                                      "  {\"name\": \"T\", \"samples\": \"temp.csv\"}],\n"
-                                      " \"layout\": {\"cells\": [[\"K\", \"T\"]]}}\n");
-  CliResult r = runCli({"render", scene, "-o", (f.dir / "x.png").string()});
-  EXPECT_EQ(r.status, 2);
-  EXPECT_NE(r.err.find("l.scene.json:3: attribute 'T' is non-geometric"), std::string::npos) << r.err;
-}
-
 }  // namespace
 }  // namespace ab::test

@@ -28,6 +28,7 @@ void expectSameScene(const Scene& a, const Scene& b) {
     EXPECT_EQ(x.name, y.name);
     EXPECT_EQ(x.attribute, y.attribute);
     EXPECT_EQ(x.highlight, y.highlight);
+    EXPECT_EQ(x.field, y.field);
     EXPECT_EQ(x.ramp, y.ramp);
     EXPECT_EQ(x.colors, y.colors);
     ASSERT_EQ(x.stops.size(), y.stops.size());
@@ -102,6 +103,7 @@ void expectSameScene(const Scene& a, const Scene& b) {
   EXPECT_EQ(a.legend, b.legend);
   EXPECT_EQ(a.tolerance, b.tolerance);
   EXPECT_EQ(a.maxTriangles, b.maxTriangles);
+  EXPECT_EQ(a.maxEdge, b.maxEdge);
 }
 
 // Writes `scene` into another folder than its own and reads it back.
@@ -133,9 +135,12 @@ TEST(SceneWriter, NonDefaultValuesReadBackTheSame) {
       {"name": "H", "colors": ["#0000ff", [1, 1, 1], "#ff0000"], "center": 0.5, "range": {"percentile": [2, 97]}},
       {"name": "su", "ramp": "viridis", "scale": "log", "steps": 5},
       {"name": "sv", "stops": [[0, "#000000"], [2.5, "#ff8000"], [3, "#ffffff"]]},
-      {"name": "zebra"}, {"name": "isophotes", "ramp": "greys", "steps": 6}
+      {"name": "zebra"}, {"name": "isophotes", "ramp": "greys", "steps": 6},
+      {"name": "T", "samples": "heated_plate_samples.csv", "ramp": "magma", "scale": "log", "range": [300, 400],
+       "power": 3, "neighbours": 8, "space": "parameter"},
+      {"name": "gap", "reference": "sheet_rest.obj", "scale": -2.5, "ramp": "RdBu", "center": 0.1, "steps": 4}
     ],
-    "layout": {"cells": [["K", "H", "zebra"], ["su", "sv", "isophotes"]]},
+    "layout": {"cells": [["K", "H", "zebra", "T"], ["su", "sv", "isophotes", "gap"]]},
     "highlights": {"zebra": {"axis": [0.3, 1, 0.2], "stripes": 12}, "isophotes": {"light": [1, 1, 1], "bands": 5}},
     "tiling": {"space": "pixel", "size": [100, 80]},
     "lens": {"size": 0.6, "phase": [0.5, 0.25], "crawl": [1, -0.5]},
@@ -144,7 +149,7 @@ TEST(SceneWriter, NonDefaultValuesReadBackTheSame) {
     "evaluation": "interpolated", "precision": "float",
     "camera": {"eye": [10, 1, 5], "target": [0.5, 0, 0], "up": [0, 1, 1], "fov": 40},
     "image": {"width": 320, "height": 200, "legend": false},
-    "tessellation": {"tolerance": 0.01, "max_triangles": 5000}
+    "tessellation": {"tolerance": 0.01, "max_triangles": 5000, "max_edge": 0.05}
   })",
                        test::examplePath("x.scene.json"));
   expectSameScene(s, roundTrip(s));
