@@ -4,6 +4,7 @@
 find_package(benchmark REQUIRED)
 add_executable(attrblocks_bench
   bench_main.cpp
+  field_bench.cpp
   inversion_bench.cpp
   nurbs_bench.cpp
   product_bench.cpp

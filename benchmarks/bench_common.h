@@ -22,6 +22,7 @@ void registerSubdivBenchmarks(const BenchConfig& config);
 void registerTessellationBenchmarks(const BenchConfig& config);
 void registerInversionBenchmarks(const BenchConfig& config);
 void registerProductBenchmarks(const BenchConfig& config);  // product_bench.cpp
+void registerFieldBenchmarks(const BenchConfig& config);    // field_bench.cpp
 void registerRenderBenchmarks(const BenchConfig& config);  // only with AB_BENCH_RENDER (render library built)
 void registerEditBenchmarks(const BenchConfig& config);    // only with AB_BENCH_RENDER
 void registerPickBenchmarks(const BenchConfig& config);    // only with AB_BENCH_RENDER

@@ -87,6 +87,7 @@ int main(int argc, char** argv) {
   ab::bench::registerInversionBenchmarks(config);
   ab::bench::registerTessellationBenchmarks(config);
   ab::bench::registerProductBenchmarks(config);
+  ab::bench::registerFieldBenchmarks(config);
 #if defined(AB_BENCH_RENDER)
   ab::bench::registerRenderBenchmarks(config);
   ab::bench::registerEditBenchmarks(config);

@@ -17,5 +17,6 @@ add_library(ab_io
   obj_freeform.cpp
   obj_subdiv_tags.cpp
   sample_file.cpp
+  sample_ply.cpp
 )
 target_link_libraries(ab_io PUBLIC ab_geometry PRIVATE OpenMeshCore ab_occt)

@@ -143,6 +143,7 @@ PlyShape checkPlyHeader(std::istream& in, const std::string& file, std::uintmax_
     std::string name;
     long count;
     long minBytes = 0;  // smallest encoding of one element
+    long values = 0;    // values per element (a list counts its length value)
     int line;
   };
   PlyShape shape;
@@ -166,7 +167,7 @@ PlyShape checkPlyHeader(std::istream& in, const std::string& file, std::uintmax_
       std::uintmax_t need = 0;
       for (const Element& e : elements) {
         // ASCII: each value takes at least 2 bytes ("0 "); binary: the fixed sizes.
-        const std::uintmax_t each = static_cast<std::uintmax_t>(e.minBytes) * (ascii ? 2 : 1);
+        const std::uintmax_t each = static_cast<std::uintmax_t>(ascii ? 2 * e.values : e.minBytes);
         if (each > 0 && static_cast<std::uintmax_t>(e.count) > fileSize / each)
           throw InputError(file, e.line, "cannot parse as PLY: element '" + e.name + "' " +
                                              tooLarge(e.count, "items", fileSize));
@@ -187,7 +188,7 @@ PlyShape checkPlyHeader(std::istream& in, const std::string& file, std::uintmax_
       ascii = kind == "ascii";
       formatSeen = true;
     } else if (kw == "element") {
-      Element e{"", -1, 0, lineNo};
+      Element e{"", -1, 0, 0, lineNo};
       std::string count;
       if (!(ss >> e.name >> count) || !parseLong(count, e.count) || e.count < 0)
         throw InputError(file, lineNo, "cannot parse as PLY: element line '" + line + "' (expected element NAME COUNT)");
@@ -202,10 +203,12 @@ PlyShape checkPlyHeader(std::istream& in, const std::string& file, std::uintmax_
         if (!(ss >> countType >> itemType >> name))
           throw InputError(file, lineNo, "cannot parse as PLY: list property '" + line + "' (expected list COUNT ITEM NAME)");
         elements.back().minBytes += typeBytes(countType, lineNo);
+        elements.back().values += 1;
         typeBytes(itemType, lineNo);
       } else {
         if (!(ss >> name)) throw InputError(file, lineNo, "cannot parse as PLY: property line '" + line + "' has no name");
         elements.back().minBytes += typeBytes(type, lineNo);
+        elements.back().values += 1;
       }
     } else if (kw != "comment" && kw != "obj_info" && !kw.empty()) {
       throw InputError(file, lineNo, "cannot parse as PLY: unknown header line '" + line + "'");

@@ -5,8 +5,10 @@
 #include "geometry/model_size.h"
 
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <set>
 
@@ -97,6 +99,9 @@ SampleTable readSampleTable(std::istream& in, const std::string& file) {
 }
 
 SampleTable readSampleTable(const std::string& path) {
+  std::string ext = std::filesystem::path(path).extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  if (ext == ".ply") return readPlySampleTable(path);
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "cannot open sample file");
   return readSampleTable(in, path);

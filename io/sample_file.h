@@ -3,6 +3,7 @@
 // either `x,y,z,NAME1[,NAME2...]` (points in space, projected onto the model with the closest-point query)
 // or `face,u,v,NAME1,...` (points in a face's native parameters). Each further column is one attribute.
 // Blank lines and lines starting with '#' are skipped. Bad input throws InputError naming file and line.
+// PLY point sets (vertex x,y,z plus scalar properties) are sample files too.
 #include "geometry/sample_field.h"
 #include "geometry/surface_model.h"
 
@@ -24,7 +25,13 @@ struct SampleTable {
 };
 
 SampleTable readSampleTable(std::istream& in, const std::string& file);
+// By extension: .ply is a PLY point set (readPlySampleTable), anything else CSV.
 SampleTable readSampleTable(const std::string& path);
+// A PLY point set (ASCII or binary), read with OpenMesh's PLY reader: vertex x, y, z are the points (projected
+// like CSV points) and every further scalar vertex property (any PLY number type) is a value column; faces,
+// if any, are ignored. Coordinates pass through OpenMesh's reader in float precision. Errors name the file,
+// the vertex index and, for ASCII files, the line.
+SampleTable readPlySampleTable(const std::string& path);
 
 // The samples of one column placed on the model: points are projected (closest point), parameter rows are
 // checked against the face's domain and evaluated. A point farther from the model than 1% of the model's

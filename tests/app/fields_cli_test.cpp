@@ -235,6 +235,36 @@ TEST(FieldsCli, SceneWithOnlyFieldsAndTheReferenceDistanceRenders) {
   EXPECT_NEAR(p[0]["gap"].get<double>(), -0.5, 1e-12);
 }
 
+TEST(FieldsCli, PlySamplesGiveTheCsvValuesAndBadOnesExitTwo) {
+  FieldScene f;
+  std::ostringstream ply;
+  ply.precision(17);
+  ply << "ply\nformat ascii 1.0\nelement vertex " << f.samples.size()
+      << "\nproperty double x\nproperty double y\nproperty double z\nproperty double T\nend_header\n";
+  for (const Sample& s : f.samples) ply << s.x << " " << s.y << " 0 " << s.t << "\n";
+  writeFile(f.dir, "temp.ply", ply.str());
+  std::ifstream in(f.scene);
+  std::string scene((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  scene.replace(scene.find("temp.csv"), 8, "temp.ply");
+  const std::string plyScene = writeFile(f.dir, "ply.scene.json", scene);
+  const std::vector<nlohmann::json> a = jsonLines(runCli({"probe", f.scene, "--uv", "0.3,0.7"}).out);
+  const std::vector<nlohmann::json> b = jsonLines(runCli({"probe", plyScene, "--uv", "0.3,0.7"}).out);
+  ASSERT_EQ(a.size(), 1u);
+  ASSERT_EQ(b.size(), 1u);
+  // OpenMesh's PLY reader hands vertex coordinates over in float precision: the same field to ~1e-7.
+  EXPECT_NEAR(a[0]["T"].get<double>(), b[0]["T"].get<double>(), 1e-6 * f.hi);
+  EXPECT_NEAR(b[0]["T"].get<double>(), shepard(f.samples, 0.3, 0.7), 1e-9 * f.hi);
+
+  writeFile(f.dir, "temp.ply",
+            "ply\nformat ascii 1.0\nelement vertex 1\nproperty double x\nproperty double y\n"
+            "property double z\nproperty double S\nend_header\n0.5 0.5 0 1\n");
+  const CliResult bad = runCli({"render", plyScene, "-o", (f.dir / "x.png").string()});
+  EXPECT_EQ(bad.status, 2);
+  EXPECT_EQ(bad.err.rfind((f.dir / "temp.ply").string() + ": no column 'T'", 0), 0u) << bad.err;
+  EXPECT_EQ(std::count(bad.err.begin(), bad.err.end(), '\n'), 1) << bad.err;
+  EXPECT_FALSE(std::filesystem::exists(f.dir / "x.png"));
+}
+
 TEST(FieldsCli, BadFieldNamesAreRefused) {
   FieldScene f;
   for (const std::string name : {"u", "two words", "1x"}) {

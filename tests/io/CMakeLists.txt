@@ -9,5 +9,6 @@ ab_add_test(io_tests
     obj_freeform_test.cpp
     obj_writer_test.cpp
     obj_subdiv_tags_test.cpp
+    sample_ply_test.cpp
     ../geometry/test_surfaces.cpp
   LIBS ab_io ab_occt OpenMeshCore opensubdiv_cpu)
