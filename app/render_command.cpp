@@ -59,7 +59,7 @@ void runRender(const RenderOptions& o) {
   checkOutputLocation(o.frames > 0 ? framePath(o.output, 0) : o.output);
   const int width = o.width > 0 ? o.width : scene.width, height = o.height > 0 ? o.height : scene.height;
   const Backend backend = o.backend == "cpu" ? Backend::Cpu : Backend::Gl;
-  const auto renderer = std::make_unique<SceneRenderer>(scene, model, backend);
+  const auto renderer = std::make_unique<SceneRenderer>(scene, model, backend, loaded.prepareOptions());
   if (o.verbose) {
     const PreparedScene& p = renderer->prepared();
     std::cerr << "render: " << renderer->backendDescription() << "; " << p.indices.size() / 3 << " triangles\n";
@@ -67,7 +67,12 @@ void runRender(const RenderOptions& o) {
     std::cerr << "exact: " << p.exactFaces << " of " << countOf(static_cast<long long>(p.faces.size()), "face") << " ("
               << (scene.evaluation == Evaluation::Exact ? "exact mode" : "interpolated mode, not used") << ", "
               << (backend == Backend::Cpu ? "double" : p.exactInFloat ? "float" : "double") << ")\n";
-    for (int s = 0; s < p.slotCount; ++s) std::cerr << rangeReport(p.scene.attributes[s].name, p.ranges[s]) << "\n";
+    // Non-geometric attributes are evaluated at the vertices only (the shaders have neither the samples nor
+    // the reference), so exact mode interpolates them too.
+    for (int s = 0; s < p.slotCount; ++s) {
+      const AttributeSpec& a = p.scene.attributes[static_cast<std::size_t>(s)];
+      std::cerr << rangeReport(a.name, p.ranges[s]) << (a.field >= 0 ? " interpolated from vertices" : "") << "\n";
+    }
     if (scene.continuity.attribute >= 0) {
       long long lines = 0;
       for (const shared::FaceParams& f : p.faces) lines += f.bandLineCount;
@@ -123,7 +128,8 @@ void addRenderCommand(CLI::App& app) {
   cmd->add_flag("-v,--verbose", o->verbose,
                 "Print the backend, the exact coverage ('exact: N of M faces (mode, precision)'), the continuity\n"
                 "band lines ('continuity bands: N lines (ATTRIBUTE)') and one line per\n"
-                "attribute: attribute NAME range [LO, HI] (RULE)");
+                "attribute: attribute NAME range [LO, HI] (RULE), followed by 'interpolated from vertices' for the\n"
+                "non-geometric attributes (scene fields), which are evaluated at the tessellation's vertices only");
   cmd->callback([o] { runRender(*o); });
 }
 

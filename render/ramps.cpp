@@ -1,10 +1,13 @@
 #include "render/ramps.h"
 
+#include "base/format.h"
+
 #include <algorithm>
-#include <cctype>
 #include <array>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <vector>
 
 namespace ab {
@@ -73,6 +76,7 @@ std::optional<glm::vec3> parseHexColor(const std::string& text) {
 int rampAttributeCode(const AttributeSpec& spec) {
   if (spec.line != LineAttribute::None)
     return shared::kAttrC1Jump + static_cast<int>(spec.line) - static_cast<int>(LineAttribute::C1Jump);
+  if (spec.field >= 0) return shared::kAttrField;
   switch (spec.highlight) {
     case Highlight::Zebra:
       return shared::kAttrZebra;
@@ -84,7 +88,15 @@ int rampAttributeCode(const AttributeSpec& spec) {
   return attributeCode(spec.attribute);
 }
 
-std::string attributeLegendDescription(const AttributeSpec& spec) {
+std::string attributeLegendDescription(const Scene& scene, const AttributeSpec& spec) {
+  if (spec.field >= 0) {
+    const FieldSpec& f = scene.fields.at(static_cast<std::size_t>(spec.field));
+    // Short: the legend keeps what fits of "name: description".
+    if (f.samples.empty())
+      return "distance to " + std::filesystem::path(f.reference).stem().string() +
+             (f.scale == 1.0 ? std::string() : " x " + formatNumber(f.scale));
+    return "IDW samples" + (f.column == f.name ? std::string() : " (" + f.column + ")");
+  }
   switch (spec.line) {
     case LineAttribute::C1Jump:
       return "1st derivative jump";

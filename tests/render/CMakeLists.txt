@@ -18,4 +18,4 @@ ab_add_test(render_tests
     render_fixtures.cpp
     scene_test.cpp
     scene_writer_test.cpp
-  LIBS ab_render ab_io OpenGL::OpenGL)
+  LIBS ab_render ab_io ab_app OpenGL::OpenGL)

@@ -17,12 +17,13 @@ namespace {
 class GlVsCpu : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(GlVsCpu, ImagesAgree) {
-  Scene scene = test::exampleScene(GetParam());
-  const SurfaceModel model = test::sceneModel(scene);
+  LoadedScene example = test::loadExample(GetParam());
+  Scene& scene = example.scene;
+  const SurfaceModel& model = example.model;
   // Small images keep llvmpipe on 2 cores fast; pixel-space blocks shrink with the image.
   const double shrink = 160.0 / scene.width;
   if (scene.space == TilingSpace::Pixel) scene.blocks *= std::max(shrink, 0.25);
-  PrepareOptions options;
+  PrepareOptions options = example.prepareOptions();
   options.maxTriangles = 60'000;
   SceneRenderer gl(scene, model, Backend::Gl, options);
   SceneRenderer cpu(scene, model, Backend::Cpu, options);

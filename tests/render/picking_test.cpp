@@ -23,8 +23,9 @@ struct PickStats {
   int covered = 0, hits = 0, refined = 0, agreeing = 0;
 };
 
-PickStats pickEveryPixel(const Scene& scene, const SurfaceModel& model, double phaseShift) {
-  SceneRenderer gl(scene, model, Backend::Gl);
+PickStats pickEveryPixel(const Scene& scene, const SurfaceModel& model, double phaseShift,
+                         const PrepareOptions& options = {}) {
+  SceneRenderer gl(scene, model, Backend::Gl, options);
   const RenderResult drawn = gl.renderViewport(kWidth, kHeight, 0.0);
   const PreparedScene& prepared = gl.prepared();
   const Picker picker(prepared, model);
@@ -63,10 +64,11 @@ PickStats pickEveryPixel(const Scene& scene, const SurfaceModel& model, double p
 class PickerOnExamples : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(PickerOnExamples, RefinedOnTheRayAndColouredAsRendered) {
-  Scene scene = test::exampleScene(GetParam());
-  const SurfaceModel model = test::sceneModel(scene);
+  LoadedScene example = test::loadExample(GetParam());
+  Scene& scene = example.scene;
+  const SurfaceModel& model = example.model;
   if (scene.space == TilingSpace::Pixel) scene.blocks *= std::max(double(kWidth) / scene.width, 0.25);
-  const PickStats s = pickEveryPixel(scene, model, 0.0);
+  const PickStats s = pickEveryPixel(scene, model, 0.0, example.prepareOptions());
   std::cout << "[ info ] " << GetParam() << ": " << s.hits << " hits (" << s.covered << " covered), " << s.refined
             << " refined, " << s.agreeing << " colours within 2/255\n";
   EXPECT_GT(s.hits, 1000);

@@ -38,6 +38,8 @@ std::string exampleSceneTestName(const ::testing::TestParamInfo<std::string>& in
 
 Scene exampleScene(const std::string& name) { return loadScene(examplePath(name)); }
 
+LoadedScene loadExample(const std::string& name) { return loadSceneOrSurface(examplePath(name)); }
+
 SurfaceModel sceneModel(const Scene& scene) {
   SurfaceModel model;
   for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {

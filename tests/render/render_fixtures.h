@@ -1,6 +1,7 @@
 #pragma once
 // Shared helpers of tests/render: example scenes and models, the GL context of the test binary (one per
 // process: contexts are expensive on llvmpipe), image comparison.
+#include "app/scene_model.h"
 #include "render/gl_context.h"
 #include "render/image.h"
 #include "render/scene.h"
@@ -23,6 +24,9 @@ std::vector<std::string> exampleSceneNames();
 std::string exampleSceneTestName(const ::testing::TestParamInfo<std::string>& info);
 // Loads a scene from examples/ and its model (through io, like the app).
 Scene exampleScene(const std::string& name);
+// An example scene loaded as the CLI loads it: surfaces and its non-geometric fields (samples, references),
+// with prepareOptions() that hand the fields to prepareScene.
+LoadedScene loadExample(const std::string& name);
 SurfaceModel sceneModel(const Scene& scene);
 
 // The process-wide GL context for tests that drive GL directly. Throws (the test fails) without one.
