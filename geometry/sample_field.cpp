@@ -34,12 +34,15 @@ struct Tree {
   }
 };
 
+// Shepard's weight of a sample at squared distance d2 > 0: |d|^-p (p = 2, the default, without pow).
+double shepardWeight(double d2, double power) { return power == 2.0 ? 1.0 / d2 : std::pow(d2, -0.5 * power); }
+
 // Shepard's weighted mean over (squared distance, value) pairs; a zero distance returns that value.
 double shepard(const std::vector<std::pair<double, double>>& near, double power) {
   double num = 0.0, den = 0.0;
   for (const auto& [d2, value] : near) {
     if (d2 <= 0.0) return value;
-    const double w = std::pow(d2, -0.5 * power);
+    const double w = shepardWeight(d2, power);
     num += w * value;
     den += w;
   }
@@ -87,15 +90,23 @@ double SampleField::evaluate(const SurfaceLocation& where, const glm::dvec3& poi
   if (!std::isfinite(q.x) || !std::isfinite(q.y) || !std::isfinite(q.z))
     return std::numeric_limits<double>::quiet_NaN();
   const size_t k = std::min(static_cast<size_t>(k_), t.cloud.pts.size());
-  std::vector<uint32_t> idx(k);
-  std::vector<double> d2(k);
+  // Per-thread buffers: evaluate() runs once per tessellation vertex on every thread.
+  thread_local std::vector<uint32_t> idx;
+  thread_local std::vector<double> d2;
+  idx.resize(k);
+  d2.resize(k);
   const double qa[3] = {q.x, q.y, q.z};
   const size_t found = t.tree->knnSearch(qa, k, idx.data(), d2.data());
-  std::vector<std::pair<double, double>> near;
-  near.reserve(found);
-  for (size_t i = 0; i < found; ++i)
-    near.emplace_back(d2[i], samples_[static_cast<size_t>(t.cloud.sampleIndex[idx[i]])].value);
-  return shepard(near, options_.power);
+  double num = 0.0, den = 0.0;
+  for (size_t i = 0; i < found; ++i) {
+    const double value = samples_[static_cast<size_t>(t.cloud.sampleIndex[idx[i]])].value;
+    if (d2[i] <= 0.0) return value;
+    const double w = shepardWeight(d2[i], options_.power);
+    num += w * value;
+    den += w;
+  }
+  if (!(den > 0.0)) return std::numeric_limits<double>::quiet_NaN();
+  return num / den;
 }
 
 double shepardBruteForce(const std::vector<SurfaceDatum>& samples, const SurfaceLocation& where,
