@@ -7,10 +7,10 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <filesystem>
 #include <exception>
-#include <iostream>
+#include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <sstream>
 
 namespace ab {
@@ -81,8 +81,7 @@ std::vector<double> parseNumberList(const std::string& text, size_t count, const
   std::string item;
   while (std::getline(ss, item, ',')) {
     double x;
-    if (!parseDouble(item, x))
-      throw InputError("", 0, what + " '" + text + "': '" + item + "' is not a finite number");
+    if (!parseDouble(item, x)) throw InputError("", 0, what + " '" + text + "': '" + item + "' is not a finite number");
     out.push_back(x);
   }
   if (out.size() != count || (!text.empty() && text.back() == ','))
@@ -112,9 +111,10 @@ std::vector<NumberRow> readNumberRows(const std::string& path, size_t minCols, s
     std::vector<std::string> f = splitFields(line);
     if (f.empty()) continue;
     if (f.size() < minCols || f.size() > maxCols)
-      throw InputError(path, lineNo, "expected " + std::to_string(minCols) +
-                                         (maxCols > minCols ? " to " + std::to_string(maxCols) : std::string()) +
-                                         " numbers, found " + std::to_string(f.size()) + " fields");
+      throw InputError(path, lineNo,
+                       "expected " + std::to_string(minCols) +
+                           (maxCols > minCols ? " to " + std::to_string(maxCols) : std::string()) + " numbers, found " +
+                           std::to_string(f.size()) + " fields");
     std::vector<double> row(f.size());
     for (size_t i = 0; i < f.size(); ++i)
       if (!parseDouble(f[i], row[i])) throw InputError(path, lineNo, "'" + f[i] + "' is not a finite number");
@@ -132,8 +132,7 @@ std::vector<SurfaceLocation> readUvFile(const std::string& path, int defaultFace
       continue;
     }
     if (x[0] != std::floor(x[0]) || x[0] < 0 || x[0] > 2e9)
-      throw InputError(path, row.line, "face index " + formatNumber(x[0]) +
-                                    " is not a non-negative integer");
+      throw InputError(path, row.line, "face index " + formatNumber(x[0]) + " is not a non-negative integer");
     out.push_back({static_cast<int>(x[0]), x[1], x[2]});
   }
   return out;
@@ -142,9 +141,9 @@ std::vector<SurfaceLocation> readUvFile(const std::string& path, int defaultFace
 void checkFaceIndex(const SurfaceModel& model, int face, const std::string& file) {
   const int count = static_cast<int>(model.faces.size());
   if (face < 0 || face >= count)
-    throw InputError(file, 0, "face " + std::to_string(face) + " out of range (the model has " +
-                                  std::to_string(count) + " face" + (count == 1 ? "" : "s") + ", 0.." +
-                                  std::to_string(count - 1) + ")");
+    throw InputError(file, 0,
+                     "face " + std::to_string(face) + " out of range (the model has " + std::to_string(count) +
+                         " face" + (count == 1 ? "" : "s") + ", 0.." + std::to_string(count - 1) + ")");
 }
 
 const ModelFace& checkedFace(const SurfaceModel& model, const SurfaceLocation& loc, const std::string& file) {
@@ -152,18 +151,21 @@ const ModelFace& checkedFace(const SurfaceModel& model, const SurfaceLocation& l
   const ModelFace& face = model.faces[static_cast<size_t>(loc.face)];
   const ParamDomain& d = face.domain;
   if (!d.contains(loc.u, loc.v))
-    throw InputError(file, 0, "(u,v) = (" + formatNumber(loc.u) + ", " + formatNumber(loc.v) +
-                                  ") is outside the domain of face " + std::to_string(loc.face) + ": u in [" +
-                                  formatNumber(d.u0) + ", " + formatNumber(d.u1) + "], v in [" +
-                                  formatNumber(d.v0) + ", " + formatNumber(d.v1) + "]");
+    throw InputError(file, 0,
+                     "(u,v) = (" + formatNumber(loc.u) + ", " + formatNumber(loc.v) +
+                         ") is outside the domain of face " + std::to_string(loc.face) + ": u in [" +
+                         formatNumber(d.u0) + ", " + formatNumber(d.u1) + "], v in [" + formatNumber(d.v0) + ", " +
+                         formatNumber(d.v1) + "]");
   if (face.surface->isTriangular() && loc.u + loc.v > 1.0 + 1e-12)
-    throw InputError(file, 0, "(s,t) = (" + formatNumber(loc.u) + ", " + formatNumber(loc.v) +
-                                  ") is outside the triangle of face " + std::to_string(loc.face) +
-                                  " (Loop): s >= 0, t >= 0, s + t <= 1");
+    throw InputError(file, 0,
+                     "(s,t) = (" + formatNumber(loc.u) + ", " + formatNumber(loc.v) +
+                         ") is outside the triangle of face " + std::to_string(loc.face) +
+                         " (Loop): s >= 0, t >= 0, s + t <= 1");
   if (!face.surface->coversParameter(loc.u, loc.v)) {
     const std::string n = std::to_string(face.surface->controlFace().corners.size());
-    throw InputError(file, 0, "(s,t) = (" + formatNumber(loc.u) + ", " + formatNumber(loc.v) + ") is in none of the " +
-                                  n + " sub-face tiles of face " + std::to_string(loc.face) + " (" + n + " corners)");
+    throw InputError(file, 0,
+                     "(s,t) = (" + formatNumber(loc.u) + ", " + formatNumber(loc.v) + ") is in none of the " + n +
+                         " sub-face tiles of face " + std::to_string(loc.face) + " (" + n + " corners)");
   }
   return face;
 }

@@ -4,8 +4,8 @@
 #include "app/cli_values.h"
 #include "app/commands.h"
 #include "app/edit_options.h"
-#include "io/atomic_file.h"
 #include "base/input_error.h"
+#include "io/atomic_file.h"
 #include "io/obj_freeform.h"
 
 #include <CLI/CLI.hpp>

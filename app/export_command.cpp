@@ -6,10 +6,10 @@
 #include "app/cli_values.h"
 #include "app/commands.h"
 #include "app/scene_model.h"
+#include "base/input_error.h"
 #include "geometry/tessellation.h"
 #include "io/atomic_file.h"
 #include "io/export_formats.h"
-#include "base/input_error.h"
 #include "io/model_loader.h"
 
 #include <CLI/CLI.hpp>
@@ -142,8 +142,8 @@ void runExport(const ExportOptions& o, const CLI::App& sub) {
   std::string summary;
   if (csv) {
     writeGridCsvFile(model, attributes.geometric, nu, nv, o.output, o.threads, fields);
-    summary = countOf(static_cast<long long>(model.faces.size()), "face") + " x " + std::to_string(nu) + " x " + std::to_string(nv) +
-              " grid points";
+    summary = countOf(static_cast<long long>(model.faces.size()), "face") + " x " + std::to_string(nu) + " x " +
+              std::to_string(nv) + " grid points";
   } else {
     std::optional<Tessellation> tessellation;
     try {
@@ -173,8 +173,8 @@ void runExport(const ExportOptions& o, const CLI::App& sub) {
 
 void addExportCommand(CLI::App& app) {
   auto o = std::make_shared<ExportOptions>();
-  CLI::App* sub = app.add_subcommand(
-      "export", "Tessellation with attributes as vertex data (PLY, VTU for ParaView, CSV grids)");
+  CLI::App* sub =
+      app.add_subcommand("export", "Tessellation with attributes as vertex data (PLY, VTU for ParaView, CSV grids)");
   sub->footer(
       "Tessellation with attributes as vertex data, for ParaView, mesh tools and scripts.\n"
       ".ply: binary little-endian PLY, vertex x y z nx ny nz (float), face (int), u v (double), one float per\n"

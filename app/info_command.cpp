@@ -76,7 +76,8 @@ void runInfo(const InfoOptions& o) {
                 << n->countV();
     std::cout << ", domain u [" << formatNumber(d.u0) << ", " << formatNumber(d.u1) << "] v [" << formatNumber(d.v0)
               << ", " << formatNumber(d.v1) << "]";
-    std::cout << (f.trims.empty() ? ", untrimmed" : ", trimmed (" + countOf(static_cast<long long>(f.trims.size()), "loop") + ")");
+    std::cout << (f.trims.empty() ? ", untrimmed"
+                                  : ", trimmed (" + countOf(static_cast<long long>(f.trims.size()), "loop") + ")");
     std::cout << "\n";
     if (const NurbsSurface* n = nurbs ? nurbs->surface : nullptr; n && o.knots) {
       std::cout << "  knots u: " << listNumbers(n->knotsU()) << "\n";

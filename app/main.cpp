@@ -41,7 +41,8 @@ void checkSubcommandName(const CLI::App& app, int argc, char** argv) {
     const std::size_t d = editDistance(given, sub->get_name());
     if (best.empty() || d < bestDistance) best = sub->get_name(), bestDistance = d;
   }
-  std::string hint = bestDistance <= std::max<std::size_t>(2, given.size() / 3) ? " (did you mean '" + best + "'?)" : "";
+  std::string hint =
+      bestDistance <= std::max<std::size_t>(2, given.size() / 3) ? " (did you mean '" + best + "'?)" : "";
   throw CLI::ParseError("unknown subcommand '" + given + "'" + hint, CLI::ExitCodes::ExtrasError);
 }
 

@@ -22,7 +22,7 @@ struct PickRecord {
   GeometricAttributes attributes;  // exact, at hit->location
   // The scene's non-geometric attributes at hit->location, in scene order (named also for a miss: NaN).
   std::vector<std::pair<std::string, double>> fields;
-  std::string attribute;           // name of the lens attribute at the pixel; empty outside the lenses
+  std::string attribute;  // name of the lens attribute at the pixel; empty outside the lenses
 };
 
 // (x, y) is a pixel of the image whose left `view.width` columns are the viewport (the legend panel, if

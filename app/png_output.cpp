@@ -1,7 +1,7 @@
 #include "app/png_output.h"
 
-#include "io/atomic_file.h"
 #include "base/input_error.h"
+#include "io/atomic_file.h"
 
 #include <stb_image_write.h>
 

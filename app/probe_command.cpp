@@ -4,10 +4,10 @@
 #include "app/commands.h"
 #include "app/scene_fields.h"
 #include "app/scene_model.h"
+#include "base/input_error.h"
 #include "geometry/attributes.h"
 #include "geometry/closest_point.h"
 #include "geometry/trim_region.h"
-#include "base/input_error.h"
 #include "io/model_loader.h"
 
 #include <CLI/CLI.hpp>
@@ -72,8 +72,7 @@ SurfaceModel loadProbeModel(const std::string& file, const LoadOptions& load, st
 // Reads `x y z` lines (spaces or commas; # comments) of a --point-file.
 std::vector<glm::dvec3> readPointFile(const std::string& path) {
   std::vector<glm::dvec3> out;
-  for (const NumberRow& row : readNumberRows(path, 3, 3))
-    out.emplace_back(row.values[0], row.values[1], row.values[2]);
+  for (const NumberRow& row : readNumberRows(path, 3, 3)) out.emplace_back(row.values[0], row.values[1], row.values[2]);
   return out;
 }
 
@@ -159,7 +158,8 @@ void addProbeCommand(CLI::App& app) {
       "point); \"distance\" is added.\n"
       "With a scene file, every non-geometric attribute of the scene (scattered `samples` interpolated by\n"
       "inverse-distance weighting, signed distance to a `reference` surface) adds one key: its name.");
-  sub->add_option("file", o->file, "Surface file (OBJ free-form or control mesh, OFF, PLY, STL, IGES, STEP) or scene JSON")
+  sub->add_option("file", o->file,
+                  "Surface file (OBJ free-form or control mesh, OFF, PLY, STL, IGES, STEP) or scene JSON")
       ->required();
   sub->add_option("--uv", o->uvs, "Query parameters U,V (repeatable)");
   sub->add_option("--uv-file", o->uvFile, "File of queries, one per line: 'u v' or 'face u v' (spaces or commas)");

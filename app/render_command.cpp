@@ -6,8 +6,8 @@
 #include "app/commands.h"
 #include "app/png_output.h"
 #include "app/scene_model.h"
-#include "io/atomic_file.h"
 #include "base/input_error.h"
+#include "io/atomic_file.h"
 #include "render/scene.h"
 #include "render/scene_renderer.h"
 
@@ -66,7 +66,10 @@ void runRender(const RenderOptions& o) {
     // Faces the fragment stage evaluates per pixel in exact mode; the others show per-vertex values.
     std::cerr << "exact: " << p.exactFaces << " of " << countOf(static_cast<long long>(p.faces.size()), "face") << " ("
               << (scene.evaluation == Evaluation::Exact ? "exact mode" : "interpolated mode, not used") << ", "
-              << (backend == Backend::Cpu ? "double" : p.exactInFloat ? "float" : "double") << ")\n";
+              << (backend == Backend::Cpu ? "double"
+                  : p.exactInFloat        ? "float"
+                                          : "double")
+              << ")\n";
     // Non-geometric attributes are evaluated at the vertices only (the shaders have neither the samples nor
     // the reference), so exact mode interpolates them too.
     for (int s = 0; s < p.slotCount; ++s) {

@@ -3,8 +3,8 @@
 #include "app/cli_values.h"
 #include "app/commands.h"
 #include "app/edit_options.h"
-#include "base/input_error.h"
 #include "app/viewer/viewer_app.h"
+#include "base/input_error.h"
 
 #include <CLI/CLI.hpp>
 
@@ -77,9 +77,11 @@ void addViewCommand(CLI::App& app) {
   sub->add_option("--save-picks", o->viewer.savePicks,
                   "On exit, write the pick list as CSV (as 'export CSV'; the columns of 'pick --format csv')");
   addSchemeOption(*sub, o->viewer.scheme);
-  sub->add_option("--face", o->viewer.editFace, "NURBS face to edit (default: the first)")->check(CLI::NonNegativeNumber);
+  sub->add_option("--face", o->viewer.editFace, "NURBS face to edit (default: the first)")
+      ->check(CLI::NonNegativeNumber);
   addEditOptions(*sub, o->sink);
-  sub->add_option("--drag", o->drag, "I,J,DX,DY: drag control point (I,J) by (DX,DY) pixels in the view plane at start");
+  sub->add_option("--drag", o->drag,
+                  "I,J,DX,DY: drag control point (I,J) by (DX,DY) pixels in the view plane at start");
   sub->add_option("--select", o->select, "I,J: select control point (I,J) at start (repeatable)")
       ->expected(1)
       ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);

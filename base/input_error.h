@@ -13,7 +13,7 @@ class InputError : public std::runtime_error {
       : std::runtime_error(format(file, line, message)), file_(std::move(file)), line_(line), message_(message) {}
 
   const std::string& file() const { return file_; }
-  int line() const { return line_; }  // 0 when there is no line
+  int line() const { return line_; }                       // 0 when there is no line
   const std::string& message() const { return message_; }  // what is wrong, without file and line
 
  private:

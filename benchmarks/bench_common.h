@@ -25,9 +25,9 @@ void registerTessellationBenchmarks(const BenchConfig& config);
 void registerInversionBenchmarks(const BenchConfig& config);
 void registerProductBenchmarks(const BenchConfig& config);  // product_bench.cpp
 void registerFieldBenchmarks(const BenchConfig& config);    // field_bench.cpp
-void registerRenderBenchmarks(const BenchConfig& config);  // only with AB_BENCH_RENDER (render library built)
-void registerEditBenchmarks(const BenchConfig& config);    // only with AB_BENCH_RENDER
-void registerPickBenchmarks(const BenchConfig& config);    // only with AB_BENCH_RENDER
+void registerRenderBenchmarks(const BenchConfig& config);   // only with AB_BENCH_RENDER (render library built)
+void registerEditBenchmarks(const BenchConfig& config);     // only with AB_BENCH_RENDER
+void registerPickBenchmarks(const BenchConfig& config);     // only with AB_BENCH_RENDER
 
 // Records a failed cross-check (printed at the end; main returns 1).
 // A Catmull-Clark cage of the unit sphere: a cube with k x k quads per side projected onto the sphere

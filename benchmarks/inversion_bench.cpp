@@ -4,9 +4,9 @@
 // the surface and its bounds) and then queried per point. The points are S(u,v) + d N with random (u,v)
 // and |d| <= 0.05; both must report the same distance. BM_PointInversionThroughput: ours alone at 1M
 // points (OCCT would take minutes there).
+#include "base/parallel_for.h"
 #include "benchmarks/bench_common.h"
 #include "geometry/closest_point.h"
-#include "base/parallel_for.h"
 #include "tests/geometry/occt_peer.h"
 #include "tests/geometry/test_surfaces.h"
 

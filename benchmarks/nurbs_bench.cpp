@@ -6,9 +6,9 @@
 //    followed by its normal and curvature queries; on grids also per point, OCCT has no grid evaluator.
 // Surfaces are seeded random 10 x 10 rational nets with simple random knots (tests/geometry/test_surfaces).
 // Before timing, each case compares both results at the first points and fails the run if they disagree.
+#include "base/parallel_for.h"
 #include "benchmarks/bench_common.h"
 #include "geometry/nurbs_batch.h"
-#include "base/parallel_for.h"
 #include "tests/geometry/occt_peer.h"
 #include "tests/geometry/test_surfaces.h"
 
@@ -210,7 +210,8 @@ void registerNurbsBenchmarks(const BenchConfig& config) {
       grid.push_back({p, q, side, t});
     }
   // Problem-size sweeps (bicubic, one thread) for the log-log plot.
-  for (int64_t n : config.smoke ? std::vector<int64_t>{64} : std::vector<int64_t>{1024, 4096, 16384, 65536, 262144, 1048576})
+  for (int64_t n :
+       config.smoke ? std::vector<int64_t>{64} : std::vector<int64_t>{1024, 4096, 16384, 65536, 262144, 1048576})
     randomSizes.push_back({3, 3, n, 1});
   for (int64_t s : config.smoke ? std::vector<int64_t>{8} : std::vector<int64_t>{32, 64, 128, 256, 512, 1000})
     gridSizes.push_back({3, 3, s, 1});

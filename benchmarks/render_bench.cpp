@@ -7,10 +7,10 @@
 // of EGL context and reads them back through the same code, so frame/fill is the cost of our fragment
 // stage over the rasterizer's fill rate, measured side by side.
 #include "benchmarks/bench_common.h"
+#include "render/auto_range.h"
 #include "render/gl_context.h"
 #include "render/gl_framebuffer.h"
 #include "render/gl_program.h"
-#include "render/auto_range.h"
 #include "render/scene_renderer.h"
 #include "tests/geometry/test_surfaces.h"
 

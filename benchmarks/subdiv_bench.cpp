@@ -2,9 +2,9 @@
 // at random (face, s, t) on a Catmull-Clark control mesh of about 10k quads with extraordinary vertices:
 // a cube whose faces are split into k x k quads (6 k^2 faces, eight valence-3 corners), pushed onto the
 // unit sphere. OpenCASCADE has no subdivision surfaces, so there is no peer.
+#include "base/parallel_for.h"
 #include "benchmarks/bench_common.h"
 #include "geometry/attributes.h"
-#include "base/parallel_for.h"
 #include "geometry/subdiv_surface.h"
 
 #include <glm/geometric.hpp>

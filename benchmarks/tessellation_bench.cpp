@@ -6,9 +6,9 @@
 // are reported next to the times (counters "triangles").
 #include "benchmarks/bench_common.h"
 #include "geometry/tessellation.h"
+#include "io/cad_reader.h"
 #include "tests/geometry/occt_peer.h"
 #include "tests/geometry/test_surfaces.h"
-#include "io/cad_reader.h"
 #include "tests/io/mesh_welding.h"
 
 #include <BRepBuilderAPI_MakeFace.hxx>

@@ -39,16 +39,26 @@ std::optional<Attribute> attributeFromName(std::string_view name) {
 
 double GeometricAttributes::value(Attribute a) const {
   switch (a) {
-    case Attribute::Su: return su;
-    case Attribute::Sv: return sv;
-    case Attribute::Suv: return suv;
-    case Attribute::Suu: return suu;
-    case Attribute::Svv: return svv;
-    case Attribute::N: return n;
-    case Attribute::K: return K;
-    case Attribute::H: return H;
-    case Attribute::K1: return k1;
-    case Attribute::K2: return k2;
+    case Attribute::Su:
+      return su;
+    case Attribute::Sv:
+      return sv;
+    case Attribute::Suv:
+      return suv;
+    case Attribute::Suu:
+      return suu;
+    case Attribute::Svv:
+      return svv;
+    case Attribute::N:
+      return n;
+    case Attribute::K:
+      return K;
+    case Attribute::H:
+      return H;
+    case Attribute::K1:
+      return k1;
+    case Attribute::K2:
+      return k2;
   }
   return std::numeric_limits<double>::quiet_NaN();
 }

@@ -141,7 +141,7 @@ LineSetup knotLineSetup(const SurfaceModel& model, int faceIndex, const KnotLine
   const bool uLine = line.direction == 0;
   const glm::dvec2 cross = uLine ? glm::dvec2(1, 0) : glm::dvec2(0, 1), along(cross.y, cross.x);
   out.at = [&s, faceIndex, line, uLine, cross, along](double t, CrossingSide& a, CrossingSide& b, SurfaceLocation& la,
-                                                     SurfaceLocation& lb) {
+                                                      SurfaceLocation& lb) {
     const double u = uLine ? line.value : t, v = uLine ? t : line.value;
     la = lb = {faceIndex, u, v};
     a.d =
@@ -152,7 +152,8 @@ LineSetup knotLineSetup(const SurfaceModel& model, int faceIndex, const KnotLine
   };
   out.breaks = uLine ? lineBreaks(s, 1, d.v0, d.v1) : lineBreaks(s, 0, d.u0, d.u1);
   out.floors = jumpFloors(size, uLine ? d.u1 - d.u0 : d.v1 - d.v0);
-  out.segment = uLine ? ParamSegment{line.value, d.v0, line.value, d.v1} : ParamSegment{d.u0, line.value, d.u1, line.value};
+  out.segment =
+      uLine ? ParamSegment{line.value, d.v0, line.value, d.v1} : ParamSegment{d.u0, line.value, d.u1, line.value};
   return out;
 }
 

@@ -49,10 +49,10 @@ inline Vec loadVec(const double* p) {
 inline void storeVec(double* p, const Vec& v) { std::memcpy(p, &v, sizeof v); }
 
 // basisFunctionDerivatives (Piegl & Tiller A2.3) for points [0, n) at once (n a multiple of kLanes):
-// ders[k][j][i] for point i, whose span is span[i]; window is scratch for the knots each point reads. The degree is a template parameter and every loop over it is unrolled, so
-// the recurrence of eight points at a time lives in registers, lane i being point i. The reference's
-// divisions by knot differences become multiplications by their reciprocals (P (P + 1) / 2 divisions
-// per point instead of about 3 P (P + 1) / 2).
+// ders[k][j][i] for point i, whose span is span[i]; window is scratch for the knots each point reads. The degree is a
+// template parameter and every loop over it is unrolled, so the recurrence of eight points at a time lives in
+// registers, lane i being point i. The reference's divisions by knot differences become multiplications by their
+// reciprocals (P (P + 1) / 2 divisions per point instead of about 3 P (P + 1) / 2).
 template <int P>
 void basisChunk(const double* knots, const int* span, const double* t, int n, KnotWindow& window, BasisChunk& ders) {
   constexpr int kOrder = P < 2 ? P : 2;

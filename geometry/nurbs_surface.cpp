@@ -22,10 +22,11 @@ void checkKnots(const std::vector<double>& knots, int degree, int count, const c
   size_t expected = static_cast<size_t>(count + degree + 1);
   if (knots.size() != expected)
     throw std::invalid_argument(std::to_string(knots.size()) + " knots in " + d + ", expected " +
-                                std::to_string(expected) + " (control points " + std::to_string(count) +
-                                " + degree " + std::to_string(degree) + " + 1)");
+                                std::to_string(expected) + " (control points " + std::to_string(count) + " + degree " +
+                                std::to_string(degree) + " + 1)");
   for (size_t i = 0; i < knots.size(); ++i) {
-    if (!std::isfinite(knots[i])) throw std::invalid_argument("knot " + std::to_string(i) + " in " + d + " is not finite");
+    if (!std::isfinite(knots[i]))
+      throw std::invalid_argument("knot " + std::to_string(i) + " in " + d + " is not finite");
     if (i > 0 && knots[i] < knots[i - 1])
       throw std::invalid_argument("knots in " + d + " decrease at index " + std::to_string(i) + " (" +
                                   formatNumber(knots[i - 1]) + " > " + formatNumber(knots[i]) + ")");
@@ -36,8 +37,8 @@ void checkKnots(const std::vector<double>& knots, int degree, int count, const c
       throw std::invalid_argument("interior knot " + formatNumber(knots[i]) + " in " + d +
                                   " has multiplicity above the degree " + std::to_string(degree));
   if (!(knots[count] > knots[degree]))
-    throw std::invalid_argument("empty parameter domain in " + d + " (knot[" + std::to_string(degree) +
-                                "] == knot[" + std::to_string(count) + "])");
+    throw std::invalid_argument("empty parameter domain in " + d + " (knot[" + std::to_string(degree) + "] == knot[" +
+                                std::to_string(count) + "])");
   // Each derivative order divides by a knot width once more: below 1e-100 (possible only next to 0, e.g.
   // a denormal span) second derivatives overflow and the whole span evaluates to NaN or infinity.
   for (size_t i = 0; i + 1 < knots.size(); ++i) {
@@ -93,10 +94,14 @@ void basisThirdDerivatives(const std::vector<double>& knots, int span, int degre
   }
 }
 
-NurbsSurface::NurbsSurface(int degreeU, int degreeV, std::vector<double> knotsU, std::vector<double> knotsV,
-                           int nu, int nv, const std::vector<glm::dvec3>& controlPoints,
-                           const std::vector<double>& weights)
-    : p_(degreeU), q_(degreeV), nu_(nu), nv_(nv), rational_(false), knotsU_(std::move(knotsU)),
+NurbsSurface::NurbsSurface(int degreeU, int degreeV, std::vector<double> knotsU, std::vector<double> knotsV, int nu,
+                           int nv, const std::vector<glm::dvec3>& controlPoints, const std::vector<double>& weights)
+    : p_(degreeU),
+      q_(degreeV),
+      nu_(nu),
+      nv_(nv),
+      rational_(false),
+      knotsU_(std::move(knotsU)),
       knotsV_(std::move(knotsV)) {
   checkKnots(knotsU_, p_, nu_, "u");
   checkKnots(knotsV_, q_, nv_, "v");
@@ -145,9 +150,7 @@ NurbsSurface NurbsSurface::fromHomogeneous(int degreeU, int degreeV, std::vector
   return s;
 }
 
-ParamDomain NurbsSurface::domain() const {
-  return {knotsU_[p_], knotsU_[nu_], knotsV_[q_], knotsV_[nv_]};
-}
+ParamDomain NurbsSurface::domain() const { return {knotsU_[p_], knotsU_[nu_], knotsV_[q_], knotsV_[nv_]}; }
 
 std::vector<double> NurbsSurface::spanBreaksU() const { return breaks(knotsU_, p_, nu_); }
 std::vector<double> NurbsSurface::spanBreaksV() const { return breaks(knotsV_, q_, nv_); }

@@ -21,13 +21,13 @@ class NurbsSurface final : public Surface {
   // controlPoints: Cartesian points, size nu*nv, u index fastest; weights: empty (all 1) or size nu*nv.
   // Throws std::invalid_argument naming what is wrong (degree range, knot count, decreasing knots,
   // non-positive weight, degenerate domain).
-  NurbsSurface(int degreeU, int degreeV, std::vector<double> knotsU, std::vector<double> knotsV, int nu,
-               int nv, const std::vector<glm::dvec3>& controlPoints, const std::vector<double>& weights = {});
+  NurbsSurface(int degreeU, int degreeV, std::vector<double> knotsU, std::vector<double> knotsV, int nu, int nv,
+               const std::vector<glm::dvec3>& controlPoints, const std::vector<double>& weights = {});
 
   // From homogeneous control points (w*x, w*y, w*z, w), as homogeneousControlPoints() returns them; the
   // same checks. Copies a surface bit for bit (the CAD reader's child process hands faces back this way).
-  static NurbsSurface fromHomogeneous(int degreeU, int degreeV, std::vector<double> knotsU,
-                                      std::vector<double> knotsV, int nu, int nv, std::vector<glm::dvec4> cw);
+  static NurbsSurface fromHomogeneous(int degreeU, int degreeV, std::vector<double> knotsU, std::vector<double> knotsV,
+                                      int nu, int nv, std::vector<glm::dvec4> cw);
 
   ParamDomain domain() const override;
   SurfaceSample evaluate(double u, double v) const override;

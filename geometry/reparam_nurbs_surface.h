@@ -52,7 +52,9 @@ class ReparamNurbsSurface final : public Surface {
   SurfaceDerivatives evaluateSided(double u, double v, ParamSide sideU, ParamSide sideV) const override;
   // The maps agree with the identity at the knots, so the knots are native span breaks too.
   SpanLayout spanLayout() const override { return nurbs_->spanLayout(); }
-  std::optional<NurbsData> nurbsData() const override { return NurbsData{nurbs_.get(), mapU_.breaks(), mapV_.breaks()}; }
+  std::optional<NurbsData> nurbsData() const override {
+    return NurbsData{nurbs_.get(), mapU_.breaks(), mapV_.breaks()};
+  }
 
   const NurbsSurface& nurbs() const { return *nurbs_; }
   const ParamMap& mapU() const { return mapU_; }

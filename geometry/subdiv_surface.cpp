@@ -29,8 +29,8 @@ using BfrSurface = osd::Bfr::Surface<double>;
 // point indices, irregular patch trees); the patch points of each face sit in one flat xyz array.
 struct SubdivLimit {
   SubdivScheme scheme = SubdivScheme::Catmark;
-  std::vector<BfrSurface> surfaces;      // one per base face; invalid where there is no limit surface
-  std::vector<size_t> patchOffset;       // first double of face f's patch points in patchPoints
+  std::vector<BfrSurface> surfaces;  // one per base face; invalid where there is no limit surface
+  std::vector<size_t> patchOffset;   // first double of face f's patch points in patchPoints
   std::vector<double> patchPoints;
   std::vector<int> faceSizes;
   std::vector<size_t> faceVertexOffset;  // first entry of face f in faceVertices
@@ -73,9 +73,12 @@ void collectOsdWarning(const char* message) { collectOsdError(osd::Far::FAR_NO_E
 
 osd::Sdc::SchemeType sdcScheme(SubdivScheme s) {
   switch (s) {
-    case SubdivScheme::Loop: return osd::Sdc::SCHEME_LOOP;
-    case SubdivScheme::Bilinear: return osd::Sdc::SCHEME_BILINEAR;
-    case SubdivScheme::Catmark: break;
+    case SubdivScheme::Loop:
+      return osd::Sdc::SCHEME_LOOP;
+    case SubdivScheme::Bilinear:
+      return osd::Sdc::SCHEME_BILINEAR;
+    case SubdivScheme::Catmark:
+      break;
   }
   return osd::Sdc::SCHEME_CATMARK;
 }
@@ -121,8 +124,7 @@ void validate(const ControlMesh& mesh, SubdivScheme scheme) {
   }
   const int nf = static_cast<int>(mesh.faceSizes.size());
   for (int h : mesh.holeFaces)
-    if (h < 0 || h >= nf)
-      bad("hole face index " + std::to_string(h) + " out of range 0.." + std::to_string(nf - 1));
+    if (h < 0 || h >= nf) bad("hole face index " + std::to_string(h) + " out of range 0.." + std::to_string(nf - 1));
   if (mesh.creaseEdges.empty()) return;
   const std::set<std::pair<int, int>> edges = controlMeshEdges(mesh);
   for (size_t e = 0; e < mesh.creaseSharpness.size(); ++e) {
@@ -186,8 +188,8 @@ double dot3(const double a[3], const double b[3]) { return a[0] * b[0] + a[1] * 
 // Which sub-patch holds (u,v) is internal to Bfr, so the sign is decided against central differences of
 // the (correct) first derivatives: the surface is C2 there (rotated leaves never touch an extraordinary
 // vertex), so the differences agree with the true second derivatives to O(h^2).
-void fixLoopSecondDerivativeSign(const BfrSurface& surface, const double uv[2], const double* patch,
-                                 double duu[3], double duv[3], double dvv[3]) {
+void fixLoopSecondDerivativeSign(const BfrSurface& surface, const double uv[2], const double* patch, double duu[3],
+                                 double duv[3], double dvv[3]) {
   const BfrSurface::PointDescriptor xyz(3);
   const double h = kSignProbeStep;
   double p[3], du[4][3], dv[4][3];
@@ -223,16 +225,19 @@ std::set<std::pair<int, int>> controlMeshEdges(const ControlMesh& mesh) {
 }
 
 SubdivScheme defaultScheme(const ControlMesh& mesh) {
-  const bool allTriangles =
-      !mesh.faceSizes.empty() && std::all_of(mesh.faceSizes.begin(), mesh.faceSizes.end(), [](int n) { return n == 3; });
+  const bool allTriangles = !mesh.faceSizes.empty() &&
+                            std::all_of(mesh.faceSizes.begin(), mesh.faceSizes.end(), [](int n) { return n == 3; });
   return allTriangles ? SubdivScheme::Loop : SubdivScheme::Catmark;
 }
 
 const char* schemeName(SubdivScheme s) {
   switch (s) {
-    case SubdivScheme::Loop: return "loop";
-    case SubdivScheme::Bilinear: return "bilinear";
-    case SubdivScheme::Catmark: break;
+    case SubdivScheme::Loop:
+      return "loop";
+    case SubdivScheme::Bilinear:
+      return "bilinear";
+    case SubdivScheme::Catmark:
+      break;
   }
   return "catmark";
 }

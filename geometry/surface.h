@@ -6,8 +6,8 @@
 // checks them against ParamDomain first).
 #include "kernels/nurbs_basis.h"
 
-#include <glm/vec3.hpp>
 #include <glm/geometric.hpp>
+#include <glm/vec3.hpp>
 
 #include <cstdint>
 #include <map>

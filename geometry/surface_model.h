@@ -49,8 +49,8 @@ struct LoopEdge {
 
 struct ModelFace {
   std::shared_ptr<const Surface> surface;
-  ParamDomain domain;            // the part of surface->domain() in use
-  std::vector<TrimLoop> trims;   // empty: the whole domain is used
+  ParamDomain domain;           // the part of surface->domain() in use
+  std::vector<TrimLoop> trims;  // empty: the whole domain is used
   std::string name;
   // CAD faces: the boundary as loops of model edges (SurfaceModel::edges), the outer loop and the holes,
   // also when `trims` is empty (a face bounded by its natural rectangle). Empty for faces without B-rep

@@ -174,12 +174,12 @@ void checkMemoryBudget(const GridPlan& plan, std::size_t attributes, const Tesse
 // Step 1: the kept triangles of every face and the grid vertices they use, face by face, in grid order.
 // Faces meshed by meshBrepFace keep no grid triangles; their vertices follow as free candidates.
 struct CandidateSet {
-  std::vector<std::vector<char>> keep;                // per face, keptTriangles
+  std::vector<std::vector<char>> keep;                 // per face, keptTriangles
   std::vector<std::vector<std::int64_t>> candidateOf;  // per face: grid vertex -> candidate or -1
   std::vector<Candidate> candidates;
-  std::vector<std::vector<std::uint32_t>> brepTriangles;                 // per face, candidate indices
-  std::set<std::pair<std::uint32_t, std::uint32_t>> knotPairs;           // B-rep faces' knot-line edges
-  std::vector<std::pair<std::uint32_t, glm::dvec3>> edgePositions;     // candidates on B-rep edges
+  std::vector<std::vector<std::uint32_t>> brepTriangles;            // per face, candidate indices
+  std::set<std::pair<std::uint32_t, std::uint32_t>> knotPairs;      // B-rep faces' knot-line edges
+  std::vector<std::pair<std::uint32_t, glm::dvec3>> edgePositions;  // candidates on B-rep edges
 };
 
 void addBrepCandidates(CandidateSet& out, const BrepFaceMesh& mesh, std::int32_t face) {
@@ -392,7 +392,7 @@ void tagEdges(MeshData& m, const SurfaceModel& model, const CandidateSet& set,
     const size_t f = static_cast<size_t>(ca.face);
     if (ca.a == kFree || cb.a == kFree) {  // B-rep face: its loops bound it, knot lines were constrained
       const std::uint32_t p = candidateOfVertex[a], q = candidateOfVertex[b];
-      const EdgeTag tag = mesh.is_boundary(eh)                                   ? EdgeTag::PatchBoundary
+      const EdgeTag tag = mesh.is_boundary(eh)                                    ? EdgeTag::PatchBoundary
                           : set.knotPairs.count({std::min(p, q), std::max(p, q)}) ? EdgeTag::SpanBoundary
                                                                                   : EdgeTag::Interior;
       mesh.property(m.tag, eh) = tag;
@@ -427,8 +427,8 @@ void computeShadingNormals(MeshData& m, int threads) {
 
 // Step 0 for faces with B-rep topology: shared edge discretisation, then each face's constrained
 // triangulation (geometry/brep_face_mesh.h).
-std::vector<BrepFaceMesh> meshBrepFaces(const SurfaceModel& model, const std::vector<FaceGrid>& grids,
-                                        double tolerance, const TessellationOptions& options) {
+std::vector<BrepFaceMesh> meshBrepFaces(const SurfaceModel& model, const std::vector<FaceGrid>& grids, double tolerance,
+                                        const TessellationOptions& options) {
   std::vector<BrepFaceMesh> out(model.faces.size());
   if (model.edges.empty()) return out;
   if (!(tolerance > 0.0)) {  // reused grids without a tolerance: the default, 1e-3 of the edges' extent
@@ -457,7 +457,8 @@ std::vector<BrepFaceMesh> meshBrepFaces(const SurfaceModel& model, const std::ve
       const std::uint32_t q = it->second;
       if (q + 1 >= pick.size() || pick[q + 1] - pick[q] < 2) continue;
       pick.insert(pick.begin() + q + 1, (pick[q] + pick[q + 1]) / 2);
-      for (const EdgeUse& use : model.edges[static_cast<size_t>(it->first)].uses) redo[static_cast<size_t>(use.face)] = 1;
+      for (const EdgeUse& use : model.edges[static_cast<size_t>(it->first)].uses)
+        redo[static_cast<size_t>(use.face)] = 1;
       refined = true;
     }
     if (!refined) break;

@@ -1,7 +1,7 @@
 #include "geometry/tessellation_density.h"
 
-#include "geometry/nurbs_surface.h"
 #include "base/parallel_for.h"
+#include "geometry/nurbs_surface.h"
 #include "geometry/trim_region.h"
 
 #include <algorithm>
@@ -203,8 +203,8 @@ void conformSubdivisionEdges(const SurfaceModel& model, std::vector<FaceSpans>& 
       faceEdges[f].push_back(it->second);
     }
     const std::vector<int>& e = faceEdges[f];
-    tensorQuad[f] = n == 4 && faces[f].cellsU.size() == 1 && faces[f].cellsV.size() == 1 &&
-                    !faces[f].layout.seams && !faces[f].layout.triangular;
+    tensorQuad[f] = n == 4 && faces[f].cellsU.size() == 1 && faces[f].cellsV.size() == 1 && !faces[f].layout.seams &&
+                    !faces[f].layout.triangular;
     if (tensorQuad[f]) {
       join(e[0], e[2]);
       join(e[1], e[3]);

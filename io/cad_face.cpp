@@ -74,8 +74,8 @@ std::shared_ptr<const NurbsSurface> toNurbs(const Geom_BSplineSurface& b, double
 // of periods (returned in `shift`), covers [lo, hi]. Tries every knot as the origin of the period, so a
 // face across the surface's seam works too. SetUOrigin and SetUNotPeriodic only relabel and re-express
 // the same spline, so the parameterization is unchanged. Returns null when no period covers [lo, hi].
-Handle(Geom_BSplineSurface) unrollDirection(const Handle(Geom_BSplineSurface)& b, bool uDir, double lo, double hi,
-                                            double& shift) {
+Handle(Geom_BSplineSurface)
+    unrollDirection(const Handle(Geom_BSplineSurface) & b, bool uDir, double lo, double hi, double& shift) {
   shift = 0.0;
   if (!(uDir ? b->IsUPeriodic() : b->IsVPeriodic())) return b;
   const double period = uDir ? b->UPeriod() : b->VPeriod(), tol = 1e-9 * period;
@@ -195,7 +195,8 @@ std::vector<TrimLoop> boundaryLoops(const TopoDS_Face& face, const Rect& r) {
     loop.outer = wire.IsSame(outer);
     for (BRepTools_WireExplorer e(wire, face); e.More(); e.Next()) appendEdge(e.Current(), face, loop.uv);
     if (loop.uv.empty())  // the wire explorer gives up on non-manifold wires: take stored edge order
-      for (TopExp_Explorer e(wire, TopAbs_EDGE); e.More(); e.Next()) appendEdge(TopoDS::Edge(e.Current()), face, loop.uv);
+      for (TopExp_Explorer e(wire, TopAbs_EDGE); e.More(); e.Next())
+        appendEdge(TopoDS::Edge(e.Current()), face, loop.uv);
     if (loop.uv.size() < 3) continue;
     if ((signedArea(loop.uv) > 0.0) != loop.outer) std::reverse(loop.uv.begin(), loop.uv.end());
     loops.push_back(std::move(loop));
@@ -230,7 +231,7 @@ Rect clampedBounds(const TopoDS_Face& face, const Geom_Surface& basis) {
 // when it is not a periodic surface of revolution. Needed because OpenCASCADE converts a trimmed full
 // circle by cutting its periodic conversion (spans from u = 0 in steps of 2 pi / 3) at the trim, which
 // leaves spans that the half-angle map cannot describe; from u = 0 every span is a whole arc.
-Handle(Geom_Surface) turnedToStart(const Handle(Geom_Surface)& basis, double angle) {
+Handle(Geom_Surface) turnedToStart(const Handle(Geom_Surface) & basis, double angle) {
   if (auto e = Handle(Geom_ElementarySurface)::DownCast(basis); !e.IsNull() && e->IsUPeriodic()) {
     Handle(Geom_ElementarySurface) c = Handle(Geom_ElementarySurface)::DownCast(e->Copy());
     gp_Ax3 ax = c->Position();
@@ -247,7 +248,7 @@ Handle(Geom_Surface) turnedToStart(const Handle(Geom_Surface)& basis, double ang
 }
 
 // Surface in native parameters over r, or null with `why`.
-std::shared_ptr<const Surface> convertSurface(const Handle(Geom_Surface)& located, const Rect& r, bool& angular,
+std::shared_ptr<const Surface> convertSurface(const Handle(Geom_Surface) & located, const Rect& r, bool& angular,
                                               std::string& why) {
   const Handle(Geom_Surface) basis = withoutTrim(located);
   Handle(Geom_BSplineSurface) b = Handle(Geom_BSplineSurface)::DownCast(basis);
@@ -282,8 +283,10 @@ std::shared_ptr<const Surface> convertSurface(const Handle(Geom_Surface)& locate
   std::shared_ptr<const Surface> s = matchParameterization(*basis, toNurbs(*b, du, dv), r, angular, mismatch);
   if (!s) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "its NURBS form does not reproduce the surface in native (u,v) (relative "
-                  "deviation %.3g; GeomConvert approximates or reparameterizes it)", mismatch);
+    std::snprintf(buf, sizeof buf,
+                  "its NURBS form does not reproduce the surface in native (u,v) (relative "
+                  "deviation %.3g; GeomConvert approximates or reparameterizes it)",
+                  mismatch);
     why = buf;
   }
   return s;
@@ -291,7 +294,7 @@ std::shared_ptr<const Surface> convertSurface(const Handle(Geom_Surface)& locate
 
 }  // namespace
 
-std::string surfaceTypeName(const Handle(Geom_Surface)& surface) {
+std::string surfaceTypeName(const Handle(Geom_Surface) & surface) {
   const Handle(Geom_Surface) s = withoutTrim(surface);
   if (s.IsNull()) return "none";
   if (s->IsKind(STANDARD_TYPE(Geom_BSplineSurface))) return "bspline";

@@ -19,7 +19,7 @@ struct FaceConversion {
 
 // Short lower-case name of a surface's type, looking through rectangular trims: "bspline", "bezier",
 // "plane", "cylinder", "cone", "sphere", "torus", "revolution", "extrusion", "offset"; else OCCT's class.
-std::string surfaceTypeName(const Handle(Geom_Surface)& surface);
+std::string surfaceTypeName(const Handle(Geom_Surface) & surface);
 
 // BRep_Tool::Surface of the face with the face's location applied (a transformed copy when located).
 Handle(Geom_Surface) locatedSurface(const TopoDS_Face& face);

@@ -1,7 +1,7 @@
 // readCadFile: the CAD reader of cad_reader.cpp run in a child process (see io/cad_reader.h).
+#include "base/input_error.h"
 #include "io/cad_model_codec.h"
 #include "io/cad_reader.h"
-#include "base/input_error.h"
 
 #include <unistd.h>
 
@@ -64,16 +64,20 @@ SurfaceModel readCadFile(const std::string& path, const IsolationLimits& limits)
   using S = IsolatedOutcome::Status;
   switch (run.status) {
     case S::Crashed:
-      throw InputError(path, 0, reader + " crashed (" +
-                                    (run.signal ? "signal " + std::to_string(run.signal) : run.bytes) + ")");
+      throw InputError(path, 0,
+                       reader + " crashed (" + (run.signal ? "signal " + std::to_string(run.signal) : run.bytes) + ")");
     case S::OutOfMemory:
-      throw InputError(path, 0, reader + " ran out of memory (limit " +
-                                    std::to_string(limits.memoryBytes >> 20) + " MiB; AB_CAD_MEMORY_MB sets it)");
+      throw InputError(path, 0,
+                       reader + " ran out of memory (limit " + std::to_string(limits.memoryBytes >> 20) +
+                           " MiB; AB_CAD_MEMORY_MB sets it)");
     case S::TimedOut:
-      throw InputError(path, 0, reader + " took longer than " + std::to_string(static_cast<long>(limits.seconds)) +
-                                    " s (AB_CAD_SECONDS sets the limit)");
-    case S::Failed: throw InputError(path, 0, "reader failure: " + run.bytes);
-    case S::Done: break;
+      throw InputError(path, 0,
+                       reader + " took longer than " + std::to_string(static_cast<long>(limits.seconds)) +
+                           " s (AB_CAD_SECONDS sets the limit)");
+    case S::Failed:
+      throw InputError(path, 0, "reader failure: " + run.bytes);
+    case S::Done:
+      break;
   }
   cad::CadTransfer t;
   try {

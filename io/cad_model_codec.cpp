@@ -97,8 +97,8 @@ std::shared_ptr<const NurbsSurface> getNurbs(ByteReader& r) {
   std::vector<glm::dvec4> cw;
   for (std::size_t i = 0; i + 3 < flat.size(); i += 4) cw.emplace_back(flat[i], flat[i + 1], flat[i + 2], flat[i + 3]);
   // Sizes and degrees are checked again (std::invalid_argument is a runtime error, as the decoder's own).
-  return std::make_shared<NurbsSurface>(NurbsSurface::fromHomogeneous(p, q, std::move(ku), std::move(kv), nu, nv,
-                                                                      std::move(cw)));
+  return std::make_shared<NurbsSurface>(
+      NurbsSurface::fromHomogeneous(p, q, std::move(ku), std::move(kv), nu, nv, std::move(cw)));
 }
 
 void putSurface(ByteWriter& w, const Surface* s) {
@@ -122,8 +122,10 @@ ParamMap getMap(ByteReader& r) {
 
 std::shared_ptr<const Surface> getSurface(ByteReader& r, const ParamDomain& domain) {
   switch (r.get<SurfaceCode>()) {
-    case SurfaceCode::None: return std::make_shared<UnconvertedSurface>(domain);
-    case SurfaceCode::Nurbs: return getNurbs(r);
+    case SurfaceCode::None:
+      return std::make_shared<UnconvertedSurface>(domain);
+    case SurfaceCode::Nurbs:
+      return getNurbs(r);
     case SurfaceCode::Reparam: {
       std::shared_ptr<const NurbsSurface> n = getNurbs(r);
       ParamMap mu = getMap(r);

@@ -1,8 +1,8 @@
 #include "io/cad_reader.h"
 
+#include "base/input_error.h"
 #include "io/cad_face.h"
 #include "io/cad_topology.h"
-#include "base/input_error.h"
 #include "io/unconverted_surface.h"
 
 #include <IGESControl_Reader.hxx>
@@ -23,11 +23,11 @@
 #include <TopoDS_Shape.hxx>
 
 #include <algorithm>
-#include <cstdio>
 #include <cctype>
+#include <cstdio>
 #include <filesystem>
-#include <new>
 #include <map>
+#include <new>
 #include <optional>
 
 namespace ab {
@@ -44,14 +44,18 @@ constexpr struct {
   const char* spelling;
   LengthUnit unit;
 } kUnits[] = {
-    {"mm", {"MM", "mm"}},       {"millimetre", {"MM", "mm"}},  {"millimeter", {"MM", "mm"}},
-    {"m", {"M", "m"}},          {"metre", {"M", "m"}},         {"meter", {"M", "m"}},
-    {"cm", {"CM", "cm"}},       {"centimetre", {"CM", "cm"}},  {"centimeter", {"CM", "cm"}},
-    {"km", {"KM", "km"}},       {"kilometre", {"KM", "km"}},   {"kilometer", {"KM", "km"}},
-    {"um", {"UM", "um"}},       {"micrometre", {"UM", "um"}},  {"micrometer", {"UM", "um"}},
-    {"micron", {"UM", "um"}},   {"inch", {"INCH", "inch"}},    {"in", {"INCH", "inch"}},
-    {"ft", {"FT", "ft"}},       {"foot", {"FT", "ft"}},        {"feet", {"FT", "ft"}},
-    {"mi", {"MI", "mile"}},     {"mile", {"MI", "mile"}},      {"mil", {"MIL", "mil"}},
+    {"mm", {"MM", "mm"}},          {"millimetre", {"MM", "mm"}},
+    {"millimeter", {"MM", "mm"}},  {"m", {"M", "m"}},
+    {"metre", {"M", "m"}},         {"meter", {"M", "m"}},
+    {"cm", {"CM", "cm"}},          {"centimetre", {"CM", "cm"}},
+    {"centimeter", {"CM", "cm"}},  {"km", {"KM", "km"}},
+    {"kilometre", {"KM", "km"}},   {"kilometer", {"KM", "km"}},
+    {"um", {"UM", "um"}},          {"micrometre", {"UM", "um"}},
+    {"micrometer", {"UM", "um"}},  {"micron", {"UM", "um"}},
+    {"inch", {"INCH", "inch"}},    {"in", {"INCH", "inch"}},
+    {"ft", {"FT", "ft"}},          {"foot", {"FT", "ft"}},
+    {"feet", {"FT", "ft"}},        {"mi", {"MI", "mile"}},
+    {"mile", {"MI", "mile"}},      {"mil", {"MIL", "mil"}},
     {"uin", {"UIN", "microinch"}}, {"microinch", {"UIN", "microinch"}},
 };
 
@@ -124,7 +128,8 @@ ReadShape readIges(const std::string& path) {
   ReadShape out;
   const IGESData_GlobalSection& global = reader.IGESModel()->GlobalSection();
   int flag = global.UnitFlag();
-  if (flag == 3 && !global.UnitName().IsNull()) flag = IGESData_BasicEditor::UnitNameFlag(global.UnitName()->ToCString());
+  if (flag == 3 && !global.UnitName().IsNull())
+    flag = IGESData_BasicEditor::UnitNameFlag(global.UnitName()->ToCString());
   const char* flagName = IGESData_BasicEditor::UnitFlagName(flag);
   out.fileUnit = flagName && *flagName ? flagName : std::to_string(flag);
   out.unit = unitFromName(out.fileUnit);
@@ -179,13 +184,13 @@ SurfaceModel readCadFileInProcess(const std::string& path) {
     const cad::EdgeSharing before = cad::countSharedEdges(faces);
     faces = cad::sewFaces(faces, tolerance.value);
     char buf[160];
-    std::snprintf(buf, sizeof buf, "tolerance %g (%s), shared edges before %d", tolerance.value, tolerance.source.c_str(),
-                  before.shared);
+    std::snprintf(buf, sizeof buf, "tolerance %g (%s), shared edges before %d", tolerance.value,
+                  tolerance.source.c_str(), before.shared);
     model.properties.emplace_back("sewing", buf);
   }
   const cad::EdgeSharing sharing = cad::countSharedEdges(faces);
-  model.properties.emplace_back("shared edges", std::to_string(sharing.shared) + " of " + std::to_string(sharing.total) +
-                                                    " edges bound two faces");
+  model.properties.emplace_back("shared edges", std::to_string(sharing.shared) + " of " +
+                                                    std::to_string(sharing.total) + " edges bound two faces");
   std::vector<bool> converted;
   for (const TopoDS_Face& face : faces) {
     const int index = static_cast<int>(model.faces.size());
@@ -208,8 +213,8 @@ SurfaceModel readCadFileInProcess(const std::string& path) {
   cad::buildEdgeTopology(faces, converted, cad::edgeSampleDeflection(faces), model);
   model.properties.emplace_back("surface types", joinCounts(types));
   if (angular > 0)
-    model.properties.emplace_back("angular parameters", std::to_string(angular) +
-                                                            " faces keep native angles through the half-angle map");
+    model.properties.emplace_back("angular parameters",
+                                  std::to_string(angular) + " faces keep native angles through the half-angle map");
   if (skippedCount > 0)
     model.properties.emplace_back("skipped faces", std::to_string(skippedCount) + " (faces " + skipped +
                                                        "; placeholders that evaluate to NaN, reasons on stderr)");

@@ -2,24 +2,24 @@
 
 #include <BRepAdaptor_Curve.hxx>
 #include <BRepBndLib.hxx>
-#include <BRepTools_WireExplorer.hxx>
-#include <GCPnts_TangentialDeflection.hxx>
-#include <Geom2d_Curve.hxx>
-#include <TopTools_IndexedMapOfShape.hxx>
-#include <TopoDS_Edge.hxx>
-#include <TopoDS_Vertex.hxx>
-#include <TopoDS_Wire.hxx>
 #include <BRepBuilderAPI_Sewing.hxx>
+#include <BRepTools_WireExplorer.hxx>
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <Bnd_Box.hxx>
+#include <GCPnts_TangentialDeflection.hxx>
+#include <Geom2d_Curve.hxx>
 #include <Standard_Failure.hxx>
 #include <TopExp.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopTools_IndexedDataMapOfShapeListOfShape.hxx>
+#include <TopTools_IndexedMapOfShape.hxx>
 #include <TopTools_ListOfShape.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
+#include <TopoDS_Edge.hxx>
+#include <TopoDS_Vertex.hxx>
+#include <TopoDS_Wire.hxx>
 
 #include <algorithm>
 #include <cmath>
@@ -159,8 +159,8 @@ double edgeSampleDeflection(const std::vector<TopoDS_Face>& faces) {
 
 void buildEdgeTopology(const std::vector<TopoDS_Face>& faces, const std::vector<bool>& converted, double deflection,
                        SurfaceModel& model) {
-  TopTools_IndexedMapOfShape edgeIndex;  // IsSame: orientation-independent
-  std::vector<int> modelEdgeOf;          // per edgeIndex entry: index into model.edges, -1 unusable
+  TopTools_IndexedMapOfShape edgeIndex;            // IsSame: orientation-independent
+  std::vector<int> modelEdgeOf;                    // per edgeIndex entry: index into model.edges, -1 unusable
   std::map<std::tuple<int, int, int>, int> useOf;  // (model edge, face, orientation) -> use
   for (std::size_t k = 0; k < faces.size() && k < model.faces.size(); ++k) {
     if (!converted[k]) continue;

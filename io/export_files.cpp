@@ -1,7 +1,7 @@
 // The file-path side of the exports: format by extension, atomic writes.
+#include "base/input_error.h"
 #include "io/atomic_file.h"
 #include "io/export_formats.h"
-#include "base/input_error.h"
 
 #include <algorithm>
 #include <cctype>

@@ -87,7 +87,8 @@ OffShape checkOff(std::istream& in, const std::string& file, std::uintmax_t file
   }
   const long nv = counts[0], nf = counts[1];
   // Smallest text per vertex "0 0 0\n" (6 bytes) and per face "3 0 0 0\n" (8 bytes).
-  if (static_cast<std::uintmax_t>(nv) > fileSize / 6) throw InputError(file, t.line(), tooLarge(nv, "vertices", fileSize));
+  if (static_cast<std::uintmax_t>(nv) > fileSize / 6)
+    throw InputError(file, t.line(), tooLarge(nv, "vertices", fileSize));
   if (static_cast<std::uintmax_t>(nf) > fileSize / 8) throw InputError(file, t.line(), tooLarge(nf, "faces", fileSize));
   shape.vertices = nv;
   shape.faces = nf;
@@ -97,8 +98,9 @@ OffShape checkOff(std::istream& in, const std::string& file, std::uintmax_t file
       tok = t.next();
       double x = 0.0;
       if (tok.empty())
-        throw InputError(file, t.line(), "cannot parse as OFF: the file ends in vertex " + std::to_string(v) + " of " +
-                                             std::to_string(nv));
+        throw InputError(
+            file, t.line(),
+            "cannot parse as OFF: the file ends in vertex " + std::to_string(v) + " of " + std::to_string(nv));
       if (!parseDouble(tok, x))
         throw InputError(file, t.line(), "vertex " + std::to_string(v) + ": '" + tok + "' is not a number");
       if (!std::isfinite(x))
@@ -112,22 +114,26 @@ OffShape checkOff(std::istream& in, const std::string& file, std::uintmax_t file
     tok = t.next();
     long n = 0;
     if (tok.empty())
-      throw InputError(file, t.line(), "cannot parse as OFF: the file ends before face " + std::to_string(f) + " of " +
-                                           std::to_string(nf));
-    if (!parseLong(tok, n)) throw InputError(file, t.line(), "face " + std::to_string(f) + ": size '" + tok + "' is not an integer");
+      throw InputError(
+          file, t.line(),
+          "cannot parse as OFF: the file ends before face " + std::to_string(f) + " of " + std::to_string(nf));
+    if (!parseLong(tok, n))
+      throw InputError(file, t.line(), "face " + std::to_string(f) + ": size '" + tok + "' is not an integer");
     if (n < 3 || n > nv)
-      throw InputError(file, t.line(), "face " + std::to_string(f) + " has " + std::to_string(n) +
-                                           " vertices (needs 3 to the vertex count " + std::to_string(nv) + ")");
+      throw InputError(file, t.line(),
+                       "face " + std::to_string(f) + " has " + std::to_string(n) +
+                           " vertices (needs 3 to the vertex count " + std::to_string(nv) + ")");
     const int line = t.line();
     for (long k = 0; k < n; ++k) {
       tok = t.next();
       long i = 0;
       if (t.line() != line || !parseLong(tok, i))
-        throw InputError(file, line, "face " + std::to_string(f) + " lists fewer than its " + std::to_string(n) +
-                                         " vertex indices");
+        throw InputError(
+            file, line, "face " + std::to_string(f) + " lists fewer than its " + std::to_string(n) + " vertex indices");
       if (i < 0 || i >= nv)
-        throw InputError(file, line, "face " + std::to_string(f) + ": vertex index " + std::to_string(i) +
-                                         " out of range (" + std::to_string(nv) + " vertices)");
+        throw InputError(file, line,
+                         "face " + std::to_string(f) + ": vertex index " + std::to_string(i) + " out of range (" +
+                             std::to_string(nv) + " vertices)");
     }
     // The rest of the line (a face colour) is OpenMesh's; skip it.
     while (in.peek() != '\n' && in.peek() != EOF) in.get();
@@ -207,10 +213,10 @@ OffShape checkOffBinary(std::istream& raw, const std::string& file, std::uintmax
 }
 
 PlyShape checkPlyHeader(std::istream& in, const std::string& file, std::uintmax_t fileSize) {
-  static const std::map<std::string, int> kTypeBytes = {
-      {"char", 1},   {"uchar", 1},  {"int8", 1},    {"uint8", 1},   {"short", 2},   {"ushort", 2},
-      {"int16", 2},  {"uint16", 2}, {"int", 4},     {"uint", 4},    {"int32", 4},   {"uint32", 4},
-      {"float", 4},  {"float32", 4}, {"double", 8}, {"float64", 8}};
+  static const std::map<std::string, int> kTypeBytes = {{"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},
+                                                        {"short", 2}, {"ushort", 2},  {"int16", 2},  {"uint16", 2},
+                                                        {"int", 4},   {"uint", 4},    {"int32", 4},  {"uint32", 4},
+                                                        {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
   struct Element {
     std::string name;
     long count;
@@ -226,7 +232,8 @@ PlyShape checkPlyHeader(std::istream& in, const std::string& file, std::uintmax_
     throw InputError(file, 1, "cannot parse as PLY: the file does not start with 'ply'");
   auto typeBytes = [&](const std::string& type, int lineNo) {
     const auto it = kTypeBytes.find(type);
-    if (it == kTypeBytes.end()) throw InputError(file, lineNo, "cannot parse as PLY: unknown property type '" + type + "'");
+    if (it == kTypeBytes.end())
+      throw InputError(file, lineNo, "cannot parse as PLY: unknown property type '" + type + "'");
     return it->second;
   };
   for (int lineNo = 2; std::getline(in, line); ++lineNo) {
@@ -241,12 +248,13 @@ PlyShape checkPlyHeader(std::istream& in, const std::string& file, std::uintmax_
         // ASCII: each value takes at least 2 bytes ("0 "); binary: the fixed sizes.
         const std::uintmax_t each = static_cast<std::uintmax_t>(ascii ? 2 * e.values : e.minBytes);
         if (each > 0 && static_cast<std::uintmax_t>(e.count) > fileSize / each)
-          throw InputError(file, e.line, "cannot parse as PLY: element '" + e.name + "' " +
-                                             tooLarge(e.count, "items", fileSize));
+          throw InputError(file, e.line,
+                           "cannot parse as PLY: element '" + e.name + "' " + tooLarge(e.count, "items", fileSize));
         need += each * static_cast<std::uintmax_t>(e.count);
         if (need > fileSize)
-          throw InputError(file, e.line, "cannot parse as PLY: the elements declared up to '" + e.name +
-                                             "' need more than the file's " + std::to_string(fileSize) + " bytes");
+          throw InputError(file, e.line,
+                           "cannot parse as PLY: the elements declared up to '" + e.name +
+                               "' need more than the file's " + std::to_string(fileSize) + " bytes");
       }
       return shape;
     }
@@ -255,15 +263,17 @@ PlyShape checkPlyHeader(std::istream& in, const std::string& file, std::uintmax_
       ss >> kind >> version;
       if ((kind != "ascii" && kind != "binary_little_endian" && kind != "binary_big_endian") || version != "1.0" ||
           (ss >> extra))
-        throw InputError(file, lineNo, "cannot parse as PLY: format line '" + line +
-                                           "' (expected ascii, binary_little_endian or binary_big_endian 1.0)");
+        throw InputError(file, lineNo,
+                         "cannot parse as PLY: format line '" + line +
+                             "' (expected ascii, binary_little_endian or binary_big_endian 1.0)");
       ascii = kind == "ascii";
       formatSeen = true;
     } else if (kw == "element") {
       Element e{"", -1, 0, 0, lineNo};
       std::string count;
       if (!(ss >> e.name >> count) || !parseLong(count, e.count) || e.count < 0)
-        throw InputError(file, lineNo, "cannot parse as PLY: element line '" + line + "' (expected element NAME COUNT)");
+        throw InputError(file, lineNo,
+                         "cannot parse as PLY: element line '" + line + "' (expected element NAME COUNT)");
       if (e.name == "vertex") shape.vertices = e.count;
       if (e.name == "face") shape.faces = e.count;
       elements.push_back(e);
@@ -273,12 +283,14 @@ PlyShape checkPlyHeader(std::istream& in, const std::string& file, std::uintmax_
       ss >> type;
       if (type == "list") {
         if (!(ss >> countType >> itemType >> name))
-          throw InputError(file, lineNo, "cannot parse as PLY: list property '" + line + "' (expected list COUNT ITEM NAME)");
+          throw InputError(file, lineNo,
+                           "cannot parse as PLY: list property '" + line + "' (expected list COUNT ITEM NAME)");
         elements.back().minBytes += typeBytes(countType, lineNo);
         elements.back().values += 1;
         typeBytes(itemType, lineNo);
       } else {
-        if (!(ss >> name)) throw InputError(file, lineNo, "cannot parse as PLY: property line '" + line + "' has no name");
+        if (!(ss >> name))
+          throw InputError(file, lineNo, "cannot parse as PLY: property line '" + line + "' has no name");
         elements.back().minBytes += typeBytes(type, lineNo);
         elements.back().values += 1;
       }

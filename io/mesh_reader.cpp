@@ -118,8 +118,9 @@ FileFacts scanStl(std::istream& in, const std::string& file, std::uintmax_t size
   std::string text(head, static_cast<size_t>(in.gcount()));
   const size_t start = text.find_first_not_of(" \t\r\n");
   if (start == std::string::npos || text.compare(start, 5, "solid") != 0)
-    throw InputError(file, 0, "cannot parse as STL: neither binary (size does not match the triangle count) nor "
-                              "ASCII (no 'solid')");
+    throw InputError(file, 0,
+                     "cannot parse as STL: neither binary (size does not match the triangle count) nor "
+                     "ASCII (no 'solid')");
   return {};
 }
 
@@ -272,8 +273,9 @@ ControlMesh readControlMesh(const std::string& path, ObjTagReport* tags) {
   }
   if (!ok) throw InputError(path, 0, "cannot parse as " + format);
   if (facts.vertices > 0 && static_cast<long>(mesh.n_vertices()) < facts.vertices)
-    throw InputError(path, 0, "cannot parse as " + format + ": read " + std::to_string(mesh.n_vertices()) + " of " +
-                                  std::to_string(facts.vertices) + " vertices");
+    throw InputError(path, 0,
+                     "cannot parse as " + format + ": read " + std::to_string(mesh.n_vertices()) + " of " +
+                         std::to_string(facts.vertices) + " vertices");
   if (mesh.n_vertices() == 0) throw InputError(path, 0, "no vertices");
   for (auto vh : mesh.vertices()) {
     const auto& p = mesh.point(vh);
@@ -282,9 +284,7 @@ ControlMesh readControlMesh(const std::string& path, ObjTagReport* tags) {
   }
   if (mesh.n_faces() == 0 && facts.faces < 0) throw InputError(path, 0, "no faces (a control mesh needs polygons)");
 
-  auto faceWhere = [&](int f) {
-    return static_cast<size_t>(f) < facts.faceLines.size() ? facts.faceLines[f] : 0;
-  };
+  auto faceWhere = [&](int f) { return static_cast<size_t>(f) < facts.faceLines.size() ? facts.faceLines[f] : 0; };
   const int detached = firstDetachedFace(mesh, facts.vertices, format == "STL");
   if (detached >= 0)
     throw InputError(path, faceWhere(detached),

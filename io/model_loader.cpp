@@ -1,8 +1,8 @@
 #include "io/model_loader.h"
 
 #include "base/format.h"
-#include "io/cad_reader.h"
 #include "base/input_error.h"
+#include "io/cad_reader.h"
 #include "io/mesh_reader.h"
 #include "io/obj_freeform.h"
 
@@ -65,7 +65,8 @@ SurfaceModel loadModel(const std::string& path, const LoadOptions& options) {
   }
   if (isPolygonMeshExtension(ext)) return loadControlMeshModel(path, options);
   if (isCadExtension(ext)) return readCadFile(path);
-  throw InputError(path, 0, "unsupported file type '" + ext + "' (expected .obj, .off, .ply, .stl, .igs, .iges, .stp, .step)");
+  throw InputError(path, 0,
+                   "unsupported file type '" + ext + "' (expected .obj, .off, .ply, .stl, .igs, .iges, .stp, .step)");
 }
 
 }  // namespace ab

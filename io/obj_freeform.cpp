@@ -2,8 +2,8 @@
 
 #include "base/format.h"
 #include "base/input_error.h"
-#include "geometry/nurbs_surface.h"
 #include "geometry/nurbs_edit.h"
+#include "geometry/nurbs_surface.h"
 
 #include <charconv>
 #include <cmath>

@@ -80,9 +80,12 @@ std::vector<float> sharpnessPerItem(const Tag& tag, size_t items, const std::fun
 
 const char* boundaryInterpolationName(BoundaryInterpolation b) {
   switch (b) {
-    case BoundaryInterpolation::None: return "none";
-    case BoundaryInterpolation::EdgeOnly: return "edges only";
-    case BoundaryInterpolation::EdgeAndCorner: break;
+    case BoundaryInterpolation::None:
+      return "none";
+    case BoundaryInterpolation::EdgeOnly:
+      return "edges only";
+    case BoundaryInterpolation::EdgeAndCorner:
+      break;
   }
   return "edges and corners";
 }

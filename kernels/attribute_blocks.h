@@ -27,7 +27,7 @@ struct FragmentInput {
   vec3 bary;      // barycentric coordinates in the triangle (polygon edges)
   vec3 baryGrad;  // their gradient lengths
   int face;
-  ivec3 tri;      // vertex indices of the triangle: per-vertex values are read for the slot shown only
+  ivec3 tri;  // vertex indices of the triangle: per-vertex values are read for the slot shown only
 };
 
 AB_FUNC vec3 rgbOf(vec4 c) { return vec3(c.x, c.y, c.z); }
@@ -101,8 +101,10 @@ AB_FUNC float rampPosition(AB_CTX float value, int ramp) {
   }
   float t = 0.5f;
   if (AB_RAMP(ramp).kind == kRampDiverging) {
-    if (x >= c) t = 0.5f + 0.5f * (x - c) / max(hi - c, 1e-30f);
-    else t = 0.5f - 0.5f * (c - x) / max(c - lo, 1e-30f);
+    if (x >= c)
+      t = 0.5f + 0.5f * (x - c) / max(hi - c, 1e-30f);
+    else
+      t = 0.5f - 0.5f * (c - x) / max(c - lo, 1e-30f);
   } else if (hi > lo) {
     t = (x - lo) / (hi - lo);
   }

@@ -40,7 +40,7 @@ AB_CONST int kAttrC2Jump = 81;
 AB_CONST int kAttrC3Jump = 82;
 AB_CONST int kAttrG1Angle = 83;
 AB_CONST int kAttrG2Jump = 84;
-AB_CONST int kAttrMultiplicity = 85;    // knot multiplicity m of the line
+AB_CONST int kAttrMultiplicity = 85;     // knot multiplicity m of the line
 AB_CONST int kAttrContinuityClass = 86;  // p - m: the C^k the knot guarantees
 
 AB_NAMESPACE_END

@@ -39,7 +39,8 @@
 #define AB_KNOTS_ARG(pointer) pointer,
 #define AB_CPS_PARAM const dvec4 *abControlPoints,
 #define AB_CPS_ARG(pointer) pointer,
-#define AB_ZERO_INIT {0.0}
+#define AB_ZERO_INIT \
+  { 0.0 }
 #define AB_VALUE(i) ctx.values[i]
 #define AB_BAND_LINE(i) ctx.bandLines[i]
 #define AB_BAND_SAMPLE(i) ctx.bandSamples[i]

@@ -18,10 +18,10 @@ AB_CONST int kMaxRampStops = 16;  // colour stops of one ramp
 AB_CONST int kMaxCells = 64;      // kr * kc of the lens layout
 
 // Shader storage buffer binding points (shaders/buffers.glsl, blocks.vert, GlRenderer, the GLSL tests).
-AB_CONST int kBindingParams = 0;  // BlockParams + RampParams[kMaxSlots]
-AB_CONST int kBindingFaces = 1;   // FaceParams per visible face
-AB_CONST int kBindingBreaks = 2;  // float span breaks
-AB_CONST int kBindingKnots = 3;   // double knots (and half-angle map breaks)
+AB_CONST int kBindingParams = 0;         // BlockParams + RampParams[kMaxSlots]
+AB_CONST int kBindingFaces = 1;          // FaceParams per visible face
+AB_CONST int kBindingBreaks = 2;         // float span breaks
+AB_CONST int kBindingKnots = 3;          // double knots (and half-angle map breaks)
 AB_CONST int kBindingControlPoints = 4;  // dvec4 homogeneous control points
 AB_CONST int kBindingVertices = 5;       // RenderVertex
 AB_CONST int kBindingValues = 6;         // float per vertex and slot
@@ -54,10 +54,10 @@ AB_CONST int kScaleLog = 1;
 
 // One attribute's colour ramp.
 struct RampParams {
-  float lo, hi, center, rampPad0;  // range of the values; centre of a diverging ramp
-  int kind, scale, steps, stopCount;  // kRamp*, kScale*, bands (0: continuous), stops in use
+  float lo, hi, center, rampPad0;                   // range of the values; centre of a diverging ramp
+  int kind, scale, steps, stopCount;                // kRamp*, kScale*, bands (0: continuous), stops in use
   int attributeCode, rampPad1, rampPad2, rampPad3;  // attribute_codes.h; kAttrNone, kAttrField: per-vertex values only
-  vec4 stops[kMaxRampStops];          // rgb in 0..1, position in 0..1 (increasing) in the fourth component
+  vec4 stops[kMaxRampStops];  // rgb in 0..1, position in 0..1 (increasing) in the fourth component
 };
 
 // Everything about the lens array and the look of the surface.
@@ -67,17 +67,17 @@ struct BlockParams {
   float tilingX, tilingY, lensSize, blockPad0;
   float phaseX, phaseY, viewportWidth, viewportHeight;  // lens-array offset in cells; viewport in px
   int background, backgroundSlot, lighting, slotCount;  // kBackground*, its slot, lighting on
-  int edges, spans, isolines, spanDashes;  // overlays: on/off, on/off, iso lines per face and direction,
-                                           // span dashes per face side (0: solid)
-  float edgeWidth, spanWidth, isoWidth, bandWidth;  // line widths in px
-  int bandSlot, blockPad2, blockPad3, blockPad4;    // slot of the continuity bands' ramp; -1: no bands
-  float ambient, diffuse, specular, shininess;      // the headlight
-  vec4 zebra;      // light strips' axis (world, unit), stripe pairs per half turn of reflected directions
-  vec4 isophotes;  // light direction (world, unit), bands over N.L in [-1, 1]
-  vec4 baseColor;    // surface colour of the shaded background
-  vec4 noDataColor;  // NaN and out-of-scale values
-  vec4 edgeColor;    // polygon edges
-  vec4 spanColor;    // span boundaries and iso lines
+  int edges, spans, isolines, spanDashes;               // overlays: on/off, on/off, iso lines per face and direction,
+                                                        // span dashes per face side (0: solid)
+  float edgeWidth, spanWidth, isoWidth, bandWidth;      // line widths in px
+  int bandSlot, blockPad2, blockPad3, blockPad4;        // slot of the continuity bands' ramp; -1: no bands
+  float ambient, diffuse, specular, shininess;          // the headlight
+  vec4 zebra;            // light strips' axis (world, unit), stripe pairs per half turn of reflected directions
+  vec4 isophotes;        // light direction (world, unit), bands over N.L in [-1, 1]
+  vec4 baseColor;        // surface colour of the shaded background
+  vec4 noDataColor;      // NaN and out-of-scale values
+  vec4 edgeColor;        // polygon edges
+  vec4 spanColor;        // span boundaries and iso lines
   int cells[kMaxCells];  // slot shown by each layout cell, row-major from the first row; -1: blank cell
 };
 
@@ -119,7 +119,7 @@ struct SubPatch {
 // One tessellation vertex as blocks.vert pulls it.
 struct RenderVertex {
   vec3 position;
-  int face;  // index of the visible face
+  int face;     // index of the visible face
   vec3 normal;  // shading normal
   float vertexPad0;
   vec2 st;  // face-normalized parameters in [0,1]^2

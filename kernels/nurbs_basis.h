@@ -48,8 +48,10 @@ AB_FUNC int findSpan(AB_KNOTS_PARAM int first, int p, int n, double t) {
   int low = p, high = n + 1;
   while (high - low > 1) {
     int mid = (low + high) / 2;
-    if (t < abKnots[first + mid]) high = mid;
-    else low = mid;
+    if (t < abKnots[first + mid])
+      high = mid;
+    else
+      low = mid;
   }
   return low;
 }
@@ -57,9 +59,8 @@ AB_FUNC int findSpan(AB_KNOTS_PARAM int first, int p, int n, double t) {
 #if defined(__cplusplus)
 // A2.3 with two derivatives: d0[j], d1[j], d2[j] are N_{span-p+j,p} and its first and second derivative
 // (zero where p < 2).
-AB_FUNC void basisDerivatives(AB_KNOTS_PARAM int first, int span, int p, double t,
-                              AB_OUT_ARRAY(double, d0, kBasisSize), AB_OUT_ARRAY(double, d1, kBasisSize),
-                              AB_OUT_ARRAY(double, d2, kBasisSize)) {
+AB_FUNC void basisDerivatives(AB_KNOTS_PARAM int first, int span, int p, double t, AB_OUT_ARRAY(double, d0, kBasisSize),
+                              AB_OUT_ARRAY(double, d1, kBasisSize), AB_OUT_ARRAY(double, d2, kBasisSize)) {
   double ndu[kBasisSize][kBasisSize];
   double left[kBasisSize], right[kBasisSize];
   ndu[0][0] = 1.0;
@@ -101,8 +102,10 @@ AB_FUNC void basisDerivatives(AB_KNOTS_PARAM int first, int span, int p, double 
         a[s2][k] = -a[s1][k - 1] / ndu[pk + 1][r];
         d += a[s2][k] * ndu[r][pk];
       }
-      if (k == 1) d1[r] = d;
-      else d2[r] = d;
+      if (k == 1)
+        d1[r] = d;
+      else
+        d2[r] = d;
       int tmp = s1;
       s1 = s2;
       s2 = tmp;
@@ -182,13 +185,10 @@ void basisDerivatives(int first, int span, int p, double t, out double d0[kBasis
 
 // Contracts the (p+1) x (q+1) control points of the spans (spanU, spanV) with the basis values: first
 // along u for each control row, then along v. `first` is the index of control point (0,0), nu the row length.
-AB_FUNC HomogeneousDerivs homogeneousDerivatives(AB_CPS_PARAM int first, int nu, int spanU, int p, int spanV, int q,
-                                                 AB_IN_ARRAY(double, nu0, kBasisSize),
-                                                 AB_IN_ARRAY(double, nu1, kBasisSize),
-                                                 AB_IN_ARRAY(double, nu2, kBasisSize),
-                                                 AB_IN_ARRAY(double, nv0, kBasisSize),
-                                                 AB_IN_ARRAY(double, nv1, kBasisSize),
-                                                 AB_IN_ARRAY(double, nv2, kBasisSize)) {
+AB_FUNC HomogeneousDerivs homogeneousDerivatives(
+    AB_CPS_PARAM int first, int nu, int spanU, int p, int spanV, int q, AB_IN_ARRAY(double, nu0, kBasisSize),
+    AB_IN_ARRAY(double, nu1, kBasisSize), AB_IN_ARRAY(double, nu2, kBasisSize), AB_IN_ARRAY(double, nv0, kBasisSize),
+    AB_IN_ARRAY(double, nv1, kBasisSize), AB_IN_ARRAY(double, nv2, kBasisSize)) {
   HomogeneousDerivs h;
   h.a00 = dvec4(0.0);
   h.a10 = dvec4(0.0);
@@ -245,8 +245,8 @@ AB_FUNC SurfaceDerivs evaluateNurbs(AB_KNOTS_PARAM_NAMED(knotsU) int firstU, AB_
   double nv0[kBasisSize], nv1[kBasisSize], nv2[kBasisSize];
   basisDerivatives(AB_KNOTS_ARG(knotsU) firstU, spanU, p, u, nu0, nu1, nu2);
   basisDerivatives(AB_KNOTS_ARG(knotsV) firstV, spanV, q, v, nv0, nv1, nv2);
-  return rationalDerivatives(homogeneousDerivatives(AB_CPS_ARG(abControlPoints) first, countU, spanU, p, spanV, q,
-                                                    nu0, nu1, nu2, nv0, nv1, nv2));
+  return rationalDerivatives(homogeneousDerivatives(AB_CPS_ARG(abControlPoints) first, countU, spanU, p, spanV, q, nu0,
+                                                    nu1, nu2, nv0, nv1, nv2));
 }
 
 AB_NAMESPACE_END

@@ -41,8 +41,8 @@ AB_FUNC bool evaluateFace(AB_CTX int face, double u, double v, AB_OUT(SurfaceDer
   u = mapParameter(AB_KNOTS_ARG(ctx.knots) fp.firstMapU, fp.mapCountU, u, dsu, ddsu);
   v = mapParameter(AB_KNOTS_ARG(ctx.knots) fp.firstMapV, fp.mapCountV, v, dsv, ddsv);
   s = evaluateNurbs(AB_KNOTS_ARG(ctx.knots) fp.firstKnotU, AB_KNOTS_ARG(ctx.knots) fp.firstKnotV,
-                    AB_CPS_ARG(ctx.controlPoints) fp.firstControlPoint, fp.degreeU, fp.degreeV, fp.countU, fp.countV,
-                    u, v);
+                    AB_CPS_ARG(ctx.controlPoints) fp.firstControlPoint, fp.degreeU, fp.degreeV, fp.countU, fp.countV, u,
+                    v);
   // Chain rule back to the native parameters.
   s.suu = s.suu * (dsu * dsu) + s.su * ddsu;
   s.svv = s.svv * (dsv * dsv) + s.sv * ddsv;

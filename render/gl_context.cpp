@@ -31,8 +31,9 @@ std::string tryDisplay(EGLDisplay display, EGLContext& context) {
   EGLint major = 0, minor = 0;
   if (!eglInitialize(display, &major, &minor)) return "eglInitialize failed (" + eglErrorText() + ")";
   if (!eglBindAPI(EGL_OPENGL_API)) return "eglBindAPI(EGL_OPENGL_API) failed (" + eglErrorText() + ")";
-  const EGLint attributes[] = {EGL_CONTEXT_MAJOR_VERSION, 4, EGL_CONTEXT_MINOR_VERSION, 5,
-                               EGL_CONTEXT_OPENGL_PROFILE_MASK, EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
+  const EGLint attributes[] = {
+      EGL_CONTEXT_MAJOR_VERSION,           4,       EGL_CONTEXT_MINOR_VERSION, 5, EGL_CONTEXT_OPENGL_PROFILE_MASK,
+      EGL_CONTEXT_OPENGL_CORE_PROFILE_BIT, EGL_NONE};
   context = eglCreateContext(display, EGL_NO_CONFIG_KHR, EGL_NO_CONTEXT, attributes);
   if (context == EGL_NO_CONTEXT) return "eglCreateContext (OpenGL 4.5 core, no config) failed (" + eglErrorText() + ")";
   if (!eglMakeCurrent(display, EGL_NO_SURFACE, EGL_NO_SURFACE, context)) {
@@ -50,14 +51,16 @@ std::string tryDisplay(EGLDisplay display, EGLContext& context) {
 // non-empty value; scripts/bench --gpu sets it) tries the devices first, so a GPU wins over llvmpipe on a
 // machine that has both.
 GlContext::GlContext() : impl_(std::make_unique<Impl>()) {
-  auto getPlatformDisplay = reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
+  auto getPlatformDisplay =
+      reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (!getPlatformDisplay)
     throw std::runtime_error("cannot create a headless OpenGL 4.5 context: eglGetPlatformDisplayEXT is not available");
   std::string failures;
   auto trySurfaceless = [&] {
     if (impl_->context != EGL_NO_CONTEXT) return;
     impl_->display = getPlatformDisplay(EGL_PLATFORM_SURFACELESS_MESA, EGL_DEFAULT_DISPLAY, nullptr);
-    failures += (failures.empty() ? "" : "; ") + std::string("surfaceless: ") + tryDisplay(impl_->display, impl_->context);
+    failures +=
+        (failures.empty() ? "" : "; ") + std::string("surfaceless: ") + tryDisplay(impl_->display, impl_->context);
   };
   auto tryDevices = [&] {
     if (impl_->context != EGL_NO_CONTEXT) return;

@@ -19,13 +19,20 @@ namespace {
 
 // The frame-constant switches of shadeFragment (kernels/glsl_compat.h) of one parameter block.
 std::array<int, 9> switchesOf(const shared::BlockParams& p) {
-  return {p.space, p.evaluation, p.background, p.lighting, p.edges, p.spans, p.isolines > 0 ? 1 : 0,
-          p.spanDashes > 0 ? 1 : 0, p.bandSlot >= 0 ? 1 : 0};
+  return {p.space,
+          p.evaluation,
+          p.background,
+          p.lighting,
+          p.edges,
+          p.spans,
+          p.isolines > 0 ? 1 : 0,
+          p.spanDashes > 0 ? 1 : 0,
+          p.bandSlot >= 0 ? 1 : 0};
 }
 
 std::string switchDefines(const std::array<int, 9>& v) {
-  static const char* const names[] = {"SPACE", "EVAL",  "BACKGROUND", "LIGHTING",
-                                      "EDGES", "SPANS", "ISOLINES",   "DASHES", "BANDS"};
+  static const char* const names[] = {"SPACE", "EVAL",     "BACKGROUND", "LIGHTING", "EDGES",
+                                      "SPANS", "ISOLINES", "DASHES",     "BANDS"};
   std::string s;
   for (std::size_t i = 0; i < v.size(); ++i)
     s += "#define AB_SWITCH_" + std::string(names[i]) + " " + std::to_string(v[i]) + "\n";

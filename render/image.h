@@ -22,7 +22,7 @@ struct Image {
 
 // What a renderer produces for the viewport (before legends are added).
 struct RenderResult {
-  Image color;                    // surface over a white background
+  Image color;                        // surface over a white background
   std::vector<std::uint8_t> covered;  // 1 where the surface was drawn
   // Where covered: shown value, (u,v), face and slot, packed by shared::packPixelData (kernels/gpu_layout.h);
   // read with shared::pixelValue, pixelUv, pixelFace, pixelSlot.

@@ -9,8 +9,8 @@ namespace {
 // One open container while scanning.
 struct Frame {
   bool object = false;
-  int index = 0;        // arrays: index of the current element
-  std::string key;      // objects: the current key
+  int index = 0;    // arrays: index of the current element
+  std::string key;  // objects: the current key
   bool expectKey = true;
 };
 
@@ -30,8 +30,10 @@ int lineDeeperThanLimit(const std::string& text) {
       ++line;
     } else if (c == '"') {
       for (++i; i < text.size() && text[i] != '"'; ++i) {
-        if (text[i] == '\\') ++i;
-        else if (text[i] == '\n') ++line;
+        if (text[i] == '\\')
+          ++i;
+        else if (text[i] == '\n')
+          ++line;
       }
     } else if (c == '/' && i + 1 < text.size() && text[i + 1] == '/') {
       while (i + 1 < text.size() && text[i + 1] != '\n') ++i;
@@ -88,8 +90,10 @@ JsonLocations::JsonLocations(const std::string& text) {
       if (!stack.empty()) stack.pop_back();
     } else if (c == ',') {
       if (!stack.empty()) {
-        if (stack.back().object) stack.back().expectKey = true;
-        else ++stack.back().index;
+        if (stack.back().object)
+          stack.back().expectKey = true;
+        else
+          ++stack.back().index;
       }
     } else if (c == ':') {
       if (!stack.empty()) stack.back().expectKey = false;

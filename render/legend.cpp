@@ -54,7 +54,8 @@ void Font::draw(Image& image, int x, int y, const std::string& text, float px, g
         if (px0 < 0 || py0 < 0 || px0 >= image.width || py0 >= image.height) continue;
         const float a = bitmap[j * w + i] / 255.0f;
         std::uint8_t* p = image.pixel(px0, py0);
-        for (int k = 0; k < 3; ++k) p[k] = static_cast<std::uint8_t>(std::lround(p[k] * (1.0f - a) + 255.0f * color[k] * a));
+        for (int k = 0; k < 3; ++k)
+          p[k] = static_cast<std::uint8_t>(std::lround(p[k] * (1.0f - a) + 255.0f * color[k] * a));
       }
     stbtt_FreeBitmap(bitmap, nullptr);
     x += static_cast<int>(std::lround(advance * scale));
@@ -69,7 +70,8 @@ int legendPanelWidth(const Scene& scene, int width) {
 std::vector<double> legendTicks(double lo, double hi, bool logScale) {
   std::vector<double> ticks;
   if (logScale && lo > 0.0) {
-    for (double e = std::ceil(std::log10(lo) - 1e-9); std::pow(10.0, e) <= hi * (1 + 1e-9); e += 1.0) ticks.push_back(std::pow(10.0, e));
+    for (double e = std::ceil(std::log10(lo) - 1e-9); std::pow(10.0, e) <= hi * (1 + 1e-9); e += 1.0)
+      ticks.push_back(std::pow(10.0, e));
     if (ticks.size() < 3) ticks = {lo, std::sqrt(lo * hi), hi};
     return ticks;
   }
@@ -159,17 +161,20 @@ void drawLegends(Image& image, int x0, int panelWidth, const PreparedScene& prep
   for (const auto& row : scene.cells)
     for (int a : row)
       if (a >= 0 && seen.insert(a).second) shown.push_back(a);
-  if (scene.backgroundAttribute >= 0 && seen.insert(scene.backgroundAttribute).second) shown.push_back(scene.backgroundAttribute);
+  if (scene.backgroundAttribute >= 0 && seen.insert(scene.backgroundAttribute).second)
+    shown.push_back(scene.backgroundAttribute);
   if (scene.continuity.attribute >= 0 && seen.insert(scene.continuity.attribute).second)
     shown.push_back(scene.continuity.attribute);
   const glm::vec3 ink(0.1f), noData(0.5f);
   const int margin = std::max(8, panelWidth / 16);
   const int barW = panelWidth - 2 * margin;
-  const int keyCell = std::clamp(std::min(barW / std::max(scene.columns(), 1), image.height / (5 * std::max(scene.rows(), 1))), 10, 48);
+  const int keyCell =
+      std::clamp(std::min(barW / std::max(scene.columns(), 1), image.height / (5 * std::max(scene.rows(), 1))), 10, 48);
   const int keyH = keyCell * scene.rows() + 2 * margin + 24;  // 24: the "layout" label
   const int available = image.height - keyH - margin;
   constexpr float kEntryLines = 5.2f;  // title, bar, ticks, range rule
-  const float px = std::clamp(static_cast<float>(available) / (std::max<std::size_t>(shown.size(), 1) * kEntryLines), 9.0f, 16.0f);
+  const float px =
+      std::clamp(static_cast<float>(available) / (std::max<std::size_t>(shown.size(), 1) * kEntryLines), 9.0f, 16.0f);
   const int barH = static_cast<int>(px);
   const int entryH = static_cast<int>(px * kEntryLines);
   const int capW = std::max(4, barH * 3 / 4);  // room for the end caps, kept for every bar so they align
@@ -187,7 +192,8 @@ void drawLegends(Image& image, int x0, int panelWidth, const PreparedScene& prep
     };
     const int bx = x0 + margin + capW, bw = barW - 2 * capW;
     auto xOf = [&](double v) {
-      const double t = spec.logScale ? std::log(v / range.lo) / std::log(range.hi / range.lo) : (v - range.lo) / (range.hi - range.lo);
+      const double t = spec.logScale ? std::log(v / range.lo) / std::log(range.hi / range.lo)
+                                     : (v - range.lo) / (range.hi - range.lo);
       return bx + static_cast<int>(std::lround(t * (bw - 1)));
     };
     const bool flat = range.rule == RangeRule::Flat;
@@ -198,8 +204,10 @@ void drawLegends(Image& image, int x0, int panelWidth, const PreparedScene& prep
       fillRect(image, bx + i, barY, 1, barH, c);
     }
     frameRect(image, bx - 1, barY - 1, bw + 2, barH + 2, glm::vec3(0.3f));
-    if (range.extendLow) drawEndCap(image, bx - 2, bx - 1 - capW, barY, barH, shared::stopColor(ctx, 0.0f, a), glm::vec3(0.3f));
-    if (range.extendHigh) drawEndCap(image, bx + bw + 1, bx + bw + capW, barY, barH, shared::stopColor(ctx, 1.0f, a), glm::vec3(0.3f));
+    if (range.extendLow)
+      drawEndCap(image, bx - 2, bx - 1 - capW, barY, barH, shared::stopColor(ctx, 0.0f, a), glm::vec3(0.3f));
+    if (range.extendHigh)
+      drawEndCap(image, bx + bw + 1, bx + bw + capW, barY, barH, shared::stopColor(ctx, 1.0f, a), glm::vec3(0.3f));
     const float tickPx = px * 0.85f;
     std::vector<double> ticks = flat ? std::vector<double>{} : legendTicks(range.lo, range.hi, spec.logScale);
     if (flat && std::isfinite(range.flatValue)) ticks = {range.flatValue};
@@ -227,8 +235,8 @@ void drawLegends(Image& image, int x0, int panelWidth, const PreparedScene& prep
       font.draw(image, lx, barY + barH + static_cast<int>(px * 0.35f + tickPx), label, tickPx, ink);
     }
     // How the range was chosen (auto 2-98%, minmax, manual, ...), so a reader knows what the ends mean.
-    font.draw(image, x0 + margin, barY + barH + static_cast<int>(px * 0.35f + tickPx + px * 1.05f), rangeRuleLabel(range),
-              tickPx, glm::vec3(0.35f));
+    font.draw(image, x0 + margin, barY + barH + static_cast<int>(px * 0.35f + tickPx + px * 1.05f),
+              rangeRuleLabel(range), tickPx, glm::vec3(0.35f));
     y += entryH;
   }
   // Layout key: which cell of the kr x kc block shows which attribute.

@@ -5,12 +5,10 @@
 #include "render/range_samples.h"
 #include "render/visible_triangles.h"
 
-#include "geometry/attributes.h"
-#include "geometry/model_size.h"
-#include "geometry/nurbs_surface.h"
 #include "geometry/attribute_sampler.h"
 #include "geometry/attributes.h"
 #include "geometry/continuity.h"
+#include "geometry/model_size.h"
 #include "geometry/nurbs_surface.h"
 #include "geometry/tessellation.h"
 
@@ -62,8 +60,10 @@ bool fitBezierPatch(const Surface& surface, std::vector<glm::dvec4>& controlPoin
     for (int j = 0; j < 4; ++j) size = std::max(size, glm::length(samples[i][j] - samples[0][0]));
   for (const glm::dvec2 st : {glm::dvec2(0.17, 0.61), glm::dvec2(0.83, 0.29), glm::dvec2(0.5, 0.05)}) {
     glm::dvec3 p(0.0);
-    const double bs[4] = {std::pow(1 - st.x, 3), 3 * st.x * std::pow(1 - st.x, 2), 3 * st.x * st.x * (1 - st.x), std::pow(st.x, 3)};
-    const double bt[4] = {std::pow(1 - st.y, 3), 3 * st.y * std::pow(1 - st.y, 2), 3 * st.y * st.y * (1 - st.y), std::pow(st.y, 3)};
+    const double bs[4] = {std::pow(1 - st.x, 3), 3 * st.x * std::pow(1 - st.x, 2), 3 * st.x * st.x * (1 - st.x),
+                          std::pow(st.x, 3)};
+    const double bt[4] = {std::pow(1 - st.y, 3), 3 * st.y * std::pow(1 - st.y, 2), 3 * st.y * st.y * (1 - st.y),
+                          std::pow(st.y, 3)};
     for (int a = 0; a < 4; ++a)
       for (int b = 0; b < 4; ++b) p += bs[a] * bt[b] * c[a][b];
     const glm::dvec3 q = surface.evaluate(st.x, st.y).p;
@@ -83,8 +83,9 @@ SurfaceModel visibleFaces(const Scene& scene, const SurfaceModel& model) {
   } else {
     for (int f : scene.faces) {
       if (f < 0 || f >= static_cast<int>(model.faces.size()))
-        throw InputError(scene.file, scene.facesLine, "face " + std::to_string(f) + " out of range (the model has " +
-                                                            countOf(static_cast<long long>(model.faces.size()), "face") + ")");
+        throw InputError(scene.file, scene.facesLine,
+                         "face " + std::to_string(f) + " out of range (the model has " +
+                             countOf(static_cast<long long>(model.faces.size()), "face") + ")");
       visible.faces.push_back(model.faces[f]);
     }
   }
@@ -249,7 +250,8 @@ std::vector<ContinuityProfile> bandProfiles(const Scene& scene, const SurfaceMod
   const ContinuityBandSpec& spec = scene.continuity;
   if (spec.attribute < 0) return {};
   std::vector<ContinuityProfile> profiles = continuityProfiles(visible, {}, spec.samples);
-  std::erase_if(profiles, [&spec](const ContinuityProfile& p) { return p.sharedEdge ? !spec.sharedEdges : !spec.knotLines; });
+  std::erase_if(profiles,
+                [&spec](const ContinuityProfile& p) { return p.sharedEdge ? !spec.sharedEdges : !spec.knotLines; });
   std::stable_sort(profiles.begin(), profiles.end(),
                    [](const ContinuityProfile& a, const ContinuityProfile& b) { return a.face < b.face; });
   return profiles;
@@ -307,7 +309,8 @@ void resolveRanges(const Scene& scene, const SurfaceModel& visible, const Tessel
     std::vector<WeightedValue> lineSamples;
     if (spec.line != LineAttribute::None)
       for (const ContinuityProfile& p : profiles)
-        for (std::size_t i = 0; i < p.values.size(); ++i) lineSamples.push_back({lineAttributeValue(spec.line, p, i), 1.0});
+        for (std::size_t i = 0; i < p.values.size(); ++i)
+          lineSamples.push_back({lineAttributeValue(spec.line, p, i), 1.0});
     const bool onLines = spec.line != LineAttribute::None;
     const double noiseFloor = onLines || spec.field >= 0 ? 0.0 : attributeNoiseFloor(spec.attribute, modelSize);
     out.ranges.push_back(
@@ -346,7 +349,8 @@ PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const 
   topt.maxTriangles = static_cast<std::size_t>(options.maxTriangles > 0 ? options.maxTriangles : scene.maxTriangles);
   topt.grids = options.grids;
   topt.maxEdgeLength = scene.maxEdge;
-  if (scene.maxEdge == 0.0 && !scene.fields.empty()) topt.maxEdgeLength = sampledModelSize(visible) / kFieldEdgeDivisions;
+  if (scene.maxEdge == 0.0 && !scene.fields.empty())
+    topt.maxEdgeLength = sampledModelSize(visible) / kFieldEdgeDivisions;
   std::optional<Tessellation> tessellation;
   try {
     tessellation.emplace(visible, attributes, topt);
@@ -367,8 +371,10 @@ PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const 
                                   std::abs(out.boundsMax.x), std::abs(out.boundsMax.y), std::abs(out.boundsMax.z)});
   if (!(extent <= kFloatSafe && out.radius <= kFloatSafe)) {
     char buf[160];
-    std::snprintf(buf, sizeof buf, "the surface reaches coordinates of %.3g, beyond the 1e30 that the renderers' "
-                  "single-precision positions hold", extent);
+    std::snprintf(buf, sizeof buf,
+                  "the surface reaches coordinates of %.3g, beyond the 1e30 that the renderers' "
+                  "single-precision positions hold",
+                  extent);
     throw InputError(scene.file, 0, buf);
   }
   LimitPatchCache meshPatches;

@@ -4,9 +4,9 @@
 // per-face data of exact evaluation and span overlays (degrees, knots, homogeneous control points, span
 // breaks), the resolved attribute ranges and ramps. Built once; frames differ only in the UniformBlock
 // (phase moves with crawl) and the camera.
+#include "kernels/gpu_layout.h"
 #include "render/auto_range.h"
 #include "render/scene.h"
-#include "kernels/gpu_layout.h"
 
 #include "geometry/scalar_field.h"
 #include "geometry/surface_model.h"
@@ -37,7 +37,7 @@ struct PreparedScene {
   std::vector<shared::SubPatch> subPatches;
   std::vector<std::shared_ptr<const Surface>> patchSurfaces;
   glm::dvec3 boundsMin{0.0}, boundsMax{0.0};
-  double radius = 0.0;  // largest vertex distance from the bounding-box centre (camera framing)
+  double radius = 0.0;                // largest vertex distance from the bounding-box centre (camera framing)
   std::vector<ResolvedRange> ranges;  // per attribute
   std::vector<shared::RampParams> ramps;
   bool allFacesExact = true;  // every face is evaluated per pixel in exact mode (else per-vertex values there)
@@ -67,8 +67,8 @@ bool floatIsEnough(const std::vector<Attribute>& shown, const std::vector<shared
 
 // Options that override the scene (tests use coarse tessellations).
 struct PrepareOptions {
-  double tolerance = -1.0;   // < 0: the scene's
-  int maxTriangles = 0;      // 0: the scene's
+  double tolerance = -1.0;  // < 0: the scene's
+  int maxTriangles = 0;     // 0: the scene's
   // Tessellate on these grids (an earlier PreparedScene::grids of faces with the same span breaks): the
   // viewer's control point edits keep the triangles, so what did not change stays pixel for pixel.
   const std::vector<FaceGrid>* grids = nullptr;

@@ -48,7 +48,8 @@ class SceneReader {
   int line(const std::string& pointer) const { return locations_.line(pointer); }
   int integer(const Json& j, const std::string& pointer, int lo, int hi) const {
     if (!j.is_number_integer() || j.get<long long>() < lo || j.get<long long>() > hi)
-      fail(pointer, "'" + name(pointer) + "' must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
+      fail(pointer,
+           "'" + name(pointer) + "' must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return j.get<int>();
   }
   bool boolean(const Json& j, const std::string& pointer) const {
@@ -90,7 +91,8 @@ RangeSpec readRange(const SceneReader& r, const Json& j, const std::string& p) {
   RangeSpec range;
   if (j.is_string()) {
     const std::string name = j.get<std::string>();
-    if (name == "minmax") range.kind = RangeKind::Minmax;
+    if (name == "minmax")
+      range.kind = RangeKind::Minmax;
     else if (name != "auto")
       r.fail(p, "bad range '" + name + "' (use \"auto\", \"minmax\", [min, max] or {\"percentile\": [lo, hi]})");
     return range;
@@ -107,7 +109,8 @@ RangeSpec readRange(const SceneReader& r, const Json& j, const std::string& p) {
     r.allowKeys(j, p, {"percentile"});
     if (!j.contains("percentile")) r.fail(p, "bad range: expected {\"percentile\": [lo, hi]}");
     glm::dvec2 q = r.pair(j["percentile"], p + "/percentile");
-    if (!(q.x >= 0.0 && q.x < q.y && q.y <= 100.0)) r.fail(p + "/percentile", "bad range: percentiles need 0 <= lo < hi <= 100");
+    if (!(q.x >= 0.0 && q.x < q.y && q.y <= 100.0))
+      r.fail(p + "/percentile", "bad range: percentiles need 0 <= lo < hi <= 100");
     range.kind = RangeKind::Percentile;
     range.a = q.x;
     range.b = q.y;
@@ -174,14 +177,16 @@ void readRamp(const SceneReader& r, const Json& j, const std::string& p, Attribu
   if (hasColors || hasStops) a.stops.clear();
   if (hasColors) {
     const Json& c = j["colors"];
-    if (!c.is_array() || c.size() < 2 || c.size() > 3) r.fail(p + "/colors", "bad ramp: 'colors' needs 2 (single) or 3 (double) colours");
+    if (!c.is_array() || c.size() < 2 || c.size() > 3)
+      r.fail(p + "/colors", "bad ramp: 'colors' needs 2 (single) or 3 (double) colours");
     for (std::size_t i = 0; i < c.size(); ++i) a.colors.push_back(r.color(c[i], p + "/colors/" + std::to_string(i)));
     a.ramp = "colors";
     a.diverging = c.size() == 3;
   }
   if (hasStops) {
     const Json& s = j["stops"];
-    if (!s.is_array() || s.size() < 2 || s.size() > 16) r.fail(p + "/stops", "bad ramp: 'stops' needs 2..16 [value, colour] pairs");
+    if (!s.is_array() || s.size() < 2 || s.size() > 16)
+      r.fail(p + "/stops", "bad ramp: 'stops' needs 2..16 [value, colour] pairs");
     for (std::size_t i = 0; i < s.size(); ++i) {
       const std::string q = p + "/stops/" + std::to_string(i);
       if (!s[i].is_array() || s[i].size() != 2) r.fail(q, "bad ramp: a stop is [value, colour]");
@@ -193,7 +198,8 @@ void readRamp(const SceneReader& r, const Json& j, const std::string& p, Attribu
   }
   if (j.contains("center")) {
     a.center = r.number(j["center"], p + "/center");
-    if (!a.diverging) r.fail(p + "/center", "bad ramp: 'center' needs a diverging ramp (" + divergingRampList() + " or 3 colors)");
+    if (!a.diverging)
+      r.fail(p + "/center", "bad ramp: 'center' needs a diverging ramp (" + divergingRampList() + " or 3 colors)");
   }
   if (j.contains("symmetric")) a.symmetric = r.boolean(j["symmetric"], p + "/symmetric");
   if (j.contains("range")) a.range = readRange(r, j["range"], p + "/range");
@@ -285,8 +291,10 @@ int attributeIndex(const SceneReader& r, const Scene& s, const std::string& name
   for (std::size_t i = 0; i < s.attributes.size(); ++i)
     if (s.attributes[i].name == name) {
       if (s.attributes[i].line != LineAttribute::None)
-        r.fail(p, "'" + name + "' is defined on knot lines and shared edges only: draw it with \"continuity\": "
-                  "{\"attribute\": \"" + name + "\"}, not in a lens");
+        r.fail(p, "'" + name +
+                      "' is defined on knot lines and shared edges only: draw it with \"continuity\": "
+                      "{\"attribute\": \"" +
+                      name + "\"}, not in a lens");
       return static_cast<int>(i);
     }
   r.fail(p, "unknown attribute '" + name + "' (not in 'attributes')");
@@ -372,14 +380,17 @@ void readLens(const SceneReader& r, const Json& j, Scene& s) {
 // The "background" section.
 void readBackground(const SceneReader& r, const Json& j, Scene& s) {
   const std::string b = r.string(j["background"], "/background");
-  if (b == "shaded") s.background = BackgroundMode::Shaded;
-  else if (b == "none") s.background = BackgroundMode::None;
+  if (b == "shaded")
+    s.background = BackgroundMode::Shaded;
+  else if (b == "none")
+    s.background = BackgroundMode::None;
   else {
     s.background = BackgroundMode::Attribute;
     std::string names;
     for (const AttributeSpec& a : s.attributes) names += (names.empty() ? "" : ", ") + a.name;
     if (std::none_of(s.attributes.begin(), s.attributes.end(), [&](const AttributeSpec& a) { return a.name == b; }))
-      r.fail("/background", "background '" + b + "' is not 'shaded', 'none' or an attribute of 'attributes' (" + names + ")");
+      r.fail("/background",
+             "background '" + b + "' is not 'shaded', 'none' or an attribute of 'attributes' (" + names + ")");
     s.backgroundAttribute = attributeIndex(r, s, b, "/background");
   }
 }
@@ -409,7 +420,8 @@ void readOverlays(const SceneReader& r, const Json& j, Scene& s) {
 // The "precision" key: float, double or auto (docs/gpu-precision.md).
 void readPrecision(const SceneReader& r, const Json& j, Scene& s) {
   const std::string e = r.string(j["precision"], "/precision");
-  if (e != "auto" && e != "float" && e != "double") r.fail("/precision", "bad precision '" + e + "' (auto, float or double)");
+  if (e != "auto" && e != "float" && e != "double")
+    r.fail("/precision", "bad precision '" + e + "' (auto, float or double)");
   s.precision = e == "float" ? Precision::Float : e == "double" ? Precision::Double : Precision::Auto;
 }
 
@@ -477,7 +489,8 @@ void readHighlights(const SceneReader& r, const Json& j, Scene& s) {
 void readContinuity(const SceneReader& r, const Json& j, Scene& s) {
   const Json& c = j["continuity"];
   r.allowKeys(c, "/continuity", {"attribute", "width", "lines", "samples"});
-  if (!c.contains("attribute")) r.fail("/continuity", "'continuity' needs an 'attribute' (" + std::string(kLineAttributeNames) + ")");
+  if (!c.contains("attribute"))
+    r.fail("/continuity", "'continuity' needs an 'attribute' (" + std::string(kLineAttributeNames) + ")");
   const std::string name = r.string(c["attribute"], "/continuity/attribute");
   if (lineAttributeFromName(name) == LineAttribute::None)
     r.fail("/continuity/attribute", "'" + name + "' is not a continuity attribute (" + kLineAttributeNames + ")");
@@ -485,8 +498,8 @@ void readContinuity(const SceneReader& r, const Json& j, Scene& s) {
                                    [&name](const AttributeSpec& a) { return a.name == name; });
   if (listed == s.attributes.end()) {
     if (s.attributes.size() >= static_cast<std::size_t>(shared::kMaxSlots))
-      r.fail("/continuity/attribute", "no room for '" + name + "': 'attributes' already has " +
-                                          std::to_string(shared::kMaxSlots) + " entries");
+      r.fail("/continuity/attribute",
+             "no room for '" + name + "': 'attributes' already has " + std::to_string(shared::kMaxSlots) + " entries");
     AttributeSpec a;
     a.name = name;
     resolveAttributeName(r, a, "/continuity/attribute");
@@ -500,7 +513,8 @@ void readContinuity(const SceneReader& r, const Json& j, Scene& s) {
     r.fail("/continuity/width", "'width' must lie in (0, 64] px");
   if (c.contains("lines")) {
     const std::string l = r.string(c["lines"], "/continuity/lines");
-    if (l != "all" && l != "knots" && l != "edges") r.fail("/continuity/lines", "bad lines '" + l + "' (all, knots or edges)");
+    if (l != "all" && l != "knots" && l != "edges")
+      r.fail("/continuity/lines", "bad lines '" + l + "' (all, knots or edges)");
     s.continuity.knotLines = l != "edges";
     s.continuity.sharedEdges = l != "knots";
   }
@@ -549,15 +563,16 @@ Scene parseScene(const std::string& text, const std::string& file) {
     throw InputError(file, line, "bad JSON: " + what);
   }
   SceneReader r(text, file);
-  r.allowKeys(j, "", {"surface", "faces", "attributes", "layout", "tiling", "lens", "background", "lighting",
-                      "overlays", "evaluation", "precision", "camera", "image", "tessellation", "highlights",
-                      "continuity"});
+  r.allowKeys(j, "",
+              {"surface", "faces", "attributes", "layout", "tiling", "lens", "background", "lighting", "overlays",
+               "evaluation", "precision", "camera", "image", "tessellation", "highlights", "continuity"});
   Scene s;
   s.file = file;
   if (!j.contains("surface")) r.fail("", "the scene needs a 'surface'");
   const Json& surf = j["surface"];
   if (surf.is_array()) {
-    for (std::size_t i = 0; i < surf.size(); ++i) s.surfaces.push_back(r.string(surf[i], "/surface/" + std::to_string(i)));
+    for (std::size_t i = 0; i < surf.size(); ++i)
+      s.surfaces.push_back(r.string(surf[i], "/surface/" + std::to_string(i)));
     if (s.surfaces.empty()) r.fail("/surface", "'surface' needs at least one file");
   } else {
     s.surfaces.push_back(r.string(surf, "/surface"));
@@ -567,7 +582,8 @@ Scene parseScene(const std::string& text, const std::string& file) {
     s.facesLine = r.line("/faces");
     if (f.is_string() && f.get<std::string>() == "all") {
     } else if (f.is_array()) {
-      for (std::size_t i = 0; i < f.size(); ++i) s.faces.push_back(r.integer(f[i], "/faces/" + std::to_string(i), 0, 1 << 30));
+      for (std::size_t i = 0; i < f.size(); ++i)
+        s.faces.push_back(r.integer(f[i], "/faces/" + std::to_string(i), 0, 1 << 30));
     } else {
       r.fail("/faces", "'faces' must be \"all\" or a list of face indices");
     }

@@ -48,16 +48,16 @@ struct AttributeSpec {
   Attribute attribute = Attribute::K;  // for highlights and fields a stand-in, not evaluated
   Highlight highlight = Highlight::None;
   LineAttribute line = LineAttribute::None;
-  int field = -1;                    // >= 0: a non-geometric attribute, index into Scene::fields
-  std::string ramp = "viridis";      // named ramp, or "colors" / "stops" when those keys define it
-  std::vector<glm::vec3> colors;     // 2: single (lo..hi), 3: double (lo..center..hi)
-  std::vector<ColorStop> stops;      // user-defined multi-stop ramp
+  int field = -1;                 // >= 0: a non-geometric attribute, index into Scene::fields
+  std::string ramp = "viridis";   // named ramp, or "colors" / "stops" when those keys define it
+  std::vector<glm::vec3> colors;  // 2: single (lo..hi), 3: double (lo..center..hi)
+  std::vector<ColorStop> stops;   // user-defined multi-stop ramp
   bool diverging = false;
   double center = 0.0;
-  bool symmetric = true;             // diverging auto/percentile ranges are made symmetric about center
+  bool symmetric = true;  // diverging auto/percentile ranges are made symmetric about center
   RangeSpec range;
   bool logScale = false;
-  int steps = 0;                     // 0: continuous; N: N bands
+  int steps = 0;  // 0: continuous; N: N bands
 };
 
 // What a non-geometric entry of "attributes" is computed from: scattered samples interpolated by
@@ -67,13 +67,13 @@ struct AttributeSpec {
 // this list; the app builds the fields (app/scene_fields.h) and every output evaluates them.
 struct FieldSpec {
   std::string name;
-  int line = 0;            // line of the entry in the scene file
-  std::string samples;     // sample file, or empty
-  std::string column;      // value column (default: the name)
+  int line = 0;         // line of the entry in the scene file
+  std::string samples;  // sample file, or empty
+  std::string column;   // value column (default: the name)
   double power = 2.0;
-  int neighbours = 0;      // 0: all below 256 samples, else 32
+  int neighbours = 0;  // 0: all below 256 samples, else 32
   bool parameterSpace = false;
-  std::string reference;   // reference surface file, or empty
+  std::string reference;  // reference surface file, or empty
   double scale = 1.0;
 };
 
@@ -104,24 +104,24 @@ struct ContinuityBandSpec {
 inline constexpr double kFieldEdgeDivisions = 100.0;
 
 struct Scene {
-  std::string file;                   // the scene file (errors, relative paths)
-  std::vector<std::string> surfaces;  // as written: relative to the scene file's folder
-  std::vector<int> faces;             // empty: all faces
-  int facesLine = 0;                  // line of "faces" in the file (errors found later name it)
+  std::string file;                             // the scene file (errors, relative paths)
+  std::vector<std::string> surfaces;            // as written: relative to the scene file's folder
+  std::vector<int> faces;                       // empty: all faces
+  int facesLine = 0;                            // line of "faces" in the file (errors found later name it)
   std::vector<AttributeSpec> attributes;        // every entry of "attributes" in file order: the lens slots
   std::vector<FieldSpec> fields;                // the inputs of the non-geometric entries, in file order
   std::vector<std::vector<int>> cells = {{0}};  // layout: attribute index per cell, -1 blank; [row][column]
   TilingSpace space = TilingSpace::Parameter;
-  glm::dvec2 blocks{6.0, 6.0};        // per face (parameter) or block size in px (pixel)
+  glm::dvec2 blocks{6.0, 6.0};  // per face (parameter) or block size in px (pixel)
   double lensSize = 0.8;
   glm::dvec2 phase{0.0}, crawl{0.0};  // in cells; crawl in cells per second
   BackgroundMode background = BackgroundMode::Shaded;
   int backgroundAttribute = -1;
   bool lighting = true;
   bool edges = false, spans = false;
-  int spanDashes = 0;                 // 0: solid span lines; N: N dashes per face side
-  int isolines = 0;                   // iso lines per face in each direction
-  double lineWidth = 1.5;             // px
+  int spanDashes = 0;      // 0: solid span lines; N: N dashes per face side
+  int isolines = 0;        // iso lines per face in each direction
+  double lineWidth = 1.5;  // px
   Evaluation evaluation = Evaluation::Exact;
   Precision precision = Precision::Auto;
   CameraSpec camera;
@@ -129,7 +129,7 @@ struct Scene {
   ContinuityBandSpec continuity;
   int width = 1280, height = 960;
   bool legend = true;
-  double tolerance = 0.0;             // tessellation chordal tolerance (0: default)
+  double tolerance = 0.0;  // tessellation chordal tolerance (0: default)
   int maxTriangles = 2'000'000;
   // Longest tessellation edge in model units; 0: automatic (none, or 1/kFieldEdgeDivisions of the model's
   // size when the scene has non-geometric attributes, which are interpolated from the vertices).

@@ -21,7 +21,8 @@ struct SceneRenderer::Impl {
   std::optional<Font> font;
 };
 
-SceneRenderer::SceneRenderer(const Scene& scene, const SurfaceModel& model, Backend backend, const PrepareOptions& options)
+SceneRenderer::SceneRenderer(const Scene& scene, const SurfaceModel& model, Backend backend,
+                             const PrepareOptions& options)
     : impl_(std::make_unique<Impl>()) {
   impl_->prepared = prepareScene(scene, model, options);
   impl_->backend = backend;

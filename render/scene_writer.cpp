@@ -133,7 +133,9 @@ std::string sceneToJson(const Scene& s, const std::string& targetFile) {
   if (const ContinuityBandSpec& b = s.continuity; b.attribute >= 0)
     j["continuity"] = {{"attribute", s.attributes.at(static_cast<std::size_t>(b.attribute)).name},
                        {"width", b.width},
-                       {"lines", b.knotLines && b.sharedEdges ? "all" : b.knotLines ? "knots" : "edges"},
+                       {"lines", b.knotLines && b.sharedEdges ? "all"
+                                 : b.knotLines                ? "knots"
+                                                              : "edges"},
                        {"samples", b.samples}};
   j["image"] = {{"width", s.width}, {"height", s.height}, {"legend", s.legend}};
   j["tessellation"] = {{"tolerance", s.tolerance}, {"max_triangles", s.maxTriangles}, {"max_edge", s.maxEdge}};

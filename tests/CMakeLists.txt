@@ -25,3 +25,7 @@ endif()
 # Layering: geometry must not include io/render/app/shaders headers; render must not include io/app.
 add_test(NAME layering.dependencies_point_down
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
+
+# Every tracked C++ file is formatted by the root .clang-format (clang-format 14): scripts/check-format
+# lists the files that are not; `scripts/check-format --fix` formats them.
+add_test(NAME format.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)

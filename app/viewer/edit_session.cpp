@@ -1,8 +1,8 @@
 #include "app/viewer/edit_session.h"
 
+#include "base/input_error.h"
 #include "geometry/nurbs_edit.h"
 #include "io/atomic_file.h"
-#include "base/input_error.h"
 #include "io/obj_freeform.h"
 
 #include <algorithm>

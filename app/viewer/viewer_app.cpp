@@ -8,8 +8,8 @@
 #include "app/viewer/edit_session.h"
 #include "app/viewer/viewer_panels.h"
 #include "app/viewer/viewer_state.h"
-#include "io/atomic_file.h"
 #include "base/input_error.h"
+#include "io/atomic_file.h"
 #include "io/mesh_reader.h"
 #include "render/camera.h"
 #include "render/gl_renderer.h"
@@ -18,10 +18,10 @@
 #include "render/scene_writer.h"
 #include "render/window_context.h"
 
-#include <glm/trigonometric.hpp>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
+#include <glm/trigonometric.hpp>
 
 #include <sys/resource.h>
 
@@ -128,8 +128,7 @@ class PictureRenderer {
   }
 
   // The edited surface's viewport: its camera and uniform block (what the picker shades too).
-  CameraView view(const PictureLayout& l) const { return cameraView(editedWidth(l), l.height);
-  }
+  CameraView view(const PictureLayout& l) const { return cameraView(editedWidth(l), l.height); }
   shared::UniformBlock block(const PictureLayout& l) const {
     return makeUniformBlock(state_.prepared, editedWidth(l), l.height, state_.seconds);
   }
@@ -315,7 +314,8 @@ void answerPick(ViewerState& st, const Picker& picker, const PictureRenderer& pi
 // pictureLeft: the window x of the picture's left edge (the sidebar, and compare mode's original half).
 void drawPickMarker(const PickRecord& pick, int pictureLeft, double pixelScale) {
   const float scale = static_cast<float>(pixelScale);
-  const ImVec2 at((static_cast<float>(pictureLeft + pick.x) + 0.5f) / scale, (static_cast<float>(pick.y) + 0.5f) / scale);
+  const ImVec2 at((static_cast<float>(pictureLeft + pick.x) + 0.5f) / scale,
+                  (static_cast<float>(pick.y) + 0.5f) / scale);
   ImGui::GetForegroundDrawList()->AddCircle(at, 6.0f, IM_COL32(0, 0, 0, 255), 16, 2.0f);
   ImGui::GetForegroundDrawList()->AddCircle(at, 8.0f, IM_COL32(255, 255, 255, 255), 16, 1.5f);
 }
@@ -345,8 +345,8 @@ void runViewer(const ViewerOptions& o) {
   // it is, so that a saved scene shows what the viewer showed (render would frame the edited bounds).
   auto pinCamera = [&](const PictureLayout& l) {
     if (st.cameraMoved || !st.prepared.scene.camera.autoFrame) return;
-    st.camera = OrbitCamera::fromSpec(st.prepared.scene.camera, pictures.centre(), st.prepared.radius,
-                                      l.viewportWidth, l.height);
+    st.camera = OrbitCamera::fromSpec(st.prepared.scene.camera, pictures.centre(), st.prepared.radius, l.viewportWidth,
+                                      l.height);
     st.cameraMoved = true;
   };
   {
@@ -357,7 +357,7 @@ void runViewer(const ViewerOptions& o) {
     if (session.version() > 0) pinCamera(l);
   }
   std::optional<PreparedScene> original;  // compare mode's left half, prepared when first asked for
-  int uploaded = 0;  // the renderer holds the scene as loaded; command-line edits changed it since
+  int uploaded = 0;                       // the renderer holds the scene as loaded; command-line edits changed it since
   // The same picker as `pick` (no GL read-back); built again after each edit.
   std::optional<Picker> picker;
   picker.emplace(st.prepared, st.input.model);
@@ -394,7 +394,8 @@ void runViewer(const ViewerOptions& o) {
       }
     hoverPick(st, l, *picker, pictures, kSidebarWidth + pictures.editedLeft(l), scale);
     const PanelRequests requests = drawPanels(st, kSidebarWidth, fh);
-    drawEditPanel(session, st, static_cast<float>(kSidebarWidth + l.viewportWidth - 8) / static_cast<float>(scale), 8.0f);
+    drawEditPanel(session, st, static_cast<float>(kSidebarWidth + l.viewportWidth - 8) / static_cast<float>(scale),
+                  8.0f);
     if (session.compare != pictures.comparing()) {
       if (session.compare && !original) {
         original = prepareScene(st.prepared.scene, session.original, st.input.prepareOptions());

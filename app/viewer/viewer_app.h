@@ -19,8 +19,8 @@ struct ViewerOptions {
   int width = 1280, height = 800;  // window size (the sidebar takes its left part)
   std::string screenshot;
   int frames = 3;
-  bool crawl = false;                       // start with the lenses crawling (a new picture every frame)
-  bool verbose = false;                     // on exit, print the frame times to stderr
+  bool crawl = false;    // start with the lenses crawling (a new picture every frame)
+  bool verbose = false;  // on exit, print the frame times to stderr
   // Editing from the command line (scripts, tests, docs), applied before the first frame in this order:
   // ranges frozen, edits, then `drag` (I, J, DX, DY: control point (I,J) dragged by (DX,DY) picture pixels
   // in the view plane, through the same code as a mouse drag), selection, compare mode.
@@ -29,7 +29,7 @@ struct ViewerOptions {
   std::optional<std::array<double, 4>> drag;
   std::vector<std::pair<int, int>> select;
   bool compare = false, freezeRanges = false, hideNet = false;
-  std::string saveObj;  // on exit: the edited model as OBJ (and the saved scene names it)
+  std::string saveObj;                     // on exit: the edited model as OBJ (and the saved scene names it)
   std::vector<std::pair<int, int>> picks;  // pixels of the picture to pick at start (into the pick list)
   std::string saveScene, savePng;          // "save scene" / "save PNG" to these files when the viewer ends
   std::string savePicks;                   // "export CSV" of the pick list to this file when the viewer ends

@@ -30,16 +30,16 @@ struct ViewerState {
   LoadedScene input;
   PreparedScene prepared;
   OrbitCamera camera;
-  bool cameraMoved = false;  // false: the scene's own camera (auto framing follows the window's aspect)
+  bool cameraMoved = false;        // false: the scene's own camera (auto framing follows the window's aspect)
   std::vector<SlotDisplay> slots;  // one per attribute slot
   bool crawling = false;
-  double seconds = 0.0;  // crawl time: phase = scene phase + crawl * seconds
+  double seconds = 0.0;                       // crawl time: phase = scene phase + crawl * seconds
   std::optional<PickRecord> pick;             // the last click
   std::optional<PickRecord> hover;            // under the mouse, from the same picker (a tooltip)
   std::vector<PickRecord> picks;              // the pick list: every pick of the session, in order
   std::string scenePath, pngPath, picksPath;  // targets of "save scene", "save PNG" and "export CSV"
-  std::string message;             // last action's result, shown in the panel
-  bool dirty = true;               // the picture must be rendered again
+  std::string message;                        // last action's result, shown in the panel
+  bool dirty = true;                          // the picture must be rendered again
   // Status line: the loop's time per frame and the picture's share of it (render + read-back + legends),
   // in ms, smoothed over the last frames; how many pictures were rendered.
   double frameMs = 0.0, pictureMs = 0.0;

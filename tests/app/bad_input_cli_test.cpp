@@ -26,7 +26,8 @@ std::vector<std::string> lines(const fs::path& p) {
 }
 
 std::string replaceAll(std::string s, const std::string& from, const std::string& to) {
-  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size())) s.replace(at, from.size(), to);
+  for (std::size_t at = s.find(from); at != std::string::npos; at = s.find(from, at + to.size()))
+    s.replace(at, from.size(), to);
   return s;
 }
 
@@ -53,7 +54,8 @@ TEST(BadInputCli, EveryInputIsRefusedInOneLineWithStatus2) {
     std::vector<std::string> args = {"export", "{FILE}", "-o", "{OUT}/out.ply"};
     if (fs::exists(argsFile)) args = lines(argsFile);
     for (std::string& a : args) {
-      a = replaceAll(replaceAll(replaceAll(a, "{FILE}", input.string()), "{OUT}", out.string()), "{DIR}", kBad.string());
+      a = replaceAll(replaceAll(replaceAll(a, "{FILE}", input.string()), "{OUT}", out.string()), "{DIR}",
+                     kBad.string());
       a = replaceAll(a, "\\n", "\n");
     }
     // 120 s and 4 GiB of address space at most (not under ASan, which reserves terabytes up front).

@@ -58,7 +58,7 @@ TEST(CadCli, ProbeAnalyticFacesInNativeAngles) {
   for (int i = 0; i < 3; ++i) d2 += std::pow(sph["point"][i].get<double>() - centre[i], 2);
   EXPECT_NEAR(std::sqrt(d2), 2.0, 1e-12);
   EXPECT_NEAR(sph["K"].get<double>(), 0.25, 1e-12);
-  EXPECT_NEAR(sph["sv"].get<double>(), 2.0, 1e-12);                 // latitude: |Sv| = R
+  EXPECT_NEAR(sph["sv"].get<double>(), 2.0, 1e-12);                  // latitude: |Sv| = R
   EXPECT_NEAR(sph["su"].get<double>(), 2.0 * std::cos(0.5), 1e-12);  // longitude: R cos(latitude)
 }
 
@@ -117,9 +117,9 @@ TEST(CadCli, UvInATrimmedHoleIsNotInsideAndPointsProjectOntoTheTrimmedFace) {
 
 TEST(CadCli, BadCadFilesAreOneLineErrors) {
   const auto dir = scratchDir();
-  for (const std::string& path : {writeFile(dir, "broken.step", "ISO-10303-21;\nHEADER;\n#1 = ((;\n"),
-                                  writeFile(dir, "broken.igs", "S      1\nG      1\n"),
-                                  writeFile(dir, "text.iges", "just some text\n")}) {
+  for (const std::string& path :
+       {writeFile(dir, "broken.step", "ISO-10303-21;\nHEADER;\n#1 = ((;\n"),
+        writeFile(dir, "broken.igs", "S      1\nG      1\n"), writeFile(dir, "text.iges", "just some text\n")}) {
     const CliResult r = runCli({"info", path});
     EXPECT_EQ(r.status, 2) << path;
     EXPECT_TRUE(r.out.empty()) << r.out;

@@ -54,7 +54,8 @@ TEST(ProbeCli, TorusMatchesClosedFormAtCentre) {
   ASSERT_EQ(r.status, 0) << r.err;
   ASSERT_EQ(std::count(r.out.begin(), r.out.end(), '\n'), 1);
   auto j = nlohmann::json::parse(r.out);
-  for (const char* key : {"face", "u", "v", "point", "normal", "su", "sv", "suv", "suu", "svv", "n", "K", "H", "k1", "k2"})
+  for (const char* key :
+       {"face", "u", "v", "point", "normal", "su", "sv", "suv", "suu", "svv", "n", "K", "H", "k1", "k2"})
     EXPECT_TRUE(j.contains(key)) << key;
   // The inner equator of the torus R=3, r=1 (the example's comments state the parameterization).
   EXPECT_NEAR(j["point"][0].get<double>(), -2.0, 1e-14);

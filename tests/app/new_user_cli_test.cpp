@@ -63,7 +63,8 @@ TEST(NewUserCli, InfoCountsCreasesAndCornersAndWarnsOnUnsupportedTags) {
   const CliResult w = runCli({"info", quad});
   ASSERT_EQ(w.status, 0) << w.err;
   EXPECT_NE(w.out.find("creases: 1 edge\n"), std::string::npos) << w.out;
-  EXPECT_EQ(w.err, "warning: " + quad + ":7: tag 'facevaryingpropagatecorners' ignored (face-varying data is not read)\n");
+  EXPECT_EQ(w.err,
+            "warning: " + quad + ":7: tag 'facevaryingpropagatecorners' ignored (face-varying data is not read)\n");
 }
 
 TEST(NewUserCli, CreasesChangeWhatProbeReports) {
@@ -132,14 +133,21 @@ TEST(NewUserCli, MaxTrianglesIsACap) {
 
 TEST(NewUserCli, ViewSavesASceneUnderABareFileName) {
   const auto dir = scratchDir();
-  const std::vector<std::string> xvfb = {"env", "-C", dir.string(), "xvfb-run", "-a", "-n",
-                                         std::to_string(900 + ::getpid() % 90), "-s", "-screen 0 1024x768x24"};
+  const std::vector<std::string> xvfb = {"env",
+                                         "-C",
+                                         dir.string(),
+                                         "xvfb-run",
+                                         "-a",
+                                         "-n",
+                                         std::to_string(900 + ::getpid() % 90),
+                                         "-s",
+                                         "-screen 0 1024x768x24"};
   const CliResult v = runCliWith(xvfb, {"view", kExamples + "torus.obj", "--screenshot", "shot.png", "--frames", "1",
                                         "--save-scene", "rel.scene.json"});
   ASSERT_EQ(v.status, 0) << v.err;
   ASSERT_TRUE(fs::exists(dir / "rel.scene.json"));
-  const CliResult r = runCli({"render", (dir / "rel.scene.json").string(), "-o", (dir / "rel.png").string(),
-                              "--width", "160", "--height", "120"});
+  const CliResult r = runCli({"render", (dir / "rel.scene.json").string(), "-o", (dir / "rel.png").string(), "--width",
+                              "160", "--height", "120"});
   EXPECT_EQ(r.status, 0) << r.err;
 }
 
@@ -152,9 +160,10 @@ TEST(NewUserCli, RenderRefusesOutputsThatAreNotPng) {
     EXPECT_NE(r.err.find("expected .png"), std::string::npos) << r.err;
     EXPECT_FALSE(fs::exists(out));
   }
-  EXPECT_EQ(runCli({"render", kExamples + "torus.obj", "-o", (dir / "X.PNG").string(), "--width", "64", "--height",
-                    "48"}).status,
-            0);
+  EXPECT_EQ(
+      runCli({"render", kExamples + "torus.obj", "-o", (dir / "X.PNG").string(), "--width", "64", "--height", "48"})
+          .status,
+      0);
 }
 
 TEST(NewUserCli, UnknownSubcommandIsNamedWithTheClosestOne) {
@@ -167,8 +176,8 @@ TEST(NewUserCli, UnknownSubcommandIsNamedWithTheClosestOne) {
 
 TEST(NewUserCli, OptionAndSceneMessagesAreShortAndSpecific) {
   const auto dir = scratchDir();
-  const CliResult fps = runCli({"render", kExamples + "torus.obj", "-o", (dir / "f.png").string(), "--frames", "2",
-                                "--fps", "0"});
+  const CliResult fps =
+      runCli({"render", kExamples + "torus.obj", "-o", (dir / "f.png").string(), "--frames", "2", "--fps", "0"});
   expectOneLineError(fps, "--fps: expected a positive number of frames per second, got '0'");
   EXPECT_LT(fps.err.size(), 160u) << fps.err;
 
@@ -223,8 +232,8 @@ TEST(NewUserCli, RenderTakesTheSchemeOption) {
   const std::string mesh = kExamples + "quad_mesh.obj";
   const fs::path a = dir / "catmark.png", b = dir / "bilinear.png";
   ASSERT_EQ(runCli({"render", mesh, "-o", a.string(), "--width", "160", "--height", "120"}).status, 0);
-  const CliResult r = runCli({"render", mesh, "-o", b.string(), "--width", "160", "--height", "120", "--scheme",
-                              "bilinear"});
+  const CliResult r =
+      runCli({"render", mesh, "-o", b.string(), "--width", "160", "--height", "120", "--scheme", "bilinear"});
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(slurp(a), slurp(b)) << "a bilinear limit surface looks different from Catmull-Clark";
   EXPECT_EQ(runCli({"render", mesh, "-o", b.string(), "--scheme", "butterfly"}).status, 2);

@@ -25,15 +25,16 @@ std::pair<int, int> pngSize(const std::string& path) {
 
 std::string sceneText(const std::string& extra) {
   return std::string(R"({"surface": ")") + kExamples + R"(torus.obj", "attributes": [{"name": "K"}, {"name": "H"}],
-  "layout": {"cells": [["K", "H"]]}, )" + extra + "}";
+  "layout": {"cells": [["K", "H"]]}, )" +
+         extra + "}";
 }
 
 TEST(RenderCli, WritesAPngOfTheRequestedSize) {
   const auto dir = scratchDir();
   for (const char* backend : {"gl", "cpu"}) {
     const std::string out = (dir / (std::string(backend) + ".png")).string();
-    const CliResult r = runCli({"render", kExamples + "torus_2x2.scene.json", "-o", out, "--width", "200", "--height", "120",
-                                "--backend", backend});
+    const CliResult r = runCli({"render", kExamples + "torus_2x2.scene.json", "-o", out, "--width", "200", "--height",
+                                "120", "--backend", backend});
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_EQ(pngSize(out), std::make_pair(200, 120));
   }
@@ -45,7 +46,8 @@ TEST(RenderCli, WritesAPngOfTheRequestedSize) {
 TEST(RenderCli, VerbosePrintsEachAttributesRangeAndRule) {
   const auto dir = scratchDir();
   auto rangeLines = [&](const std::string& input) {
-    const CliResult r = runCli({"render", input, "-o", (dir / "v.png").string(), "--width", "160", "--height", "120", "-v"});
+    const CliResult r =
+        runCli({"render", input, "-o", (dir / "v.png").string(), "--width", "160", "--height", "120", "-v"});
     EXPECT_EQ(r.status, 0) << r.err;
     std::vector<std::string> lines;
     std::size_t at = 0;
@@ -67,8 +69,9 @@ TEST(RenderCli, VerbosePrintsEachAttributesRangeAndRule) {
   ASSERT_EQ(mesh.size(), 4u);
   EXPECT_EQ(mesh[2].rfind("attribute k1 range [", 0), 0u) << mesh[2];
   EXPECT_EQ(mesh[3].rfind("attribute k2 range [", 0), 0u) << mesh[3];
-  const std::string manual = writeFile(dir, "m.scene.json", std::string(R"({"surface": ")") + kExamples +
-                                                                 R"(torus.obj", "attributes": [{"name": "K", "range": [-1, 2]}]})");
+  const std::string manual = writeFile(
+      dir, "m.scene.json",
+      std::string(R"({"surface": ")") + kExamples + R"(torus.obj", "attributes": [{"name": "K", "range": [-1, 2]}]})");
   const std::vector<std::string> m = rangeLines(manual);
   ASSERT_EQ(m.size(), 1u);
   EXPECT_EQ(m[0], "attribute K range [-1, 2] (manual)");
@@ -79,7 +82,8 @@ TEST(RenderCli, VerbosePrintsEachAttributesRangeAndRule) {
 TEST(RenderCli, EglDevicePreferenceStillRenders) {
   const auto dir = scratchDir();
   const std::string a = (dir / "default.png").string(), b = (dir / "device.png").string();
-  const std::vector<std::string> args = {"render", kExamples + "torus_2x2.scene.json", "--width", "160", "--height", "120", "-o"};
+  const std::vector<std::string> args = {
+      "render", kExamples + "torus_2x2.scene.json", "--width", "160", "--height", "120", "-o"};
   std::vector<std::string> first = args, second = args;
   first.push_back(a);
   second.push_back(b);
@@ -97,10 +101,11 @@ TEST(RenderCli, EglDevicePreferenceStillRenders) {
 TEST(RenderCli, FramesAreNumbered) {
   const auto dir = scratchDir();
   const std::string scene = writeFile(dir, "s.scene.json", sceneText(R"("lens": {"crawl": [1, 0]})"));
-  const CliResult r = runCli({"render", scene, "-o", (dir / "f.png").string(), "--frames", "3", "--fps", "2",
-                              "--width", "64", "--height", "48"});
+  const CliResult r = runCli({"render", scene, "-o", (dir / "f.png").string(), "--frames", "3", "--fps", "2", "--width",
+                              "64", "--height", "48"});
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* name : {"f_0000.png", "f_0001.png", "f_0002.png"}) EXPECT_EQ(pngSize((dir / name).string()).first, 64) << name;
+  for (const char* name : {"f_0000.png", "f_0001.png", "f_0002.png"})
+    EXPECT_EQ(pngSize((dir / name).string()).first, 64) << name;
   // Crawl moves the lenses: half a cell per frame here, so consecutive frames differ.
   auto bytes = [&](const char* name) {
     std::ifstream in(dir / name, std::ios::binary);
@@ -116,8 +121,10 @@ TEST(RenderCli, BadScenesNameFileAndLine) {
   };
   const Bad cases[] = {
       {R"("lens": {"size": 0.5},
-  "lightning": true)", "unknown key 'lightning'"},
-      {R"("background": "temperature")", "background 'temperature' is not 'shaded', 'none' or an attribute of 'attributes' (K, H)"},
+  "lightning": true)",
+       "unknown key 'lightning'"},
+      {R"("background": "temperature")",
+       "background 'temperature' is not 'shaded', 'none' or an attribute of 'attributes' (K, H)"},
       {R"("tiling": {"space": "screen"})", "bad tiling space"},
       {R"("faces": [0, 7])", "face 7 out of range"},
   };

@@ -8,15 +8,15 @@
 #include <nlohmann/json.hpp>
 
 #include <unistd.h>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <iterator>
 #include <memory>
 #include <set>
 #include <sstream>
-#include <iostream>
-#include <filesystem>
-#include <cmath>
-#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -139,9 +139,20 @@ TEST(ViewCli, ScriptedDragChangesThePictureOnlyInsideTheMovedSupport) {
   const auto dir = scratchDir();
   const std::string scene = writePolygonScene(dir);
   auto run = [&](const std::string& tag, std::vector<std::string> extra) {
-    std::vector<std::string> args = {"view", scene, "--width", "900", "--height", "420", "--freeze-ranges",
-                                     "--screenshot", (dir / (tag + ".window.png")).string(), "--frames", "1",
-                                     "--save-png", (dir / (tag + ".png")).string(), "--save-scene",
+    std::vector<std::string> args = {"view",
+                                     scene,
+                                     "--width",
+                                     "900",
+                                     "--height",
+                                     "420",
+                                     "--freeze-ranges",
+                                     "--screenshot",
+                                     (dir / (tag + ".window.png")).string(),
+                                     "--frames",
+                                     "1",
+                                     "--save-png",
+                                     (dir / (tag + ".png")).string(),
+                                     "--save-scene",
                                      (dir / (tag + ".scene.json")).string()};
     args.insert(args.end(), extra.begin(), extra.end());
     const CliResult r = runCliWith(kXvfb, args);
@@ -156,7 +167,8 @@ TEST(ViewCli, ScriptedDragChangesThePictureOnlyInsideTheMovedSupport) {
   std::vector<std::string> changed;
   for (int y = 0; y < a.height; ++y)
     for (int x = 0; x < a.width; ++x) {
-      const unsigned p = a.pixels[static_cast<size_t>(y * a.width + x)], q = b.pixels[static_cast<size_t>(y * a.width + x)];
+      const unsigned p = a.pixels[static_cast<size_t>(y * a.width + x)],
+                     q = b.pixels[static_cast<size_t>(y * a.width + x)];
       int diff = 0;
       for (int shift : {0, 8, 16}) diff = std::max(diff, std::abs(int((p >> shift) & 255) - int((q >> shift) & 255)));
       if (diff > 0) changed.push_back(std::to_string(x) + "," + std::to_string(y));
@@ -193,11 +205,11 @@ TEST(ViewCli, ScriptedDragChangesThePictureOnlyInsideTheMovedSupport) {
   int outside = 0;
   for (size_t k = 0; k < changed.size(); ++k)
     if (!inSupport(before[k]) && !inSupport(after[k])) {
-      if (++outside <= 5) ADD_FAILURE() << "pixel " << changed[k] << " changed outside the support: " << after[k].dump();
+      if (++outside <= 5)
+        ADD_FAILURE() << "pixel " << changed[k] << " changed outside the support: " << after[k].dump();
     }
   EXPECT_EQ(outside, 0);
 }
 
 }  // namespace
 }  // namespace ab::test
-

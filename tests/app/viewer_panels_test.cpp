@@ -1,8 +1,8 @@
 // The viewer's sidebar drawn in an ImGui context without a window (ImGui lays out on the CPU): every widget
 // and its label must fit inside the sidebar, so that nothing a user reads ("blocks per face", "block size
 // px", ramp and range labels) is clipped at its right edge, for the scenes the viewer opens.
-#include "app/scene_model.h"
 #include "app/viewer/viewer_panels.h"
+#include "app/scene_model.h"
 #include "app/viewer/viewer_state.h"
 
 #include <gtest/gtest.h>

@@ -2,8 +2,8 @@
 // process, the model handed back through cad_model_codec). OpenCASCADE's own crashes end in the child
 // and come back as InputError; what is fuzzed is that containment and everything on our side of it. The
 // first byte picks the format. Limits are small so that the campaign runs many inputs.
-#include "io/cad_reader.h"
 #include "base/input_error.h"
+#include "io/cad_reader.h"
 
 #include <unistd.h>
 

@@ -14,8 +14,9 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
   static const char* kExt[] = {".obj", ".off", ".ply", ".stl"};
-  const std::string path = (std::filesystem::temp_directory_path() /
-                            ("ab_fuzz_mesh_" + std::to_string(::getpid()) + kExt[data[0] % 4])).string();
+  const std::string path =
+      (std::filesystem::temp_directory_path() / ("ab_fuzz_mesh_" + std::to_string(::getpid()) + kExt[data[0] % 4]))
+          .string();
   std::ofstream(path, std::ios::binary).write(reinterpret_cast<const char*>(data + 1), static_cast<long>(size - 1));
   try {
     const ab::SurfaceModel model = ab::loadModel(path);

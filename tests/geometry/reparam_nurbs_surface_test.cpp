@@ -1,8 +1,8 @@
 // ReparamNurbsSurface: a cylinder built by hand as rational quadratic arcs (one span, and a full circle of
 // three spans) must, through the half-angle map, give the closed-form cylinder in its angle: point, every
 // derivative and the curvatures. The map's own derivatives are checked against finite differences.
-#include "geometry/attributes.h"
 #include "geometry/reparam_nurbs_surface.h"
+#include "geometry/attributes.h"
 
 #include <gtest/gtest.h>
 

@@ -2,8 +2,8 @@
 // bicubic B-spline of the same control net (evaluated by our NurbsSurface); elsewhere (Loop on the
 // octahedron and icosahedron, Catmark on the cube and on n-gons) derivatives are checked against central
 // differences of P, and positions against the convex hull, symmetry and sharp-crease planarity.
-#include "geometry/nurbs_surface.h"
 #include "geometry/subdiv_surface.h"
+#include "geometry/nurbs_surface.h"
 
 #include <gtest/gtest.h>
 
@@ -23,11 +23,12 @@ double finiteDifferenceError(const Surface& surf, double s, double t, double h =
   const SurfaceSample e = surf.evaluate(s, t);
   const SurfaceSample up = surf.evaluate(s + h, t), um = surf.evaluate(s - h, t);
   const SurfaceSample vp = surf.evaluate(s, t + h), vm = surf.evaluate(s, t - h);
-  const glm::dvec3 pairs[][2] = {{e.su, (up.p - um.p) / (2 * h)},   {e.sv, (vp.p - vm.p) / (2 * h)},
+  const glm::dvec3 pairs[][2] = {{e.su, (up.p - um.p) / (2 * h)},    {e.sv, (vp.p - vm.p) / (2 * h)},
                                  {e.suu, (up.su - um.su) / (2 * h)}, {e.suv, (vp.su - vm.su) / (2 * h)},
                                  {e.suv, (up.sv - um.sv) / (2 * h)}, {e.svv, (vp.sv - vm.sv) / (2 * h)}};
   double worst = 0;
-  for (const auto& [exact, fd] : pairs) worst = std::max(worst, glm::length(exact - fd) / std::max(1.0, glm::length(exact)));
+  for (const auto& [exact, fd] : pairs)
+    worst = std::max(worst, glm::length(exact - fd) / std::max(1.0, glm::length(exact)));
   return worst;
 }
 
@@ -46,7 +47,8 @@ void addFace(ControlMesh& m, std::initializer_list<int> vs) {
 ControlMesh cube() {
   ControlMesh m;
   for (int v = 0; v < 8; ++v) m.points.push_back({v & 1 ? 1.0 : -1.0, v & 2 ? 1.0 : -1.0, v & 4 ? 1.0 : -1.0});
-  for (auto f : {std::initializer_list<int>{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}})
+  for (auto f :
+       {std::initializer_list<int>{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}})
     addFace(m, f);
   return m;
 }
@@ -95,7 +97,8 @@ TEST(SubdivSurface, RegularGridEqualsUniformBicubicBSpline) {
   for (int j = 0; j < nv; ++j)
     for (int i = 0; i < nu; ++i) mesh.points.push_back({i + jitter(rng), j + jitter(rng), height(rng)});
   for (int j = 0; j + 1 < nv; ++j)
-    for (int i = 0; i + 1 < nu; ++i) addFace(mesh, {j * nu + i, j * nu + i + 1, (j + 1) * nu + i + 1, (j + 1) * nu + i});
+    for (int i = 0; i + 1 < nu; ++i)
+      addFace(mesh, {j * nu + i, j * nu + i + 1, (j + 1) * nu + i + 1, (j + 1) * nu + i});
   std::vector<double> ku, kv;
   for (int k = 0; k < nu + 4; ++k) ku.push_back(k);
   for (int k = 0; k < nv + 4; ++k) kv.push_back(k);
@@ -117,7 +120,8 @@ TEST(SubdivSurface, RegularGridEqualsUniformBicubicBSpline) {
       for (int k = 0; k < 12; ++k) st.push_back({unit(rng), unit(rng)});
       for (auto [s, t] : st) {
         const SurfaceSample a = face.evaluate(s, t), b = bspline.evaluate(i + 2 + s, j + 2 + t);
-        for (auto [x, y] : {std::pair{a.p, b.p}, {a.su, b.su}, {a.sv, b.sv}, {a.suu, b.suu}, {a.suv, b.suv}, {a.svv, b.svv}})
+        for (auto [x, y] :
+             {std::pair{a.p, b.p}, {a.su, b.su}, {a.sv, b.sv}, {a.suu, b.suu}, {a.suv, b.suv}, {a.svv, b.svv}})
           worst = std::max(worst, glm::length(x - y));
         EXPECT_LT(glm::length(a.p - b.p), 1e-10) << "face (" << i << "," << j << ") at " << s << "," << t;
         EXPECT_LT(glm::length(a.su - b.su), 1e-10) << "face (" << i << "," << j << ") at " << s << "," << t;
@@ -144,7 +148,8 @@ TEST(SubdivSurface, LoopOnTriangleMeshesIsFiniteConsistentAndInsideTheHull) {
       EXPECT_EQ(f.surface->kind(), "loop");
       // (0.3, 0.3) and (1/3, 1/3) lie in the middle (rotated) sub-triangle of Bfr's patch tree, (0.03, 0.04)
       // next to an extraordinary (valence 4 or 5) corner.
-      for (auto [s, t] : {std::pair{0.3, 0.3}, {0.45, 0.2}, {0.2, 0.45}, {1.0 / 3, 1.0 / 3}, {0.1, 0.6}, {0.03, 0.04}}) {
+      for (auto [s, t] :
+           {std::pair{0.3, 0.3}, {0.45, 0.2}, {0.2, 0.45}, {1.0 / 3, 1.0 / 3}, {0.1, 0.6}, {0.03, 0.04}}) {
         const SurfaceSample x = f.surface->evaluate(s, t);
         ASSERT_TRUE(finite(x)) << "at " << s << "," << t;
         EXPECT_LT(finiteDifferenceError(*f.surface, s, t), 1e-6) << "at " << s << "," << t;
@@ -203,13 +208,15 @@ TEST(SubdivSurface, CornersAreTheClosedFormLimitPositionsOfExtraordinaryVertices
     for (int k = 0; k < 3; ++k) {
       const double st[3][2] = {{0, 0}, {1, 0}, {0, 1}};
       const glm::dvec3 p = octModel.faces[f].surface->evaluate(st[k][0], st[k][1]).p;
-      EXPECT_LT(glm::distance(p, scale * o.points[o.faceVertices[3 * f + k]]), 1e-12) << "face " << f << " corner " << k;
+      EXPECT_LT(glm::distance(p, scale * o.points[o.faceVertices[3 * f + k]]), 1e-12)
+          << "face " << f << " corner " << k;
     }
 }
 
 TEST(SubdivSurface, InfinitelySharpCreasesKeepCubeFacesPlanar) {
   ControlMesh mesh = cube();
-  for (auto [a, b] : {std::pair{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3}, {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}}) {
+  for (auto [a, b] :
+       {std::pair{0, 1}, {2, 3}, {4, 5}, {6, 7}, {0, 2}, {1, 3}, {4, 6}, {5, 7}, {0, 4}, {1, 5}, {2, 6}, {3, 7}}) {
     mesh.creaseEdges.insert(mesh.creaseEdges.end(), {a, b});
     mesh.creaseSharpness.push_back(10.0f);  // Sdc's infinitely sharp
   }

@@ -383,7 +383,8 @@ TEST(Tessellation, SubdivisionFacesMeetWithoutCracks) {
   ControlMesh mesh;
   constexpr int kN = 8;
   for (int j = 0; j <= kN; ++j)
-    for (int i = 0; i <= kN; ++i) mesh.points.emplace_back(i, j, (i == 3 && j == 4) ? 4.0 : 0.1 * ((i * 7 + j * 3) % 5));
+    for (int i = 0; i <= kN; ++i)
+      mesh.points.emplace_back(i, j, (i == 3 && j == 4) ? 4.0 : 0.1 * ((i * 7 + j * 3) % 5));
   for (int j = 0; j < kN; ++j)
     for (int i = 0; i < kN; ++i) {
       const int a = j * (kN + 1) + i;

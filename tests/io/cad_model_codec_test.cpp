@@ -3,9 +3,9 @@
 // read), and a transfer with a section this reader does not know must still decode.
 #include "io/cad_model_codec.h"
 
+#include "base/input_error.h"
 #include "geometry/reparam_nurbs_surface.h"
 #include "io/cad_reader.h"
-#include "base/input_error.h"
 
 #include <gtest/gtest.h>
 
@@ -78,7 +78,8 @@ void expectSameModel(const SurfaceModel& a, const SurfaceModel& b) {
     }
     for (double s : {0.0, 0.17, 0.5, 0.91, 1.0})
       for (double t : {0.0, 0.33, 0.72, 1.0}) {
-        const double u = f.domain.u0 + s * (f.domain.u1 - f.domain.u0), v = f.domain.v0 + t * (f.domain.v1 - f.domain.v0);
+        const double u = f.domain.u0 + s * (f.domain.u1 - f.domain.u0),
+                     v = f.domain.v0 + t * (f.domain.v1 - f.domain.v0);
         expectSameSample(f.surface->evaluate(u, v), g.surface->evaluate(u, v), at);
       }
   }
@@ -97,12 +98,13 @@ TEST(CadModelCodec, RoundTripKeepsReparameterizedAndUnconvertedFaces) {
   cad::CadTransfer t;
   t.model = readCadFileInProcess(kData + "/cad_sample.step");
   bool reparam = false;
-  for (const ModelFace& f : t.model.faces) reparam = reparam || dynamic_cast<const ReparamNurbsSurface*>(f.surface.get());
+  for (const ModelFace& f : t.model.faces)
+    reparam = reparam || dynamic_cast<const ReparamNurbsSurface*>(f.surface.get());
   EXPECT_TRUE(reparam) << "the sample should hold faces in native angles";
   t.model.warnings = {"warning: x: face 3 (offset) skipped: because"};
   ModelFace placeholder = t.model.faces[0];
   placeholder.surface = nullptr;  // what an unconverted face becomes on the wire
-  placeholder.boundary.clear();    // and it has no edges
+  placeholder.boundary.clear();   // and it has no edges
   t.model.faces.push_back(placeholder);
   const cad::CadTransfer back = cad::decodeCadTransfer(cad::encodeCadTransfer(t));
   EXPECT_FALSE(back.failure);

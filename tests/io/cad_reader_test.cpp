@@ -3,11 +3,11 @@
 // same face of the same file, re-read with OCCT's reader) in world coordinates: bounds, point,
 // derivative magnitudes, normal, K, H, k1, k2 to 1e-9 relative. In-memory faces test the conversion
 // cases a file round trip cannot produce (periodic B-splines, faces across a seam).
+#include "io/cad_reader.h"
+#include "base/input_error.h"
 #include "geometry/attributes.h"
 #include "geometry/reparam_nurbs_surface.h"
 #include "io/cad_face.h"
-#include "io/cad_reader.h"
-#include "base/input_error.h"
 #include "io/model_loader.h"
 
 #include <BRepAlgoAPI_Cut.hxx>
@@ -63,7 +63,8 @@ const bool kQuiet = [] {
 
 fs::path scratch() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-  fs::path dir = fs::temp_directory_path() / "ab_cad_tests" / (std::string(info->test_suite_name()) + "." + info->name());
+  fs::path dir =
+      fs::temp_directory_path() / "ab_cad_tests" / (std::string(info->test_suite_name()) + "." + info->name());
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -253,8 +254,8 @@ TEST(CadReader, IgesKeepsC0BSplineSurfacesWhole) {
 
 TEST(CadReader, StepAndIgesAnalyticSolidsWithLocations) {
   const fs::path dir = scratch();
-  for (const std::string& path : {writeStep(analyticShapes(), dir / "solids.stp"),
-                                  writeIges(analyticShapes(), dir / "solids.iges")}) {
+  for (const std::string& path :
+       {writeStep(analyticShapes(), dir / "solids.stp"), writeIges(analyticShapes(), dir / "solids.iges")}) {
     SCOPED_TRACE(path);
     const SurfaceModel m = loadModel(path);
     EXPECT_EQ(m.faces.size(), 6u + 3u + 5u + 1u + 3u);  // box, cylinder, cone and torus sectors, sphere
@@ -339,8 +340,10 @@ TEST(CadReader, KeepsTheFilesLengthUnit) {
   for (const ModelFace& f : m.faces)
     for (double s : {0.0, 1.0})
       for (double t : {0.0, 1.0}) {
-        const glm::dvec3 p = f.surface->evaluate(f.domain.u0 + s * (f.domain.u1 - f.domain.u0),
-                                                 f.domain.v0 + t * (f.domain.v1 - f.domain.v0)).p;
+        const glm::dvec3 p =
+            f.surface
+                ->evaluate(f.domain.u0 + s * (f.domain.u1 - f.domain.u0), f.domain.v0 + t * (f.domain.v1 - f.domain.v0))
+                .p;
         hi = std::max({hi, p.x, p.y, p.z});
       }
   EXPECT_NEAR(hi, 3.0, 1e-9);
@@ -428,8 +431,9 @@ TEST(CadReader, BadFilesAreInputErrors) {
     return (dir / name).string();
   };
   const std::string truncated = write("truncated.igs", all.substr(0, all.size() / 3));
-  std::string step = "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION(('x'),'2;1');\nENDSEC;\nDATA;\n"
-                     "#1 = CARTESIAN_POINT('',(0.,0.,0.);\n#2 = ((;\nENDSEC;\nEND-ISO-10303-21;\n";
+  std::string step =
+      "ISO-10303-21;\nHEADER;\nFILE_DESCRIPTION(('x'),'2;1');\nENDSEC;\nDATA;\n"
+      "#1 = CARTESIAN_POINT('',(0.,0.,0.);\n#2 = ((;\nENDSEC;\nEND-ISO-10303-21;\n";
   const std::string syntax = write("syntax.step", step);
   const std::string notCad = write("notes.stp", "These are my notes, not a STEP file.\n");
   const std::string empty = write("empty.iges", "");

@@ -26,7 +26,12 @@ TEST(IsolatedCall, ReturnsTheChildsBytesExactly) {
 
 TEST(IsolatedCall, StateSetInTheChildStaysThere) {
   int counter = 1;
-  const IsolatedOutcome r = runIsolated([&] { counter = 42; return std::to_string(counter); }, limits());
+  const IsolatedOutcome r = runIsolated(
+      [&] {
+        counter = 42;
+        return std::to_string(counter);
+      },
+      limits());
   EXPECT_EQ(r.bytes, "42");
   EXPECT_EQ(counter, 1);
 }
@@ -38,27 +43,33 @@ TEST(IsolatedCall, ExceptionsBecomeFailedWithTheMessage) {
 }
 
 TEST(IsolatedCall, SegfaultBecomesCrashedWithTheSignal) {
-  const IsolatedOutcome r = runIsolated([]() -> std::string {
-    std::raise(SIGSEGV);
-    return "unreachable";
-  }, limits());
+  const IsolatedOutcome r = runIsolated(
+      []() -> std::string {
+        std::raise(SIGSEGV);
+        return "unreachable";
+      },
+      limits());
   EXPECT_EQ(r.status, S::Crashed);
   EXPECT_EQ(r.signal, SIGSEGV);
 }
 
 TEST(IsolatedCall, RunawayAllocationBecomesOutOfMemory) {
-  const IsolatedOutcome r = runIsolated([]() -> std::string {
-    std::vector<std::vector<char>> hog;
-    for (;;) hog.emplace_back(64 << 20, 'x');  // touched, so the resident size grows too
-  }, {std::uint64_t{256} << 20, 20.0});
+  const IsolatedOutcome r = runIsolated(
+      []() -> std::string {
+        std::vector<std::vector<char>> hog;
+        for (;;) hog.emplace_back(64 << 20, 'x');  // touched, so the resident size grows too
+      },
+      {std::uint64_t{256} << 20, 20.0});
   EXPECT_EQ(r.status, S::OutOfMemory);
 }
 
 TEST(IsolatedCall, EndlessLoopBecomesTimedOut) {
-  const IsolatedOutcome r = runIsolated([]() -> std::string {
-    volatile unsigned long spin = 0;
-    for (;;) spin = spin + 1;
-  }, limits(1.0));
+  const IsolatedOutcome r = runIsolated(
+      []() -> std::string {
+        volatile unsigned long spin = 0;
+        for (;;) spin = spin + 1;
+      },
+      limits(1.0));
   EXPECT_EQ(r.status, S::TimedOut);
 }
 

@@ -1,8 +1,8 @@
 // Polygon mesh reader (OpenMesh underneath): the same small solids written as OBJ, OFF, PLY and STL
 // (ASCII and binary) must come back with the same counts and face order, and every kind of bad file must
 // give an InputError naming the file (and, for OBJ, the line).
-#include "base/input_error.h"
 #include "io/mesh_reader.h"
+#include "base/input_error.h"
 #include "io/model_loader.h"
 
 #include <gtest/gtest.h>
@@ -190,15 +190,19 @@ TEST(MeshReader, BadFilesAreInputErrorsNamingTheFile) {
   expectInputError(writeFile("minus.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n-1 0 1 2\n"), "face 0 has -1 vertices", 6);
   expectInputError(writeFile("many.off", "OFF\n3 10000000 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"),
                    "declares 10000000 faces, more than a file of", 2);
-  expectInputError(writeFile("nan.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n"), "vertex 1: coordinate 'nan' is not finite", 4);
-  const std::string ply = "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                          "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
+  expectInputError(writeFile("nan.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n"),
+                   "vertex 1: coordinate 'nan' is not finite", 4);
+  const std::string ply =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
   EXPECT_EQ(readControlMesh(writeFile("good.ply", ply)).faceSizes.size(), 1u);
   expectInputError(writeFile("format.ply", std::string(ply).replace(ply.find("1.0"), 3, "11e308")), "format line", 2);
-  expectInputError(writeFile("early.ply", "ply\nformat ascii 1.0\nproperty float x\n" + ply.substr(21)), "'property' before any 'element'", 3);
+  expectInputError(writeFile("early.ply", "ply\nformat ascii 1.0\nproperty float x\n" + ply.substr(21)),
+                   "'property' before any 'element'", 3);
   expectInputError(writeFile("huge.ply", std::string(ply).replace(ply.find("vertex 3"), 8, "vertex 2000000000")),
                    "element 'vertex' declares 2000000000 items", 3);
-  expectInputError(writeFile("type.ply", std::string(ply).replace(ply.find("float z"), 7, "quad z")), "unknown property type 'quad'", 6);
+  expectInputError(writeFile("type.ply", std::string(ply).replace(ply.find("float z"), 7, "quad z")),
+                   "unknown property type 'quad'", 6);
 }
 
 // BINARY OFF as OpenMesh reads it: little-endian int32 counts, float32 vertices, int32 face sizes and indices.

@@ -1,8 +1,8 @@
 // OBJ free-form reader: statement syntax (continuations, relative indices, /vt/vn, comments, several
 // surfaces, restricted ranges) checked against NurbsSurface objects built directly from the same data.
-#include "geometry/nurbs_surface.h"
-#include "base/input_error.h"
 #include "io/obj_freeform.h"
+#include "base/input_error.h"
+#include "geometry/nurbs_surface.h"
 
 #include <gtest/gtest.h>
 
@@ -90,8 +90,14 @@ TEST(ObjFreeform, SpecExample9SpecialPointsInCurveBlocks) {
   EXPECT_EQ(m.faces[0].domain.u0, -1.0);
   EXPECT_EQ(m.faces[0].domain.v1, 2.0);
   const NurbsSurface ref(2, 2, {-1, -1, -1, 2.5, 2.5, 2.5}, {-2, -2, -2, 2, 2, 2}, 3, 3,
-                         {{-1.35, -1.03, 0}, {0.13, -1.03, 0.432}, {1.48, -1.03, 0}, {-1.46, 0.06, 0.201},
-                          {0.12, 0.06, 0.915}, {1.38, 0.06, 0.454}, {-1.48, 1.03, 0}, {0.12, 1.03, 0.394},
+                         {{-1.35, -1.03, 0},
+                          {0.13, -1.03, 0.432},
+                          {1.48, -1.03, 0},
+                          {-1.46, 0.06, 0.201},
+                          {0.12, 0.06, 0.915},
+                          {1.38, 0.06, 0.454},
+                          {-1.48, 1.03, 0},
+                          {0.12, 1.03, 0.394},
                           {1.17, 1.03, 0}},
                          {1, 7.6, 2.3, 1, 0.5, 1.5, 2.3, 6.1, 3.3});
   for (double u : {-1.0, 0.3, 2.5})

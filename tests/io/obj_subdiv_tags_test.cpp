@@ -3,8 +3,8 @@
 // evaluation path, Far (adaptive TopologyRefiner + PatchTable + PatchMap, double precision), fed from tags
 // parsed here independently with the semantics of OpenSubdiv's own regression code (regression/common/
 // far_utils.h); ours goes through Bfr. Both must agree at many points of every face to ~1e-10.
-#include "geometry/subdiv_surface.h"
 #include "base/input_error.h"
+#include "geometry/subdiv_surface.h"
 #include "io/mesh_reader.h"
 #include "io/model_loader.h"
 
@@ -253,9 +253,11 @@ TEST(ObjSubdivTags, UnsupportedTagsWarnOncePerName) {
   ObjTagReport report;
   readControlMesh(path, &report);
   ASSERT_EQ(report.warnings.size(), 3u);
-  EXPECT_EQ(report.warnings[2], path + ":10: tag 'creasemethod chaikin' ignored (not supported by the limit "
-                                       "evaluation; uniform creasing used)");
-  EXPECT_EQ(report.warnings[0], path + ":6: tag 'facevaryinginterpolateboundary' ignored (face-varying data is not read)");
+  EXPECT_EQ(report.warnings[2], path +
+                                    ":10: tag 'creasemethod chaikin' ignored (not supported by the limit "
+                                    "evaluation; uniform creasing used)");
+  EXPECT_EQ(report.warnings[0],
+            path + ":6: tag 'facevaryinginterpolateboundary' ignored (face-varying data is not read)");
   EXPECT_EQ(report.warnings[1], path + ":7: tag 'sparkle' ignored (not supported)");
 }
 

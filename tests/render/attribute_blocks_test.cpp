@@ -4,9 +4,9 @@
 #include "kernel_test_buffers.h"
 #include "render_fixtures.h"
 
+#include "kernels/attribute_blocks.h"
 #include "render/gl_program.h"
 #include "shaders/embedded.h"
-#include "kernels/attribute_blocks.h"
 
 #include "geometry/attributes.h"
 #include "geometry/nurbs_surface.h"
@@ -163,7 +163,8 @@ glm::vec4 runCpp(const shared::UniformBlock& block, const Case& c) {
 // Runs the cases through shared_test.comp on the GPU (llvmpipe in CI).
 std::vector<glm::vec4> runGlsl(const shared::UniformBlock& block, const std::vector<Case>& cs,
                                const std::vector<shared::FaceParams>& faces = {shared::FaceParams{}},
-                               const std::vector<double>& knots = {0.0}, const std::vector<glm::dvec4>& cps = {glm::dvec4(0.0)}) {
+                               const std::vector<double>& knots = {0.0},
+                               const std::vector<glm::dvec4>& cps = {glm::dvec4(0.0)}) {
   test::testContext();
   GlProgram program({{GL_COMPUTE_SHADER, shaders::kSharedTestComp}});
   const test::KernelTestBuffers buffers(block, faces, knots, cps);
@@ -197,13 +198,13 @@ TEST(SharedHeaderCpp, PhaseShiftsTheLayoutAndWrapsPerBlock) {
   ctx.block = &block;
   auto slotAt = [&](glm::vec2 st) { return shared::lensSlot(ctx, shared::parameterCellCoord(ctx, st)); };
   const glm::vec2 st(0.1f, 0.3f);  // cell (0,0) at phase 0: slot 0
-  block.params.phaseX = 1.0f;     // one cell to the right: the point now sees column -1 = 2
+  block.params.phaseX = 1.0f;      // one cell to the right: the point now sees column -1 = 2
   EXPECT_EQ(slotAt(st), 2);
-  block.params.phaseX = 3.0f;     // a whole block (kc = 3 cells): back to slot 0
+  block.params.phaseX = 3.0f;  // a whole block (kc = 3 cells): back to slot 0
   EXPECT_EQ(slotAt(st), 0);
-  block.params.phaseY = 2.0f;     // a whole block in v (kr = 2)
+  block.params.phaseY = 2.0f;  // a whole block in v (kr = 2)
   EXPECT_EQ(slotAt(st), 0);
-  block.params.phaseY = -1.0f;    // one row: row 1 column 0 = slot 3
+  block.params.phaseY = -1.0f;  // one row: row 1 column 0 = slot 3
   EXPECT_EQ(slotAt(st), 3);
 }
 

@@ -47,7 +47,8 @@ TEST(GlVsCpuControl, ShiftedPhaseDisagrees) {
   SceneRenderer gl(scene, model, Backend::Gl);
   scene.phase.x += 1.0;
   SceneRenderer cpu(scene, model, Backend::Cpu);
-  const test::ImageAgreement agreement = test::compareImages(gl.renderViewport(160, 120), cpu.renderViewport(160, 120), 3);
+  const test::ImageAgreement agreement =
+      test::compareImages(gl.renderViewport(160, 120), cpu.renderViewport(160, 120), 3);
   EXPECT_LT(agreement.fraction(), 0.8);
 }
 

@@ -3,9 +3,9 @@
 // evaluated from the pixel's position (pixel space) or its read-back (u,v) (parameter space).
 #include "render_fixtures.h"
 
+#include "kernels/attribute_blocks.h"
 #include "render/legend.h"
 #include "render/scene_renderer.h"
-#include "kernels/attribute_blocks.h"
 
 #include <gtest/gtest.h>
 

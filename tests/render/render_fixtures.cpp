@@ -87,10 +87,11 @@ std::vector<glm::vec4> runSharedCases(const shared::UniformBlock& block, const s
   constexpr std::size_t kChunk = 32768;
   for (std::size_t first = 0; first < cs.size(); first += kChunk) {
     const std::size_t n = std::min(kChunk, cs.size() - first);
-    glBindBufferRange(GL_SHADER_STORAGE_BUFFER, shared::kBindingTestInput, input.id(), static_cast<GLintptr>(first * sizeof(SharedCase)),
+    glBindBufferRange(GL_SHADER_STORAGE_BUFFER, shared::kBindingTestInput, input.id(),
+                      static_cast<GLintptr>(first * sizeof(SharedCase)),
                       static_cast<GLsizeiptr>(n * sizeof(SharedCase)));
-    glBindBufferRange(GL_SHADER_STORAGE_BUFFER, shared::kBindingTestOutput, output.id(), static_cast<GLintptr>(first * sizeof(glm::vec4)),
-                      static_cast<GLsizeiptr>(n * sizeof(glm::vec4)));
+    glBindBufferRange(GL_SHADER_STORAGE_BUFFER, shared::kBindingTestOutput, output.id(),
+                      static_cast<GLintptr>(first * sizeof(glm::vec4)), static_cast<GLsizeiptr>(n * sizeof(glm::vec4)));
     glDispatchCompute(static_cast<GLuint>(n), 1, 1);
   }
   glMemoryBarrier(GL_BUFFER_UPDATE_BARRIER_BIT);

@@ -2,10 +2,10 @@
 // Shared helpers of tests/render: example scenes and models, the GL context of the test binary (one per
 // process: contexts are expensive on llvmpipe), image comparison.
 #include "app/scene_model.h"
+#include "kernels/gpu_layout.h"
 #include "render/gl_context.h"
 #include "render/image.h"
 #include "render/scene.h"
-#include "kernels/gpu_layout.h"
 
 #include "geometry/attributes.h"
 #include "geometry/subdiv_surface.h"
@@ -58,8 +58,8 @@ ControlMesh ngonMesh();
 ControlMesh octahedronMesh();
 
 struct ImageAgreement {
-  std::size_t compared = 0;  // covered in both images, 1-pixel erosion of the silhouette applied
-  std::size_t agreeing = 0;  // every channel within the tolerance
+  std::size_t compared = 0;          // covered in both images, 1-pixel erosion of the silhouette applied
+  std::size_t agreeing = 0;          // every channel within the tolerance
   std::size_t coverageMismatch = 0;  // covered in one image only, away from the silhouette
   double fraction() const { return compared ? static_cast<double>(agreeing) / compared : 0.0; }
 };
