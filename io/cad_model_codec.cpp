@@ -101,17 +101,20 @@ std::shared_ptr<const NurbsSurface> getNurbs(ByteReader& r) {
       NurbsSurface::fromHomogeneous(p, q, std::move(ku), std::move(kv), nu, nv, std::move(cw)));
 }
 
+// The surface answers with its NURBS data (Surface::nurbsData): the NURBS itself, or a NURBS under the
+// half-angle parameter maps of a reparameterized CAD face.
 void putSurface(ByteWriter& w, const Surface* s) {
-  if (const auto* n = dynamic_cast<const NurbsSurface*>(s)) {
-    w.put(SurfaceCode::Nurbs);
-    putNurbs(w, *n);
-  } else if (const auto* m = dynamic_cast<const ReparamNurbsSurface*>(s)) {
-    w.put(SurfaceCode::Reparam);
-    putNurbs(w, m->nurbs());
-    w.putDoubles(m->mapU().breaks());
-    w.putDoubles(m->mapV().breaks());
-  } else {  // UnconvertedSurface (or none): the face keeps its index and domain
+  const std::optional<NurbsData> data = s ? s->nurbsData() : std::nullopt;
+  if (!data || !data->surface) {  // UnconvertedSurface (or none): the face keeps its index and domain
     w.put(SurfaceCode::None);
+  } else if (static_cast<const Surface*>(data->surface) == s) {
+    w.put(SurfaceCode::Nurbs);
+    putNurbs(w, *data->surface);
+  } else {
+    w.put(SurfaceCode::Reparam);
+    putNurbs(w, *data->surface);
+    w.putDoubles(data->mapBreaksU);
+    w.putDoubles(data->mapBreaksV);
   }
 }
 
