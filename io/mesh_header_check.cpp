@@ -2,6 +2,7 @@
 
 #include "base/input_error.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstring>
@@ -238,8 +239,12 @@ PlyShape checkPlyHeader(std::istream& in, const std::string& file, std::uintmax_
   };
   for (int lineNo = 2; std::getline(in, line); ++lineNo) {
     if (!line.empty() && line.back() == '\r') line.pop_back();
+    // OpenMesh splits header lines where we would not (a stray carriage return starts a new line for it)
+    // and then reads garbage counts: refuse control characters inside the header.
+    if (std::any_of(line.begin(), line.end(), [](char c) { return static_cast<unsigned char>(c) < 32 && c != '\t'; }))
+      throw InputError(file, lineNo, "cannot parse as PLY: control character in a header line");
     std::istringstream ss(line);
-    std::string kw;
+    std::string kw, extra;
     ss >> kw;
     if (kw == "end_header") {
       if (!formatSeen) throw InputError(file, lineNo, "cannot parse as PLY: no 'format' line in the header");
@@ -271,7 +276,7 @@ PlyShape checkPlyHeader(std::istream& in, const std::string& file, std::uintmax_
     } else if (kw == "element") {
       Element e{"", -1, 0, 0, lineNo};
       std::string count;
-      if (!(ss >> e.name >> count) || !parseLong(count, e.count) || e.count < 0)
+      if (!(ss >> e.name >> count) || !parseLong(count, e.count) || e.count < 0 || (ss >> extra))
         throw InputError(file, lineNo,
                          "cannot parse as PLY: element line '" + line + "' (expected element NAME COUNT)");
       if (e.name == "vertex") shape.vertices = e.count;
@@ -282,15 +287,16 @@ PlyShape checkPlyHeader(std::istream& in, const std::string& file, std::uintmax_
       std::string type, countType, itemType, name;
       ss >> type;
       if (type == "list") {
-        if (!(ss >> countType >> itemType >> name))
+        if (!(ss >> countType >> itemType >> name) || (ss >> extra))
           throw InputError(file, lineNo,
                            "cannot parse as PLY: list property '" + line + "' (expected list COUNT ITEM NAME)");
         elements.back().minBytes += typeBytes(countType, lineNo);
         elements.back().values += 1;
         typeBytes(itemType, lineNo);
       } else {
-        if (!(ss >> name))
-          throw InputError(file, lineNo, "cannot parse as PLY: property line '" + line + "' has no name");
+        if (!(ss >> name) || (ss >> extra))
+          throw InputError(file, lineNo,
+                           "cannot parse as PLY: property line '" + line + "' (expected property TYPE NAME)");
         elements.back().minBytes += typeBytes(type, lineNo);
         elements.back().values += 1;
       }
