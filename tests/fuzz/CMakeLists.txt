@@ -2,7 +2,9 @@
 # libraries are built with -fsanitize=fuzzer-no-link,address,undefined, the targets link the fuzzer.
 # Each target also becomes the CTest test fuzz-smoke.NAME (label fuzz-smoke, `./scripts/fuzz --smoke`): 20 s
 # over its seed corpus in tests/fuzz/corpus/CORPUS (read only; new inputs go to build-fuzz/smoke/CORPUS, findings to smoke/CORPUS-findings),
-# with the sanitizer options of scripts/fuzz. Any crash, leak, UB report, 30 s hang or 3 GB RSS fails it.
+# with the sanitizer options of scripts/fuzz and a fixed mutation seed (-seed=1: the same build mutates the
+# same way, so CI does not fail at random; the campaign explores). Any crash, leak, UB report, 30 s hang or
+# 3 GB RSS fails it. Every finding joins the seed corpus, so the smoke replays it first.
 set(AB_FUZZ_SMOKE_SECONDS 20 CACHE STRING "Seconds each fuzz-smoke test fuzzes")
 function(ab_add_fuzzer name)
   cmake_parse_arguments(F "" "CORPUS" "SOURCES;LIBS" ${ARGN})
@@ -12,7 +14,7 @@ function(ab_add_fuzzer name)
   set(work ${CMAKE_BINARY_DIR}/smoke/${F_CORPUS})
   add_test(NAME fuzz-smoke.${name}
            COMMAND sh -c "rm -rf '${work}' '${work}-findings' && mkdir -p '${work}' '${work}-findings' && exec \"$0\" \"$@\""
-                   $<TARGET_FILE:${name}> -max_total_time=${AB_FUZZ_SMOKE_SECONDS} -timeout=30 -rss_limit_mb=3072
+                   $<TARGET_FILE:${name}> -seed=1 -max_total_time=${AB_FUZZ_SMOKE_SECONDS} -timeout=30 -rss_limit_mb=3072
                    -max_len=65536 -print_final_stats=1 -artifact_prefix=${work}-findings/ ${work}
                    ${PROJECT_SOURCE_DIR}/tests/fuzz/corpus/${F_CORPUS})
   set_tests_properties(fuzz-smoke.${name} PROPERTIES LABELS fuzz-smoke TIMEOUT 120
