@@ -40,26 +40,14 @@ RenderResult CpuRenderer::render(const CameraView& view, const shared::UniformBl
     for (int x = 0; x < w; ++x) {
       glm::dvec3 origin, dir;
       pixelRay(view, x, y, origin, dir);
-      double tnear = 0.0;
-      // Background "none" lets rays pass through the surface outside the lenses: continue behind the hit.
-      for (int layer = 0; layer < 16; ++layer) {
-        const std::optional<TriangleRayHit> hit = m.triangles->intersect(origin, dir, tnear);
-        if (!hit) break;
-        const shared::FragmentInput f = rasterFragment(sc, view, hit->triangle, hit->bary, x, y);
-        int slot = -1;
-        float value = 0.0f;
-        const glm::vec4 color = shared::shadeFragment(ctx, f, slot, value);
-        if (color.w == 0.0f) {
-          tnear = rayBehind(hit->t);
-          continue;
-        }
-        const std::size_t k = static_cast<std::size_t>(y) * w + x;
-        out.covered[k] = 1;
-        std::uint8_t* px = out.color.pixel(x, y);
-        for (int c = 0; c < 3; ++c) px[c] = static_cast<std::uint8_t>(std::lround(color[c] * 255.0f));
-        if (readData) out.data[k] = shared::packPixelData(value, f.uv, f.face, slot);
-        break;
-      }
+      const std::optional<ShadedHit> shaded = firstShadedHit(sc, ctx, *m.triangles, view, x, y, origin, dir);
+      if (!shaded) continue;
+      const std::size_t k = static_cast<std::size_t>(y) * w + x;
+      out.covered[k] = 1;
+      std::uint8_t* px = out.color.pixel(x, y);
+      for (int c = 0; c < 3; ++c) px[c] = static_cast<std::uint8_t>(std::lround(shaded->color[c] * 255.0f));
+      if (readData)
+        out.data[k] = shared::packPixelData(shaded->value, shaded->fragment.uv, shaded->fragment.face, shaded->slot);
     }
   });
   return out;

@@ -61,57 +61,48 @@ std::optional<PixelHit> Picker::pick(const CameraView& view, const shared::Unifo
   const shared::Context ctx = makeContext(sc, block);
   glm::dvec3 origin, dir;
   pixelRay(view, x, y, origin, dir);
-  double tnear = 0.0;
-  // Background "none" shows what lies behind the surface outside the lenses, as in the renderers.
-  for (int layer = 0; layer < 16; ++layer) {
-    const std::optional<TriangleRayHit> hit = triangles_->intersect(origin, dir, tnear);
-    if (!hit) return std::nullopt;
-    // The colour is the renderers' shared code on the fragment the rasterizer produces for this pixel (its
-    // footprint, interpolated (u,v) and values), so it is what `render` draws; the value is exact at the
-    // refined location.
-    const shared::FragmentInput f = rasterFragment(sc, view, hit->triangle, hit->bary, x, y);
-    // The seed: the hit's barycentric (u,v) in double from the tessellation's vertices.
-    const std::uint32_t* tri = triangles_->triangle(hit->triangle);
-    const int visible = f.face;
-    const int faceIndex = sc.scene.faces.empty() ? visible : sc.scene.faces.at(static_cast<std::size_t>(visible));
-    const ModelFace& face = model_.faces.at(static_cast<std::size_t>(faceIndex));
-    double u = 0, v = 0;
-    for (int k = 0; k < 3; ++k) {
-      u += hit->bary[k] * double(sc.vertices[tri[k]].uv.x);
-      v += hit->bary[k] * double(sc.vertices[tri[k]].uv.y);
-    }
-    const RayFaceHit r = refineRayHit(face, faceIndex, u, v, hit->t, origin, dir, size_);
-    PixelHit out;
-    out.location = r.location;
-    out.refined = r.refined;
-    out.rayT = r.t;
-    const SurfaceSample s = face.surface->evaluate(r.location.u, r.location.v);
-    out.point = s.p;
-    const GeometricAttributes exact = computeAttributes(s);
-    int slot = -1;
-    float value = 0.0f;
-    const glm::vec4 color = shared::shadeFragment(ctx, f, slot, value);
-    if (color.w == 0.0f) {
-      tnear = rayBehind(hit->t);
-      continue;
-    }
-    out.slot = slot;
-    const bool attributeShown = slot >= 0 || sc.scene.background == BackgroundMode::Attribute;
-    const int shownSlot = slot >= 0 ? slot : sc.scene.backgroundAttribute;
-    if (attributeShown && std::isfinite(value)) {
-      // Exact in double where refined; else what the shared code mapped. A continuity band shows the value
-      // sampled along its line; a non-geometric attribute is evaluated at the refined point.
-      const AttributeSpec& spec = sc.scene.attributes.at(static_cast<std::size_t>(shownSlot));
-      const double e = spec.line != LineAttribute::None ? std::nan("")
-                       : spec.field >= 0 ? sc.fields.at(static_cast<std::size_t>(spec.field))->evaluate(r.location, s.p)
-                                         : exact.value(spec.attribute);
-      out.shown = r.refined && std::isfinite(e) ? e : static_cast<double>(value);
-    }
-    for (int c = 0; c < 3; ++c) out.color[c] = static_cast<int>(std::lround(color[c] * 255.0f));
-    out.span = knotSpan(face, r.location.u, r.location.v);
-    return out;
+  // The colour is the renderers' shared code on the fragment the rasterizer produces for this pixel (its
+  // footprint, interpolated (u,v) and values) on the first layer that draws, so it is what `render` draws
+  // (background "none" shows what lies behind the surface outside the lenses); the value is exact at the
+  // refined location.
+  const std::optional<ShadedHit> shaded = firstShadedHit(sc, ctx, *triangles_, view, x, y, origin, dir);
+  if (!shaded) return std::nullopt;
+  const TriangleRayHit& hit = shaded->hit;
+  // The seed: the hit's barycentric (u,v) in double from the tessellation's vertices.
+  const std::uint32_t* tri = triangles_->triangle(hit.triangle);
+  const int visible = shaded->fragment.face;
+  const int faceIndex = sc.scene.faces.empty() ? visible : sc.scene.faces.at(static_cast<std::size_t>(visible));
+  const ModelFace& face = model_.faces.at(static_cast<std::size_t>(faceIndex));
+  double u = 0, v = 0;
+  for (int k = 0; k < 3; ++k) {
+    u += hit.bary[k] * double(sc.vertices[tri[k]].uv.x);
+    v += hit.bary[k] * double(sc.vertices[tri[k]].uv.y);
   }
-  return std::nullopt;
+  const RayFaceHit r = refineRayHit(face, faceIndex, u, v, hit.t, origin, dir, size_);
+  PixelHit out;
+  out.location = r.location;
+  out.refined = r.refined;
+  out.rayT = r.t;
+  const SurfaceSample s = face.surface->evaluate(r.location.u, r.location.v);
+  out.point = s.p;
+  const GeometricAttributes exact = computeAttributes(s);
+  const int slot = shaded->slot;
+  const float value = shaded->value;
+  out.slot = slot;
+  const bool attributeShown = slot >= 0 || sc.scene.background == BackgroundMode::Attribute;
+  const int shownSlot = slot >= 0 ? slot : sc.scene.backgroundAttribute;
+  if (attributeShown && std::isfinite(value)) {
+    // Exact in double where refined; else what the shared code mapped. A continuity band shows the value
+    // sampled along its line; a non-geometric attribute is evaluated at the refined point.
+    const AttributeSpec& spec = sc.scene.attributes.at(static_cast<std::size_t>(shownSlot));
+    const double e = spec.line != LineAttribute::None ? std::nan("")
+                     : spec.field >= 0 ? sc.fields.at(static_cast<std::size_t>(spec.field))->evaluate(r.location, s.p)
+                                       : exact.value(spec.attribute);
+    out.shown = r.refined && std::isfinite(e) ? e : static_cast<double>(value);
+  }
+  for (int c = 0; c < 3; ++c) out.color[c] = static_cast<int>(std::lround(shaded->color[c] * 255.0f));
+  out.span = knotSpan(face, r.location.u, r.location.v);
+  return out;
 }
 
 }  // namespace ab

@@ -81,4 +81,19 @@ double rayBehind(double t) {
   return std::nextafter(static_cast<float>(t), std::numeric_limits<float>::infinity()) * (1.0f + 1e-6f);
 }
 
+std::optional<ShadedHit> firstShadedHit(const PreparedScene& scene, const shared::Context& ctx,
+                                        const TriangleIndex& triangles, const CameraView& view, int x, int y,
+                                        const glm::dvec3& origin, const glm::dvec3& dir) {
+  double tnear = 0.0;
+  for (int layer = 0; layer < 16; ++layer) {
+    const std::optional<TriangleRayHit> hit = triangles.intersect(origin, dir, tnear);
+    if (!hit) return std::nullopt;
+    ShadedHit out{*hit, rasterFragment(scene, view, hit->triangle, hit->bary, x, y), {}, -1, 0.0f};
+    out.color = shared::shadeFragment(ctx, out.fragment, out.slot, out.value);
+    if (out.color.w != 0.0f) return out;
+    tnear = rayBehind(hit->t);
+  }
+  return std::nullopt;
+}
+
 }  // namespace ab
