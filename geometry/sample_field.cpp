@@ -37,10 +37,13 @@ struct Tree {
 // Shepard's weight of a sample at squared distance d2 > 0: |d|^-p (p = 2, the default, without pow).
 double shepardWeight(double d2, double power) { return power == 2.0 ? 1.0 / d2 : std::pow(d2, -0.5 * power); }
 
-// Shepard's weighted mean over (squared distance, value) pairs; a zero distance returns that value.
-double shepard(const std::vector<std::pair<double, double>>& near, double power) {
+// Shepard's weighted mean over n samples, sample(i) giving (squared distance, value); a zero distance
+// returns that value.
+template <class Sample>
+double shepard(std::size_t n, const Sample& sample, double power) {
   double num = 0.0, den = 0.0;
-  for (const auto& [d2, value] : near) {
+  for (std::size_t i = 0; i < n; ++i) {
+    const auto [d2, value] = sample(i);
     if (d2 <= 0.0) return value;
     const double w = shepardWeight(d2, power);
     num += w * value;
@@ -97,16 +100,12 @@ double SampleField::evaluate(const SurfaceLocation& where, const glm::dvec3& poi
   d2.resize(k);
   const double qa[3] = {q.x, q.y, q.z};
   const size_t found = t.tree->knnSearch(qa, k, idx.data(), d2.data());
-  double num = 0.0, den = 0.0;
-  for (size_t i = 0; i < found; ++i) {
-    const double value = samples_[static_cast<size_t>(t.cloud.sampleIndex[idx[i]])].value;
-    if (d2[i] <= 0.0) return value;
-    const double w = shepardWeight(d2[i], options_.power);
-    num += w * value;
-    den += w;
-  }
-  if (!(den > 0.0)) return std::numeric_limits<double>::quiet_NaN();
-  return num / den;
+  return shepard(
+      found,
+      [&](size_t i) {
+        return std::pair{d2[i], samples_[static_cast<size_t>(t.cloud.sampleIndex[idx[i]])].value};
+      },
+      options_.power);
 }
 
 double shepardBruteForce(const std::vector<SurfaceDatum>& samples, const SurfaceLocation& where,
@@ -118,7 +117,8 @@ double shepardBruteForce(const std::vector<SurfaceDatum>& samples, const Surface
     const glm::dvec3 d = queryPoint(options.space, s.location, s.point) - q;
     all.emplace_back(glm::dot(d, d), s.value);
   }
-  return shepard(all, options.power);
+  return shepard(
+      all.size(), [&all](std::size_t i) { return all[i]; }, options.power);
 }
 
 }  // namespace ab
