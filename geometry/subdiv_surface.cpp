@@ -372,7 +372,7 @@ std::optional<LimitPatchFace> SubdivFace::limitPatchFace(LimitPatchCache& cache)
   if (it == cache.end()) it = cache.emplace(meshId(), meshLimitPatches()).first;
   const std::vector<LimitPatch>& patches = it->second[static_cast<std::size_t>(baseFace())];
   if (patches.empty()) return std::nullopt;
-  return LimitPatchFace{faceSize(), subFaceColumns(), patches};
+  return LimitPatchFace{faceSize(), subFaceColumns(), &patches};
 }
 
 std::vector<std::vector<LimitPatch>> SubdivFace::meshLimitPatches() const {

@@ -107,10 +107,11 @@ struct LimitPatch {
 };
 
 // The patches of one face for the fragment stage's exact evaluation through OpenSubdiv's patch basis: the
-// base face's size and its sub-face tiling columns (SubdivFace's parameterization) and its patches.
+// base face's size and its sub-face tiling columns (SubdivFace's parameterization) and its patches (held by
+// the LimitPatchCache the query was given).
 struct LimitPatchFace {
   int faceSize = 0, columns = 1;
-  std::vector<LimitPatch> patches;
+  const std::vector<LimitPatch>* patches = nullptr;
 };
 // Patch tables built once per control mesh (keyed by the mesh's identity) while a scene is prepared.
 using LimitPatchCache = std::map<const void*, std::vector<std::vector<LimitPatch>>>;

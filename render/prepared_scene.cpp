@@ -193,7 +193,7 @@ bool addPatchFace(const ModelFace& face, LimitPatchCache& meshPatches, PreparedS
   out.patchSurfaces.emplace_back();
   const std::optional<LimitPatchFace> limit = face.surface->limitPatchFace(meshPatches);
   if (!limit) return false;
-  const std::vector<LimitPatch>& patches = limit->patches;
+  const std::vector<LimitPatch>& patches = *limit->patches;
   for (const LimitPatch& p : patches) {
     shared::SubPatch sp{};
     sp.type = p.type;
