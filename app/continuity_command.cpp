@@ -36,6 +36,7 @@ Json recordJson(const ContinuityRecord& r) {
   j["face"] = r.face;
   if (r.sharedEdge) {
     j["edge"] = Json::array({r.face, r.otherFace});
+    if (r.brepEdge >= 0) j["brep_edge"] = r.brepEdge;
     j["multiplicity"] = nullptr;
     j["class"] = nullptr;
   } else {
@@ -135,9 +136,11 @@ void addContinuityCommand(CLI::App& app) {
       "  g2jump                  jump of the normal curvature across the line (1 / length)\n"
       "Each is the maximum along the line (coarse scan, then Brent's method); 'at' holds each maximum's (u,v)\n"
       "and 'where' that of the leading defect (the lowest-order jump that is not zero). A last line\n"
-      "{\"summary\":true,...} names the worst of each. Shared edges are found by 3D position (untrimmed face\n"
-      "boundaries whose ends and interior points coincide); their parametric jumps are null where the two\n"
-      "faces' parameterizations differ along the edge, and c3jump is null on subdivision faces.");
+      "{\"summary\":true,...} names the worst of each. Shared edges of CAD files are the file's B-rep edges\n"
+      "(brep_edge: the edge's index; a seam edge joins a face to itself; orientation from the faces' loops);\n"
+      "other shared edges are found by 3D position (untrimmed face boundaries whose ends and interior points\n"
+      "coincide). Their parametric jumps are null where the two faces' parameterizations differ along the\n"
+      "edge (CAD edges: unless the edge is an iso line of both faces), and c3jump is null on subdivision faces.");
   sub->add_option("file", o->file, "Surface file: OBJ (free-form or control mesh), OFF, PLY, STL, IGES, STEP")
       ->required();
   sub->add_option("--face", o->face, "Only this face's knot lines and the edges it shares");

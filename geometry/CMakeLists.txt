@@ -20,6 +20,7 @@ add_library(ab_geometry
   overlay_lines.cpp
   reparam_nurbs_surface.cpp
   continuity.cpp
+  continuity_brep.cpp
   line_maximum.cpp
   model_size.cpp
   subdiv_surface.cpp

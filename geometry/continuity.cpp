@@ -1,6 +1,7 @@
 #include "geometry/continuity.h"
 
 #include "base/parallel_for.h"
+#include "geometry/continuity_line.h"
 #include "geometry/line_maximum.h"
 
 #include <glm/geometric.hpp>
@@ -11,7 +12,32 @@
 #include <optional>
 
 namespace ab {
+
+namespace continuity_detail {
+
+double faceSize(const ModelFace& face) {
+  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+  const ParamDomain& d = face.domain;
+  for (int i = 0; i <= 4; ++i)
+    for (int j = 0; j <= 4; ++j) {
+      const glm::dvec3 p = face.surface->evaluate(d.u0 + (d.u1 - d.u0) * i / 4, d.v0 + (d.v1 - d.v0) * j / 4).p;
+      if (std::isfinite(p.x + p.y + p.z)) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    }
+  return hi.x >= lo.x ? glm::length(hi - lo) : 0.0;
+}
+
+std::array<double, 3> jumpFloors(double size, double extent) {
+  const double l = std::max(size, 1e-300), h = std::max(extent, 1e-300);
+  return {1e-12 * l / h, 1e-12 * l / (h * h), 1e-12 * l / (h * h * h)};
+}
+
+}  // namespace continuity_detail
+
 namespace {
+
+using continuity_detail::faceSize;
+using continuity_detail::jumpFloors;
+using continuity_detail::LineSetup;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kBinomial[4][4] = {{1, 0, 0, 0}, {1, 1, 0, 0}, {1, 2, 1, 0}, {1, 3, 3, 1}};
@@ -33,40 +59,13 @@ double crossNormalCurvature(const CrossingSide& s, const glm::dvec3& n) {
   return second / first;
 }
 
+// NaN where the normal is undefined by the attributes' rule (kernels/attribute_formulas.h: |Su x Sv| <=
+// 1e-14 (E + G), poles and collapsed sides), so rounding at a pole is never a defect.
 glm::dvec3 unitNormal(const CrossingSide& s) {
-  const glm::dvec3 n = glm::cross(s.d.d[1][0], s.d.d[0][1]);
+  const glm::dvec3 su = s.d.d[1][0], sv = s.d.d[0][1], n = glm::cross(su, sv);
   const double l = glm::length(n);
-  return l > 0.0 ? n / (s.flipNormal ? -l : l) : glm::dvec3(kNaN);
+  return l > 1e-14 * (glm::dot(su, su) + glm::dot(sv, sv)) ? n / (s.flipNormal ? -l : l) : glm::dvec3(kNaN);
 }
-
-// Bounding-box diagonal of a 5 x 5 grid of the face's points.
-double faceSize(const ModelFace& face) {
-  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
-  const ParamDomain& d = face.domain;
-  for (int i = 0; i <= 4; ++i)
-    for (int j = 0; j <= 4; ++j) {
-      const glm::dvec3 p = face.surface->evaluate(d.u0 + (d.u1 - d.u0) * i / 4, d.v0 + (d.v1 - d.v0) * j / 4).p;
-      if (std::isfinite(p.x + p.y + p.z)) lo = glm::min(lo, p), hi = glm::max(hi, p);
-    }
-  return hi.x >= lo.x ? glm::length(hi - lo) : 0.0;
-}
-
-// Denominator floors of the relative jumps for a face of size L and parameter extent h across the line.
-std::array<double, 3> jumpFloors(double size, double extent) {
-  const double l = std::max(size, 1e-300), h = std::max(extent, 1e-300);
-  return {1e-12 * l / h, 1e-12 * l / (h * h), 1e-12 * l / (h * h * h)};
-}
-
-// One line to measure: its record (identity, flags), the breaks of its parameter interval (the first and
-// last are the ends), the denominator floors and `at`, which gives both sides of the crossing at t.
-using CrossingAt = std::function<void(double, CrossingSide&, CrossingSide&, SurfaceLocation&, SurfaceLocation&)>;
-struct LineSetup {
-  ContinuityRecord record;
-  std::vector<double> breaks;
-  std::array<double, 3> floors{};
-  ParamSegment segment{};  // the line in the face's parameter plane, from t = breaks.front() to breaks.back()
-  CrossingAt at;
-};
 
 // Whether measure m is reported without evaluation: 0 where the knot multiplicity guarantees it, NaN where
 // parametric jumps are undefined (shared edges whose parameterizations differ).
@@ -94,6 +93,7 @@ ContinuityRecord maximizeMeasures(const LineSetup& line) {
     const LineMaximum best = maximizeAlongLine(f, line.breaks);
     CrossingSide a, b;
     line.at(best.t, a, b, out.where, out.whereOther);
+    out.t = best.t;
     out.measured = best.value;
     out.value = out.guaranteed ? 0.0 : best.value;
   }
@@ -107,12 +107,15 @@ ContinuityProfile sampleProfile(const LineSetup& line, int count) {
   out.sharedEdge = line.record.sharedEdge;
   out.line = line.record.line;
   out.segment = line.segment;
+  out.straight = line.straight;
   out.values.resize(static_cast<std::size_t>(std::max(count, 2)));
+  out.uv.resize(out.values.size());
   const double lo = line.breaks.front(), hi = line.breaks.back();
   for (std::size_t i = 0; i < out.values.size(); ++i) {
     CrossingSide a, b;
     SurfaceLocation la, lb;
     line.at(lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(out.values.size() - 1), a, b, la, lb);
+    out.uv[i] = {la.u, la.v};
     const std::array<double, kContinuityMeasureCount> m = crossingMeasures(a, b, line.floors);
     for (int k = 0; k < kContinuityMeasureCount; ++k) out.values[i][k] = presetValue(line.record, k).value_or(m[k]);
   }
@@ -198,7 +201,8 @@ std::vector<BoundaryPiece> boundaryPieces(const SurfaceModel& model, double tol)
   std::vector<BoundaryPiece> out;
   for (size_t f = 0; f < model.faces.size(); ++f) {
     const ModelFace& face = model.faces[f];
-    if (!face.trims.empty()) continue;
+    // Trimmed faces are not matched by position; faces with B-rep topology share edges through it.
+    if (!face.trims.empty() || !face.boundary.empty()) continue;
     for (const ParamSegment& seg : face.surface->boundarySegments(face.domain)) {
       BoundaryPiece piece{static_cast<int>(f), seg, {}};
       bool finite = true;
@@ -381,6 +385,8 @@ std::vector<LineSetup> findLines(const SurfaceModel& model, const ContinuityOpti
     out.push_back(sharedEdgeSetup(model, e.a, e.b, e.reversed));
     if (bothSides) out.push_back(sharedEdgeSetup(model, e.b, e.a, e.reversed));
   }
+  // B-rep edges (CAD faces): the file's own topology, not matched by position.
+  for (LineSetup& line : continuity_detail::brepEdgeLines(model, wanted, bothSides)) out.push_back(std::move(line));
   return out;
 }
 

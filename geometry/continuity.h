@@ -15,11 +15,16 @@
 // where it is. On a knot line of multiplicity m in degree p the surface is C^(p-m) by construction: those
 // jumps are reported as exactly 0 (`guaranteed`), and the number actually measured stays in `measured`.
 //
-// Shared edges are found by 3D position: two boundary segments (Surface::boundarySegments of untrimmed
-// faces) whose ends coincide and whose interior points lie on each other within the tolerance. Partial
-// overlaps (T-junctions) and trimmed faces' boundaries are not matched. The parametric jumps of an edge
-// are defined only where the two faces' parameterizations agree along it (equal derivatives along the
-// edge); elsewhere they are NaN, while g1angle and g2jump, which are geometric, always are defined.
+// Shared edges of faces with B-rep topology (CAD files) are the file's own: each ModelEdge with uses on
+// two face sides (a seam's two pcurves on one face included) is one line, parameterized by the edge's
+// curve parameter t, each side at its pcurve's (u,v) at t (cubic interpolation of the reader's samples);
+// the faces' orientations come from their boundary loops. Other shared edges are found by 3D position: two
+// boundary segments (Surface::boundarySegments of untrimmed faces without B-rep topology) whose ends
+// coincide and whose interior points lie on each other within the tolerance; partial overlaps
+// (T-junctions) are not matched. The parametric jumps of an edge are defined only where the two faces'
+// parameterizations agree along it (B-rep edges: an iso line on both faces; then equal derivatives along
+// the edge in each face's own parameter); elsewhere they are NaN, while g1angle and g2jump, which are
+// geometric, always are defined.
 #include "geometry/surface_model.h"
 
 #include <glm/vec2.hpp>
@@ -40,11 +45,13 @@ struct MeasureMaximum {
   bool guaranteed = false;
   SurfaceLocation where;       // on `face`
   SurfaceLocation whereOther;  // the same point on `otherFace` (shared edges; equal to where on knot lines)
+  double t = 0.0;              // the line's parameter there (B-rep edges: the edge curve's parameter)
 };
 
 struct ContinuityRecord {
   bool sharedEdge = false;
   int face = 0, otherFace = 0;         // knot lines: otherFace == face
+  int brepEdge = -1;                   // shared B-rep edges: the index into SurfaceModel::edges
   KnotLine line;                       // knot lines only
   bool sameOrientation = true;         // shared edges: whether the faces' normals agree (else B's is flipped)
   bool parameterizationsMatch = true;  // shared edges: parametric jumps defined
@@ -66,13 +73,15 @@ struct ContinuityOptions {
 std::vector<ContinuityRecord> analyzeContinuity(const SurfaceModel& model, const ContinuityOptions& options = {});
 
 // What the renderers draw along one line: the reported values (0 where guaranteed, NaN where undefined) of
-// every measure at `values.size()` evenly spaced points of `segment` (in the face's parameter plane, ends
-// included). A shared edge gives one profile on each of its two faces.
+// every measure at `values.size()` evenly spaced points of the line (ends included) and where each is in
+// the face's parameter plane (`uv`). A shared edge gives one profile on each of its two faces.
 struct ContinuityProfile {
   int face = 0;
   bool sharedEdge = false;
-  KnotLine line;  // knot lines only (multiplicity, degree)
-  ParamSegment segment{};
+  KnotLine line;           // knot lines only (multiplicity, degree)
+  ParamSegment segment{};  // straight lines: the line; curved ones (B-rep edges): joins the ends
+  bool straight = true;
+  std::vector<glm::dvec2> uv;
   std::vector<std::array<double, kContinuityMeasureCount>> values;
 };
 

@@ -2,6 +2,7 @@ ab_add_test(io_tests
   SOURCES
     cad_model_codec_test.cpp
     cad_closest_point_test.cpp
+    cad_continuity_test.cpp
     cad_reader_test.cpp
     watertight_test.cpp
     mesh_welding.cpp
