@@ -78,10 +78,13 @@ void runRender(const RenderOptions& o) {
     }
     if (scene.continuity.attribute >= 0) {
       long long lines = 0;
-      for (const shared::FaceParams& f : p.faces) lines += f.bandLineCount;
+      for (const shared::FaceParams& f : p.faces)
+        for (int i = f.firstBandLine; i < f.firstBandLine + f.bandLineCount; ++i)
+          lines += p.bandLines[static_cast<std::size_t>(i)].direction != shared::kBandPolyline ? 1 : 0;
+      lines += p.bandPolylines;  // drawn in pieces
       std::cerr << "continuity bands: " << countOf(lines, "line") << " ("
                 << scene.attributes[static_cast<std::size_t>(scene.continuity.attribute)].name << ")";
-      if (p.bandLinesSkipped > 0) std::cerr << "; " << p.bandLinesSkipped << " not straight in (u, v), not drawn";
+      if (p.bandPolylines > 0) std::cerr << "; " << p.bandPolylines << " curved in (u, v)";
       std::cerr << "\n";
     }
   }

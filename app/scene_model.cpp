@@ -23,7 +23,17 @@ SurfaceModel loadSceneSurfaces(const Scene& scene, const LoadOptions& load) {
     if (!std::filesystem::exists(path)) throw InputError(scene.file, 0, "surface file '" + path + "' does not exist");
     SurfaceModel part = loadModel(path, load);
     model.source = model.source.empty() ? part.source : model.source + ";" + part.source;
-    for (ModelFace& f : part.faces) model.faces.push_back(std::move(f));
+    // B-rep edges follow their faces (watertight CAD tessellation, continuity across shared edges).
+    const int faceOffset = static_cast<int>(model.faces.size()), edgeOffset = static_cast<int>(model.edges.size());
+    for (ModelEdge& e : part.edges) {
+      for (EdgeUse& u : e.uses) u.face += faceOffset;
+      model.edges.push_back(std::move(e));
+    }
+    for (ModelFace& f : part.faces) {
+      for (std::vector<LoopEdge>& loop : f.boundary)
+        for (LoopEdge& le : loop) le.edge += edgeOffset;
+      model.faces.push_back(std::move(f));
+    }
     model.warnings.insert(model.warnings.end(), part.warnings.begin(), part.warnings.end());
   }
   return model;

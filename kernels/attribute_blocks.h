@@ -21,6 +21,7 @@ struct FragmentInput {
   vec2 uv;        // native parameters (exact evaluation, span boundaries)
   vec2 stGrad;    // gradient lengths of s and t
   vec2 uvGrad;    // gradient lengths of u and v
+  vec4 uvDeriv;   // (du/dx, dv/dx, du/dy, dv/dy): the screen-space derivatives of (u,v) (curved bands)
   vec2 pixel;     // pixel position, origin at the top-left image corner, pixel centres at +0.5
   vec3 normal;    // interpolated shading normal (not normalized)
   vec3 toEye;     // from the point to the eye
@@ -176,6 +177,43 @@ AB_FUNC float isoDistancePx(vec2 st, vec2 stGrad, float n) {
   return min(d.x / max(stGrad.x, 1e-12f), d.y / max(stGrad.y, 1e-12f));
 }
 
+// Pixel distance from the fragment to polyline band i (kBandPolyline) and, in `value`, the shown attribute
+// at its nearest point (linear between the polyline's points); 1e30 where the fragment is beyond the band's
+// reach. The (u,v) offsets of the polyline's points go to screen offsets through the inverse of the
+// fragment's (u,v) Jacobian, so the distance is measured in pixels across any direction.
+AB_FUNC float polylineBandDistance(AB_CTX AB_IN(FragmentInput) f, int i, AB_OUT(float) value) {
+  value = AB_NAN;
+  float a = f.uvDeriv.x, b = f.uvDeriv.y, c = f.uvDeriv.z, d = f.uvDeriv.w;
+  float det = a * d - c * b;
+  int s = AB_BAND_LINE(i).firstSample;
+  float reach = 0.5f * AB_PARAMS.bandWidth + 1.0f;
+  float mu = (abs(a) + abs(c)) * reach, mv = (abs(b) + abs(d)) * reach;
+  if (!(abs(det) > 0.0f) || f.uv.x < AB_BAND_SAMPLE(s) - mu || f.uv.y < AB_BAND_SAMPLE(s + 1) - mv ||
+      f.uv.x > AB_BAND_SAMPLE(s + 2) + mu || f.uv.y > AB_BAND_SAMPLE(s + 3) + mv)
+    return 1e30f;
+  float best = 1e30f;
+  vec2 prev = vec2(0.0f);
+  float prevValue = 0.0f;
+  for (int k = 0; k < AB_BAND_LINE(i).sampleCount; ++k) {
+    int o = s + 4 + 3 * k;
+    float du = AB_BAND_SAMPLE(o) - f.uv.x, dv = AB_BAND_SAMPLE(o + 1) - f.uv.y, v = AB_BAND_SAMPLE(o + 2);
+    vec2 q = vec2(d * du - c * dv, a * dv - b * du) / det;  // screen offset of the point from the fragment
+    if (k > 0) {
+      vec2 e = q - prev;
+      float l2 = dot(e, e);
+      float h = l2 > 0.0f ? clamp(-dot(prev, e) / l2, 0.0f, 1.0f) : 0.0f;
+      float dist = length(prev + h * e);
+      if (dist < best) {
+        best = dist;
+        value = h == 0.0f ? prevValue : h == 1.0f ? v : mix(prevValue, v, h);
+      }
+    }
+    prev = q;
+    prevValue = v;
+  }
+  return best;
+}
+
 // The continuity band nearest to the fragment among its face's band lines: the band's anti-aliased coverage
 // (0: no band here) and, in `value`, the shown attribute interpolated linearly between the line's samples.
 // Distances across a line are measured in pixels through the screen-space gradient, like span lines.
@@ -184,6 +222,15 @@ AB_FUNC float bandCoverage(AB_CTX AB_IN(FragmentInput) f, AB_OUT(float) value) {
   float best = 0.0f;
   value = AB_NAN;
   for (int i = first; i < first + count; ++i) {
+    if (AB_BAND_LINE(i).direction == kBandPolyline) {
+      float v;
+      float c = lineCoverage(polylineBandDistance(AB_CTX_ARG f, i, v), AB_PARAMS.bandWidth);
+      if (c > best) {
+        best = c;
+        value = v;
+      }
+      continue;
+    }
     bool uLine = AB_BAND_LINE(i).direction == 0;
     float across = uLine ? f.uv.x : f.uv.y, along = uLine ? f.uv.y : f.uv.x;
     float grad = uLine ? f.uvGrad.x : f.uvGrad.y;

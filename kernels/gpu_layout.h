@@ -96,7 +96,10 @@ struct FaceParams {
 
 // One continuity band: a straight line of a face's parameter plane, u = value (direction 0, running along
 // v from `from` to `to`) or v = value (direction 1), and the shown attribute at sampleCount evenly spaced
-// points from `from` to `to` in the sample buffer.
+// points from `from` to `to` in the sample buffer. Direction kBandPolyline: a polyline in (u,v) (a B-rep
+// edge's pcurve, a slanted tile edge), whose samples in the buffer are its (u,v) bounding box (u0, v0, u1,
+// v1) and then sampleCount points (u, v, value); value, from and to are unused.
+AB_CONST int kBandPolyline = 2;
 struct BandLine {
   int direction, firstSample, sampleCount, bandLinePad0;
   float value, from, to, bandLinePad1;

@@ -74,20 +74,45 @@ bool fitBezierPatch(const Surface& surface, std::vector<glm::dvec4>& controlPoin
   return true;
 }
 
+// The B-rep edges of the model for the visible faces: each use renumbered to its face's visible index, uses
+// on hidden faces dropped and the visible faces' loop entries pointing at the renumbered uses, so the
+// tessellation meshes CAD faces through their shared edges and the continuity bands find them.
+void keepVisibleEdges(const SurfaceModel& model, const std::vector<int>& visibleIndex, SurfaceModel& visible) {
+  visible.edges = model.edges;
+  std::vector<std::vector<int>> useIndex(model.edges.size());
+  for (std::size_t e = 0; e < model.edges.size(); ++e) {
+    std::vector<EdgeUse>& uses = visible.edges[e].uses;
+    std::vector<EdgeUse> kept;
+    for (EdgeUse& u : uses) {
+      const int f = u.face >= 0 && u.face < static_cast<int>(visibleIndex.size()) ? visibleIndex[u.face] : -1;
+      useIndex[e].push_back(f >= 0 ? static_cast<int>(kept.size()) : -1);
+      if (f >= 0) kept.push_back({f, std::move(u.uv)});
+    }
+    uses = std::move(kept);
+  }
+  for (ModelFace& face : visible.faces)
+    for (std::vector<LoopEdge>& loop : face.boundary)
+      for (LoopEdge& le : loop) le.use = useIndex[static_cast<std::size_t>(le.edge)][static_cast<std::size_t>(le.use)];
+}
+
 // The faces the scene shows (all when it names none). Throws InputError for an index out of range.
 SurfaceModel visibleFaces(const Scene& scene, const SurfaceModel& model) {
   SurfaceModel visible;
   visible.source = model.source;
   if (scene.faces.empty()) {
     visible.faces = model.faces;
+    visible.edges = model.edges;
   } else {
+    std::vector<int> visibleIndex(model.faces.size(), -1);
     for (int f : scene.faces) {
       if (f < 0 || f >= static_cast<int>(model.faces.size()))
         throw InputError(scene.file, scene.facesLine,
                          "face " + std::to_string(f) + " out of range (the model has " +
                              countOf(static_cast<long long>(model.faces.size()), "face") + ")");
+      visibleIndex[static_cast<std::size_t>(f)] = static_cast<int>(visible.faces.size());
       visible.faces.push_back(model.faces[f]);
     }
+    keepVisibleEdges(model, visibleIndex, visible);
   }
   return visible;
 }
@@ -257,8 +282,36 @@ std::vector<ContinuityProfile> bandProfiles(const Scene& scene, const SurfaceMod
   return profiles;
 }
 
-// BandLines and samples of the band attribute for each profile straight in u or v (others are counted in
-// bandLinesSkipped), linked from their faces.
+// Links a band line to its face (lines arrive in face order).
+void addBandLine(const shared::BandLine& line, int face, PreparedScene& out) {
+  shared::FaceParams& fp = out.faces[static_cast<std::size_t>(face)];
+  if (fp.bandLineCount == 0) fp.firstBandLine = static_cast<int>(out.bandLines.size());
+  ++fp.bandLineCount;
+  out.bandLines.push_back(line);
+}
+
+// A profile that is not straight in u or v as polyline bands of at most 16 segments each, so that a fragment
+// measures its distance only to the pieces whose bounding box (grown by the band's reach) holds it.
+void addPolylineBands(const ContinuityProfile& p, LineAttribute shown, PreparedScene& out) {
+  constexpr std::size_t kSegments = 16;
+  for (std::size_t k0 = 0; k0 + 1 < p.uv.size(); k0 += kSegments) {
+    const std::size_t k1 = std::min(k0 + kSegments, p.uv.size() - 1);
+    shared::BandLine line{};
+    line.direction = shared::kBandPolyline;
+    line.firstSample = static_cast<int>(out.bandSamples.size());
+    line.sampleCount = static_cast<int>(k1 - k0 + 1);
+    glm::dvec2 lo = p.uv[k0], hi = p.uv[k0];
+    for (std::size_t k = k0; k <= k1; ++k) lo = glm::min(lo, p.uv[k]), hi = glm::max(hi, p.uv[k]);
+    for (double x : {lo.x, lo.y, hi.x, hi.y}) out.bandSamples.push_back(static_cast<float>(x));
+    for (std::size_t k = k0; k <= k1; ++k)
+      for (double x : {p.uv[k].x, p.uv[k].y, lineAttributeValue(shown, p, k)})
+        out.bandSamples.push_back(static_cast<float>(x));
+    addBandLine(line, p.face, out);
+  }
+}
+
+// BandLines and samples of the band attribute for each profile: straight lines in u or v as such, others
+// (B-rep edges along their pcurves, slanted tile edges) as polylines; linked from their faces.
 void flattenBands(const Scene& scene, const std::vector<ContinuityProfile>& profiles, PreparedScene& out) {
   if (scene.continuity.attribute < 0) return;
   const LineAttribute shown = scene.attributes[static_cast<std::size_t>(scene.continuity.attribute)].line;
@@ -266,28 +319,26 @@ void flattenBands(const Scene& scene, const std::vector<ContinuityProfile>& prof
   for (const ContinuityProfile& p : profiles) {
     const ParamSegment& g = p.segment;
     shared::BandLine line{};
-    if (g.u0 == g.u1) {
+    if (p.straight && g.u0 == g.u1) {
       line.direction = 0;
       line.value = static_cast<float>(g.u0);
       line.from = static_cast<float>(g.v0);
       line.to = static_cast<float>(g.v1);
-    } else if (g.v0 == g.v1) {
+    } else if (p.straight && g.v0 == g.v1) {
       line.direction = 1;
       line.value = static_cast<float>(g.v0);
       line.from = static_cast<float>(g.u0);
       line.to = static_cast<float>(g.u1);
     } else {
-      ++out.bandLinesSkipped;
+      addPolylineBands(p, shown, out);
+      ++out.bandPolylines;
       continue;
     }
     line.firstSample = static_cast<int>(out.bandSamples.size());
     line.sampleCount = static_cast<int>(p.values.size());
     for (std::size_t i = 0; i < p.values.size(); ++i)
       out.bandSamples.push_back(static_cast<float>(lineAttributeValue(shown, p, i)));
-    shared::FaceParams& fp = out.faces[static_cast<std::size_t>(p.face)];
-    if (fp.bandLineCount == 0) fp.firstBandLine = static_cast<int>(out.bandLines.size());
-    ++fp.bandLineCount;
-    out.bandLines.push_back(line);
+    addBandLine(line, p.face, out);
   }
 }
 

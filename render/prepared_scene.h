@@ -45,10 +45,11 @@ struct PreparedScene {
   int exactDegree = 1;        // largest degree of those (the GL program's loop bound)
   bool exactInFloat = false;  // the scene's precision, "auto" resolved (docs/gpu-precision.md)
   // Continuity bands (Scene::continuity): lines per face (FaceParams::firstBandLine) and their samples of
-  // the shown attribute; `bandLinesSkipped` counts lines that are not straight in u or v (not drawn).
+  // the shown attribute; `bandPolylines` counts the lines drawn as (u,v) polylines (B-rep edges' pcurves,
+  // slanted tile edges), each as pieces of up to 16 segments (kernels/gpu_layout.h kBandPolyline).
   std::vector<shared::BandLine> bandLines;
   std::vector<float> bandSamples;
-  int bandLinesSkipped = 0;
+  int bandPolylines = 0;
   std::vector<FaceGrid> grids;  // the tessellation's grid per visible face (PrepareOptions::grids reuses them)
   // The non-geometric attributes, one per Scene::fields entry (PrepareOptions::fields; not owned): picking
   // evaluates them at the refined location.

@@ -58,6 +58,7 @@ shared::FragmentInput rasterFragment(const PreparedScene& sc, const CameraView& 
   f.uv = here.uv;
   f.stGrad = {grad(i0.st.x, ix.st.x, iy.st.x), grad(i0.st.y, ix.st.y, iy.st.y)};
   f.uvGrad = {grad(i0.uv.x, ix.uv.x, iy.uv.x), grad(i0.uv.y, ix.uv.y, iy.uv.y)};
+  f.uvDeriv = {ix.uv.x - i0.uv.x, ix.uv.y - i0.uv.y, iy.uv.x - i0.uv.x, iy.uv.y - i0.uv.y};
   f.pixel = {static_cast<float>(x) + 0.5f, static_cast<float>(y) + 0.5f};
   const glm::vec3 bf(b);
   f.normal = bf.x * v[0]->normal + bf.y * v[1]->normal + bf.z * v[2]->normal;

@@ -19,6 +19,7 @@ void main() {
   f.uv = vUv;
   f.stGrad = vec2(gradLength(vSt.x), gradLength(vSt.y));
   f.uvGrad = vec2(gradLength(vUv.x), gradLength(vUv.y));
+  f.uvDeriv = vec4(dFdx(vUv), dFdy(vUv));
   f.pixel = vec2(gl_FragCoord.x, abParams.viewportHeight - gl_FragCoord.y);
   f.normal = vNormal;
   f.toEye = vToEye;

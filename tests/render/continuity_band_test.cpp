@@ -4,7 +4,8 @@
 // pixel, the ramp colour of c2jump computed at the pixel's (u,v) by one-sided evaluation (crossingMeasures,
 // not the renderer's samples); its simple knots (C2 guaranteed) the colour of 0; the band is as wide in
 // pixels as configured; GL and CPU agree. On the two patches of examples/continuity_demo.obj the shared edge
-// shows c1jump = 1/3, the ratio 1.5 of the cross tangents built into the file, on both faces.
+// shows c1jump = 1/3, the ratio 1.5 of the cross tangents built into the file, on both faces. On a STEP part
+// the B-rep edges' bands follow their pcurves and show each edge's g1angle.
 #include "render_fixtures.h"
 
 #include "kernels/attribute_blocks.h"
@@ -15,7 +16,10 @@
 #include "io/model_loader.h"
 
 #include <gtest/gtest.h>
+#include <glm/mat2x2.hpp>
+#include <glm/matrix.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -36,12 +40,13 @@ std::shared_ptr<NurbsSurface> c1Sheet() {
   return std::make_shared<NurbsSurface>(3, 3, ku, kv, nu, nv, pts);
 }
 
-Scene bandScene(const std::string& attribute, const std::string& range, double width, const std::string& camera) {
+Scene bandScene(const std::string& attribute, const std::string& range, double width, const std::string& camera,
+                const std::string& lines = "all") {
   return parseScene(R"({"surface": "none.obj", "attributes": ["K", {"name": ")" + attribute +
                         R"(", "ramp": "viridis", "range": )" + range + R"(}],
     "lens": {"size": 0.0}, "lighting": false,
     "continuity": {"attribute": ")" +
-                        attribute + R"(", "width": )" + std::to_string(width) + R"(},
+                        attribute + R"(", "width": )" + std::to_string(width) + R"(, "lines": ")" + lines + R"("},
     "camera": )" + camera +
                         R"(, "image": {"legend": false}})",
                     test::examplePath("band.scene.json"));
@@ -195,6 +200,101 @@ TEST(ContinuityBands, SharedEdgeOfTwoObjPatchesShowsTheBuiltInTangentRatioOnBoth
   EXPECT_GT(onFace[0], 200);
   EXPECT_GT(onFace[1], 200);
   EXPECT_LE(worst, 3);
+}
+
+// Distance in pixels from the pixel at (u,v) to a (u,v) polyline, through the (u,v) Jacobian j (columns: the
+// change of (u,v) per pixel along x and y, from the neighbouring pixels' data).
+double polylinePixels(const std::vector<glm::dvec2>& line, const glm::dvec2& p, const glm::dmat2& j) {
+  const glm::dmat2 inv = glm::inverse(j);
+  double best = 1e300;
+  for (std::size_t k = 0; k + 1 < line.size(); ++k) {
+    const glm::dvec2 a = inv * (line[k] - p), e = inv * (line[k + 1] - p) - a;
+    const double l2 = glm::dot(e, e), h = l2 > 0.0 ? std::clamp(-glm::dot(a, e) / l2, 0.0, 1.0) : 0.0;
+    best = std::min(best, glm::length(a + h * e));
+  }
+  return best;
+}
+
+// The B-rep edges of a STEP part drawn along their pcurves (curved in (u,v): the circles where the torus
+// meets the planes, the seams, the box edges): each band pixel shows the ramp colour of the g1angle that
+// analyzeContinuity maximises along the edge nearest to the pixel's (u,v) on its face: 90 degrees on the box
+// edges and the torus circles (the G1 defects), 0 on the seams; GL and CPU agree.
+TEST(ContinuityBands, CadEdgesShowTheirG1AngleAlongTheirPcurvesInGlAndCpu) {
+  const SurfaceModel model = loadModel(std::string(AB_TEST_DATA_DIR) + "/cad_sample.step");
+  const std::vector<ContinuityRecord> records = analyzeContinuity(model);
+  std::vector<const ContinuityRecord*> byEdge(model.edges.size(), nullptr);
+  int sharp = 0, smooth = 0;
+  for (const ContinuityRecord& r : records) {
+    if (r.brepEdge < 0) continue;
+    byEdge[static_cast<std::size_t>(r.brepEdge)] = &r;
+    const double a = r.measures[kG1Angle].value;
+    ASSERT_TRUE(std::abs(a - 90.0) < 1e-6 || a < 1e-6) << "edge " << r.brepEdge << ": " << a;
+    (a > 45.0 ? sharp : smooth) += 1;
+  }
+  EXPECT_GE(sharp, 14);
+  EXPECT_GE(smooth, 3);
+  const Scene scene =
+      bandScene("g1angle", "[0, 120]", 9.0, R"({"auto": true, "azimuth": 35, "elevation": 30})", "edges");
+  SceneRenderer gl(scene, model, Backend::Gl);
+  const PreparedScene& prepared = gl.prepared();
+  const int band = prepared.scene.continuity.attribute;
+  EXPECT_GT(prepared.bandPolylines, 2 * (sharp + smooth) - 1);
+  const int w = 480, h = 320;
+  const Picture p = render(gl, w, h);
+  int checked = 0, onSharp = 0, onSmooth = 0, worst = 0;
+  for (int y = 1; y + 1 < h; ++y)
+    for (int x = 1; x + 1 < w; ++x) {
+      if (p.slot(x, y) != band || p.slot(x - 1, y) != band || p.slot(x + 1, y) != band || p.slot(x, y - 1) != band ||
+          p.slot(x, y + 1) != band)
+        continue;
+      const glm::vec4 d = p.data(x, y);
+      const int face = shared::pixelFace(d);
+      const glm::dvec2 uv(shared::pixelUv(d));
+      bool sameFace = true;
+      for (auto [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}})
+        sameFace = sameFace && shared::pixelFace(p.data(x + dx, y + dy)) == face;
+      if (!sameFace) continue;
+      const glm::dmat2 j(
+          0.5 * (glm::dvec2(shared::pixelUv(p.data(x + 1, y))) - glm::dvec2(shared::pixelUv(p.data(x - 1, y)))),
+          0.5 * (glm::dvec2(shared::pixelUv(p.data(x, y + 1))) - glm::dvec2(shared::pixelUv(p.data(x, y - 1)))));
+      if (!(std::abs(glm::determinant(j)) > 0.0)) continue;
+      // The edge of the face nearest in pixels; pixels about as near to a second one (at vertices) are left out.
+      double nearest = 1e300, second = 1e300;
+      const ContinuityRecord* edge = nullptr;
+      for (std::size_t e = 0; e < model.edges.size(); ++e)
+        for (const EdgeUse& u : model.edges[e].uses) {
+          if (u.face != face || !byEdge[e]) continue;
+          const double dist = polylinePixels(u.uv, uv, j);
+          if (dist < nearest)
+            second = nearest, nearest = dist, edge = byEdge[e];
+          else
+            second = std::min(second, dist);
+        }
+      // Fully covered: a pixel from the band's anti-aliased border.
+      if (!edge || !(nearest < 0.5 * second) || nearest > 0.5 * 9.0 - 1.0) continue;
+      const double expected = edge->measures[kG1Angle].value;
+      const int diff = maxChannelDifference(p.color(x, y), rampColor8(prepared, band, expected));
+      worst = std::max(worst, diff);
+      ++checked;
+      (expected > 45.0 ? onSharp : onSmooth) += 1;
+    }
+  EXPECT_GT(onSharp, 400);
+  EXPECT_GT(onSmooth, 100);
+  EXPECT_LE(worst, 3) << "band colour against the ramp colour of the edge's g1angle (of " << checked << " px)";
+
+  SceneRenderer cpu(scene, model, Backend::Cpu);
+  const Picture q = render(cpu, w, h);
+  int bandPixels = 0, agree = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x)
+      if (p.slot(x, y) == band && q.slot(x, y) == band) {
+        ++bandPixels;
+        agree += maxChannelDifference(p.color(x, y), q.color(x, y)) <= 2;
+      }
+  EXPECT_GT(bandPixels, 1500);
+  EXPECT_GE(agree, 0.99 * bandPixels) << "GL and CPU band colours within 2/255";
+  const test::ImageAgreement all = test::compareImages(p.r, q.r, 2);
+  EXPECT_GE(all.fraction(), 0.99);
 }
 
 TEST(ContinuityBands, SceneKeysAndRefusals) {
