@@ -40,14 +40,8 @@ Scene exampleScene(const std::string& name) { return loadScene(examplePath(name)
 
 LoadedScene loadExample(const std::string& name) { return loadSceneOrSurface(examplePath(name)); }
 
-SurfaceModel sceneModel(const Scene& scene) {
-  SurfaceModel model;
-  for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
-    SurfaceModel part = loadModel(surfacePath(scene, i));
-    for (ModelFace& f : part.faces) model.faces.push_back(std::move(f));
-  }
-  return model;
-}
+// As the CLI loads it (B-rep edges included).
+SurfaceModel sceneModel(const Scene& scene) { return loadSceneSurfaces(scene); }
 
 GlContext& testContext() {
   static std::unique_ptr<GlContext> context = std::make_unique<GlContext>();
