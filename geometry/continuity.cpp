@@ -3,6 +3,7 @@
 #include "base/parallel_for.h"
 #include "geometry/continuity_line.h"
 #include "geometry/line_maximum.h"
+#include "geometry/trim_region.h"
 
 #include <glm/geometric.hpp>
 
@@ -88,6 +89,7 @@ ContinuityRecord maximizeMeasures(const LineSetup& line) {
       CrossingSide a, b;
       SurfaceLocation la, lb;
       line.at(t, a, b, la, lb);
+      if (line.trimmed && !insideTrimmedRegion(*line.trimmed, la.u, la.v)) return kNaN;
       return crossingMeasures(a, b, line.floors)[m];
     };
     const LineMaximum best = maximizeAlongLine(f, line.breaks);
@@ -116,8 +118,10 @@ ContinuityProfile sampleProfile(const LineSetup& line, int count) {
     SurfaceLocation la, lb;
     line.at(lo + (hi - lo) * static_cast<double>(i) / static_cast<double>(out.values.size() - 1), a, b, la, lb);
     out.uv[i] = {la.u, la.v};
+    const bool outside = line.trimmed && !insideTrimmedRegion(*line.trimmed, la.u, la.v);
     const std::array<double, kContinuityMeasureCount> m = crossingMeasures(a, b, line.floors);
-    for (int k = 0; k < kContinuityMeasureCount; ++k) out.values[i][k] = presetValue(line.record, k).value_or(m[k]);
+    for (int k = 0; k < kContinuityMeasureCount; ++k)
+      out.values[i][k] = outside ? kNaN : presetValue(line.record, k).value_or(m[k]);
   }
   return out;
 }
@@ -154,6 +158,21 @@ LineSetup knotLineSetup(const SurfaceModel& model, int faceIndex, const KnotLine
     a.along = b.along = along;
   };
   out.breaks = uLine ? lineBreaks(s, 1, d.v0, d.v1) : lineBreaks(s, 0, d.u0, d.u1);
+  if (!face.trims.empty()) {
+    // Only the part inside the trims is in use: where the line crosses a loop is a break too, so that the
+    // scan visits every piece inside.
+    out.trimmed = &face;
+    const int across = uLine ? 0 : 1;
+    for (const TrimLoop& loop : face.trims)
+      for (size_t i = 0, j = loop.uv.size() - 1; i < loop.uv.size(); j = i++) {
+        const double x0 = loop.uv[j][across] - line.value, x1 = loop.uv[i][across] - line.value;
+        if (!((x0 < 0.0 && x1 >= 0.0) || (x0 >= 0.0 && x1 < 0.0))) continue;
+        const double t = loop.uv[j][1 - across] + (loop.uv[i][1 - across] - loop.uv[j][1 - across]) * x0 / (x0 - x1);
+        if (t > out.breaks.front() && t < out.breaks.back()) out.breaks.push_back(t);
+      }
+    std::sort(out.breaks.begin(), out.breaks.end());
+    out.breaks.erase(std::unique(out.breaks.begin(), out.breaks.end()), out.breaks.end());
+  }
   out.floors = jumpFloors(size, uLine ? d.u1 - d.u0 : d.v1 - d.v0);
   out.segment =
       uLine ? ParamSegment{line.value, d.v0, line.value, d.v1} : ParamSegment{d.u0, line.value, d.u1, line.value};
@@ -380,7 +399,18 @@ std::vector<LineSetup> findLines(const SurfaceModel& model, const ContinuityOpti
   });
 
   std::vector<LineSetup> out;
-  for (const auto& [face, line] : lines) out.push_back(knotLineSetup(model, face, line));
+  for (const auto& [face, line] : lines) {
+    LineSetup setup = knotLineSetup(model, face, line);
+    // A knot line of a trimmed face that never enters the trimmed region is not part of the model.
+    bool inUse = !setup.trimmed;
+    for (size_t i = 0; i + 1 < setup.breaks.size() && !inUse; ++i)
+      for (int k = 1; k <= 3 && !inUse; ++k) {
+        const double t = setup.breaks[i] + (setup.breaks[i + 1] - setup.breaks[i]) * k / 4.0;
+        inUse = insideTrimmedRegion(*setup.trimmed, line.direction == 0 ? line.value : t,
+                                    line.direction == 0 ? t : line.value);
+      }
+    if (inUse) out.push_back(std::move(setup));
+  }
   for (const EdgeMatch& e : edges) {
     out.push_back(sharedEdgeSetup(model, e.a, e.b, e.reversed));
     if (bothSides) out.push_back(sharedEdgeSetup(model, e.b, e.a, e.reversed));

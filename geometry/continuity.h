@@ -11,9 +11,10 @@
 // - g1angle: the angle between the two sides' unit normals, degrees.
 // - g2jump: |kappa_A - kappa_B|, the normal curvatures of the two sides in the tangent direction
 //   perpendicular to the line (1 / length unit).
-// Each record holds the maximum of each measure along its line (coarse scan + Brent, line_maximum.h) and
-// where it is. On a knot line of multiplicity m in degree p the surface is C^(p-m) by construction: those
-// jumps are reported as exactly 0 (`guaranteed`), and the number actually measured stays in `measured`.
+// On a trimmed face a knot line counts only inside the trims (outside it is NaN; a line that never enters
+// them is left out). Each record holds the maximum of each measure along its line (coarse scan + Brent, line_maximum.h)
+// and where it is. On a knot line of multiplicity m in degree p the surface is C^(p-m) by construction: those jumps are
+// reported as exactly 0 (`guaranteed`), and the number actually measured stays in `measured`.
 //
 // Shared edges of faces with B-rep topology (CAD files) are the file's own: each ModelEdge with uses on
 // two face sides (a seam's two pcurves on one face included) is one line, parameterized by the edge's

@@ -21,6 +21,8 @@ struct LineSetup {
   std::array<double, 3> floors{};
   ParamSegment segment{};  // the line in the face's parameter plane, from t = breaks.front() to breaks.back()
   bool straight = true;    // false: a curve in the face's parameter plane (B-rep edges); segment joins its ends
+  // Knot lines of trimmed faces: the face whose trimmed region the line is measured in (NaN outside).
+  const ModelFace* trimmed = nullptr;
   CrossingAt at;
 };
 

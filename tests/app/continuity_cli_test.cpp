@@ -114,6 +114,42 @@ TEST(ContinuityCli, DoubleKnotIsReportedC1WithKeysOfTheContract) {
   EXPECT_FALSE(std::getline(in, extra));
 }
 
+TEST(ContinuityCli, CadFileReportsEachSharedBrepEdgeOnceAndFiltersByFace) {
+  const std::string file = std::string(AB_TEST_DATA_DIR) + "/cad_sample.step";
+  const CliResult r = runCli({"continuity", file});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto lines = jsonLines(r.out);
+  std::vector<int> edges;
+  for (const nlohmann::json& j : lines) {
+    if (!j.contains("brep_edge")) continue;
+    edges.push_back(j["brep_edge"].get<int>());
+    ASSERT_EQ(j["edge"].size(), 2u);
+    EXPECT_LE(j["edge"][0].get<int>(), j["edge"][1].get<int>());
+    EXPECT_EQ(j["face"], j["edge"][0]);
+    EXPECT_TRUE(j.contains("where_other"));
+    // 90 degrees (box edges, the cylinder through the box, the torus's caps) or 0 (seams).
+    const double a = j["g1angle"].get<double>();
+    EXPECT_TRUE(std::abs(a - 90.0) < 1e-6 || a < 1e-6) << j.dump();
+  }
+  std::sort(edges.begin(), edges.end());
+  EXPECT_EQ(edges.size(), 19u);  // OCCT: 16 edges bound two faces, 3 are seams
+  EXPECT_EQ(std::unique(edges.begin(), edges.end()), edges.end());
+  EXPECT_EQ(lines.back()["shared_edges"], 19);
+  // --face 9 (the torus): its knot lines and the edges it takes part in, in JSON and CSV alike.
+  const CliResult f = runCli({"continuity", file, "--face", "9"});
+  ASSERT_EQ(f.status, 0) << f.err;
+  const auto only = jsonLines(f.out);
+  ASSERT_GE(only.size(), 4u);
+  for (std::size_t i = 0; i + 1 < only.size(); ++i) {
+    const nlohmann::json& j = only[i];
+    const bool touches = j["face"] == 9 || (j.contains("edge") && (j["edge"][0] == 9 || j["edge"][1] == 9));
+    EXPECT_TRUE(touches) << j.dump();
+  }
+  const CliResult csv = runCli({"continuity", file, "--face", "9", "--format", "csv"});
+  ASSERT_EQ(csv.status, 0) << csv.err;
+  EXPECT_EQ(static_cast<std::size_t>(std::count(csv.out.begin(), csv.out.end(), '\n')), only.size());  // header + rows
+}
+
 TEST(ContinuityCli, BadInputExitsTwoWithOneLine) {
   const auto dir = scratchDir();
   const std::string file = writeFile(dir, "two.obj", twoPatchObj(10.0));

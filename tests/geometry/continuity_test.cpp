@@ -198,6 +198,43 @@ TEST(Continuity, DoubleKnotMadeByKnotInsertionStaysC2) {
   EXPECT_GT(r.measures[kC3Jump].value, 1e-2);
 }
 
+TEST(Continuity, KnotLinesOfTrimmedFacesCountOnlyInsideTheTrims) {
+  const NurbsSurface s = bicubic({0.7, 1.0, 1.0, 1.5}, 1);
+  SurfaceModel m = modelOf(s);
+  const ContinuityRecord whole = onlyKnotLine(analyzeContinuity(m), 0, 1.0);
+  // A trim loop around u in [0.8, 1.2], v in [0.05, 0.35]: the double knot u = 1 crosses it, the knots
+  // u = 0.7 and 1.5 do not (left out), v = 0.4 neither.
+  TrimLoop loop;
+  loop.uv = {{0.8, 0.05}, {1.2, 0.05}, {1.2, 0.35}, {0.8, 0.35}};
+  m.faces[0].trims = {loop};
+  const std::vector<ContinuityRecord> records = analyzeContinuity(m);
+  ASSERT_EQ(records.size(), 1u);
+  const ContinuityRecord& r = records[0];
+  EXPECT_EQ(r.line.value, 1.0);
+  const MeasureMaximum& c2 = r.measures[kC2Jump];
+  EXPECT_GE(c2.where.v, 0.05);
+  EXPECT_LE(c2.where.v, 0.35);
+  EXPECT_LE(c2.value, whole.measures[kC2Jump].value + 1e-15);
+  // The maximum inside the trims, against a dense scan of the same measure there (never above it).
+  double scan = 0.0;
+  for (int i = 0; i <= 3000; ++i) {
+    const double v = 0.05 + 0.3 * i / 3000.0;
+    CrossingSide a{s.evaluateSided(1.0, v, ParamSide::Below, ParamSide::Above), {1, 0}, {0, 1}, false};
+    CrossingSide b{s.evaluateSided(1.0, v, ParamSide::Above, ParamSide::Above), {1, 0}, {0, 1}, false};
+    scan = std::max(scan, crossingMeasures(a, b, {1e-300, 1e-300, 1e-300})[kC2Jump]);
+  }
+  // (The maximum is a corner, where |D_A| = |D_B| swap in the denominator: the scan's step 1e-4 misses it by
+  // 3e-4 relative.)
+  EXPECT_LE(scan, c2.value * (1.0 + 1e-12));
+  EXPECT_NEAR(c2.value, scan, 1e-3 * scan);
+  // The profiles (what bands draw) are NaN outside the trims.
+  for (const ContinuityProfile& p : continuityProfiles(m, {}, 33))
+    for (std::size_t i = 0; i < p.uv.size(); ++i)
+      if (p.uv[i].y < 0.04 || p.uv[i].y > 0.36) {
+        EXPECT_TRUE(std::isnan(p.values[i][kG1Angle]));
+      }
+}
+
 // A cubic in u with a triple knot at u = 1 whose control polygon turns by `angle` there: straight legs
 // along x before and along (cos a, 0, sin a) after, extruded along y (v cubic, generic heights in y only).
 NurbsSurface kinkedCubic(double angle) {
