@@ -27,6 +27,26 @@ double faceSize(const ModelFace& face) {
   return hi.x >= lo.x ? glm::length(hi - lo) : 0.0;
 }
 
+ContinuityRecord sharedEdgeRecord(int a, int b, bool sameOrientation) {
+  ContinuityRecord r;
+  r.sharedEdge = true;
+  r.face = a;
+  r.otherFace = b;
+  r.sameOrientation = sameOrientation;
+  return r;
+}
+
+bool alongDerivativesAgree(const CrossingAt& at, double t0, double t1) {
+  for (int i = 0; i <= 8; ++i) {
+    CrossingSide a, b;
+    SurfaceLocation la, lb;
+    at(t0 + (t1 - t0) * i / 8.0, a, b, la, lb);
+    const glm::dvec3 ta = directionalDerivative(a.d, a.along, 1), tb = directionalDerivative(b.d, b.along, 1);
+    if (!(glm::length(ta - tb) <= 1e-7 * std::max(glm::length(ta), 1e-300))) return false;
+  }
+  return true;
+}
+
 std::array<double, 3> jumpFloors(double size, double extent) {
   const double l = std::max(size, 1e-300), h = std::max(extent, 1e-300);
   return {1e-12 * l / h, 1e-12 * l / (h * h), 1e-12 * l / (h * h * h)};
@@ -248,12 +268,9 @@ LineSetup sharedEdgeSetup(const SurfaceModel& model, const BoundaryPiece& pa, co
   const Surface& sa = *model.faces[static_cast<size_t>(pa.face)].surface;
   const Surface& sb = *model.faces[static_cast<size_t>(pb.face)].surface;
   LineSetup out;
-  ContinuityRecord& r = out.record;
-  r.sharedEdge = true;
-  r.face = pa.face;
-  r.otherFace = pb.face;
   // Counter-clockwise boundaries of consistently oriented faces run against each other along an edge.
-  r.sameOrientation = reversed;
+  out.record = continuity_detail::sharedEdgeRecord(pa.face, pb.face, reversed);
+  ContinuityRecord& r = out.record;
   const glm::dvec2 dirA(pa.seg.u1 - pa.seg.u0, pa.seg.v1 - pa.seg.v0);
   const glm::dvec2 dirB(pb.seg.u1 - pb.seg.u0, pb.seg.v1 - pb.seg.v0);
   const glm::dvec2 outA = glm::normalize(glm::dvec2(dirA.y, -dirA.x));
@@ -274,13 +291,7 @@ LineSetup sharedEdgeSetup(const SurfaceModel& model, const BoundaryPiece& pa, co
     b.flipNormal = flipB;
   };
   // The parametric jumps need one parameterization across: equal derivatives along the edge.
-  for (int i = 0; i <= 8 && r.parameterizationsMatch; ++i) {
-    CrossingSide a, b;
-    SurfaceLocation la, lb;
-    out.at(i / 8.0, a, b, la, lb);
-    const glm::dvec3 ta = directionalDerivative(a.d, a.along, 1), tb = directionalDerivative(b.d, b.along, 1);
-    r.parameterizationsMatch = glm::length(ta - tb) <= 1e-7 * std::max(glm::length(ta), 1e-300);
-  }
+  r.parameterizationsMatch = continuity_detail::alongDerivativesAgree(out.at, 0.0, 1.0);
   const ModelFace& faceA = model.faces[static_cast<size_t>(pa.face)];
   const double size = faceSize(faceA);
   const ParamDomain& d = faceA.domain;

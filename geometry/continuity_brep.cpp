@@ -147,13 +147,10 @@ LineSetup brepEdgeLine(const SurfaceModel& model, int edgeIndex, const EdgeSide&
   const Surface& surfA = *faceA.surface;
   const Surface& surfB = *model.faces[static_cast<size_t>(sb.face)].surface;
   LineSetup out;
-  ContinuityRecord& r = out.record;
-  r.sharedEdge = true;
-  r.face = sa.face;
-  r.otherFace = sb.face;
-  r.brepEdge = edgeIndex;
   // Consistently oriented faces travel a shared edge in opposite directions.
-  r.sameOrientation = sa.travelReversed != sb.travelReversed;
+  out.record = sharedEdgeRecord(sa.face, sb.face, sa.travelReversed != sb.travelReversed);
+  ContinuityRecord& r = out.record;
+  r.brepEdge = edgeIndex;
   const bool flipA = sa.faceReversed, flipB = sb.faceReversed != !r.sameOrientation;
   // Parametric jumps: the edge is an iso line on both faces; the unit parameter directions along and
   // across then are those of each face's own parameterization.
@@ -191,14 +188,9 @@ LineSetup brepEdgeLine(const SurfaceModel& model, int edgeIndex, const EdgeSide&
       b.cross = inB;
     }
   };
-  r.parameterizationsMatch = iso;
-  for (int i = 0; i <= 8 && r.parameterizationsMatch; ++i) {
-    CrossingSide a, b;
-    SurfaceLocation la, lb;
-    sides(edge.t.front() + (edge.t.back() - edge.t.front()) * i / 8.0, true, a, b, la, lb);
-    const glm::dvec3 ta = directionalDerivative(a.d, a.along, 1), tb = directionalDerivative(b.d, b.along, 1);
-    r.parameterizationsMatch = glm::length(ta - tb) <= 1e-7 * std::max(glm::length(ta), 1e-300);
-  }
+  const auto withUnitAxes = [sides](double t, CrossingSide& a, CrossingSide& b, SurfaceLocation& la,
+                                    SurfaceLocation& lb) { sides(t, true, a, b, la, lb); };
+  r.parameterizationsMatch = iso && alongDerivativesAgree(withUnitAxes, edge.t.front(), edge.t.back());
   const bool unitAxes = r.parameterizationsMatch;
   out.at = [sides, unitAxes](double t, CrossingSide& a, CrossingSide& b, SurfaceLocation& la, SurfaceLocation& lb) {
     sides(t, unitAxes, a, b, la, lb);

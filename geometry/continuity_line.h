@@ -26,6 +26,13 @@ struct LineSetup {
   CrossingAt at;
 };
 
+// The record of a shared edge between faces a and b (a's normal as is, b's flipped unless `sameOrientation`).
+ContinuityRecord sharedEdgeRecord(int a, int b, bool sameOrientation);
+
+// Whether the two sides' derivatives along the line agree (1e-7 relative) at 9 evenly spaced points of
+// [t0, t1]: one parameterization across, so that parametric jumps are defined.
+bool alongDerivativesAgree(const CrossingAt& at, double t0, double t1);
+
 // Bounding-box diagonal of a 5 x 5 grid of the face's points.
 double faceSize(const ModelFace& face);
 
