@@ -14,6 +14,7 @@ add_library(ab_app STATIC
   png_output.cpp
   probe_command.cpp
   render_command.cpp
+  samples_command.cpp
   scene_fields.cpp
   scene_model.cpp
   view_command.cpp

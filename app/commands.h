@@ -15,5 +15,6 @@ void addPickCommand(CLI::App& app);
 void addViewCommand(CLI::App& app);
 void addContinuityCommand(CLI::App& app);
 void addEditCommand(CLI::App& app);
+void addSamplesCommand(CLI::App& app);
 
 }  // namespace ab

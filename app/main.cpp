@@ -85,6 +85,7 @@ int main(int argc, char** argv) {
   ab::addViewCommand(app);
   ab::addContinuityCommand(app);
   ab::addEditCommand(app);
+  ab::addSamplesCommand(app);
   try {
     checkSubcommandName(app, argc, argv);
     app.parse(argc, argv);

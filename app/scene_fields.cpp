@@ -6,12 +6,14 @@
 #include "io/sample_file.h"
 
 #include <filesystem>
+#include <map>
 
 namespace ab {
 
 std::vector<SceneField> loadSceneFields(const Scene& scene, const SurfaceModel& model, const LoadOptions& load,
                                         std::vector<std::string>& warnings) {
   std::vector<SceneField> out;
+  std::map<std::string, SampleSet> sampleSets;  // by path: entries that share a file project it once
   for (const FieldSpec& f : scene.fields) {
     SceneField sf;
     sf.name = f.name;
@@ -19,12 +21,18 @@ std::vector<SceneField> loadSceneFields(const Scene& scene, const SurfaceModel& 
     if (!std::filesystem::exists(path))
       throw InputError(scene.file, f.line, "attribute '" + f.name + "': file '" + path + "' does not exist");
     if (!f.samples.empty()) {
-      const SampleTable table = readSampleTable(path);
+      auto set = sampleSets.find(path);
+      if (set == sampleSets.end()) {
+        SampleSet samples = readSampleTable(path);
+        (void)samples.column(f.column);  // a missing column fails before the projection
+        placeSamples(samples, model, &warnings);
+        set = sampleSets.emplace(path, std::move(samples)).first;
+      }
       IdwOptions opt;
       opt.power = f.power;
       opt.neighbours = f.neighbours;
       opt.space = f.parameterSpace ? IdwSpace::Parameter : IdwSpace::Space;
-      sf.field = std::make_unique<SampleField>(placeSamples(table, model, f.column, &warnings), opt);
+      sf.field = std::make_unique<SampleField>(sampleData(set->second, f.column), opt);
     } else {
       sf.reference = std::make_unique<SurfaceModel>(loadModel(path, load));
       if (sf.reference->faces.empty()) throw InputError(path, 0, "reference surface has no faces");

@@ -1,25 +1,21 @@
-// PLY point sets as sample files, read with OpenMesh's PLY reader (see sample_file.h).
+// PLY point sets as sample files, read and written with OpenMesh's PLY reader and writer (see sample_file.h).
 #include "base/input_error.h"
+#include "io/atomic_file.h"
 #include "io/mesh_header_check.h"
 #include "io/sample_file.h"
+#include "io/sample_mesh.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
-#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 
 namespace ab {
 namespace {
-
-// Double points (OpenMesh's PLY reader still converts coordinates through float).
-struct PointSetTraits : OpenMesh::DefaultTraits {
-  using Point = OpenMesh::Vec3d;
-};
-using PointSet = OpenMesh::PolyMesh_ArrayKernelT<PointSetTraits>;
 
 // The values of a scalar vertex property of any PLY number type, or false for other properties.
 template <class T>
@@ -68,9 +64,16 @@ void checkAsciiVertexLines(const std::string& path, long vertices) {
   }
 }
 
+// A property of the file's vertices by name, or null.
+OpenMesh::BaseProperty* findProperty(SamplePointMesh& mesh, const std::string& name) {
+  for (auto it = mesh.vprops_begin(); it != mesh.vprops_end(); ++it)
+    if (*it && (*it)->name() == name) return *it;
+  return nullptr;
+}
+
 }  // namespace
 
-SampleTable readPlySampleTable(const std::string& path) {
+SampleSet readPlySampleTable(const std::string& path) {
   {
     // OpenMesh trusts the header (counts, formats): check it first, with its line numbers.
     std::ifstream in(path, std::ios::binary);
@@ -79,35 +82,65 @@ SampleTable readPlySampleTable(const std::string& path) {
     if (shape.vertices <= 0) throw InputError(path, 0, "no sample vertices (element vertex)");
     checkAsciiVertexLines(path, shape.vertices);
   }
-  PointSet mesh;
+  SamplePointMesh mesh;
   OpenMesh::IO::Options options = OpenMesh::IO::Options::Custom;
   if (!OpenMesh::IO::read_mesh(mesh, path, options))
     throw InputError(path, 0, "OpenMesh cannot read this PLY file (truncated or malformed data)");
-  SampleTable t;
-  t.file = path;
-  t.kind = SampleTable::Kind::Points;
-  t.headerLine = 0;
-  for (const PointSet::VertexHandle v : mesh.vertices()) {
-    const PointSet::Point& p = mesh.point(v);
-    t.coords.emplace_back(p[0], p[1], p[2]);
-    t.lines.push_back(0);
-  }
+  const std::size_t n = mesh.n_vertices();
+  auto* face = dynamic_cast<OpenMesh::PropertyT<int>*>(findProperty(mesh, kSampleFaceProperty));
+  auto* u = dynamic_cast<OpenMesh::PropertyT<double>*>(findProperty(mesh, kSampleUProperty));
+  auto* v = dynamic_cast<OpenMesh::PropertyT<double>*>(findProperty(mesh, kSampleVProperty));
+  const bool placedFile = face && u && v;  // written by writeSamplePly: the rows are parameter rows
+  std::vector<std::string> columns;
+  std::vector<std::vector<double>> values;
   for (auto it = mesh.vprops_begin(); it != mesh.vprops_end(); ++it) {
     OpenMesh::BaseProperty* p = *it;
     if (!p || p->name().rfind("v:", 0) == 0 || p->name().rfind("<", 0) == 0) continue;  // OpenMesh's own
-    std::vector<double> values;
-    if (!scalarValues(p, values)) continue;
-    for (std::size_t i = 0; i < values.size(); ++i)
-      if (!std::isfinite(values[i]))
+    if (placedFile && (p == face || p == u || p == v || p->name() == kSampleDistanceProperty)) continue;
+    std::vector<double> column;
+    if (!scalarValues(p, column)) continue;
+    for (std::size_t i = 0; i < column.size(); ++i)
+      if (!std::isfinite(column[i]))
         throw InputError(path, 0, "vertex " + std::to_string(i) + ": property '" + p->name() + "' is not finite");
-    t.columns.push_back(p->name());
-    t.values.push_back(std::move(values));
+    columns.push_back(p->name());
+    values.push_back(std::move(column));
   }
-  for (std::size_t i = 0; i < t.coords.size(); ++i)
-    if (!std::isfinite(t.coords[i].x) || !std::isfinite(t.coords[i].y) || !std::isfinite(t.coords[i].z))
+  if (columns.empty()) throw InputError(path, 0, "no value properties besides x, y, z in the vertex element");
+  SampleSet t(path, placedFile ? SampleSet::Kind::Parameters : SampleSet::Kind::Points, 0, columns);
+  t.mesh().hasPoints = true;  // x, y, z are the samples' points, also when (face,u,v) place them
+  std::vector<double> row(columns.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const SamplePointMesh::Point& p = mesh.point(OpenMesh::VertexHandle(static_cast<int>(i)));
+    if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
       throw InputError(path, 0, "vertex " + std::to_string(i) + ": x, y, z not finite");
-  if (t.columns.empty()) throw InputError(path, 0, "no value properties besides x, y, z in the vertex element");
+    for (std::size_t c = 0; c < columns.size(); ++c) row[c] = values[c][i];
+    t.addRow({p[0], p[1], p[2]}, row, 0);
+    if (placedFile) {
+      SampleSet::Mesh& m = t.mesh();
+      const OpenMesh::VertexHandle vh(static_cast<int>(i));
+      m.points.property(m.face, vh) = face->data_vector()[i];
+      m.points.property(m.u, vh) = u->data_vector()[i];
+      m.points.property(m.v, vh) = v->data_vector()[i];
+      if (!std::isfinite(m.points.property(m.u, vh)) || !std::isfinite(m.points.property(m.v, vh)))
+        throw InputError(path, 0, "vertex " + std::to_string(i) + ": face_u, face_v not finite");
+    }
+  }
   return t;
+}
+
+void writeSamplePly(const SampleSet& samples, const std::string& path, bool ascii) {
+  if (!samples.placed()) throw std::logic_error("writeSamplePly: the samples are not placed");
+  for (const char* reserved : {kSampleFaceProperty, kSampleUProperty, kSampleVProperty, kSampleDistanceProperty})
+    for (const std::string& c : samples.columns())
+      if (c == reserved)
+        throw InputError(samples.file(), samples.headerLine(),
+                         "value column '" + c + "' has the name of a placement property of the sample PLY; rename it");
+  OpenMesh::IO::Options options = OpenMesh::IO::Options::Custom;
+  if (!ascii) options += OpenMesh::IO::Options::Binary;
+  writeStreamAtomically(path, [&](std::ostream& out) {
+    if (!OpenMesh::IO::write_mesh(samples.mesh().points, out, ".ply", options, 17))
+      throw InputError(path, 0, "OpenMesh could not write the sample PLY");
+  });
 }
 
 }  // namespace ab

@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
 
 namespace ab::test {
@@ -104,6 +107,65 @@ TEST(SamplesCli, FarSampleWarnsWithTheProjectedDistance) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("temp.csv:3: warning: sample projected onto the surface from distance 4"), std::string::npos)
       << r.err;
+}
+
+std::vector<nlohmann::json> jsonLines(const std::string& out) {
+  std::vector<nlohmann::json> rec;
+  std::istringstream lines(out);
+  for (std::string line; std::getline(lines, line);) rec.push_back(nlohmann::json::parse(line));
+  return rec;
+}
+
+// `samples SCENE -o projected.ply`: the scene's samples placed and written with OpenMesh; a scene that
+// names the PLY instead of the CSV probes to the same values (the PLY's (face,u,v) are the projection's).
+TEST(SamplesCli, SamplesCommandWritesAProjectedPlyThatScenesRead) {
+  Fixture f("x,y,z,T,S\n0.2,0.3,0.125,10.123456789012345,1\n0.8,0.3,-0.5,20,2\n0.5,0.9,0.1,30,3\n");
+  const std::string ply = (f.dir / "projected.ply").string();
+  for (const std::vector<std::string>& extra : {std::vector<std::string>{}, {"--attribute", "T"}, {"--ascii"}}) {
+    std::vector<std::string> args = {"samples", f.scene, "-o", ply};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliResult r = runCli(args);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(r.out);
+    EXPECT_EQ(j["count"], 3);
+    EXPECT_EQ(j["columns"], nlohmann::json::array({"T", "S"}));
+    EXPECT_NEAR(j["max_distance"].get<double>(), 0.5, 1e-12);  // the plane z = 0
+    EXPECT_NEAR(j["mean_distance"].get<double>(), (0.125 + 0.5 + 0.1) / 3.0, 1e-12);
+  }
+  std::string scene;
+  {
+    std::ifstream in(f.scene);
+    scene.assign(std::istreambuf_iterator<char>(in), {});
+  }
+  scene.replace(scene.find("temp.csv"), 8, "projected.ply");
+  const std::string plyScene = writeFile(f.dir, "ply.scene.json", scene);
+  const std::vector<std::string> query = {"--uv", "0.2,0.3", "--uv", "0.5,0.5", "--uv", "0.75,0.125"};
+  std::vector<std::string> a = {"probe", f.scene}, b = {"probe", plyScene};
+  a.insert(a.end(), query.begin(), query.end());
+  b.insert(b.end(), query.begin(), query.end());
+  const CliResult fromCsv = runCli(a), fromPly = runCli(b);
+  ASSERT_EQ(fromCsv.status, 0) << fromCsv.err;
+  ASSERT_EQ(fromPly.status, 0) << fromPly.err;
+  const std::vector<nlohmann::json> ra = jsonLines(fromCsv.out), rb = jsonLines(fromPly.out);
+  ASSERT_EQ(ra.size(), 3u);
+  ASSERT_EQ(rb.size(), 3u);
+  EXPECT_EQ(ra[0]["T"].get<double>(), 10.123456789012345);
+  for (int i = 0; i < 3; ++i) EXPECT_EQ(ra[i]["T"], rb[i]["T"]) << i;
+
+  // A surface file takes --samples; errors are one line with exit 2 and leave nothing behind.
+  const std::string other = (f.dir / "other.ply").string();
+  EXPECT_EQ(runCli({"samples", (f.dir / "plane.obj").string(), "--samples", (f.dir / "temp.csv").string(), "-o", other})
+                .status,
+            0);
+  const CliResult noSamples = runCli({"samples", (f.dir / "plane.obj").string(), "-o", other + "2"});
+  EXPECT_EQ(noSamples.status, 2);
+  EXPECT_NE(noSamples.err.find("needs --samples FILE"), std::string::npos) << noSamples.err;
+  const CliResult wrong = runCli({"samples", f.scene, "--attribute", "gap", "-o", other + "3"});
+  EXPECT_EQ(wrong.status, 2);
+  EXPECT_NE(wrong.err.find("no attribute 'gap' with \"samples\" (sample attributes: T)"), std::string::npos)
+      << wrong.err;
+  EXPECT_FALSE(std::filesystem::exists(other + "2"));
+  EXPECT_FALSE(std::filesystem::exists(other + "3"));
 }
 
 }  // namespace

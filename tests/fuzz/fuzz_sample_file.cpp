@@ -39,10 +39,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const ab::SurfaceModel& model = patch();
   std::istringstream in(std::string(reinterpret_cast<const char*>(data), size));
   try {
-    const ab::SampleTable table = ab::readSampleTable(in, "fuzz.csv");
+    ab::SampleSet samples = ab::readSampleTable(in, "fuzz.csv");
     std::vector<std::string> warnings;
-    for (const std::string& column : table.columns) (void)ab::placeSamples(table, model, column, &warnings);
-    (void)ab::placeSamples(table, model, "no such column", &warnings);
+    ab::placeSamples(samples, model, &warnings);
+    for (const std::string& column : samples.columns()) (void)ab::sampleData(samples, column);
+    (void)ab::sampleData(samples, "no such column");
   } catch (const ab::InputError&) {
   }
   return 0;
