@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <random>
 
 namespace ab {
@@ -69,6 +70,49 @@ TEST(SampleField, KNearestMatchesBruteForceNearestSet) {
     nearest.resize(32);
     const double ref = shepardBruteForce(nearest, {0, u, v}, p, {});
     EXPECT_NEAR(field.evaluate({0, u, v}, p), ref, 1e-12 * std::max(1.0, std::abs(ref)));
+  }
+}
+
+// The brute-force Shepard sum over the k samples nearest to p.
+double bruteForceNearest(std::vector<SurfaceDatum> samples, const glm::dvec3& p, std::size_t k) {
+  std::sort(samples.begin(), samples.end(), [&](const SurfaceDatum& a, const SurfaceDatum& b) {
+    return glm::length(a.point - p) < glm::length(b.point - p);
+  });
+  samples.resize(k);
+  return shepardBruteForce(samples, {0, 0.0, 0.0}, p, {});
+}
+
+// evaluate() starts each search from the bound the thread's previous query leaves (its k-th distance plus
+// the step): along a dense walk like a tessellation's rows, and when queries alternate between two fields
+// (the bound of one is wrong for the other, also for a new field at a freed field's address), the result
+// stays the brute-force k nearest.
+TEST(SampleField, SearchBoundFromThePreviousQueryKeepsTheKNearest) {
+  const NurbsSurface s = test::makeRandomSurface(5, {});
+  const ParamDomain d = s.domain();
+  const auto a = randomSamples(s, 2000, 5), b = randomSamples(s, 700, 6);
+  const SampleField fa(a, {}), fb(b, {2.0, 40, IdwSpace::Space});
+  for (int j = 0; j <= 10; ++j)
+    for (int i = 0; i <= 200; ++i) {
+      const double u = d.u0 + (d.u1 - d.u0) * i / 200.0, v = d.v0 + (d.v1 - d.v0) * j / 10.0;
+      const glm::dvec3 p = s.evaluate(u, v).p;
+      const double ra = bruteForceNearest(a, p, 32);
+      ASSERT_NEAR(fa.evaluate({0, u, v}, p), ra, 1e-12 * std::max(1.0, std::abs(ra))) << i << " " << j;
+      if (i % 17 == 0) {
+        const double rb = bruteForceNearest(b, p, 40);
+        ASSERT_NEAR(fb.evaluate({0, u, v}, p), rb, 1e-12 * std::max(1.0, std::abs(rb))) << i << " " << j;
+      }
+    }
+  // A dense field's last query leaves a small bound; a sparse field built in its place (the allocator
+  // hands out the freed tree's address again) must not take it for its own.
+  std::optional<SampleField> field;
+  for (std::uint64_t seed = 7; seed < 12; ++seed) {
+    const auto c = randomSamples(s, seed % 2 ? 3000 : 300, seed);
+    field.reset();
+    field.emplace(c, IdwOptions{2.0, 32, IdwSpace::Space});
+    const double u = 0.5 * (d.u0 + d.u1), v = 0.5 * (d.v0 + d.v1);  // the same point every time
+    const glm::dvec3 p = s.evaluate(u, v).p;
+    const double r = bruteForceNearest(c, p, 32);
+    ASSERT_NEAR(field->evaluate({0, u, v}, p), r, 1e-12 * std::max(1.0, std::abs(r))) << seed;
   }
 }
 
