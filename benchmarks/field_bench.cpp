@@ -102,9 +102,12 @@ void referenceDistance(benchmark::State& state) {
 
 void registerFieldBenchmarks(const BenchConfig& config) {
   const std::int64_t samples = config.smoke ? 300 : 100'000, vertices = config.smoke ? 2'000 : 1'000'000;
+  // Process CPU time (both threads) beside the real time: on the shared machine the real time says more
+  // about the load than about the code.
   benchmark::RegisterBenchmark("BM_IdwOntoTessellation", idwOntoTessellation)
       ->Args({samples, vertices})
       ->Unit(benchmark::kMillisecond)
+      ->MeasureProcessCPUTime()
       ->UseRealTime();
   benchmark::RegisterBenchmark("BM_ReferenceDistance", referenceDistance)
       ->Args({vertices})
