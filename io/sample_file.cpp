@@ -196,6 +196,11 @@ SampleSet readSampleTable(const std::string& path) {
 
 void placeSamples(SampleSet& samples, const SurfaceModel& model, std::vector<std::string>* warnings) {
   SampleSet::Mesh& m = samples.mesh();
+  // "vertex I: " before a message about a PLY row (no line to name), nothing for CSV rows.
+  auto row = [&](std::size_t i) { return samples.line(i) == 0 ? "vertex " + std::to_string(i) + ": " : std::string(); };
+  const double size = sampledModelSize(model);
+  const double far = 0.01 * (size > 0.0 ? size : 1.0);
+  int farCount = 0;
   auto place = [&](std::size_t i, const SurfaceLocation& at, const glm::dvec3& surface, double distance) {
     const OpenMesh::VertexHandle vh = vertex(i);
     m.points.property(m.face, vh) = at.face;
@@ -203,42 +208,37 @@ void placeSamples(SampleSet& samples, const SurfaceModel& model, std::vector<std
     m.points.property(m.v, vh) = at.v;
     m.points.property(m.surfacePoint, vh) = OpenMesh::Vec3d(surface.x, surface.y, surface.z);
     m.points.property(m.distance, vh) = distance;
+    if (distance > far && warnings && ++farCount <= 5) {
+      char buf[64];
+      std::snprintf(buf, sizeof buf, "%.6g", distance);
+      const std::string line = samples.line(i) > 0 ? ":" + std::to_string(samples.line(i)) : std::string();
+      warnings->push_back(samples.file() + line + ": " + row(i) +
+                          "warning: sample projected onto the surface from distance " + buf);
+    }
   };
   const std::size_t n = samples.size();
   if (samples.kind() == SampleSet::Kind::Parameters) {
+    // Parameter rows: CSV (face,u,v) lie on the surface; a placed PLY's points keep their distance.
     for (size_t i = 0; i < n; ++i) {
       const SurfaceLocation at = samples.location(i);
       if (at.face < 0 || at.face >= static_cast<int>(model.faces.size()))
         throw InputError(samples.file(), samples.line(i),
-                         (samples.line(i) == 0 ? "vertex " + std::to_string(i) + ": " : std::string()) + "face " +
-                             std::to_string(at.face) + " out of range (model has " +
+                         row(i) + "face " + std::to_string(at.face) + " out of range (model has " +
                              std::to_string(model.faces.size()) + " faces)");
       const ModelFace& f = model.faces[static_cast<size_t>(at.face)];
       if (!f.domain.contains(at.u, at.v))
         throw InputError(samples.file(), samples.line(i),
-                         (samples.line(i) == 0 ? "vertex " + std::to_string(i) + ": " : std::string()) +
-                             "(u,v) outside face " + std::to_string(at.face) + "'s domain");
+                         row(i) + "(u,v) outside face " + std::to_string(at.face) + "'s domain");
       const glm::dvec3 s = f.surface->evaluate(at.u, at.v).p;
       if (!m.hasPoints) m.points.point(vertex(i)) = OpenMesh::Vec3d(s.x, s.y, s.z);
       place(i, at, s, glm::distance(samples.point(i), s));
     }
-    m.placed = true;
-    return;
-  }
-  const ClosestPointFinder finder(model);
-  const double size = sampledModelSize(model);
-  const double far = 0.01 * (size > 0.0 ? size : 1.0);
-  int farCount = 0;
-  for (size_t i = 0; i < n; ++i) {
-    const std::optional<ClosestPoint> cp = finder.find(samples.point(i));
-    if (!cp) throw InputError(samples.file(), samples.line(i), "the model has no face to project samples onto");
-    place(i, cp->location, cp->point, cp->distance);
-    if (cp->distance > far && warnings && ++farCount <= 5) {
-      char buf[64];
-      std::snprintf(buf, sizeof buf, "%.6g", cp->distance);
-      const std::string where =
-          samples.line(i) > 0 ? ":" + std::to_string(samples.line(i)) + ": " : ": vertex " + std::to_string(i) + ": ";
-      warnings->push_back(samples.file() + where + "warning: sample projected onto the surface from distance " + buf);
+  } else {
+    const ClosestPointFinder finder(model);
+    for (size_t i = 0; i < n; ++i) {
+      const std::optional<ClosestPoint> cp = finder.find(samples.point(i));
+      if (!cp) throw InputError(samples.file(), samples.line(i), "the model has no face to project samples onto");
+      place(i, cp->location, cp->point, cp->distance);
     }
   }
   if (warnings && farCount > 5)

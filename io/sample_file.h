@@ -81,9 +81,10 @@ SampleSet readSampleTable(const std::string& path);
 SampleSet readPlySampleTable(const std::string& path);
 
 // Places every row on the model: points are projected (closest point), parameter rows are checked against
-// the face's domain and evaluated. A point farther from the model than 1% of the model's size adds a
-// warning `FILE:LINE: warning: sample projected onto the surface from distance D` (at most 5, then a
-// count). Throws InputError when a parameter row is off the model.
+// the face's domain and evaluated. A point farther from the model than 1% of the model's size (also a
+// placed PLY row's point from its place) adds a warning `FILE:LINE: warning: sample projected onto the
+// surface from distance D` (PLY: `FILE: vertex I: warning: ...`; at most 5, then a count). Throws InputError
+// when a parameter row is off the model.
 void placeSamples(SampleSet& samples, const SurfaceModel& model, std::vector<std::string>* warnings = nullptr);
 
 // The placed samples of one value column, as SampleField takes them. Throws InputError when the column is

@@ -107,6 +107,16 @@ TEST(SamplesCli, FarSampleWarnsWithTheProjectedDistance) {
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.err.find("temp.csv:3: warning: sample projected onto the surface from distance 4"), std::string::npos)
       << r.err;
+  // The same sample written as a placed PLY and read back keeps its distance, and the warning.
+  const std::string ply = (f.dir / "far.ply").string();
+  const CliResult written = runCli({"samples", f.scene, "-o", ply});
+  ASSERT_EQ(written.status, 0) << written.err;
+  EXPECT_NE(written.err.find("temp.csv:3: warning"), std::string::npos) << written.err;
+  const CliResult back = runCli({"samples", (f.dir / "plane.obj").string(), "--samples", ply, "-o", ply + "2"});
+  ASSERT_EQ(back.status, 0) << back.err;
+  EXPECT_NE(back.err.find(ply + ": vertex 1: warning: sample projected onto the surface from distance 4"),
+            std::string::npos)
+      << back.err;
 }
 
 std::vector<nlohmann::json> jsonLines(const std::string& out) {
