@@ -7,6 +7,7 @@
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
@@ -130,11 +131,17 @@ SampleSet readPlySampleTable(const std::string& path) {
 
 void writeSamplePly(const SampleSet& samples, const std::string& path, bool ascii) {
   if (!samples.placed()) throw std::logic_error("writeSamplePly: the samples are not placed");
-  for (const char* reserved : {kSampleFaceProperty, kSampleUProperty, kSampleVProperty, kSampleDistanceProperty})
-    for (const std::string& c : samples.columns())
+  for (const std::string& c : samples.columns()) {
+    for (const char* reserved : {kSampleFaceProperty, kSampleUProperty, kSampleVProperty, kSampleDistanceProperty})
       if (c == reserved)
         throw InputError(samples.file(), samples.headerLine(),
                          "value column '" + c + "' has the name of a placement property of the sample PLY; rename it");
+    // A PLY header line is words separated by spaces, and OpenMesh keeps "v:..." and "<...>" names for itself.
+    const bool word = std::none_of(c.begin(), c.end(), [](unsigned char ch) { return ch <= ' ' || ch == 0x7f; });
+    if (!word || c.rfind("v:", 0) == 0 || c.rfind("<", 0) == 0)
+      throw InputError(samples.file(), samples.headerLine(),
+                       "value column '" + c + "' cannot be a PLY property name (no spaces, not v:... or <...)");
+  }
   OpenMesh::IO::Options options = OpenMesh::IO::Options::Custom;
   if (!ascii) options += OpenMesh::IO::Options::Binary;
   writeStreamAtomically(path, [&](std::ostream& out) {

@@ -185,14 +185,21 @@ TEST(SamplePly, WrittenFileIsAnOpenMeshPointSet) {
   const glm::dvec3 s = bicubic().faces[0].surface->evaluate(1.75, 0.25).p;
   for (int k = 0; k < 3; ++k) EXPECT_EQ(mesh.point(v1)[k], static_cast<float>(s[k]));
 
-  std::istringstream clash("x,y,z,distance\n0,0,0,1\n");
-  SampleSet bad = readSampleTable(clash, "clash.csv");
-  placeSamples(bad, bicubic());
-  try {
-    writeSamplePly(bad, writeTemp("clash.ply", ""));
-    ADD_FAILURE() << "no error";
-  } catch (const InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("clash.csv:1: value column 'distance'"), std::string::npos) << e.what();
+  for (const char* column : {"distance", "my temp", "v:points"}) {
+    std::istringstream clash(std::string("x,y,z,") + column + "\n0,0,0,1\n");
+    SampleSet bad = readSampleTable(clash, "clash.csv");
+    placeSamples(bad, bicubic());
+    const std::string out = writeTemp("clash.ply", "");
+    fs::remove(out);
+    try {
+      writeSamplePly(bad, out);
+      ADD_FAILURE() << column << ": no error";
+    } catch (const InputError& e) {
+      EXPECT_NE(std::string(e.what()).find(std::string("clash.csv:1: value column '") + column + "'"),
+                std::string::npos)
+          << e.what();
+    }
+    EXPECT_FALSE(fs::exists(out)) << column;
   }
 }
 
