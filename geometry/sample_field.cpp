@@ -48,8 +48,9 @@ void mortonOrder(PointCloud& cloud) {
   std::vector<std::pair<std::uint64_t, std::uint32_t>> keys(cloud.pts.size());
   for (std::size_t i = 0; i < keys.size(); ++i) {
     const glm::dvec3 t = (cloud.pts[i] - lo) / extent * 2097151.0;
-    keys[i] = {spreadBits(static_cast<std::uint64_t>(t.x)) | spreadBits(static_cast<std::uint64_t>(t.y)) << 1 |
-                   spreadBits(static_cast<std::uint64_t>(t.z)) << 2,
+    // The order only serves memory locality: a coordinate that is not finite goes to cell 0.
+    auto cell = [](double x) { return x >= 0.0 && x <= 2097151.0 ? static_cast<std::uint64_t>(x) : 0; };
+    keys[i] = {spreadBits(cell(t.x)) | spreadBits(cell(t.y)) << 1 | spreadBits(cell(t.z)) << 2,
                static_cast<std::uint32_t>(i)};
   }
   std::sort(keys.begin(), keys.end());
