@@ -84,14 +84,6 @@ struct FieldScene {
   }
 };
 
-std::vector<nlohmann::json> jsonLines(const std::string& out) {
-  std::vector<nlohmann::json> rec;
-  std::istringstream lines(out);
-  std::string line;
-  while (std::getline(lines, line)) rec.push_back(nlohmann::json::parse(line));
-  return rec;
-}
-
 TEST(FieldsCli, RenderedLensColoursFollowTheInterpolatedSamples) {
   FieldScene f;
   const std::string gl = (f.dir / "gl.png").string(), cpu = (f.dir / "cpu.png").string();
@@ -111,7 +103,7 @@ TEST(FieldsCli, RenderedLensColoursFollowTheInterpolatedSamples) {
   ASSERT_EQ(picked.status, 0) << picked.err;
   int checked = 0, close[2] = {0, 0};
   double worst[2] = {0.0, 0.0};
-  for (const nlohmann::json& j : jsonLines(picked.out)) {
+  for (const nlohmann::json& j : jsonRecords(picked.out)) {
     if (!j["hit"].get<bool>() || j["attribute"] != "T") continue;
     const double u = j["u"].get<double>(), v = j["v"].get<double>();
     const double want = shepard(f.samples, u, v);
@@ -146,13 +138,13 @@ TEST(FieldsCli, PickAndExportReportWhatProbeReports) {
   const CliResult picked = runCli({"pick", f.scene, "--pixel", "160,120", "--pixel", "100,150", "--format", "csv"});
   ASSERT_EQ(picked.status, 0) << picked.err;
   EXPECT_NE(picked.out.find(",k2,T,attribute,shown,"), std::string::npos) << picked.out;
-  const std::vector<nlohmann::json> p = jsonLines(runCli({"pick", f.scene, "--pixel", "160,120"}).out);
+  const std::vector<nlohmann::json> p = jsonRecords(runCli({"pick", f.scene, "--pixel", "160,120"}).out);
   ASSERT_EQ(p.size(), 1u);
   ASSERT_TRUE(p[0]["hit"].get<bool>());
   std::ostringstream uv;
   uv.precision(17);
   uv << p[0]["u"].get<double>() << "," << p[0]["v"].get<double>();
-  const std::vector<nlohmann::json> probed = jsonLines(runCli({"probe", f.scene, "--uv", uv.str()}).out);
+  const std::vector<nlohmann::json> probed = jsonRecords(runCli({"probe", f.scene, "--uv", uv.str()}).out);
   ASSERT_EQ(probed.size(), 1u);
   EXPECT_EQ(probed[0]["T"].get<double>(), p[0]["T"].get<double>());
 
@@ -177,7 +169,7 @@ TEST(FieldsCli, PickAndExportReportWhatProbeReports) {
   ASSERT_EQ(exported.size(), 20u);
   std::vector<std::string> args = {"probe", f.scene};
   for (const std::string& q : uvs) args.insert(args.end(), {"--uv", q});
-  const std::vector<nlohmann::json> grid = jsonLines(runCli(args).out);
+  const std::vector<nlohmann::json> grid = jsonRecords(runCli(args).out);
   ASSERT_EQ(grid.size(), exported.size());
   for (std::size_t i = 0; i < grid.size(); ++i) EXPECT_DOUBLE_EQ(exported[i], grid[i]["T"].get<double>()) << uvs[i];
 
@@ -229,7 +221,7 @@ TEST(FieldsCli, SceneWithOnlyFieldsAndTheReferenceDistanceRenders) {
   // A constant field: flat at 2 * (0 - 0.25).
   EXPECT_NE(r.err.find("attribute gap range [-0.5, -0.5] (flat) interpolated from vertices"), std::string::npos)
       << r.err;
-  const std::vector<nlohmann::json> p = jsonLines(runCli({"pick", scene, "--pixel", "80,60"}).out);
+  const std::vector<nlohmann::json> p = jsonRecords(runCli({"pick", scene, "--pixel", "80,60"}).out);
   ASSERT_EQ(p.size(), 1u);
   ASSERT_TRUE(p[0]["hit"].get<bool>()) << p[0].dump();
   EXPECT_NEAR(p[0]["gap"].get<double>(), -0.5, 1e-12);
@@ -247,8 +239,8 @@ TEST(FieldsCli, PlySamplesGiveTheCsvValuesAndBadOnesExitTwo) {
   std::string scene((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   scene.replace(scene.find("temp.csv"), 8, "temp.ply");
   const std::string plyScene = writeFile(f.dir, "ply.scene.json", scene);
-  const std::vector<nlohmann::json> a = jsonLines(runCli({"probe", f.scene, "--uv", "0.3,0.7"}).out);
-  const std::vector<nlohmann::json> b = jsonLines(runCli({"probe", plyScene, "--uv", "0.3,0.7"}).out);
+  const std::vector<nlohmann::json> a = jsonRecords(runCli({"probe", f.scene, "--uv", "0.3,0.7"}).out);
+  const std::vector<nlohmann::json> b = jsonRecords(runCli({"probe", plyScene, "--uv", "0.3,0.7"}).out);
   ASSERT_EQ(a.size(), 1u);
   ASSERT_EQ(b.size(), 1u);
   // OpenMesh's PLY reader hands vertex coordinates over in float precision: the same field to ~1e-7.

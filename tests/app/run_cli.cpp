@@ -37,6 +37,13 @@ std::filesystem::path scratchDir() {
   return dir;
 }
 
+std::vector<nlohmann::json> jsonRecords(const std::string& out) {
+  std::vector<nlohmann::json> records;
+  std::istringstream lines(out);
+  for (std::string line; std::getline(lines, line);) records.push_back(nlohmann::json::parse(line));
+  return records;
+}
+
 std::string writeFile(const std::filesystem::path& dir, const std::string& name, const std::string& text) {
   auto p = dir / name;
   std::ofstream(p, std::ios::binary) << text;

@@ -1,6 +1,8 @@
 #pragma once
 // runCli: runs the real attrblocks executable with arguments and captures stdout, stderr and the exit
 // status, so CLI tests check exactly what a user sees. Also a scratch directory helper for test files.
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <set>
 #include <string>
@@ -23,6 +25,9 @@ std::filesystem::path scratchDir();
 
 // Writes text to dir/name and returns the path.
 std::string writeFile(const std::filesystem::path& dir, const std::string& name, const std::string& text);
+
+// The JSON records of a command that prints one per line (probe, pick, samples).
+std::vector<nlohmann::json> jsonRecords(const std::string& out);
 
 // A PNG read back with stb_image (RGB); width 0 when it cannot be read.
 struct Png {

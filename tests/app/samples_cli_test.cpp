@@ -43,10 +43,7 @@ TEST(SamplesCli, ProbeSceneAddsOneKeyPerNonGeometricAttribute) {
   Fixture f("x,y,z,T,S\n0.2,0.3,0.0,10,1\n0.8,0.3,0.0,20,1\n0.5,0.9,0.1,30,1\n");
   CliResult r = runCli({"probe", f.scene, "--uv", "0.2,0.3", "--uv", "0.5,0.5"});
   ASSERT_EQ(r.status, 0) << r.err;
-  std::istringstream lines(r.out);
-  std::string line;
-  std::vector<nlohmann::json> rec;
-  while (std::getline(lines, line)) rec.push_back(nlohmann::json::parse(line));
+  const std::vector<nlohmann::json> rec = jsonRecords(r.out);
   ASSERT_EQ(rec.size(), 2u);
   EXPECT_DOUBLE_EQ(rec[0]["T"].get<double>(), 10.0);  // exact at a sample
   EXPECT_GT(rec[1]["T"].get<double>(), 10.0);
@@ -119,13 +116,6 @@ TEST(SamplesCli, FarSampleWarnsWithTheProjectedDistance) {
       << back.err;
 }
 
-std::vector<nlohmann::json> jsonLines(const std::string& out) {
-  std::vector<nlohmann::json> rec;
-  std::istringstream lines(out);
-  for (std::string line; std::getline(lines, line);) rec.push_back(nlohmann::json::parse(line));
-  return rec;
-}
-
 // `samples SCENE -o projected.ply`: the scene's samples placed and written with OpenMesh; a scene that
 // names the PLY instead of the CSV probes to the same values (the PLY's (face,u,v) are the projection's).
 TEST(SamplesCli, SamplesCommandWritesAProjectedPlyThatScenesRead) {
@@ -156,7 +146,7 @@ TEST(SamplesCli, SamplesCommandWritesAProjectedPlyThatScenesRead) {
   const CliResult fromCsv = runCli(a), fromPly = runCli(b);
   ASSERT_EQ(fromCsv.status, 0) << fromCsv.err;
   ASSERT_EQ(fromPly.status, 0) << fromPly.err;
-  const std::vector<nlohmann::json> ra = jsonLines(fromCsv.out), rb = jsonLines(fromPly.out);
+  const std::vector<nlohmann::json> ra = jsonRecords(fromCsv.out), rb = jsonRecords(fromPly.out);
   ASSERT_EQ(ra.size(), 3u);
   ASSERT_EQ(rb.size(), 3u);
   EXPECT_EQ(ra[0]["T"].get<double>(), 10.123456789012345);
