@@ -29,8 +29,8 @@ int cellsSpanned(const std::vector<double>& lines, double lo, double hi) {
   return 1 + static_cast<int>(std::max<std::ptrdiff_t>(0, b - a));
 }
 
-std::vector<std::uint32_t> discretiseDegenerate(const SurfaceModel& model, const ModelEdge& edge,
-                                                const std::vector<FaceGrid>& grids) {
+std::vector<std::uint32_t> discretiseDegenerate(const ModelEdge& edge, const std::vector<FaceGrid>& grids,
+                                                const std::vector<std::uint32_t>& keep) {
   int segments = 1;
   for (const EdgeUse& use : edge.uses) {
     if (use.face < 0 || static_cast<std::size_t>(use.face) >= grids.size() || use.uv.empty()) continue;
@@ -39,17 +39,20 @@ std::vector<std::uint32_t> discretiseDegenerate(const SurfaceModel& model, const
     for (const glm::dvec2& p : use.uv) lo = glm::min(lo, p), hi = glm::max(hi, p);
     segments = std::max({segments, cellsSpanned(g.u, lo.x, hi.x), cellsSpanned(g.v, lo.y, hi.y)});
   }
-  (void)model;
   const std::size_t last = edge.t.size() - 1;
   segments = static_cast<int>(std::min<std::size_t>(static_cast<std::size_t>(segments), last));
   std::vector<std::uint32_t> pick;
   for (int i = 0; i <= segments; ++i)
     pick.push_back(static_cast<std::uint32_t>(last * static_cast<std::size_t>(i) / static_cast<std::size_t>(segments)));
+  pick.insert(pick.end(), keep.begin(), keep.end());
+  std::sort(pick.begin(), pick.end());
+  pick.erase(std::unique(pick.begin(), pick.end()), pick.end());
   return pick;
 }
 
+// `keep`: sorted sample indices that must be vertices (knot-line crossings).
 std::vector<std::uint32_t> discretiseCurve(const SurfaceModel& model, const ModelEdge& edge, double tolerance,
-                                           double maxEdgeLength) {
+                                           double maxEdgeLength, const std::vector<std::uint32_t>& keep) {
   const std::vector<glm::dvec3>& p = edge.points;
   const std::size_t n = p.size();
   auto fits = [&](std::size_t i, std::size_t j) {
@@ -65,9 +68,12 @@ std::vector<std::uint32_t> discretiseCurve(const SurfaceModel& model, const Mode
     return true;
   };
   std::vector<std::uint32_t> pick{0};
+  auto nextKeep = keep.begin();
   for (std::size_t i = 0; i + 1 < n;) {
+    while (nextKeep != keep.end() && *nextKeep <= i) ++nextKeep;
+    const std::size_t stop = nextKeep != keep.end() ? *nextKeep : n - 1;
     std::size_t j = i + 1;
-    while (j + 1 < n && fits(i, j + 1)) ++j;
+    while (j < stop && fits(i, j + 1)) ++j;
     pick.push_back(static_cast<std::uint32_t>(j));
     i = j;
   }
@@ -202,23 +208,111 @@ std::vector<std::int64_t> insertGridPoints(const std::vector<std::vector<Vertex>
 
 }  // namespace
 
-std::vector<std::vector<std::uint32_t>> discretiseEdges(const SurfaceModel& model, const std::vector<FaceGrid>& grids,
-                                                        double tolerance, double maxEdgeLength, int threads) {
-  std::vector<std::vector<std::uint32_t>> out(model.edges.size());
-  parallelFor(model.edges.size(), threads, [&](std::size_t e) {
+KnotClippedEdges clipKnotLines(const SurfaceModel& model, const std::vector<FaceGrid>& grids) {
+  KnotClippedEdges out{model.edges, std::vector<std::vector<std::uint32_t>>(model.edges.size())};
+  struct Cut {
+    std::uint32_t k;  // between samples k and k+1
+    double lambda;
+    std::size_t use;
+    int axis;
+    double value;
+  };
+  for (std::size_t e = 0; e < model.edges.size(); ++e) {
     const ModelEdge& edge = model.edges[e];
+    const std::size_t n = edge.t.size();
+    if (n < 2) continue;
+    std::vector<Cut> cuts;
+    std::vector<std::uint32_t> onSample;  // samples already on a knot line (indices before the cuts)
+    std::vector<std::uint32_t>& onKnot = out.onKnot[e];
+    for (std::size_t ui = 0; ui < edge.uses.size(); ++ui) {
+      const EdgeUse& use = edge.uses[ui];
+      if (use.face < 0 || static_cast<std::size_t>(use.face) >= grids.size() || use.uv.size() != n) continue;
+      const FaceGrid& g = grids[static_cast<std::size_t>(use.face)];
+      for (int axis = 0; axis < 2; ++axis) {
+        const std::vector<double>& lines = axis == 0 ? g.u : g.v;
+        const std::vector<bool>& isBreak = axis == 0 ? g.uIsBreak : g.vIsBreak;
+        if (lines.size() < 3) continue;
+        // Interior breaks only (the domain ends bound the loops), not the doubled lines of parameter jumps.
+        auto interior = [&](std::size_t c) {
+          return c > 0 && c + 1 < lines.size() && isBreak[c] && lines[c] > lines[c - 1] && lines[c + 1] > lines[c];
+        };
+        for (std::uint32_t k = 0; k + 1 < n; ++k) {
+          const double a = use.uv[k][axis], b = use.uv[k + 1][axis];
+          const auto first = std::lower_bound(lines.begin(), lines.end(), std::min(a, b));
+          for (auto it = first; it != lines.end() && *it <= std::max(a, b); ++it) {
+            const double x = *it;
+            // Half-open rule (a sample on the line counts as below it), as the face's knot chains use.
+            if (!interior(static_cast<std::size_t>(it - lines.begin())) || (a > x) == (b > x)) continue;
+            if (a == x)
+              onSample.push_back(k);
+            else if (b == x)
+              onSample.push_back(k + 1);
+            else
+              cuts.push_back({k, (x - a) / (b - a), ui, axis, x});
+          }
+        }
+      }
+    }
+    if (cuts.empty()) {
+      onKnot = onSample;
+      std::sort(onKnot.begin(), onKnot.end());
+      onKnot.erase(std::unique(onKnot.begin(), onKnot.end()), onKnot.end());
+      continue;
+    }
+    std::sort(cuts.begin(), cuts.end(),
+              [](const Cut& x, const Cut& y) { return x.k != y.k ? x.k < y.k : x.lambda < y.lambda; });
+    ModelEdge& to = out.edges[e];
+    to.t.clear();
+    to.points.clear();
+    for (EdgeUse& use : to.uses) use.uv.clear();
+    std::vector<std::uint32_t> newIndex(n);
+    auto next = cuts.begin();
+    for (std::uint32_t k = 0; k < n; ++k) {
+      newIndex[k] = static_cast<std::uint32_t>(to.t.size());
+      to.t.push_back(edge.t[k]);
+      to.points.push_back(edge.points[k]);
+      for (std::size_t ui = 0; ui < edge.uses.size(); ++ui)
+        if (!edge.uses[ui].uv.empty()) to.uses[ui].uv.push_back(edge.uses[ui].uv[k]);
+      for (; next != cuts.end() && next->k == k; ++next) {
+        const double l = next->lambda;
+        if (to.t.size() - 1 == newIndex[k] || l != (next - 1)->lambda) {  // a new sample (equal cuts share one)
+          to.t.push_back(edge.t[k] + l * (edge.t[k + 1] - edge.t[k]));
+          to.points.push_back(edge.points[k] + l * (edge.points[k + 1] - edge.points[k]));
+          for (std::size_t ui = 0; ui < edge.uses.size(); ++ui)
+            if (!edge.uses[ui].uv.empty())
+              to.uses[ui].uv.push_back(edge.uses[ui].uv[k] + l * (edge.uses[ui].uv[k + 1] - edge.uses[ui].uv[k]));
+          onKnot.push_back(static_cast<std::uint32_t>(to.t.size() - 1));
+        }
+        to.uses[next->use].uv.back()[next->axis] = next->value;
+      }
+    }
+    for (std::uint32_t& k : onSample) k = newIndex[k];
+    onKnot.insert(onKnot.end(), onSample.begin(), onSample.end());
+    std::sort(onKnot.begin(), onKnot.end());
+    onKnot.erase(std::unique(onKnot.begin(), onKnot.end()), onKnot.end());
+  }
+  return out;
+}
+
+std::vector<std::vector<std::uint32_t>> discretiseEdges(const SurfaceModel& model, const KnotClippedEdges& edges,
+                                                        const std::vector<FaceGrid>& grids, double tolerance,
+                                                        double maxEdgeLength, int threads) {
+  std::vector<std::vector<std::uint32_t>> out(edges.edges.size());
+  parallelFor(edges.edges.size(), threads, [&](std::size_t e) {
+    const ModelEdge& edge = edges.edges[e];
     if (edge.t.size() < 2) {
       for (std::uint32_t i = 0; i < edge.t.size(); ++i) out[e].push_back(i);
       return;
     }
-    out[e] = edge.degenerate ? discretiseDegenerate(model, edge, grids)
-                             : discretiseCurve(model, edge, tolerance, maxEdgeLength);
+    out[e] = edge.degenerate ? discretiseDegenerate(edge, grids, edges.onKnot[e])
+                             : discretiseCurve(model, edge, tolerance, maxEdgeLength, edges.onKnot[e]);
   });
   return out;
 }
 
-BrepFaceMesh meshBrepFace(const SurfaceModel& model, int faceIndex, const FaceGrid& planned,
-                          const std::vector<std::vector<std::uint32_t>>& edgePoints, double tolerance) {
+BrepFaceMesh meshBrepFace(const SurfaceModel& model, const std::vector<ModelEdge>& edges, int faceIndex,
+                          const FaceGrid& planned, const std::vector<std::vector<std::uint32_t>>& edgePoints,
+                          double tolerance) {
   BrepFaceMesh out;
   const ModelFace& face = model.faces[static_cast<std::size_t>(faceIndex)];
   std::vector<std::vector<Vertex>> loops;
@@ -227,7 +321,7 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, int faceIndex, const FaceGr
     std::vector<Vertex> pts;
     std::vector<std::pair<int, std::uint32_t>> own;
     for (const LoopEdge& le : loop) {
-      const ModelEdge& e = model.edges[static_cast<std::size_t>(le.edge)];
+      const ModelEdge& e = edges[static_cast<std::size_t>(le.edge)];
       const EdgeUse& use = e.uses[static_cast<std::size_t>(le.use)];
       const std::vector<std::uint32_t>& pick = edgePoints[static_cast<std::size_t>(le.edge)];
       // Each edge gives all its points but the last, which is the next edge's first.
@@ -248,48 +342,66 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, int faceIndex, const FaceGr
     const glm::dvec2 metric = metricScale(surface, planned);
     const FaceGrid grid = roundedCells(planned, metric);
     UvTriangulation cdt;
+    std::vector<std::vector<std::uint32_t>> loopIds;
     for (const std::vector<Vertex>& loop : loops) {
       std::vector<glm::dvec2> uv;
       for (const Vertex& p : loop) uv.push_back(glm::dvec2(p.u, p.v) * metric);
-      const std::vector<std::uint32_t> ids = cdt.insertLoop(uv);
+      loopIds.push_back(cdt.insertLoop(uv));
+      const std::vector<std::uint32_t>& ids = loopIds.back();
       for (std::size_t k = 0; k < ids.size(); ++k)
         if (ids[k] == out.vertices.size()) out.vertices.push_back(loop[k]);
     }
     const std::vector<std::int64_t> gridId = insertGridPoints(loops, grid, metric, cdt, out.vertices);
-    // Knot lines: constrained segments between neighbouring inserted grid points on a span break.
-    const std::size_t nu = grid.u.size(), nv = grid.v.size();
-    // A knot segment that a loop crosses (a thin outside region between two inside grid points) is left
-    // out: CGAL would split the loop there, at a point the neighbouring face does not have.
-    auto crossesLoop = [&](const glm::dvec2& a, const glm::dvec2& b) {
-      const glm::dvec2 lo = glm::min(a, b), hi = glm::max(a, b);
-      auto side = [](const glm::dvec2& p, const glm::dvec2& q, const glm::dvec2& r) {
-        const double c = (q.x - p.x) * (r.y - p.y) - (q.y - p.y) * (r.x - p.x);
-        return c > 0 ? 1 : c < 0 ? -1 : 0;
-      };
-      for (const std::vector<Vertex>& loop : loops)
-        for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
-          const glm::dvec2 c(loop[j].u, loop[j].v), d(loop[i].u, loop[i].v);
-          if (std::max(c.x, d.x) < lo.x || std::min(c.x, d.x) > hi.x || std::max(c.y, d.y) < lo.y ||
-              std::min(c.y, d.y) > hi.y)
-            continue;
-          if (side(a, b, c) * side(a, b, d) <= 0 && side(c, d, a) * side(c, d, b) <= 0) return true;
-        }
-      return false;
-    };
+    // Knot lines: along each interior span break, the stretches inside the loops (crossings by the
+    // half-open rule of clipKnotLines, which put an edge point on every one), each a chain of constraints
+    // from its entry point on the boundary through the inserted grid points on the line to its exit point.
+    const std::size_t nu = grid.u.size();
     auto constrain = [&](std::int64_t a, std::int64_t b) {
-      if (a < 0 || b < 0) return;
-      const BrepFaceMesh::Vertex &va = out.vertices[static_cast<std::size_t>(a)],
-                                 &vb = out.vertices[static_cast<std::size_t>(b)];
-      if (crossesLoop({va.u, va.v}, {vb.u, vb.v})) return;
+      if (a < 0 || b < 0 || a == b) return;
       cdt.insertConstraint(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b));
       out.knotEdges.emplace_back(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b));
     };
-    for (std::size_t c = 0; c < nu; ++c)
-      if (grid.uIsBreak[c])
-        for (std::size_t r = 0; r + 1 < nv; ++r) constrain(gridId[c + r * nu], gridId[c + (r + 1) * nu]);
-    for (std::size_t r = 0; r < nv; ++r)
-      if (grid.vIsBreak[r])
-        for (std::size_t c = 0; c + 1 < nu; ++c) constrain(gridId[c + r * nu], gridId[c + 1 + r * nu]);
+    auto knotLine = [&](int axis, std::size_t line) {
+      const std::vector<double>&lines = axis == 0 ? grid.u : grid.v, &along = axis == 0 ? grid.v : grid.u;
+      const double x = lines[line];
+      struct Crossing {
+        double at;
+        std::int64_t id;  // loop point, or -1 where a loop crosses between its points (no chain to it)
+      };
+      std::vector<Crossing> crossings;
+      for (std::size_t l = 0; l < loops.size(); ++l)
+        for (std::size_t i = 0; i < loops[l].size(); ++i) {
+          const std::size_t j = (i + 1) % loops[l].size();
+          const glm::dvec2 a(loops[l][i].u, loops[l][i].v), b(loops[l][j].u, loops[l][j].v);
+          const double ax = a[axis], bx = b[axis], aa = a[1 - axis], ba = b[1 - axis];
+          if ((ax > x) == (bx > x)) continue;
+          if (ax == x)
+            crossings.push_back({aa, loopIds[l][i]});
+          else if (bx == x)
+            crossings.push_back({ba, loopIds[l][j]});
+          else
+            crossings.push_back({aa + (x - ax) / (bx - ax) * (ba - aa), -1});
+        }
+      std::sort(crossings.begin(), crossings.end(), [](const Crossing& p, const Crossing& q) { return p.at < q.at; });
+      for (std::size_t s = 0; s + 1 < crossings.size(); s += 2) {
+        std::int64_t previous = crossings[s].id;
+        for (auto it = std::upper_bound(along.begin(), along.end(), crossings[s].at);
+             it != along.end() && *it < crossings[s + 1].at; ++it) {
+          const std::size_t o = static_cast<std::size_t>(it - along.begin());
+          const std::int64_t id = gridId[axis == 0 ? line + o * nu : o + line * nu];
+          if (id < 0) continue;
+          constrain(previous, id);
+          previous = id;
+        }
+        constrain(previous, crossings[s + 1].id);
+      }
+    };
+    for (int axis = 0; axis < 2; ++axis) {
+      const std::vector<double>& lines = axis == 0 ? grid.u : grid.v;
+      const std::vector<bool>& isBreak = axis == 0 ? grid.uIsBreak : grid.vIsBreak;
+      for (std::size_t c = 1; c + 1 < lines.size(); ++c)
+        if (isBreak[c] && lines[c] > lines[c - 1] && lines[c + 1] > lines[c]) knotLine(axis, c);
+    }
 
     std::vector<glm::dvec3> position, gap;  // gap: how far an edge point lies off this face's surface
     auto sync = [&] {

@@ -3,9 +3,9 @@
 // B-rep edge is discretised once, in 3D (discretiseEdges), and every face that uses it takes the same
 // points through its pcurve; inside each face a constrained Delaunay triangulation in (u,v)
 // (geometry/uv_triangulation.h) of the boundary loops, the face's tensor grid points that lie inside
-// them, and its knot-line segments between those points; triangles whose chordal error at the centroid or
-// at an inner edge's midpoint exceeds the tolerance get their centroid inserted until none does (a few
-// rounds). See docs/architecture.md, "Tessellation of B-rep faces".
+// them, and its knot lines as chains of segments from boundary to boundary through those points; triangles whose
+// chordal error at the centroid or at an inner edge's midpoint exceeds the tolerance get their centroid inserted until
+// none does (a few rounds). See docs/architecture.md, "Tessellation of B-rep faces".
 #include "geometry/surface_model.h"
 #include "geometry/tessellation.h"
 
@@ -17,13 +17,25 @@
 
 namespace ab {
 
-// Per model edge: the indices into ModelEdge::t of the samples that become mesh vertices (first and last
-// included). Chosen so that the 3D polyline stays within `tolerance` of the edge's samples, and the
-// surface at each pcurve chord's midpoint within `tolerance` of the 3D chord's midpoint, on every face
-// using the edge; segments no longer than maxEdgeLength (0: no limit). Degenerate edges get as many
-// segments as the face's grid has cells along them.
-std::vector<std::vector<std::uint32_t>> discretiseEdges(const SurfaceModel& model, const std::vector<FaceGrid>& grids,
-                                                        double tolerance, double maxEdgeLength, int threads);
+// The model's edges with one more sample wherever a pcurve crosses an interior knot line (span break) of its
+// face: between the two neighbouring samples at the crossing's fraction (t, 3D point and every use's (u,v)
+// linear there), with that face's coordinate set to the knot value exactly. `onKnot` lists, per edge, the
+// samples that lie on a knot line of a face using it (new or already there); the discretisation keeps
+// them, so every knot line of a face meets its boundary at a shared edge point (no crack, no snapping).
+struct KnotClippedEdges {
+  std::vector<ModelEdge> edges;
+  std::vector<std::vector<std::uint32_t>> onKnot;
+};
+KnotClippedEdges clipKnotLines(const SurfaceModel& model, const std::vector<FaceGrid>& grids);
+
+// Per edge of `edges` (clipKnotLines): the indices into ModelEdge::t of the samples that become mesh
+// vertices (first and last included, and every onKnot sample). Chosen so that the 3D polyline stays within
+// `tolerance` of the edge's samples, and the surface at each pcurve chord's midpoint within `tolerance` of
+// the 3D chord's midpoint, on every face using the edge; segments no longer than maxEdgeLength (0: no
+// limit). Degenerate edges get as many segments as the face's grid has cells along them.
+std::vector<std::vector<std::uint32_t>> discretiseEdges(const SurfaceModel& model, const KnotClippedEdges& edges,
+                                                        const std::vector<FaceGrid>& grids, double tolerance,
+                                                        double maxEdgeLength, int threads);
 
 struct BrepFaceMesh {
   struct Vertex {
@@ -41,7 +53,9 @@ struct BrepFaceMesh {
   bool ok = false;  // false: the boundary could not be triangulated (the caller uses the grid path)
 };
 
-BrepFaceMesh meshBrepFace(const SurfaceModel& model, int face, const FaceGrid& grid,
-                          const std::vector<std::vector<std::uint32_t>>& edgePoints, double tolerance);
+// `edges`: those of clipKnotLines, `edgePoints` their discretisation.
+BrepFaceMesh meshBrepFace(const SurfaceModel& model, const std::vector<ModelEdge>& edges, int face,
+                          const FaceGrid& grid, const std::vector<std::vector<std::uint32_t>>& edgePoints,
+                          double tolerance);
 
 }  // namespace ab

@@ -437,8 +437,10 @@ std::vector<BrepFaceMesh> meshBrepFaces(const SurfaceModel& model, const std::ve
       for (const glm::dvec3& p : e.points) lo = glm::min(lo, p), hi = glm::max(hi, p);
     tolerance = lo.x <= hi.x ? 1e-3 * glm::length(hi - lo) : 1e-3;
   }
+  // Knot lines end on the boundary at edge points shared with the neighbours (brep_face_mesh.h).
+  const KnotClippedEdges edges = clipKnotLines(model, grids);
   std::vector<std::vector<std::uint32_t>> edgePoints =
-      discretiseEdges(model, grids, tolerance, options.maxEdgeLength, options.threads);
+      discretiseEdges(model, edges, grids, tolerance, options.maxEdgeLength, options.threads);
   std::vector<char> redo(model.faces.size(), 1);
   // Boundary segments of one face that cross (coarse polylines of two loops close together) are split
   // at the middle sample of their edge, for every face using it, until no segment crosses (or no sample
@@ -446,7 +448,7 @@ std::vector<BrepFaceMesh> meshBrepFaces(const SurfaceModel& model, const std::ve
   for (int round = 0; round < 8; ++round) {
     parallelFor(model.faces.size(), options.threads, [&](size_t f) {
       if (redo[f] && !model.faces[f].boundary.empty())
-        out[f] = meshBrepFace(model, static_cast<int>(f), grids[f], edgePoints, tolerance);
+        out[f] = meshBrepFace(model, edges.edges, static_cast<int>(f), grids[f], edgePoints, tolerance);
     });
     std::fill(redo.begin(), redo.end(), 0);
     std::set<std::pair<int, std::uint32_t>> crossed;

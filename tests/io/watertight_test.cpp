@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -83,6 +84,114 @@ TEST_P(Watertight, NoMoreNakedEdgeThanBRepMeshAndChordalErrorWithinTolerance) {
       chordal.worstFace, chordal.gap);
   EXPECT_LE(nakedOurs, nakedOcct + eps);
   EXPECT_LE(chordal.worst, tolerance);
+}
+
+// Issue 12: every interior knot line of a face is a chain of mesh edges over the whole stretch that lies
+// inside the face's boundary, up to the trim itself. The stretches come from the reader's edge samples
+// (the face's loops through their pcurves, even-odd along the line), not from the tessellation.
+struct KnotCoverage {
+  int lines = 0;          // knot-line stretches inside a face
+  double worstGap = 0.0;  // largest part of a stretch without mesh edges, relative to the stretch
+  int worstFace = -1;
+};
+
+KnotCoverage knotCoverage(const SurfaceModel& model, const Tessellation& t) {
+  KnotCoverage out;
+  std::vector<std::vector<std::size_t>> faceEdges(model.faces.size());
+  for (std::size_t e = 0; e < t.edges().size(); ++e) {
+    const TessellationEdge& edge = t.edges()[e];
+    if (t.faceIds()[edge.a] == t.faceIds()[edge.b])
+      faceEdges[static_cast<std::size_t>(t.faceIds()[edge.a])].push_back(e);
+  }
+  for (std::size_t f = 0; f < model.faces.size(); ++f) {
+    const ModelFace& face = model.faces[f];
+    if (face.boundary.empty() || face.surface->kind() == "unconverted") continue;
+    // The face's loops from the reader's edge samples; per segment the edge it belongs to.
+    struct LoopPoint {
+      glm::dvec2 uv;
+      const ModelEdge* edge;
+    };
+    std::vector<std::vector<LoopPoint>> loops;
+    for (const std::vector<LoopEdge>& loop : face.boundary) {
+      std::vector<LoopPoint> pts;
+      for (const LoopEdge& le : loop) {
+        const ModelEdge& edge = model.edges[static_cast<std::size_t>(le.edge)];
+        const std::vector<glm::dvec2>& uv = edge.uses[static_cast<std::size_t>(le.use)].uv;
+        for (std::size_t q = 0; q + 1 < uv.size(); ++q) pts.push_back({uv[le.reversed ? uv.size() - 1 - q : q], &edge});
+      }
+      loops.push_back(std::move(pts));
+    }
+    const FaceGrid& g = t.faceGrid(static_cast<int>(f));
+    for (int axis = 0; axis < 2; ++axis) {
+      const std::vector<double>& lines = axis == 0 ? g.u : g.v;
+      const std::vector<bool>& isBreak = axis == 0 ? g.uIsBreak : g.vIsBreak;
+      for (std::size_t c = 1; c + 1 < lines.size(); ++c) {
+        if (!isBreak[c]) continue;
+        const double x = lines[c];
+        struct Crossing {
+          double at;
+          const ModelEdge* edge;
+        };
+        std::vector<Crossing> cross;
+        for (const std::vector<LoopPoint>& loop : loops)
+          for (std::size_t i = 0; i < loop.size(); ++i) {
+            const glm::dvec2 a = loop[i].uv, b = loop[(i + 1) % loop.size()].uv;
+            if ((a[axis] > x) != (b[axis] > x))
+              cross.push_back(
+                  {a[1 - axis] + (x - a[axis]) / (b[axis] - a[axis]) * (b[1 - axis] - a[1 - axis]), loop[i].edge});
+          }
+        std::sort(cross.begin(), cross.end(), [](const Crossing& p, const Crossing& q) { return p.at < q.at; });
+        // Mesh edges along the line; at a degenerate edge (a pole: one point, many (u,v)) the line's last
+        // mesh edge may end at a pole vertex of another u, since the triangles at the pole's own (u,v)
+        // collapse: it covers the line up to the pole.
+        std::vector<std::pair<double, double>> covered;
+        for (std::size_t e : faceEdges[f]) {
+          const TessellationEdge& edge = t.edges()[e];
+          auto on = [&](std::uint32_t k) { return (axis == 0 ? t.u()[k] : t.v()[k]) == x; };
+          auto along = [&](std::uint32_t k) { return axis == 0 ? t.v()[k] : t.u()[k]; };
+          if (on(edge.a) && on(edge.b)) {
+            covered.emplace_back(std::min(along(edge.a), along(edge.b)), std::max(along(edge.a), along(edge.b)));
+            continue;
+          }
+          for (int side = 0; side < 2; ++side) {
+            const std::uint32_t k = side == 0 ? edge.a : edge.b, other = side == 0 ? edge.b : edge.a;
+            if (!on(k)) continue;
+            for (const Crossing& cr : cross)
+              if (cr.edge->degenerate && glm::length(t.positions()[other] - cr.edge->points.front()) <= 1e-12)
+                covered.emplace_back(std::min(along(k), cr.at), std::max(along(k), cr.at));
+          }
+        }
+        std::sort(covered.begin(), covered.end());
+        for (std::size_t s = 0; s + 1 < cross.size(); s += 2) {
+          const double lo = cross[s].at, hi = cross[s + 1].at;
+          if (!(hi > lo)) continue;
+          ++out.lines;
+          // Walk the stretch: the uncovered length (gaps between the sorted covered intervals).
+          double reach = lo, gap = 0.0;
+          for (const auto& [a, b] : covered) {
+            if (b <= reach || a >= hi) continue;
+            if (a > reach) gap += a - reach;
+            reach = std::max(reach, b);
+          }
+          if (reach < hi) gap += hi - reach;
+          if (gap / (hi - lo) > out.worstGap) {
+            out.worstGap = gap / (hi - lo);
+            out.worstFace = static_cast<int>(f);
+          }
+        }
+      }
+    }
+  }
+  return out;
+}
+
+TEST_P(Watertight, EveryKnotLineIsMeshEdgesUpToTheTrim) {
+  const SurfaceModel model = readCadFileInProcess(kData + "/" + GetParam());
+  const Tessellation t(model, {});
+  const KnotCoverage k = knotCoverage(model, t);
+  std::printf("%s: %d knot-line stretches inside faces, largest uncovered part %.3g (face %d)\n", GetParam(), k.lines,
+              k.worstGap, k.worstFace);
+  EXPECT_LE(k.worstGap, 1e-9);
 }
 
 INSTANTIATE_TEST_SUITE_P(CadFiles, Watertight,
