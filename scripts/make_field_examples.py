@@ -108,7 +108,7 @@ def main():
     scenes = {
         "heated_plate.scene.json": {
             "surface": "heated_plate.obj",
-            "attributes": [{"name": "K", "ramp": "coolwarm"}, {"name": "H", "ramp": "RdBu"},
+            "attributes": [{"name": "K", "ramp": "BuRd"}, {"name": "H", "ramp": "BuRd"},
                            {"name": "T", "samples": "heated_plate_samples.csv", "column": "T", "power": 2,
                             "ramp": "magma"},
                            {"name": "strain", "samples": "heated_plate_samples.csv", "neighbours": 16,
@@ -121,7 +121,7 @@ def main():
             "surface": "bent_sheet.obj",
             # The paper's Figure 16 set-up: an Attribute Column layout (one attribute per column) with the
             # gap to the rest shape and the spring force k * gap (k = 40) next to the mean curvature.
-            "attributes": [{"name": "H", "ramp": "coolwarm", "center": 0},
+            "attributes": [{"name": "H", "ramp": "BuRd", "center": 0},
                            {"name": "gap", "reference": "sheet_rest.obj", "scale": 1.0, "ramp": "viridis"},
                            {"name": "force", "reference": "sheet_rest.obj", "scale": 40.0, "ramp": "reds",
                             "range": "minmax"}],

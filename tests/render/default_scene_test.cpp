@@ -6,6 +6,7 @@
 #include "render/camera.h"
 #include "render/default_scene.h"
 #include "render/legend.h"
+#include "render/prepared_scene.h"
 #include "render/ramps.h"
 
 #include "geometry/nurbs_surface.h"
@@ -135,6 +136,43 @@ TEST(DefaultScene, CameraZoomsUntilTheBoxFillsTheView) {
       EXPECT_GE(s.camera.zoom, 1.2);
     }
   }
+}
+
+// Every example scene (and so every gallery picture) shows its signed attributes with diverging ramps of one
+// orientation (blue below the centre in all of them), and the colour of the centre (zero) is not a grey
+// near the shaded background's, where a lens showing 0 would read as a gap in the lens array.
+TEST(DefaultScene, ExampleScenesUseOneDivergingOrientationAndAZeroUnlikeTheBackground) {
+  int diverging = 0;
+  for (const auto& entry :
+       std::filesystem::directory_iterator(std::filesystem::path(test::examplePath("torus.obj")).parent_path())) {
+    const std::string path = entry.path().string();
+    if (path.size() < 11 || path.substr(path.size() - 11) != ".scene.json") continue;
+    SCOPED_TRACE(path);
+    const Scene s = loadScene(path);
+    PreparedScene prepared;
+    prepared.scene = s;
+    const glm::vec4 base = makeUniformBlock(prepared, 64, 64, 0.0).params.baseColor;
+    int orientation = 0;
+    for (const AttributeSpec& a : s.attributes) {
+      if (!a.diverging) continue;
+      ++diverging;
+      const shared::RampParams r = makeRampParams(a, -1.0, 1.0, rampAttributeCode(a));
+      ASSERT_GE(r.stopCount, 3);
+      const glm::vec4 low = r.stops[0], high = r.stops[r.stopCount - 1];
+      const int o = low.b > low.r && high.r > high.b ? 1 : low.r > low.b && high.b > high.r ? -1 : 0;
+      EXPECT_NE(o, 0) << a.name << ": " << a.ramp;
+      if (orientation == 0) orientation = o;
+      EXPECT_EQ(o, orientation) << a.name << ": " << a.ramp << " against the scene's other diverging ramps";
+      glm::vec4 mid = r.stops[0];
+      for (int k = 0; k < r.stopCount; ++k)
+        if (std::abs(r.stops[k].w - 0.5f) < std::abs(mid.w - 0.5f)) mid = r.stops[k];
+      const float grey = std::max({mid.r, mid.g, mid.b}) - std::min({mid.r, mid.g, mid.b});
+      const float lightness = (mid.r + mid.g + mid.b) / 3.0f, baseLightness = (base.r + base.g + base.b) / 3.0f;
+      EXPECT_FALSE(grey < 0.05f && std::abs(lightness - baseLightness) < 0.25f)
+          << a.name << ": " << a.ramp << " centre (" << mid.r << ", " << mid.g << ", " << mid.b << ")";
+    }
+  }
+  EXPECT_GT(diverging, 10);
 }
 
 }  // namespace
