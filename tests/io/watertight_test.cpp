@@ -91,7 +91,7 @@ TEST_P(Watertight, NoMoreNakedEdgeThanBRepMeshAndChordalErrorWithinTolerance) {
 // (the face's loops through their pcurves, even-odd along the line), not from the tessellation.
 struct KnotCoverage {
   int lines = 0;          // knot-line stretches inside a face
-  double worstGap = 0.0;  // largest part of a stretch without mesh edges, relative to the stretch
+  double worstGap = 0.0;  // largest length of a stretch without mesh edges, relative to the face's range
   int worstFace = -1;
 };
 
@@ -174,8 +174,11 @@ KnotCoverage knotCoverage(const SurfaceModel& model, const Tessellation& t) {
             reach = std::max(reach, b);
           }
           if (reach < hi) gap += hi - reach;
-          if (gap / (hi - lo) > out.worstGap) {
-            out.worstGap = gap / (hi - lo);
+          // Relative to the face's parameter range along the line: a stretch of round-off length (a knot
+          // line through a loop corner) has no mesh edge and needs none.
+          const double extent = axis == 0 ? face.domain.v1 - face.domain.v0 : face.domain.u1 - face.domain.u0;
+          if (gap / extent > out.worstGap) {
+            out.worstGap = gap / extent;
             out.worstFace = static_cast<int>(f);
           }
         }
