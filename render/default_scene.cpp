@@ -153,10 +153,22 @@ Scene defaultScene(const std::string& surfaceFile, const SurfaceModel& model) {
   const double pxPerUnit = s.camera.zoom * s.height / (2.2 * std::max(radius, 1e-300));
   const double typicalPx = median(sizes) * pxPerUnit;  // a typical face's side on screen
   const int kr = s.rows(), kc = s.columns();
-  if (model.faces.size() > kDefaultSceneMaxParameterTiledFaces) {
-    // Pixel tiling: every lens the same square on screen; a cell of a third of the typical face, 20-64 px.
+  // One block count serves every face in parameter tiling, so it makes square lenses of one size only on
+  // faces like the typical one: faces of other sizes or shapes (a screw's long shank next to its head's thin
+  // rings) would get slivers or huge cells. Those models, like models of many faces, tile in pixels.
+  const double typicalAspect = median(aspects), typicalSize = median(sizes);
+  const bool alike = std::all_of(aspects.begin(), aspects.end(),
+                                 [&](double a) { return std::abs(a - typicalAspect) <= std::log(2.0); }) &&
+                     std::all_of(sizes.begin(), sizes.end(),
+                                 [&](double z) { return z <= 2.0 * typicalSize && z >= 0.5 * typicalSize; });
+  if (model.faces.size() > kDefaultSceneMaxParameterTiledFaces || !alike) {
+    // Pixel tiling: every lens the same square on screen; a cell of a third of a small face (the tenth
+    // percentile of the faces' sizes, so the big faces of a part do not blow the cells up), 12-32 px.
     s.space = TilingSpace::Pixel;
-    const double cell = std::clamp(std::round(typicalPx / 3.0), 20.0, 64.0);
+    std::vector<double> sorted = sizes;
+    std::sort(sorted.begin(), sorted.end());
+    const double smallPx = sorted[sorted.size() / 10] * pxPerUnit;
+    const double cell = std::clamp(std::round(smallPx / 3.0), kPixelCellMin, kPixelCellMax);
     s.blocks = {cell * kc, cell * kr};
     return s;
   }

@@ -20,8 +20,9 @@
 namespace ab {
 
 // `surfaceFile` is read by the caller; the scene names it (surfacePath(scene, 0) gives it back) and uses
-// it as its file name in messages. Models of many faces (control meshes, CAD parts) get pixel-space
-// tiling: a block per face would shrink the lenses below a pixel on small faces.
+// it as its file name in messages. Models of many faces (control meshes, CAD parts), and models whose faces
+// differ in size (2x) or aspect (2x) on the surface, get pixel-space tiling: one block count for all faces
+// would shrink the lenses below a pixel on small faces and make slivers on long thin ones.
 Scene defaultScene(const std::string& surfaceFile, const SurfaceModel& model);
 
 // The same without a model (before it is loaded): NURBS attributes, default tiling for `faceCount` faces.
@@ -29,5 +30,7 @@ Scene defaultScene(const std::string& surfaceFile, std::size_t faceCount = 1);
 
 // Above this many faces the default scene tiles in pixel space.
 inline constexpr std::size_t kDefaultSceneMaxParameterTiledFaces = 16;
+// Lens cell sizes (px) of the default scene's pixel tiling.
+inline constexpr double kPixelCellMin = 12.0, kPixelCellMax = 32.0;
 
 }  // namespace ab

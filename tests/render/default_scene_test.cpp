@@ -93,7 +93,7 @@ TEST(DefaultScene, LongFacesGetSquareCellsNotSlivers) {
 }
 
 TEST(DefaultScene, ManyFacesTileInPixelsSizedFromTheFaces) {
-  // A part of many faces: pixel tiling, cells of a third of a typical face on screen, within 20..64 px.
+  // A part of many faces: pixel tiling, cells of a third of a small face on screen, within 12..32 px.
   SurfaceModel many;
   for (int i = 0; i < 40; ++i) {
     const double x = i % 8, y = i / 8;
@@ -107,9 +107,26 @@ TEST(DefaultScene, ManyFacesTileInPixelsSizedFromTheFaces) {
   EXPECT_EQ(s.blocks.y / s.rows(), cell);
   // The bounding box diagonal is sqrt(8^2 + 5^2): a unit face spans about height / (2.2 * 4.72) px.
   const double facePx = s.camera.zoom * s.height / (2.2 * 0.5 * std::hypot(8.0, 5.0));
-  EXPECT_NEAR(cell, std::clamp(std::round(facePx / 3.0), 20.0, 64.0), 1.0);
-  EXPECT_GE(cell, 20.0);
-  EXPECT_LE(cell, 64.0);
+  EXPECT_NEAR(cell, std::clamp(std::round(facePx / 3.0), kPixelCellMin, kPixelCellMax), 1.0);
+  EXPECT_GE(cell, 12.0);
+  EXPECT_LE(cell, 32.0);
+}
+
+TEST(DefaultScene, FacesOfDifferentShapesTileInPixelsNotSlivers) {
+  // Two faces: a unit square and a 10 x 1 strip beside it. One block count would give the strip cells 10x
+  // longer than wide (or the square 10x narrower): pixel tiling instead, square cells of one size.
+  SurfaceModel m = strip(10.0);
+  m.addFace(std::make_shared<NurbsSurface>(1, 1, std::vector<double>{0, 0, 1, 1}, std::vector<double>{0, 0, 1, 1}, 2, 2,
+                                           std::vector<glm::dvec3>{{0, 2, 0}, {1, 2, 0}, {0, 3, 0}, {1, 3, 0}}));
+  const Scene s = defaultScene("two.obj", m);
+  EXPECT_EQ(s.space, TilingSpace::Pixel);
+  EXPECT_EQ(s.blocks.x / s.columns(), s.blocks.y / s.rows());
+  // Alike faces keep parameter tiling.
+  SurfaceModel alike = strip(1.0);
+  alike.addFace(std::make_shared<NurbsSurface>(1, 1, std::vector<double>{0, 0, 1, 1}, std::vector<double>{0, 0, 1, 1},
+                                               2, 2,
+                                               std::vector<glm::dvec3>{{0, 2, 0}, {1, 2, 0}, {0, 3, 0}, {1.2, 3, 0}}));
+  EXPECT_EQ(defaultScene("alike.obj", alike).space, TilingSpace::Parameter);
 }
 
 TEST(DefaultScene, CameraZoomsUntilTheBoxFillsTheView) {
