@@ -359,7 +359,6 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const std::vector<ModelEdge
     auto constrain = [&](std::int64_t a, std::int64_t b) {
       if (a < 0 || b < 0 || a == b) return;
       cdt.insertConstraint(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b));
-      out.knotEdges.emplace_back(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b));
     };
     auto knotLine = [&](int axis, std::size_t line) {
       const std::vector<double>&lines = axis == 0 ? grid.u : grid.v, &along = axis == 0 ? grid.v : grid.u;
@@ -396,18 +395,36 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const std::vector<ModelEdge
         constrain(previous, crossings[s + 1].id);
       }
     };
+    std::array<std::vector<double>, 2> knots;  // interior break values per axis, increasing
     for (int axis = 0; axis < 2; ++axis) {
       const std::vector<double>& lines = axis == 0 ? grid.u : grid.v;
       const std::vector<bool>& isBreak = axis == 0 ? grid.uIsBreak : grid.vIsBreak;
       for (std::size_t c = 1; c + 1 < lines.size(); ++c)
-        if (isBreak[c] && lines[c] > lines[c - 1] && lines[c + 1] > lines[c]) knotLine(axis, c);
+        if (isBreak[c] && lines[c] > lines[c - 1] && lines[c + 1] > lines[c]) {
+          knotLine(axis, c);
+          knots[static_cast<std::size_t>(axis)].push_back(lines[c]);
+        }
     }
+    // A point CGAL puts on a knot constraint (a refinement point that rounds onto it splits the edge) comes
+    // back through the metric scale a rounding error off the knot value: it gets the value back, so the
+    // line's mesh edges stay exactly on it.
+    const glm::dvec2 extent(grid.u.back() - grid.u.front(), grid.v.back() - grid.v.front());
+    auto onKnot = [&](double& x, int axis) {
+      const std::vector<double>& k = knots[static_cast<std::size_t>(axis)];
+      const auto it = std::lower_bound(k.begin(), k.end(), x);
+      for (auto c : {it, it == k.begin() ? it : it - 1})
+        if (c != k.end() && std::abs(*c - x) <= 1e-12 * (extent[axis] + std::abs(*c))) x = *c;
+    };
 
     std::vector<glm::dvec3> position, gap;  // gap: how far an edge point lies off this face's surface
     auto sync = [&] {
       const std::vector<glm::dvec2>& uv = cdt.points();
-      for (std::size_t k = out.vertices.size(); k < uv.size(); ++k)
-        out.vertices.push_back({uv[k].x / metric.x, uv[k].y / metric.y, false, glm::dvec3(0.0)});
+      for (std::size_t k = out.vertices.size(); k < uv.size(); ++k) {
+        Vertex v{uv[k].x / metric.x, uv[k].y / metric.y, false, glm::dvec3(0.0)};
+        onKnot(v.u, 0);
+        onKnot(v.v, 1);
+        out.vertices.push_back(v);
+      }
       for (std::size_t k = position.size(); k < out.vertices.size(); ++k) {
         Vertex& v = out.vertices[k];
         const glm::dvec3 s = surface.evaluate(v.u, v.v).p;
@@ -472,6 +489,18 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const std::vector<ModelEdge
       sync();
     }
     for (const std::array<std::uint32_t, 3>& t : tris) out.triangles.insert(out.triangles.end(), t.begin(), t.end());
+    // Mesh edges on knot lines: both ends on the same interior break (constraints split by CGAL included).
+    std::set<std::pair<std::uint32_t, std::uint32_t>> knotEdges;
+    for (const std::array<std::uint32_t, 3>& t : tris)
+      for (int e = 0; e < 3; ++e) {
+        const std::uint32_t a = std::min(t[static_cast<std::size_t>(e)], t[static_cast<std::size_t>((e + 1) % 3)]),
+                            b = std::max(t[static_cast<std::size_t>(e)], t[static_cast<std::size_t>((e + 1) % 3)]);
+        const Vertex &va = out.vertices[a], &vb = out.vertices[b];
+        if ((va.u == vb.u && std::binary_search(knots[0].begin(), knots[0].end(), va.u)) ||
+            (va.v == vb.v && std::binary_search(knots[1].begin(), knots[1].end(), va.v)))
+          knotEdges.emplace(a, b);
+      }
+    out.knotEdges.assign(knotEdges.begin(), knotEdges.end());
     out.ok = !out.triangles.empty();
   } catch (const std::exception&) {
     out = {};

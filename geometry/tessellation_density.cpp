@@ -119,7 +119,7 @@ void balancedCell(const CellLimit& q, double& hu, double& hv) {
 // balanced cell (a column takes the finest of its spans, and so does a row: still within every limit,
 // as the limits only tighten with larger cells), then relax rows and columns in turn: each step gives a
 // row (column) the largest cells that all its spans allow with the current columns (rows).
-void chooseCounts(const ModelFace& face, FaceSpans& f, double tol, double maxEdge) {
+void chooseCounts(const ModelFace& face, bool brepMeshed, FaceSpans& f, double tol, double maxEdge) {
   const std::vector<double>&bu = f.layout.breaksU, &bv = f.layout.breaksV;
   const size_t nsu = bu.size() - 1, nsv = bv.size() - 1;
   std::vector<CellLimit> limits;  // per span: chordal, then edge length when asked for
@@ -160,8 +160,10 @@ void chooseCounts(const ModelFace& face, FaceSpans& f, double tol, double maxEdg
   relax(false);
   relax(true);
   // Trim loops are followed only as well as the grid resolves them (staircase, then snapping onto the
-  // loop): at least kTrimCells cells across the loops' bounding box whatever the curvature says.
-  if (!face.trims.empty()) {
+  // loop): at least kTrimCells cells across the loops' bounding box whatever the curvature says. Faces
+  // meshed through their B-rep edges (boundary, and the model's edges present) do not need that: their loops are the
+  // exact boundary of a constrained triangulation (brep_face_mesh.h), and the grid only has to carry the curvature.
+  if (!face.trims.empty() && !brepMeshed) {
     const ParamDomain b = trimBounds(face);
     for (size_t i = 0; i < nsu; ++i)
       f.cellsU[i] = std::max(f.cellsU[i], ceilCount(kTrimCells * (bu[i + 1] - bu[i]) / (b.u1 - b.u0)));
@@ -330,7 +332,9 @@ GridPlan planFaceGrids(const SurfaceModel& model, const TessellationOptions& opt
   double tol = options.chordalTolerance;
   if (!(tol > 0) || !std::isfinite(tol)) tol = 1e-3 * plan.bboxDiagonal;
   if (!(tol > 0)) tol = 1e-3;  // a model collapsed to a point: any grid will do
-  for (size_t f = 0; f < faces.size(); ++f) chooseCounts(model.faces[f], faces[f], tol, options.maxEdgeLength);
+  for (size_t f = 0; f < faces.size(); ++f)
+    chooseCounts(model.faces[f], !model.faces[f].boundary.empty() && !model.edges.empty(), faces[f], tol,
+                 options.maxEdgeLength);
   conformSubdivisionEdges(model, faces);
 
   // The cap coarsens every span by the same factor; the chordal error grows like 1 / triangle count.
