@@ -296,12 +296,13 @@ void flattenBands(const Scene& scene, const std::vector<ContinuityProfile>& prof
 void resolveRanges(const Scene& scene, const SurfaceModel& visible, const Tessellation& tess,
                    const std::vector<SlotSource>& sources, const std::vector<ContinuityProfile>& profiles,
                    PreparedScene& out) {
-  // Only the outside of the model sets automatic ranges; a see-through picture (background none) shows all.
+  // Only the faces on the outside of the model set automatic ranges; a see-through picture (background none)
+  // shows all.
   const glm::dvec3 centre = 0.5 * (out.boundsMin + out.boundsMax);
   const std::vector<std::uint8_t> inView =
       scene.background == BackgroundMode::None
           ? std::vector<std::uint8_t>{}
-          : visibleTriangles(tess.positions(), tess.triangles(), centre, out.radius);
+          : visibleTriangles(tess.positions(), tess.triangles(), centre, out.radius, &tess.faceIds());
   const std::vector<std::vector<WeightedValue>> samples = rangeSamples(visible, tess, inView);
   const double modelSize = glm::length(out.boundsMax - out.boundsMin);
   for (int s = 0; s < out.slotCount; ++s) {

@@ -15,7 +15,7 @@ namespace ab {
 
 std::vector<std::uint8_t> visibleTriangles(const std::vector<glm::dvec3>& positions,
                                            const std::vector<std::uint32_t>& indices, const glm::dvec3& center,
-                                           double radius) {
+                                           double radius, const std::vector<std::int32_t>* faceIds) {
   const std::size_t nt = indices.size() / 3;
   if (nt == 0) return {};
   std::optional<TriangleIndex> built;
@@ -58,6 +58,15 @@ std::vector<std::uint8_t> visibleTriangles(const std::vector<glm::dvec3>& positi
   if (!any) return {};
   std::vector<std::uint8_t> out(nt);
   for (std::size_t i = 0; i < nt; ++i) out[i] = hit[i].load(std::memory_order_relaxed);
+  if (faceIds) {
+    auto faceOf = [&](std::size_t t) { return static_cast<std::size_t>((*faceIds)[indices[3 * t]]); };
+    std::vector<std::uint8_t> faceHit;
+    for (std::size_t i = 0; i < nt; ++i) {
+      if (faceOf(i) >= faceHit.size()) faceHit.resize(faceOf(i) + 1, 0);
+      faceHit[faceOf(i)] |= out[i];
+    }
+    for (std::size_t i = 0; i < nt; ++i) out[i] = faceHit[faceOf(i)];
+  }
   return out;
 }
 

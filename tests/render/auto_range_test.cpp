@@ -5,6 +5,7 @@
 
 #include "render/auto_range.h"
 #include "render/prepared_scene.h"
+#include "render/visible_triangles.h"
 
 #include "geometry/nurbs_surface.h"
 
@@ -168,6 +169,53 @@ TEST(AutoRange, PlanarAreaDoesNotCollapseTheCurvatureRange) {
   EXPECT_EQ(r.rule, RangeRule::Auto);
   EXPECT_EQ(r.lo, -0.5);
   EXPECT_EQ(r.hi, 0.5);
+}
+
+// Visibility for range samples is per face: a face on the outside counts with every triangle, however small
+// its triangles are against the ray grid's spacing; a face hidden inside the part counts with none.
+TEST(VisibleTriangles, WholeFacesOnTheOutsideHiddenFacesOut) {
+  std::vector<glm::dvec3> p;
+  std::vector<std::uint32_t> tri;
+  std::vector<std::int32_t> face;
+  auto quad = [&](glm::dvec3 o, glm::dvec3 a, glm::dvec3 b, int n, int id) {  // n x n cells
+    const std::uint32_t first = static_cast<std::uint32_t>(p.size());
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) {
+        p.push_back(o + a * (double(i) / n) + b * (double(j) / n));
+        face.push_back(id);
+      }
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const std::uint32_t k = first + static_cast<std::uint32_t>(i + j * (n + 1)),
+                            w = static_cast<std::uint32_t>(n + 1);
+        tri.insert(tri.end(), {k, k + 1, k + w + 1, k, k + w + 1, k + w});
+      }
+  };
+  // A closed cube [-1, 1]^3 (faces 0-5), a square hidden inside it (face 6) and a finely meshed patch on
+  // top (face 7: cells of 0.002, the rays are about 0.014 apart).
+  for (int axis = 0; axis < 3; ++axis)
+    for (double side : {-1.0, 1.0}) {
+      glm::dvec3 o(-1.0), a(0.0), b(0.0);
+      o[axis] = side;
+      a[(axis + 1) % 3] = 2.0;
+      b[(axis + 2) % 3] = 2.0;
+      quad(o, a, b, 2, static_cast<int>(face.empty() ? 0 : face.back() + 1));
+    }
+  quad({-0.25, -0.25, 0.0}, {0.5, 0, 0}, {0, 0.5, 0}, 2, 6);
+  quad({-0.1, -0.1, 1.01}, {0.2, 0, 0}, {0, 0.2, 0}, 100, 7);
+  const std::size_t nt = tri.size() / 3;
+  const std::vector<std::uint8_t> byTriangle = visibleTriangles(p, tri, glm::dvec3(0.0), 1.8);
+  const std::vector<std::uint8_t> byFace = visibleTriangles(p, tri, glm::dvec3(0.0), 1.8, &face);
+  ASSERT_EQ(byFace.size(), nt);
+  std::size_t fineHitByTriangle = 0, fine = 0;
+  for (std::size_t t = 0; t < nt; ++t) {
+    const int f = face[tri[3 * t]];
+    EXPECT_EQ(byFace[t], f == 6 ? 0 : 1) << "face " << f;
+    if (f == 7) ++fine, fineHitByTriangle += byTriangle[t];
+  }
+  // Triangle by triangle, most of the fine patch is missed between the rays (what made ranges depend on
+  // the tessellation).
+  EXPECT_LT(fineHitByTriangle, fine / 2);
 }
 
 }  // namespace
