@@ -82,6 +82,25 @@ int maxChannelDifference(glm::ivec3 a, glm::ivec3 b) {
   return std::max({d.x, d.y, d.z});
 }
 
+// The CPU renderer draws the bands of GL picture p: where both show the band, colours within 2/255 at 99% of
+// the pixels, and the whole pictures agree as closely.
+void expectCpuDrawsTheSameBands(const Scene& scene, const SurfaceModel& model, const Picture& p, int band,
+                                int minBandPixels) {
+  SceneRenderer cpu(scene, model, Backend::Cpu);
+  const Picture q = render(cpu, p.width, p.height);
+  int bandPixels = 0, agree = 0;
+  for (int y = 0; y < p.height; ++y)
+    for (int x = 0; x < p.width; ++x)
+      if (p.slot(x, y) == band && q.slot(x, y) == band) {
+        ++bandPixels;
+        agree += maxChannelDifference(p.color(x, y), q.color(x, y)) <= 2;
+      }
+  EXPECT_GT(bandPixels, minBandPixels);
+  EXPECT_GE(agree, 0.99 * bandPixels) << "GL and CPU band colours within 2/255";
+  const test::ImageAgreement all = test::compareImages(p.r, q.r, 2);
+  EXPECT_GE(all.fraction(), 0.99);
+}
+
 // c2jump across u = 1 at height v, from the two one-sided evaluations (continuity.h's definition).
 double c2JumpAt(const NurbsSurface& s, double v) {
   CrossingSide a, b;
@@ -154,19 +173,7 @@ TEST(ContinuityBands, C1KnotLineShowsTheRampColourOfItsC2JumpAtTheConfiguredWidt
   EXPECT_NEAR(rowsOnV, width, 1.0);
 
   // The CPU renderer draws the same bands.
-  SceneRenderer cpu(scene, model, Backend::Cpu);
-  const Picture q = render(cpu, w, h);
-  int bandPixels = 0, agree = 0;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      if (p.slot(x, y) == band && q.slot(x, y) == band) {
-        ++bandPixels;
-        agree += maxChannelDifference(p.color(x, y), q.color(x, y)) <= 2;
-      }
-  EXPECT_GT(bandPixels, 2000);
-  EXPECT_GE(agree, 0.99 * bandPixels) << "GL and CPU band colours within 2/255";
-  const test::ImageAgreement all = test::compareImages(p.r, q.r, 2);
-  EXPECT_GE(all.fraction(), 0.99);
+  expectCpuDrawsTheSameBands(scene, model, p, band, 2000);
 }
 
 TEST(ContinuityBands, SharedEdgeOfTwoObjPatchesShowsTheBuiltInTangentRatioOnBothFaces) {
@@ -287,19 +294,7 @@ TEST(ContinuityBands, CadEdgesShowTheirG1AngleAlongTheirPcurvesInGlAndCpu) {
   // from the pcurves the band follows).
   EXPECT_LE(worst, 6) << "band colour against the ramp colour of the edge's g1angle (of " << checked << " px)";
 
-  SceneRenderer cpu(scene, model, Backend::Cpu);
-  const Picture q = render(cpu, w, h);
-  int bandPixels = 0, agree = 0;
-  for (int y = 0; y < h; ++y)
-    for (int x = 0; x < w; ++x)
-      if (p.slot(x, y) == band && q.slot(x, y) == band) {
-        ++bandPixels;
-        agree += maxChannelDifference(p.color(x, y), q.color(x, y)) <= 2;
-      }
-  EXPECT_GT(bandPixels, 1500);
-  EXPECT_GE(agree, 0.99 * bandPixels) << "GL and CPU band colours within 2/255";
-  const test::ImageAgreement all = test::compareImages(p.r, q.r, 2);
-  EXPECT_GE(all.fraction(), 0.99);
+  expectCpuDrawsTheSameBands(scene, model, p, band, 1500);
 }
 
 TEST(ContinuityBands, SceneKeysAndRefusals) {
