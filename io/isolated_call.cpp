@@ -1,5 +1,7 @@
 #include "io/isolated_call.h"
 
+#include "base/sanitizer.h"
+
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
@@ -17,14 +19,6 @@
 #include <stdexcept>
 #include <string>
 #include <system_error>
-
-#if defined(__SANITIZE_ADDRESS__)
-#define AB_ADDRESS_SANITIZER 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-#define AB_ADDRESS_SANITIZER 1
-#endif
-#endif
 
 namespace ab {
 namespace {

@@ -1,5 +1,6 @@
 #include "render/window_context.h"
 
+#include "base/sanitizer.h"
 #include "render/gl_api.h"
 
 #define GLFW_INCLUDE_NONE
@@ -52,7 +53,13 @@ WindowContext::~WindowContext() {
   glDeleteFramebuffers(1, &impl_->framebuffer);
   glDeleteTextures(1, &impl_->texture);
   glfwDestroyWindow(impl_->window);
+#ifndef AB_ADDRESS_SANITIZER
   glfwTerminate();
+#else
+  // glfwTerminate unloads libGL and the X extension libraries GLFW opened; their one-time allocations
+  // would then be reported as leaks of an unknown module that no suppression can name. The process
+  // ends right after the viewer closes, so under the sanitizer the libraries stay loaded.
+#endif
 }
 
 GLFWwindow* WindowContext::handle() const { return impl_->window; }
