@@ -21,6 +21,7 @@
 #include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
 
+#include <cstdlib>
 #include <memory>
 #include <optional>
 #include <string>
@@ -95,12 +96,14 @@ void tessellateOcct(benchmark::State& state) {
 // same deflection (1e-3 of the bounding-box diagonal, our default; BRepMesh's angular deflection 0.5, its
 // default). Counters: triangles, and the naked edge length of each mesh welded at 1e-7 of the model size
 // (cracks plus the model's open boundary; 0 for a closed part).
+// A larger part (not in the repository: e.g. ../shared/data/11752.stp, 1018 faces) is measured the same way
+// as BM_TessellateBrepLarge when the environment variable AB_BENCH_LARGE_STEP names it.
 const std::string kBrepFile = std::string(AB_SOURCE_DIR) + "/tests/data/as1_pe_203.stp";
 
-void tessellateBrepOurs(benchmark::State& state) {
+void tessellateBrepOurs(benchmark::State& state, const std::string& file) {
   const int threads = static_cast<int>(state.range(0));
-  const SurfaceModel model = readCadFileInProcess(kBrepFile);
-  const double diagonal = test::facesDiagonal(test::readOcctFaces(kBrepFile));
+  const SurfaceModel model = readCadFileInProcess(file);
+  const double diagonal = test::facesDiagonal(test::readOcctFaces(file));
   TessellationOptions options;
   options.chordalTolerance = 1e-3 * diagonal;
   options.threads = threads;
@@ -121,9 +124,9 @@ void tessellateBrepOurs(benchmark::State& state) {
   state.counters["threads"] = threads;
 }
 
-void tessellateBrepOcct(benchmark::State& state) {
+void tessellateBrepOcct(benchmark::State& state, const std::string& file) {
   const int threads = static_cast<int>(state.range(0));
-  const std::vector<TopoDS_Face> faces = test::readOcctFaces(kBrepFile);
+  const std::vector<TopoDS_Face> faces = test::readOcctFaces(file);
   const double diagonal = test::facesDiagonal(faces);
   BRep_Builder builder;
   TopoDS_Compound compound;
@@ -155,12 +158,15 @@ void registerTessellationBenchmarks(const BenchConfig& config) {
     b->ArgNames({"faces", "threads"})->UseRealTime()->Unit(benchmark::kMillisecond);
     for (int t : kThreadCounts) b->Args({faces, t});
   }
-  for (auto [name, fn] : {std::pair{"BM_TessellateBrep/ours", &tessellateBrepOurs},
-                          std::pair{"BM_TessellateBrep/occt", &tessellateBrepOcct}}) {
-    auto* b = benchmark::RegisterBenchmark(name, fn);
-    b->ArgNames({"threads"})->UseRealTime()->Unit(benchmark::kMillisecond);
-    for (int t : kThreadCounts) b->Args({t});
-  }
+  std::vector<std::pair<std::string, std::string>> parts{{"BM_TessellateBrep", kBrepFile}};
+  if (const char* large = std::getenv("AB_BENCH_LARGE_STEP"); large && *large && !config.smoke)
+    parts.emplace_back("BM_TessellateBrepLarge", large);
+  for (const auto& [prefix, file] : parts)
+    for (auto [side, fn] : {std::pair{"/ours", &tessellateBrepOurs}, std::pair{"/occt", &tessellateBrepOcct}}) {
+      auto* b = benchmark::RegisterBenchmark((prefix + side).c_str(), fn, file);
+      b->ArgNames({"threads"})->UseRealTime()->Unit(benchmark::kMillisecond);
+      for (int t : kThreadCounts) b->Args({t});
+    }
 }
 
 }  // namespace ab::bench

@@ -55,16 +55,22 @@ std::vector<std::uint32_t> discretiseCurve(const SurfaceModel& model, const Mode
                                            double maxEdgeLength, const std::vector<std::uint32_t>& keep) {
   const std::vector<glm::dvec3>& p = edge.points;
   const std::size_t n = p.size();
-  auto fits = [&](std::size_t i, std::size_t j) {
+  // The samples between i and j within tolerance of the chord (cheap, from the edge's own points)...
+  auto chordFits = [&](std::size_t i, std::size_t j) {
     if (maxEdgeLength > 0 && glm::length(p[j] - p[i]) > maxEdgeLength) return false;
     for (std::size_t k = i + 1; k < j; ++k)
       if (distanceToSegment(p[k], p[i], p[j]) > tolerance) return false;
-    const glm::dvec3 mid = 0.5 * (p[i] + p[j]);
-    for (const EdgeUse& use : edge.uses) {
-      const glm::dvec2 uv = 0.5 * (use.uv[i] + use.uv[j]);
-      const glm::dvec3 s = model.faces[static_cast<std::size_t>(use.face)].surface->evaluate(uv.x, uv.y).p;
-      if (finite(s) && glm::length(s - mid) > tolerance) return false;
-    }
+    return true;
+  };
+  // ...and every face's surface along the pcurve chord within tolerance of the 3D chord (the mesh edge on
+  // that face), at its quarter points: the midpoint alone misses a chord that crosses the curve.
+  auto surfaceFits = [&](std::size_t i, std::size_t j) {
+    for (const EdgeUse& use : edge.uses)
+      for (const double l : {0.5, 0.25, 0.75}) {
+        const glm::dvec2 uv = (1 - l) * use.uv[i] + l * use.uv[j];
+        const glm::dvec3 s = model.faces[static_cast<std::size_t>(use.face)].surface->evaluate(uv.x, uv.y).p;
+        if (finite(s) && glm::length(s - ((1 - l) * p[i] + l * p[j])) > tolerance) return false;
+      }
     return true;
   };
   std::vector<std::uint32_t> pick{0};
@@ -72,8 +78,17 @@ std::vector<std::uint32_t> discretiseCurve(const SurfaceModel& model, const Mode
   for (std::size_t i = 0; i + 1 < n;) {
     while (nextKeep != keep.end() && *nextKeep <= i) ++nextKeep;
     const std::size_t stop = nextKeep != keep.end() ? *nextKeep : n - 1;
-    std::size_t j = i + 1;
-    while (j < stop && fits(i, j + 1)) ++j;
+    // A long chord that the samples allow (found by doubling the step, then bisecting between the last
+    // fit and the first misfit: each test costs the samples it spans, so stepping one sample at a time
+    // cost their square), then shortened until the surfaces fit as well. The chosen segment passes both
+    // tests; the surfaces are evaluated a few times per segment rather than once per sample it spans.
+    std::size_t j = i + 1, step = 1;
+    while (j < stop && chordFits(i, std::min(stop, j + step))) j = std::min(stop, j + step), step *= 2;
+    for (std::size_t bad = std::min(stop, j + step); j < stop && bad > j + 1;) {
+      const std::size_t mid = j + (bad - j) / 2;
+      (chordFits(i, mid) ? j : bad) = mid;
+    }
+    while (j > i + 1 && !surfaceFits(i, j)) --j;
     pick.push_back(static_cast<std::uint32_t>(j));
     i = j;
   }
@@ -96,7 +111,8 @@ using Vertex = BrepFaceMesh::Vertex;
 // against its height).
 glm::dvec2 metricScale(const Surface& surface, const FaceGrid& g) {
   std::vector<double> su, sv;
-  const std::size_t stepU = std::max<std::size_t>(1, g.u.size() / 8), stepV = std::max<std::size_t>(1, g.v.size() / 8);
+  // At most 5 x 5 samples: a median, not an integral, and per face a fixed cost next to faces of a few triangles.
+  const std::size_t stepU = std::max<std::size_t>(1, g.u.size() / 4), stepV = std::max<std::size_t>(1, g.v.size() / 4);
   for (std::size_t c = 0; c < g.u.size(); c += stepU)
     for (std::size_t r = 0; r < g.v.size(); r += stepV) {
       const SurfaceSample s = surface.evaluate(g.u[c], g.v[r]);
@@ -209,7 +225,10 @@ std::vector<std::int64_t> insertGridPoints(const std::vector<std::vector<Vertex>
 }  // namespace
 
 KnotClippedEdges clipKnotLines(const SurfaceModel& model, const std::vector<FaceGrid>& grids) {
-  KnotClippedEdges out{model.edges, std::vector<std::vector<std::uint32_t>>(model.edges.size())};
+  KnotClippedEdges out{&model.edges,
+                       {},
+                       std::vector<std::int32_t>(model.edges.size(), -1),
+                       std::vector<std::vector<std::uint32_t>>(model.edges.size())};
   struct Cut {
     std::uint32_t k;  // between samples k and k+1
     double lambda;
@@ -261,7 +280,8 @@ KnotClippedEdges clipKnotLines(const SurfaceModel& model, const std::vector<Face
     }
     std::sort(cuts.begin(), cuts.end(),
               [](const Cut& x, const Cut& y) { return x.k != y.k ? x.k < y.k : x.lambda < y.lambda; });
-    ModelEdge& to = out.edges[e];
+    out.copyOf[e] = static_cast<std::int32_t>(out.clipped.size());
+    ModelEdge& to = out.clipped.emplace_back(edge);
     to.t.clear();
     to.points.clear();
     for (EdgeUse& use : to.uses) use.uv.clear();
@@ -297,9 +317,9 @@ KnotClippedEdges clipKnotLines(const SurfaceModel& model, const std::vector<Face
 std::vector<std::vector<std::uint32_t>> discretiseEdges(const SurfaceModel& model, const KnotClippedEdges& edges,
                                                         const std::vector<FaceGrid>& grids, double tolerance,
                                                         double maxEdgeLength, int threads) {
-  std::vector<std::vector<std::uint32_t>> out(edges.edges.size());
-  parallelFor(edges.edges.size(), threads, [&](std::size_t e) {
-    const ModelEdge& edge = edges.edges[e];
+  std::vector<std::vector<std::uint32_t>> out(edges.size());
+  parallelForShared(edges.size(), threads, 256, [&](std::size_t e) {
+    const ModelEdge& edge = edges[e];
     if (edge.t.size() < 2) {
       for (std::uint32_t i = 0; i < edge.t.size(); ++i) out[e].push_back(i);
       return;
@@ -310,7 +330,7 @@ std::vector<std::vector<std::uint32_t>> discretiseEdges(const SurfaceModel& mode
   return out;
 }
 
-BrepFaceMesh meshBrepFace(const SurfaceModel& model, const std::vector<ModelEdge>& edges, int faceIndex,
+BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edges, int faceIndex,
                           const FaceGrid& planned, const std::vector<std::vector<std::uint32_t>>& edgePoints,
                           double tolerance) {
   BrepFaceMesh out;

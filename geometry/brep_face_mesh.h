@@ -11,6 +11,7 @@
 
 #include <glm/vec3.hpp>
 
+#include <cstddef>
 #include <cstdint>
 #include <utility>
 #include <vector>
@@ -22,9 +23,16 @@ namespace ab {
 // linear there), with that face's coordinate set to the knot value exactly. `onKnot` lists, per edge, the
 // samples that lie on a knot line of a face using it (new or already there); the discretisation keeps
 // them, so every knot line of a face meets its boundary at a shared edge point (no crack, no snapping).
+// Edges that no knot line crosses are the model's own (not copied: the tessellation clips on every call).
 struct KnotClippedEdges {
-  std::vector<ModelEdge> edges;
+  const std::vector<ModelEdge>* model = nullptr;
+  std::vector<ModelEdge> clipped;    // the edges with new samples
+  std::vector<std::int32_t> copyOf;  // per model edge: index into clipped, or -1 for the model's edge
   std::vector<std::vector<std::uint32_t>> onKnot;
+  std::size_t size() const { return copyOf.size(); }
+  const ModelEdge& operator[](std::size_t e) const {
+    return copyOf[e] < 0 ? (*model)[e] : clipped[static_cast<std::size_t>(copyOf[e])];
+  }
 };
 KnotClippedEdges clipKnotLines(const SurfaceModel& model, const std::vector<FaceGrid>& grids);
 
@@ -54,8 +62,7 @@ struct BrepFaceMesh {
 };
 
 // `edges`: those of clipKnotLines, `edgePoints` their discretisation.
-BrepFaceMesh meshBrepFace(const SurfaceModel& model, const std::vector<ModelEdge>& edges, int face,
-                          const FaceGrid& grid, const std::vector<std::vector<std::uint32_t>>& edgePoints,
-                          double tolerance);
+BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edges, int face, const FaceGrid& grid,
+                          const std::vector<std::vector<std::uint32_t>>& edgePoints, double tolerance);
 
 }  // namespace ab

@@ -411,13 +411,17 @@ void tagEdges(MeshData& m, const SurfaceModel& model, const CandidateSet& set,
   }
 }
 
+// Below these counts a second thread costs more to start than it saves (B-rep faces of a few triangles;
+// shading normals, a few operations per vertex).
+constexpr size_t kFacesPerThread = 16, kNormalsPerThread = 8192;
+
 // Step 6: shading normals, the exact normal where it exists.
 void computeShadingNormals(MeshData& m, int threads) {
   TriMesh& mesh = m.mesh;
   const std::vector<glm::dvec3>& normal = mesh.property(m.normal).data_vector();
   const std::vector<glm::dvec3>& position = mesh.property(m.position).data_vector();
   m.shadingNormals.resize(mesh.n_vertices());
-  parallelFor(mesh.n_vertices(), threads, [&](size_t k) {
+  parallelFor(mesh.n_vertices(), mesh.n_vertices() < 2 * kNormalsPerThread ? 1 : threads, [&](size_t k) {
     const glm::dvec3& n = normal[k];
     m.shadingNormals[k] = std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z)
                               ? glm::vec3(n)
@@ -442,13 +446,19 @@ std::vector<BrepFaceMesh> meshBrepFaces(const SurfaceModel& model, const std::ve
   std::vector<std::vector<std::uint32_t>> edgePoints =
       discretiseEdges(model, edges, grids, tolerance, options.maxEdgeLength, options.threads);
   std::vector<char> redo(model.faces.size(), 1);
+  std::vector<std::size_t> todo;
   // Boundary segments of one face that cross (coarse polylines of two loops close together) are split
   // at the middle sample of their edge, for every face using it, until no segment crosses (or no sample
   // is left between the two points).
   for (int round = 0; round < 8; ++round) {
-    parallelFor(model.faces.size(), options.threads, [&](size_t f) {
-      if (redo[f] && !model.faces[f].boundary.empty())
-        out[f] = meshBrepFace(model, edges.edges, static_cast<int>(f), grids[f], edgePoints, tolerance);
+    // Faces are few triangles each (about 8 on as1_pe_203) and uneven: handed out one by one, and a
+    // second thread only for enough of them to pay its start.
+    todo.clear();
+    for (size_t f = 0; f < model.faces.size(); ++f)
+      if (redo[f] && !model.faces[f].boundary.empty()) todo.push_back(f);
+    parallelForShared(todo.size(), options.threads, kFacesPerThread, [&](size_t k) {
+      const size_t f = todo[k];
+      out[f] = meshBrepFace(model, edges, static_cast<int>(f), grids[f], edgePoints, tolerance);
     });
     std::fill(redo.begin(), redo.end(), 0);
     std::set<std::pair<int, std::uint32_t>> crossed;

@@ -317,7 +317,7 @@ GridPlan planFaceGrids(const SurfaceModel& model, const TessellationOptions& opt
                          fs.layout.breaksV[j + 1]});
   }
   std::vector<SpanSample> samples(spans.size());
-  parallelFor(spans.size(), options.threads, [&](size_t k) {
+  parallelForShared(spans.size(), options.threads, 16, [&](size_t k) {
     const SpanRef& s = spans[k];
     samples[k] = sampleSpan(model.faces[s.face], s.u0, s.u1, s.v0, s.v1);
   });
