@@ -7,6 +7,7 @@ ab_add_test(geometry_tests
     nurbs_edit_test.cpp
     nurbs_surface_test.cpp
     occt_peer.cpp
+    parallel_for_test.cpp
     reference_distance_test.cpp
     reparam_nurbs_surface_test.cpp
     sample_field_test.cpp
