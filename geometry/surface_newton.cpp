@@ -225,22 +225,21 @@ bool solve3(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c, const
 
 }  // namespace
 
-RayFaceHit refineRayHit(const ModelFace& face, int faceIndex, double u, double v, double t, const glm::dvec3& origin,
-                        const glm::dvec3& direction, double modelSize) {
+namespace {
+
+// Newton from (u, v, t) (clamped to the domain); false when it does not converge inside the trimmed domain
+// (or, with trimSlack, near the seed's ray parameter t).
+bool newtonRayHit(const ModelFace& face, int faceIndex, double u, double v, double t, const glm::dvec3& origin,
+                  const glm::dvec3& direction, double tolerance, double trimSlack, RayFaceHit& hit) {
   const ParamDomain& d = face.domain;
-  const double tolerance = 1e-12 * modelSize;
   auto residualAt = [&](double uu, double vv, double tt, SurfaceSample& s) {
     s = face.surface->evaluate(uu, vv);
     return s.p - (origin + tt * direction);
   };
-  RayFaceHit seed;
-  seed.location = {faceIndex, std::clamp(u, d.u0, d.u1), std::clamp(v, d.v0, d.v1)};
   SurfaceSample s;
-  glm::dvec3 F = residualAt(seed.location.u, seed.location.v, t, s);
-  seed.point = s.p;
-  seed.t = t;
-  seed.residual = glm::length(F);
-  double cu = seed.location.u, cv = seed.location.v, ct = t, norm = seed.residual;
+  double cu = std::clamp(u, d.u0, d.u1), cv = std::clamp(v, d.v0, d.v1), ct = t;
+  glm::dvec3 F = residualAt(cu, cv, ct, s);
+  double norm = glm::length(F);
   bool converged = norm <= tolerance;
   for (int step = 0; step < 30 && !converged && std::isfinite(norm); ++step) {
     glm::dvec3 delta;
@@ -261,14 +260,48 @@ RayFaceHit refineRayHit(const ModelFace& face, int faceIndex, double u, double v
     if (!accepted) break;
     converged = norm <= tolerance;
   }
-  if (!converged || !insideTrimmedRegion(face, cu, cv)) return seed;
-  RayFaceHit hit;
+  if (!converged) return false;
+  if (!insideTrimmedRegion(face, cu, cv) &&
+      !(trimSlack > 0.0 && std::abs(ct - t) * glm::length(direction) <= trimSlack))
+    return false;
   hit.location = {faceIndex, cu, cv};
   hit.point = s.p;
   hit.t = ct;
   hit.residual = norm;
   hit.refined = true;
-  return hit;
+  return true;
+}
+
+}  // namespace
+
+RayFaceHit refineRayHit(const ModelFace& face, int faceIndex, double u, double v, double t, const glm::dvec3& origin,
+                        const glm::dvec3& direction, double modelSize, double trimSlack) {
+  const ParamDomain& d = face.domain;
+  const double tolerance = 1e-12 * modelSize;
+  RayFaceHit hit;
+  if (newtonRayHit(face, faceIndex, u, v, t, origin, direction, tolerance, trimSlack, hit)) return hit;
+  // A seed next to the seam of a closed face (a cylinder's v = 0 and 2 pi) whose exact point lies across
+  // the seam: Newton stops at the domain's end, so it starts again from the other end.
+  const double cu = std::clamp(u, d.u0, d.u1), cv = std::clamp(v, d.v0, d.v1);
+  const double closed = 1e-9 * modelSize;
+  const double du = d.u1 - d.u0, dv = d.v1 - d.v0;
+  if (glm::length(face.surface->evaluate(cu, d.v0).p - face.surface->evaluate(cu, d.v1).p) <= closed &&
+      std::min(cv - d.v0, d.v1 - cv) < 0.05 * dv &&
+      newtonRayHit(face, faceIndex, cu, cv - d.v0 < d.v1 - cv ? d.v1 : d.v0, t, origin, direction, tolerance, trimSlack,
+                   hit))
+    return hit;
+  if (glm::length(face.surface->evaluate(d.u0, cv).p - face.surface->evaluate(d.u1, cv).p) <= closed &&
+      std::min(cu - d.u0, d.u1 - cu) < 0.05 * du &&
+      newtonRayHit(face, faceIndex, cu - d.u0 < d.u1 - cu ? d.u1 : d.u0, cv, t, origin, direction, tolerance, trimSlack,
+                   hit))
+    return hit;
+  RayFaceHit seed;
+  seed.location = {faceIndex, cu, cv};
+  SurfaceSample s = face.surface->evaluate(cu, cv);
+  seed.point = s.p;
+  seed.t = t;
+  seed.residual = glm::length(s.p - (origin + t * direction));
+  return seed;
 }
 
 }  // namespace ab

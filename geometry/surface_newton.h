@@ -37,8 +37,12 @@ struct RayFaceHit {
 
 // Newton on S(u,v) - (origin + t direction) = 0 for (u, v, t) from the seed (u, v, t), clamped to the
 // face's domain, at most 30 steps. When it does not converge inside the trimmed domain the seed is
-// returned with refined = false (point: S at the seed).
+// returned with refined = false (point: S at the seed). A seed near the seam of a closed face is tried
+// again from the seam's other side. `trimSlack` > 0 also accepts a converged point
+// outside the trim loops (inside the domain) whose ray parameter is within trimSlack / |direction| of the
+// seed's: the seed lies on a mesh triangle whose boundary follows the B-rep edges' discretisation rather
+// than the trim polylines, and the exact point under the same pixel is then as valid as the triangle.
 RayFaceHit refineRayHit(const ModelFace& face, int faceIndex, double u, double v, double t, const glm::dvec3& origin,
-                        const glm::dvec3& direction, double modelSize);
+                        const glm::dvec3& direction, double modelSize, double trimSlack = 0.0);
 
 }  // namespace ab

@@ -78,7 +78,16 @@ std::optional<PixelHit> Picker::pick(const CameraView& view, const shared::Unifo
     u += hit.bary[k] * double(sc.vertices[tri[k]].uv.x);
     v += hit.bary[k] * double(sc.vertices[tri[k]].uv.y);
   }
-  const RayFaceHit r = refineRayHit(face, faceIndex, u, v, hit.t, origin, dir, size_);
+  // A face meshed through its B-rep edges has boundary triangles that follow the edges' discretisation, not
+  // its trim polylines: the exact point under such a pixel counts when it lies within the triangle's size
+  // of the triangle's point, inside or just outside the polylines (as the picture shows it).
+  double trimSlack = 0.0;
+  if (!face.boundary.empty() && !model_.edges.empty()) {
+    const glm::dvec3 a = triangles_->position(tri[0]), b = triangles_->position(tri[1]),
+                     c = triangles_->position(tri[2]);
+    trimSlack = std::max({glm::length(b - a), glm::length(c - b), glm::length(a - c)});
+  }
+  const RayFaceHit r = refineRayHit(face, faceIndex, u, v, hit.t, origin, dir, size_, trimSlack);
   PixelHit out;
   out.location = r.location;
   out.refined = r.refined;

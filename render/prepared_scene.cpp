@@ -403,15 +403,13 @@ PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const 
   topt.maxEdgeLength = scene.maxEdge;
   if (scene.maxEdge == 0.0 && !scene.fields.empty())
     topt.maxEdgeLength = sampledModelSize(visible) / kFieldEdgeDivisions;
-  // The picture's mesh is made as before the B-rep edges travelled with scenes (they are for the continuity
-  // bands here): CAD faces take the grid path cut by their trim polylines. (Meshing through the edges, as
-  // `export` does, leaves boundary triangles slightly outside those polylines, where picks then fail the
-  // trim test: cad_sample.scene.json refines 183 of 185 pick pixels instead of all.)
-  SurfaceModel meshed = visible;
-  meshed.edges.clear();
+  // CAD faces are meshed through their shared B-rep edges, as `export` does: neighbouring faces share the
+  // boundary points, so the picture has no cracks between trimmed faces. The mesh boundary is the edges'
+  // discretisation, within the chordal tolerance of the trim polylines; the picker accepts refined points
+  // of a boundary triangle that lie between the two (Picker::pick).
   std::optional<Tessellation> tessellation;
   try {
-    tessellation.emplace(meshed, attributes, topt);
+    tessellation.emplace(visible, attributes, topt);
   } catch (const TessellationLimitError& e) {
     throw InputError(scene.file, 0, e.what());
   } catch (const std::invalid_argument& e) {

@@ -9,6 +9,7 @@ ab_add_test(render_tests
     exact_mode_test.cpp
     gl_cpu_test.cpp
     continuity_band_test.cpp
+    watertight_render_test.cpp
     highlight_test.cpp
     patch_eval_test.cpp
     precision_test.cpp
