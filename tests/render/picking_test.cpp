@@ -1,6 +1,7 @@
 // Picker against independent checks: on every example scene the refined point of each hit pixel lies on
 // that pixel's camera ray (to 1e-9 of the model size) and is S(u,v) of the printed location, the location
-// is inside the face's domain and trims, and the colour is what the GL renderer drew at that pixel (>= 97%
+// is inside the face's domain and trims (or, on CAD faces meshed through their B-rep edges, within the
+// chordal tolerance of the trim loops), and the colour is what the GL renderer drew at that pixel (>= 97%
 // of hit pixels within 2/255). A control shows the colour comparison can fail.
 #include "render_fixtures.h"
 
@@ -50,7 +51,14 @@ PickStats pickEveryPixel(const Scene& scene, const SurfaceModel& model, double p
         EXPECT_LE(glm::length(origin + hit->rayT * dir - hit->point), 1e-9 * picker.modelSize());
         const ModelFace& f = model.faces.at(static_cast<std::size_t>(hit->location.face));
         EXPECT_EQ(f.surface->evaluate(hit->location.u, hit->location.v).p, hit->point);
-        EXPECT_TRUE(insideTrimmedRegion(f, hit->location.u, hit->location.v));
+        // Inside the trims, or (a CAD face meshed through its B-rep edges, whose boundary triangles follow the
+        // edges' discretisation) within the default chordal tolerance (1e-3 of the size) of the trim loops.
+        if (!insideTrimmedRegion(f, hit->location.u, hit->location.v)) {
+          EXPECT_FALSE(f.boundary.empty()) << x << "," << y;
+          const glm::dvec2 onLoop = closestTrimPoint(f, {hit->location.u, hit->location.v}, {1.0, 1.0});
+          EXPECT_LE(glm::length(f.surface->evaluate(onLoop.x, onLoop.y).p - hit->point), 1e-3 * picker.modelSize())
+              << x << "," << y;
+        }
       }
       if (!drawn.covered[k]) continue;
       const std::uint8_t* px = drawn.color.pixel(x, y);
