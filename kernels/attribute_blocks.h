@@ -63,7 +63,8 @@ AB_FUNC bool insideLens(vec2 cellCoord, float size) {
 // Slot of the layout cell a cell index falls in: column cycles with x (u), row with y (v).
 AB_FUNC int layoutSlot(AB_CTX ivec2 cell) {
   int row = wrapIndex(cell.y, AB_PARAMS.rows), col = wrapIndex(cell.x, AB_PARAMS.columns);
-  return AB_PARAMS.cells[row * AB_PARAMS.columns + col];
+  int i = row * AB_PARAMS.columns + col;
+  return AB_PARAMS.cells[i >> 2][i & 3];
 }
 
 // Slot shown at cell coordinates, or -1 outside the lens (or in a blank cell).
@@ -213,10 +214,28 @@ AB_FUNC vec3 fragmentNormal(AB_CTX AB_IN(FragmentInput) f) {
   return f.normal;
 }
 
+// The per-vertex values of slot `slot` interpolated at the fragment.
+AB_FUNC float interpolatedSlotValue(AB_CTX AB_IN(FragmentInput) f, int slot) {
+  int n = AB_PARAMS.slotCount;
+  return f.bary.x * AB_VALUE(f.tri.x * n + slot) + f.bary.y * AB_VALUE(f.tri.y * n + slot) +
+         f.bary.z * AB_VALUE(f.tri.z * n + slot);
+}
+
+#if !defined(__cplusplus) && defined(AB_CACHED_VALUES) && AB_CACHED_VALUES != 0
+// GlRenderer's value cache (gl_renderer.h): the values pass wrote every slot's value at this pixel into
+// layer slot / 4, component slot % 4, of this texture; frames that keep the camera re-shade from it.
+uniform sampler2DArray abCachedValues;
+#endif
+
 // Value of slot `slot` at the fragment: exact from the face's NURBS when asked and possible, otherwise the
 // interpolated per-vertex value (always for scene fields, kAttrField). NaN where the attribute is undefined
 // (no-data colour).
 AB_FUNC float slotValue(AB_CTX AB_IN(FragmentInput) f, int slot) {
+#if !defined(__cplusplus) && defined(AB_CACHED_VALUES) && AB_CACHED_VALUES != 0
+  // The pixel from f.pixel (gl_FragCoord with y from the top; the kernels also compile into the vertex stage).
+  ivec2 at = ivec2(int(f.pixel.x), int(AB_PARAMS.viewportHeight - f.pixel.y));
+  return texelFetch(abCachedValues, ivec3(at, slot >> 2), 0)[slot & 3];
+#else
   int code = AB_RAMP(slot).attributeCode;
   if (code >= kAttrC1Jump) return AB_NAN;  // continuity attributes live on lines (bandCoverage)
   if (code >= kAttrZebra) return highlightValue(AB_CTX_ARG code, fragmentNormal(AB_CTX_ARG f), f.toEye);
@@ -225,9 +244,37 @@ AB_FUNC float slotValue(AB_CTX AB_IN(FragmentInput) f, int slot) {
     double value = faceAttribute(AB_CTX_ARG f.face, double(f.uv.x), double(f.uv.y), code, evaluated);
     if (evaluated) return isnan(value) ? AB_NAN : float(value);
   }
-  int n = AB_PARAMS.slotCount;
-  return f.bary.x * AB_VALUE(f.tri.x * n + slot) + f.bary.y * AB_VALUE(f.tri.y * n + slot) +
-         f.bary.z * AB_VALUE(f.tri.z * n + slot);
+  return interpolatedSlotValue(AB_CTX_ARG f, slot);
+#endif
+}
+
+// Every slot's value at the fragment (slotValue of each, slots past slotCount 0) from one evaluation of the
+// face: what the values pass of GlRenderer's value cache stores.
+AB_FUNC void allSlotValues(AB_CTX AB_IN(FragmentInput) f, AB_OUT_ARRAY(float, values, kMaxSlots)) {
+  SurfaceDerivs s;
+  bool exact = false;
+  if (AB_SWITCH_EVAL == kEvalExact) exact = evaluateFace(AB_CTX_ARG f.face, double(f.uv.x), double(f.uv.y), s);
+  AttributeValues a;
+  vec3 normal = f.normal;
+  if (exact) {
+    a = geometricAttributes(s);
+    normal = vec3(cross(s.su, s.sv));
+  }
+  for (int slot = 0; slot < kMaxSlots; ++slot) {
+    values[slot] = 0.0f;
+    if (slot >= AB_PARAMS.slotCount) continue;
+    int code = AB_RAMP(slot).attributeCode;
+    if (code >= kAttrC1Jump) {
+      values[slot] = AB_NAN;
+    } else if (code >= kAttrZebra) {
+      values[slot] = highlightValue(AB_CTX_ARG code, normal, f.toEye);
+    } else if (exact && code >= 0 && code < kGeometricAttributeCount) {
+      double value = attributeValue(a, code);
+      values[slot] = isnan(value) ? AB_NAN : float(value);
+    } else {
+      values[slot] = interpolatedSlotValue(AB_CTX_ARG f, slot);
+    }
+  }
 }
 
 // Colour of one fragment. alpha 0: nothing to draw here (background "none" outside the lenses), the

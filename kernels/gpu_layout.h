@@ -1,7 +1,8 @@
 // gpu_layout.h: the one description of the CPU/GPU contract of an Attribute Blocks rendering, compiled as
-// GLSL (std430 shader storage blocks, the vertex pulled by blocks.vert, the data target of blocks.frag) and
-// as C++ (what PreparedScene fills, GlRenderer uploads and CpuRenderer reads). Members are scalars in
-// groups of four or 16-byte vectors, so std430 offsets equal the C++ offsets without padding rules; the
+// GLSL (std430 shader storage blocks, the std140 uniform block of parameters and ramps, the vertex pulled by
+// blocks.vert, the data target of blocks.frag) and as C++ (what PreparedScene fills, GlRenderer uploads and
+// CpuRenderer reads). Members are scalars in groups of four or 16-byte vectors (no scalar arrays), so std430
+// and std140 offsets equal the C++ offsets without padding rules; the
 // C++ side static_asserts the sizes. Fields have names: no consumer reads `.w` of a packed vector.
 #ifndef AB_KERNELS_GPU_LAYOUT_H
 #define AB_KERNELS_GPU_LAYOUT_H
@@ -17,7 +18,9 @@ AB_CONST int kMaxSlots = 12;      // attributes of one scene (the layout, the ba
 AB_CONST int kMaxRampStops = 16;  // colour stops of one ramp
 AB_CONST int kMaxCells = 64;      // kr * kc of the lens layout
 
-// Shader storage buffer binding points (shaders/buffers.glsl, blocks.vert, GlRenderer, the GLSL tests).
+// Buffer binding points (shaders/buffers.glsl, blocks.vert, GlRenderer, the GLSL tests). kBindingParams is a
+// uniform buffer binding (std140; llvmpipe loads uniform blocks directly, while every storage buffer load is
+// a loop over the SIMD lanes with a bounds check each), the others shader storage buffer bindings.
 AB_CONST int kBindingParams = 0;         // BlockParams + RampParams[kMaxSlots]
 AB_CONST int kBindingFaces = 1;          // FaceParams per visible face
 AB_CONST int kBindingBreaks = 2;         // float span breaks
@@ -72,13 +75,15 @@ struct BlockParams {
   float edgeWidth, spanWidth, isoWidth, bandWidth;      // line widths in px
   int bandSlot, blockPad2, blockPad3, blockPad4;        // slot of the continuity bands' ramp; -1: no bands
   float ambient, diffuse, specular, shininess;          // the headlight
-  vec4 zebra;            // light strips' axis (world, unit), stripe pairs per half turn of reflected directions
-  vec4 isophotes;        // light direction (world, unit), bands over N.L in [-1, 1]
-  vec4 baseColor;        // surface colour of the shaded background
-  vec4 noDataColor;      // NaN and out-of-scale values
-  vec4 edgeColor;        // polygon edges
-  vec4 spanColor;        // span boundaries and iso lines
-  int cells[kMaxCells];  // slot shown by each layout cell, row-major from the first row; -1: blank cell
+  vec4 zebra;        // light strips' axis (world, unit), stripe pairs per half turn of reflected directions
+  vec4 isophotes;    // light direction (world, unit), bands over N.L in [-1, 1]
+  vec4 baseColor;    // surface colour of the shaded background
+  vec4 noDataColor;  // NaN and out-of-scale values
+  vec4 edgeColor;    // polygon edges
+  vec4 spanColor;    // span boundaries and iso lines
+  // Slot shown by each layout cell, row-major from the first row, four per vector (cell i in cells[i / 4][i % 4],
+  // layoutCell): the block is a std140 uniform block, whose int arrays would have a 16-byte stride; -1: blank cell.
+  ivec4 cells[kMaxCells / 4];
 };
 
 // One face of the model: what exact evaluation and the span overlay need. Indices point into the knot,

@@ -43,6 +43,7 @@ class GlBuffer {
 
   void upload(const void* bytes, std::size_t size);
   void bindStorage(GLuint binding) const { glBindBufferBase(GL_SHADER_STORAGE_BUFFER, binding, id_); }
+  void bindUniform(GLuint binding) const { glBindBufferBase(GL_UNIFORM_BUFFER, binding, id_); }
   GLuint id() const { return id_; }
 
  private:

@@ -17,8 +17,13 @@ namespace ab {
 
 namespace {
 
-// The frame-constant switches of shadeFragment (kernels/glsl_compat.h) of one parameter block.
-std::array<int, 9> switchesOf(const shared::BlockParams& p) {
+// What a fragment program writes: the colour (and data) of a frame, from its own evaluation or from the
+// value cache's layers, or the values pass that fills those layers.
+enum class Pass { Shade = 0, ShadeFromCache = 1, Values = 2 };
+
+// The frame-constant switches of shadeFragment (kernels/glsl_compat.h) of one parameter block, and the pass.
+using ProgramKey = std::array<int, 10>;
+ProgramKey programKey(const shared::BlockParams& p, Pass pass) {
   return {p.space,
           p.evaluation,
           p.background,
@@ -27,40 +32,122 @@ std::array<int, 9> switchesOf(const shared::BlockParams& p) {
           p.spans,
           p.isolines > 0 ? 1 : 0,
           p.spanDashes > 0 ? 1 : 0,
-          p.bandSlot >= 0 ? 1 : 0};
+          p.bandSlot >= 0 ? 1 : 0,
+          static_cast<int>(pass)};
 }
 
-std::string switchDefines(const std::array<int, 9>& v) {
+std::string programDefines(const ProgramKey& v) {
   static const char* const names[] = {"SPACE", "EVAL",     "BACKGROUND", "LIGHTING", "EDGES",
                                       "SPANS", "ISOLINES", "DASHES",     "BANDS"};
   std::string s;
-  for (std::size_t i = 0; i < v.size(); ++i)
+  for (std::size_t i = 0; i < 9; ++i)
     s += "#define AB_SWITCH_" + std::string(names[i]) + " " + std::to_string(v[i]) + "\n";
+  s += "#define AB_CACHED_VALUES " + std::string(v[9] == static_cast<int>(Pass::ShadeFromCache) ? "1" : "0") + "\n";
+  s += "#define AB_VALUES_PASS " + std::string(v[9] == static_cast<int>(Pass::Values) ? "1" : "0") + "\n";
   return s;
+}
+
+// The value cache's layers: kMaxSlots floats per pixel in three RGBA32F layers of a 2D array texture (read
+// by texelFetch in the shading pass), drawn as three colour attachments with their own depth buffer.
+static_assert(shared::kMaxSlots == 12, "the values pass writes three RGBA32F layers");
+class ValueLayers {
+ public:
+  ValueLayers(int width, int height) : width_(width), height_(height) {
+    glCreateTextures(GL_TEXTURE_2D_ARRAY, 1, &texture_);
+    glTextureStorage3D(texture_, 1, GL_RGBA32F, width, height, 3);
+    glCreateRenderbuffers(1, &depth_);
+    glNamedRenderbufferStorage(depth_, GL_DEPTH_COMPONENT24, width, height);
+    glCreateFramebuffers(1, &fbo_);
+    GLenum buffers[3];
+    for (int i = 0; i < 3; ++i) {
+      glNamedFramebufferTextureLayer(fbo_, GL_COLOR_ATTACHMENT0 + i, texture_, 0, i);
+      buffers[i] = GL_COLOR_ATTACHMENT0 + i;
+    }
+    glNamedFramebufferRenderbuffer(fbo_, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+    glNamedFramebufferDrawBuffers(fbo_, 3, buffers);
+    if (glCheckNamedFramebufferStatus(fbo_, GL_FRAMEBUFFER) != GL_FRAMEBUFFER_COMPLETE)
+      throw std::runtime_error("OpenGL framebuffer of the value cache incomplete");
+  }
+  ~ValueLayers() {
+    glDeleteFramebuffers(1, &fbo_);
+    glDeleteRenderbuffers(1, &depth_);
+    glDeleteTextures(1, &texture_);
+  }
+  ValueLayers(const ValueLayers&) = delete;
+  ValueLayers& operator=(const ValueLayers&) = delete;
+
+  bool fits(int width, int height) const { return width == width_ && height == height_; }
+  void bindAndClear() {
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+    glViewport(0, 0, width_, height_);
+    const float zero[] = {0.0f, 0.0f, 0.0f, 0.0f}, one = 1.0f;
+    for (int i = 0; i < 3; ++i) glClearNamedFramebufferfv(fbo_, GL_COLOR, i, zero);
+    glClearNamedFramebufferfv(fbo_, GL_DEPTH, 0, &one);
+  }
+  GLuint texture() const { return texture_; }
+
+ private:
+  int width_, height_;
+  GLuint fbo_ = 0, depth_ = 0, texture_ = 0;
+};
+
+// What the cached values depend on: the camera, the viewport, which attribute each slot shows and the
+// highlight settings (zebra, isophotes); not the lenses, layout, ramps, ranges or overlays.
+std::vector<double> valueKey(const CameraView& view, const shared::UniformBlock& block) {
+  std::vector<double> k;
+  const double* m = glm::value_ptr(view.clipFromWorld);
+  k.assign(m, m + 16);
+  k.insert(k.end(), {view.eye.x, view.eye.y, view.eye.z, double(view.width), double(view.height),
+                     double(block.params.slotCount), double(block.params.evaluation)});
+  for (const glm::vec4& x : {block.params.zebra, block.params.isophotes}) k.insert(k.end(), {x.x, x.y, x.z, x.w});
+  for (int i = 0; i < block.params.slotCount; ++i) k.push_back(block.ramps[i].attributeCode);
+  return k;
 }
 
 }  // namespace
 
 struct GlRenderer::Impl {
-  // One program per combination of switches, compiled when a frame first needs it.
-  std::map<std::array<int, 9>, std::unique_ptr<GlProgram>> programs;
+  // One program per combination of switches and pass, compiled when a frame first needs it.
+  std::map<ProgramKey, std::unique_ptr<GlProgram>> programs;
   std::string sceneDefines;  // exact evaluation: loop bound (largest degree) and precision of the scene
   GLuint vao = 0;
   const PreparedScene* scene = nullptr;
   std::optional<GlBuffer> params, faces, breaks, knots, controlPoints, vertices, values, indices, bandLines,
       bandSamples, patchFaces, subPatches;
   std::unique_ptr<GlFramebuffer> target;  // kept while frames keep its size and data choice
+  bool cacheValues = false;
+  std::unique_ptr<ValueLayers> layers;  // the value cache, holding the values of `layersKey` (empty: none)
+  std::vector<double> layersKey;
 
   Impl() { glCreateVertexArrays(1, &vao); }
-  const GlProgram& program(const shared::BlockParams& p) {
-    const std::array<int, 9> key = switchesOf(p);
+  const GlProgram& program(const shared::BlockParams& p, Pass pass) {
+    const ProgramKey key = programKey(p, pass);
     std::unique_ptr<GlProgram>& slot = programs[key];
     if (!slot)
       slot = std::make_unique<GlProgram>(
           std::vector<std::pair<GLenum, std::string_view>>{{GL_VERTEX_SHADER, shaders::kBlocksVert},
                                                            {GL_FRAGMENT_SHADER, shaders::kBlocksFrag}},
-          sceneDefines + switchDefines(key));
+          sceneDefines + programDefines(key));
     return *slot;
+  }
+  // Draws the scene's triangles with the program of `pass` into the bound framebuffer.
+  void draw(const CameraView& view, const shared::BlockParams& p, Pass pass) {
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDisable(GL_CULL_FACE);
+    glDisable(GL_BLEND);
+    const GlProgram& prog = program(p, pass);
+    glUseProgram(prog.id());
+    const glm::mat4 clipFromWorld(view.clipFromWorld);
+    glUniformMatrix4fv(prog.uniform("uClipFromWorld"), 1, GL_FALSE, glm::value_ptr(clipFromWorld));
+    const glm::vec3 eye(view.eye);
+    glUniform3fv(prog.uniform("uEye"), 1, glm::value_ptr(eye));
+    if (pass == Pass::ShadeFromCache) {
+      glBindTextureUnit(0, layers->texture());
+      glUniform1i(prog.uniform("abCachedValues"), 0);
+    }
+    glBindVertexArray(vao);
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(scene->indices.size()));
   }
   ~Impl() { glDeleteVertexArrays(1, &vao); }
 };
@@ -74,9 +161,17 @@ GlRenderer::GlRenderer() : impl_(std::make_unique<Impl>()) {}
 
 GlRenderer::~GlRenderer() = default;
 
+void GlRenderer::setValueCache(bool on) {
+  impl_->cacheValues = on;
+  impl_->layers.reset();
+  impl_->layersKey.clear();
+}
+
 void GlRenderer::setScene(const PreparedScene& scene) {
   Impl& m = *impl_;
   m.scene = &scene;
+  m.layers.reset();
+  m.layersKey.clear();
   m.sceneDefines = "#define AB_MAX_DEGREE " + std::to_string(scene.exactDegree) + "\n#define AB_EXACT_FLOAT " +
                    (scene.exactInFloat ? "1" : "0") + "\n";
   m.programs.clear();
@@ -109,18 +204,7 @@ RenderResult GlRenderer::render(const CameraView& view, const shared::UniformBlo
     m.target = std::make_unique<GlFramebuffer>(w, h, readData);
   }
   m.params->upload(&block, sizeof block);
-  m.target->bindAndClear();
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDisable(GL_CULL_FACE);
-  glDisable(GL_BLEND);
-  const GlProgram& program = m.program(block.params);
-  glUseProgram(program.id());
-  const glm::mat4 clipFromWorld(view.clipFromWorld);
-  glUniformMatrix4fv(program.uniform("uClipFromWorld"), 1, GL_FALSE, glm::value_ptr(clipFromWorld));
-  const glm::vec3 eye(view.eye);
-  glUniform3fv(program.uniform("uEye"), 1, glm::value_ptr(eye));
-  m.params->bindStorage(shared::kBindingParams);
+  m.params->bindUniform(shared::kBindingParams);
   m.faces->bindStorage(shared::kBindingFaces);
   m.breaks->bindStorage(shared::kBindingBreaks);
   m.knots->bindStorage(shared::kBindingKnots);
@@ -132,8 +216,19 @@ RenderResult GlRenderer::render(const CameraView& view, const shared::UniformBlo
   m.bandSamples->bindStorage(shared::kBindingBandSamples);
   m.patchFaces->bindStorage(shared::kBindingPatchFaces);
   m.subPatches->bindStorage(shared::kBindingSubPatches);
-  glBindVertexArray(m.vao);
-  glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(m.scene->indices.size()));
+  const bool cached = m.cacheValues && block.params.evaluation == shared::kEvalExact &&
+                      block.params.background != shared::kBackgroundNone;
+  if (cached) {
+    std::vector<double> key = valueKey(view, block);
+    if (!m.layers || !m.layers->fits(w, h) || key != m.layersKey) {
+      if (!m.layers || !m.layers->fits(w, h)) m.layers = std::make_unique<ValueLayers>(w, h);
+      m.layers->bindAndClear();
+      m.draw(view, block.params, Pass::Values);
+      m.layersKey = std::move(key);
+    }
+  }
+  m.target->bindAndClear();
+  m.draw(view, block.params, cached ? Pass::ShadeFromCache : Pass::Shade);
 
   RenderResult out = m.target->readBack();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

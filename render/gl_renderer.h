@@ -21,6 +21,13 @@ class GlRenderer final : public ViewportRenderer {
   ~GlRenderer();
 
   void setScene(const PreparedScene& scene) override;
+  // Value cache (off by default; the viewer turns it on): an exact-mode frame first writes every slot's
+  // value per pixel into float layers (one face evaluation per pixel), and frames that keep the camera, the
+  // viewport, the slots' attributes and the highlight settings re-shade from those layers, so changing the
+  // lenses (size, phase, crawl), layout, ramps, ranges or overlays costs about an interpolated frame. The
+  // pictures are those of uncached frames (tests/render/value_cache_test.cpp). Not used with background
+  // "none": a discarded fragment shows the one behind it, whose value the layers do not hold.
+  void setValueCache(bool on);
   RenderResult render(const CameraView& view, const shared::UniformBlock& block, bool readData = false) override;
 
  private:

@@ -454,9 +454,12 @@ shared::UniformBlock makeUniformBlock(const PreparedScene& prepared, int viewpor
   const HighlightSpec& h = s.highlights;
   p.zebra = glm::vec4(glm::vec3(glm::normalize(h.zebraAxis)), static_cast<float>(h.zebraStripes));
   p.isophotes = glm::vec4(glm::vec3(glm::normalize(h.light)), static_cast<float>(h.isophoteBands));
-  for (int i = 0; i < shared::kMaxCells; ++i) p.cells[i] = -1;
+  for (int i = 0; i < shared::kMaxCells; ++i) p.cells[i / 4][i % 4] = -1;
   for (int r = 0; r < s.rows(); ++r)
-    for (int c = 0; c < s.columns(); ++c) p.cells[r * s.columns() + c] = s.cells[r][c];
+    for (int c = 0; c < s.columns(); ++c) {
+      const int i = r * s.columns() + c;
+      p.cells[i / 4][i % 4] = s.cells[r][c];
+    }
   for (int i = 0; i < prepared.slotCount; ++i) b.ramps[i] = prepared.ramps[i];
   return b;
 }

@@ -8,8 +8,15 @@ in vec3 vBary;
 flat in int vFace;
 flat in ivec3 vTri;
 
+#if defined(AB_VALUES_PASS) && AB_VALUES_PASS != 0
+// The values pass of GlRenderer's value cache: every slot's value, slot s in target s / 4, component s % 4.
+layout(location = 0) out vec4 outValues0;
+layout(location = 1) out vec4 outValues1;
+layout(location = 2) out vec4 outValues2;
+#else
 layout(location = 0) out vec4 outColor;
 layout(location = 1) out vec4 outData;  // packPixelData (kernels/gpu_layout.h)
+#endif
 
 float gradLength(float x) { return length(vec2(dFdx(x), dFdy(x))); }
 
@@ -26,10 +33,18 @@ void main() {
   f.baryGrad = vec3(gradLength(vBary.x), gradLength(vBary.y), gradLength(vBary.z));
   f.face = vFace;
   f.tri = vTri;
+#if defined(AB_VALUES_PASS) && AB_VALUES_PASS != 0
+  float v[kMaxSlots];
+  allSlotValues(f, v);
+  outValues0 = vec4(v[0], v[1], v[2], v[3]);
+  outValues1 = vec4(v[4], v[5], v[6], v[7]);
+  outValues2 = vec4(v[8], v[9], v[10], v[11]);
+#else
   int slot;
   float value;
   vec4 color = shadeFragment(f, slot, value);
   if (color.a == 0.0) discard;
   outColor = color;
   outData = packPixelData(value, vUv, vFace, slot);
+#endif
 }

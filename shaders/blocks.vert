@@ -7,6 +7,9 @@ layout(std430, binding = kBindingIndices) readonly buffer IndicesBuffer { uint a
 uniform mat4 uClipFromWorld;
 uniform vec3 uEye;
 
+// The value cache's two passes (gl_renderer.h) must rasterize the same fragments.
+invariant gl_Position;
+
 out vec3 vToEye;
 out vec3 vNormal;
 out vec2 vSt;

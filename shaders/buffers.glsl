@@ -1,7 +1,8 @@
-// buffers.glsl: the shader storage blocks behind the accessor macros of kernels/glsl_compat.h (the C++ side
-// reads the same data through ab::shared::Context). Included after kernels/gpu_layout.h, whose binding
-// numbers it uses.
-layout(std430, binding = kBindingParams) readonly buffer ParamsBuffer {
+// buffers.glsl: the buffer blocks behind the accessor macros of kernels/glsl_compat.h (the C++ side reads the
+// same data through ab::shared::Context). Included after kernels/gpu_layout.h, whose binding numbers it uses.
+// Parameters and ramps are a uniform block (std140): the same for every pixel of a frame, and llvmpipe loads
+// them directly where each storage buffer load is a per-lane loop.
+layout(std140, binding = kBindingParams) uniform ParamsBuffer {
   BlockParams abParams;
   RampParams abRamps[kMaxSlots];
 };

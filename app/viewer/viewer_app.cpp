@@ -103,13 +103,21 @@ double smoothed(double average, double value, long count) {
 // uniform block (the same lenses, ramps and ranges).
 class PictureRenderer {
  public:
-  explicit PictureRenderer(const ViewerState& state) : state_(state) { renderer_.setScene(state.prepared); }
+  // Both renderers keep the values of the last camera (GlRenderer::setValueCache): crawling lenses and
+  // panel changes other than the camera re-shade from them instead of evaluating every pixel again.
+  explicit PictureRenderer(const ViewerState& state) : state_(state) {
+    renderer_.setValueCache(true);
+    renderer_.setScene(state.prepared);
+  }
 
   // After the prepared scene changed (an edit): upload it again.
   void reload() { renderer_.setScene(state_.prepared); }
   // Compare mode on (with the original's prepared scene) or off (null).
   void setOriginal(const PreparedScene* original) {
-    if (original && !originalRenderer_) originalRenderer_.emplace();
+    if (original && !originalRenderer_) {
+      originalRenderer_.emplace();
+      originalRenderer_->setValueCache(true);
+    }
     if (original) originalRenderer_->setScene(*original);
     comparing_ = original != nullptr;
   }
@@ -367,10 +375,19 @@ void runViewer(const ViewerOptions& o) {
   PictureLayout shown;
   auto last = std::chrono::steady_clock::now();
   st.crawling = o.crawl;
-  const double cpu0 = processCpuMs();
-  double frameMsTotal = 0.0, pictureMsTotal = 0.0;
-  long framesShown = 0;
+  // The -v summary leaves the first frame out: llvmpipe compiles the fragment program there (seconds of CPU
+  // for exact mode), which is start-up, not what a frame costs.
+  double cpu0 = processCpuMs();
+  double frameMsTotal = 0.0, pictureMsTotal = 0.0, firstFrameMs = 0.0, firstFrameCpuMs = 0.0;
+  long framesShown = 0, picturesTimed = 0;
   for (int frame = 1; !window->shouldClose(); ++frame, ++framesShown) {
+    if (frame == 2) {
+      firstFrameMs = frameMsTotal;
+      firstFrameCpuMs = processCpuMs() - cpu0;
+      cpu0 = processCpuMs();
+      frameMsTotal = pictureMsTotal = 0.0;
+      framesShown = picturesTimed = 0;
+    }
     double pictureMs = 0.0;
     const bool screenshot = !o.screenshot.empty();
     window->pollEvents(!screenshot && !st.crawling && !st.dirty);
@@ -424,6 +441,7 @@ void runViewer(const ViewerOptions& o) {
       picture = pictures.picture(l);
       pictureMs = msSince(t0);
       st.pictureMs = smoothed(st.pictureMs, pictureMs, st.picturesRendered++);
+      ++picturesTimed;
       shown = l;
       st.dirty = false;
     }
@@ -449,12 +467,14 @@ void runViewer(const ViewerOptions& o) {
     frameMsTotal += msSince(now);
     pictureMsTotal += pictureMs;
   }
-  if (o.verbose && st.picturesRendered > 0)
-    std::cerr << "view: " << framesShown << " frames at " << shown.width << " x " << shown.height << " (viewport "
-              << shown.viewportWidth << " x " << shown.height << "), mean frame " << frameMsTotal / framesShown
-              << " ms, mean picture " << pictureMsTotal / static_cast<double>(st.picturesRendered) << " ms ("
-              << st.picturesRendered << " pictures), process CPU " << (processCpuMs() - cpu0) / framesShown
-              << " ms per frame\n";
+  if (o.verbose && framesShown > 0 && picturesTimed > 0)
+    std::cerr << "view: " << framesShown << " frames after the first at " << shown.width << " x " << shown.height
+              << " (viewport " << shown.viewportWidth << " x " << shown.height << "), mean frame "
+              << frameMsTotal / static_cast<double>(framesShown) << " ms, mean picture "
+              << pictureMsTotal / static_cast<double>(picturesTimed) << " ms (" << picturesTimed
+              << " pictures), process CPU " << (processCpuMs() - cpu0) / static_cast<double>(framesShown)
+              << " ms per frame; first frame (shader compilation) " << firstFrameMs << " ms, CPU " << firstFrameCpuMs
+              << " ms\n";
   // The buttons' actions on exit, for scripts; failures are errors here, not panel messages.
   if (!o.saveObj.empty()) session.saveObj(st, o.saveObj);
   if (!o.saveScene.empty()) writeViewScene(st, shown, o.saveScene);

@@ -18,4 +18,5 @@ ab_add_test(render_tests
     render_fixtures.cpp
     scene_test.cpp
     scene_writer_test.cpp
+    value_cache_test.cpp
   LIBS ab_render ab_io ab_app OpenGL::OpenGL)

@@ -40,7 +40,7 @@ shared::UniformBlock testBlock() {
   p.viewportHeight = 480.0f;
   p.noDataColor = glm::vec4(0.5f, 0.5f, 0.5f, 1.0f);
   const int cells[6] = {0, 1, 2, 3, -1, 5};
-  for (int i = 0; i < shared::kMaxCells; ++i) p.cells[i] = i < 6 ? cells[i] : -1;
+  for (int i = 0; i < shared::kMaxCells; ++i) p.cells[i / 4][i % 4] = i < 6 ? cells[i] : -1;
   // Ramp 0: black -> white on [0, 10]. Ramp 1: blue, white, red diverging about 0 on [-1, 3].
   // Ramp 2: ramp 0 in 4 steps. Ramp 3: ramp 0 on a log scale over [1, 100].
   auto twoColour = [](RampParams& r, float lo, float hi) {

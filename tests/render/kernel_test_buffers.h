@@ -16,7 +16,7 @@ struct KernelTestBuffers {
                     const std::vector<double>& knotData, const std::vector<glm::dvec4>& controlPointData)
       : faces(faceData), breaks(std::vector<float>{0.0f}), knots(knotData), controlPoints(controlPointData) {
     params.upload(&block, sizeof block);
-    params.bindStorage(shared::kBindingParams);
+    params.bindUniform(shared::kBindingParams);
     faces.bindStorage(shared::kBindingFaces);
     breaks.bindStorage(shared::kBindingBreaks);
     knots.bindStorage(shared::kBindingKnots);

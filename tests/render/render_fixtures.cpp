@@ -73,7 +73,7 @@ std::vector<glm::vec4> runSharedCases(const shared::UniformBlock& block, const s
   GlBuffer knotsBuf = inFloat ? GlBuffer(std::vector<float>(knots.begin(), knots.end())) : GlBuffer(knots);
   GlBuffer cpsBuf = inFloat ? GlBuffer(std::vector<glm::vec4>(cps.begin(), cps.end())) : GlBuffer(cps);
   params.upload(&block, sizeof block);
-  params.bindStorage(shared::kBindingParams);
+  params.bindUniform(shared::kBindingParams);
   facesBuf.bindStorage(shared::kBindingFaces);
   breaks.bindStorage(shared::kBindingBreaks);
   knotsBuf.bindStorage(shared::kBindingKnots);
