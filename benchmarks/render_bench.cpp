@@ -11,6 +11,9 @@
 #include "render/gl_context.h"
 #include "render/gl_framebuffer.h"
 #include "render/gl_program.h"
+#include "render/gl_renderer.h"
+#include "render/picking.h"
+#include "render/prepared_scene.h"
 #include "render/scene_renderer.h"
 #include "tests/geometry/test_surfaces.h"
 
@@ -71,6 +74,41 @@ void renderFrame(benchmark::State& state, int width, int height, const SurfaceMo
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * width * height);  // pixels
   state.counters["attrs"] = side * side;
   state.SetLabel(renderer->backendDescription());
+}
+
+// The viewer's crawling frame: the same scenes with GlRenderer's value cache on, the camera fixed and the
+// lenses moving every frame (0.05 s of crawl per frame), so each timed frame shades from the cached values
+// that one values pass (in the warm-up frame) wrote.
+void cachedFrame(benchmark::State& state, int width, int height, const SurfaceModel& model) {
+  const int side = static_cast<int>(state.range(1));
+  const bool inFloat = state.range(2) == 1;
+  Scene scene = parseScene(sceneText(side, true, inFloat), "bench.scene.json");
+  scene.crawl = glm::dvec2(0.5, 0.25);
+  std::unique_ptr<GlContext> context;
+  try {
+    context = std::make_unique<GlContext>();
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    reportMismatch(std::string("render cached: no GL context: ") + e.what());
+    return;
+  }
+  const PreparedScene prepared = prepareScene(scene, model);
+  GlRenderer renderer(*context);
+  renderer.setValueCache(true);
+  renderer.setScene(prepared);
+  const CameraView view = renderCameraView(prepared, width, height);
+  double seconds = 0.0;
+  renderer.render(view, makeUniformBlock(prepared, width, height, seconds));  // compiles, fills the cache
+  const double cpu0 = processCpuSeconds();
+  for (auto _ : state) {
+    seconds += 0.05;
+    RenderResult r = renderer.render(view, makeUniformBlock(prepared, width, height, seconds));
+    benchmark::DoNotOptimize(r.color.rgba.data());
+  }
+  reportCpuPerFrame(state, cpu0);
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * width * height);
+  state.counters["attrs"] = side * side;
+  state.SetLabel(context->description());
 }
 
 constexpr std::string_view kFillVert = R"(
@@ -170,6 +208,10 @@ void registerRenderBenchmarks(const BenchConfig& config) {
                                          [w, h](benchmark::State& s) { renderFrame(s, w, h, sphere); });
   p->ArgNames({"exact", "side", "float"})->UseRealTime()->Unit(benchmark::kMillisecond);
   p->Args({0, 2, 0})->Args({1, 2, 1})->Args({1, 2, 0});
+  auto* c = benchmark::RegisterBenchmark("BM_RenderFrame/cached",
+                                         [w, h](benchmark::State& s) { cachedFrame(s, w, h, torus); });
+  c->ArgNames({"exact", "side", "float"})->UseRealTime()->Unit(benchmark::kMillisecond);
+  c->Args({1, 1, 1})->Args({1, 4, 1})->Args({1, 4, 0});
   benchmark::RegisterBenchmark("BM_RenderFrame/fill", [w, h](benchmark::State& s) { fillFrame(s, w, h); })
       ->UseRealTime()
       ->Unit(benchmark::kMillisecond);

@@ -22,8 +22,10 @@ namespace {
 enum class Pass { Shade = 0, ShadeFromCache = 1, Values = 2 };
 
 // The frame-constant switches of shadeFragment (kernels/glsl_compat.h) of one parameter block, and the pass.
+// The values pass depends on the evaluation only: one program serves every look of the frame.
 using ProgramKey = std::array<int, 10>;
 ProgramKey programKey(const shared::BlockParams& p, Pass pass) {
+  if (pass == Pass::Values) return {0, p.evaluation, 0, 0, 0, 0, 0, 0, 0, static_cast<int>(pass)};
   return {p.space,
           p.evaluation,
           p.background,
