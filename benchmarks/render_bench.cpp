@@ -33,6 +33,17 @@ void reportCpuPerFrame(benchmark::State& state, double cpu0) {
       1e3 * (processCpuSeconds() - cpu0) / static_cast<double>(std::max<int64_t>(state.iterations(), 1));
 }
 
+// A headless GL context for the benchmark `what`, or null after marking the run skipped and reported.
+std::unique_ptr<GlContext> openContext(benchmark::State& state, const char* what) {
+  try {
+    return std::make_unique<GlContext>();
+  } catch (const std::exception& e) {
+    state.SkipWithError(e.what());
+    reportMismatch(std::string(what) + ": no GL context: " + e.what());
+    return nullptr;
+  }
+}
+
 std::string sceneText(int side, bool exact, bool inFloat) {
   const int cells = side * side, distinct = std::min(cells, kAttributeCount);
   std::string attrs, rows;
@@ -84,14 +95,8 @@ void cachedFrame(benchmark::State& state, int width, int height, const SurfaceMo
   const bool inFloat = state.range(2) == 1;
   Scene scene = parseScene(sceneText(side, true, inFloat), "bench.scene.json");
   scene.crawl = glm::dvec2(0.5, 0.25);
-  std::unique_ptr<GlContext> context;
-  try {
-    context = std::make_unique<GlContext>();
-  } catch (const std::exception& e) {
-    state.SkipWithError(e.what());
-    reportMismatch(std::string("render cached: no GL context: ") + e.what());
-    return;
-  }
+  const std::unique_ptr<GlContext> context = openContext(state, "render cached");
+  if (!context) return;
   const PreparedScene prepared = prepareScene(scene, model);
   GlRenderer renderer(*context);
   renderer.setValueCache(true);
@@ -127,14 +132,8 @@ void main() { outColor = vec4(clamp(0.25 * (vA.xyz + vB.xyz + vC.xyz + vD.xyz), 
 )";
 
 void fillFrame(benchmark::State& state, int width, int height) {
-  std::unique_ptr<GlContext> context;
-  try {
-    context = std::make_unique<GlContext>();
-  } catch (const std::exception& e) {
-    state.SkipWithError(e.what());
-    reportMismatch(std::string("render fill: no GL context: ") + e.what());
-    return;
-  }
+  const std::unique_ptr<GlContext> context = openContext(state, "render fill");
+  if (!context) return;
   context->makeCurrent();
   GlProgram program({{GL_VERTEX_SHADER, kFillVert}, {GL_FRAGMENT_SHADER, kFillFrag}});
   GLuint vao = 0;
