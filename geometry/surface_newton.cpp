@@ -284,17 +284,18 @@ RayFaceHit refineRayHit(const ModelFace& face, int faceIndex, double u, double v
   // the seam: Newton stops at the domain's end, so it starts again from the other end.
   const double cu = std::clamp(u, d.u0, d.u1), cv = std::clamp(v, d.v0, d.v1);
   const double closed = 1e-9 * modelSize;
-  const double du = d.u1 - d.u0, dv = d.v1 - d.v0;
-  if (glm::length(face.surface->evaluate(cu, d.v0).p - face.surface->evaluate(cu, d.v1).p) <= closed &&
-      std::min(cv - d.v0, d.v1 - cv) < 0.05 * dv &&
-      newtonRayHit(face, faceIndex, cu, cv - d.v0 < d.v1 - cv ? d.v1 : d.v0, t, origin, direction, tolerance, trimSlack,
-                   hit))
-    return hit;
-  if (glm::length(face.surface->evaluate(d.u0, cv).p - face.surface->evaluate(d.u1, cv).p) <= closed &&
-      std::min(cu - d.u0, d.u1 - cu) < 0.05 * du &&
-      newtonRayHit(face, faceIndex, cu - d.u0 < d.u1 - cu ? d.u1 : d.u0, cv, t, origin, direction, tolerance, trimSlack,
-                   hit))
-    return hit;
+  // Along v (inV) or u: the seed within 5% of the domain's end of a direction in which the face is closed.
+  auto acrossSeam = [&](bool inV) {
+    const double lo = inV ? d.v0 : d.u0, hi = inV ? d.v1 : d.u1, c = inV ? cv : cu;
+    if (!(std::min(c - lo, hi - c) < 0.05 * (hi - lo))) return false;
+    const glm::dvec3 a = inV ? face.surface->evaluate(cu, lo).p : face.surface->evaluate(lo, cv).p;
+    const glm::dvec3 b = inV ? face.surface->evaluate(cu, hi).p : face.surface->evaluate(hi, cv).p;
+    if (!(glm::length(a - b) <= closed)) return false;  // NaN: not closed
+    const double other = c - lo < hi - c ? hi : lo;
+    return newtonRayHit(face, faceIndex, inV ? cu : other, inV ? other : cv, t, origin, direction, tolerance, trimSlack,
+                        hit);
+  };
+  if (acrossSeam(true) || acrossSeam(false)) return hit;
   RayFaceHit seed;
   seed.location = {faceIndex, cu, cv};
   SurfaceSample s = face.surface->evaluate(cu, cv);
