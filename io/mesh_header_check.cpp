@@ -136,8 +136,19 @@ OffShape checkOff(std::istream& in, const std::string& file, std::uintmax_t file
                          "face " + std::to_string(f) + ": vertex index " + std::to_string(i) + " out of range (" +
                              std::to_string(nv) + " vertices)");
     }
-    // The rest of the line (a face colour) is OpenMesh's; skip it.
-    while (in.peek() != '\n' && in.peek() != EOF) in.get();
+    // The rest of the line is a face colour for OpenMesh: at most 4 numbers, none negative (a negative
+    // value sends OpenMesh's ASCII reader into an endless loop that grows without bound: fuzz finding).
+    std::string rest;
+    while (in.peek() != '\n' && in.peek() != EOF) rest.push_back(static_cast<char>(in.get()));
+    std::istringstream colour(rest);
+    int values = 0;
+    for (std::string c; colour >> c; ++values) {
+      double x = 0.0;
+      if (!parseDouble(c, x) || !(x >= 0.0) || values == 4)
+        throw InputError(file, line,
+                         "face " + std::to_string(f) + ": '" + c +
+                             "' after the vertex indices is no colour value (up to 4 numbers, none negative)");
+    }
   }
   return shape;
 }
