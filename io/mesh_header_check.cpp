@@ -86,6 +86,14 @@ OffShape checkOff(std::istream& in, const std::string& file, std::uintmax_t file
       throw InputError(file, t.line(),
                        "cannot parse as OFF: '" + tok + "' where the vertex, face and edge counts belong");
   }
+  // OpenMesh reads the counts and each vertex by lines: refuse what it would read otherwise than we do.
+  auto lineEndsHere = [&](const std::string& what) {
+    std::string rest;
+    while (in.peek() != '\n' && in.peek() != EOF) rest.push_back(static_cast<char>(in.get()));
+    if (rest.find_first_not_of(" \t\r") != std::string::npos)
+      throw InputError(file, t.line(), "cannot parse as OFF: extra values after " + what);
+  };
+  lineEndsHere("the vertex, face and edge counts");
   const long nv = counts[0], nf = counts[1];
   // Smallest text per vertex "0 0 0\n" (6 bytes) and per face "3 0 0 0\n" (8 bytes).
   if (static_cast<std::uintmax_t>(nv) > fileSize / 6)
@@ -95,8 +103,14 @@ OffShape checkOff(std::istream& in, const std::string& file, std::uintmax_t file
   shape.faces = nf;
   const int perVertex = (fourD ? 4 : 3) + (normals ? 3 : 0) + (texture ? 2 : 0);
   for (long v = 0; v < nv; ++v) {
+    int vertexLine = 0;
     for (int k = 0; k < perVertex; ++k) {
       tok = t.next();
+      if (k == 0) vertexLine = t.line();
+      if (!tok.empty() && t.line() != vertexLine)
+        throw InputError(file, vertexLine,
+                         "vertex " + std::to_string(v) + " has fewer than its " + std::to_string(perVertex) +
+                             " coordinates on its line");
       double x = 0.0;
       if (tok.empty())
         throw InputError(
@@ -110,6 +124,7 @@ OffShape checkOff(std::istream& in, const std::string& file, std::uintmax_t file
     // Vertex colours (C) are 1 to 4 numbers up to the end of the line; the line structure is lost in
     // the token stream, so colour OFF files are left to OpenMesh after the counts check.
     if (colours) return shape;
+    lineEndsHere("vertex " + std::to_string(v) + "'s coordinates");
   }
   for (long f = 0; f < nf; ++f) {
     tok = t.next();
