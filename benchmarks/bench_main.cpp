@@ -8,6 +8,8 @@
 
 #include "base/parallel_for.h"
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
@@ -72,6 +74,13 @@ void registerControlBenchmarks(const BenchConfig& config) {
 
 int main(int argc, char** argv) {
   using namespace ab;
+  // The render frames allocate their read-back images anew (about 18 MB per 1080p frame). With glibc's dynamic
+  // mmap and trim thresholds that memory went back to the kernel after every frame in some processes and not
+  // in others, depending on what had run before: BM_RenderFrame/fill cost 50-60 ms of CPU per frame when run
+  // alone or first (page faults on the main thread) and 8 ms after the scene frames. Fixed thresholds keep
+  // it in the heap, so every benchmark of a run, the control included, sees the same allocator.
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
   ab::bench::BenchConfig config;
   int kept = 1;
   for (int i = 1; i < argc; ++i) {

@@ -74,19 +74,25 @@ AB_FUNC int lensSlot(AB_CTX vec2 cellCoord) {
   return layoutSlot(AB_CTX_ARG cellIndex(cellCoord));
 }
 
-// Colour of position t in [0,1] on ramp `ramp`, linear between stops.
+// Colour of position t in [0,1] on ramp `ramp`, linear between stops: between stops i-1 and i for the first
+// stop i with t <= its position, found by bisection (four fixed steps for kMaxRampStops = 16 rather than a
+// scan over the stops, which llvmpipe runs to the longest ramp of a pixel group, gathering two stops per step).
 AB_FUNC vec3 stopColor(AB_CTX float t, int ramp) {
   int n = AB_RAMP(ramp).stopCount;
   if (t <= AB_RAMP(ramp).stops[0].w) return rgbOf(AB_RAMP(ramp).stops[0]);
-  for (int i = 1; i < n; ++i) {
-    vec4 hi = AB_RAMP(ramp).stops[i];
-    if (t <= hi.w) {
-      vec4 lo = AB_RAMP(ramp).stops[i - 1];
-      float a = (t - lo.w) / max(hi.w - lo.w, 1e-12f);
-      return mix(rgbOf(lo), rgbOf(hi), a);
-    }
+  if (t > AB_RAMP(ramp).stops[n - 1].w) return rgbOf(AB_RAMP(ramp).stops[n - 1]);
+  // Invariant: stops[lo].w < t <= stops[hi].w (positions increase), so the answer is in (lo, hi].
+  int lo = 0, hi = n - 1;
+  for (int step = 0; step < 4; ++step) {
+    int mid = (lo + hi) >> 1;
+    bool upper = hi - lo > 1 && t > AB_RAMP(ramp).stops[mid].w;
+    bool lower = hi - lo > 1 && !upper;
+    lo = upper ? mid : lo;
+    hi = lower ? mid : hi;
   }
-  return rgbOf(AB_RAMP(ramp).stops[n - 1]);
+  vec4 a = AB_RAMP(ramp).stops[hi - 1], b = AB_RAMP(ramp).stops[hi];
+  float x = (t - a.w) / max(b.w - a.w, 1e-12f);
+  return mix(rgbOf(a), rgbOf(b), x);
 }
 
 // Position in [0,1] of a value on the ramp, or -1 when the value has no colour (NaN, infinite, <= 0 on a
@@ -94,7 +100,7 @@ AB_FUNC vec3 stopColor(AB_CTX float t, int ramp) {
 AB_FUNC float rampPosition(AB_CTX float value, int ramp) {
   if (isnan(value) || isinf(value)) return -1.0f;
   float x = value, lo = AB_RAMP(ramp).lo, hi = AB_RAMP(ramp).hi, c = AB_RAMP(ramp).center;
-  if (AB_RAMP(ramp).scale == kScaleLog) {
+  if (AB_SWITCH_LOG != 0 && AB_RAMP(ramp).scale == kScaleLog) {
     if (!(value > 0.0f)) return -1.0f;
     x = log(value);
     lo = log(lo);
@@ -251,18 +257,18 @@ AB_FUNC float bandCoverage(AB_CTX AB_IN(FragmentInput) f, AB_OUT(float) value) {
   return best;
 }
 
-// The surface normal at the fragment: exact (Su x Sv of the face's NURBS at the pixel's (u,v)) in exact mode
-// where the face allows it, else the interpolated shading normal.
-AB_FUNC vec3 fragmentNormal(AB_CTX AB_IN(FragmentInput) f) {
-  if (AB_SWITCH_EVAL == kEvalExact) {
-    SurfaceDerivs s;
-    if (evaluateFace(AB_CTX_ARG f.face, double(f.uv.x), double(f.uv.y), s)) return vec3(cross(s.su, s.sv));
-  }
-  return f.normal;
-}
+#if !defined(__cplusplus) && defined(AB_CORNER_VALUES) && AB_CORNER_VALUES != 0
+// blocks.frag: slot `slot`'s per-vertex values at the triangle's three corners, from flat inputs the vertex
+// stage read from the value buffer (llvmpipe reads a storage buffer at a per-pixel index lane by lane).
+vec3 cornerValues(int slot);
+#endif
 
 // The per-vertex values of slot `slot` interpolated at the fragment.
 AB_FUNC float interpolatedSlotValue(AB_CTX AB_IN(FragmentInput) f, int slot) {
+#if !defined(__cplusplus) && defined(AB_CORNER_VALUES) && AB_CORNER_VALUES != 0
+  vec3 c = cornerValues(slot);
+  return f.bary.x * c.x + f.bary.y * c.y + f.bary.z * c.z;
+#endif
   int n = AB_PARAMS.slotCount;
   return f.bary.x * AB_VALUE(f.tri.x * n + slot) + f.bary.y * AB_VALUE(f.tri.y * n + slot) +
          f.bary.z * AB_VALUE(f.tri.z * n + slot);
@@ -285,11 +291,19 @@ AB_FUNC float slotValue(AB_CTX AB_IN(FragmentInput) f, int slot) {
 #else
   int code = AB_RAMP(slot).attributeCode;
   if (code >= kAttrC1Jump) return AB_NAN;  // continuity attributes live on lines (bandCoverage)
-  if (code >= kAttrZebra) return highlightValue(AB_CTX_ARG code, fragmentNormal(AB_CTX_ARG f), f.toEye);
-  if (AB_SWITCH_EVAL == kEvalExact && code >= 0 && code < kGeometricAttributeCount) {
-    bool evaluated;
-    double value = faceAttribute(AB_CTX_ARG f.face, double(f.uv.x), double(f.uv.y), code, evaluated);
-    if (evaluated) return isnan(value) ? AB_NAN : float(value);
+  bool highlight = AB_SWITCH_HIGHLIGHT != 0 && code >= kAttrZebra,
+       geometric = code >= 0 && code < kGeometricAttributeCount;
+  // One evaluation of the face serves the exact attribute and the highlights' exact normal (Su x Sv): llvmpipe
+  // runs both sides of every branch on a value it cannot prove uniform at compile time (here the slot's
+  // attribute), even where no lane of the pixel group takes one, so two calls cost two evaluations per pixel
+  // (BENCHMARKS.md); a GPU pays the same wherever the lanes disagree.
+  SurfaceDerivs s;
+  bool exact = AB_SWITCH_EVAL == kEvalExact && (highlight || geometric) &&
+               evaluateFace(AB_CTX_ARG f.face, double(f.uv.x), double(f.uv.y), s);
+  if (highlight) return highlightValue(AB_CTX_ARG code, exact ? vec3(cross(s.su, s.sv)) : f.normal, f.toEye);
+  if (exact) {
+    double value = attributeValue(geometricAttributes(s), code);
+    return isnan(value) ? AB_NAN : float(value);
   }
   return interpolatedSlotValue(AB_CTX_ARG f, slot);
 #endif

@@ -109,6 +109,22 @@
 #define AB_SWITCH_ISOLINES (AB_PARAMS.isolines > 0 ? 1 : 0)
 #define AB_SWITCH_DASHES (AB_PARAMS.spanDashes > 0 ? 1 : 0)
 #define AB_SWITCH_BANDS (AB_PARAMS.bandSlot >= 0 ? 1 : 0)
+#define AB_SWITCH_HIGHLIGHT 1  // 0: no slot shows zebra or isophotes
+#define AB_SWITCH_LOG 1        // 0: no ramp of the frame has a log scale
+#endif
+
+// Scene-constant switches of the exact evaluation (nurbs_eval.h): whether the scene has NURBS faces, native ->
+// NURBS parameter maps and patch-table faces. GlRenderer #defines them from the scene (0: the program has
+// none of that code: llvmpipe runs every branch and one iteration of every loop of a pixel group even where
+// no lane takes them, so a torus would pay for OpenSubdiv's patch basis at every pixel); elsewhere all on.
+#ifndef AB_SCENE_NURBS
+#define AB_SCENE_NURBS 1
+#endif
+#ifndef AB_SCENE_PARAM_MAPS
+#define AB_SCENE_PARAM_MAPS 1
+#endif
+#ifndef AB_SCENE_PATCH_FACES
+#define AB_SCENE_PATCH_FACES 1
 #endif
 
 #endif  // AB_KERNELS_GLSL_COMPAT_H

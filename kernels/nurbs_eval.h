@@ -35,11 +35,18 @@ AB_FUNC double mapParameter(AB_KNOTS_PARAM int first, int count, double t, AB_OU
 // a NURBS the shader can evaluate (degree 1..kMaxShaderDegree) nor a patch face (patch_eval.h).
 AB_FUNC bool evaluateFace(AB_CTX int face, double u, double v, AB_OUT(SurfaceDerivs) s) {
   FaceParams fp = AB_FACE(face);
+#if AB_SCENE_PATCH_FACES != 0
   if (fp.degreeU == 0) return evaluatePatchFace(AB_CTX_ARG face, u, v, s);
+#endif
+#if AB_SCENE_NURBS == 0
+  return false;
+#else
   if (fp.degreeU < 1 || fp.degreeV < 1 || fp.degreeU > kMaxShaderDegree || fp.degreeV > kMaxShaderDegree) return false;
-  double dsu, ddsu, dsv, ddsv;
+  double dsu = 1.0, ddsu = 0.0, dsv = 1.0, ddsv = 0.0;
+#if AB_SCENE_PARAM_MAPS != 0
   u = mapParameter(AB_KNOTS_ARG(ctx.knots) fp.firstMapU, fp.mapCountU, u, dsu, ddsu);
   v = mapParameter(AB_KNOTS_ARG(ctx.knots) fp.firstMapV, fp.mapCountV, v, dsv, ddsv);
+#endif
   s = evaluateNurbs(AB_KNOTS_ARG(ctx.knots) fp.firstKnotU, AB_KNOTS_ARG(ctx.knots) fp.firstKnotV,
                     AB_CPS_ARG(ctx.controlPoints) fp.firstControlPoint, fp.degreeU, fp.degreeV, fp.countU, fp.countV, u,
                     v);
@@ -50,6 +57,7 @@ AB_FUNC bool evaluateFace(AB_CTX int face, double u, double v, AB_OUT(SurfaceDer
   s.su = s.su * dsu;
   s.sv = s.sv * dsv;
   return true;
+#endif
 }
 
 // Geometric attribute `code` (attribute_codes.h) of face `face` at native (u,v); NaN where it is undefined

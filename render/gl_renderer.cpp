@@ -23,9 +23,20 @@ enum class Pass { Shade = 0, ShadeFromCache = 1, Values = 2 };
 
 // The frame-constant switches of shadeFragment (kernels/glsl_compat.h) of one parameter block, and the pass.
 // The values pass depends on the evaluation only: one program serves every look of the frame.
-using ProgramKey = std::array<int, 10>;
-ProgramKey programKey(const shared::BlockParams& p, Pass pass) {
-  if (pass == Pass::Values) return {0, p.evaluation, 0, 0, 0, 0, 0, 0, 0, static_cast<int>(pass)};
+using ProgramKey = std::array<int, 12>;
+ProgramKey programKey(const shared::UniformBlock& block, Pass pass) {
+  const shared::BlockParams& p = block.params;
+  // Whether a slot shows a highlight attribute, and whether a ramp the frame draws (slots, bands) is on a
+  // log scale: frames without them leave that code out of the program.
+  int highlight = 0, logScale = 0;
+  for (int i = 0; i < std::min(p.slotCount, shared::kMaxSlots); ++i) {
+    const int code = block.ramps[i].attributeCode;
+    if (code >= shared::kAttrZebra && code < shared::kAttrC1Jump) highlight = 1;
+    if (block.ramps[i].scale == shared::kScaleLog) logScale = 1;
+  }
+  if (p.bandSlot >= 0 && p.bandSlot < shared::kMaxSlots && block.ramps[p.bandSlot].scale == shared::kScaleLog)
+    logScale = 1;
+  if (pass == Pass::Values) return {0, p.evaluation, 0, 0, 0, 0, 0, 0, 0, 1, 1, static_cast<int>(pass)};
   return {p.space,
           p.evaluation,
           p.background,
@@ -35,17 +46,19 @@ ProgramKey programKey(const shared::BlockParams& p, Pass pass) {
           p.isolines > 0 ? 1 : 0,
           p.spanDashes > 0 ? 1 : 0,
           p.bandSlot >= 0 ? 1 : 0,
+          highlight,
+          logScale,
           static_cast<int>(pass)};
 }
 
 std::string programDefines(const ProgramKey& v) {
-  static const char* const names[] = {"SPACE", "EVAL",     "BACKGROUND", "LIGHTING", "EDGES",
-                                      "SPANS", "ISOLINES", "DASHES",     "BANDS"};
+  static const char* const names[] = {"SPACE",    "EVAL",   "BACKGROUND", "LIGHTING",  "EDGES", "SPANS",
+                                      "ISOLINES", "DASHES", "BANDS",      "HIGHLIGHT", "LOG"};
   std::string s;
-  for (std::size_t i = 0; i < 9; ++i)
+  for (std::size_t i = 0; i < 11; ++i)
     s += "#define AB_SWITCH_" + std::string(names[i]) + " " + std::to_string(v[i]) + "\n";
-  s += "#define AB_CACHED_VALUES " + std::string(v[9] == static_cast<int>(Pass::ShadeFromCache) ? "1" : "0") + "\n";
-  s += "#define AB_VALUES_PASS " + std::string(v[9] == static_cast<int>(Pass::Values) ? "1" : "0") + "\n";
+  s += "#define AB_CACHED_VALUES " + std::string(v[11] == static_cast<int>(Pass::ShadeFromCache) ? "1" : "0") + "\n";
+  s += "#define AB_VALUES_PASS " + std::string(v[11] == static_cast<int>(Pass::Values) ? "1" : "0") + "\n";
   return s;
 }
 
@@ -106,6 +119,36 @@ std::vector<double> valueKey(const CameraView& view, const shared::UniformBlock&
   return k;
 }
 
+// A scene array the fragment stage reads at per-pixel indices: a std140 uniform block where it fits one
+// (shaders/buffers.glsl; llvmpipe gathers those per lane instead of looping over the lanes), else a storage
+// buffer.
+struct SceneArray {
+  std::optional<GlBuffer> buffer;
+  int uniformLength = 0;  // elements of the uniform block's array; 0: a storage buffer
+  void bind(GLuint binding) const {
+    if (uniformLength > 0)
+      buffer->bindUniform(binding);
+    else
+      buffer->bindStorage(binding);
+  }
+};
+
+// `data` as a storage buffer, or as a uniform block of `Padded` elements (std140 strides: scalars in 16
+// bytes) when it is not empty and fits `maxUniformBytes`.
+template <class Padded, class T>
+void fillSceneArray(SceneArray& a, const std::vector<T>& data, GLint maxUniformBytes) {
+  a.uniformLength = 0;
+  if (!data.empty() && data.size() * sizeof(Padded) <= static_cast<std::size_t>(maxUniformBytes)) {
+    std::vector<Padded> padded;
+    padded.reserve(data.size());
+    for (const T& x : data) padded.push_back(Padded(x));
+    a.buffer.emplace(padded);
+    a.uniformLength = static_cast<int>(data.size());
+  } else {
+    a.buffer.emplace(data);
+  }
+}
+
 }  // namespace
 
 struct GlRenderer::Impl {
@@ -114,16 +157,16 @@ struct GlRenderer::Impl {
   std::string sceneDefines;  // exact evaluation: loop bound (largest degree) and precision of the scene
   GLuint vao = 0;
   const PreparedScene* scene = nullptr;
-  std::optional<GlBuffer> params, faces, breaks, knots, controlPoints, vertices, values, indices, bandLines,
-      bandSamples, patchFaces, subPatches;
+  std::optional<GlBuffer> params, vertices, values, indices, bandLines, bandSamples, patchFaces, subPatches;
+  SceneArray faces, breaks, knots, controlPoints;
   std::unique_ptr<GlFramebuffer> target;  // kept while frames keep its size and data choice
   bool cacheValues = false;
   std::unique_ptr<ValueLayers> layers;  // the value cache, holding the values of `layersKey` (empty: none)
   std::vector<double> layersKey;
 
   Impl() { glCreateVertexArrays(1, &vao); }
-  const GlProgram& program(const shared::BlockParams& p, Pass pass) {
-    const ProgramKey key = programKey(p, pass);
+  const GlProgram& program(const shared::UniformBlock& block, Pass pass) {
+    const ProgramKey key = programKey(block, pass);
     std::unique_ptr<GlProgram>& slot = programs[key];
     if (!slot)
       slot = std::make_unique<GlProgram>(
@@ -133,12 +176,12 @@ struct GlRenderer::Impl {
     return *slot;
   }
   // Draws the scene's triangles with the program of `pass` into the bound framebuffer.
-  void draw(const CameraView& view, const shared::BlockParams& p, Pass pass) {
+  void draw(const CameraView& view, const shared::UniformBlock& block, Pass pass) {
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LESS);
     glDisable(GL_CULL_FACE);
     glDisable(GL_BLEND);
-    const GlProgram& prog = program(p, pass);
+    const GlProgram& prog = program(block, pass);
     glUseProgram(prog.id());
     const glm::mat4 clipFromWorld(view.clipFromWorld);
     glUniformMatrix4fv(prog.uniform("uClipFromWorld"), 1, GL_FALSE, glm::value_ptr(clipFromWorld));
@@ -174,20 +217,38 @@ void GlRenderer::setScene(const PreparedScene& scene) {
   m.scene = &scene;
   m.layers.reset();
   m.layersKey.clear();
+  GLint maxUniformBytes = 0;
+  glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &maxUniformBytes);
+  fillSceneArray<shared::FaceParams>(m.faces, scene.faces, maxUniformBytes);
+  fillSceneArray<glm::vec4>(m.breaks, scene.breaks, maxUniformBytes);
+  if (scene.exactInFloat) {
+    // The float programs read knots and control points as float (kernels/glsl_compat.h).
+    fillSceneArray<glm::vec4>(m.knots, std::vector<float>(scene.knots.begin(), scene.knots.end()), maxUniformBytes);
+    fillSceneArray<glm::vec4>(m.controlPoints,
+                              std::vector<glm::vec4>(scene.controlPoints.begin(), scene.controlPoints.end()),
+                              maxUniformBytes);
+  } else {
+    fillSceneArray<glm::dvec2>(m.knots, scene.knots, maxUniformBytes);
+    fillSceneArray<glm::dvec4>(m.controlPoints, scene.controlPoints, maxUniformBytes);
+  }
   m.sceneDefines = "#define AB_MAX_DEGREE " + std::to_string(scene.exactDegree) + "\n#define AB_EXACT_FLOAT " +
-                   (scene.exactInFloat ? "1" : "0") + "\n";
+                   (scene.exactInFloat ? "1" : "0") + "\n#define AB_UNIFORM_FACES " +
+                   std::to_string(m.faces.uniformLength) + "\n#define AB_UNIFORM_BREAKS " +
+                   std::to_string(m.breaks.uniformLength) + "\n#define AB_UNIFORM_KNOTS " +
+                   std::to_string(m.knots.uniformLength) + "\n#define AB_UNIFORM_CONTROL_POINTS " +
+                   std::to_string(m.controlPoints.uniformLength) + "\n";
+  // What kinds of exact evaluation the scene's faces need (kernels/glsl_compat.h): the programs leave out
+  // the others.
+  const bool nurbs = std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return f.degreeU > 0; });
+  const bool maps =
+      std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return f.mapCountU >= 2 || f.mapCountV >= 2; });
+  const bool patches =
+      std::any_of(scene.patchFaces.begin(), scene.patchFaces.end(), [](auto& f) { return f.patchCount > 0; });
+  m.sceneDefines += std::string("#define AB_SCENE_NURBS ") + (nurbs ? "1" : "0") + "\n#define AB_SCENE_PARAM_MAPS " +
+                    (maps ? "1" : "0") + "\n#define AB_SCENE_PATCH_FACES " + (patches ? "1" : "0") +
+                    "\n#define AB_CORNER_VALUES 1\n";
   m.programs.clear();
   m.params.emplace();
-  m.faces.emplace(scene.faces);
-  m.breaks.emplace(scene.breaks);
-  if (scene.exactInFloat) {
-    // The float programs read the knot and control point buffers as float (kernels/glsl_compat.h).
-    m.knots.emplace(std::vector<float>(scene.knots.begin(), scene.knots.end()));
-    m.controlPoints.emplace(std::vector<glm::vec4>(scene.controlPoints.begin(), scene.controlPoints.end()));
-  } else {
-    m.knots.emplace(scene.knots);
-    m.controlPoints.emplace(scene.controlPoints);
-  }
   m.vertices.emplace(scene.vertices);
   m.values.emplace(scene.values);
   m.indices.emplace(scene.indices);
@@ -207,10 +268,10 @@ RenderResult GlRenderer::render(const CameraView& view, const shared::UniformBlo
   }
   m.params->upload(&block, sizeof block);
   m.params->bindUniform(shared::kBindingParams);
-  m.faces->bindStorage(shared::kBindingFaces);
-  m.breaks->bindStorage(shared::kBindingBreaks);
-  m.knots->bindStorage(shared::kBindingKnots);
-  m.controlPoints->bindStorage(shared::kBindingControlPoints);
+  m.faces.bind(shared::kBindingFaces);
+  m.breaks.bind(shared::kBindingBreaks);
+  m.knots.bind(shared::kBindingKnots);
+  m.controlPoints.bind(shared::kBindingControlPoints);
   m.vertices->bindStorage(shared::kBindingVertices);
   m.values->bindStorage(shared::kBindingValues);
   m.indices->bindStorage(shared::kBindingIndices);
@@ -225,12 +286,12 @@ RenderResult GlRenderer::render(const CameraView& view, const shared::UniformBlo
     if (!m.layers || !m.layers->fits(w, h) || key != m.layersKey) {
       if (!m.layers || !m.layers->fits(w, h)) m.layers = std::make_unique<ValueLayers>(w, h);
       m.layers->bindAndClear();
-      m.draw(view, block.params, Pass::Values);
+      m.draw(view, block, Pass::Values);
       m.layersKey = std::move(key);
     }
   }
   m.target->bindAndClear();
-  m.draw(view, block.params, cached ? Pass::ShadeFromCache : Pass::Shade);
+  m.draw(view, block, cached ? Pass::ShadeFromCache : Pass::Shade);
 
   RenderResult out = m.target->readBack();
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

@@ -7,6 +7,17 @@ in vec2 vUv;
 in vec3 vBary;
 flat in int vFace;
 flat in ivec3 vTri;
+#if defined(AB_CORNER_VALUES) && AB_CORNER_VALUES != 0
+flat in vec4 vCornerValues[3 * kMaxSlots / 4];  // blocks.vert
+
+vec3 cornerValues(int slot) {
+  int q = slot >> 2, k = slot & 3;
+  vec4 a = q == 0 ? vCornerValues[0] : q == 1 ? vCornerValues[1] : vCornerValues[2];
+  vec4 b = q == 0 ? vCornerValues[3] : q == 1 ? vCornerValues[4] : vCornerValues[5];
+  vec4 c = q == 0 ? vCornerValues[6] : q == 1 ? vCornerValues[7] : vCornerValues[8];
+  return vec3(a[k], b[k], c[k]);
+}
+#endif
 
 #if defined(AB_VALUES_PASS) && AB_VALUES_PASS != 0
 // The values pass of GlRenderer's value cache: every slot's value, slot s in target s / 4, component s % 4.

@@ -17,6 +17,13 @@ out vec2 vUv;
 out vec3 vBary;
 flat out int vFace;
 flat out ivec3 vTri;
+#if defined(AB_CORNER_VALUES) && AB_CORNER_VALUES != 0
+// Every slot's value at the triangle's three corners: corner c, slot s in [3 c + s / 4][s % 4] (cornerValues in
+// blocks.frag).
+flat out vec4 vCornerValues[3 * kMaxSlots / 4];
+// The shared kernels declare it for the fragment stage; this stage shades nothing but links them too.
+vec3 cornerValues(int slot) { return vec3(0.0); }
+#endif
 
 void main() {
   uint vi = abIndices[gl_VertexID];
@@ -31,4 +38,9 @@ void main() {
   int first = gl_VertexID - corner;
   vTri = ivec3(abIndices[first], abIndices[first + 1], abIndices[first + 2]);
   gl_Position = uClipFromWorld * vec4(v.position, 1.0);
+#if defined(AB_CORNER_VALUES) && AB_CORNER_VALUES != 0
+  int n = abParams.slotCount;
+  for (int c = 0; c < 3; ++c)
+    for (int s = 0; s < kMaxSlots; ++s) vCornerValues[3 * c + (s >> 2)][s & 3] = s < n ? abValues[vTri[c] * n + s] : 0.0;
+#endif
 }

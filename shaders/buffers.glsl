@@ -6,10 +6,33 @@ layout(std140, binding = kBindingParams) uniform ParamsBuffer {
   BlockParams abParams;
   RampParams abRamps[kMaxSlots];
 };
+// Faces, span breaks, knots and control points are uniform blocks too where the scene's arrays fit one
+// (GlRenderer defines AB_UNIFORM_FACES etc. as the array lengths, 0: a storage buffer): llvmpipe gathers a
+// uniform block element per lane with one vector gather, while a storage buffer element read at a per-pixel
+// index (the face, the knot span) is a loop over the SIMD lanes with a branch and a bounds check per lane
+// (BENCHMARKS.md). std140 puts each scalar array element in 16 bytes (GlRenderer uploads them padded).
+#if defined(AB_UNIFORM_FACES) && AB_UNIFORM_FACES > 0
+layout(std140, binding = kBindingFaces) uniform FacesBlock { FaceParams abFaces[AB_UNIFORM_FACES]; };
+#else
 layout(std430, binding = kBindingFaces) readonly buffer FacesBuffer { FaceParams abFaces[]; };
+#endif
+#if defined(AB_UNIFORM_BREAKS) && AB_UNIFORM_BREAKS > 0
+layout(std140, binding = kBindingBreaks) uniform BreaksBlock { float abBreaks[AB_UNIFORM_BREAKS]; };
+#else
 layout(std430, binding = kBindingBreaks) readonly buffer BreaksBuffer { float abBreaks[]; };
+#endif
+#if defined(AB_UNIFORM_KNOTS) && AB_UNIFORM_KNOTS > 0
+layout(std140, binding = kBindingKnots) uniform KnotsBlock { double abKnots[AB_UNIFORM_KNOTS]; };
+#else
 layout(std430, binding = kBindingKnots) readonly buffer KnotsBuffer { double abKnots[]; };
+#endif
+#if defined(AB_UNIFORM_CONTROL_POINTS) && AB_UNIFORM_CONTROL_POINTS > 0
+layout(std140, binding = kBindingControlPoints) uniform ControlPointsBlock {
+  dvec4 abControlPoints[AB_UNIFORM_CONTROL_POINTS];
+};
+#else
 layout(std430, binding = kBindingControlPoints) readonly buffer ControlPointsBuffer { dvec4 abControlPoints[]; };
+#endif
 layout(std430, binding = kBindingValues) readonly buffer ValuesBuffer { float abValues[]; };
 layout(std430, binding = kBindingBandLines) readonly buffer BandLinesBuffer { BandLine abBandLines[]; };
 layout(std430, binding = kBindingBandSamples) readonly buffer BandSamplesBuffer { float abBandSamples[]; };
