@@ -28,7 +28,8 @@ struct FragmentInput {
   vec3 bary;      // barycentric coordinates in the triangle (polygon edges)
   vec3 baryGrad;  // their gradient lengths
   int face;
-  ivec3 tri;  // vertex indices of the triangle: per-vertex values are read for the slot shown only
+  ivec3 tri;   // vertex indices of the triangle: per-vertex values are read for the slot shown only
+  ivec2 span;  // the triangle's NURBS knot spans (u, v) (PreparedScene::triangleSpans), -1: search per pixel
 };
 
 AB_FUNC vec3 rgbOf(vec4 c) { return vec3(c.x, c.y, c.z); }
@@ -299,7 +300,7 @@ AB_FUNC float slotValue(AB_CTX AB_IN(FragmentInput) f, int slot) {
   // (BENCHMARKS.md); a GPU pays the same wherever the lanes disagree.
   SurfaceDerivs s;
   bool exact = AB_SWITCH_EVAL == kEvalExact && (highlight || geometric) &&
-               evaluateFace(AB_CTX_ARG f.face, double(f.uv.x), double(f.uv.y), s);
+               evaluateFace(AB_CTX_ARG f.face, double(f.uv.x), double(f.uv.y), f.span, s);
   if (highlight) return highlightValue(AB_CTX_ARG code, exact ? vec3(cross(s.su, s.sv)) : f.normal, f.toEye);
   if (exact) {
     double value = attributeValue(geometricAttributes(s), code);
@@ -314,7 +315,7 @@ AB_FUNC float slotValue(AB_CTX AB_IN(FragmentInput) f, int slot) {
 AB_FUNC void allSlotValues(AB_CTX AB_IN(FragmentInput) f, AB_OUT_ARRAY(float, values, kMaxSlots)) {
   SurfaceDerivs s;
   bool exact = false;
-  if (AB_SWITCH_EVAL == kEvalExact) exact = evaluateFace(AB_CTX_ARG f.face, double(f.uv.x), double(f.uv.y), s);
+  if (AB_SWITCH_EVAL == kEvalExact) exact = evaluateFace(AB_CTX_ARG f.face, double(f.uv.x), double(f.uv.y), f.span, s);
   AttributeValues a;
   vec3 normal = f.normal;
   if (exact) {

@@ -126,5 +126,10 @@
 #ifndef AB_SCENE_PATCH_FACES
 #define AB_SCENE_PATCH_FACES 1
 #endif
+// Whether some fragment may need the per-pixel knot-span search: a triangle of a NURBS face whose corners do
+// not provably lie in one span (PreparedScene::triangleSpans -1); 0: every triangle brings its spans.
+#ifndef AB_SCENE_SPAN_SEARCH
+#define AB_SCENE_SPAN_SEARCH 1
+#endif
 
 #endif  // AB_KERNELS_GLSL_COMPAT_H

@@ -36,8 +36,9 @@ AB_CONST int kBindingBandLines = 11;    // BandLine: continuity bands on knot li
 AB_CONST int kBindingBandSamples = 12;  // float values along the band lines
 // Exact evaluation of subdivision faces that are not one polynomial patch (kernels/patch_eval.h); numbered
 // apart from the others so that later additions above do not collide.
-AB_CONST int kBindingPatchFaces = 16;  // PatchFace per visible face
-AB_CONST int kBindingSubPatches = 17;  // SubPatch: OpenSubdiv patch table entries
+AB_CONST int kBindingPatchFaces = 16;     // PatchFace per visible face
+AB_CONST int kBindingSubPatches = 17;     // SubPatch: OpenSubdiv patch table entries
+AB_CONST int kBindingTriangleSpans = 18;  // ivec2 per triangle: its NURBS knot spans (PreparedScene::triangleSpans)
 
 AB_CONST int kSpaceParameter = 0;  // lenses stick to the surface: blocks per face in (u,v)
 AB_CONST int kSpacePixel = 1;      // lenses are screen-aligned: block size in pixels

@@ -234,19 +234,29 @@ AB_FUNC SurfaceDerivs rationalDerivatives(AB_IN(HomogeneousDerivs) h) {
   return s;
 }
 
-// The whole evaluation of a NURBS patch at (u,v): degrees p, q; countU, countV control points; the u knots
-// at abKnots[knotsU..], the v knots at abKnots[knotsV..] (separate C++ pointers), control points from
-// abControlPoints[first..].
-AB_FUNC SurfaceDerivs evaluateNurbs(AB_KNOTS_PARAM_NAMED(knotsU) int firstU, AB_KNOTS_PARAM_NAMED(knotsV) int firstV,
-                                    AB_CPS_PARAM int first, int p, int q, int countU, int countV, double u, double v) {
-  int spanU = findSpan(AB_KNOTS_ARG(knotsU) firstU, p, countU - 1, u);
-  int spanV = findSpan(AB_KNOTS_ARG(knotsV) firstV, q, countV - 1, v);
+// The evaluation of a NURBS patch at (u,v) in the given knot spans (spanU, spanV) (findSpan's indices; a
+// point outside its span gets the span's polynomial, the one-sided limit of the span's side): degrees p, q;
+// countU, countV control points; the u knots at abKnots[knotsU..], the v knots at abKnots[knotsV..] (separate
+// C++ pointers), control points from abControlPoints[first..]. The fragment stage takes the spans from its
+// triangle (PreparedScene::triangleSpans, kBindingTriangleSpans) instead of searching per pixel.
+AB_FUNC SurfaceDerivs evaluateNurbsInSpans(AB_KNOTS_PARAM_NAMED(knotsU) int firstU,
+                                           AB_KNOTS_PARAM_NAMED(knotsV) int firstV, AB_CPS_PARAM int first, int p,
+                                           int q, int countU, int spanU, int spanV, double u, double v) {
   double nu0[kBasisSize], nu1[kBasisSize], nu2[kBasisSize];
   double nv0[kBasisSize], nv1[kBasisSize], nv2[kBasisSize];
   basisDerivatives(AB_KNOTS_ARG(knotsU) firstU, spanU, p, u, nu0, nu1, nu2);
   basisDerivatives(AB_KNOTS_ARG(knotsV) firstV, spanV, q, v, nv0, nv1, nv2);
   return rationalDerivatives(homogeneousDerivatives(AB_CPS_ARG(abControlPoints) first, countU, spanU, p, spanV, q, nu0,
                                                     nu1, nu2, nv0, nv1, nv2));
+}
+
+// The whole evaluation at (u,v): the spans by findSpan, then evaluateNurbsInSpans.
+AB_FUNC SurfaceDerivs evaluateNurbs(AB_KNOTS_PARAM_NAMED(knotsU) int firstU, AB_KNOTS_PARAM_NAMED(knotsV) int firstV,
+                                    AB_CPS_PARAM int first, int p, int q, int countU, int countV, double u, double v) {
+  int spanU = findSpan(AB_KNOTS_ARG(knotsU) firstU, p, countU - 1, u);
+  int spanV = findSpan(AB_KNOTS_ARG(knotsV) firstV, q, countV - 1, v);
+  return evaluateNurbsInSpans(AB_KNOTS_ARG(knotsU) firstU, AB_KNOTS_ARG(knotsV) firstV,
+                              AB_CPS_ARG(abControlPoints) first, p, q, countU, spanU, spanV, u, v);
 }
 
 AB_NAMESPACE_END

@@ -31,9 +31,13 @@ AB_FUNC double mapParameter(AB_KNOTS_PARAM int first, int count, double t, AB_OU
   return mid + d * tx / (2.0 * c);
 }
 
-// P and derivatives up to order two of face `face` at native (u,v). Returns false when the face is neither
-// a NURBS the shader can evaluate (degree 1..kMaxShaderDegree) nor a patch face (patch_eval.h).
-AB_FUNC bool evaluateFace(AB_CTX int face, double u, double v, AB_OUT(SurfaceDerivs) s) {
+// P and derivatives up to order two of face `face` at native (u,v). `span`: the NURBS knot spans (u, v) to
+// evaluate in, from the fragment's triangle (PreparedScene::triangleSpans, kBindingTriangleSpans; the triangle lies in
+// them, so a point on a knot line gets the triangle's one-sided limit), -1: search the span at (u,v) (scenes
+// whose triangles all know their spans compile without the search, AB_SCENE_SPAN_SEARCH). Returns false when
+// the face is neither a NURBS the shader can evaluate (degree 1..kMaxShaderDegree) nor a patch face
+// (patch_eval.h).
+AB_FUNC bool evaluateFace(AB_CTX int face, double u, double v, ivec2 span, AB_OUT(SurfaceDerivs) s) {
   FaceParams fp = AB_FACE(face);
 #if AB_SCENE_PATCH_FACES != 0
   if (fp.degreeU == 0) return evaluatePatchFace(AB_CTX_ARG face, u, v, s);
@@ -47,9 +51,14 @@ AB_FUNC bool evaluateFace(AB_CTX int face, double u, double v, AB_OUT(SurfaceDer
   u = mapParameter(AB_KNOTS_ARG(ctx.knots) fp.firstMapU, fp.mapCountU, u, dsu, ddsu);
   v = mapParameter(AB_KNOTS_ARG(ctx.knots) fp.firstMapV, fp.mapCountV, v, dsv, ddsv);
 #endif
-  s = evaluateNurbs(AB_KNOTS_ARG(ctx.knots) fp.firstKnotU, AB_KNOTS_ARG(ctx.knots) fp.firstKnotV,
-                    AB_CPS_ARG(ctx.controlPoints) fp.firstControlPoint, fp.degreeU, fp.degreeV, fp.countU, fp.countV, u,
-                    v);
+  int spanU = span.x, spanV = span.y;
+#if AB_SCENE_SPAN_SEARCH != 0
+  if (spanU < 0) spanU = findSpan(AB_KNOTS_ARG(ctx.knots) fp.firstKnotU, fp.degreeU, fp.countU - 1, u);
+  if (spanV < 0) spanV = findSpan(AB_KNOTS_ARG(ctx.knots) fp.firstKnotV, fp.degreeV, fp.countV - 1, v);
+#endif
+  s = evaluateNurbsInSpans(AB_KNOTS_ARG(ctx.knots) fp.firstKnotU, AB_KNOTS_ARG(ctx.knots) fp.firstKnotV,
+                           AB_CPS_ARG(ctx.controlPoints) fp.firstControlPoint, fp.degreeU, fp.degreeV, fp.countU, spanU,
+                           spanV, u, v);
   // Chain rule back to the native parameters.
   s.suu = s.suu * (dsu * dsu) + s.su * ddsu;
   s.svv = s.svv * (dsv * dsv) + s.sv * ddsv;
@@ -61,10 +70,10 @@ AB_FUNC bool evaluateFace(AB_CTX int face, double u, double v, AB_OUT(SurfaceDer
 }
 
 // Geometric attribute `code` (attribute_codes.h) of face `face` at native (u,v); NaN where it is undefined
-// (vanishing area element); `evaluated` false when the face has no exact data.
+// (vanishing area element); `evaluated` false when the face has no exact data. The spans are searched at (u,v).
 AB_FUNC double faceAttribute(AB_CTX int face, double u, double v, int code, AB_OUT(bool) evaluated) {
   SurfaceDerivs s;
-  evaluated = evaluateFace(AB_CTX_ARG face, u, v, s);
+  evaluated = evaluateFace(AB_CTX_ARG face, u, v, ivec2(-1), s);
   if (!evaluated) return AB_DNAN;
   return attributeValue(geometricAttributes(s), code);
 }

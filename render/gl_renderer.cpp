@@ -157,7 +157,8 @@ struct GlRenderer::Impl {
   std::string sceneDefines;  // exact evaluation: loop bound (largest degree) and precision of the scene
   GLuint vao = 0;
   const PreparedScene* scene = nullptr;
-  std::optional<GlBuffer> params, vertices, values, indices, bandLines, bandSamples, patchFaces, subPatches;
+  std::optional<GlBuffer> params, vertices, values, indices, bandLines, bandSamples, patchFaces, subPatches,
+      triangleSpans;
   SceneArray faces, breaks, knots, controlPoints;
   std::unique_ptr<GlFramebuffer> target;  // kept while frames keep its size and data choice
   bool cacheValues = false;
@@ -242,11 +243,13 @@ void GlRenderer::setScene(const PreparedScene& scene) {
   const bool nurbs = std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return f.degreeU > 0; });
   const bool maps =
       std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return f.mapCountU >= 2 || f.mapCountV >= 2; });
+  const bool spansComplete = scene.triangleSpans.size() * 3 >= scene.indices.size();
   const bool patches =
       std::any_of(scene.patchFaces.begin(), scene.patchFaces.end(), [](auto& f) { return f.patchCount > 0; });
   m.sceneDefines += std::string("#define AB_SCENE_NURBS ") + (nurbs ? "1" : "0") + "\n#define AB_SCENE_PARAM_MAPS " +
                     (maps ? "1" : "0") + "\n#define AB_SCENE_PATCH_FACES " + (patches ? "1" : "0") +
-                    "\n#define AB_CORNER_VALUES 1\n";
+                    "\n#define AB_SCENE_SPAN_SEARCH " +
+                    (scene.trianglesWithoutSpans > 0 || !spansComplete ? "1" : "0") + "\n#define AB_CORNER_VALUES 1\n";
   m.programs.clear();
   m.params.emplace();
   m.vertices.emplace(scene.vertices);
@@ -256,6 +259,10 @@ void GlRenderer::setScene(const PreparedScene& scene) {
   m.bandSamples.emplace(scene.bandSamples);
   m.patchFaces.emplace(scene.patchFaces);
   m.subPatches.emplace(scene.subPatches);
+  // A scene built without prepareScene's spans (tests) searches at every pixel.
+  m.triangleSpans.emplace(
+      spansComplete ? scene.triangleSpans
+                    : std::vector<glm::ivec2>(std::max<std::size_t>(scene.indices.size() / 3, 1), glm::ivec2(-1)));
 }
 
 RenderResult GlRenderer::render(const CameraView& view, const shared::UniformBlock& block, bool readData) {
@@ -279,6 +286,7 @@ RenderResult GlRenderer::render(const CameraView& view, const shared::UniformBlo
   m.bandSamples->bindStorage(shared::kBindingBandSamples);
   m.patchFaces->bindStorage(shared::kBindingPatchFaces);
   m.subPatches->bindStorage(shared::kBindingSubPatches);
+  m.triangleSpans->bindStorage(shared::kBindingTriangleSpans);
   const bool cached = m.cacheValues && block.params.evaluation == shared::kEvalExact &&
                       block.params.background != shared::kBackgroundNone;
   if (cached) {

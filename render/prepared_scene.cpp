@@ -11,6 +11,7 @@
 #include "geometry/model_size.h"
 #include "geometry/nurbs_surface.h"
 #include "geometry/tessellation.h"
+#include "kernels/nurbs_eval.h"
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
@@ -371,6 +372,43 @@ void resolveRanges(const Scene& scene, const SurfaceModel& visible, const Tessel
   }
 }
 
+// The knot spans (u, v) of each triangle of a NURBS face (PreparedScene::triangleSpans): the span of the
+// triangle's (u,v) centroid, mapped to NURBS parameters as the fragment stage maps them, kept only where all
+// three corners lie in it (closed, up to 1e-6 of the span's scale for the float tangents of the half-angle
+// maps), else -1 (the fragment searches). The tessellation makes every knot line a chain of mesh edges (the
+// face grids copy every break; B-rep faces constrain the knot lines in CGAL), so no triangle should straddle
+// a span; this checks it per triangle instead of relying on it. Other faces: -1 (unused).
+void computeTriangleSpans(const Tessellation& tess, PreparedScene& out) {
+  const std::size_t nt = out.indices.size() / 3;
+  out.triangleSpans.assign(nt, glm::ivec2(-1));
+  out.trianglesWithoutSpans = 0;
+  const double* knots = out.knots.data();
+  // One direction: native corner parameters -> the span index or -1.
+  auto span = [knots](int firstMap, int mapCount, int firstKnot, int p, int count, const double(&t)[3]) {
+    double ds = 0.0, dds = 0.0, m[3];
+    for (int c = 0; c < 3; ++c) m[c] = shared::mapParameter(knots, firstMap, mapCount, t[c], ds, dds);
+    const double centroid = shared::mapParameter(knots, firstMap, mapCount, (t[0] + t[1] + t[2]) / 3.0, ds, dds);
+    const int s = shared::findSpan(knots, firstKnot, p, count - 1, centroid);
+    const double lo = knots[firstKnot + s], hi = knots[firstKnot + s + 1];
+    const double tol = 1e-6 * std::max({std::abs(lo), std::abs(hi), hi - lo});
+    for (double x : m)
+      if (!(x >= lo - tol && x <= hi + tol)) return -1;
+    return s;
+  };
+  for (std::size_t t = 0; t < nt; ++t) {
+    const std::uint32_t* tri = out.indices.data() + 3 * t;
+    const shared::FaceParams& fp = out.faces[static_cast<std::size_t>(tess.faceIds()[tri[0]])];
+    if (fp.degreeU <= 0) continue;
+    const double u[3] = {tess.u()[tri[0]], tess.u()[tri[1]], tess.u()[tri[2]]};
+    const double v[3] = {tess.v()[tri[0]], tess.v()[tri[1]], tess.v()[tri[2]]};
+    glm::ivec2& r = out.triangleSpans[t];
+    r.x = span(fp.firstMapU, fp.mapCountU, fp.firstKnotU, fp.degreeU, fp.countU, u);
+    r.y = span(fp.firstMapV, fp.mapCountV, fp.firstKnotV, fp.degreeV, fp.countV, v);
+    if (r.x < 0 || r.y < 0) out.trianglesWithoutSpans += 1;
+  }
+  if (out.triangleSpans.empty()) out.triangleSpans.emplace_back(-1);  // storage buffers may not be empty
+}
+
 }  // namespace
 
 PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const PrepareOptions& options) {
@@ -461,6 +499,7 @@ PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const 
   if (out.knots.empty()) out.knots.push_back(0.0);
   if (out.controlPoints.empty()) out.controlPoints.emplace_back(0.0);
   if (out.subPatches.empty()) out.subPatches.push_back({});
+  computeTriangleSpans(tess, out);
 
   resolveRanges(scene, visible, tess, sources, profiles, out);
   return out;

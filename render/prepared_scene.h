@@ -26,6 +26,11 @@ struct PreparedScene {
   std::vector<RenderVertex> vertices;
   std::vector<float> values;  // slotCount values per vertex
   std::vector<std::uint32_t> indices;
+  // Per triangle, the NURBS knot spans (u, v) it lies in (exact evaluation in that span, no per-pixel
+  // search; a point on a knot line gets the triangle's one-sided limit), -1 where that is not proven (the
+  // fragment searches) or the face is not a NURBS; `trianglesWithoutSpans` counts those of NURBS faces.
+  std::vector<glm::ivec2> triangleSpans;
+  int trianglesWithoutSpans = 0;
   std::vector<shared::FaceParams> faces;
   std::vector<float> breaks;
   std::vector<double> knots;

@@ -69,6 +69,7 @@ shared::FragmentInput rasterFragment(const PreparedScene& sc, const CameraView& 
                 grad(i0.bary.z, ix.bary.z, iy.bary.z)};
   f.face = v[0]->face;
   f.tri = glm::ivec3(static_cast<int>(tri[0]), static_cast<int>(tri[1]), static_cast<int>(tri[2]));
+  f.span = triangle < sc.triangleSpans.size() ? sc.triangleSpans[triangle] : glm::ivec2(-1);
   return f;
 }
 

@@ -7,6 +7,7 @@ in vec2 vUv;
 in vec3 vBary;
 flat in int vFace;
 flat in ivec3 vTri;
+flat in ivec2 vSpan;
 #if defined(AB_CORNER_VALUES) && AB_CORNER_VALUES != 0
 flat in vec4 vCornerValues[3 * kMaxSlots / 4];  // blocks.vert
 
@@ -45,6 +46,7 @@ void main() {
   f.baryGrad = vec3(gradLength(vBary.x), gradLength(vBary.y), gradLength(vBary.z));
   f.face = vFace;
   f.tri = vTri;
+  f.span = vSpan;
 #if defined(AB_VALUES_PASS) && AB_VALUES_PASS != 0
   float v[kMaxSlots];
   allSlotValues(f, v);

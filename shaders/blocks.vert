@@ -3,6 +3,7 @@
 // and the binding numbers are those of kernels/gpu_layout.h.
 layout(std430, binding = kBindingVertices) readonly buffer VerticesBuffer { RenderVertex abVertices[]; };
 layout(std430, binding = kBindingIndices) readonly buffer IndicesBuffer { uint abIndices[]; };
+layout(std430, binding = kBindingTriangleSpans) readonly buffer TriangleSpansBuffer { ivec2 abTriangleSpans[]; };
 
 uniform mat4 uClipFromWorld;
 uniform vec3 uEye;
@@ -17,6 +18,7 @@ out vec2 vUv;
 out vec3 vBary;
 flat out int vFace;
 flat out ivec3 vTri;
+flat out ivec2 vSpan;  // the triangle's knot spans (FragmentInput::span)
 #if defined(AB_CORNER_VALUES) && AB_CORNER_VALUES != 0
 // Every slot's value at the triangle's three corners: corner c, slot s in [3 c + s / 4][s % 4] (cornerValues in
 // blocks.frag).
@@ -37,6 +39,7 @@ void main() {
   vFace = v.face;
   int first = gl_VertexID - corner;
   vTri = ivec3(abIndices[first], abIndices[first + 1], abIndices[first + 2]);
+  vSpan = abTriangleSpans[gl_VertexID / 3];
   gl_Position = uClipFromWorld * vec4(v.position, 1.0);
 #if defined(AB_CORNER_VALUES) && AB_CORNER_VALUES != 0
   int n = abParams.slotCount;

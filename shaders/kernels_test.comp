@@ -15,7 +15,7 @@ void main() {
   uint i = gl_GlobalInvocationID.x;
   EvalCase c = abEvalCases[i];
   SurfaceDerivs s;
-  bool ok = evaluateFace(c.face.x, c.uv.x, c.uv.y, s);
+  bool ok = evaluateFace(c.face.x, c.uv.x, c.uv.y, ivec2(-1), s);
   AttributeValues a = geometricAttributes(s);
   for (int code = 0; code < kGeometricAttributeCount; ++code) {
     double x = attributeValue(a, code);

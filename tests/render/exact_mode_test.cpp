@@ -6,11 +6,16 @@
 #include "render/scene_renderer.h"
 
 #include "geometry/attributes.h"
+#include "io/model_loader.h"
+#include "kernels/nurbs_eval.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <iostream>
+#include <set>
+#include <tuple>
+#include <utility>
 
 namespace ab {
 namespace {
@@ -118,6 +123,59 @@ TEST(ExactMode, SubdivisionLimitCurvatureMatchesOpenSubdiv) {
     EXPECT_LT(exact.worst, 1e-5 * exact.scale) << "backend " << static_cast<int>(backend);
     const SubdivError interpolated = subdivError(backend, Evaluation::Interpolated);
     EXPECT_GT(interpolated.worst, 1e-3 * interpolated.scale) << "per-vertex values on a coarse mesh are visibly off";
+  }
+}
+
+// The fragment stage evaluates each triangle's NURBS in the knot spans PreparedScene::triangleSpans gives it
+// (no per-pixel search). On every face type of exact mode (NURBS with several spans, fitted Bezier patches
+// of Catmull-Clark quads, B-rep CAD faces meshed through CGAL with knot lines as constraints, half-angle
+// maps included) every triangle has its spans, and they are the right ones: at the triangle's centroid the
+// evaluation in them equals the searched one.
+TEST(ExactMode, EveryTriangleKnowsTheKnotSpansItLiesIn) {
+  const std::pair<std::string, int> cases[] = {
+      {test::examplePath("torus.obj"), 8},
+      {test::examplePath("continuity_demo.obj"), 2},
+      {test::examplePath("quad_mesh.obj"), 1},
+      {std::string(AB_TEST_DATA_DIR) + "/cad_sample.step", 2},
+      {std::string(AB_TEST_DATA_DIR) + "/face_recognition_sample_part.stp", 2}};
+  for (const auto& [path, minSpans] : cases) {
+    const SurfaceModel model = loadModel(path);
+    const Scene scene = parseScene(R"({"surface": "x.obj", "attributes": [{"name": "H"}], "image": {"legend": false}})",
+                                   test::examplePath("spans.scene.json"));
+    const PreparedScene sc = prepareScene(scene, model);
+    EXPECT_EQ(sc.trianglesWithoutSpans, 0) << path;
+    ASSERT_EQ(sc.triangleSpans.size(), sc.indices.size() / 3) << path;
+    const shared::UniformBlock block = makeUniformBlock(sc, 64, 64, 0.0);
+    const shared::Context ctx = makeContext(sc, block);
+    std::set<std::tuple<int, int, int>> spans;
+    std::size_t nurbsTriangles = 0;
+    double worst = 0.0;
+    for (std::size_t t = 0; t < sc.triangleSpans.size(); ++t) {
+      const RenderVertex* v[3] = {&sc.vertices[sc.indices[3 * t]], &sc.vertices[sc.indices[3 * t + 1]],
+                                  &sc.vertices[sc.indices[3 * t + 2]]};
+      if (sc.faces[v[0]->face].degreeU <= 0) continue;
+      ++nurbsTriangles;
+      const glm::ivec2 span = sc.triangleSpans[t];
+      spans.insert({v[0]->face, span.x, span.y});
+      const double u = (double(v[0]->uv.x) + v[1]->uv.x + v[2]->uv.x) / 3.0;
+      const double w = (double(v[0]->uv.y) + v[1]->uv.y + v[2]->uv.y) / 3.0;
+      shared::SurfaceDerivs given, searched;
+      ASSERT_TRUE(shared::evaluateFace(ctx, v[0]->face, u, w, span, given));
+      ASSERT_TRUE(shared::evaluateFace(ctx, v[0]->face, u, w, glm::ivec2(-1), searched));
+      const double scale = 1.0 + glm::length(searched.p) + glm::length(searched.su) + glm::length(searched.suu);
+      for (const auto& [a, b] : {std::pair{given.p, searched.p},
+                                 {given.su, searched.su},
+                                 {given.sv, searched.sv},
+                                 {given.suu, searched.suu},
+                                 {given.suv, searched.suv},
+                                 {given.svv, searched.svv}})
+        worst = std::max(worst, glm::length(a - b) / scale);
+    }
+    std::cout << path << ": " << nurbsTriangles << " NURBS triangles, " << spans.size()
+              << " distinct (face, span) pairs, worst relative difference " << worst << "\n";
+    EXPECT_GT(nurbsTriangles, 0u) << path;
+    EXPECT_GE(static_cast<int>(spans.size()), minSpans) << path;
+    EXPECT_LT(worst, 1e-9) << path;
   }
 }
 
