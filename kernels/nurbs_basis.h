@@ -183,6 +183,11 @@ void basisDerivatives(int first, int span, int p, double t, out double d0[kBasis
 }
 #endif
 
+#if !defined(__cplusplus) && defined(AB_FLAT_SPAN) && AB_FLAT_SPAN != 0
+// blocks.frag: control point (k, l) of the fragment's span block at index l (AB_MAX_DEGREE + 1) + k.
+dvec4 spanControlPoint(int i);
+#endif
+
 // Contracts the (p+1) x (q+1) control points of the spans (spanU, spanV) with the basis values: first
 // along u for each control row, then along v. `first` is the index of control point (0,0), nu the row length.
 AB_FUNC HomogeneousDerivs homogeneousDerivatives(
@@ -204,7 +209,13 @@ AB_FUNC HomogeneousDerivs homogeneousDerivatives(
     dvec4 t0 = dvec4(0.0), t1 = dvec4(0.0), t2 = dvec4(0.0);
     for (int k = 0; k <= AB_DEGREE_BOUND(p); ++k) {
       if (k > p) continue;
+#if !defined(__cplusplus) && defined(AB_FLAT_SPAN) && AB_FLAT_SPAN != 0
+      // The triangle's (p+1) x (q+1) control block as flat inputs from the vertex stage (blocks.frag): an
+      // input at a constant index instead of a per-lane gather (GlRenderer defines it where it fits).
+      dvec4 cw = spanControlPoint(l * (AB_MAX_DEGREE + 1) + k);
+#else
       dvec4 cw = abControlPoints[row + k];
+#endif
       t0 += nu0[k] * cw;
       t1 += nu1[k] * cw;
       t2 += nu2[k] * cw;

@@ -20,6 +20,11 @@ vec3 cornerValues(int slot) {
 }
 #endif
 
+#if defined(AB_FLAT_SPAN) && AB_FLAT_SPAN != 0
+flat in dvec4 vSpanCps[(AB_MAX_DEGREE + 1) * (AB_MAX_DEGREE + 1)];  // blocks.vert
+dvec4 spanControlPoint(int i) { return vSpanCps[i]; }
+#endif
+
 #if defined(AB_VALUES_PASS) && AB_VALUES_PASS != 0
 // The values pass of GlRenderer's value cache: every slot's value, slot s in target s / 4, component s % 4.
 layout(location = 0) out vec4 outValues0;

@@ -27,6 +27,13 @@ flat out vec4 vCornerValues[3 * kMaxSlots / 4];
 vec3 cornerValues(int slot) { return vec3(0.0); }
 #endif
 
+#if defined(AB_FLAT_SPAN) && AB_FLAT_SPAN != 0
+// The triangle's control block: control point (spanU - p + k, spanV - q + l) in [l (AB_MAX_DEGREE + 1) + k]
+// (spanControlPoint in blocks.frag; the kernels declare it for both stages).
+flat out dvec4 vSpanCps[(AB_MAX_DEGREE + 1) * (AB_MAX_DEGREE + 1)];
+dvec4 spanControlPoint(int i) { return dvec4(0.0); }
+#endif
+
 void main() {
   uint vi = abIndices[gl_VertexID];
   RenderVertex v = abVertices[vi];
@@ -40,6 +47,16 @@ void main() {
   int first = gl_VertexID - corner;
   vTri = ivec3(abIndices[first], abIndices[first + 1], abIndices[first + 2]);
   vSpan = abTriangleSpans[gl_VertexID / 3];
+#if defined(AB_FLAT_SPAN) && AB_FLAT_SPAN != 0
+  FaceParams fp = abFaces[v.face];
+  int p = fp.degreeU, q = fp.degreeV;
+  int base = fp.firstControlPoint + (vSpan.y - q) * fp.countU + vSpan.x - p;
+  bool nurbs = p > 0 && vSpan.x >= 0 && vSpan.y >= 0;
+  for (int l = 0; l <= AB_MAX_DEGREE; ++l)
+    for (int k = 0; k <= AB_MAX_DEGREE; ++k)
+      vSpanCps[l * (AB_MAX_DEGREE + 1) + k] =
+          nurbs && k <= p && l <= q ? abControlPoints[base + l * fp.countU + k] : dvec4(0.0);
+#endif
   gl_Position = uClipFromWorld * vec4(v.position, 1.0);
 #if defined(AB_CORNER_VALUES) && AB_CORNER_VALUES != 0
   int n = abParams.slotCount;

@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <set>
 #include <tuple>
 #include <utility>
@@ -30,9 +31,11 @@ const char* kScene = R"({
 })";
 
 // Largest relative error of the shown value against H over all covered pixels, and how many there were.
-std::pair<double, std::size_t> maxRelativeError(Backend backend, Evaluation evaluation) {
+std::pair<double, std::size_t> maxRelativeError(Backend backend, Evaluation evaluation,
+                                                Precision precision = Precision::Auto) {
   Scene scene = parseScene(kScene, test::examplePath("exact_test.scene.json"));
   scene.evaluation = evaluation;
+  scene.precision = precision;
   const SurfaceModel model = test::sceneModel(scene);
   PrepareOptions coarse;
   coarse.tolerance = 0.25;  // a few hundred triangles: linear blends are visibly off
@@ -47,7 +50,8 @@ std::pair<double, std::size_t> maxRelativeError(Backend backend, Evaluation eval
     EXPECT_EQ(shared::pixelSlot(d), 0) << "every covered pixel shows slot 0";
     EXPECT_EQ(shared::pixelFace(d), 0);
     const double h = computeAttributes(model.faces[0].surface->evaluate(d.y, d.z)).H;
-    worst = std::max(worst, std::abs(d.x - h) / std::abs(h));
+    const double e = std::abs(d.x - h) / std::abs(h);
+    worst = std::isnan(e) ? std::numeric_limits<double>::infinity() : std::max(worst, e);
     ++n;
   }
   return {worst, n};
@@ -60,6 +64,16 @@ TEST(ExactMode, GlShowsTheAnalyticValue) {
   const auto [interpolated, m] = maxRelativeError(Backend::Gl, Evaluation::Interpolated);
   EXPECT_GT(m, 1000u);
   EXPECT_GT(interpolated, 1e-3) << "a coarse mesh should make per-vertex values visibly inexact";
+}
+
+// The float program of a degree-2 scene whose triangles know their spans reads each triangle's control
+// block as flat inputs from the vertex stage (GlRenderer, AB_FLAT_SPAN): the values stay those of the
+// float evaluation (docs/gpu-precision.md: H to about 1e-5).
+TEST(ExactMode, GlFloatShowsTheAnalyticValue) {
+  const auto [exact, n] = maxRelativeError(Backend::Gl, Evaluation::Exact, Precision::Float);
+  std::cout << "float exact H: worst relative error " << exact << " over " << n << " pixels\n";
+  EXPECT_GT(n, 1000u);
+  EXPECT_LT(exact, 1e-4);
 }
 
 TEST(ExactMode, CpuShowsTheAnalyticValue) {
