@@ -68,7 +68,23 @@ void addViewCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--crawl", o->viewer.crawl, "Start with the lenses crawling (a new picture every frame)");
   sub->add_flag("-v,--verbose", o->viewer.verbose,
-                "On exit, print the mean frame and picture times (ms) to stderr, as the status line shows them");
+                "On exit, print the mean frame and picture times (ms) to stderr, as the status line shows them\n"
+                "(the frames that drew a moving picture also apart)");
+  sub->add_option("--motion-lod", o->viewer.motionLod,
+                  "While the camera moves (drag, wheel, --orbit): 'interpolated' draws the interpolated mode\n"
+                  "(per-vertex exact values, interpolated), 'half' the scene's mode at half the resolution, scaled\n"
+                  "up; 'off' the scene's own picture every frame. Once the camera has been still for 200 ms (and no\n"
+                  "mouse button is held) the scene's own picture follows; ranges, legends and picks are the same in\n"
+                  "both. The status line says which is shown (\"moving: interpolated\", \"exact\")")
+      ->check(CLI::IsMember({"interpolated", "half", "off"}))
+      ->capture_default_str();
+  sub->add_option("--orbit", o->viewer.orbit,
+                  "Scripted camera motion (measurements): orbit DEG degrees of azimuth per frame for the first\n"
+                  "--frames frames")
+      ->check(CLI::Range(-180.0, 180.0));
+  sub->add_flag("--settle", o->viewer.settle,
+                "With --orbit and --screenshot: take the screenshot once the camera has come to rest and the\n"
+                "picture is the scene's own again (instead of the last moving frame)");
   sub->add_option("--pick", o->picks,
                   "Pick pixel X,Y of the picture (right of the panel) at start (repeatable; each goes into the\n"
                   "pick list and prints its 'pick' record on stdout)");

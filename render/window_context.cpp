@@ -119,9 +119,9 @@ Image WindowContext::readFramebuffer() const {
 
 void WindowContext::swapBuffers() { glfwSwapBuffers(impl_->window); }
 
-void WindowContext::pollEvents(bool wait) {
+void WindowContext::pollEvents(bool wait, double timeoutSeconds) {
   if (wait)
-    glfwWaitEventsTimeout(0.25);
+    glfwWaitEventsTimeout(timeoutSeconds);
   else
     glfwPollEvents();
 }

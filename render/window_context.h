@@ -41,8 +41,9 @@ class WindowContext {
   // The back buffer as it is now (call before swapBuffers), top row first.
   Image readFramebuffer() const;
   void swapBuffers();
-  // Processes window events; `wait` blocks until one arrives (idle viewer, no animation).
-  void pollEvents(bool wait);
+  // Processes window events; `wait` blocks until one arrives (idle viewer, no animation) or
+  // `timeoutSeconds` have passed.
+  void pollEvents(bool wait, double timeoutSeconds = 0.25);
   // "llvmpipe (...), 4.5 (Core Profile) Mesa ..."
   std::string description() const;
 

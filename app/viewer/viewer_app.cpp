@@ -98,6 +98,50 @@ double smoothed(double average, double value, long count) {
   return average + a * (value - average);
 }
 
+// What a picture is: the scene's own (its evaluation mode at full resolution) or, while the camera moves,
+// the cheap picture of the state's MotionLod.
+enum class Quality { Scene, Interpolated, Half };
+
+Quality movingQuality(MotionLod lod) {
+  return lod == MotionLod::Interpolated ? Quality::Interpolated
+         : lod == MotionLod::Half       ? Quality::Half
+                                        : Quality::Scene;
+}
+
+// The status line's words for a picture of quality `q` of a scene evaluated in `mode`.
+std::string showingText(Quality q, bool moving, Evaluation mode) {
+  const char* own = mode == Evaluation::Exact ? "exact" : "interpolated";
+  const std::string what = q == Quality::Interpolated ? std::string("interpolated")
+                           : q == Quality::Half       ? std::string(own) + " at half resolution"
+                                                      : std::string(own);
+  return moving ? "moving: " + what : what;
+}
+
+// A half-resolution frame's lengths in pixels (line widths, pixel-space tiling) halved, so that scaled up
+// it shows the lenses and lines of the full-resolution frame.
+void halvePixelLengths(shared::BlockParams& p) {
+  p.edgeWidth *= 0.5f;
+  p.spanWidth *= 0.5f;
+  p.isoWidth *= 0.5f;
+  p.bandWidth *= 0.5f;
+  if (p.space == shared::kSpacePixel) {
+    p.tilingX *= 0.5f;
+    p.tilingY *= 0.5f;
+  }
+}
+
+// `half` scaled up 2 x (nearest pixel) and cut to width x height.
+Image scaledUp(const Image& half, int width, int height) {
+  Image out(width, height);
+  for (int y = 0; y < height; ++y)
+    for (int x = 0; x < width; ++x) std::copy_n(half.pixel(x / 2, y / 2), 4, out.pixel(x, y));
+  return out;
+}
+
+bool sameView(const CameraView& a, const CameraView& b) {
+  return a.clipFromWorld == b.clipFromWorld && a.eye == b.eye && a.width == b.width && a.height == b.height;
+}
+
 // Renders what the state shows: the viewport with the state's camera and crawl time. In compare mode the
 // original surface fills the left half and the edited one the right half, both with the edited scene's
 // uniform block (the same lenses, ramps and ranges).
@@ -111,7 +155,10 @@ class PictureRenderer {
   }
 
   // After the prepared scene changed (an edit): upload it again.
-  void reload() { renderer_.setScene(state_.prepared); }
+  void reload() {
+    renderer_.setScene(state_.prepared);
+    if (halfRenderer_) halfRenderer_->setScene(state_.prepared);
+  }
   // Compare mode on (with the original's prepared scene) or off (null).
   void setOriginal(const PreparedScene* original) {
     if (original && !originalRenderer_) {
@@ -141,18 +188,22 @@ class PictureRenderer {
     return makeUniformBlock(state_.prepared, editedWidth(l), l.height, state_.seconds);
   }
 
-  RenderResult viewport(const PictureLayout& l, bool readData) { return renderer_.render(view(l), block(l), readData); }
-
-  Image picture(const PictureLayout& l) {
-    RenderResult r = viewport(l, false);
-    if (!comparing_ && l.viewportWidth == l.width) return std::move(r.color);
+  // The picture in quality `q`: the legend panel is the same in every quality (the scene's ranges).
+  Image picture(const PictureLayout& l, Quality q) {
+    if (q == Quality::Half && !halfRenderer_) {
+      halfRenderer_.emplace();
+      halfRenderer_->setScene(state_.prepared);
+    }
+    // Half-resolution frames go to a renderer of their own: through renderer_ they would replace its value
+    // cache (full-resolution layers) by half-resolution ones every frame.
+    Image edited = viewport(q == Quality::Half ? *halfRenderer_ : renderer_, editedWidth(l), l.height, q);
+    if (!comparing_ && l.viewportWidth == l.width) return edited;
     Image image(l.width, l.height);
     const int left = editedLeft(l), w = editedWidth(l);
-    for (int y = 0; y < l.height; ++y) std::copy_n(r.color.pixel(0, y), 4 * w, image.pixel(left, y));
+    for (int y = 0; y < l.height; ++y) std::copy_n(edited.pixel(0, y), 4 * w, image.pixel(left, y));
     if (comparing_) {
-      RenderResult o = originalRenderer_->render(cameraView(left, l.height),
-                                                 makeUniformBlock(state_.prepared, left, l.height, state_.seconds));
-      for (int y = 0; y < l.height; ++y) std::copy_n(o.color.pixel(0, y), 4 * left, image.pixel(0, y));
+      const Image o = viewport(*originalRenderer_, left, l.height, q);
+      for (int y = 0; y < l.height; ++y) std::copy_n(o.pixel(0, y), 4 * left, image.pixel(0, y));
     }
     if (l.viewportWidth == l.width) return image;
     // The legend panel changes with the ranges and ramps, not with the camera or the crawl: draw it again
@@ -174,6 +225,19 @@ class PictureRenderer {
   glm::dvec3 centre() const { return 0.5 * (state_.prepared.boundsMin + state_.prepared.boundsMax); }
 
  private:
+  // One viewport (width x height) of `r` with the state's camera, lenses and ramps, in quality `q`.
+  Image viewport(GlRenderer& r, int width, int height, Quality q) const {
+    if (q == Quality::Half) {
+      const int hw = (width + 1) / 2, hh = (height + 1) / 2;
+      shared::UniformBlock b = makeUniformBlock(state_.prepared, hw, hh, state_.seconds);
+      halvePixelLengths(b.params);
+      return scaledUp(r.render(cameraView(hw, hh), b).color, width, height);
+    }
+    shared::UniformBlock b = makeUniformBlock(state_.prepared, width, height, state_.seconds);
+    if (q == Quality::Interpolated) b.params.evaluation = shared::kEvalInterpolated;
+    return std::move(r.render(cameraView(width, height), b).color);
+  }
+
   // What the legend panel shows: its size, the ramps (ranges included), the layout and the names.
   std::string legendKey(const PictureLayout& l) const {
     const PreparedScene& p = state_.prepared;
@@ -188,6 +252,7 @@ class PictureRenderer {
 
   const ViewerState& state_;
   GlRenderer renderer_;
+  std::optional<GlRenderer> halfRenderer_;  // half-resolution moving frames (no value cache), made when needed
   std::optional<GlRenderer> originalRenderer_;
   bool comparing_ = false;
   Font font_;
@@ -195,18 +260,22 @@ class PictureRenderer {
   std::string legendKey_;
 };
 
+// The camera the mouse and the scripted orbit move: from the first move on the state's own, starting
+// where the scene's camera is.
+void takeCamera(ViewerState& st, const PictureLayout& l, const PictureRenderer& pictures) {
+  if (st.cameraMoved) return;
+  st.camera =
+      OrbitCamera::fromSpec(st.prepared.scene.camera, pictures.centre(), st.prepared.radius, l.viewportWidth, l.height);
+  st.cameraMoved = true;
+}
+
 // Mouse input over the picture: left drag orbits, right or shift-left drag pans, the wheel zooms and a
 // left click without drag picks. Returns the picture pixel to pick, if any.
 std::optional<std::pair<int, int>> handleMouse(ViewerState& st, const PictureLayout& l, const PictureRenderer& pictures,
                                                double pixelScale) {
   const ImGuiIO& io = ImGui::GetIO();
   if (io.WantCaptureMouse) return std::nullopt;
-  auto startMoving = [&] {
-    if (st.cameraMoved) return;
-    st.camera = OrbitCamera::fromSpec(st.prepared.scene.camera, pictures.centre(), st.prepared.radius, l.viewportWidth,
-                                      l.height);
-    st.cameraMoved = true;
-  };
+  auto startMoving = [&] { takeCamera(st, l, pictures); };
   const double dx = io.MouseDelta.x * pixelScale, dy = io.MouseDelta.y * pixelScale;
   const bool moved = dx != 0.0 || dy != 0.0;
   if (moved && (io.MouseDown[1] || (io.MouseDown[0] && io.KeyShift))) {
@@ -375,6 +444,18 @@ void runViewer(const ViewerOptions& o) {
   PictureLayout shown;
   auto last = std::chrono::steady_clock::now();
   st.crawling = o.crawl;
+  st.motionLod = o.motionLod == "half"  ? MotionLod::Half
+                 : o.motionLod == "off" ? MotionLod::Off
+                                        : MotionLod::Interpolated;
+  // Level of detail: the camera of the picture shown and its quality, and when the camera last changed;
+  // a cheap picture is refined once the camera has been still for kSettleMs (and no drag is going on).
+  constexpr double kSettleMs = 200.0;
+  std::optional<CameraView> shownView;
+  Quality shownQuality = Quality::Scene;
+  std::optional<std::chrono::steady_clock::time_point> lastMove;
+  // -v: the frames that drew a moving picture, apart.
+  double movingMsTotal = 0.0, movingPictureMsTotal = 0.0, movingCpuMs = 0.0;
+  long movingFrames = 0;
   // The -v summary leaves the first frame out: llvmpipe compiles the fragment program there (seconds of CPU
   // for exact mode), which is start-up, not what a frame costs.
   double cpu0 = processCpuMs();
@@ -390,8 +471,15 @@ void runViewer(const ViewerOptions& o) {
     }
     double pictureMs = 0.0;
     const bool screenshot = !o.screenshot.empty();
-    window->pollEvents(!screenshot && !st.crawling && !st.dirty);
+    const bool scriptedOrbit = o.orbit != 0.0 && frame <= o.frames;
+    // Idle: wait for events, or until a cheap picture is due for refinement.
+    const bool refinePending = shownQuality != Quality::Scene && lastMove;
+    const double refineInS = refinePending ? 1e-3 * (kSettleMs - msSince(*lastMove)) : 0.25;
+    const bool animating = st.crawling || st.dirty || scriptedOrbit;
+    window->pollEvents(!animating && (!screenshot || refinePending) && refineInS > 1e-3,
+                       refinePending ? refineInS : 0.25);
     const auto now = std::chrono::steady_clock::now();
+    const double frameCpu0 = processCpuMs();
     if (st.crawling) {
       st.seconds += std::chrono::duration<double>(now - last).count();
       st.dirty = true;
@@ -401,6 +489,12 @@ void runViewer(const ViewerOptions& o) {
     window->framebufferSize(fw, fh);
     const PictureLayout l = layoutPicture(st.prepared.scene, fw, fh);
     ui.newFrame();
+    if (scriptedOrbit) {
+      takeCamera(st, l, pictures);
+      st.camera.azimuth += o.orbit;
+      st.dirty = true;
+      lastMove = now;
+    }
     const CameraView editView = pictures.cameraView(pictures.editedWidth(l), l.height);
     const double scale = window->pixelScale();
     if (!handleEditInput(session, st, editView, kSidebarWidth + pictures.editedLeft(l), scale))
@@ -410,6 +504,14 @@ void runViewer(const ViewerOptions& o) {
           pickRequests.push_back({click->first - pictures.editedLeft(l), click->second});
       }
     hoverPick(st, l, *picker, pictures, kSidebarWidth + pictures.editedLeft(l), scale);
+    // The camera moves while it differs from the shown picture's, for kSettleMs after that, and while a
+    // drag goes on; the status line says what this frame shows.
+    if (shownView && !sameView(*shownView, pictures.view(l))) lastMove = now;
+    const ImGuiIO& io = ImGui::GetIO();
+    const bool dragging = !io.WantCaptureMouse && (io.MouseDown[0] || io.MouseDown[1]);
+    const bool moving = lastMove && (msSince(*lastMove) < kSettleMs || dragging);
+    const Quality quality = moving ? movingQuality(st.motionLod) : Quality::Scene;
+    st.showing = showingText(quality, moving, st.prepared.scene.evaluation);
     const PanelRequests requests = drawPanels(st, kSidebarWidth, fh);
     drawEditPanel(session, st, static_cast<float>(kSidebarWidth + l.viewportWidth - 8) / static_cast<float>(scale),
                   8.0f);
@@ -436,13 +538,16 @@ void runViewer(const ViewerOptions& o) {
       st.cameraMoved = false;
       st.dirty = true;
     }
-    if (st.dirty || l.width != shown.width || l.height != shown.height || l.viewportWidth != shown.viewportWidth) {
+    if (st.dirty || quality != shownQuality || l.width != shown.width || l.height != shown.height ||
+        l.viewportWidth != shown.viewportWidth) {
       const auto t0 = std::chrono::steady_clock::now();
-      picture = pictures.picture(l);
+      picture = pictures.picture(l, quality);
       pictureMs = msSince(t0);
       st.pictureMs = smoothed(st.pictureMs, pictureMs, st.picturesRendered++);
       ++picturesTimed;
       shown = l;
+      shownView = pictures.view(l);
+      shownQuality = quality;
       st.dirty = false;
     }
     for (const std::pair<int, int>& pixel : pickRequests) answerPick(st, *picker, pictures, l, pixel);
@@ -454,7 +559,9 @@ void runViewer(const ViewerOptions& o) {
     drawEditOverlay(session, editView, kSidebarWidth + pictures.editedLeft(l), scale);
     if (st.pick) drawPickMarker(*st.pick, kSidebarWidth + pictures.editedLeft(l), window->pixelScale());
     ui.render();
-    if (screenshot && frame >= o.frames) {
+    // --settle: the screenshot once the camera rests and the picture is the scene's own.
+    const bool settled = !o.settle || (!moving && shownQuality == Quality::Scene);
+    if (screenshot && frame >= o.frames && settled) {
       writePngFile(o.screenshot, window->readFramebuffer());
       frameMsTotal += msSince(now);
       pictureMsTotal += pictureMs;
@@ -466,6 +573,12 @@ void runViewer(const ViewerOptions& o) {
     st.frameMs = smoothed(st.frameMs, msSince(now), frame - 1);
     frameMsTotal += msSince(now);
     pictureMsTotal += pictureMs;
+    if (moving && pictureMs > 0.0 && frame > 1) {
+      movingMsTotal += msSince(now);
+      movingPictureMsTotal += pictureMs;
+      movingCpuMs += processCpuMs() - frameCpu0;
+      ++movingFrames;
+    }
   }
   if (o.verbose && framesShown > 0 && picturesTimed > 0)
     std::cerr << "view: " << framesShown << " frames after the first at " << shown.width << " x " << shown.height
@@ -475,6 +588,12 @@ void runViewer(const ViewerOptions& o) {
               << " pictures), process CPU " << (processCpuMs() - cpu0) / static_cast<double>(framesShown)
               << " ms per frame; first frame (shader compilation) " << firstFrameMs << " ms, CPU " << firstFrameCpuMs
               << " ms\n";
+  if (o.verbose && movingFrames > 0)
+    std::cerr << "view: " << movingFrames << " moving frames (--motion-lod " << motionLodName(st.motionLod)
+              << "), mean frame " << movingMsTotal / static_cast<double>(movingFrames) << " ms ("
+              << 1e3 * static_cast<double>(movingFrames) / movingMsTotal << " fps), mean picture "
+              << movingPictureMsTotal / static_cast<double>(movingFrames) << " ms, process CPU "
+              << movingCpuMs / static_cast<double>(movingFrames) << " ms per frame\n";
   // The buttons' actions on exit, for scripts; failures are errors here, not panel messages.
   if (!o.saveObj.empty()) session.saveObj(st, o.saveObj);
   if (!o.saveScene.empty()) writeViewScene(st, shown, o.saveScene);

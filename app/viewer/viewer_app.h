@@ -19,8 +19,14 @@ struct ViewerOptions {
   int width = 1280, height = 800;  // window size (the sidebar takes its left part)
   std::string screenshot;
   int frames = 3;
-  bool crawl = false;    // start with the lenses crawling (a new picture every frame)
-  bool verbose = false;  // on exit, print the frame times to stderr
+  bool crawl = false;                      // start with the lenses crawling (a new picture every frame)
+  bool verbose = false;                    // on exit, print the frame times to stderr
+  std::string motionLod = "interpolated";  // while the camera moves: interpolated, half or off (MotionLod)
+  // Scripted camera motion (measurement, tests): the camera orbits `orbit` degrees of azimuth per frame
+  // for the first `frames` frames. With `settle` the screenshot waits until the picture after the motion is
+  // the scene's own (the camera still for the settle time), instead of showing the last moving frame.
+  double orbit = 0.0;
+  bool settle = false;
   // Editing from the command line (scripts, tests, docs), applied before the first frame in this order:
   // ranges frozen, edits, then `drag` (I, J, DX, DY: control point (I,J) dragged by (DX,DY) picture pixels
   // in the view plane, through the same code as a mouse drag), selection, compare mode.

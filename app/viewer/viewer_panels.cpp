@@ -266,6 +266,7 @@ PanelRequests drawPanels(ViewerState& st, int width, int height) {
                ImGuiWindowFlags_NoMove | ImGuiWindowFlags_NoResize | ImGuiWindowFlags_NoCollapse);
   ImGui::Text("frame %.1f ms (%.0f fps), picture %.1f ms", st.frameMs, st.frameMs > 0.0 ? 1e3 / st.frameMs : 0.0,
               st.pictureMs);
+  ImGui::Text("showing: %s", st.showing.c_str());
   // Labels sit right of their widgets: reserve the widest one ("blocks per face") plus spacing, so none is
   // clipped at the panel's edge whatever the font.
   const ImGuiStyle& style = ImGui::GetStyle();
@@ -277,6 +278,10 @@ PanelRequests drawPanels(ViewerState& st, int width, int height) {
   if (ImGui::CollapsingHeader("Camera")) {
     ImGui::TextDisabled("drag: orbit, right/shift-drag: pan, wheel: zoom");
     requests.resetCamera = ImGui::Button("reset camera");
+    // While the camera moves: the cheap picture of --motion-lod; the scene's own once it rests.
+    int lod = static_cast<int>(st.motionLod);
+    if (ImGui::Combo("while moving", &lod, "interpolated\0half resolution\0scene's own (off)\0"))
+      st.motionLod = static_cast<MotionLod>(lod);
   }
   if (ImGui::CollapsingHeader("Pick list", ImGuiTreeNodeFlags_DefaultOpen)) pickListPanel(st, requests);
   if (ImGui::CollapsingHeader("Save", ImGuiTreeNodeFlags_DefaultOpen)) {

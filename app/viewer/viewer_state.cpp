@@ -40,6 +40,18 @@ std::string stem(const std::string& path) {
 
 }  // namespace
 
+const char* motionLodName(MotionLod lod) {
+  switch (lod) {
+    case MotionLod::Interpolated:
+      return "interpolated";
+    case MotionLod::Half:
+      return "half";
+    case MotionLod::Off:
+      return "off";
+  }
+  return "off";
+}
+
 ViewerState::ViewerState(LoadedScene loaded) : input(std::move(loaded)) {
   prepared = prepareScene(input.scene, input.model, input.prepareOptions());
   slots.resize(static_cast<std::size_t>(prepared.slotCount));

@@ -26,6 +26,16 @@ struct SlotDisplay {
   ResolvedRange resolved() const;  // the rule applied (a degenerate manual range is widened)
 };
 
+// What the viewer draws while the camera moves (orbit, pan, zoom, scripted --orbit), before it draws the
+// scene's own picture once the camera has been still for a moment (ParaView's level of detail): the
+// interpolated mode (per-vertex exact values, interpolated; the default), the scene's mode at half the
+// resolution in x and y, scaled up, or nothing cheaper (off: every frame is the scene's own picture).
+// Ranges and legends are those of the scene in every case, so nothing but the shading changes on refinement.
+enum class MotionLod { Interpolated, Half, Off };
+
+// "interpolated", "half", "off" (the --motion-lod values).
+const char* motionLodName(MotionLod lod);
+
 struct ViewerState {
   LoadedScene input;
   PreparedScene prepared;
@@ -44,6 +54,8 @@ struct ViewerState {
   // in ms, smoothed over the last frames; how many pictures were rendered.
   double frameMs = 0.0, pictureMs = 0.0;
   long picturesRendered = 0;
+  MotionLod motionLod = MotionLod::Interpolated;  // what moving frames draw
+  std::string showing = "exact";                  // what the picture is: "moving: interpolated", "exact", ...
 
   // Prepares the scene (tessellation, ranges); throws InputError like prepareScene.
   explicit ViewerState(LoadedScene loaded);

@@ -97,6 +97,67 @@ TEST(ViewCli, SavedSceneRendersThePictureTheViewerShows) {
   EXPECT_EQ(a.pixels, b.pixels);
 }
 
+// Level of detail while the camera moves: a scripted orbit step makes frame 1 a moving frame, which shows
+// the interpolated mode (--motion-lod interpolated, the default) or the scene's own exact picture (off);
+// once the camera rests (--settle) the picture is the exact one again. Each is compared pixel for pixel with
+// `render` of the saved scene (the same camera), with "evaluation" set to what that frame should show; a
+// pick during the motion is the exact `pick` record of that camera.
+TEST(ViewCli, MovingCameraShowsTheInterpolatedPictureThenTheExactOne) {
+  const auto dir = scratchDir();
+  auto view = [&](const std::string& tag, std::vector<std::string> extra) {
+    std::vector<std::string> args = {"view",         kExamples + "torus_2x2.scene.json",
+                                     "--width",      "900",
+                                     "--height",     "600",
+                                     "--orbit",      "7",
+                                     "--frames",     "1",
+                                     "--screenshot", (dir / (tag + ".window.png")).string(),
+                                     "--save-png",   (dir / (tag + ".png")).string(),
+                                     "--save-scene", (dir / (tag + ".scene.json")).string()};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const CliResult r = runCliWith(kXvfb, args);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return r;
+  };
+  // `render` of a saved scene, with its evaluation mode replaced.
+  auto render = [&](const std::string& tag, const std::string& evaluation) {
+    const std::string scene = (dir / (tag + ".scene.json")).string();
+    std::ifstream in(scene);
+    nlohmann::json j = nlohmann::json::parse(in);
+    EXPECT_EQ(j["evaluation"], "exact");
+    j["evaluation"] = evaluation;
+    const std::string edited = writeFile(dir, tag + "." + evaluation + ".scene.json", j.dump(2));
+    const std::string out = (dir / (tag + "." + evaluation + ".png")).string();
+    const CliResult r = runCli({"render", edited, "-o", out});
+    EXPECT_EQ(r.status, 0) << r.err;
+    return readPng(out);
+  };
+  const CliResult moving = view("moving", {"--pick", "120,350"});
+  view("settled", {"--settle"});
+  view("off", {"--motion-lod", "off"});
+  const Png shownMoving = readPng((dir / "moving.png").string()),
+            shownSettled = readPng((dir / "settled.png").string()), shownOff = readPng((dir / "off.png").string());
+  const Png interpolated = render("moving", "interpolated"), exact = render("settled", "exact"),
+            exactOff = render("off", "exact");
+  ASSERT_EQ(shownMoving.width, 900 - kPanelWidth);
+  EXPECT_EQ(shownMoving.pixels, interpolated.pixels);
+  EXPECT_EQ(shownSettled.pixels, exact.pixels);
+  EXPECT_EQ(shownOff.pixels, exactOff.pixels);
+  // The three runs saw one camera (one orbit step), and the moving frame was not the exact one.
+  EXPECT_EQ(exact.pixels, exactOff.pixels);
+  const auto differing = [](const Png& a, const Png& b) {
+    size_t n = 0;
+    for (size_t i = 0; i < a.pixels.size() && i < b.pixels.size(); ++i) n += a.pixels[i] != b.pixels[i];
+    return n;
+  };
+  EXPECT_GT(differing(shownMoving, shownSettled), 100u);
+  // The pick of the moving frame: what `pick` prints for that pixel with the exact scene of that camera.
+  const CliResult p = runCli({"pick", (dir / "moving.scene.json").string(), "--pixel", "120,350"});
+  ASSERT_EQ(p.status, 0) << p.err;
+  const nlohmann::json viewed = nlohmann::json::parse(moving.out), picked = nlohmann::json::parse(p.out);
+  EXPECT_TRUE(picked["hit"].get<bool>());
+  EXPECT_EQ(viewed, picked);
+}
+
 TEST(ViewCli, PickOutsideThePictureIsBadInput) {
   for (const std::string pick : {"520,10", "10,600", "1.5,3"}) {
     const CliResult r = runCliWith(kXvfb, {"view", kExamples + "sphere.obj", "--width", "900", "--height", "600",
