@@ -41,15 +41,7 @@ std::string stem(const std::string& path) {
 }  // namespace
 
 const char* motionLodName(MotionLod lod) {
-  switch (lod) {
-    case MotionLod::Interpolated:
-      return "interpolated";
-    case MotionLod::Half:
-      return "half";
-    case MotionLod::Off:
-      return "off";
-  }
-  return "off";
+  return lod == MotionLod::Interpolated ? "interpolated" : lod == MotionLod::Half ? "half" : "off";
 }
 
 ViewerState::ViewerState(LoadedScene loaded) : input(std::move(loaded)) {
