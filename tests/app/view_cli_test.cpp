@@ -99,9 +99,9 @@ TEST(ViewCli, SavedSceneRendersThePictureTheViewerShows) {
 
 // Level of detail while the camera moves: a scripted orbit step makes frame 1 a moving frame, which shows
 // the interpolated mode (--motion-lod interpolated, the default) or the scene's own exact picture (off);
-// once the camera rests (--settle) the picture is the exact one again. Each is compared pixel for pixel with
-// `render` of the saved scene (the same camera), with "evaluation" set to what that frame should show; a
-// pick during the motion is the exact `pick` record of that camera.
+// once the camera rests (--settle) the picture is the exact one again; half resolution shows 2 x 2 blocks. Each is
+// compared pixel for pixel with `render` of the saved scene (the same camera), with "evaluation" set to what that frame
+// should show; a pick during the motion is the exact `pick` record of that camera.
 TEST(ViewCli, MovingCameraShowsTheInterpolatedPictureThenTheExactOne) {
   const auto dir = scratchDir();
   auto view = [&](const std::string& tag, std::vector<std::string> extra) {
@@ -150,6 +150,26 @@ TEST(ViewCli, MovingCameraShowsTheInterpolatedPictureThenTheExactOne) {
     return n;
   };
   EXPECT_GT(differing(shownMoving, shownSettled), 100u);
+  // Half resolution: every 2 x 2 block of the viewport one colour, the picture not the exact one; the legend
+  // panel right of the viewport is the settled picture's in every mode (ranges do not change on refinement).
+  view("half", {"--motion-lod", "half"});
+  const Png half = readPng((dir / "half.png").string());
+  ASSERT_EQ(half.pixels.size(), shownSettled.pixels.size());
+  EXPECT_GT(differing(half, shownSettled), 100u);
+  const int viewportWidth = 390;  // 520 px picture less the legend panel
+  size_t unevenBlocks = 0;
+  for (int y = 0; y + 1 < half.height; y += 2)
+    for (int x = 0; x + 1 < viewportWidth; x += 2) {
+      const unsigned* p = &half.pixels[static_cast<size_t>(y * half.width + x)];
+      unevenBlocks += p[0] != p[1] || p[0] != p[half.width] || p[0] != p[half.width + 1];
+    }
+  EXPECT_EQ(unevenBlocks, 0u);
+  for (const Png* shown : {&shownMoving, &half, &shownOff})
+    for (int y = 0; y < shown->height; ++y)
+      for (int x = viewportWidth; x < shown->width; ++x)
+        ASSERT_EQ(shown->pixels[static_cast<size_t>(y * shown->width + x)],
+                  shownSettled.pixels[static_cast<size_t>(y * shown->width + x)])
+            << "legend pixel " << x << "," << y;
   // The pick of the moving frame: what `pick` prints for that pixel with the exact scene of that camera.
   const CliResult p = runCli({"pick", (dir / "moving.scene.json").string(), "--pixel", "120,350"});
   ASSERT_EQ(p.status, 0) << p.err;
