@@ -41,10 +41,12 @@ void addViewCommand(CLI::App& app) {
   auto o = std::make_shared<ViewCommandOptions>();
   CLI::App* sub = app.add_subcommand("view", "Interactive viewer (OpenGL window with a control panel)");
   sub->footer(
-      "Left drag orbits, right or shift-left drag pans, the wheel zooms; a click picks the surface (the\n"
-      "picker of 'pick': ray hit refined on the exact surface, no GL read-back), the pick window shows face,\n"
-      "u, v and the exact attributes there (as 'pick' prints them) and the click joins the pick list (a\n"
-      "table in the panel, 'export CSV' writes it); hovering shows the same values in a tooltip. The panel sets lens\n"
+      "Left drag orbits, right or shift-left drag pans, the wheel zooms (arrow keys orbit, Page Up/Down zoom);\n"
+      "while the camera moves the picture is a cheap one (--motion-lod), the exact one follows when it rests.\n"
+      "A click picks the surface (the picker of 'pick': ray hit refined on the exact surface, no GL\n"
+      "read-back), the pick window shows face, u, v and the exact attributes there (as 'pick' prints them)\n"
+      "and the click joins the pick list (a table in the panel, 'export CSV' writes it); hovering shows the same "
+      "values in a tooltip. The panel sets lens\n"
       "size, phase, crawl, tiling, layout, ramps and ranges, lighting, background, overlays and exact or\n"
       "interpolated evaluation; 'save scene' writes the view as a scene file for 'render', 'save PNG' the\n"
       "picture right of the panel. A surface file instead of a scene shows all faces with K, H, su, sv in\n"

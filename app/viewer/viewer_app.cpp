@@ -300,6 +300,24 @@ std::optional<std::pair<int, int>> handleMouse(ViewerState& st, const PictureLay
   return std::nullopt;
 }
 
+// Keys (while the panel does not take the keyboard): the arrow keys orbit by 5 degrees, Page Up / Page Down
+// zoom in and out by one wheel step; held keys repeat.
+void handleKeys(ViewerState& st, const PictureLayout& l, const PictureRenderer& pictures) {
+  const ImGuiIO& io = ImGui::GetIO();
+  if (io.WantCaptureKeyboard) return;
+  constexpr double kStepPixels = 12.5;  // OrbitCamera turns 0.4 degrees per pixel
+  auto pressed = [](ImGuiKey_ key) { return ImGui::IsKeyPressed(ImGui::GetKeyIndex(key), true); };
+  const double dx =
+      (pressed(ImGuiKey_RightArrow) ? kStepPixels : 0.0) - (pressed(ImGuiKey_LeftArrow) ? kStepPixels : 0.0);
+  const double dy = (pressed(ImGuiKey_UpArrow) ? kStepPixels : 0.0) - (pressed(ImGuiKey_DownArrow) ? kStepPixels : 0.0);
+  const double zoom = (pressed(ImGuiKey_PageUp) ? 1.0 : 0.0) - (pressed(ImGuiKey_PageDown) ? 1.0 : 0.0);
+  if (dx == 0.0 && dy == 0.0 && zoom == 0.0) return;
+  takeCamera(st, l, pictures);
+  st.camera.orbit(dx, dy);
+  st.camera.zoom(zoom);
+  st.dirty = true;
+}
+
 // The view as a scene file of the picture's size: `render FILE` draws the same picture. Throws InputError.
 void writeViewScene(const ViewerState& st, const PictureLayout& l, const std::string& path) {
   const std::string text = sceneToJson(st.currentScene(l.width, l.height), path);
@@ -503,6 +521,7 @@ void runViewer(const ViewerOptions& o) {
         if (click->first >= pictures.editedLeft(l))
           pickRequests.push_back({click->first - pictures.editedLeft(l), click->second});
       }
+    handleKeys(st, l, pictures);
     hoverPick(st, l, *picker, pictures, kSidebarWidth + pictures.editedLeft(l), scale);
     // The camera moves while it differs from the shown picture's, for kSettleMs after that, and while a
     // drag goes on; the status line says what this frame shows.

@@ -277,6 +277,7 @@ PanelRequests drawPanels(ViewerState& st, int width, int height) {
   if (ImGui::CollapsingHeader("Look and overlays", ImGuiTreeNodeFlags_DefaultOpen)) lookPanel(st);
   if (ImGui::CollapsingHeader("Camera")) {
     ImGui::TextDisabled("drag: orbit, right/shift-drag: pan, wheel: zoom");
+    ImGui::TextDisabled("arrow keys: orbit, Page Up/Down: zoom");
     requests.resetCamera = ImGui::Button("reset camera");
     // While the camera moves: the cheap picture of --motion-lod; the scene's own once it rests.
     int lod = static_cast<int>(st.motionLod);
