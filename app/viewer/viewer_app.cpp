@@ -471,6 +471,7 @@ void runViewer(const ViewerOptions& o) {
   std::optional<CameraView> shownView;
   Quality shownQuality = Quality::Scene;
   std::optional<std::chrono::steady_clock::time_point> lastMove;
+  bool dragHeld = false;  // a mouse button held over the picture (last frame)
   // -v: the frames that drew a moving picture, apart.
   double movingMsTotal = 0.0, movingPictureMsTotal = 0.0, movingCpuMs = 0.0;
   long movingFrames = 0;
@@ -490,12 +491,13 @@ void runViewer(const ViewerOptions& o) {
     double pictureMs = 0.0;
     const bool screenshot = !o.screenshot.empty();
     const bool scriptedOrbit = o.orbit != 0.0 && frame <= o.frames;
-    // Idle: wait for events, or until a cheap picture is due for refinement.
+    // Idle: wait for events, or until a cheap picture is due for refinement (a held drag waits for the
+    // release, an event).
     const bool refinePending = shownQuality != Quality::Scene && lastMove;
-    const double refineInS = refinePending ? 1e-3 * (kSettleMs - msSince(*lastMove)) : 0.25;
+    double timeout = 0.25;
+    if (refinePending && !dragHeld) timeout = std::min(timeout, 1e-3 * (kSettleMs - msSince(*lastMove)));
     const bool animating = st.crawling || st.dirty || scriptedOrbit;
-    window->pollEvents(!animating && (!screenshot || refinePending) && refineInS > 1e-3,
-                       refinePending ? refineInS : 0.25);
+    window->pollEvents(!animating && (!screenshot || refinePending) && timeout > 1e-3, timeout);
     const auto now = std::chrono::steady_clock::now();
     const double frameCpu0 = processCpuMs();
     if (st.crawling) {
@@ -526,9 +528,10 @@ void runViewer(const ViewerOptions& o) {
     // The camera moves while it differs from the shown picture's, for kSettleMs after that, and while a
     // drag goes on; the status line says what this frame shows.
     if (shownView && !sameView(*shownView, pictures.view(l))) lastMove = now;
+    // A held button keeps a cheap picture (the drag may go on) but does not turn an exact one cheap.
     const ImGuiIO& io = ImGui::GetIO();
-    const bool dragging = !io.WantCaptureMouse && (io.MouseDown[0] || io.MouseDown[1]);
-    const bool moving = lastMove && (msSince(*lastMove) < kSettleMs || dragging);
+    dragHeld = !io.WantCaptureMouse && (io.MouseDown[0] || io.MouseDown[1]);
+    const bool moving = lastMove && (msSince(*lastMove) < kSettleMs || (dragHeld && shownQuality != Quality::Scene));
     const Quality quality = moving ? movingQuality(st.motionLod) : Quality::Scene;
     st.showing = showingText(quality, moving, st.prepared.scene.evaluation);
     const PanelRequests requests = drawPanels(st, kSidebarWidth, fh);
