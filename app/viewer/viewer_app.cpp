@@ -102,8 +102,9 @@ double smoothed(double average, double value, long count) {
 // the cheap picture of the state's MotionLod.
 enum class Quality { Scene, Interpolated, Half };
 
-Quality movingQuality(MotionLod lod) {
-  return lod == MotionLod::Interpolated ? Quality::Interpolated
+// The moving picture of `lod` for a scene evaluated in `mode` (an interpolated scene is its own cheap picture).
+Quality movingQuality(MotionLod lod, Evaluation mode) {
+  return lod == MotionLod::Interpolated ? (mode == Evaluation::Exact ? Quality::Interpolated : Quality::Scene)
          : lod == MotionLod::Half       ? Quality::Half
                                         : Quality::Scene;
 }
@@ -532,7 +533,7 @@ void runViewer(const ViewerOptions& o) {
     const ImGuiIO& io = ImGui::GetIO();
     dragHeld = !io.WantCaptureMouse && (io.MouseDown[0] || io.MouseDown[1]);
     const bool moving = lastMove && (msSince(*lastMove) < kSettleMs || (dragHeld && shownQuality != Quality::Scene));
-    const Quality quality = moving ? movingQuality(st.motionLod) : Quality::Scene;
+    const Quality quality = moving ? movingQuality(st.motionLod, st.prepared.scene.evaluation) : Quality::Scene;
     st.showing = showingText(quality, moving, st.prepared.scene.evaluation);
     const PanelRequests requests = drawPanels(st, kSidebarWidth, fh);
     drawEditPanel(session, st, static_cast<float>(kSidebarWidth + l.viewportWidth - 8) / static_cast<float>(scale),
