@@ -4,8 +4,12 @@
 // body must not throw (evaluation code in hot loops reports NaN instead).
 #include <algorithm>
 #include <atomic>
+#include <condition_variable>
 #include <cstddef>
+#include <cstdint>
+#include <functional>
 #include <memory>
+#include <mutex>
 #include <thread>
 #include <vector>
 
@@ -34,11 +38,76 @@ void parallelFor(std::size_t count, int threads, const Body& body) {
   for (std::thread& t : pool) t.join();
 }
 
+namespace parallel_detail {
+
+// Helper threads for parallelForShared, started on first use (as many as a call has asked for so far, at
+// most kMaxHelpers) and then woken per call: a loop of a few milliseconds (the B-rep mesher's phases on a
+// 160-face part) does not pay a thread start per helper and phase, and a woken helper starts sooner than a
+// new thread. One call uses them at a time; a nested or concurrent call (the pool busy) starts detached
+// helpers of its own instead. Never destroyed: its threads wait, detached, until the process ends.
+class HelperPool {
+ public:
+  static constexpr std::size_t kMaxHelpers = 64;
+  static HelperPool& instance() {
+    static HelperPool* pool = new HelperPool;
+    return *pool;
+  }
+  // Hands `task` to `helpers` pool threads, each calling it once; false (nothing posted) when the pool is
+  // held by another call. The caller must call release() after its loop, whether or not helpers came.
+  bool post(std::function<void()> task, std::size_t helpers) {
+    if (busy_.exchange(true, std::memory_order_acquire)) return false;
+    helpers = std::min(helpers, kMaxHelpers);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      task_ = std::make_shared<const std::function<void()>>(std::move(task));
+      slots_ = helpers;
+      ++generation_;
+      for (; started_ < helpers; ++started_) std::thread([this] { work(); }).detach();
+    }
+    wake_.notify_all();
+    return true;
+  }
+  void release() {
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      slots_ = 0;  // a helper that wakes only now does not join (the task would find nothing left anyway)
+      task_.reset();
+    }
+    busy_.store(false, std::memory_order_release);
+  }
+
+ private:
+  void work() {
+    std::uint64_t seen = 0;
+    for (;;) {
+      std::shared_ptr<const std::function<void()>> task;
+      {
+        std::unique_lock<std::mutex> lock(mutex_);
+        wake_.wait(lock, [&] { return generation_ != seen && slots_ > 0; });
+        seen = generation_;
+        --slots_;
+        task = task_;
+      }
+      (*task)();
+    }
+  }
+
+  std::atomic<bool> busy_{false};
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  std::shared_ptr<const std::function<void()>> task_;
+  std::uint64_t generation_ = 0;
+  std::size_t slots_ = 0, started_ = 0;
+};
+
+}  // namespace parallel_detail
+
 // parallelForShared: the same contract (body(i) writes only what item i owns, so results do not depend
 // on the thread count), but items are handed out one by one from a shared counter, so uneven items
 // (faces of very different sizes) balance, and the call returns once every item is done: a helper that the
 // scheduler starts late (up to milliseconds on a loaded machine) finds nothing left and does not hold up the
-// caller (the helpers are detached and share only the counters with it, so they may outlive the call).
+// caller (helpers share only the counters with it, so they may outlive the call). Helpers come from
+// parallel_detail::HelperPool (kept threads, woken per call), or are started and detached when the pool is busy.
 // `minPerThread`: items below which a further thread is not worth its start; count < 2 * minPerThread runs
 // on the calling thread alone.
 template <class Body>
@@ -65,9 +134,13 @@ void parallelForShared(std::size_t count, int threads, std::size_t minPerThread,
       if (s.done.fetch_add(1, std::memory_order_acq_rel) + 1 == s.count) s.done.notify_all();
     }
   };
-  for (std::size_t w = 1; w < workers; ++w) std::thread([shared, run] { run(*shared); }).detach();
+  parallel_detail::HelperPool& pool = parallel_detail::HelperPool::instance();
+  const bool pooled = pool.post([shared, run] { run(*shared); }, workers - 1);
+  if (!pooled)
+    for (std::size_t w = 1; w < workers; ++w) std::thread([shared, run] { run(*shared); }).detach();
   run(*shared);
   for (std::size_t d; (d = shared->done.load(std::memory_order_acquire)) < count;) shared->done.wait(d);
+  if (pooled) pool.release();
 }
 
 }  // namespace ab

@@ -12,7 +12,7 @@ namespace ab {
 namespace {
 
 // Points per block: large enough to fill the batch evaluator's chunks, small enough to spread over threads.
-constexpr std::size_t kBlock = 512, kPointsPerThread = 4096;
+constexpr std::size_t kBlock = 512, kPointsPerThread = 512;
 
 struct Block {
   std::size_t first = 0, count = 0;
@@ -38,9 +38,9 @@ void evaluateAttributes(const SurfaceModel& model, std::span<const SurfaceLocati
         evaluators[face] = std::make_unique<NurbsBatchEvaluator>(*nurbs->surface);
     }
   }
-  // Blocks differ in size (a face's points end a block), so they are handed out from a shared counter; a
-  // few thousand points are not worth a second thread's start.
-  parallelForShared(blocks.size(), where.size() < kPointsPerThread ? 1 : threads, 1, [&](std::size_t b) {
+  // Blocks differ in size (a face's points end a block), so they are handed out from a shared counter; below
+  // about a thousand points (0.2 us each) a helper is not worth waking.
+  parallelForShared(blocks.size(), where.size() < 2 * kPointsPerThread ? 1 : threads, 1, [&](std::size_t b) {
     const Block& block = blocks[b];
     const std::span<const SurfaceLocation> at = where.subspan(block.first, block.count);
     const std::size_t face = static_cast<std::size_t>(at.front().face);

@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <exception>
+#include <optional>
 #include <set>
 
 namespace ab {
@@ -68,7 +69,7 @@ std::vector<std::uint32_t> discretiseCurve(const SurfaceModel& model, const Mode
     for (const EdgeUse& use : edge.uses)
       for (const double l : {0.5, 0.25, 0.75}) {
         const glm::dvec2 uv = (1 - l) * use.uv[i] + l * use.uv[j];
-        const glm::dvec3 s = model.faces[static_cast<std::size_t>(use.face)].surface->evaluate(uv.x, uv.y).p;
+        const glm::dvec3 s = model.faces[static_cast<std::size_t>(use.face)].surface->position(uv.x, uv.y);
         if (finite(s) && glm::length(s - ((1 - l) * p[i] + l * p[j])) > tolerance) return false;
       }
     return true;
@@ -106,6 +107,10 @@ std::vector<std::uint32_t> discretiseCurve(const SurfaceModel& model, const Mode
 
 using Vertex = BrepFaceMesh::Vertex;
 
+// Edges per further thread in the edge loops (a few microseconds each; helpers come from a kept pool,
+// base/parallel_for.h).
+constexpr std::size_t kEdgesPerThread = 32;
+
 // The triangulation runs in (u * sx, v * sy) with sx, sy the median |Su|, |Sv| over the grid, so that
 // "Delaunay" means well-shaped in 3D rather than in a stretched parameter plane (a cylinder's angle
 // against its height).
@@ -113,13 +118,16 @@ glm::dvec2 metricScale(const Surface& surface, const FaceGrid& g) {
   std::vector<double> su, sv;
   // At most 5 x 5 samples: a median, not an integral, and per face a fixed cost next to faces of a few triangles.
   const std::size_t stepU = std::max<std::size_t>(1, g.u.size() / 4), stepV = std::max<std::size_t>(1, g.v.size() / 4);
-  for (std::size_t c = 0; c < g.u.size(); c += stepU)
-    for (std::size_t r = 0; r < g.v.size(); r += stepV) {
-      const SurfaceSample s = surface.evaluate(g.u[c], g.v[r]);
-      const double a = glm::length(s.su), b = glm::length(s.sv);
-      if (std::isfinite(a) && a > 0) su.push_back(a);
-      if (std::isfinite(b) && b > 0) sv.push_back(b);
-    }
+  std::vector<double> us, vs;
+  for (std::size_t c = 0; c < g.u.size(); c += stepU) us.push_back(g.u[c]);
+  for (std::size_t r = 0; r < g.v.size(); r += stepV) vs.push_back(g.v[r]);
+  std::vector<SurfaceSample> grid(us.size() * vs.size());
+  surface.evaluateGrid(us, vs, grid);
+  for (const SurfaceSample& s : grid) {
+    const double a = glm::length(s.su), b = glm::length(s.sv);
+    if (std::isfinite(a) && a > 0) su.push_back(a);
+    if (std::isfinite(b) && b > 0) sv.push_back(b);
+  }
   auto median = [](std::vector<double>& x) {
     if (x.empty()) return 1.0;
     std::nth_element(x.begin(), x.begin() + static_cast<std::ptrdiff_t>(x.size() / 2), x.end());
@@ -222,13 +230,10 @@ std::vector<std::int64_t> insertGridPoints(const std::vector<std::vector<Vertex>
   return id;
 }
 
-}  // namespace
-
-KnotClippedEdges clipKnotLines(const SurfaceModel& model, const std::vector<FaceGrid>& grids) {
-  KnotClippedEdges out{&model.edges,
-                       {},
-                       std::vector<std::int32_t>(model.edges.size(), -1),
-                       std::vector<std::vector<std::uint32_t>>(model.edges.size())};
+// One edge of clipKnotLines: its onKnot samples, and the edge with the new samples where a knot line
+// crosses between two of its samples (nothing where none does).
+std::optional<ModelEdge> clipKnotLines(const ModelEdge& edge, const std::vector<FaceGrid>& grids,
+                                       std::vector<std::uint32_t>& onKnot) {
   struct Cut {
     std::uint32_t k;  // between samples k and k+1
     double lambda;
@@ -236,81 +241,96 @@ KnotClippedEdges clipKnotLines(const SurfaceModel& model, const std::vector<Face
     int axis;
     double value;
   };
-  for (std::size_t e = 0; e < model.edges.size(); ++e) {
-    const ModelEdge& edge = model.edges[e];
-    const std::size_t n = edge.t.size();
-    if (n < 2) continue;
-    std::vector<Cut> cuts;
-    std::vector<std::uint32_t> onSample;  // samples already on a knot line (indices before the cuts)
-    std::vector<std::uint32_t>& onKnot = out.onKnot[e];
-    for (std::size_t ui = 0; ui < edge.uses.size(); ++ui) {
-      const EdgeUse& use = edge.uses[ui];
-      if (use.face < 0 || static_cast<std::size_t>(use.face) >= grids.size() || use.uv.size() != n) continue;
-      const FaceGrid& g = grids[static_cast<std::size_t>(use.face)];
-      for (int axis = 0; axis < 2; ++axis) {
-        const std::vector<double>& lines = axis == 0 ? g.u : g.v;
-        const std::vector<bool>& isBreak = axis == 0 ? g.uIsBreak : g.vIsBreak;
-        if (lines.size() < 3) continue;
-        // Interior breaks only (the domain ends bound the loops), not the doubled lines of parameter jumps.
-        auto interior = [&](std::size_t c) {
-          return c > 0 && c + 1 < lines.size() && isBreak[c] && lines[c] > lines[c - 1] && lines[c + 1] > lines[c];
-        };
-        for (std::uint32_t k = 0; k + 1 < n; ++k) {
-          const double a = use.uv[k][axis], b = use.uv[k + 1][axis];
-          const auto first = std::lower_bound(lines.begin(), lines.end(), std::min(a, b));
-          for (auto it = first; it != lines.end() && *it <= std::max(a, b); ++it) {
-            const double x = *it;
-            // Half-open rule (a sample on the line counts as below it), as the face's knot chains use.
-            if (!interior(static_cast<std::size_t>(it - lines.begin())) || (a > x) == (b > x)) continue;
-            if (a == x)
-              onSample.push_back(k);
-            else if (b == x)
-              onSample.push_back(k + 1);
-            else
-              cuts.push_back({k, (x - a) / (b - a), ui, axis, x});
-          }
+  const std::size_t n = edge.t.size();
+  if (n < 2) return std::nullopt;
+  std::vector<Cut> cuts;
+  std::vector<std::uint32_t> onSample;  // samples already on a knot line (indices before the cuts)
+  for (std::size_t ui = 0; ui < edge.uses.size(); ++ui) {
+    const EdgeUse& use = edge.uses[ui];
+    if (use.face < 0 || static_cast<std::size_t>(use.face) >= grids.size() || use.uv.size() != n) continue;
+    const FaceGrid& g = grids[static_cast<std::size_t>(use.face)];
+    for (int axis = 0; axis < 2; ++axis) {
+      const std::vector<double>& lines = axis == 0 ? g.u : g.v;
+      const std::vector<bool>& isBreak = axis == 0 ? g.uIsBreak : g.vIsBreak;
+      if (lines.size() < 3) continue;
+      // Interior breaks only (the domain ends bound the loops), not the doubled lines of parameter jumps.
+      auto interior = [&](std::size_t c) {
+        return c > 0 && c + 1 < lines.size() && isBreak[c] && lines[c] > lines[c - 1] && lines[c + 1] > lines[c];
+      };
+      for (std::uint32_t k = 0; k + 1 < n; ++k) {
+        const double a = use.uv[k][axis], b = use.uv[k + 1][axis];
+        const auto first = std::lower_bound(lines.begin(), lines.end(), std::min(a, b));
+        for (auto it = first; it != lines.end() && *it <= std::max(a, b); ++it) {
+          const double x = *it;
+          // Half-open rule (a sample on the line counts as below it), as the face's knot chains use.
+          if (!interior(static_cast<std::size_t>(it - lines.begin())) || (a > x) == (b > x)) continue;
+          if (a == x)
+            onSample.push_back(k);
+          else if (b == x)
+            onSample.push_back(k + 1);
+          else
+            cuts.push_back({k, (x - a) / (b - a), ui, axis, x});
         }
       }
     }
-    if (cuts.empty()) {
-      onKnot = onSample;
-      std::sort(onKnot.begin(), onKnot.end());
-      onKnot.erase(std::unique(onKnot.begin(), onKnot.end()), onKnot.end());
-      continue;
-    }
-    std::sort(cuts.begin(), cuts.end(),
-              [](const Cut& x, const Cut& y) { return x.k != y.k ? x.k < y.k : x.lambda < y.lambda; });
-    out.copyOf[e] = static_cast<std::int32_t>(out.clipped.size());
-    ModelEdge& to = out.clipped.emplace_back(edge);
-    to.t.clear();
-    to.points.clear();
-    for (EdgeUse& use : to.uses) use.uv.clear();
-    std::vector<std::uint32_t> newIndex(n);
-    auto next = cuts.begin();
-    for (std::uint32_t k = 0; k < n; ++k) {
-      newIndex[k] = static_cast<std::uint32_t>(to.t.size());
-      to.t.push_back(edge.t[k]);
-      to.points.push_back(edge.points[k]);
-      for (std::size_t ui = 0; ui < edge.uses.size(); ++ui)
-        if (!edge.uses[ui].uv.empty()) to.uses[ui].uv.push_back(edge.uses[ui].uv[k]);
-      for (; next != cuts.end() && next->k == k; ++next) {
-        const double l = next->lambda;
-        if (to.t.size() - 1 == newIndex[k] || l != (next - 1)->lambda) {  // a new sample (equal cuts share one)
-          to.t.push_back(edge.t[k] + l * (edge.t[k + 1] - edge.t[k]));
-          to.points.push_back(edge.points[k] + l * (edge.points[k + 1] - edge.points[k]));
-          for (std::size_t ui = 0; ui < edge.uses.size(); ++ui)
-            if (!edge.uses[ui].uv.empty())
-              to.uses[ui].uv.push_back(edge.uses[ui].uv[k] + l * (edge.uses[ui].uv[k + 1] - edge.uses[ui].uv[k]));
-          onKnot.push_back(static_cast<std::uint32_t>(to.t.size() - 1));
-        }
-        to.uses[next->use].uv.back()[next->axis] = next->value;
-      }
-    }
-    for (std::uint32_t& k : onSample) k = newIndex[k];
-    onKnot.insert(onKnot.end(), onSample.begin(), onSample.end());
+  }
+  if (cuts.empty()) {
+    onKnot = onSample;
     std::sort(onKnot.begin(), onKnot.end());
     onKnot.erase(std::unique(onKnot.begin(), onKnot.end()), onKnot.end());
+    return std::nullopt;
   }
+  std::sort(cuts.begin(), cuts.end(),
+            [](const Cut& x, const Cut& y) { return x.k != y.k ? x.k < y.k : x.lambda < y.lambda; });
+  std::optional<ModelEdge> clipped(edge);
+  ModelEdge& to = *clipped;
+  to.t.clear();
+  to.points.clear();
+  for (EdgeUse& use : to.uses) use.uv.clear();
+  std::vector<std::uint32_t> newIndex(n);
+  auto next = cuts.begin();
+  for (std::uint32_t k = 0; k < n; ++k) {
+    newIndex[k] = static_cast<std::uint32_t>(to.t.size());
+    to.t.push_back(edge.t[k]);
+    to.points.push_back(edge.points[k]);
+    for (std::size_t ui = 0; ui < edge.uses.size(); ++ui)
+      if (!edge.uses[ui].uv.empty()) to.uses[ui].uv.push_back(edge.uses[ui].uv[k]);
+    for (; next != cuts.end() && next->k == k; ++next) {
+      const double l = next->lambda;
+      if (to.t.size() - 1 == newIndex[k] || l != (next - 1)->lambda) {  // a new sample (equal cuts share one)
+        to.t.push_back(edge.t[k] + l * (edge.t[k + 1] - edge.t[k]));
+        to.points.push_back(edge.points[k] + l * (edge.points[k + 1] - edge.points[k]));
+        for (std::size_t ui = 0; ui < edge.uses.size(); ++ui)
+          if (!edge.uses[ui].uv.empty())
+            to.uses[ui].uv.push_back(edge.uses[ui].uv[k] + l * (edge.uses[ui].uv[k + 1] - edge.uses[ui].uv[k]));
+        onKnot.push_back(static_cast<std::uint32_t>(to.t.size() - 1));
+      }
+      to.uses[next->use].uv.back()[next->axis] = next->value;
+    }
+  }
+  for (std::uint32_t& k : onSample) k = newIndex[k];
+  onKnot.insert(onKnot.end(), onSample.begin(), onSample.end());
+  std::sort(onKnot.begin(), onKnot.end());
+  onKnot.erase(std::unique(onKnot.begin(), onKnot.end()), onKnot.end());
+  return clipped;
+}
+
+}  // namespace
+
+KnotClippedEdges clipKnotLines(const SurfaceModel& model, const std::vector<FaceGrid>& grids, int threads) {
+  KnotClippedEdges out{&model.edges,
+                       {},
+                       std::vector<std::int32_t>(model.edges.size(), -1),
+                       std::vector<std::vector<std::uint32_t>>(model.edges.size())};
+  // Each edge on its own (a few microseconds each), then the clipped ones gathered in edge order.
+  std::vector<std::optional<ModelEdge>> clipped(model.edges.size());
+  parallelForShared(model.edges.size(), threads, kEdgesPerThread,
+                    [&](std::size_t e) { clipped[e] = clipKnotLines(model.edges[e], grids, out.onKnot[e]); });
+  for (std::size_t e = 0; e < clipped.size(); ++e)
+    if (clipped[e]) {
+      out.copyOf[e] = static_cast<std::int32_t>(out.clipped.size());
+      out.clipped.push_back(std::move(*clipped[e]));
+    }
   return out;
 }
 
@@ -318,7 +338,7 @@ std::vector<std::vector<std::uint32_t>> discretiseEdges(const SurfaceModel& mode
                                                         const std::vector<FaceGrid>& grids, double tolerance,
                                                         double maxEdgeLength, int threads) {
   std::vector<std::vector<std::uint32_t>> out(edges.size());
-  parallelForShared(edges.size(), threads, 256, [&](std::size_t e) {
+  parallelForShared(edges.size(), threads, kEdgesPerThread, [&](std::size_t e) {
     const ModelEdge& edge = edges[e];
     if (edge.t.size() < 2) {
       for (std::uint32_t i = 0; i < edge.t.size(); ++i) out[e].push_back(i);
@@ -447,7 +467,7 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
       }
       for (std::size_t k = position.size(); k < out.vertices.size(); ++k) {
         Vertex& v = out.vertices[k];
-        const glm::dvec3 s = surface.evaluate(v.u, v.v).p;
+        const glm::dvec3 s = surface.position(v.u, v.v);
         if (!v.onEdge) v.point = s;
         position.push_back(v.point);
         gap.push_back(finite(s) && v.onEdge ? s - v.point : glm::dvec3(0.0));
@@ -485,7 +505,7 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
         for (std::uint32_t i : t) inherent = std::max(inherent, glm::length(gap[i]));
         auto error = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, double wa, double wb, double wc) {
           const Vertex &va = out.vertices[a], &vb = out.vertices[b], &vc = out.vertices[c];
-          const glm::dvec3 s = surface.evaluate(wa * va.u + wb * vb.u + wc * vc.u, wa * va.v + wb * vb.v + wc * vc.v).p;
+          const glm::dvec3 s = surface.position(wa * va.u + wb * vb.u + wc * vc.u, wa * va.v + wb * vb.v + wc * vc.v);
           const glm::dvec3 m = wa * position[a] + wb * position[b] + wc * position[c];
           return finite(s) && finite(m) ? glm::length(s - m) : 0.0;
         };

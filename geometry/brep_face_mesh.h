@@ -34,7 +34,7 @@ struct KnotClippedEdges {
     return copyOf[e] < 0 ? (*model)[e] : clipped[static_cast<std::size_t>(copyOf[e])];
   }
 };
-KnotClippedEdges clipKnotLines(const SurfaceModel& model, const std::vector<FaceGrid>& grids);
+KnotClippedEdges clipKnotLines(const SurfaceModel& model, const std::vector<FaceGrid>& grids, int threads);
 
 // Per edge of `edges` (clipKnotLines): the indices into ModelEdge::t of the samples that become mesh
 // vertices (first and last included, and every onKnot sample). Chosen so that the 3D polyline stays within

@@ -215,4 +215,68 @@ SurfaceSample NurbsSurface::evaluate(double u, double v) const {
   return shared::evaluateNurbs(knotsU_.data(), 0, knotsV_.data(), 0, cw_.data(), 0, p_, q_, nu_, nv_, u, v);
 }
 
+namespace {
+
+// The basis values N_{span-p+j,p}(t) (P&T A2.2): the same operations in the same order as the value column
+// of shared::basisDerivatives (A2.3), so position() is bit for bit the p of evaluate().
+void basisValues(const double* knots, int span, int p, double t, double (&n)[shared::kBasisSize]) {
+  double left[shared::kBasisSize], right[shared::kBasisSize];
+  n[0] = 1.0;
+  for (int j = 1; j <= p; ++j) {
+    left[j] = t - knots[span + 1 - j];
+    right[j] = knots[span + j] - t;
+    double saved = 0.0;
+    for (int r = 0; r < j; ++r) {
+      const double temp = n[r] / (right[r + 1] + left[j - r]);
+      n[r] = saved + right[r + 1] * temp;
+      saved = left[j - r] * temp;
+    }
+    n[j] = saved;
+  }
+}
+
+}  // namespace
+
+void NurbsSurface::evaluateGrid(std::span<const double> us, std::span<const double> vs,
+                                std::span<SurfaceSample> out) const {
+  // What evaluate() does per point, with each parameter's span and basis computed once.
+  struct Basis {
+    int span;
+    double d0[shared::kBasisSize], d1[shared::kBasisSize], d2[shared::kBasisSize];
+  };
+  auto basis = [](const std::vector<double>& knots, int p, int n, std::span<const double> ts) {
+    std::vector<Basis> out(ts.size());
+    for (std::size_t k = 0; k < ts.size(); ++k) {
+      out[k].span = shared::findSpan(knots.data(), 0, p, n - 1, ts[k]);
+      shared::basisDerivatives(knots.data(), 0, out[k].span, p, ts[k], out[k].d0, out[k].d1, out[k].d2);
+    }
+    return out;
+  };
+  const std::vector<Basis> bu = basis(knotsU_, p_, nu_, us), bv = basis(knotsV_, q_, nv_, vs);
+  for (std::size_t b = 0; b < vs.size(); ++b)
+    for (std::size_t a = 0; a < us.size(); ++a)
+      out[a + b * us.size()] = shared::rationalDerivatives(
+          shared::homogeneousDerivatives(cw_.data(), 0, nu_, bu[a].span, p_, bv[b].span, q_, bu[a].d0, bu[a].d1,
+                                         bu[a].d2, bv[b].d0, bv[b].d1, bv[b].d2));
+}
+
+glm::dvec3 NurbsSurface::position(double u, double v) const {
+  const int spanU = shared::findSpan(knotsU_.data(), 0, p_, nu_ - 1, u);
+  const int spanV = shared::findSpan(knotsV_.data(), 0, q_, nv_ - 1, v);
+  double bu[shared::kBasisSize], bv[shared::kBasisSize];
+  basisValues(knotsU_.data(), spanU, p_, u, bu);
+  basisValues(knotsV_.data(), spanV, q_, v, bv);
+  // As shared::homogeneousDerivatives' a00: along u per control row, then along v.
+  glm::dvec4 a00(0.0);
+  for (int l = 0; l <= q_; ++l) {
+    const glm::dvec4* row = cw_.data() + static_cast<std::size_t>(spanV - q_ + l) * static_cast<std::size_t>(nu_) +
+                            static_cast<std::size_t>(spanU - p_);
+    glm::dvec4 t0(0.0);
+    for (int k = 0; k <= p_; ++k) t0 += bu[k] * row[k];
+    a00 += bv[l] * t0;
+  }
+  const double inv = 1.0 / a00.w;
+  return glm::dvec3(a00.x, a00.y, a00.z) * inv;
+}
+
 }  // namespace ab

@@ -31,6 +31,9 @@ class NurbsSurface final : public Surface {
 
   ParamDomain domain() const override;
   SurfaceSample evaluate(double u, double v) const override;
+  glm::dvec3 position(double u, double v) const override;
+  void evaluateGrid(std::span<const double> us, std::span<const double> vs,
+                    std::span<SurfaceSample> out) const override;
   std::string kind() const override { return rational_ ? "rational nurbs" : "nurbs"; }
   std::vector<KnotLine> knotLines() const override;
   int sidedDerivativeOrder() const override { return SurfaceDerivatives::kMaxOrder; }

@@ -44,9 +44,10 @@ double ParamMap::inverse(double s) const {
 ReparamNurbsSurface::ReparamNurbsSurface(std::shared_ptr<const NurbsSurface> nurbs, ParamMap mapU, ParamMap mapV)
     : nurbs_(std::move(nurbs)), mapU_(std::move(mapU)), mapV_(std::move(mapV)) {}
 
-SurfaceSample ReparamNurbsSurface::evaluate(double u, double v) const {
-  const ParamMap::Value a = mapU_(u), b = mapV_(v);
-  const SurfaceSample n = nurbs_->evaluate(a.s, b.s);
+namespace {
+
+// The chain rule of evaluate(): the NURBS sample n at (s(u), s(v)) in the native parameters.
+SurfaceSample chained(const SurfaceSample& n, const ParamMap::Value& a, const ParamMap::Value& b) {
   SurfaceSample s;
   s.p = n.p;
   s.su = n.su * a.ds;
@@ -55,6 +56,27 @@ SurfaceSample ReparamNurbsSurface::evaluate(double u, double v) const {
   s.suv = n.suv * (a.ds * b.ds);
   s.svv = n.svv * (b.ds * b.ds) + n.sv * b.dds;
   return s;
+}
+
+}  // namespace
+
+SurfaceSample ReparamNurbsSurface::evaluate(double u, double v) const {
+  const ParamMap::Value a = mapU_(u), b = mapV_(v);
+  return chained(nurbs_->evaluate(a.s, b.s), a, b);
+}
+
+void ReparamNurbsSurface::evaluateGrid(std::span<const double> us, std::span<const double> vs,
+                                       std::span<SurfaceSample> out) const {
+  std::vector<ParamMap::Value> a(us.size()), b(vs.size());
+  std::vector<double> su(us.size()), sv(vs.size());
+  for (std::size_t k = 0; k < us.size(); ++k) su[k] = (a[k] = mapU_(us[k])).s;
+  for (std::size_t k = 0; k < vs.size(); ++k) sv[k] = (b[k] = mapV_(vs[k])).s;
+  nurbs_->evaluateGrid(su, sv, out);
+  for (std::size_t j = 0; j < vs.size(); ++j)
+    for (std::size_t i = 0; i < us.size(); ++i) {
+      SurfaceSample& s = out[i + j * us.size()];
+      s = chained(s, a[i], b[j]);
+    }
 }
 
 std::vector<KnotLine> ReparamNurbsSurface::knotLines() const {

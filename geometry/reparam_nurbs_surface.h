@@ -45,6 +45,9 @@ class ReparamNurbsSurface final : public Surface {
   // The maps fix the domain's corners, so it is the NURBS domain.
   ParamDomain domain() const override { return nurbs_->domain(); }
   SurfaceSample evaluate(double u, double v) const override;
+  glm::dvec3 position(double u, double v) const override { return nurbs_->position(mapU_(u).s, mapV_(v).s); }
+  void evaluateGrid(std::span<const double> us, std::span<const double> vs,
+                    std::span<SurfaceSample> out) const override;
   std::string kind() const override;
   std::vector<KnotLine> knotLines() const override;
   int sidedDerivativeOrder() const override { return SurfaceDerivatives::kMaxOrder; }

@@ -12,6 +12,7 @@
 #include <cstdint>
 #include <map>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -125,6 +126,17 @@ class Surface {
   virtual ParamDomain domain() const = 0;
   // P and all partial derivatives up to order two at (u,v); (u,v) should lie in domain().
   virtual SurfaceSample evaluate(double u, double v) const = 0;
+  // P alone at (u,v), bit for bit evaluate(u, v).p; surfaces that can skip the derivatives do (NURBS: about
+  // a third of the work). For code that only measures distances (the mesher's chordal checks).
+  virtual glm::dvec3 position(double u, double v) const { return evaluate(u, v).p; }
+  // evaluate() on the tensor grid us x vs, bit for bit: out[a + b * us.size()] = evaluate(us[a], vs[b]).
+  // NURBS compute each parameter's basis once (a grid of k x k points costs about 2k basis evaluations
+  // instead of 2k^2). out.size() must be us.size() * vs.size().
+  virtual void evaluateGrid(std::span<const double> us, std::span<const double> vs,
+                            std::span<SurfaceSample> out) const {
+    for (std::size_t b = 0; b < vs.size(); ++b)
+      for (std::size_t a = 0; a < us.size(); ++a) out[a + b * us.size()] = evaluate(us[a], vs[b]);
+  }
   // Short human-readable kind, e.g. "nurbs" or "catmark".
   virtual std::string kind() const = 0;
 

@@ -30,11 +30,14 @@ struct FaceSpans {
   std::vector<double> cellsU, cellsV;  // cells per span column / row (integers kept as double)
 };
 
+constexpr int kMaxSpanSamples = 9;  // per direction
+
 int samplesPerSpan(const std::optional<NurbsData>& nurbs, bool alongU) {
   // NURBS second derivatives vary like polynomials of degree p-2 inside a span: sample a few more points
   // than that, at least 5. Subdivision faces vary much more near extraordinary vertices: 9.
-  if (nurbs) return std::clamp((alongU ? nurbs->surface->degreeU() : nurbs->surface->degreeV()) + 3, 5, 9);
-  return 9;
+  if (nurbs)
+    return std::clamp((alongU ? nurbs->surface->degreeU() : nurbs->surface->degreeV()) + 3, 5, kMaxSpanSamples);
+  return kMaxSpanSamples;
 }
 
 struct SpanSample {
@@ -55,11 +58,17 @@ SpanSample sampleSpan(const ModelFace& face, double u0, double u1, double v0, do
     if (!ends) return t0 + (t1 - t0) * (k + 0.5) / count;
     return k + 1 == count ? std::nextafter(t1, t0) : t0 + (t1 - t0) * k / (count - 1);
   };
+  // The sample grid in one call: a NURBS computes each row's and column's basis once.
+  double us[kMaxSpanSamples], vs[kMaxSpanSamples];
+  SurfaceSample grid[kMaxSpanSamples * kMaxSpanSamples];
+  for (int a = 0; a < ku; ++a) us[a] = std::clamp(at(u0, u1, a, ku), d.u0, d.u1);
+  for (int b = 0; b < kv; ++b) vs[b] = std::clamp(at(v0, v1, b, kv), d.v0, d.v1);
+  face.surface->evaluateGrid(std::span<const double>(us, static_cast<std::size_t>(ku)),
+                             std::span<const double>(vs, static_cast<std::size_t>(kv)),
+                             std::span<SurfaceSample>(grid, static_cast<std::size_t>(ku * kv)));
   for (int b = 0; b < kv; ++b)
     for (int a = 0; a < ku; ++a) {
-      const double u = std::clamp(at(u0, u1, a, ku), d.u0, d.u1);
-      const double v = std::clamp(at(v0, v1, b, kv), d.v0, d.v1);
-      const SurfaceSample s = face.surface->evaluate(u, v);
+      const SurfaceSample& s = grid[a + b * ku];
       const double vals[6] = {glm::length(s.su),  glm::length(s.sv),  glm::length(s.suu),
                               glm::length(s.suv), glm::length(s.svv), glm::dot(s.su, s.sv)};
       bool finite = std::isfinite(s.p.x) && std::isfinite(s.p.y) && std::isfinite(s.p.z);

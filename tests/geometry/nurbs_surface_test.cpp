@@ -184,6 +184,52 @@ std::vector<RandomSurfaceSpec> differentialSpecs() {
   return specs;
 }
 
+// position() (the mesher's position-only path) is evaluate().p bit for bit, at random points, on the
+// knots and at the domain's ends, for every degree pair the differential tests use.
+TEST(NurbsPosition, BitForBitThePointOfEvaluate) {
+  const auto specs = differentialSpecs();
+  for (size_t k = 0; k < specs.size(); ++k) {
+    const NurbsSurface s = makeRandomSurface(300 + k, specs[k]);
+    const ParamDomain d = s.domain();
+    std::vector<std::pair<double, double>> at = test::randomParameters(d, 200, 400 + k);
+    for (double u : s.spanBreaksU())
+      for (double v : s.spanBreaksV()) at.emplace_back(u, v);
+    for (auto [u, v] : at) {
+      const glm::dvec3 p = s.position(u, v), e = s.evaluate(u, v).p;
+      ASSERT_TRUE(p.x == e.x && p.y == e.y && p.z == e.z)
+          << "degrees " << s.degreeU() << "x" << s.degreeV() << " at " << u << "," << v << ": " << p.x - e.x;
+    }
+  }
+}
+
+bool sameBits(const SurfaceSample& a, const SurfaceSample& b) {
+  for (auto m : {&SurfaceSample::p, &SurfaceSample::su, &SurfaceSample::sv, &SurfaceSample::suu, &SurfaceSample::suv,
+                 &SurfaceSample::svv})
+    if (!((a.*m).x == (b.*m).x && (a.*m).y == (b.*m).y && (a.*m).z == (b.*m).z)) return false;
+  return true;
+}
+
+// evaluateGrid (the grid planner's sampling) is evaluate() at every grid point, bit for bit, knots and
+// domain ends among the grid lines.
+TEST(NurbsPosition, GridIsEvaluateBitForBit) {
+  const auto specs = differentialSpecs();
+  for (size_t k = 0; k < specs.size(); ++k) {
+    const NurbsSurface s = makeRandomSurface(500 + k, specs[k]);
+    const ParamDomain d = s.domain();
+    std::vector<double> us = s.spanBreaksU(), vs = s.spanBreaksV();
+    for (auto [u, v] : test::randomParameters(d, 7, 600 + k)) {
+      us.push_back(u);
+      vs.push_back(v);
+    }
+    std::vector<SurfaceSample> grid(us.size() * vs.size());
+    s.evaluateGrid(us, vs, grid);
+    for (size_t b = 0; b < vs.size(); ++b)
+      for (size_t a = 0; a < us.size(); ++a)
+        ASSERT_TRUE(sameBits(grid[a + b * us.size()], s.evaluate(us[a], vs[b])))
+            << "degrees " << s.degreeU() << "x" << s.degreeV() << " at " << us[a] << "," << vs[b];
+  }
+}
+
 TEST(NurbsFiniteDifferences, DerivativesOfRandomRationalSurfaces) {
   double worst1 = 0, worst2 = 0, worst2FromP = 0;
   const auto specs = differentialSpecs();

@@ -1,5 +1,5 @@
 // parallelForShared (base/parallel_for.h): every item runs exactly once, whatever the thread count and the
-// per-thread minimum, and the call returns only after all of them (the helpers are detached).
+// per-thread minimum, and the call returns only after all of them (the helpers are detached or pooled).
 #include "base/parallel_for.h"
 
 #include <gtest/gtest.h>
@@ -33,6 +33,29 @@ TEST(ParallelForShared, StaysOnTheCallingThreadBelowTheMinimum) {
     if (std::this_thread::get_id() != caller) elsewhere.fetch_add(1);
   });
   EXPECT_EQ(elsewhere.load(), 0);
+}
+
+// The kept helper pool serves one call at a time: a call from inside a body (nested) and calls from two
+// threads at once find it busy and start their own helpers; every item still runs once, and calls right
+// after each other (helpers woken, not started) too.
+TEST(ParallelForShared, NestedConcurrentAndBackToBackCallsRunEveryItemOnce) {
+  std::vector<std::atomic<int>> hits(64 * 16);
+  parallelForShared(64, 2, 1, [&](std::size_t i) {
+    parallelForShared(16, 2, 1, [&](std::size_t j) { hits[i * 16 + j].fetch_add(1); });
+  });
+  for (std::size_t k = 0; k < hits.size(); ++k) ASSERT_EQ(hits[k].load(), 1) << "nested item " << k;
+  std::vector<std::atomic<int>> a(5000), b(5000);
+  auto many = [](std::vector<std::atomic<int>>& h) {
+    for (int round = 0; round < 50; ++round)
+      parallelForShared(h.size(), 4, 1, [&](std::size_t i) { h[i].fetch_add(1); });
+  };
+  std::thread other([&] { many(b); });
+  many(a);
+  other.join();
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    ASSERT_EQ(a[k].load(), 50) << "item " << k;
+    ASSERT_EQ(b[k].load(), 50) << "item " << k;
+  }
 }
 
 }  // namespace

@@ -56,6 +56,8 @@ void expectClosedFormCylinder(const std::vector<double>& breaks) {
   for (int i = 0; i <= 40; ++i) {
     const double u = d.u0 + (d.u1 - d.u0) * i / 40.0, v = 0.3 + 0.03 * i;
     const SurfaceSample p = s.evaluate(u, v);
+    const glm::dvec3 q = s.position(u, v);  // the position-only path: the same bits
+    EXPECT_TRUE(q.x == p.p.x && q.y == p.p.y && q.z == p.p.z) << "position() at u = " << u;
     const glm::dvec3 radial(std::cos(u), std::sin(u), 0), tangent(-std::sin(u), std::cos(u), 0);
     const auto near = [&](const glm::dvec3& a, const glm::dvec3& b, const char* what) {
       EXPECT_LT(glm::length(a - b), 1e-13) << what << " at u = " << u;
@@ -70,6 +72,18 @@ void expectClosedFormCylinder(const std::vector<double>& breaks) {
     EXPECT_NEAR(a.K, 0.0, 1e-13);
     EXPECT_NEAR(a.H, -0.5 / kRadius, 1e-13);  // Su x Sv points outwards, Suu inwards: H = -1/(2R)
   }
+  // The grid path (the tessellation's planner) gives evaluate()'s bits.
+  const std::vector<double> us = {d.u0, 0.5 * (d.u0 + d.u1), breaks.size() > 2 ? breaks[1] : d.u0 + 0.1, d.u1},
+                            vs = {0.0, 0.7, 2.0};
+  std::vector<SurfaceSample> grid(us.size() * vs.size());
+  s.evaluateGrid(us, vs, grid);
+  for (size_t b = 0; b < vs.size(); ++b)
+    for (size_t a = 0; a < us.size(); ++a) {
+      const SurfaceSample e = s.evaluate(us[a], vs[b]), &g = grid[a + b * us.size()];
+      for (auto m : {&SurfaceSample::p, &SurfaceSample::su, &SurfaceSample::sv, &SurfaceSample::suu,
+                     &SurfaceSample::suv, &SurfaceSample::svv})
+        EXPECT_TRUE((g.*m).x == (e.*m).x && (g.*m).y == (e.*m).y && (g.*m).z == (e.*m).z) << "grid at " << us[a];
+    }
   // Without the map the same NURBS is off the angle between knots: the map is doing the work.
   const double mid = 0.25 * (3 * breaks[0] + breaks[1]);
   EXPECT_GT(glm::length(nurbs->evaluate(mid, 0).p - kRadius * glm::dvec3(std::cos(mid), std::sin(mid), 0)), 1e-3);
