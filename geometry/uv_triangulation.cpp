@@ -7,7 +7,7 @@
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
 
 #include <limits>
-#include <list>
+#include <vector>
 
 namespace ab {
 namespace {
@@ -66,13 +66,15 @@ struct UvTriangulation::Impl {
   // polygon-with-holes example).
   void markDomains() {
     for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting = -1;
-    std::list<Cdt::Edge> border;
+    // First in, first out, as vectors read from the front (a face of a few triangles allocates once, not
+    // per node as std::list did).
+    std::vector<Cdt::Edge> border;
+    std::vector<Cdt::Face_handle> queue;
     auto flood = [&](Cdt::Face_handle start, int depth) {
       if (start->info().nesting != -1) return;
-      std::list<Cdt::Face_handle> queue{start};
-      while (!queue.empty()) {
-        Cdt::Face_handle f = queue.front();
-        queue.pop_front();
+      queue.assign(1, start);
+      for (std::size_t head = 0; head < queue.size();) {
+        Cdt::Face_handle f = queue[head++];
         if (f->info().nesting != -1) continue;
         f->info().nesting = depth;
         for (int i = 0; i < 3; ++i) {
@@ -86,9 +88,8 @@ struct UvTriangulation::Impl {
       }
     };
     flood(cdt.infinite_face(), 0);
-    while (!border.empty()) {
-      const Cdt::Edge e = border.front();
-      border.pop_front();
+    for (std::size_t head = 0; head < border.size();) {
+      const Cdt::Edge e = border[head++];
       Cdt::Face_handle n = e.first->neighbor(e.second);
       if (n->info().nesting == -1) flood(n, e.first->info().nesting + 1);
     }
