@@ -164,7 +164,9 @@ void registerTessellationBenchmarks(const BenchConfig& config) {
   for (const auto& [prefix, file] : parts)
     for (auto [side, fn] : {std::pair{"/ours", &tessellateBrepOurs}, std::pair{"/occt", &tessellateBrepOcct}}) {
       auto* b = benchmark::RegisterBenchmark((prefix + side).c_str(), fn, file);
-      b->ArgNames({"threads"})->UseRealTime()->Unit(benchmark::kMillisecond);
+      // CPU: the whole process's (both sides' helper threads included), so that at 2 threads it shows the
+      // work done, not the calling thread's share.
+      b->ArgNames({"threads"})->UseRealTime()->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond);
       for (int t : kThreadCounts) b->Args({t});
     }
 }
