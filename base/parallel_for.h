@@ -2,6 +2,7 @@
 // parallelFor: runs body(i) for i in [0, count) on a few std::threads. Indices are handed out in fixed
 // contiguous chunks, so a body that writes only to slot i gives the same result for any thread count.
 // body must not throw (evaluation code in hot loops reports NaN instead).
+#include <unistd.h>
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
@@ -55,6 +56,9 @@ class HelperPool {
   // Hands `task` to `helpers` pool threads, each calling it once; false (nothing posted) when the pool is
   // held by another call. The caller must call release() after its loop, whether or not helpers came.
   bool post(std::function<void()> task, std::size_t helpers) {
+    // A forked child (the isolated CAD reader) has none of the pool's threads and may hold its mutex in
+    // whatever state the fork left it: it does not use the pool.
+    if (::getpid() != owner_) return false;
     if (busy_.exchange(true, std::memory_order_acquire)) return false;
     helpers = std::min(helpers, kMaxHelpers);
     {
@@ -92,6 +96,7 @@ class HelperPool {
     }
   }
 
+  const pid_t owner_ = ::getpid();
   std::atomic<bool> busy_{false};
   std::mutex mutex_;
   std::condition_variable wake_;

@@ -6,6 +6,7 @@
 
 #include <atomic>
 #include <chrono>
+#include <cstdlib>
 #include <thread>
 #include <vector>
 
@@ -56,6 +57,24 @@ TEST(ParallelForShared, NestedConcurrentAndBackToBackCallsRunEveryItemOnce) {
     ASSERT_EQ(a[k].load(), 50) << "item " << k;
     ASSERT_EQ(b[k].load(), 50) << "item " << k;
   }
+}
+
+// A forked child (as the isolated CAD reader is) has none of the parent's pool threads: its calls start
+// their own helpers and finish.
+TEST(ParallelForShared, ForkedChildDoesNotWaitForThePool) {
+  std::vector<std::atomic<int>> warm(64);
+  parallelForShared(warm.size(), 2, 1, [&](std::size_t i) { warm[i].fetch_add(1); });  // the pool exists now
+  GTEST_FLAG_SET(death_test_style, "fast");  // plain fork of this process, pool threads and all
+  EXPECT_EXIT(
+      {
+        std::vector<std::atomic<int>> hits(1000);
+        for (int round = 0; round < 20; ++round)
+          parallelForShared(hits.size(), 2, 1, [&](std::size_t i) { hits[i].fetch_add(1); });
+        for (const std::atomic<int>& h : hits)
+          if (h.load() != 20) std::_Exit(1);
+        std::_Exit(0);
+      },
+      ::testing::ExitedWithCode(0), "");
 }
 
 }  // namespace
