@@ -13,6 +13,8 @@ ParamMap ParamMap::halfAngle(std::vector<double> breaks) {
       throw std::invalid_argument("half-angle map spans must increase and be shorter than 2 pi");
   ParamMap m;
   m.breaks_ = std::move(breaks);
+  for (size_t i = 1; i < m.breaks_.size(); ++i)
+    m.tanQuarter_.push_back(std::tan(0.25 * (m.breaks_[i] - m.breaks_[i - 1])));
   return m;
 }
 
@@ -22,7 +24,7 @@ ParamMap::Value ParamMap::at(double t, ParamSide side) const {
   const auto it = side == ParamSide::Above ? std::upper_bound(breaks_.begin() + 1, breaks_.end() - 1, t)
                                            : std::lower_bound(breaks_.begin() + 1, breaks_.end() - 1, t);
   const double a = *(it - 1), b = *it, d = b - a, mid = 0.5 * (a + b);
-  const double c = std::tan(0.25 * d), x = 0.5 * (t - mid), tx = std::tan(x);
+  const double c = tanQuarter_[static_cast<size_t>(it - breaks_.begin() - 1)], x = 0.5 * (t - mid), tx = std::tan(x);
   const double ds = d / (4.0 * c) * (1.0 + tx * tx);
   // d/dt sec^2(x) = sec^2(x) tan(x) and d/dt tan(x) = sec^2(x) / 2 since dx/dt = 1/2.
   // Breaks are fixed points of the map: keep them exact, so one-sided evaluation at a knot stays on its side.

@@ -36,6 +36,7 @@ struct ParamMap {
 
  private:
   std::vector<double> breaks_;
+  std::vector<double> tanQuarter_;  // per span: tan((b-a)/4), the same value at() would compute
 };
 
 class ReparamNurbsSurface final : public Surface {
