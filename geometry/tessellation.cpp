@@ -346,16 +346,10 @@ std::vector<std::uint32_t> buildMesh(MeshData& m, const std::vector<Candidate>& 
   mesh.reserve(referencedCount, referencedCount + tri.size() / 3 + 1, tri.size() / 3);  // Euler, with slack
   std::vector<std::uint32_t> vertexOf(candidates.size(), 0);
   std::vector<std::uint32_t> candidateOfVertex;
+  // Vertices first (their properties are filled below, per property array, once all vertices exist).
   auto addVertex = [&](std::uint32_t k) {
-    const Candidate& c = candidates[k];
     const glm::dvec3& p = ev.position[k];
     const TriMesh::VertexHandle vh = mesh.add_vertex(TriMesh::Point(p.x, p.y, p.z));
-    mesh.property(m.position, vh) = p;
-    mesh.property(m.normal, vh) = ev.normal[k];
-    mesh.property(m.face, vh) = c.face;
-    mesh.property(m.u, vh) = c.u;
-    mesh.property(m.v, vh) = c.v;
-    for (size_t i = 0; i < nattr; ++i) mesh.property(m.values[i], vh) = ev.values[k * nattr + i];
     candidateOfVertex.push_back(k);
     return vh;
   };
@@ -373,6 +367,25 @@ std::vector<std::uint32_t> buildMesh(MeshData& m, const std::vector<Candidate>& 
       fh = mesh.add_face(vh[0], vh[1], vh[2]);
     }
     for (int k = 0; k < 3; ++k) m.triangles.push_back(static_cast<std::uint32_t>(vh[k].idx()));
+  }
+  std::vector<glm::dvec3>& position = mesh.property(m.position).data_vector();
+  std::vector<glm::dvec3>& normal = mesh.property(m.normal).data_vector();
+  std::vector<std::int32_t>& face = mesh.property(m.face).data_vector();
+  std::vector<double>& u = mesh.property(m.u).data_vector();
+  std::vector<double>& v = mesh.property(m.v).data_vector();
+  for (size_t vertex = 0; vertex < candidateOfVertex.size(); ++vertex) {
+    const std::uint32_t k = candidateOfVertex[vertex];
+    const Candidate& c = candidates[k];
+    position[vertex] = ev.position[k];
+    normal[vertex] = ev.normal[k];
+    face[vertex] = c.face;
+    u[vertex] = c.u;
+    v[vertex] = c.v;
+  }
+  for (size_t i = 0; i < nattr; ++i) {
+    std::vector<float>& values = mesh.property(m.values[i]).data_vector();
+    for (size_t vertex = 0; vertex < candidateOfVertex.size(); ++vertex)
+      values[vertex] = ev.values[candidateOfVertex[vertex] * nattr + i];
   }
   return candidateOfVertex;
 }
