@@ -13,6 +13,8 @@ ParamMap ParamMap::halfAngle(std::vector<double> breaks) {
       throw std::invalid_argument("half-angle map spans must increase and be shorter than 2 pi");
   ParamMap m;
   m.breaks_ = std::move(breaks);
+  for (size_t i = 1; i < m.breaks_.size(); ++i)
+    m.tanQuarter_.push_back(std::tan(0.25 * (m.breaks_[i] - m.breaks_[i - 1])));
   return m;
 }
 
@@ -22,7 +24,7 @@ ParamMap::Value ParamMap::at(double t, ParamSide side) const {
   const auto it = side == ParamSide::Above ? std::upper_bound(breaks_.begin() + 1, breaks_.end() - 1, t)
                                            : std::lower_bound(breaks_.begin() + 1, breaks_.end() - 1, t);
   const double a = *(it - 1), b = *it, d = b - a, mid = 0.5 * (a + b);
-  const double c = std::tan(0.25 * d), x = 0.5 * (t - mid), tx = std::tan(x);
+  const double c = tanQuarter_[static_cast<size_t>(it - breaks_.begin() - 1)], x = 0.5 * (t - mid), tx = std::tan(x);
   const double ds = d / (4.0 * c) * (1.0 + tx * tx);
   // d/dt sec^2(x) = sec^2(x) tan(x) and d/dt tan(x) = sec^2(x) / 2 since dx/dt = 1/2.
   // Breaks are fixed points of the map: keep them exact, so one-sided evaluation at a knot stays on its side.
@@ -44,9 +46,10 @@ double ParamMap::inverse(double s) const {
 ReparamNurbsSurface::ReparamNurbsSurface(std::shared_ptr<const NurbsSurface> nurbs, ParamMap mapU, ParamMap mapV)
     : nurbs_(std::move(nurbs)), mapU_(std::move(mapU)), mapV_(std::move(mapV)) {}
 
-SurfaceSample ReparamNurbsSurface::evaluate(double u, double v) const {
-  const ParamMap::Value a = mapU_(u), b = mapV_(v);
-  const SurfaceSample n = nurbs_->evaluate(a.s, b.s);
+namespace {
+
+// The chain rule of evaluate(): the NURBS sample n at (s(u), s(v)) in the native parameters.
+SurfaceSample chained(const SurfaceSample& n, const ParamMap::Value& a, const ParamMap::Value& b) {
   SurfaceSample s;
   s.p = n.p;
   s.su = n.su * a.ds;
@@ -55,6 +58,27 @@ SurfaceSample ReparamNurbsSurface::evaluate(double u, double v) const {
   s.suv = n.suv * (a.ds * b.ds);
   s.svv = n.svv * (b.ds * b.ds) + n.sv * b.dds;
   return s;
+}
+
+}  // namespace
+
+SurfaceSample ReparamNurbsSurface::evaluate(double u, double v) const {
+  const ParamMap::Value a = mapU_(u), b = mapV_(v);
+  return chained(nurbs_->evaluate(a.s, b.s), a, b);
+}
+
+void ReparamNurbsSurface::evaluateGrid(std::span<const double> us, std::span<const double> vs,
+                                       std::span<SurfaceSample> out) const {
+  std::vector<ParamMap::Value> a(us.size()), b(vs.size());
+  std::vector<double> su(us.size()), sv(vs.size());
+  for (std::size_t k = 0; k < us.size(); ++k) su[k] = (a[k] = mapU_(us[k])).s;
+  for (std::size_t k = 0; k < vs.size(); ++k) sv[k] = (b[k] = mapV_(vs[k])).s;
+  nurbs_->evaluateGrid(su, sv, out);
+  for (std::size_t j = 0; j < vs.size(); ++j)
+    for (std::size_t i = 0; i < us.size(); ++i) {
+      SurfaceSample& s = out[i + j * us.size()];
+      s = chained(s, a[i], b[j]);
+    }
 }
 
 std::vector<KnotLine> ReparamNurbsSurface::knotLines() const {
