@@ -41,10 +41,12 @@ void addViewCommand(CLI::App& app) {
   auto o = std::make_shared<ViewCommandOptions>();
   CLI::App* sub = app.add_subcommand("view", "Interactive viewer (OpenGL window with a control panel)");
   sub->footer(
-      "Left drag orbits, right or shift-left drag pans, the wheel zooms; a click picks the surface (the\n"
-      "picker of 'pick': ray hit refined on the exact surface, no GL read-back), the pick window shows face,\n"
-      "u, v and the exact attributes there (as 'pick' prints them) and the click joins the pick list (a\n"
-      "table in the panel, 'export CSV' writes it); hovering shows the same values in a tooltip. The panel sets lens\n"
+      "Left drag orbits, right or shift-left drag pans, the wheel zooms (arrow keys orbit, Page Up/Down zoom);\n"
+      "while the camera moves the picture is a cheap one (--motion-lod), the exact one follows when it rests.\n"
+      "A click picks the surface (the picker of 'pick': ray hit refined on the exact surface, no GL\n"
+      "read-back), the pick window shows face, u, v and the exact attributes there (as 'pick' prints them)\n"
+      "and the click joins the pick list (a table in the panel, 'export CSV' writes it); hovering shows the same "
+      "values in a tooltip. The panel sets lens\n"
       "size, phase, crawl, tiling, layout, ramps and ranges, lighting, background, overlays and exact or\n"
       "interpolated evaluation; 'save scene' writes the view as a scene file for 'render', 'save PNG' the\n"
       "picture right of the panel. A surface file instead of a scene shows all faces with K, H, su, sv in\n"
@@ -68,7 +70,23 @@ void addViewCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_flag("--crawl", o->viewer.crawl, "Start with the lenses crawling (a new picture every frame)");
   sub->add_flag("-v,--verbose", o->viewer.verbose,
-                "On exit, print the mean frame and picture times (ms) to stderr, as the status line shows them");
+                "On exit, print the mean frame and picture times (ms) to stderr, as the status line shows them\n"
+                "(the frames that drew a moving picture also apart)");
+  sub->add_option("--motion-lod", o->viewer.motionLod,
+                  "While the camera moves (drag, wheel, --orbit): 'interpolated' draws the interpolated mode\n"
+                  "(per-vertex exact values, interpolated), 'half' the scene's mode at half the resolution, scaled\n"
+                  "up; 'off' the scene's own picture every frame. Once the camera has been still for 200 ms (and no\n"
+                  "mouse button is held) the scene's own picture follows; ranges, legends and picks are the same in\n"
+                  "both. The status line says which is shown (\"moving: interpolated\", \"exact\")")
+      ->check(CLI::IsMember({"interpolated", "half", "off"}))
+      ->capture_default_str();
+  sub->add_option("--orbit", o->viewer.orbit,
+                  "Scripted camera motion (measurements): orbit DEG degrees of azimuth per frame for the first\n"
+                  "--frames frames")
+      ->check(CLI::Range(-180.0, 180.0));
+  sub->add_flag("--settle", o->viewer.settle,
+                "With --orbit and --screenshot: take the screenshot once the camera has come to rest and the\n"
+                "picture is the scene's own again (instead of the last moving frame)");
   sub->add_option("--pick", o->picks,
                   "Pick pixel X,Y of the picture (right of the panel) at start (repeatable; each goes into the\n"
                   "pick list and prints its 'pick' record on stdout)");

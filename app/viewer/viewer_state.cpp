@@ -40,6 +40,10 @@ std::string stem(const std::string& path) {
 
 }  // namespace
 
+const char* motionLodName(MotionLod lod) {
+  return lod == MotionLod::Interpolated ? "interpolated" : lod == MotionLod::Half ? "half" : "off";
+}
+
 ViewerState::ViewerState(LoadedScene loaded) : input(std::move(loaded)) {
   prepared = prepareScene(input.scene, input.model, input.prepareOptions());
   slots.resize(static_cast<std::size_t>(prepared.slotCount));
