@@ -215,28 +215,6 @@ SurfaceSample NurbsSurface::evaluate(double u, double v) const {
   return shared::evaluateNurbs(knotsU_.data(), 0, knotsV_.data(), 0, cw_.data(), 0, p_, q_, nu_, nv_, u, v);
 }
 
-namespace {
-
-// The basis values N_{span-p+j,p}(t) (P&T A2.2): the same operations in the same order as the value column
-// of shared::basisDerivatives (A2.3), so position() is bit for bit the p of evaluate().
-void basisValues(const double* knots, int span, int p, double t, double (&n)[shared::kBasisSize]) {
-  double left[shared::kBasisSize], right[shared::kBasisSize];
-  n[0] = 1.0;
-  for (int j = 1; j <= p; ++j) {
-    left[j] = t - knots[span + 1 - j];
-    right[j] = knots[span + j] - t;
-    double saved = 0.0;
-    for (int r = 0; r < j; ++r) {
-      const double temp = n[r] / (right[r + 1] + left[j - r]);
-      n[r] = saved + right[r + 1] * temp;
-      saved = left[j - r] * temp;
-    }
-    n[j] = saved;
-  }
-}
-
-}  // namespace
-
 void NurbsSurface::evaluateGrid(std::span<const double> us, std::span<const double> vs,
                                 std::span<SurfaceSample> out) const {
   // What evaluate() does per point, with each parameter's span and basis computed once.
@@ -264,8 +242,8 @@ glm::dvec3 NurbsSurface::position(double u, double v) const {
   const int spanU = shared::findSpan(knotsU_.data(), 0, p_, nu_ - 1, u);
   const int spanV = shared::findSpan(knotsV_.data(), 0, q_, nv_ - 1, v);
   double bu[shared::kBasisSize], bv[shared::kBasisSize];
-  basisValues(knotsU_.data(), spanU, p_, u, bu);
-  basisValues(knotsV_.data(), spanV, q_, v, bv);
+  shared::basisValues(knotsU_.data(), 0, spanU, p_, u, bu);
+  shared::basisValues(knotsV_.data(), 0, spanV, q_, v, bv);
   // As shared::homogeneousDerivatives' a00: along u per control row, then along v.
   glm::dvec4 a00(0.0);
   for (int l = 0; l <= q_; ++l) {

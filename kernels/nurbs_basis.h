@@ -57,6 +57,24 @@ AB_FUNC int findSpan(AB_KNOTS_PARAM int first, int p, int n, double t) {
 }
 
 #if defined(__cplusplus)
+// A2.2: the basis values alone, b[j] = N_{span-p+j,p}(t), with the same operations in the same order as
+// basisDerivatives' value column (so NurbsSurface::position is bit for bit evaluate().p).
+AB_FUNC void basisValues(AB_KNOTS_PARAM int first, int span, int p, double t, AB_OUT_ARRAY(double, b, kBasisSize)) {
+  double left[kBasisSize], right[kBasisSize];
+  b[0] = 1.0;
+  for (int j = 1; j <= p; ++j) {
+    left[j] = t - abKnots[first + span + 1 - j];
+    right[j] = abKnots[first + span + j] - t;
+    double saved = 0.0;
+    for (int r = 0; r < j; ++r) {
+      double temp = b[r] / (right[r + 1] + left[j - r]);
+      b[r] = saved + right[r + 1] * temp;
+      saved = left[j - r] * temp;
+    }
+    b[j] = saved;
+  }
+}
+
 // A2.3 with two derivatives: d0[j], d1[j], d2[j] are N_{span-p+j,p} and its first and second derivative
 // (zero where p < 2).
 AB_FUNC void basisDerivatives(AB_KNOTS_PARAM int first, int span, int p, double t, AB_OUT_ARRAY(double, d0, kBasisSize),
