@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <map>
 #include <sstream>
 #include <vector>
@@ -239,28 +240,175 @@ OffShape checkOffBinary(std::istream& raw, const std::string& file, std::uintmax
   return shape;
 }
 
-PlyShape checkPlyHeader(std::istream& in, const std::string& file, std::uintmax_t fileSize) {
-  static const std::map<std::string, int> kTypeBytes = {{"char", 1},  {"uchar", 1},   {"int8", 1},   {"uint8", 1},
-                                                        {"short", 2}, {"ushort", 2},  {"int16", 2},  {"uint16", 2},
-                                                        {"int", 4},   {"uint", 4},    {"int32", 4},  {"uint32", 4},
-                                                        {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
-  struct Element {
-    std::string name;
-    long count;
-    long minBytes = 0;  // smallest encoding of one element
-    long values = 0;    // values per element (a list counts its length value)
-    int line;
-  };
+namespace {
+
+// A PLY number type: its size in a binary file, integer or floating, signed or not.
+struct PlyType {
+  int bytes = 0;
+  bool integer = true, isSigned = true;
+};
+
+struct PlyProperty {
+  std::string name;
+  PlyType type;  // the value, or a list's items
+  bool list = false;
+  PlyType countType;  // a list's length
+  bool faceIndices = false;
+};
+
+struct PlyElement {
+  std::string name;
+  long count;
+  int line;
+  std::vector<PlyProperty> properties;
+  long minBytes() const {  // smallest binary encoding of one item
+    long b = 0;
+    for (const PlyProperty& p : properties) b += p.list ? p.countType.bytes : p.type.bytes;
+    return b;
+  }
+};
+
+std::string typeName(const PlyType& t) {
+  if (!t.integer) return t.bytes == 4 ? "float" : "double";
+  static const char* kSigned[] = {"", "char", "short", "", "int"};
+  static const char* kUnsigned[] = {"", "uchar", "ushort", "", "uint"};
+  return t.isSigned ? kSigned[t.bytes] : kUnsigned[t.bytes];
+}
+
+// The smallest and largest value of an integer type.
+std::pair<long, long> integerRange(const PlyType& t) {
+  const int bits = 8 * t.bytes;
+  if (t.isSigned) return {-(1L << (bits - 1)), (1L << (bits - 1)) - 1};
+  return {0L, (1L << bits) - 1};
+}
+
+// "face 7: ..." for item 7 of element `face`.
+std::string itemWhere(const PlyElement& e, long item) { return e.name + " " + std::to_string(item) + ": "; }
+
+// The ASCII body: one item per line (blank lines skipped), each value a number of its type.
+void checkPlyAsciiBody(std::istream& in, const std::string& file, int lineNo, const std::vector<PlyElement>& elements,
+                       long vertices) {
+  std::string line;
+  for (const PlyElement& e : elements)
+    for (long item = 0; item < e.count; ++item) {
+      do {
+        ++lineNo;
+        if (!std::getline(in, line))
+          throw InputError(file, lineNo,
+                           "cannot parse as PLY: the file ends before " + e.name + " " + std::to_string(item) + " of " +
+                               std::to_string(e.count));
+        if (!line.empty() && line.back() == '\r') line.pop_back();
+      } while (line.find_first_not_of(" \t") == std::string::npos);
+      std::istringstream words(line);
+      std::string tok;
+      // The next value, of type `t`, named `what` in messages; integers come back in `integer`.
+      auto value = [&](const PlyType& t, const std::string& what, long& integer) {
+        if (!(words >> tok))
+          throw InputError(file, lineNo, "cannot parse as PLY: " + itemWhere(e, item) + "the line ends before " + what);
+        if (t.integer) {
+          const auto [lo, hi] = integerRange(t);
+          const auto [end, ec] = std::from_chars(tok.data(), tok.data() + tok.size(), integer);
+          if (ec == std::errc::result_out_of_range && end == tok.data() + tok.size())
+            integer = tok[0] == '-' ? std::numeric_limits<long>::min() : std::numeric_limits<long>::max();
+          else if (ec != std::errc() || end != tok.data() + tok.size())
+            throw InputError(file, lineNo,
+                             "cannot parse as PLY: " + itemWhere(e, item) + "'" + tok + "' is not an integer (" + what +
+                                 " is " + typeName(t) + ")");
+          if (integer < lo || integer > hi)
+            throw InputError(file, lineNo,
+                             "cannot parse as PLY: " + itemWhere(e, item) + tok + " does not fit the " + typeName(t) +
+                                 " of " + what);
+        } else {
+          double x = 0.0;
+          if (!parseDouble(tok, x) || !std::isfinite(x))
+            throw InputError(file, lineNo, itemWhere(e, item) + "not a finite number: '" + tok + "'");
+        }
+      };
+      long integer = 0;
+      for (const PlyProperty& p : e.properties) {
+        if (!p.list) {
+          value(p.type, p.name, integer);
+          continue;
+        }
+        long n = 0;
+        value(p.countType, "the length of " + p.name, n);
+        if (p.faceIndices && n < 3)
+          throw InputError(file, lineNo,
+                           e.name + " " + std::to_string(item) + " has " + std::to_string(n) +
+                               " vertices (a face needs at least 3)");
+        for (long k = 0; k < n; ++k) {
+          value(p.type, p.name, integer);
+          if (p.faceIndices && (integer < 0 || integer >= vertices))
+            throw InputError(file, lineNo,
+                             itemWhere(e, item) + "vertex index " + std::to_string(integer) + " out of range (" +
+                                 std::to_string(vertices) + " vertices)");
+        }
+      }
+      if (words >> tok)
+        throw InputError(
+            file, lineNo,
+            "cannot parse as PLY: " + itemWhere(e, item) + "'" + tok + "' after the values the header declares");
+    }
+}
+
+// The binary body: every list inside the file, face indices in range.
+void checkPlyBinaryBody(std::istream& in, const std::string& file, bool bigEndian,
+                        const std::vector<PlyElement>& elements, long vertices) {
+  unsigned char b[8];
+  for (const PlyElement& e : elements)
+    for (long item = 0; item < e.count; ++item) {
+      auto read = [&](const PlyType& t) {
+        if (!in.read(reinterpret_cast<char*>(b), t.bytes))
+          throw InputError(file, 0,
+                           "cannot parse as PLY: the binary file ends in " + e.name + " " + std::to_string(item) +
+                               " of " + std::to_string(e.count));
+        std::uint64_t u = 0;
+        for (int k = 0; k < t.bytes; ++k) u |= std::uint64_t{b[bigEndian ? t.bytes - 1 - k : k]} << (8 * k);
+        if (!t.integer) return 0L;
+        if (t.isSigned && t.bytes < 8 && (u >> (8 * t.bytes - 1)))
+          return static_cast<long>(u) - (1L << (8 * t.bytes));  // sign extension
+        return static_cast<long>(u);
+      };
+      for (const PlyProperty& p : e.properties) {
+        if (!p.list) {
+          read(p.type);
+          continue;
+        }
+        const long n = read(p.countType);
+        if (n < 0 || (p.faceIndices && n < 3))
+          throw InputError(file, 0,
+                           e.name + " " + std::to_string(item) + " has a list of " + std::to_string(n) + " " + p.name +
+                               (p.faceIndices ? " (a face needs at least 3 vertices)" : ""));
+        for (long k = 0; k < n; ++k) {
+          const long index = read(p.type);
+          if (p.faceIndices && (index < 0 || index >= vertices))
+            throw InputError(file, 0,
+                             itemWhere(e, item) + "vertex index " + std::to_string(index) + " out of range (" +
+                                 std::to_string(vertices) + " vertices)");
+        }
+      }
+    }
+}
+
+}  // namespace
+
+PlyShape checkPly(std::istream& in, const std::string& file, std::uintmax_t fileSize) {
+  static const std::map<std::string, PlyType> kTypes = {
+      {"char", {1, true, true}},    {"uchar", {1, true, false}},   {"int8", {1, true, true}},
+      {"uint8", {1, true, false}},  {"short", {2, true, true}},    {"ushort", {2, true, false}},
+      {"int16", {2, true, true}},   {"uint16", {2, true, false}},  {"int", {4, true, true}},
+      {"uint", {4, true, false}},   {"int32", {4, true, true}},    {"uint32", {4, true, false}},
+      {"float", {4, false, true}},  {"float32", {4, false, true}}, {"double", {8, false, true}},
+      {"float64", {8, false, true}}};
   PlyShape shape;
-  std::vector<Element> elements;
-  bool ascii = false, formatSeen = false;
+  std::vector<PlyElement> elements;
+  bool ascii = false, bigEndian = false, formatSeen = false;
   std::string line;
   if (!std::getline(in, line) || line.rfind("ply", 0) != 0)
     throw InputError(file, 1, "cannot parse as PLY: the file does not start with 'ply'");
-  auto typeBytes = [&](const std::string& type, int lineNo) {
-    const auto it = kTypeBytes.find(type);
-    if (it == kTypeBytes.end())
-      throw InputError(file, lineNo, "cannot parse as PLY: unknown property type '" + type + "'");
+  auto type = [&](const std::string& name, int lineNo) {
+    const auto it = kTypes.find(name);
+    if (it == kTypes.end()) throw InputError(file, lineNo, "cannot parse as PLY: unknown property type '" + name + "'");
     return it->second;
   };
   for (int lineNo = 2; std::getline(in, line); ++lineNo) {
@@ -275,9 +423,10 @@ PlyShape checkPlyHeader(std::istream& in, const std::string& file, std::uintmax_
     if (kw == "end_header") {
       if (!formatSeen) throw InputError(file, lineNo, "cannot parse as PLY: no 'format' line in the header");
       std::uintmax_t need = 0;
-      for (const Element& e : elements) {
+      for (const PlyElement& e : elements) {
         // ASCII: each value takes at least 2 bytes ("0 "); binary: the fixed sizes.
-        const std::uintmax_t each = static_cast<std::uintmax_t>(ascii ? 2 * e.values : e.minBytes);
+        const std::uintmax_t each =
+            static_cast<std::uintmax_t>(ascii ? 2 * static_cast<long>(e.properties.size()) : e.minBytes());
         if (each > 0 && static_cast<std::uintmax_t>(e.count) > fileSize / each)
           throw InputError(file, e.line,
                            "cannot parse as PLY: element '" + e.name + "' " + tooLarge(e.count, "items", fileSize));
@@ -287,6 +436,11 @@ PlyShape checkPlyHeader(std::istream& in, const std::string& file, std::uintmax_
                            "cannot parse as PLY: the elements declared up to '" + e.name +
                                "' need more than the file's " + std::to_string(fileSize) + " bytes");
       }
+      const long vertices = std::max(shape.vertices, 0L);
+      if (ascii)
+        checkPlyAsciiBody(in, file, lineNo, elements, vertices);
+      else
+        checkPlyBinaryBody(in, file, bigEndian, elements, vertices);
       return shape;
     }
     if (kw == "format") {
@@ -298,9 +452,10 @@ PlyShape checkPlyHeader(std::istream& in, const std::string& file, std::uintmax_
                          "cannot parse as PLY: format line '" + line +
                              "' (expected ascii, binary_little_endian or binary_big_endian 1.0)");
       ascii = kind == "ascii";
+      bigEndian = kind == "binary_big_endian";
       formatSeen = true;
     } else if (kw == "element") {
-      Element e{"", -1, 0, 0, lineNo};
+      PlyElement e{"", -1, lineNo, {}};
       std::string count;
       if (!(ss >> e.name >> count) || !parseLong(count, e.count) || e.count < 0 || (ss >> extra))
         throw InputError(file, lineNo,
@@ -310,22 +465,38 @@ PlyShape checkPlyHeader(std::istream& in, const std::string& file, std::uintmax_
       elements.push_back(e);
     } else if (kw == "property") {
       if (elements.empty()) throw InputError(file, lineNo, "cannot parse as PLY: 'property' before any 'element'");
-      std::string type, countType, itemType, name;
-      ss >> type;
-      if (type == "list") {
-        if (!(ss >> countType >> itemType >> name) || (ss >> extra))
+      PlyProperty p;
+      std::string typeWord;
+      ss >> typeWord;
+      if (typeWord == "list") {
+        std::string countType, itemType;
+        if (!(ss >> countType >> itemType >> p.name) || (ss >> extra))
           throw InputError(file, lineNo,
                            "cannot parse as PLY: list property '" + line + "' (expected list COUNT ITEM NAME)");
-        elements.back().minBytes += typeBytes(countType, lineNo);
-        elements.back().values += 1;
-        typeBytes(itemType, lineNo);
+        p.list = true;
+        p.countType = type(countType, lineNo);
+        p.type = type(itemType, lineNo);
+        if (!p.countType.integer)
+          throw InputError(
+              file, lineNo,
+              "cannot parse as PLY: list property '" + line + "' has a length that is not an integer type");
+        p.faceIndices = elements.back().name == "face" && (p.name == "vertex_indices" || p.name == "vertex_index");
+        if (p.faceIndices && !p.type.integer)
+          throw InputError(file, lineNo, "cannot parse as PLY: face indices '" + line + "' are not an integer type");
+        // OpenMesh 9 reads a face's index count only in these types (any other: it refuses the file).
+        const bool readable =
+            countType == "uchar" || countType == "uint8" || countType == "int" || (ascii && countType == "uint16");
+        if (p.faceIndices && !readable)
+          throw InputError(file, lineNo,
+                           "cannot parse as PLY: face index count type '" + countType +
+                               "' is not supported (use uchar, uint8 or int" + (ascii ? ", uint16" : "") + ")");
       } else {
-        if (!(ss >> name) || (ss >> extra))
+        if (!(ss >> p.name) || (ss >> extra))
           throw InputError(file, lineNo,
                            "cannot parse as PLY: property line '" + line + "' (expected property TYPE NAME)");
-        elements.back().minBytes += typeBytes(type, lineNo);
-        elements.back().values += 1;
+        p.type = type(typeWord, lineNo);
       }
+      elements.back().properties.push_back(p);
     } else if (kw != "comment" && kw != "obj_info" && !kw.empty()) {
       throw InputError(file, lineNo, "cannot parse as PLY: unknown header line '" + line + "'");
     }

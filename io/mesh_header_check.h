@@ -32,8 +32,14 @@ struct PlyShape {
   long vertices = -1, faces = -1;
 };
 
-// PLY header: `format` one of ascii/binary_little_endian/binary_big_endian 1.0, `property` only after an
-// `element`, known property types, element counts whose smallest encoding fits in the file.
-PlyShape checkPlyHeader(std::istream& in, const std::string& file, std::uintmax_t fileSize);
+// A whole PLY file, header and body. Header: `format` one of ascii/binary_little_endian/binary_big_endian
+// 1.0, `property` only after an `element`, known property types, element counts whose smallest encoding
+// fits in the file. Body, walked as the header declares it: ASCII one item per line, every scalar a number
+// of its type (integers in the type's range, floating values finite), every list a count in range and that
+// many items; binary every list count non-negative and inside the file, the file long enough for every
+// item. Face index lists (`vertex_indices`, `vertex_index`) have at least 3 indices, each a vertex of the
+// file. OpenMesh trusts all of it (a face index past INT_MAX in an ASCII file made it allocate gigabytes).
+// `in` is the file opened in binary mode at its start. Throws InputError(file, line, ...).
+PlyShape checkPly(std::istream& in, const std::string& file, std::uintmax_t fileSize);
 
 }  // namespace ab::mesh_check

@@ -246,7 +246,7 @@ ControlMesh readControlMesh(const std::string& path, ObjTagReport* tags) {
     facts.faces = off.faces;
     facts.binary = off.binary;
   } else if (ext == ".ply") {
-    const mesh_check::PlyShape ply = mesh_check::checkPlyHeader(in, path, size);
+    const mesh_check::PlyShape ply = mesh_check::checkPly(in, path, size);
     facts.vertices = ply.vertices;
     facts.faces = ply.faces;
   } else {

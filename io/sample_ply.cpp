@@ -33,38 +33,6 @@ bool scalarValues(OpenMesh::BaseProperty* p, std::vector<double>& out) {
          appendAs<unsigned char>(p, out) || appendAs<char>(p, out);
 }
 
-// OpenMesh's ASCII reader takes a bad number ("nan", "warm") silently: check the vertex lines of an ASCII
-// file (when `vertex` is the first element) token by token, with their line numbers.
-void checkAsciiVertexLines(const std::string& path, long vertices) {
-  std::ifstream in(path, std::ios::binary);
-  std::string line;
-  int lineNo = 0;
-  bool ascii = false, vertexFirst = false, seenElement = false;
-  while (std::getline(in, line)) {
-    ++lineNo;
-    std::istringstream words(line);
-    std::string key, a;
-    words >> key >> a;
-    if (key == "format") ascii = a == "ascii";
-    if (key == "element" && !seenElement) {
-      seenElement = true;
-      vertexFirst = a == "vertex";
-    }
-    if (key == "end_header") break;
-  }
-  if (!ascii || !vertexFirst) return;
-  for (long i = 0; i < vertices && std::getline(in, line); ++i) {
-    ++lineNo;
-    std::istringstream words(line);
-    for (std::string token; words >> token;) {
-      double x = 0.0;
-      const auto [end, ec] = std::from_chars(token.data(), token.data() + token.size(), x);
-      if (ec != std::errc() || end != token.data() + token.size() || !std::isfinite(x))
-        throw InputError(path, lineNo, "vertex " + std::to_string(i) + ": not a finite number: '" + token + "'");
-    }
-  }
-}
-
 // A property of the file's vertices by name, or null.
 OpenMesh::BaseProperty* findProperty(SamplePointMesh& mesh, const std::string& name) {
   for (auto it = mesh.vprops_begin(); it != mesh.vprops_end(); ++it)
@@ -76,12 +44,12 @@ OpenMesh::BaseProperty* findProperty(SamplePointMesh& mesh, const std::string& n
 
 SampleSet readPlySampleTable(const std::string& path) {
   {
-    // OpenMesh trusts the header (counts, formats): check it first, with its line numbers.
+    // OpenMesh trusts the file (counts, formats, numbers; its ASCII reader takes "nan" or "warm"
+    // silently): check all of it first, with its line numbers.
     std::ifstream in(path, std::ios::binary);
     if (!in) throw InputError(path, 0, "cannot open sample file");
-    const mesh_check::PlyShape shape = mesh_check::checkPlyHeader(in, path, std::filesystem::file_size(path));
+    const mesh_check::PlyShape shape = mesh_check::checkPly(in, path, std::filesystem::file_size(path));
     if (shape.vertices <= 0) throw InputError(path, 0, "no sample vertices (element vertex)");
-    checkAsciiVertexLines(path, shape.vertices);
   }
   SamplePointMesh mesh;
   OpenMesh::IO::Options options = OpenMesh::IO::Options::Custom;

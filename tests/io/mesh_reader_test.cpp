@@ -205,6 +205,49 @@ TEST(MeshReader, BadFilesAreInputErrorsNamingTheFile) {
                    "unknown property type 'quad'", 6);
 }
 
+// The body too, as the header declares it: OpenMesh read a face index past INT_MAX in an ASCII file as a
+// stream error and then allocated gigabytes (found by fuzz_mesh_reader).
+TEST(MeshReader, PlyBodiesAreCheckedBeforeOpenMeshReadsThem) {
+  const std::string head =
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n";
+  EXPECT_EQ(readControlMesh(writeFile("body_good.ply", head + "\n3 0 1 2\r\n")).faceSizes, std::vector<int>{3});
+  expectInputError(writeFile("body_overflow.ply", head + "3 0 1 8888888888888888888888888\n"),
+                   "face 0: 8888888888888888888888888 does not fit the int of vertex_indices", 13);
+  expectInputError(writeFile("body_index.ply", head + "3 0 1 3\n"), "face 0: vertex index 3 out of range (3 vertices)",
+                   13);
+  expectInputError(writeFile("body_two.ply", head + "2 0 1\n"), "face 0 has 2 vertices (a face needs at least 3)", 13);
+  expectInputError(writeFile("body_count.ply", head + "300 0 1 2\n"), "300 does not fit the uchar", 13);
+  expectInputError(writeFile("body_short.ply", head + "4 0 1 2\n"), "face 0: the line ends before vertex_indices", 13);
+  expectInputError(writeFile("body_extra.ply", head + "3 0 1 2 7\n"), "'7' after the values the header declares", 13);
+  expectInputError(writeFile("body_fraction.ply", head + "3 0 1.5 2\n"), "'1.5' is not an integer", 13);
+  expectInputError(writeFile("body_nan.ply", std::string(head).replace(head.find("1 0 0\n"), 5, "1 nan 0")),
+                   "vertex 1: not a finite number: 'nan'", 11);
+  expectInputError(writeFile("body_ends.ply", head.substr(0, head.size() - 6)), "the file ends before vertex 2 of 3",
+                   12);
+
+  // Binary, little endian: uint list lengths and indices.
+  std::string bin =
+      "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+      "property float z\nelement face 1\nproperty list int int vertex_indices\nend_header\n";
+  const float xyz[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  bin.append(reinterpret_cast<const char*>(xyz), sizeof xyz);
+  auto face = [&bin](std::int32_t n, std::vector<std::int32_t> indices) {
+    std::string b = bin;
+    b.append(reinterpret_cast<const char*>(&n), 4);
+    b.append(reinterpret_cast<const char*>(indices.data()), 4 * indices.size());
+    return b;
+  };
+  EXPECT_EQ(readControlMesh(writeFile("bin_good.ply", face(3, {0, 2, 1}))).faceSizes, std::vector<int>{3});
+  expectInputError(writeFile("bin_huge.ply", face(2000000000, {0, 2, 1})), "the binary file ends in face 0 of 1");
+  expectInputError(writeFile("bin_index.ply", face(3, {0, 2, -7})), "face 0: vertex index -7 out of range");
+  expectInputError(writeFile("bin_two.ply", face(2, {0, 2})), "face 0 has a list of 2 vertex_indices");
+  // OpenMesh refuses other count types without saying why: we say it.
+  std::string ushort = face(3, {0, 2, 1});
+  ushort.replace(ushort.find("list int"), 8, "list ushort");
+  expectInputError(writeFile("bin_ushort.ply", ushort), "face index count type 'ushort' is not supported", 8);
+}
+
 // BINARY OFF as OpenMesh reads it: little-endian int32 counts, float32 vertices, int32 face sizes and indices.
 std::string binaryOff(std::int32_t nv, std::int32_t nf, const std::vector<float>& xyz,
                       const std::vector<std::int32_t>& faces) {

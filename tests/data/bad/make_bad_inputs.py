@@ -93,6 +93,11 @@ w('ply_no_end_header.ply', ply_head.replace('end_header\n', ''))
 w('ply_truncated_binary.ply', ply_head.replace('format ascii 1.0', 'format binary_little_endian 1.0').encode() +
   struct.pack('<12f', *range(12)))
 w('ply_nan_vertex.ply', ply_head + ply_body.replace('1 1 1', '1 nan 1', 1))
+# fuzz_mesh_reader: OpenMesh read an index past INT_MAX as a stream error and then allocated gigabytes.
+w('ply_face_index_past_int_max.ply', ply_head + off_v + off_f.replace('4 0 3 2 1', '4 0 3 2 8888888888888888888888888', 1))
+w('ply_binary_face_list_2e9.ply', ply_head.replace('format ascii 1.0', 'format binary_little_endian 1.0')
+  .replace('list uchar int', 'list int int').encode() + struct.pack('<24f', *range(24)) + struct.pack('<i', 2000000000) +
+  bytes(100))
 w('stl_garbage.stl', bytes((i * 31 + 7) % 256 for i in range(300)))
 w('stl_truncated_binary.stl', b'\0' * 80 + struct.pack('<I', 12) + bytes(50 * 3))
 w('stl_nan_facet.stl', b'\0' * 80 + struct.pack('<I', 1) + struct.pack('<12f', 0, 0, 1, 0, 0, 0, 1, 0, 0, float('nan'), 1, 0) + b'\0\0')
