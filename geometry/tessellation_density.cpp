@@ -32,11 +32,32 @@ struct FaceSpans {
 
 constexpr int kMaxSpanSamples = 9;  // per direction
 
+// Whether the surface is affine along one direction inside every span: degree 1 there, no parameter map,
+// and each control row's weights constant along it (the denominator then does not depend on that
+// parameter). Along such a direction P, Su, Sv, Suu, Suv, Svv and Su.Sv are affine, so every norm, |Su.Sv|
+// and every coordinate is convex there and takes its maximum (minimum) over a span at the span's ends:
+// the two end samples give the same bounds as any denser sampling (planes, and cylinders and cones
+// along their axis).
+bool affineAlong(const NurbsData& nurbs, bool alongU) {
+  const NurbsSurface& s = *nurbs.surface;
+  if ((alongU ? s.degreeU() : s.degreeV()) != 1 || !(alongU ? nurbs.mapBreaksU : nurbs.mapBreaksV).empty())
+    return false;
+  if (!s.isRational()) return true;
+  const int along = alongU ? s.countU() : s.countV(), across = alongU ? s.countV() : s.countU();
+  for (int r = 0; r < across; ++r)
+    for (int k = 1; k < along; ++k)
+      if (alongU ? s.weight(k, r) != s.weight(0, r) : s.weight(r, k) != s.weight(r, 0)) return false;
+  return true;
+}
+
 int samplesPerSpan(const std::optional<NurbsData>& nurbs, bool alongU) {
   // NURBS second derivatives vary like polynomials of degree p-2 inside a span: sample a few more points
-  // than that, at least 5. Subdivision faces vary much more near extraordinary vertices: 9.
-  if (nurbs)
+  // than that, at least 5 (2, the ends, where the surface is affine along the direction). Subdivision
+  // faces vary much more near extraordinary vertices: 9.
+  if (nurbs) {
+    if (affineAlong(*nurbs, alongU)) return 2;
     return std::clamp((alongU ? nurbs->surface->degreeU() : nurbs->surface->degreeV()) + 3, 5, kMaxSpanSamples);
+  }
   return kMaxSpanSamples;
 }
 
@@ -45,15 +66,13 @@ struct SpanSample {
   glm::dvec3 lo{std::numeric_limits<double>::infinity()}, hi{-std::numeric_limits<double>::infinity()};
 };
 
-SpanSample sampleSpan(const ModelFace& face, double u0, double u1, double v0, double v1) {
+// ku, kv: samplesPerSpan of the face (one per face, not per span: nurbsData copies the map breaks).
+SpanSample sampleSpan(const ModelFace& face, bool ends, int ku, int kv, double u0, double u1, double v0, double v1) {
   SpanSample out;
-  const std::optional<NurbsData> nurbs = face.surface->nurbsData();
-  const int ku = samplesPerSpan(nurbs, true), kv = samplesPerSpan(nurbs, false);
   const ParamDomain d = face.surface->domain();
   // NURBS second derivatives peak at span ends, so those are sampled (the upper one from inside the span:
   // derivatives jump at knots). Subdivision surfaces have unbounded second derivatives at extraordinary
   // vertices that the chordal error does not feel (it integrates them), so they are sampled inside only.
-  const bool ends = nurbs.has_value();
   auto at = [ends](double t0, double t1, int k, int count) {
     if (!ends) return t0 + (t1 - t0) * (k + 0.5) / count;
     return k + 1 == count ? std::nextafter(t1, t0) : t0 + (t1 - t0) * k / (count - 1);
@@ -315,9 +334,16 @@ GridPlan planFaceGrids(const SurfaceModel& model, const TessellationOptions& opt
     double u0, u1, v0, v1;
   };
   std::vector<SpanRef> spans;
+  struct Sampling {
+    bool ends;
+    int ku, kv;
+  };
+  std::vector<Sampling> sampling(faces.size());
   for (size_t f = 0; f < faces.size(); ++f) {
     FaceSpans& fs = faces[f];
     fs.layout = faceSpanLayout(model.faces[f]);
+    const std::optional<NurbsData> nurbs = model.faces[f].surface->nurbsData();
+    sampling[f] = {nurbs.has_value(), samplesPerSpan(nurbs, true), samplesPerSpan(nurbs, false)};
     const size_t nsu = fs.layout.breaksU.size() - 1, nsv = fs.layout.breaksV.size() - 1;
     fs.bounds.resize(nsu * nsv);
     for (size_t j = 0; j < nsv; ++j)
@@ -328,7 +354,8 @@ GridPlan planFaceGrids(const SurfaceModel& model, const TessellationOptions& opt
   std::vector<SpanSample> samples(spans.size());
   parallelForShared(spans.size(), options.threads, 16, [&](size_t k) {
     const SpanRef& s = spans[k];
-    samples[k] = sampleSpan(model.faces[s.face], s.u0, s.u1, s.v0, s.v1);
+    const Sampling& m = sampling[s.face];
+    samples[k] = sampleSpan(model.faces[s.face], m.ends, m.ku, m.kv, s.u0, s.u1, s.v0, s.v1);
   });
   glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
   for (size_t k = 0; k < spans.size(); ++k) {
