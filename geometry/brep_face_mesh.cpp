@@ -10,7 +10,6 @@
 #include <cmath>
 #include <exception>
 #include <optional>
-#include <set>
 
 namespace ab {
 namespace {
@@ -492,7 +491,8 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
     }
     // Refinement: the chordal error at the centroid and the inner edges' midpoints, measured beyond the gap
     // that the corners' edge points already have (edge tolerance of the file), must stay within tolerance.
-    std::set<std::array<std::uint32_t, 3>> fine;
+    // Triangles (sorted corner ids) found within tolerance, sorted; a round's finds join after the round.
+    std::vector<std::array<std::uint32_t, 3>> fine, fineNow;
     const std::size_t budget = 4 * out.vertices.size() + 64;
     std::size_t added = 0;
     for (int round = 0; round < 16 && added < budget; ++round) {
@@ -500,7 +500,7 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
       for (const std::array<std::uint32_t, 3>& t : tris) {
         std::array<std::uint32_t, 3> key = t;
         std::sort(key.begin(), key.end());
-        if (fine.count(key)) continue;
+        if (std::binary_search(fine.begin(), fine.end(), key)) continue;
         double inherent = 0.0;
         for (std::uint32_t i : t) inherent = std::max(inherent, glm::length(gap[i]));
         auto error = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, double wa, double wb, double wc) {
@@ -516,7 +516,7 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
           worst = std::max(worst, error(a, b, a, 0.5, 0.5, 0.0));
         }
         if (worst <= tolerance + inherent || added >= budget) {
-          fine.insert(key);
+          fineNow.push_back(key);
           continue;
         }
         const Vertex &va = out.vertices[t[0]], &vb = out.vertices[t[1]], &vc = out.vertices[t[2]];
@@ -525,12 +525,17 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
         ++added;
       }
       if (inserted == 0) break;
+      std::sort(fineNow.begin(), fineNow.end());
+      const std::size_t before = fine.size();
+      fine.insert(fine.end(), fineNow.begin(), fineNow.end());
+      std::inplace_merge(fine.begin(), fine.begin() + static_cast<std::ptrdiff_t>(before), fine.end());
+      fineNow.clear();
       tris = cdt.insideTriangles();
       sync();
     }
     for (const std::array<std::uint32_t, 3>& t : tris) out.triangles.insert(out.triangles.end(), t.begin(), t.end());
     // Mesh edges on knot lines: both ends on the same interior break (constraints split by CGAL included).
-    std::set<std::pair<std::uint32_t, std::uint32_t>> knotEdges;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>>& knotEdges = out.knotEdges;
     for (const std::array<std::uint32_t, 3>& t : tris)
       for (int e = 0; e < 3; ++e) {
         const std::uint32_t a = std::min(t[static_cast<std::size_t>(e)], t[static_cast<std::size_t>((e + 1) % 3)]),
@@ -538,9 +543,10 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
         const Vertex &va = out.vertices[a], &vb = out.vertices[b];
         if ((va.u == vb.u && std::binary_search(knots[0].begin(), knots[0].end(), va.u)) ||
             (va.v == vb.v && std::binary_search(knots[1].begin(), knots[1].end(), va.v)))
-          knotEdges.emplace(a, b);
+          knotEdges.emplace_back(a, b);
       }
-    out.knotEdges.assign(knotEdges.begin(), knotEdges.end());
+    std::sort(knotEdges.begin(), knotEdges.end());  // sorted, once each (the tessellation looks them up)
+    knotEdges.erase(std::unique(knotEdges.begin(), knotEdges.end()), knotEdges.end());
     out.ok = !out.triangles.empty();
   } catch (const std::exception&) {
     out = {};

@@ -53,7 +53,7 @@ struct BrepFaceMesh {
   };
   std::vector<Vertex> vertices;
   std::vector<std::uint32_t> triangles;                            // 3 per triangle, counter-clockwise in (u,v)
-  std::vector<std::pair<std::uint32_t, std::uint32_t>> knotEdges;  // mesh edges on knot lines
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> knotEdges;  // mesh edges on knot lines (a < b), sorted
   // Boundary segments (edge, index into its edge points: the segment from point q to q+1) that crossed
   // another constraint; CGAL split them at a vertex the neighbouring face lacks (a crack). The tessellation
   // refines those edges and meshes their faces again.

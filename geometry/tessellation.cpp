@@ -178,7 +178,7 @@ struct CandidateSet {
   std::vector<std::vector<std::int64_t>> candidateOf;  // per face: grid vertex -> candidate or -1
   std::vector<Candidate> candidates;
   std::vector<std::vector<std::uint32_t>> brepTriangles;            // per face, candidate indices
-  std::set<std::pair<std::uint32_t, std::uint32_t>> knotPairs;      // B-rep faces' knot-line edges
+  std::vector<std::pair<std::uint32_t, std::uint32_t>> knotPairs;   // B-rep faces' knot-line edges, sorted
   std::vector<std::pair<std::uint32_t, glm::dvec3>> edgePositions;  // candidates on B-rep edges
 };
 
@@ -190,7 +190,8 @@ void addBrepCandidates(CandidateSet& out, const BrepFaceMesh& mesh, std::int32_t
   }
   std::vector<std::uint32_t>& tri = out.brepTriangles[static_cast<size_t>(face)];
   for (std::uint32_t k : mesh.triangles) tri.push_back(first + k);
-  for (const auto& [a, b] : mesh.knotEdges) out.knotPairs.emplace(std::min(a, b) + first, std::max(a, b) + first);
+  // In increasing order: faces come in order, and each face's knot edges are sorted (meshBrepFace).
+  for (const auto& [a, b] : mesh.knotEdges) out.knotPairs.emplace_back(std::min(a, b) + first, std::max(a, b) + first);
 }
 
 CandidateSet gatherCandidates(const SurfaceModel& model, const std::vector<FaceGrid>& grids, int threads,
@@ -205,9 +206,7 @@ CandidateSet gatherCandidates(const SurfaceModel& model, const std::vector<FaceG
   for (size_t f = 0; f < model.faces.size(); ++f) {
     const FaceGrid& g = grids[f];
     const size_t nu = g.u.size(), cu = nu - 1, cv = g.v.size() - 1;
-    if (brep[f].ok) {
-      keep[f].assign(2 * cu * cv, 0);
-      candidateOf[f].assign(nu * (cv + 1), -1);
+    if (brep[f].ok) {  // no grid triangles (collectTriangles takes the face's own)
       addBrepCandidates(out, brep[f], static_cast<std::int32_t>(f));
       continue;
     }
@@ -302,7 +301,7 @@ std::vector<std::uint32_t> collectTriangles(const SurfaceModel& model, const std
     const size_t nu = g.u.size(), cu = nu - 1, cv = g.v.size() - 1;
     const std::vector<std::int64_t>& cand = set.candidateOf[f];
     const bool trimmed = !model.faces[f].trims.empty();
-    for (size_t b = 0; b < cv; ++b)
+    for (size_t b = 0; b < cv && !set.keep[f].empty(); ++b)
       for (size_t a = 0; a < cu; ++a) {
         const size_t cell = a + b * cu;
         // Corners 00, 10, 11, 01 (counter-clockwise).
@@ -333,14 +332,6 @@ std::vector<std::uint32_t> buildMesh(MeshData& m, const std::vector<Candidate>& 
                                      const std::vector<std::uint32_t>& tri, const std::vector<char>& referenced) {
   const size_t nattr = m.attributes.size();
   TriMesh& mesh = m.mesh;
-  mesh.add_property(m.position, "position");
-  mesh.add_property(m.normal, "normal");
-  mesh.add_property(m.face, "face");
-  mesh.add_property(m.u, "u");
-  mesh.add_property(m.v, "v");
-  m.values.resize(nattr);
-  for (size_t i = 0; i < nattr; ++i) mesh.add_property(m.values[i], std::string(attributeName(m.attributes[i])));
-  mesh.add_property(m.tag, "tag");
   size_t referencedCount = 0;
   for (char r : referenced) referencedCount += r ? 1 : 0;
   mesh.reserve(referencedCount, referencedCount + tri.size() / 3 + 1, tri.size() / 3);  // Euler, with slack
@@ -368,6 +359,16 @@ std::vector<std::uint32_t> buildMesh(MeshData& m, const std::vector<Candidate>& 
     }
     for (int k = 0; k < 3; ++k) m.triangles.push_back(static_cast<std::uint32_t>(vh[k].idx()));
   }
+  // The properties come once the mesh is built, each sized once (added earlier, every one of them grew
+  // with each add_vertex and add_face).
+  mesh.add_property(m.position, "position");
+  mesh.add_property(m.normal, "normal");
+  mesh.add_property(m.face, "face");
+  mesh.add_property(m.u, "u");
+  mesh.add_property(m.v, "v");
+  m.values.resize(nattr);
+  for (size_t i = 0; i < nattr; ++i) mesh.add_property(m.values[i], std::string(attributeName(m.attributes[i])));
+  mesh.add_property(m.tag, "tag");
   std::vector<glm::dvec3>& position = mesh.property(m.position).data_vector();
   std::vector<glm::dvec3>& normal = mesh.property(m.normal).data_vector();
   std::vector<std::int32_t>& face = mesh.property(m.face).data_vector();
@@ -405,9 +406,11 @@ void tagEdges(MeshData& m, const SurfaceModel& model, const CandidateSet& set,
     const size_t f = static_cast<size_t>(ca.face);
     if (ca.a == kFree || cb.a == kFree) {  // B-rep face: its loops bound it, knot lines were constrained
       const std::uint32_t p = candidateOfVertex[a], q = candidateOfVertex[b];
-      const EdgeTag tag = mesh.is_boundary(eh)                                    ? EdgeTag::PatchBoundary
-                          : set.knotPairs.count({std::min(p, q), std::max(p, q)}) ? EdgeTag::SpanBoundary
-                                                                                  : EdgeTag::Interior;
+      const EdgeTag tag =
+          mesh.is_boundary(eh) ? EdgeTag::PatchBoundary
+          : std::binary_search(set.knotPairs.begin(), set.knotPairs.end(), std::pair{std::min(p, q), std::max(p, q)})
+              ? EdgeTag::SpanBoundary
+              : EdgeTag::Interior;
       mesh.property(m.tag, eh) = tag;
       if (a > b) std::swap(a, b);
       m.edges.push_back({a, b, tag});
