@@ -13,10 +13,12 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <exception>
 #include <limits>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <thread>
 
 namespace ab {
 namespace tessellation_detail {
@@ -180,6 +182,9 @@ struct CandidateSet {
   std::vector<std::vector<std::uint32_t>> brepTriangles;            // per face, candidate indices
   std::vector<std::pair<std::uint32_t, std::uint32_t>> knotPairs;   // B-rep faces' knot-line edges, sorted
   std::vector<std::pair<std::uint32_t, glm::dvec3>> edgePositions;  // candidates on B-rep edges
+  // Per candidate, B-rep faces' vertex positions as meshBrepFace computed them (NaN for grid candidates).
+  std::vector<glm::dvec3> brepPoints;
+  bool allBrep = true;  // every face meshed by meshBrepFace
 };
 
 void addBrepCandidates(CandidateSet& out, const BrepFaceMesh& mesh, std::int32_t face) {
@@ -187,6 +192,7 @@ void addBrepCandidates(CandidateSet& out, const BrepFaceMesh& mesh, std::int32_t
   for (const BrepFaceMesh::Vertex& v : mesh.vertices) {
     if (v.onEdge) out.edgePositions.emplace_back(static_cast<std::uint32_t>(out.candidates.size()), v.point);
     out.candidates.push_back({face, kFree, kFree, v.u, v.v});
+    out.brepPoints.push_back(v.point);
   }
   std::vector<std::uint32_t>& tri = out.brepTriangles[static_cast<size_t>(face)];
   for (std::uint32_t k : mesh.triangles) tri.push_back(first + k);
@@ -210,6 +216,7 @@ CandidateSet gatherCandidates(const SurfaceModel& model, const std::vector<FaceG
       addBrepCandidates(out, brep[f], static_cast<std::int32_t>(f));
       continue;
     }
+    out.allBrep = false;
     keep[f] = keptTriangles(model.faces[f], g, threads);
     std::vector<char> used(nu * (cv + 1), 0);
     for (size_t b = 0; b < cv; ++b)
@@ -225,6 +232,7 @@ CandidateSet gatherCandidates(const SurfaceModel& model, const std::vector<FaceG
         const std::uint32_t a = static_cast<std::uint32_t>(k % nu), b = static_cast<std::uint32_t>(k / nu);
         candidates.push_back({static_cast<std::int32_t>(f), a, b, g.u[a], g.v[b]});
       }
+    out.brepPoints.resize(candidates.size(), glm::dvec3(std::numeric_limits<double>::quiet_NaN()));
     // Grid points outside the trimmed region that kept triangles use move onto the nearest trim point, so
     // the mesh boundary follows the loop instead of the grid's staircase.
     const ModelFace& face = model.faces[f];
@@ -271,8 +279,8 @@ Evaluated evaluateCandidates(const SurfaceModel& model, const std::vector<Candid
 
 // Step 3: the triangles (candidate indices) and which candidates they reference.
 std::vector<std::uint32_t> collectTriangles(const SurfaceModel& model, const std::vector<FaceGrid>& grids,
-                                            const CandidateSet& set, const Evaluated& ev, double bboxDiagonal,
-                                            std::vector<char>& referenced) {
+                                            const CandidateSet& set, const std::vector<glm::dvec3>& position,
+                                            double bboxDiagonal, std::vector<char>& referenced) {
   const std::vector<Candidate>& candidates = set.candidates;
   // A cell with one undefined corner (outside a Loop triangle's s + t <= 1, or a NaN from
   // any surface whose domain is not a rectangle) keeps the triangle of its other three corners; triangles
@@ -281,11 +289,11 @@ std::vector<std::uint32_t> collectTriangles(const SurfaceModel& model, const std
   std::vector<std::uint32_t> tri;
   referenced.assign(candidates.size(), 0);
   auto defined = [&](std::int64_t k) {
-    const glm::dvec3& p = ev.position[static_cast<size_t>(k)];
+    const glm::dvec3& p = position[static_cast<size_t>(k)];
     return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
   };
   auto emit = [&](const std::int64_t(&idx)[3], bool snapped) {
-    auto same = [&](int i, int j) { return glm::length(ev.position[idx[i]] - ev.position[idx[j]]) <= eps; };
+    auto same = [&](int i, int j) { return glm::length(position[idx[i]] - position[idx[j]]) <= eps; };
     if (same(0, 1) || same(1, 2) || same(0, 2)) return;
     if (snapped) {  // snapping may fold a triangle over in (u,v): leave those out
       const Candidate &p = candidates[idx[0]], &q = candidates[idx[1]], &r = candidates[idx[2]];
@@ -327,10 +335,11 @@ std::vector<std::uint32_t> collectTriangles(const SurfaceModel& model, const std
   return tri;
 }
 
-// Step 4: referenced candidates become mesh vertices, in candidate order; returns the candidate of each vertex.
-std::vector<std::uint32_t> buildMesh(MeshData& m, const std::vector<Candidate>& candidates, const Evaluated& ev,
-                                     const std::vector<std::uint32_t>& tri, const std::vector<char>& referenced) {
-  const size_t nattr = m.attributes.size();
+// Step 4: referenced candidates become mesh vertices, in candidate order, and the triangles faces; returns the
+// candidate of each vertex. Connectivity only: positions and values come with fillVertexData.
+std::vector<std::uint32_t> buildConnectivity(MeshData& m, const std::vector<Candidate>& candidates,
+                                             const std::vector<std::uint32_t>& tri,
+                                             const std::vector<char>& referenced) {
   TriMesh& mesh = m.mesh;
   size_t referencedCount = 0;
   for (char r : referenced) referencedCount += r ? 1 : 0;
@@ -339,8 +348,7 @@ std::vector<std::uint32_t> buildMesh(MeshData& m, const std::vector<Candidate>& 
   std::vector<std::uint32_t> candidateOfVertex;
   // Vertices first (their properties are filled below, per property array, once all vertices exist).
   auto addVertex = [&](std::uint32_t k) {
-    const glm::dvec3& p = ev.position[k];
-    const TriMesh::VertexHandle vh = mesh.add_vertex(TriMesh::Point(p.x, p.y, p.z));
+    const TriMesh::VertexHandle vh = mesh.add_vertex(TriMesh::Point(0.0, 0.0, 0.0));
     candidateOfVertex.push_back(k);
     return vh;
   };
@@ -359,8 +367,15 @@ std::vector<std::uint32_t> buildMesh(MeshData& m, const std::vector<Candidate>& 
     }
     for (int k = 0; k < 3; ++k) m.triangles.push_back(static_cast<std::uint32_t>(vh[k].idx()));
   }
-  // The properties come once the mesh is built, each sized once (added earlier, every one of them grew
-  // with each add_vertex and add_face).
+  return candidateOfVertex;
+}
+
+// Step 4b: points and vertex properties from the evaluation. The properties come once the mesh is built,
+// each sized once (added earlier, every one of them grew with each add_vertex and add_face).
+void fillVertexData(MeshData& m, const std::vector<Candidate>& candidates, const Evaluated& ev,
+                    const std::vector<std::uint32_t>& candidateOfVertex) {
+  const size_t nattr = m.attributes.size();
+  TriMesh& mesh = m.mesh;
   mesh.add_property(m.position, "position");
   mesh.add_property(m.normal, "normal");
   mesh.add_property(m.face, "face");
@@ -368,7 +383,6 @@ std::vector<std::uint32_t> buildMesh(MeshData& m, const std::vector<Candidate>& 
   mesh.add_property(m.v, "v");
   m.values.resize(nattr);
   for (size_t i = 0; i < nattr; ++i) mesh.add_property(m.values[i], std::string(attributeName(m.attributes[i])));
-  mesh.add_property(m.tag, "tag");
   std::vector<glm::dvec3>& position = mesh.property(m.position).data_vector();
   std::vector<glm::dvec3>& normal = mesh.property(m.normal).data_vector();
   std::vector<std::int32_t>& face = mesh.property(m.face).data_vector();
@@ -378,6 +392,8 @@ std::vector<std::uint32_t> buildMesh(MeshData& m, const std::vector<Candidate>& 
     const std::uint32_t k = candidateOfVertex[vertex];
     const Candidate& c = candidates[k];
     position[vertex] = ev.position[k];
+    mesh.set_point(mesh.vertex_handle(static_cast<unsigned>(vertex)),
+                   TriMesh::Point(ev.position[k].x, ev.position[k].y, ev.position[k].z));
     normal[vertex] = ev.normal[k];
     face[vertex] = c.face;
     u[vertex] = c.u;
@@ -388,7 +404,6 @@ std::vector<std::uint32_t> buildMesh(MeshData& m, const std::vector<Candidate>& 
     for (size_t vertex = 0; vertex < candidateOfVertex.size(); ++vertex)
       values[vertex] = ev.values[candidateOfVertex[vertex] * nattr + i];
   }
-  return candidateOfVertex;
 }
 
 // Step 5: edges tagged as patch boundary, span boundary or interior.
@@ -396,6 +411,7 @@ void tagEdges(MeshData& m, const SurfaceModel& model, const CandidateSet& set,
               const std::vector<std::uint32_t>& candidateOfVertex) {
   const std::vector<Candidate>& candidates = set.candidates;
   TriMesh& mesh = m.mesh;
+  mesh.add_property(m.tag, "tag");
   m.edges.reserve(mesh.n_edges());
   for (TriMesh::EdgeHandle eh : mesh.edges()) {
     const TriMesh::HalfedgeHandle he = mesh.halfedge_handle(eh, 0);
@@ -522,9 +538,48 @@ Tessellation::Tessellation(const SurfaceModel& model, std::vector<Attribute> att
   }
   const std::vector<BrepFaceMesh> brep = meshBrepFaces(model, m.grids, m.tolerance, options);
   const CandidateSet set = gatherCandidates(model, m.grids, options.threads, brep);
-  Evaluated ev = evaluateCandidates(model, set.candidates, m.attributes, options);
-  // Points of B-rep edges take the edge's position, the same on every face along it (watertight).
-  for (const auto& [k, p] : set.edgePositions) ev.position[k] = p;
+  Evaluated ev;
+  auto evaluate = [&](int threads) {
+    TessellationOptions o = options;
+    o.threads = threads;
+    ev = evaluateCandidates(model, set.candidates, m.attributes, o);
+    // Points of B-rep edges take the edge's position, the same on every face along it (watertight).
+    for (const auto& [k, p] : set.edgePositions) ev.position[k] = p;
+  };
+  std::vector<char> referenced;
+  std::vector<std::uint32_t> candidateOfVertex;
+  if (set.allBrep && bboxDiagonal >= 0.0) {
+    // Every vertex position is known from the faces' meshes, so the triangles and the OpenMesh connectivity
+    // (serial) need no evaluation: on two threads or more one builds them while the others evaluate the
+    // attributes. The same positions pick the triangles on any thread count (deterministic).
+    auto connect = [&] {
+      const std::vector<std::uint32_t> tri =
+          collectTriangles(model, m.grids, set, set.brepPoints, bboxDiagonal, referenced);
+      candidateOfVertex = buildConnectivity(m, set.candidates, tri, referenced);
+      tagEdges(m, model, set, candidateOfVertex);
+    };
+    const int threads = options.threads > 0 ? options.threads : static_cast<int>(std::thread::hardware_concurrency());
+    if (threads < 2) {
+      evaluate(1);
+      connect();
+    } else {
+      // parallelForShared's bodies must not throw: an exception (allocation) comes back to this thread.
+      std::exception_ptr failed[2];
+      parallelForShared(2, 2, 1, [&](size_t k) {
+        try {
+          k == 0 ? connect() : evaluate(threads - 1);
+        } catch (...) {
+          failed[k] = std::current_exception();
+        }
+      });
+      for (const std::exception_ptr& e : failed)
+        if (e) std::rethrow_exception(e);
+    }
+    fillVertexData(m, set.candidates, ev, candidateOfVertex);
+    computeShadingNormals(m, options.threads);
+    return;
+  }
+  evaluate(options.threads);
   if (bboxDiagonal < 0.0) {
     glm::dvec3 lo(HUGE_VAL), hi(-HUGE_VAL);
     for (const glm::dvec3& p : ev.position)
@@ -534,9 +589,9 @@ Tessellation::Tessellation(const SurfaceModel& model, std::vector<Attribute> att
       }
     bboxDiagonal = lo.x <= hi.x ? glm::length(hi - lo) : 0.0;
   }
-  std::vector<char> referenced;
-  const std::vector<std::uint32_t> tri = collectTriangles(model, m.grids, set, ev, bboxDiagonal, referenced);
-  const std::vector<std::uint32_t> candidateOfVertex = buildMesh(m, set.candidates, ev, tri, referenced);
+  const std::vector<std::uint32_t> tri = collectTriangles(model, m.grids, set, ev.position, bboxDiagonal, referenced);
+  candidateOfVertex = buildConnectivity(m, set.candidates, tri, referenced);
+  fillVertexData(m, set.candidates, ev, candidateOfVertex);
   tagEdges(m, model, set, candidateOfVertex);
   computeShadingNormals(m, options.threads);
 }
