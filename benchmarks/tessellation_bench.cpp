@@ -110,7 +110,10 @@ void tessellateBrepOurs(benchmark::State& state, const std::string& file) {
   const std::vector<Attribute> attributes(kAllAttributes.begin(), kAllAttributes.end());
   std::optional<Tessellation> last;
   for (auto _ : state) {
+    // Dropping the previous mesh is not timed, as BRepMesh's BRepTools::Clean is not (below).
+    state.PauseTiming();
     last.reset();
+    state.ResumeTiming();
     last.emplace(model, attributes, options);
     benchmark::DoNotOptimize(last->positions().data());
   }

@@ -229,9 +229,24 @@ std::vector<std::int64_t> insertGridPoints(const std::vector<std::vector<Vertex>
   return id;
 }
 
+// Per face and axis, the interior span breaks of its grid (increasing): the domain ends bound the loops, and
+// the doubled lines of parameter jumps are not knot lines.
+using FaceKnots = std::array<std::vector<double>, 2>;
+FaceKnots interiorKnots(const FaceGrid& g) {
+  FaceKnots out;
+  for (int axis = 0; axis < 2; ++axis) {
+    const std::vector<double>& lines = axis == 0 ? g.u : g.v;
+    const std::vector<bool>& isBreak = axis == 0 ? g.uIsBreak : g.vIsBreak;
+    for (std::size_t c = 1; c + 1 < lines.size(); ++c)
+      if (isBreak[c] && lines[c] > lines[c - 1] && lines[c + 1] > lines[c])
+        out[static_cast<std::size_t>(axis)].push_back(lines[c]);
+  }
+  return out;
+}
+
 // One edge of clipKnotLines: its onKnot samples, and the edge with the new samples where a knot line
 // crosses between two of its samples (nothing where none does).
-std::optional<ModelEdge> clipKnotLines(const ModelEdge& edge, const std::vector<FaceGrid>& grids,
+std::optional<ModelEdge> clipKnotLines(const ModelEdge& edge, const std::vector<FaceKnots>& knots,
                                        std::vector<std::uint32_t>& onKnot) {
   struct Cut {
     std::uint32_t k;  // between samples k and k+1
@@ -246,23 +261,18 @@ std::optional<ModelEdge> clipKnotLines(const ModelEdge& edge, const std::vector<
   std::vector<std::uint32_t> onSample;  // samples already on a knot line (indices before the cuts)
   for (std::size_t ui = 0; ui < edge.uses.size(); ++ui) {
     const EdgeUse& use = edge.uses[ui];
-    if (use.face < 0 || static_cast<std::size_t>(use.face) >= grids.size() || use.uv.size() != n) continue;
-    const FaceGrid& g = grids[static_cast<std::size_t>(use.face)];
+    if (use.face < 0 || static_cast<std::size_t>(use.face) >= knots.size() || use.uv.size() != n) continue;
+    const FaceKnots& faceKnots = knots[static_cast<std::size_t>(use.face)];
     for (int axis = 0; axis < 2; ++axis) {
-      const std::vector<double>& lines = axis == 0 ? g.u : g.v;
-      const std::vector<bool>& isBreak = axis == 0 ? g.uIsBreak : g.vIsBreak;
-      if (lines.size() < 3) continue;
-      // Interior breaks only (the domain ends bound the loops), not the doubled lines of parameter jumps.
-      auto interior = [&](std::size_t c) {
-        return c > 0 && c + 1 < lines.size() && isBreak[c] && lines[c] > lines[c - 1] && lines[c + 1] > lines[c];
-      };
+      const std::vector<double>& lines = faceKnots[static_cast<std::size_t>(axis)];
+      if (lines.empty()) continue;
       for (std::uint32_t k = 0; k + 1 < n; ++k) {
         const double a = use.uv[k][axis], b = use.uv[k + 1][axis];
         const auto first = std::lower_bound(lines.begin(), lines.end(), std::min(a, b));
         for (auto it = first; it != lines.end() && *it <= std::max(a, b); ++it) {
           const double x = *it;
           // Half-open rule (a sample on the line counts as below it), as the face's knot chains use.
-          if (!interior(static_cast<std::size_t>(it - lines.begin())) || (a > x) == (b > x)) continue;
+          if ((a > x) == (b > x)) continue;
           if (a == x)
             onSample.push_back(k);
           else if (b == x)
@@ -281,11 +291,17 @@ std::optional<ModelEdge> clipKnotLines(const ModelEdge& edge, const std::vector<
   }
   std::sort(cuts.begin(), cuts.end(),
             [](const Cut& x, const Cut& y) { return x.k != y.k ? x.k < y.k : x.lambda < y.lambda; });
-  std::optional<ModelEdge> clipped(edge);
+  std::optional<ModelEdge> clipped(std::in_place);
   ModelEdge& to = *clipped;
-  to.t.clear();
-  to.points.clear();
-  for (EdgeUse& use : to.uses) use.uv.clear();
+  to.degenerate = edge.degenerate;
+  const std::size_t size = n + cuts.size();
+  to.t.reserve(size);
+  to.points.reserve(size);
+  to.uses.resize(edge.uses.size());
+  for (std::size_t ui = 0; ui < edge.uses.size(); ++ui) {
+    to.uses[ui].face = edge.uses[ui].face;
+    if (!edge.uses[ui].uv.empty()) to.uses[ui].uv.reserve(size);
+  }
   std::vector<std::uint32_t> newIndex(n);
   auto next = cuts.begin();
   for (std::uint32_t k = 0; k < n; ++k) {
@@ -322,9 +338,11 @@ KnotClippedEdges clipKnotLines(const SurfaceModel& model, const std::vector<Face
                        std::vector<std::int32_t>(model.edges.size(), -1),
                        std::vector<std::vector<std::uint32_t>>(model.edges.size())};
   // Each edge on its own (a few microseconds each), then the clipped ones gathered in edge order.
+  std::vector<FaceKnots> knots(grids.size());
+  for (std::size_t f = 0; f < grids.size(); ++f) knots[f] = interiorKnots(grids[f]);
   std::vector<std::optional<ModelEdge>> clipped(model.edges.size());
   parallelForShared(model.edges.size(), threads, kEdgesPerThread,
-                    [&](std::size_t e) { clipped[e] = clipKnotLines(model.edges[e], grids, out.onKnot[e]); });
+                    [&](std::size_t e) { clipped[e] = clipKnotLines(model.edges[e], knots, out.onKnot[e]); });
   for (std::size_t e = 0; e < clipped.size(); ++e)
     if (clipped[e]) {
       out.copyOf[e] = static_cast<std::int32_t>(out.clipped.size());
