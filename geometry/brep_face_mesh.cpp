@@ -377,6 +377,10 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
   for (const std::vector<LoopEdge>& loop : face.boundary) {
     std::vector<Vertex> pts;
     std::vector<std::pair<int, std::uint32_t>> own;
+    std::size_t count = 0;
+    for (const LoopEdge& le : loop) count += edgePoints[static_cast<std::size_t>(le.edge)].size();
+    pts.reserve(count);
+    own.reserve(count);
     for (const LoopEdge& le : loop) {
       const ModelEdge& e = edges[static_cast<std::size_t>(le.edge)];
       const EdgeUse& use = e.uses[static_cast<std::size_t>(le.use)];
