@@ -355,7 +355,19 @@ void checkPlyAsciiBody(std::istream& in, const std::string& file, int lineNo, co
 void checkPlyBinaryBody(std::istream& in, const std::string& file, bool bigEndian,
                         const std::vector<PlyElement>& elements, long vertices) {
   unsigned char b[8];
-  for (const PlyElement& e : elements)
+  for (const PlyElement& e : elements) {
+    const bool fixedSize =
+        std::none_of(e.properties.begin(), e.properties.end(), [](const PlyProperty& p) { return p.list; });
+    if (fixedSize) {  // nothing to check inside: skip it whole
+      const std::streamsize bytes = static_cast<std::streamsize>(e.count) * e.minBytes();
+      in.ignore(bytes);
+      if (in.gcount() != bytes)
+        throw InputError(file, 0,
+                         "cannot parse as PLY: the binary file ends in " + e.name + " " +
+                             std::to_string(e.minBytes() > 0 ? in.gcount() / e.minBytes() : 0) + " of " +
+                             std::to_string(e.count));
+      continue;
+    }
     for (long item = 0; item < e.count; ++item) {
       auto read = [&](const PlyType& t) {
         if (!in.read(reinterpret_cast<char*>(b), t.bytes))
@@ -388,6 +400,7 @@ void checkPlyBinaryBody(std::istream& in, const std::string& file, bool bigEndia
         }
       }
     }
+  }
 }
 
 }  // namespace
