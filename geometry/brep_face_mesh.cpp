@@ -114,13 +114,15 @@ constexpr std::size_t kEdgesPerThread = 32;
 // "Delaunay" means well-shaped in 3D rather than in a stretched parameter plane (a cylinder's angle
 // against its height).
 glm::dvec2 metricScale(const Surface& surface, const FaceGrid& g) {
-  std::vector<double> su, sv;
+  // Scratch kept per thread (every face asks): faces after the first allocate nothing here.
+  thread_local std::vector<double> su, sv, us, vs;
+  thread_local std::vector<SurfaceSample> grid;
+  su.clear(), sv.clear(), us.clear(), vs.clear();
   // At most 5 x 5 samples: a median, not an integral, and per face a fixed cost next to faces of a few triangles.
   const std::size_t stepU = std::max<std::size_t>(1, g.u.size() / 4), stepV = std::max<std::size_t>(1, g.v.size() / 4);
-  std::vector<double> us, vs;
   for (std::size_t c = 0; c < g.u.size(); c += stepU) us.push_back(g.u[c]);
   for (std::size_t r = 0; r < g.v.size(); r += stepV) vs.push_back(g.v[r]);
-  std::vector<SurfaceSample> grid(us.size() * vs.size());
+  grid.resize(us.size() * vs.size());
   surface.evaluateGrid(us, vs, grid);
   for (const SurfaceSample& s : grid) {
     const double a = glm::length(s.su), b = glm::length(s.sv);
@@ -173,18 +175,22 @@ FaceGrid roundedCells(const FaceGrid& g, const glm::dvec2& metric) {
 // make slivers against the boundary points); their ids in the triangulation or -1.
 constexpr double kClearance = 0.35;
 
-std::vector<std::int64_t> insertGridPoints(const std::vector<std::vector<Vertex>>& loops, const FaceGrid& g,
-                                           const glm::dvec2& metric, UvTriangulation& cdt,
-                                           std::vector<Vertex>& vertices) {
+// `id` is overwritten (its storage reused).
+void insertGridPoints(const std::vector<std::vector<Vertex>>& loops, const FaceGrid& g, const glm::dvec2& metric,
+                      UvTriangulation& cdt, std::vector<Vertex>& vertices, std::vector<std::int64_t>& id) {
   const std::size_t nu = g.u.size(), nv = g.v.size();
-  std::vector<std::int64_t> id(nu * nv, -1);
-  if (nu < 2 || nv < 2) return id;
+  id.assign(nu * nv, -1);
+  if (nu < 2 || nv < 2) return;
   auto spacing = [](const std::vector<double>& x, std::size_t i) {
     const double before = i > 0 ? x[i] - x[i - 1] : HUGE_VAL, after = i + 1 < x.size() ? x[i + 1] - x[i] : HUGE_VAL;
     return std::min(before, after);
   };
-  std::vector<char> near(nu * nv, 0);
-  std::vector<std::vector<double>> crossings(nv);
+  // Scratch kept per thread (rows keep their storage from face to face).
+  thread_local std::vector<char> near;
+  thread_local std::vector<std::vector<double>> crossings;
+  near.assign(nu * nv, 0);
+  if (crossings.size() < nv) crossings.resize(nv);
+  for (std::size_t r = 0; r < nv; ++r) crossings[r].clear();
   for (const std::vector<Vertex>& loop : loops)
     for (std::size_t i = 0, j = loop.size() - 1; i < loop.size(); j = i++) {
       const glm::dvec2 a(loop[j].u, loop[j].v), b(loop[i].u, loop[i].v);
@@ -226,7 +232,6 @@ std::vector<std::int64_t> insertGridPoints(const std::vector<std::vector<Vertex>
       id[c + r * nu] = k;
     }
   }
-  return id;
 }
 
 // Per face and axis, the interior span breaks of its grid (increasing): the domain ends bound the loops, and
@@ -257,8 +262,11 @@ std::optional<ModelEdge> clipKnotLines(const ModelEdge& edge, const std::vector<
   };
   const std::size_t n = edge.t.size();
   if (n < 2) return std::nullopt;
-  std::vector<Cut> cuts;
-  std::vector<std::uint32_t> onSample;  // samples already on a knot line (indices before the cuts)
+  // Scratch kept per thread (every edge asks).
+  thread_local std::vector<Cut> cuts;
+  thread_local std::vector<std::uint32_t> onSample;  // samples already on a knot line (indices before the cuts)
+  thread_local std::vector<std::uint32_t> newIndex;
+  cuts.clear(), onSample.clear();
   for (std::size_t ui = 0; ui < edge.uses.size(); ++ui) {
     const EdgeUse& use = edge.uses[ui];
     if (use.face < 0 || static_cast<std::size_t>(use.face) >= knots.size() || use.uv.size() != n) continue;
@@ -302,7 +310,7 @@ std::optional<ModelEdge> clipKnotLines(const ModelEdge& edge, const std::vector<
     to.uses[ui].face = edge.uses[ui].face;
     if (!edge.uses[ui].uv.empty()) to.uses[ui].uv.reserve(size);
   }
-  std::vector<std::uint32_t> newIndex(n);
+  newIndex.resize(n);
   auto next = cuts.begin();
   for (std::uint32_t k = 0; k < n; ++k) {
     newIndex[k] = static_cast<std::uint32_t>(to.t.size());
@@ -403,16 +411,24 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
     const glm::dvec2 metric = metricScale(surface, planned);
     const FaceGrid grid = roundedCells(planned, metric);
     UvTriangulation cdt;
-    std::vector<std::vector<std::uint32_t>> loopIds;
-    for (const std::vector<Vertex>& loop : loops) {
-      std::vector<glm::dvec2> uv;
+    // Scratch kept per thread (meshBrepFace runs once per face, never nested): faces after the first reuse
+    // its storage.
+    thread_local std::vector<glm::dvec2> uv;
+    thread_local std::vector<std::int64_t> gridId;
+    thread_local std::vector<std::array<std::uint32_t, 3>> tris;
+    thread_local std::vector<std::array<std::uint32_t, 3>> fine, fineNow;
+    thread_local std::vector<glm::dvec3> position, gap;  // gap: how far an edge point lies off this face's surface
+    std::vector<std::vector<std::uint32_t>> loopIds(loops.size());
+    for (std::size_t l = 0; l < loops.size(); ++l) {
+      const std::vector<Vertex>& loop = loops[l];
+      uv.clear();
       for (const Vertex& p : loop) uv.push_back(glm::dvec2(p.u, p.v) * metric);
-      loopIds.push_back(cdt.insertLoop(uv));
-      const std::vector<std::uint32_t>& ids = loopIds.back();
+      cdt.insertLoop(uv, loopIds[l]);
+      const std::vector<std::uint32_t>& ids = loopIds[l];
       for (std::size_t k = 0; k < ids.size(); ++k)
         if (ids[k] == out.vertices.size()) out.vertices.push_back(loop[k]);
     }
-    const std::vector<std::int64_t> gridId = insertGridPoints(loops, grid, metric, cdt, out.vertices);
+    insertGridPoints(loops, grid, metric, cdt, out.vertices, gridId);
     // Knot lines: along each interior span break, the stretches inside the loops (crossings by the
     // half-open rule of clipKnotLines, which put an edge point on every one), each a chain of constraints
     // from its entry point on the boundary through the inserted grid points on the line to its exit point.
@@ -421,14 +437,15 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
       if (a < 0 || b < 0 || a == b) return;
       cdt.insertConstraint(static_cast<std::uint32_t>(a), static_cast<std::uint32_t>(b));
     };
+    struct Crossing {
+      double at;
+      std::int64_t id;  // loop point, or -1 where a loop crosses between its points (no chain to it)
+    };
+    std::vector<Crossing> crossings;  // per knot line, storage shared by the lines
     auto knotLine = [&](int axis, std::size_t line) {
       const std::vector<double>&lines = axis == 0 ? grid.u : grid.v, &along = axis == 0 ? grid.v : grid.u;
       const double x = lines[line];
-      struct Crossing {
-        double at;
-        std::int64_t id;  // loop point, or -1 where a loop crosses between its points (no chain to it)
-      };
-      std::vector<Crossing> crossings;
+      crossings.clear();
       for (std::size_t l = 0; l < loops.size(); ++l)
         for (std::size_t i = 0; i < loops[l].size(); ++i) {
           const std::size_t j = (i + 1) % loops[l].size();
@@ -477,7 +494,7 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
         if (c != k.end() && std::abs(*c - x) <= 1e-12 * (extent[axis] + std::abs(*c))) x = *c;
     };
 
-    std::vector<glm::dvec3> position, gap;  // gap: how far an edge point lies off this face's surface
+    position.clear(), gap.clear();
     auto sync = [&] {
       const std::vector<glm::dvec2>& uv = cdt.points();
       for (std::size_t k = out.vertices.size(); k < uv.size(); ++k) {
@@ -495,7 +512,7 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
       }
     };
     const std::size_t inserted = out.vertices.size();
-    std::vector<std::array<std::uint32_t, 3>> tris = cdt.insideTriangles();
+    cdt.insideTriangles(tris);
     sync();
     // Vertices CGAL made where constraints cross lie on boundary segments that the neighbouring face does
     // not split: name those segments, so that the caller refines their edges and meshes again.
@@ -514,7 +531,7 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
     // Refinement: the chordal error at the centroid and the inner edges' midpoints, measured beyond the gap
     // that the corners' edge points already have (edge tolerance of the file), must stay within tolerance.
     // Triangles (sorted corner ids) found within tolerance, sorted; a round's finds join after the round.
-    std::vector<std::array<std::uint32_t, 3>> fine, fineNow;
+    fine.clear(), fineNow.clear();
     const std::size_t budget = 4 * out.vertices.size() + 64;
     std::size_t added = 0;
     for (int round = 0; round < 16 && added < budget; ++round) {
@@ -552,7 +569,7 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
       fine.insert(fine.end(), fineNow.begin(), fineNow.end());
       std::inplace_merge(fine.begin(), fine.begin() + static_cast<std::ptrdiff_t>(before), fine.end());
       fineNow.clear();
-      tris = cdt.insideTriangles();
+      cdt.insideTriangles(tris);
       sync();
     }
     for (const std::array<std::uint32_t, 3>& t : tris) out.triangles.insert(out.triangles.end(), t.begin(), t.end());

@@ -67,9 +67,10 @@ struct UvTriangulation::Impl {
   void markDomains() {
     for (auto f = cdt.all_faces_begin(); f != cdt.all_faces_end(); ++f) f->info().nesting = -1;
     // First in, first out, as vectors read from the front (a face of a few triangles allocates once, not
-    // per node as std::list did).
-    std::vector<Cdt::Edge> border;
-    std::vector<Cdt::Face_handle> queue;
+    // per node as std::list did); kept per thread, so that faces and rounds after the first allocate nothing.
+    thread_local std::vector<Cdt::Edge> border;
+    thread_local std::vector<Cdt::Face_handle> queue;
+    border.clear();
     auto flood = [&](Cdt::Face_handle start, int depth) {
       if (start->info().nesting != -1) return;
       queue.assign(1, start);
@@ -108,24 +109,22 @@ void UvTriangulation::insertConstraint(std::uint32_t a, std::uint32_t b) {
   impl_->cdt.insert_constraint(impl_->handles.at(a), impl_->handles.at(b));
 }
 
-std::vector<std::uint32_t> UvTriangulation::insertLoop(const std::vector<glm::dvec2>& uv) {
-  std::vector<std::uint32_t> ids;
+void UvTriangulation::insertLoop(const std::vector<glm::dvec2>& uv, std::vector<std::uint32_t>& ids) {
+  ids.clear();
   ids.reserve(uv.size());
   for (const glm::dvec2& p : uv) {
     ids.push_back(insertPoint(p));
     impl_->handles[ids.back()]->info().loop = true;
   }
   for (std::size_t i = 0; i < ids.size(); ++i) insertConstraint(ids[i], ids[(i + 1) % ids.size()]);
-  return ids;
 }
 
-std::vector<std::array<std::uint32_t, 3>> UvTriangulation::insideTriangles() {
+void UvTriangulation::insideTriangles(std::vector<std::array<std::uint32_t, 3>>& out) {
   impl_->markDomains();
-  std::vector<std::array<std::uint32_t, 3>> out;
+  out.clear();
   for (auto f = impl_->cdt.finite_faces_begin(); f != impl_->cdt.finite_faces_end(); ++f)
     if (f->info().nesting % 2 == 1)
       out.push_back({impl_->createdId(f->vertex(0)), impl_->createdId(f->vertex(1)), impl_->createdId(f->vertex(2))});
-  return out;
 }
 
 bool UvTriangulation::isConstrained(std::uint32_t a, std::uint32_t b) const {

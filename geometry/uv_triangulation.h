@@ -27,12 +27,13 @@ class UvTriangulation {
   // Constrains the segment between two vertices (ids from insertPoint); crossing constraints are split at
   // a new vertex (see points()).
   void insertConstraint(std::uint32_t a, std::uint32_t b);
-  // A closed polyline of constraints; returns the ids of its points.
-  std::vector<std::uint32_t> insertLoop(const std::vector<glm::dvec2>& uv);
+  // A closed polyline of constraints; `ids` gets the ids of its points (its storage is reused).
+  void insertLoop(const std::vector<glm::dvec2>& uv, std::vector<std::uint32_t>& ids);
 
   // Triangles inside the constrained loops, counter-clockwise, as ids. Vertices that CGAL created where
-  // constraints cross get ids after the inserted ones; points() then lists them too.
-  std::vector<std::array<std::uint32_t, 3>> insideTriangles();
+  // constraints cross get ids after the inserted ones; points() then lists them too. `out` is overwritten
+  // (its storage reused: the refinement asks once per round).
+  void insideTriangles(std::vector<std::array<std::uint32_t, 3>>& out);
   // True when the segment between two vertices is a constrained edge of the triangulation.
   bool isConstrained(std::uint32_t a, std::uint32_t b) const;
   // (u,v) of every id.
