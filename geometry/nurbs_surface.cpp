@@ -222,20 +222,60 @@ void NurbsSurface::evaluateGrid(std::span<const double> us, std::span<const doub
     int span;
     double d0[shared::kBasisSize], d1[shared::kBasisSize], d2[shared::kBasisSize];
   };
-  auto basis = [](const std::vector<double>& knots, int p, int n, std::span<const double> ts) {
-    std::vector<Basis> out(ts.size());
+  auto basis = [](const std::vector<double>& knots, int p, int n, std::span<const double> ts, std::vector<Basis>& to) {
+    to.resize(ts.size());
     for (std::size_t k = 0; k < ts.size(); ++k) {
-      out[k].span = shared::findSpan(knots.data(), 0, p, n - 1, ts[k]);
-      shared::basisDerivatives(knots.data(), 0, out[k].span, p, ts[k], out[k].d0, out[k].d1, out[k].d2);
+      to[k].span = shared::findSpan(knots.data(), 0, p, n - 1, ts[k]);
+      shared::basisDerivatives(knots.data(), 0, to[k].span, p, ts[k], to[k].d0, to[k].d1, to[k].d2);
     }
-    return out;
   };
-  const std::vector<Basis> bu = basis(knotsU_, p_, nu_, us), bv = basis(knotsV_, q_, nv_, vs);
-  for (std::size_t b = 0; b < vs.size(); ++b)
-    for (std::size_t a = 0; a < us.size(); ++a)
-      out[a + b * us.size()] = shared::rationalDerivatives(
-          shared::homogeneousDerivatives(cw_.data(), 0, nu_, bu[a].span, p_, bv[b].span, q_, bu[a].d0, bu[a].d1,
-                                         bu[a].d2, bv[b].d0, bv[b].d1, bv[b].d2));
+  // Scratch kept per thread (the planner and the face mesher ask per span and per face).
+  thread_local std::vector<Basis> bu, bv;
+  thread_local std::vector<glm::dvec4> rowSums;
+  basis(knotsU_, p_, nu_, us, bu);
+  basis(knotsV_, q_, nv_, vs, bv);
+  // shared::homogeneousDerivatives' sums along u (t0, t1, t2 per control row l of the v span) depend on the
+  // column and the v span only: computed once per column and v span, and reused by every v in that span.
+  // The same products summed in the same order as there, so every sample has the same bits as
+  // shared::homogeneousDerivatives gives it.
+  const std::size_t rows = static_cast<std::size_t>(q_) + 1;
+  rowSums.resize(us.size() * rows * 3);
+  int sumsSpan = -1;
+  for (std::size_t b = 0; b < vs.size(); ++b) {
+    const Basis& nv = bv[b];
+    if (nv.span != sumsSpan) {
+      sumsSpan = nv.span;
+      for (std::size_t a = 0; a < us.size(); ++a)
+        for (int l = 0; l <= q_; ++l) {
+          const glm::dvec4* row = cw_.data() +
+                                  static_cast<std::size_t>(nv.span - q_ + l) * static_cast<std::size_t>(nu_) +
+                                  static_cast<std::size_t>(bu[a].span - p_);
+          glm::dvec4 t0(0.0), t1(0.0), t2(0.0);
+          for (int k = 0; k <= p_; ++k) {
+            const glm::dvec4 cw = row[k];
+            t0 += bu[a].d0[k] * cw;
+            t1 += bu[a].d1[k] * cw;
+            t2 += bu[a].d2[k] * cw;
+          }
+          glm::dvec4* t = &rowSums[(a * rows + static_cast<std::size_t>(l)) * 3];
+          t[0] = t0, t[1] = t1, t[2] = t2;
+        }
+    }
+    for (std::size_t a = 0; a < us.size(); ++a) {
+      shared::HomogeneousDerivs h;
+      h.a00 = h.a10 = h.a01 = h.a20 = h.a11 = h.a02 = glm::dvec4(0.0);
+      for (int l = 0; l <= q_; ++l) {
+        const glm::dvec4* t = &rowSums[(a * rows + static_cast<std::size_t>(l)) * 3];
+        h.a00 += nv.d0[l] * t[0];
+        h.a01 += nv.d1[l] * t[0];
+        h.a02 += nv.d2[l] * t[0];
+        h.a10 += nv.d0[l] * t[1];
+        h.a11 += nv.d1[l] * t[1];
+        h.a20 += nv.d0[l] * t[2];
+      }
+      out[a + b * us.size()] = shared::rationalDerivatives(h);
+    }
+  }
 }
 
 glm::dvec3 NurbsSurface::position(double u, double v) const {

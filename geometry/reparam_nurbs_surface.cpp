@@ -69,8 +69,10 @@ SurfaceSample ReparamNurbsSurface::evaluate(double u, double v) const {
 
 void ReparamNurbsSurface::evaluateGrid(std::span<const double> us, std::span<const double> vs,
                                        std::span<SurfaceSample> out) const {
-  std::vector<ParamMap::Value> a(us.size()), b(vs.size());
-  std::vector<double> su(us.size()), sv(vs.size());
+  // Scratch kept per thread (the planner and the face mesher ask per span and per face).
+  thread_local std::vector<ParamMap::Value> a, b;
+  thread_local std::vector<double> su, sv;
+  a.resize(us.size()), b.resize(vs.size()), su.resize(us.size()), sv.resize(vs.size());
   for (std::size_t k = 0; k < us.size(); ++k) su[k] = (a[k] = mapU_(us[k])).s;
   for (std::size_t k = 0; k < vs.size(); ++k) sv[k] = (b[k] = mapV_(vs[k])).s;
   nurbs_->evaluateGrid(su, sv, out);
