@@ -106,6 +106,53 @@ std::vector<std::uint32_t> discretiseCurve(const SurfaceModel& model, const Mode
 
 using Vertex = BrepFaceMesh::Vertex;
 
+// The refinement's chordal error at the midpoint of each mesh edge (a, b), kept for the face: an inner edge
+// belongs to two triangles, and a triangle that is split leaves its neighbours' edges to the new ones, so
+// each midpoint is evaluated once rather than once per triangle and round. Open addressing over the sorted
+// pair (a face has a few hundred edges; std::unordered_map would allocate per edge).
+class EdgeErrors {
+ public:
+  void reset(std::size_t expected) {
+    std::size_t size = 64;
+    while (size < 2 * expected) size *= 2;
+    keys_.assign(size, kEmpty);
+    values_.resize(size);
+    count_ = 0;
+  }
+  // The stored error of edge (a, b), or the one `compute` gives, then stored.
+  template <class Compute>
+  double get(std::uint32_t a, std::uint32_t b, const Compute& compute) {
+    if (2 * (count_ + 1) > keys_.size()) grow();
+    const std::uint64_t key = (std::uint64_t{std::min(a, b)} << 32) | std::max(a, b);
+    std::size_t i = slot(key);
+    for (; keys_[i] != kEmpty; i = (i + 1) & (keys_.size() - 1))
+      if (keys_[i] == key) return values_[i];
+    keys_[i] = key;
+    ++count_;
+    return values_[i] = compute();
+  }
+
+ private:
+  static constexpr std::uint64_t kEmpty = ~std::uint64_t{0};
+  std::size_t slot(std::uint64_t key) const {
+    return static_cast<std::size_t>((key * 0x9E3779B97F4A7C15ull) >> 32) & (keys_.size() - 1);
+  }
+  void grow() {
+    std::vector<std::uint64_t> keys(2 * keys_.size(), kEmpty);
+    std::vector<double> values(keys.size());
+    keys.swap(keys_), values.swap(values_);
+    for (std::size_t k = 0; k < keys.size(); ++k)
+      if (keys[k] != kEmpty) {
+        std::size_t i = slot(keys[k]);
+        while (keys_[i] != kEmpty) i = (i + 1) & (keys_.size() - 1);
+        keys_[i] = keys[k], values_[i] = values[k];
+      }
+  }
+  std::vector<std::uint64_t> keys_;
+  std::vector<double> values_;
+  std::size_t count_ = 0;
+};
+
 // Edges per further thread in the edge loops (a few microseconds each; helpers come from a kept pool,
 // base/parallel_for.h).
 constexpr std::size_t kEdgesPerThread = 32;
@@ -212,6 +259,7 @@ void insertGridPoints(const std::vector<std::vector<Vertex>>& loops, const FaceG
                             static_cast<std::size_t>(std::upper_bound(g.v.begin(), g.v.end(), vhi) - g.v.begin()));
       for (std::size_t r = b0; r <= b1; ++r)
         for (std::size_t c = a0; c <= a1; ++c) {
+          if (near[c + r * nu]) continue;  // already near a segment (neighbouring segments' boxes overlap)
           const glm::dvec2 scale(spacing(g.u, c), spacing(g.v, r)), q(g.u[c], g.v[r]);
           const glm::dvec2 pa = (a - q) / scale, pb = (b - q) / scale, ab = pb - pa;
           const double len2 = glm::dot(ab, ab);
@@ -532,6 +580,8 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
     // that the corners' edge points already have (edge tolerance of the file), must stay within tolerance.
     // Triangles (sorted corner ids) found within tolerance, sorted; a round's finds join after the round.
     fine.clear(), fineNow.clear();
+    thread_local EdgeErrors midpoints;
+    midpoints.reset(3 * out.vertices.size());
     const std::size_t budget = 4 * out.vertices.size() + 64;
     std::size_t added = 0;
     for (int round = 0; round < 16 && added < budget; ++round) {
@@ -552,7 +602,8 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
         for (int e = 0; e < 3; ++e) {
           const std::uint32_t a = t[static_cast<std::size_t>(e)], b = t[static_cast<std::size_t>((e + 1) % 3)];
           if (out.vertices[a].onEdge && out.vertices[b].onEdge && cdt.isConstrained(a, b)) continue;
-          worst = std::max(worst, error(a, b, a, 0.5, 0.5, 0.0));
+          // The same value from either triangle: the sums 0.5 a + 0.5 b commute.
+          worst = std::max(worst, midpoints.get(a, b, [&] { return error(a, b, a, 0.5, 0.5, 0.0); }));
         }
         if (worst <= tolerance + inherent || added >= budget) {
           fineNow.push_back(key);

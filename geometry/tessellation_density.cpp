@@ -79,12 +79,13 @@ SpanSample sampleSpan(const ModelFace& face, bool ends, int ku, int kv, double u
   };
   // The sample grid in one call: a NURBS computes each row's and column's basis once.
   double us[kMaxSpanSamples], vs[kMaxSpanSamples];
-  SurfaceSample grid[kMaxSpanSamples * kMaxSpanSamples];
+  // Per thread and kept (an array here would zero its 81 samples on every span).
+  thread_local std::vector<SurfaceSample> grid(kMaxSpanSamples * kMaxSpanSamples);
   for (int a = 0; a < ku; ++a) us[a] = std::clamp(at(u0, u1, a, ku), d.u0, d.u1);
   for (int b = 0; b < kv; ++b) vs[b] = std::clamp(at(v0, v1, b, kv), d.v0, d.v1);
   face.surface->evaluateGrid(std::span<const double>(us, static_cast<std::size_t>(ku)),
                              std::span<const double>(vs, static_cast<std::size_t>(kv)),
-                             std::span<SurfaceSample>(grid, static_cast<std::size_t>(ku * kv)));
+                             std::span<SurfaceSample>(grid.data(), static_cast<std::size_t>(ku * kv)));
   for (int b = 0; b < kv; ++b)
     for (int a = 0; a < ku; ++a) {
       const SurfaceSample& s = grid[a + b * ku];
