@@ -14,12 +14,28 @@
 namespace ab {
 namespace {
 
-double distanceToSegment(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b) {
+// The square of p's distance to the segment ab (glm::length takes the root of this same dot product).
+double squaredDistanceToSegment(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b) {
   const glm::dvec3 ab = b - a;
   const double len2 = glm::dot(ab, ab);
   const double t = len2 > 0 ? std::clamp(glm::dot(p - a, ab) / len2, 0.0, 1.0) : 0.0;
-  return glm::length(a + t * ab - p);
+  const glm::dvec3 d = a + t * ab - p;
+  return glm::dot(d, d);
 }
+
+// "sqrt(d2) > tolerance" without the root: sqrt is correctly rounded and monotone, so for the largest d2
+// whose root is still <= tolerance (found next to tolerance^2), the test is d2 > it, exactly.
+struct DistanceAbove {
+  double tolerance, limit2;
+  explicit DistanceAbove(double tol) : tolerance(tol), limit2(tol * tol) {
+    if (!(tol > 0) || !std::isfinite(tol)) return;  // compared with the root below
+    while (limit2 > 0 && std::sqrt(limit2) > tol) limit2 = std::nextafter(limit2, 0.0);
+    while (std::sqrt(std::nextafter(limit2, HUGE_VAL)) <= tol) limit2 = std::nextafter(limit2, HUGE_VAL);
+  }
+  bool operator()(double d2) const {
+    return tolerance > 0 && std::isfinite(tolerance) ? d2 > limit2 : std::sqrt(d2) > tolerance;
+  }
+};
 
 bool finite(const glm::dvec3& p) { return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z); }
 
@@ -56,10 +72,11 @@ std::vector<std::uint32_t> discretiseCurve(const SurfaceModel& model, const Mode
   const std::vector<glm::dvec3>& p = edge.points;
   const std::size_t n = p.size();
   // The samples between i and j within tolerance of the chord (cheap, from the edge's own points)...
+  const DistanceAbove tooFar(tolerance);
   auto chordFits = [&](std::size_t i, std::size_t j) {
     if (maxEdgeLength > 0 && glm::length(p[j] - p[i]) > maxEdgeLength) return false;
     for (std::size_t k = i + 1; k < j; ++k)
-      if (distanceToSegment(p[k], p[i], p[j]) > tolerance) return false;
+      if (tooFar(squaredDistanceToSegment(p[k], p[i], p[j]))) return false;
     return true;
   };
   // ...and every face's surface along the pcurve chord within tolerance of the 3D chord (the mesh edge on
