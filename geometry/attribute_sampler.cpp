@@ -44,14 +44,18 @@ void evaluateAttributes(const SurfaceModel& model, std::span<const SurfaceLocati
     const Block& block = blocks[b];
     const std::span<const SurfaceLocation> at = where.subspan(block.first, block.count);
     const std::size_t face = static_cast<std::size_t>(at.front().face);
-    std::vector<GeometricAttributes> values(block.count);
+    // Scratch kept per thread (a block per face: a B-rep model has many small ones).
+    thread_local std::vector<GeometricAttributes> values;
+    values.resize(block.count);
     if (const NurbsBatchEvaluator* batch = evaluators[face].get()) {
-      std::vector<double> u(block.count), v(block.count);
+      thread_local std::vector<double> u, v;
+      u.resize(block.count), v.resize(block.count);
       for (std::size_t i = 0; i < block.count; ++i) {
         u[i] = at[i].u;
         v[i] = at[i].v;
       }
-      AttributeBatch out(block.count);
+      thread_local AttributeBatch out;
+      out.resize(block.count);
       batch->evaluate(u, v, out);
       for (std::size_t i = 0; i < block.count; ++i) values[i] = out.attributes(i);
     } else {

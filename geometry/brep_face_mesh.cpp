@@ -91,6 +91,7 @@ std::vector<std::uint32_t> discretiseCurve(const SurfaceModel& model, const Mode
     return true;
   };
   std::vector<std::uint32_t> pick{0};
+  pick.reserve(16);  // most edges take a few segments: one allocation instead of a doubling series
   auto nextKeep = keep.begin();
   for (std::size_t i = 0; i + 1 < n;) {
     while (nextKeep != keep.end() && *nextKeep <= i) ++nextKeep;
@@ -471,6 +472,12 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
     }
   }
   if (loops.empty()) return out;
+  {
+    // The loop points, the grid points inside and the refinement's (a guess: one allocation, not a series).
+    std::size_t points = planned.u.size() * planned.v.size();
+    for (const std::vector<Vertex>& loop : loops) points += loop.size();
+    out.vertices.reserve(2 * points);
+  }
   try {
     const Surface& surface = *face.surface;
     const glm::dvec2 metric = metricScale(surface, planned);
@@ -640,6 +647,7 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
       cdt.insideTriangles(tris);
       sync();
     }
+    out.triangles.reserve(3 * tris.size());
     for (const std::array<std::uint32_t, 3>& t : tris) out.triangles.insert(out.triangles.end(), t.begin(), t.end());
     // Mesh edges on knot lines: both ends on the same interior break (constraints split by CGAL included).
     std::vector<std::pair<std::uint32_t, std::uint32_t>>& knotEdges = out.knotEdges;
