@@ -96,39 +96,81 @@ AB_FUNC vec3 stopColor(AB_CTX float t, int ramp) {
   return mix(rgbOf(a), rgbOf(b), x);
 }
 
-// Position in [0,1] of a value on the ramp, or -1 when the value has no colour (NaN, infinite, <= 0 on a
-// log scale). Diverging ramps put `center` at 0.5 and scale each side separately.
-AB_FUNC float rampPosition(AB_CTX float value, int ramp) {
-  if (isnan(value) || isinf(value)) return -1.0f;
-  float x = value, lo = AB_RAMP(ramp).lo, hi = AB_RAMP(ramp).hi, c = AB_RAMP(ramp).center;
+// Texels of ramp `ramp`'s row in the ramp table (rampColor): its bands, or kRampTableSize.
+AB_FUNC int rampTexels(AB_CTX int ramp) {
+  return AB_RAMP(ramp).steps > 0 ? min(AB_RAMP(ramp).steps, kRampTableSize) : kRampTableSize;
+}
+
+// The map of ramp `ramp` from a value x (its log on a log scale) to its position in [0,1] before clamping:
+// t = 0.5 + (x - m.x) (x >= m.x ? m.y : m.z), and in m.w the texels of the ramp's row in the ramp table
+// (rampTexels). Diverging ramps put `center` at 0.5 and scale each side separately.
+AB_FUNC vec4 rampPositionMap(AB_CTX int ramp) {
+  float lo = AB_RAMP(ramp).lo, hi = AB_RAMP(ramp).hi, c = AB_RAMP(ramp).center;
   if (AB_SWITCH_LOG != 0 && AB_RAMP(ramp).scale == kScaleLog) {
-    if (!(value > 0.0f)) return -1.0f;
-    x = log(value);
     lo = log(lo);
     hi = log(hi);
     c = log(max(c, 1e-30f));
   }
-  float t = 0.5f;
-  if (AB_RAMP(ramp).kind == kRampDiverging) {
-    if (x >= c)
-      t = 0.5f + 0.5f * (x - c) / max(hi - c, 1e-30f);
-    else
-      t = 0.5f - 0.5f * (c - x) / max(c - lo, 1e-30f);
-  } else if (hi > lo) {
-    t = (x - lo) / (hi - lo);
+  float n = float(rampTexels(AB_CTX_ARG ramp));
+  if (AB_RAMP(ramp).kind == kRampDiverging) return vec4(c, 0.5f / max(hi - c, 1e-30f), 0.5f / max(c - lo, 1e-30f), n);
+  if (hi > lo) return vec4(0.5f * lo + 0.5f * hi, 1.0f / (hi - lo), 1.0f / (hi - lo), n);
+  return vec4(0.0f, 0.0f, 0.0f, n);
+}
+
+// The position map of ramp `ramp`: fetched from the ramp table in the GL programs (texel kRampTableSize of
+// the ramp's row, one sampler fetch instead of a gather per ramp field), computed in place elsewhere.
+AB_FUNC vec4 rampMap(AB_CTX int ramp) {
+#if !defined(__cplusplus) && defined(AB_RAMP_TABLE) && AB_RAMP_TABLE != 0
+  return texelFetch(abRampTable, ivec2(kRampTableSize, ramp), 0);
+#else
+  return rampPositionMap(AB_CTX_ARG ramp);
+#endif
+}
+
+// Position in [0,1] of a value on ramp `ramp` with position map m (rampPositionMap) before any banding, or
+// -1 when the value has no colour (NaN, infinite, <= 0 on a log scale).
+AB_FUNC float mapPosition(AB_CTX float value, int ramp, vec4 m) {
+  if (isnan(value) || isinf(value)) return -1.0f;
+  float x = value;
+  if (AB_SWITCH_LOG != 0 && AB_RAMP(ramp).scale == kScaleLog) {
+    if (!(value > 0.0f)) return -1.0f;
+    x = log(value);
   }
-  t = clamp(t, 0.0f, 1.0f);
-  if (AB_RAMP(ramp).steps > 0) {
+  return clamp(0.5f + (x - m.x) * (x >= m.x ? m.y : m.z), 0.0f, 1.0f);
+}
+
+// Colour of texel i of ramp `ramp`'s row in the ramp table: the ramp's colour at the texel's centre.
+AB_FUNC vec3 rampTexelColor(AB_CTX int ramp, int i) {
+  return stopColor(AB_CTX_ARG(float(i) + 0.5f) / float(rampTexels(AB_CTX_ARG ramp)), ramp);
+}
+
+// Position in [0,1] of a value on the ramp (banded ramps: the centre of its band), or -1 when the value has
+// no colour.
+AB_FUNC float rampPosition(AB_CTX float value, int ramp) {
+  float t = mapPosition(AB_CTX_ARG value, ramp, rampPositionMap(AB_CTX_ARG ramp));
+  if (t >= 0.0f && AB_RAMP(ramp).steps > 0) {
     float n = float(AB_RAMP(ramp).steps);
     t = (min(floor(t * n), n - 1.0f) + 0.5f) / n;
   }
   return t;
 }
 
+// The colour of a value: the ramp's texel that the value's position t in [0,1] falls in, of rampTexels
+// texels over [0,1] (the bands of a banded ramp, else kRampTableSize), each the ramp's colour at its centre
+// (rampTexelColor). The GL programs fetch it from a table that GlRenderer fills with rampTexelColor (one
+// sampler fetch per pixel instead of the bisection of stopColor, whose stop loads llvmpipe gathers lane by
+// lane); elsewhere it is computed in place, to the same float.
 AB_FUNC vec3 rampColor(AB_CTX float value, int ramp, vec3 noData) {
-  float t = rampPosition(AB_CTX_ARG value, ramp);
+  vec4 m = rampMap(AB_CTX_ARG ramp);
+  float t = mapPosition(AB_CTX_ARG value, ramp, m);
   if (t < 0.0f) return noData;
-  return stopColor(AB_CTX_ARG t, ramp);
+  int n = int(m.w);
+  int i = min(int(t * m.w), n - 1);
+#if !defined(__cplusplus) && defined(AB_RAMP_TABLE) && AB_RAMP_TABLE != 0
+  return rgbOf(texelFetch(abRampTable, ivec2(i, ramp), 0));
+#else
+  return rampTexelColor(AB_CTX_ARG ramp, i);
+#endif
 }
 
 // Headlight: two-sided Lambert plus a Phong highlight (the light sits at the eye).

@@ -17,6 +17,13 @@ AB_NAMESPACE_BEGIN
 AB_CONST int kMaxSlots = 12;      // attributes of one scene (the layout, the background, the legends)
 AB_CONST int kMaxRampStops = 16;  // colour stops of one ramp
 AB_CONST int kMaxCells = 64;      // kr * kc of the lens layout
+// Texels per ramp of the ramp table (attribute_blocks.h rampColor): a continuous ramp's colour is that of
+// the 1/4096 of [0,1] its position falls in, within 0.1 of an 8-bit level of the exact interpolation
+// between stops for the named ramps.
+AB_CONST int kRampTableSize = 4096;
+// Texture unit of the ramp table (GL programs defining AB_RAMP_TABLE): RGBA32F, kRampTableSize x kMaxSlots,
+// texel (i, slot).
+AB_CONST int kTextureUnitRampTable = 1;
 
 // Buffer binding points (shaders/buffers.glsl, blocks.vert, GlRenderer, the GLSL tests). kBindingParams is a
 // uniform buffer binding (std140; llvmpipe loads uniform blocks directly, while every storage buffer load is

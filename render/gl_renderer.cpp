@@ -1,5 +1,6 @@
 #include "render/gl_renderer.h"
 
+#include "kernels/attribute_blocks.h"
 #include "render/gl_framebuffer.h"
 #include "render/gl_program.h"
 #include "shaders/embedded.h"
@@ -8,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstring>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -149,6 +151,48 @@ void fillSceneArray(SceneArray& a, const std::vector<T>& data, GLint maxUniformB
   }
 }
 
+// The ramp table of kernels/attribute_blocks.h rampColor: in row r, texel i < rampTexels is rampTexelColor of
+// slot r's ramp and texel kRampTableSize its rampPositionMap. A row is refilled when a frame's ramp of that
+// slot differs from the one it holds.
+class RampTable {
+ public:
+  static constexpr int kWidth = shared::kRampTableSize + 1;
+  RampTable() {
+    glCreateTextures(GL_TEXTURE_2D, 1, &texture_);
+    glTextureStorage2D(texture_, 1, GL_RGBA32F, kWidth, shared::kMaxSlots);
+    glTextureParameteri(texture_, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glTextureParameteri(texture_, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+  }
+  ~RampTable() { glDeleteTextures(1, &texture_); }
+  RampTable(const RampTable&) = delete;
+  RampTable& operator=(const RampTable&) = delete;
+
+  void update(const shared::UniformBlock& block) {
+    shared::Context ctx;
+    ctx.block = &block;
+    std::vector<glm::vec4> row(kWidth);
+    for (int r = 0; r < shared::kMaxSlots; ++r) {
+      const shared::RampParams& ramp = block.ramps[r];
+      if (filled_[r] && std::memcmp(&ramp, &held_[r], sizeof ramp) == 0) continue;
+      std::fill(row.begin(), row.end(), glm::vec4(0.0f));
+      if (ramp.stopCount >= 1 && ramp.stopCount <= shared::kMaxRampStops) {
+        for (int i = 0; i < shared::rampTexels(ctx, r); ++i)
+          row[i] = glm::vec4(shared::rampTexelColor(ctx, r, i), 1.0f);
+      }
+      row[shared::kRampTableSize] = shared::rampPositionMap(ctx, r);
+      glTextureSubImage2D(texture_, 0, 0, r, kWidth, 1, GL_RGBA, GL_FLOAT, row.data());
+      held_[r] = ramp;
+      filled_[r] = true;
+    }
+  }
+  void bind() const { glBindTextureUnit(shared::kTextureUnitRampTable, texture_); }
+
+ private:
+  GLuint texture_ = 0;
+  std::array<shared::RampParams, shared::kMaxSlots> held_{};
+  std::array<bool, shared::kMaxSlots> filled_{};
+};
+
 }  // namespace
 
 struct GlRenderer::Impl {
@@ -164,6 +208,7 @@ struct GlRenderer::Impl {
   bool cacheValues = false;
   std::unique_ptr<ValueLayers> layers;  // the value cache, holding the values of `layersKey` (empty: none)
   std::vector<double> layersKey;
+  RampTable rampTable;
 
   Impl() { glCreateVertexArrays(1, &vao); }
   const GlProgram& program(const shared::UniformBlock& block, Pass pass) {
@@ -250,11 +295,11 @@ void GlRenderer::setScene(const PreparedScene& scene) {
       nurbs && spansComplete && scene.trianglesWithoutSpans == 0 && scene.exactInFloat && scene.exactDegree <= 2;
   const bool patches =
       std::any_of(scene.patchFaces.begin(), scene.patchFaces.end(), [](auto& f) { return f.patchCount > 0; });
-  m.sceneDefines += std::string("#define AB_SCENE_NURBS ") + (nurbs ? "1" : "0") + "\n#define AB_SCENE_PARAM_MAPS " +
-                    (maps ? "1" : "0") + "\n#define AB_SCENE_PATCH_FACES " + (patches ? "1" : "0") +
-                    "\n#define AB_SCENE_SPAN_SEARCH " +
-                    (scene.trianglesWithoutSpans > 0 || !spansComplete ? "1" : "0") +
-                    "\n#define AB_CORNER_VALUES 1\n#define AB_FLAT_SPAN " + (flatSpan ? "1" : "0") + "\n";
+  m.sceneDefines +=
+      std::string("#define AB_SCENE_NURBS ") + (nurbs ? "1" : "0") + "\n#define AB_SCENE_PARAM_MAPS " +
+      (maps ? "1" : "0") + "\n#define AB_SCENE_PATCH_FACES " + (patches ? "1" : "0") +
+      "\n#define AB_SCENE_SPAN_SEARCH " + (scene.trianglesWithoutSpans > 0 || !spansComplete ? "1" : "0") +
+      "\n#define AB_CORNER_VALUES 1\n#define AB_RAMP_TABLE 1\n#define AB_FLAT_SPAN " + (flatSpan ? "1" : "0") + "\n";
   m.programs.clear();
   m.params.emplace();
   m.vertices.emplace(scene.vertices);
@@ -280,6 +325,8 @@ RenderResult GlRenderer::render(const CameraView& view, const shared::UniformBlo
   }
   m.params->upload(&block, sizeof block);
   m.params->bindUniform(shared::kBindingParams);
+  m.rampTable.update(block);
+  m.rampTable.bind();
   m.faces.bind(shared::kBindingFaces);
   m.breaks.bind(shared::kBindingBreaks);
   m.knots.bind(shared::kBindingKnots);

@@ -38,3 +38,7 @@ layout(std430, binding = kBindingBandLines) readonly buffer BandLinesBuffer { Ba
 layout(std430, binding = kBindingBandSamples) readonly buffer BandSamplesBuffer { float abBandSamples[]; };
 layout(std430, binding = kBindingPatchFaces) readonly buffer PatchFacesBuffer { PatchFace abPatchFaces[]; };
 layout(std430, binding = kBindingSubPatches) readonly buffer SubPatchesBuffer { SubPatch abSubPatches[]; };
+#if defined(AB_RAMP_TABLE) && AB_RAMP_TABLE != 0
+// The ramp table (kernels/attribute_blocks.h rampColor), filled by GlRenderer.
+layout(binding = kTextureUnitRampTable) uniform sampler2D abRampTable;
+#endif

@@ -101,7 +101,7 @@ std::vector<Expected> cases() {
       {{{0, 0, 0, 0}, {3, -1, 3, 0}}, {2.0f, 0, 0, 0}},
       {{{0, 0, 0, 0}, {3, -7, 3, 0}}, {2.0f, 0, 0, 0}},
       {{{0, 0, 0, 0}, {3, 6, 3, 0}}, {0.0f, 0, 0, 0}},
-      // Ramps: 2.5 on black..white [0,10] -> grey 0.25.
+      // Ramps (colours within kRampBinTolerance): 2.5 on black..white [0,10] -> grey 0.25.
       {{{2.5f, 0, 0, 0}, {2, 0, 0, 0}}, {0.25f, 0.25f, 0.25f, 0.25f}},
       // Below and above the range clamp.
       {{{-4.0f, 0, 0, 0}, {2, 0, 0, 0}}, {0.0f, 0.0f, 0.0f, 0.0f}},
@@ -178,13 +178,46 @@ std::vector<glm::vec4> runGlsl(const shared::UniformBlock& block, const std::vec
   return results;
 }
 
-void expectNear(const glm::vec4& got, const glm::vec4& want, const std::string& what) {
-  for (int k = 0; k < 4; ++k) EXPECT_NEAR(got[k], want[k], 2e-6f) << what << " component " << k;
+// Continuous ramps colour a value with the colour at the centre of the 1/kRampTableSize of [0,1] its position
+// falls in (rampColor): within one such bin times the ramp's steepest slope (2 per unit for the ramps of
+// testBlock) of the exact interpolation between stops, whichever side of a bin edge a position lands.
+constexpr float kRampBinTolerance = 2.0f / static_cast<float>(shared::kRampTableSize) + 2e-6f;
+
+void expectNear(const glm::vec4& got, const glm::vec4& want, const std::string& what, float colorTolerance = 2e-6f) {
+  for (int k = 0; k < 4; ++k)
+    EXPECT_NEAR(got[k], want[k], k < 3 ? colorTolerance : 2e-6f) << what << " component " << k;
 }
+float caseColorTolerance(const Case& c) { return c.mode.x == 2 ? kRampBinTolerance : 2e-6f; }
 
 TEST(SharedHeaderCpp, ParameterSpaceCellsLensesRampsAndWrap) {
   const shared::UniformBlock block = testBlock();
-  for (const Expected& e : cases()) expectNear(runCpp(block, e.c), e.result, "mode " + std::to_string(e.c.mode.x));
+  for (const Expected& e : cases())
+    expectNear(runCpp(block, e.c), e.result, "mode " + std::to_string(e.c.mode.x), caseColorTolerance(e.c));
+}
+
+// The colour of a continuous ramp is the exact stop interpolation at the centre of the position's bin, the
+// texel GlRenderer's ramp table holds; banded ramps keep their bands' centres (the 4-step case above).
+TEST(SharedHeaderCpp, RampColourIsTheColourAtTheCentreOfThePositionsBin) {
+  const shared::UniformBlock block = testBlock();
+  shared::Context ctx;
+  ctx.block = &block;
+  const float n = static_cast<float>(shared::kRampTableSize);
+  for (int ramp : {0, 1})
+    for (int i : {0, 1, 7, 1000, 2047, 2048, 3001, 4095}) {
+      for (float f : {0.1f, 0.5f, 0.9f}) {
+        const float t = (static_cast<float>(i) + f) / n;
+        // The value at position t: ramp 0 maps [0, 10] onto [0, 1], ramp 1 [-1, 0] and [0, 3] onto the halves.
+        const float value = ramp == 0 ? 10.0f * t : t < 0.5f ? 2.0f * t - 1.0f : 6.0f * (t - 0.5f);
+        ASSERT_NEAR(shared::rampPosition(ctx, value, ramp), t, 2e-6f);
+        const glm::vec3 got = shared::rampColor(ctx, value, ramp, glm::vec3(0.5f));
+        const glm::vec3 centre = shared::stopColor(ctx, (static_cast<float>(i) + 0.5f) / n, ramp);
+        const glm::vec3 exact = shared::stopColor(ctx, t, ramp);
+        for (int k = 0; k < 3; ++k) {
+          EXPECT_EQ(got[k], centre[k]) << "ramp " << ramp << " bin " << i << " + " << f << " channel " << k;
+          EXPECT_NEAR(got[k], exact[k], 1.0f / n + 1e-6f) << "ramp " << ramp << " bin " << i << " channel " << k;
+        }
+      }
+    }
 }
 
 TEST(SharedHeaderCpp, PixelSpaceCells) {
@@ -216,8 +249,8 @@ TEST(SharedHeaderGlsl, SameCasesAsCpp) {
     for (const Expected& e : expected) cs.push_back(e.c);
     const std::vector<glm::vec4> got = runGlsl(block, cs);
     for (std::size_t i = 0; i < cs.size(); ++i) {
-      expectNear(got[i], expected[i].result, "GLSL case " + std::to_string(i));
-      expectNear(got[i], runCpp(block, cs[i]), "GLSL vs C++ case " + std::to_string(i));
+      expectNear(got[i], expected[i].result, "GLSL case " + std::to_string(i), caseColorTolerance(cs[i]));
+      expectNear(got[i], runCpp(block, cs[i]), "GLSL vs C++ case " + std::to_string(i), caseColorTolerance(cs[i]));
     }
   }
 }
