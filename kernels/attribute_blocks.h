@@ -173,10 +173,18 @@ AB_FUNC vec3 rampColor(AB_CTX float value, int ramp, vec3 noData) {
 #endif
 }
 
-// Headlight: two-sided Lambert plus a Phong highlight (the light sits at the eye).
+// The Phong highlight d^40 of the headlight: six multiplications (d^32 d^8), where pow is llvmpipe's
+// exp2(40 log2 d) polynomials (about a tenth of an interpolated frame's CPU, BENCHMARKS.md).
+AB_FUNC float headlightHighlight(float d) {
+  float d2 = d * d, d4 = d2 * d2, d8 = d4 * d4, d16 = d8 * d8;
+  return d16 * d16 * d8;
+}
+
+// Headlight: two-sided Lambert plus a Phong highlight (the light sits at the eye); the cosine from one
+// inverse square root.
 AB_FUNC vec3 applyLighting(AB_CTX vec3 color, vec3 normal, vec3 toEye) {
-  float d = abs(dot(normalize(normal), normalize(toEye)));
-  return color * (AB_PARAMS.ambient + AB_PARAMS.diffuse * d) + vec3(AB_PARAMS.specular * pow(d, AB_PARAMS.shininess));
+  float d = min(abs(dot(normal, toEye)) * inversesqrt(dot(normal, normal) * dot(toEye, toEye)), 1.0f);
+  return color * (AB_PARAMS.ambient + AB_PARAMS.diffuse * d) + vec3(AB_PARAMS.specular * headlightHighlight(d));
 }
 
 // Highlight analysis from a normal and the direction to the eye (world space; the normal is turned to face

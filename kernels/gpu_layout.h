@@ -82,7 +82,7 @@ struct BlockParams {
                                                         // span dashes per face side (0: solid)
   float edgeWidth, spanWidth, isoWidth, bandWidth;      // line widths in px
   int bandSlot, blockPad2, blockPad3, blockPad4;        // slot of the continuity bands' ramp; -1: no bands
-  float ambient, diffuse, specular, shininess;          // the headlight
+  float ambient, diffuse, specular, blockPad5;          // the headlight (its highlight: headlightHighlight)
   vec4 zebra;        // light strips' axis (world, unit), stripe pairs per half turn of reflected directions
   vec4 isophotes;    // light direction (world, unit), bands over N.L in [-1, 1]
   vec4 baseColor;    // surface colour of the shaded background

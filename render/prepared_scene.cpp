@@ -545,7 +545,6 @@ shared::UniformBlock makeUniformBlock(const PreparedScene& prepared, int viewpor
   p.ambient = 0.3f;
   p.diffuse = 0.7f;
   p.specular = 0.15f;
-  p.shininess = 40.0f;
   const HighlightSpec& h = s.highlights;
   p.zebra = glm::vec4(glm::vec3(glm::normalize(h.zebraAxis)), static_cast<float>(h.zebraStripes));
   p.isophotes = glm::vec4(glm::vec3(glm::normalize(h.light)), static_cast<float>(h.isophoteBands));
