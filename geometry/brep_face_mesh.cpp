@@ -10,7 +10,6 @@
 #include <cmath>
 #include <exception>
 #include <optional>
-#include <set>
 
 namespace ab {
 namespace {
@@ -230,9 +229,24 @@ std::vector<std::int64_t> insertGridPoints(const std::vector<std::vector<Vertex>
   return id;
 }
 
+// Per face and axis, the interior span breaks of its grid (increasing): the domain ends bound the loops, and
+// the doubled lines of parameter jumps are not knot lines.
+using FaceKnots = std::array<std::vector<double>, 2>;
+FaceKnots interiorKnots(const FaceGrid& g) {
+  FaceKnots out;
+  for (int axis = 0; axis < 2; ++axis) {
+    const std::vector<double>& lines = axis == 0 ? g.u : g.v;
+    const std::vector<bool>& isBreak = axis == 0 ? g.uIsBreak : g.vIsBreak;
+    for (std::size_t c = 1; c + 1 < lines.size(); ++c)
+      if (isBreak[c] && lines[c] > lines[c - 1] && lines[c + 1] > lines[c])
+        out[static_cast<std::size_t>(axis)].push_back(lines[c]);
+  }
+  return out;
+}
+
 // One edge of clipKnotLines: its onKnot samples, and the edge with the new samples where a knot line
 // crosses between two of its samples (nothing where none does).
-std::optional<ModelEdge> clipKnotLines(const ModelEdge& edge, const std::vector<FaceGrid>& grids,
+std::optional<ModelEdge> clipKnotLines(const ModelEdge& edge, const std::vector<FaceKnots>& knots,
                                        std::vector<std::uint32_t>& onKnot) {
   struct Cut {
     std::uint32_t k;  // between samples k and k+1
@@ -247,23 +261,18 @@ std::optional<ModelEdge> clipKnotLines(const ModelEdge& edge, const std::vector<
   std::vector<std::uint32_t> onSample;  // samples already on a knot line (indices before the cuts)
   for (std::size_t ui = 0; ui < edge.uses.size(); ++ui) {
     const EdgeUse& use = edge.uses[ui];
-    if (use.face < 0 || static_cast<std::size_t>(use.face) >= grids.size() || use.uv.size() != n) continue;
-    const FaceGrid& g = grids[static_cast<std::size_t>(use.face)];
+    if (use.face < 0 || static_cast<std::size_t>(use.face) >= knots.size() || use.uv.size() != n) continue;
+    const FaceKnots& faceKnots = knots[static_cast<std::size_t>(use.face)];
     for (int axis = 0; axis < 2; ++axis) {
-      const std::vector<double>& lines = axis == 0 ? g.u : g.v;
-      const std::vector<bool>& isBreak = axis == 0 ? g.uIsBreak : g.vIsBreak;
-      if (lines.size() < 3) continue;
-      // Interior breaks only (the domain ends bound the loops), not the doubled lines of parameter jumps.
-      auto interior = [&](std::size_t c) {
-        return c > 0 && c + 1 < lines.size() && isBreak[c] && lines[c] > lines[c - 1] && lines[c + 1] > lines[c];
-      };
+      const std::vector<double>& lines = faceKnots[static_cast<std::size_t>(axis)];
+      if (lines.empty()) continue;
       for (std::uint32_t k = 0; k + 1 < n; ++k) {
         const double a = use.uv[k][axis], b = use.uv[k + 1][axis];
         const auto first = std::lower_bound(lines.begin(), lines.end(), std::min(a, b));
         for (auto it = first; it != lines.end() && *it <= std::max(a, b); ++it) {
           const double x = *it;
           // Half-open rule (a sample on the line counts as below it), as the face's knot chains use.
-          if (!interior(static_cast<std::size_t>(it - lines.begin())) || (a > x) == (b > x)) continue;
+          if ((a > x) == (b > x)) continue;
           if (a == x)
             onSample.push_back(k);
           else if (b == x)
@@ -282,11 +291,17 @@ std::optional<ModelEdge> clipKnotLines(const ModelEdge& edge, const std::vector<
   }
   std::sort(cuts.begin(), cuts.end(),
             [](const Cut& x, const Cut& y) { return x.k != y.k ? x.k < y.k : x.lambda < y.lambda; });
-  std::optional<ModelEdge> clipped(edge);
+  std::optional<ModelEdge> clipped(std::in_place);
   ModelEdge& to = *clipped;
-  to.t.clear();
-  to.points.clear();
-  for (EdgeUse& use : to.uses) use.uv.clear();
+  to.degenerate = edge.degenerate;
+  const std::size_t size = n + cuts.size();
+  to.t.reserve(size);
+  to.points.reserve(size);
+  to.uses.resize(edge.uses.size());
+  for (std::size_t ui = 0; ui < edge.uses.size(); ++ui) {
+    to.uses[ui].face = edge.uses[ui].face;
+    if (!edge.uses[ui].uv.empty()) to.uses[ui].uv.reserve(size);
+  }
   std::vector<std::uint32_t> newIndex(n);
   auto next = cuts.begin();
   for (std::uint32_t k = 0; k < n; ++k) {
@@ -323,9 +338,11 @@ KnotClippedEdges clipKnotLines(const SurfaceModel& model, const std::vector<Face
                        std::vector<std::int32_t>(model.edges.size(), -1),
                        std::vector<std::vector<std::uint32_t>>(model.edges.size())};
   // Each edge on its own (a few microseconds each), then the clipped ones gathered in edge order.
+  std::vector<FaceKnots> knots(grids.size());
+  for (std::size_t f = 0; f < grids.size(); ++f) knots[f] = interiorKnots(grids[f]);
   std::vector<std::optional<ModelEdge>> clipped(model.edges.size());
   parallelForShared(model.edges.size(), threads, kEdgesPerThread,
-                    [&](std::size_t e) { clipped[e] = clipKnotLines(model.edges[e], grids, out.onKnot[e]); });
+                    [&](std::size_t e) { clipped[e] = clipKnotLines(model.edges[e], knots, out.onKnot[e]); });
   for (std::size_t e = 0; e < clipped.size(); ++e)
     if (clipped[e]) {
       out.copyOf[e] = static_cast<std::int32_t>(out.clipped.size());
@@ -360,6 +377,10 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
   for (const std::vector<LoopEdge>& loop : face.boundary) {
     std::vector<Vertex> pts;
     std::vector<std::pair<int, std::uint32_t>> own;
+    std::size_t count = 0;
+    for (const LoopEdge& le : loop) count += edgePoints[static_cast<std::size_t>(le.edge)].size();
+    pts.reserve(count);
+    own.reserve(count);
     for (const LoopEdge& le : loop) {
       const ModelEdge& e = edges[static_cast<std::size_t>(le.edge)];
       const EdgeUse& use = e.uses[static_cast<std::size_t>(le.use)];
@@ -492,7 +513,8 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
     }
     // Refinement: the chordal error at the centroid and the inner edges' midpoints, measured beyond the gap
     // that the corners' edge points already have (edge tolerance of the file), must stay within tolerance.
-    std::set<std::array<std::uint32_t, 3>> fine;
+    // Triangles (sorted corner ids) found within tolerance, sorted; a round's finds join after the round.
+    std::vector<std::array<std::uint32_t, 3>> fine, fineNow;
     const std::size_t budget = 4 * out.vertices.size() + 64;
     std::size_t added = 0;
     for (int round = 0; round < 16 && added < budget; ++round) {
@@ -500,7 +522,7 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
       for (const std::array<std::uint32_t, 3>& t : tris) {
         std::array<std::uint32_t, 3> key = t;
         std::sort(key.begin(), key.end());
-        if (fine.count(key)) continue;
+        if (std::binary_search(fine.begin(), fine.end(), key)) continue;
         double inherent = 0.0;
         for (std::uint32_t i : t) inherent = std::max(inherent, glm::length(gap[i]));
         auto error = [&](std::uint32_t a, std::uint32_t b, std::uint32_t c, double wa, double wb, double wc) {
@@ -516,7 +538,7 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
           worst = std::max(worst, error(a, b, a, 0.5, 0.5, 0.0));
         }
         if (worst <= tolerance + inherent || added >= budget) {
-          fine.insert(key);
+          fineNow.push_back(key);
           continue;
         }
         const Vertex &va = out.vertices[t[0]], &vb = out.vertices[t[1]], &vc = out.vertices[t[2]];
@@ -525,12 +547,17 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
         ++added;
       }
       if (inserted == 0) break;
+      std::sort(fineNow.begin(), fineNow.end());
+      const std::size_t before = fine.size();
+      fine.insert(fine.end(), fineNow.begin(), fineNow.end());
+      std::inplace_merge(fine.begin(), fine.begin() + static_cast<std::ptrdiff_t>(before), fine.end());
+      fineNow.clear();
       tris = cdt.insideTriangles();
       sync();
     }
     for (const std::array<std::uint32_t, 3>& t : tris) out.triangles.insert(out.triangles.end(), t.begin(), t.end());
     // Mesh edges on knot lines: both ends on the same interior break (constraints split by CGAL included).
-    std::set<std::pair<std::uint32_t, std::uint32_t>> knotEdges;
+    std::vector<std::pair<std::uint32_t, std::uint32_t>>& knotEdges = out.knotEdges;
     for (const std::array<std::uint32_t, 3>& t : tris)
       for (int e = 0; e < 3; ++e) {
         const std::uint32_t a = std::min(t[static_cast<std::size_t>(e)], t[static_cast<std::size_t>((e + 1) % 3)]),
@@ -538,9 +565,10 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
         const Vertex &va = out.vertices[a], &vb = out.vertices[b];
         if ((va.u == vb.u && std::binary_search(knots[0].begin(), knots[0].end(), va.u)) ||
             (va.v == vb.v && std::binary_search(knots[1].begin(), knots[1].end(), va.v)))
-          knotEdges.emplace(a, b);
+          knotEdges.emplace_back(a, b);
       }
-    out.knotEdges.assign(knotEdges.begin(), knotEdges.end());
+    std::sort(knotEdges.begin(), knotEdges.end());  // sorted, once each (the tessellation looks them up)
+    knotEdges.erase(std::unique(knotEdges.begin(), knotEdges.end()), knotEdges.end());
     out.ok = !out.triangles.empty();
   } catch (const std::exception&) {
     out = {};
