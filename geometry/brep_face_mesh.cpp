@@ -406,38 +406,35 @@ std::optional<ModelEdge> clipKnotLines(const ModelEdge& edge, const std::vector<
 
 }  // namespace
 
-KnotClippedEdges clipKnotLines(const SurfaceModel& model, const std::vector<FaceGrid>& grids, int threads) {
-  KnotClippedEdges out{&model.edges,
-                       {},
-                       std::vector<std::int32_t>(model.edges.size(), -1),
-                       std::vector<std::vector<std::uint32_t>>(model.edges.size())};
-  // Each edge on its own (a few microseconds each), then the clipped ones gathered in edge order.
+DiscretisedEdges discretiseEdges(const SurfaceModel& model, const std::vector<FaceGrid>& grids, double tolerance,
+                                 double maxEdgeLength, int threads) {
+  DiscretisedEdges out;
+  KnotClippedEdges& edges = out.edges;
+  edges.model = &model.edges;
+  edges.copyOf.assign(model.edges.size(), -1);
+  edges.onKnot.resize(model.edges.size());
+  out.points.resize(model.edges.size());
   std::vector<FaceKnots> knots(grids.size());
   for (std::size_t f = 0; f < grids.size(); ++f) knots[f] = interiorKnots(grids[f]);
+  // Each edge on its own (a few microseconds each: clipped, then discretised in the same pass, one wake of
+  // the helpers for both), then the clipped ones gathered in edge order.
   std::vector<std::optional<ModelEdge>> clipped(model.edges.size());
-  parallelForShared(model.edges.size(), threads, kEdgesPerThread,
-                    [&](std::size_t e) { clipped[e] = clipKnotLines(model.edges[e], knots, out.onKnot[e]); });
-  for (std::size_t e = 0; e < clipped.size(); ++e)
-    if (clipped[e]) {
-      out.copyOf[e] = static_cast<std::int32_t>(out.clipped.size());
-      out.clipped.push_back(std::move(*clipped[e]));
-    }
-  return out;
-}
-
-std::vector<std::vector<std::uint32_t>> discretiseEdges(const SurfaceModel& model, const KnotClippedEdges& edges,
-                                                        const std::vector<FaceGrid>& grids, double tolerance,
-                                                        double maxEdgeLength, int threads) {
-  std::vector<std::vector<std::uint32_t>> out(edges.size());
-  parallelForShared(edges.size(), threads, kEdgesPerThread, [&](std::size_t e) {
-    const ModelEdge& edge = edges[e];
+  parallelForShared(model.edges.size(), threads, kEdgesPerThread, [&](std::size_t e) {
+    clipped[e] = clipKnotLines(model.edges[e], knots, edges.onKnot[e]);
+    const ModelEdge& edge = clipped[e] ? *clipped[e] : model.edges[e];
+    std::vector<std::uint32_t>& picked = out.points[e];
     if (edge.t.size() < 2) {
-      for (std::uint32_t i = 0; i < edge.t.size(); ++i) out[e].push_back(i);
+      for (std::uint32_t i = 0; i < edge.t.size(); ++i) picked.push_back(i);
       return;
     }
-    out[e] = edge.degenerate ? discretiseDegenerate(edge, grids, edges.onKnot[e])
+    picked = edge.degenerate ? discretiseDegenerate(edge, grids, edges.onKnot[e])
                              : discretiseCurve(model, edge, tolerance, maxEdgeLength, edges.onKnot[e]);
   });
+  for (std::size_t e = 0; e < clipped.size(); ++e)
+    if (clipped[e]) {
+      edges.copyOf[e] = static_cast<std::int32_t>(edges.clipped.size());
+      edges.clipped.push_back(std::move(*clipped[e]));
+    }
   return out;
 }
 

@@ -34,16 +34,20 @@ struct KnotClippedEdges {
     return copyOf[e] < 0 ? (*model)[e] : clipped[static_cast<std::size_t>(copyOf[e])];
   }
 };
-KnotClippedEdges clipKnotLines(const SurfaceModel& model, const std::vector<FaceGrid>& grids, int threads);
 
-// Per edge of `edges` (clipKnotLines): the indices into ModelEdge::t of the samples that become mesh
+// Per edge of `edges`: the indices into ModelEdge::t of the samples that become mesh
 // vertices (first and last included, and every onKnot sample). Chosen so that the 3D polyline stays within
 // `tolerance` of the edge's samples, and the surface at each pcurve chord's midpoint within `tolerance` of
 // the 3D chord's midpoint, on every face using the edge; segments no longer than maxEdgeLength (0: no
 // limit). Degenerate edges get as many segments as the face's grid has cells along them.
-std::vector<std::vector<std::uint32_t>> discretiseEdges(const SurfaceModel& model, const KnotClippedEdges& edges,
-                                                        const std::vector<FaceGrid>& grids, double tolerance,
-                                                        double maxEdgeLength, int threads);
+struct DiscretisedEdges {
+  KnotClippedEdges edges;
+  std::vector<std::vector<std::uint32_t>> points;  // per edge: the picked samples of edges[e]
+};
+// The model's edges clipped at the grids' knot lines (KnotClippedEdges), then discretised (DiscretisedEdges),
+// each edge in one pass.
+DiscretisedEdges discretiseEdges(const SurfaceModel& model, const std::vector<FaceGrid>& grids, double tolerance,
+                                 double maxEdgeLength, int threads);
 
 struct BrepFaceMesh {
   struct Vertex {
@@ -61,7 +65,7 @@ struct BrepFaceMesh {
   bool ok = false;  // false: the boundary could not be triangulated (the caller uses the grid path)
 };
 
-// `edges`: those of clipKnotLines, `edgePoints` their discretisation.
+// `edges`: the clipped edges of discretiseEdges, `edgePoints` their picked samples.
 BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edges, int face, const FaceGrid& grid,
                           const std::vector<std::vector<std::uint32_t>>& edgePoints, double tolerance);
 

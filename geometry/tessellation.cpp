@@ -474,9 +474,9 @@ std::vector<BrepFaceMesh> meshBrepFaces(const SurfaceModel& model, const std::ve
     tolerance = lo.x <= hi.x ? 1e-3 * glm::length(hi - lo) : 1e-3;
   }
   // Knot lines end on the boundary at edge points shared with the neighbours (brep_face_mesh.h).
-  const KnotClippedEdges edges = clipKnotLines(model, grids, options.threads);
-  std::vector<std::vector<std::uint32_t>> edgePoints =
-      discretiseEdges(model, edges, grids, tolerance, options.maxEdgeLength, options.threads);
+  DiscretisedEdges discretised = discretiseEdges(model, grids, tolerance, options.maxEdgeLength, options.threads);
+  const KnotClippedEdges& edges = discretised.edges;
+  std::vector<std::vector<std::uint32_t>>& edgePoints = discretised.points;
   std::vector<char> redo(model.faces.size(), 1);
   std::vector<std::size_t> todo;
   // Boundary segments of one face that cross (coarse polylines of two loops close together) are split
