@@ -278,23 +278,54 @@ void NurbsSurface::evaluateGrid(std::span<const double> us, std::span<const doub
   }
 }
 
-glm::dvec3 NurbsSurface::position(double u, double v) const {
-  const int spanU = shared::findSpan(knotsU_.data(), 0, p_, nu_ - 1, u);
-  const int spanV = shared::findSpan(knotsV_.data(), 0, q_, nv_ - 1, v);
+namespace {
+
+// NurbsSurface::position's sums for degrees P, Q (P, Q < 0: the run-time p, q): the same operations in the same
+// order whatever the degrees, so every instance gives the same bits; a fixed degree lets the compiler unroll
+// the basis recurrences and the sums (planes, cylinders and cones: degrees 1 and 2, most B-rep faces).
+template <int P, int Q>
+glm::dvec3 positionInSpans(const double* knotsU, const double* knotsV, const glm::dvec4* cw, std::size_t nu, int p,
+                           int q, int spanU, int spanV, double u, double v) {
+  if constexpr (P >= 0) p = P;
+  if constexpr (Q >= 0) q = Q;
   double bu[shared::kBasisSize], bv[shared::kBasisSize];
-  shared::basisValues(knotsU_.data(), 0, spanU, p_, u, bu);
-  shared::basisValues(knotsV_.data(), 0, spanV, q_, v, bv);
+  shared::basisValues(knotsU, 0, spanU, p, u, bu);
+  shared::basisValues(knotsV, 0, spanV, q, v, bv);
   // As shared::homogeneousDerivatives' a00: along u per control row, then along v.
   glm::dvec4 a00(0.0);
-  for (int l = 0; l <= q_; ++l) {
-    const glm::dvec4* row = cw_.data() + static_cast<std::size_t>(spanV - q_ + l) * static_cast<std::size_t>(nu_) +
-                            static_cast<std::size_t>(spanU - p_);
+  for (int l = 0; l <= q; ++l) {
+    const glm::dvec4* row = cw + static_cast<std::size_t>(spanV - q + l) * nu + static_cast<std::size_t>(spanU - p);
     glm::dvec4 t0(0.0);
-    for (int k = 0; k <= p_; ++k) t0 += bu[k] * row[k];
+    for (int k = 0; k <= p; ++k) t0 += bu[k] * row[k];
     a00 += bv[l] * t0;
   }
   const double inv = 1.0 / a00.w;
   return glm::dvec3(a00.x, a00.y, a00.z) * inv;
+}
+
+}  // namespace
+
+glm::dvec3 NurbsSurface::position(double u, double v) const {
+  const int spanU = shared::findSpan(knotsU_.data(), 0, p_, nu_ - 1, u);
+  const int spanV = shared::findSpan(knotsV_.data(), 0, q_, nv_ - 1, v);
+  const std::size_t nu = static_cast<std::size_t>(nu_);
+  auto run = [&]<int P, int Q>() {
+    return positionInSpans<P, Q>(knotsU_.data(), knotsV_.data(), cw_.data(), nu, p_, q_, spanU, spanV, u, v);
+  };
+  switch (p_ <= 3 && q_ <= 3 ? p_ * 4 + q_ : -1) {
+    case 1 * 4 + 1:
+      return run.template operator()<1, 1>();
+    case 1 * 4 + 2:
+      return run.template operator()<1, 2>();
+    case 2 * 4 + 1:
+      return run.template operator()<2, 1>();
+    case 2 * 4 + 2:
+      return run.template operator()<2, 2>();
+    case 3 * 4 + 3:
+      return run.template operator()<3, 3>();
+    default:
+      return run.template operator()<-1, -1>();
+  }
 }
 
 }  // namespace ab
