@@ -32,6 +32,16 @@ ParamMap::Value ParamMap::at(double t, ParamSide side) const {
   return {s, ds, ds * tx, ds * tx * tx + 0.5 * ds * (1.0 + tx * tx)};
 }
 
+double ParamMap::value(double t) const {
+  if (breaks_.empty()) return t;
+  // As at(t, Above), without the derivatives (and without the tangent at a break, a fixed point).
+  const auto it = std::upper_bound(breaks_.begin() + 1, breaks_.end() - 1, t);
+  const double a = *(it - 1), b = *it;
+  if (t == a || t == b) return t;
+  const double d = b - a, mid = 0.5 * (a + b), c = tanQuarter_[static_cast<size_t>(it - breaks_.begin() - 1)];
+  return mid + d * std::tan(0.5 * (t - mid)) / (2.0 * c);
+}
+
 double ParamMap::inverse(double s) const {
   if (breaks_.empty() || std::binary_search(breaks_.begin(), breaks_.end(), s)) return s;
   double lo = breaks_.front(), hi = breaks_.back();

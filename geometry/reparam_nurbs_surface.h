@@ -31,6 +31,8 @@ struct ParamMap {
   Value operator()(double t) const { return at(t, ParamSide::Above); }
   // At a break, Below takes the span that ends there (one-sided derivatives from the left).
   Value at(double t, ParamSide side) const;
+  // s(t) alone, the same bits as operator()(t).s (the position-only path).
+  double value(double t) const;
   // The t with s(t) = s (monotone, so bisection), for knot values of the NURBS that are not breaks.
   double inverse(double s) const;
 
@@ -46,7 +48,7 @@ class ReparamNurbsSurface final : public Surface {
   // The maps fix the domain's corners, so it is the NURBS domain.
   ParamDomain domain() const override { return nurbs_->domain(); }
   SurfaceSample evaluate(double u, double v) const override;
-  glm::dvec3 position(double u, double v) const override { return nurbs_->position(mapU_(u).s, mapV_(v).s); }
+  glm::dvec3 position(double u, double v) const override { return nurbs_->position(mapU_.value(u), mapV_.value(v)); }
   void evaluateGrid(std::span<const double> us, std::span<const double> vs,
                     std::span<SurfaceSample> out) const override;
   std::string kind() const override;

@@ -195,6 +195,7 @@ void addBrepCandidates(CandidateSet& out, const BrepFaceMesh& mesh, std::int32_t
     out.brepPoints.push_back(v.point);
   }
   std::vector<std::uint32_t>& tri = out.brepTriangles[static_cast<size_t>(face)];
+  tri.reserve(mesh.triangles.size());
   for (std::uint32_t k : mesh.triangles) tri.push_back(first + k);
   // In increasing order: faces come in order, and each face's knot edges are sorted (meshBrepFace).
   for (const auto& [a, b] : mesh.knotEdges) out.knotPairs.emplace_back(std::min(a, b) + first, std::max(a, b) + first);
@@ -209,6 +210,15 @@ CandidateSet gatherCandidates(const SurfaceModel& model, const std::vector<FaceG
   keep.resize(model.faces.size());
   candidateOf.resize(model.faces.size());
   out.brepTriangles.resize(model.faces.size());
+  {  // the B-rep faces' part, sized once (grid faces add theirs below)
+    size_t vertices = 0, knotEdges = 0;
+    for (const BrepFaceMesh& mesh : brep)
+      if (mesh.ok) vertices += mesh.vertices.size(), knotEdges += mesh.knotEdges.size();
+    candidates.reserve(vertices);
+    out.brepPoints.reserve(vertices);
+    out.edgePositions.reserve(vertices);
+    out.knotPairs.reserve(knotEdges);
+  }
   for (size_t f = 0; f < model.faces.size(); ++f) {
     const FaceGrid& g = grids[f];
     const size_t nu = g.u.size(), cu = nu - 1, cv = g.v.size() - 1;
