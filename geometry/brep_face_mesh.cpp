@@ -469,12 +469,11 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
     }
   }
   if (loops.empty()) return out;
-  {
-    // The loop points, the grid points inside and the refinement's (a guess: one allocation, not a series).
-    std::size_t points = planned.u.size() * planned.v.size();
-    for (const std::vector<Vertex>& loop : loops) points += loop.size();
-    out.vertices.reserve(2 * points);
-  }
+  // The loop points, the grid points inside and the refinement's grow in a buffer kept per thread; the face
+  // keeps an exact copy (below): one allocation of its size instead of a large guess per face.
+  thread_local std::vector<Vertex> vertexScratch;
+  out.vertices.swap(vertexScratch);
+  out.vertices.clear();
   try {
     const Surface& surface = *face.surface;
     const glm::dvec2 metric = metricScale(surface, planned);
@@ -660,6 +659,9 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
     std::sort(knotEdges.begin(), knotEdges.end());  // sorted, once each (the tessellation looks them up)
     knotEdges.erase(std::unique(knotEdges.begin(), knotEdges.end()), knotEdges.end());
     out.ok = !out.triangles.empty();
+    std::vector<Vertex> exact(out.vertices.begin(), out.vertices.end());
+    out.vertices.swap(exact);
+    vertexScratch.swap(exact);  // the buffer goes back to the thread for the next face
   } catch (const std::exception&) {
     out = {};
   }
