@@ -121,6 +121,10 @@ OffShape checkOff(std::istream& in, const std::string& file, std::uintmax_t file
         throw InputError(file, t.line(), "vertex " + std::to_string(v) + ": '" + tok + "' is not a number");
       if (!std::isfinite(x))
         throw InputError(file, t.line(), "vertex " + std::to_string(v) + ": coordinate '" + tok + "' is not finite");
+      // OpenMesh reads floats: a larger value fails its stream and it drops the faces without a reason.
+      if (std::abs(x) > std::numeric_limits<float>::max())
+        throw InputError(file, t.line(),
+                         "vertex " + std::to_string(v) + ": coordinate '" + tok + "' does not fit a float");
     }
     // Vertex colours (C) are 1 to 4 numbers up to the end of the line; the line structure is lost in
     // the token stream, so colour OFF files are left to OpenMesh after the counts check.
@@ -152,18 +156,23 @@ OffShape checkOff(std::istream& in, const std::string& file, std::uintmax_t file
                          "face " + std::to_string(f) + ": vertex index " + std::to_string(i) + " out of range (" +
                              std::to_string(nv) + " vertices)");
     }
-    // The rest of the line is a face colour for OpenMesh: at most 4 numbers, none negative (a negative
-    // value sends OpenMesh's ASCII reader into an endless loop that grows without bound: fuzz finding).
+    // The rest of the line is a face colour for OpenMesh: at most 4 components, each an integer 0-255 or a
+    // fraction 0-1 (a negative value sends OpenMesh's ASCII reader into an endless loop that grows without
+    // bound, and so does one past INT_MAX: fuzz findings).
     std::string rest;
     while (in.peek() != '\n' && in.peek() != EOF) rest.push_back(static_cast<char>(in.get()));
     std::istringstream colour(rest);
     int values = 0;
     for (std::string c; colour >> c; ++values) {
       double x = 0.0;
-      if (!parseDouble(c, x) || !(x >= 0.0) || values == 4)
+      long integer = 0;
+      const bool component =
+          parseDouble(c, x) && ((x >= 0.0 && x <= 1.0) || (parseLong(c, integer) && integer >= 0 && integer <= 255));
+      if (!component || values == 4)
         throw InputError(file, line,
                          "face " + std::to_string(f) + ": '" + c +
-                             "' after the vertex indices is no colour value (up to 4 numbers, none negative)");
+                             "' after the vertex indices is no colour value (up to 4 components, each an integer "
+                             "0-255 or a fraction 0-1)");
     }
   }
   return shape;
@@ -322,6 +331,9 @@ void checkPlyAsciiBody(std::istream& in, const std::string& file, int lineNo, co
           double x = 0.0;
           if (!parseDouble(tok, x) || !std::isfinite(x))
             throw InputError(file, lineNo, itemWhere(e, item) + "not a finite number: '" + tok + "'");
+          if (t.bytes == 4 && std::abs(x) > std::numeric_limits<float>::max())
+            throw InputError(file, lineNo,
+                             "cannot parse as PLY: " + itemWhere(e, item) + tok + " does not fit the float of " + what);
         }
       };
       long integer = 0;

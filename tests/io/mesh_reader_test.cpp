@@ -192,6 +192,16 @@ TEST(MeshReader, BadFilesAreInputErrorsNamingTheFile) {
                    "declares 10000000 faces, more than a file of", 2);
   expectInputError(writeFile("nan.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n"),
                    "vertex 1: coordinate 'nan' is not finite", 4);
+  // OpenMesh reads floats, and a face colour past INT_MAX made it allocate without bound (fuzz finding).
+  expectInputError(writeFile("big.off", "OFF\n3 1 0\n0 0 0\n1e300 0 0\n0 1 0\n3 0 1 2\n"),
+                   "vertex 1: coordinate '1e300' does not fit a float", 4);
+  expectInputError(writeFile("colour.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 45555555555555555555555\n"),
+                   "face 0: '45555555555555555555555' after the vertex indices is no colour value", 6);
+  expectInputError(writeFile("colour256.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 256 0 0\n"),
+                   "face 0: '256' after the vertex indices is no colour value", 6);
+  EXPECT_EQ(readControlMesh(writeFile("colour_ok.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 255 0 0.5\n"))
+                .faceSizes.size(),
+            1u);
   const std::string ply =
       "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
       "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n";
@@ -221,6 +231,8 @@ TEST(MeshReader, PlyBodiesAreCheckedBeforeOpenMeshReadsThem) {
   expectInputError(writeFile("body_short.ply", head + "4 0 1 2\n"), "face 0: the line ends before vertex_indices", 13);
   expectInputError(writeFile("body_extra.ply", head + "3 0 1 2 7\n"), "'7' after the values the header declares", 13);
   expectInputError(writeFile("body_fraction.ply", head + "3 0 1.5 2\n"), "'1.5' is not an integer", 13);
+  expectInputError(writeFile("body_big.ply", std::string(head).replace(head.find("1 0 0\n"), 5, "1e300 0 0")),
+                   "vertex 1: 1e300 does not fit the float of x", 11);
   expectInputError(writeFile("body_nan.ply", std::string(head).replace(head.find("1 0 0\n"), 5, "1 nan 0")),
                    "vertex 1: not a finite number: 'nan'", 11);
   expectInputError(writeFile("body_ends.ply", head.substr(0, head.size() - 6)), "the file ends before vertex 2 of 3",

@@ -57,6 +57,9 @@ w('mesh_face_with_two_vertices.obj', cube_v + 'f 1 2\n')
 off_v = '0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n'
 off_f = '4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n'
 w('off_face_size_minus_1.off', 'OFF\n8 6 0\n' + off_v + off_f.replace('4 4 5 6 7', '-1 4 5 6 7'))
+# fuzz_mesh_reader: a face colour past INT_MAX made OpenMesh allocate without bound.
+w('off_face_colour_past_int_max.off', 'OFF\n8 6 0\n' + off_v + off_f.replace('4 4 5 6 7', '4 4 5 6 7 ' + '5' * 70))
+w('off_vertex_past_float.off', 'OFF\n8 6 0\n' + off_v.replace('1 1 1', '1 1e300 1') + off_f)
 w('off_declares_1e7_faces.off', 'OFF\n8 10000000 0\n' + off_v + off_f[:12])
 w('off_declares_2e9_vertices.off', 'OFF\n2000000000 6 0\n' + off_v + off_f)
 w('off_nan_vertex.off', 'OFF\n8 6 0\n' + off_v.replace('1 1 1', '1 NaN 1') + off_f)
