@@ -529,4 +529,22 @@ PlyShape checkPly(std::istream& in, const std::string& file, std::uintmax_t file
   throw InputError(file, 0, "cannot parse as PLY: header has no 'end_header'");
 }
 
+void checkStlAscii(std::istream& in, const std::string& file) {
+  std::string line;
+  for (int lineNo = 1; std::getline(in, line); ++lineNo) {
+    std::istringstream words(line);
+    std::string key, tok;
+    if (!(words >> key) || key != "vertex") continue;
+    int k = 0;
+    for (; words >> tok; ++k) {
+      double x = 0.0;
+      if (k == 3 || !parseDouble(tok, x) || !std::isfinite(x) || std::abs(x) > std::numeric_limits<float>::max())
+        throw InputError(
+            file, lineNo,
+            "cannot parse as STL: vertex '" + tok + "' is not one of three finite numbers that fit a float");
+    }
+    if (k < 3) throw InputError(file, lineNo, "cannot parse as STL: a vertex line with fewer than three numbers");
+  }
+}
+
 }  // namespace ab::mesh_check

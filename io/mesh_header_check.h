@@ -42,4 +42,9 @@ struct PlyShape {
 // `in` is the file opened in binary mode at its start. Throws InputError(file, line, ...).
 PlyShape checkPly(std::istream& in, const std::string& file, std::uintmax_t fileSize);
 
+// ASCII STL (the caller has seen `solid`): every `vertex` line three finite numbers that fit a float
+// (OpenMesh reads floats and clamps a larger value to the largest float without a word). Throws
+// InputError(file, line, ...).
+void checkStlAscii(std::istream& in, const std::string& file);
+
 }  // namespace ab::mesh_check

@@ -121,6 +121,9 @@ FileFacts scanStl(std::istream& in, const std::string& file, std::uintmax_t size
     throw InputError(file, 0,
                      "cannot parse as STL: neither binary (size does not match the triangle count) nor "
                      "ASCII (no 'solid')");
+  in.clear();
+  in.seekg(0);
+  mesh_check::checkStlAscii(in, file);
   return {};
 }
 

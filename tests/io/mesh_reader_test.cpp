@@ -193,6 +193,14 @@ TEST(MeshReader, BadFilesAreInputErrorsNamingTheFile) {
   expectInputError(writeFile("nan.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n"),
                    "vertex 1: coordinate 'nan' is not finite", 4);
   // OpenMesh reads floats, and a face colour past INT_MAX made it allocate without bound (fuzz finding).
+  const std::string stl =
+      "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 0 1 0\nendloop\n"
+      "endfacet\nendsolid t\n";
+  EXPECT_EQ(readControlMesh(writeFile("good.stl", stl)).faceSizes.size(), 1u);
+  expectInputError(writeFile("big.stl", std::string(stl).replace(stl.find("0 1 0"), 5, "0 1e300 0")),
+                   "vertex '1e300' is not one of three finite numbers that fit a float", 6);
+  expectInputError(writeFile("short.stl", std::string(stl).replace(stl.find("0 1 0"), 5, "0 1")),
+                   "a vertex line with fewer than three numbers", 6);
   expectInputError(writeFile("big.off", "OFF\n3 1 0\n0 0 0\n1e300 0 0\n0 1 0\n3 0 1 2\n"),
                    "vertex 1: coordinate '1e300' does not fit a float", 4);
   expectInputError(writeFile("colour.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 45555555555555555555555\n"),
