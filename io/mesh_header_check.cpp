@@ -58,6 +58,9 @@ bool parseDouble(const std::string& t, double& x) {
   return !t.empty() && ec == std::errc() && end == t.data() + t.size();
 }
 
+// OpenMesh reads coordinates as floats: a larger value fails its streams (OFF, PLY) or is clamped (STL).
+bool fitsFloat(double x) { return std::abs(x) <= std::numeric_limits<float>::max(); }
+
 std::string tooLarge(long count, const char* what, std::uintmax_t fileSize) {
   return "declares " + std::to_string(count) + " " + what + ", more than a file of " + std::to_string(fileSize) +
          " bytes can hold";
@@ -121,8 +124,7 @@ OffShape checkOff(std::istream& in, const std::string& file, std::uintmax_t file
         throw InputError(file, t.line(), "vertex " + std::to_string(v) + ": '" + tok + "' is not a number");
       if (!std::isfinite(x))
         throw InputError(file, t.line(), "vertex " + std::to_string(v) + ": coordinate '" + tok + "' is not finite");
-      // OpenMesh reads floats: a larger value fails its stream and it drops the faces without a reason.
-      if (std::abs(x) > std::numeric_limits<float>::max())
+      if (!fitsFloat(x))
         throw InputError(file, t.line(),
                          "vertex " + std::to_string(v) + ": coordinate '" + tok + "' does not fit a float");
     }
@@ -331,7 +333,7 @@ void checkPlyAsciiBody(std::istream& in, const std::string& file, int lineNo, co
           double x = 0.0;
           if (!parseDouble(tok, x) || !std::isfinite(x))
             throw InputError(file, lineNo, itemWhere(e, item) + "not a finite number: '" + tok + "'");
-          if (t.bytes == 4 && std::abs(x) > std::numeric_limits<float>::max())
+          if (t.bytes == 4 && !fitsFloat(x))
             throw InputError(file, lineNo,
                              "cannot parse as PLY: " + itemWhere(e, item) + tok + " does not fit the float of " + what);
         }
@@ -538,7 +540,7 @@ void checkStlAscii(std::istream& in, const std::string& file) {
     int k = 0;
     for (; words >> tok; ++k) {
       double x = 0.0;
-      if (k == 3 || !parseDouble(tok, x) || !std::isfinite(x) || std::abs(x) > std::numeric_limits<float>::max())
+      if (k == 3 || !parseDouble(tok, x) || !std::isfinite(x) || !fitsFloat(x))
         throw InputError(
             file, lineNo,
             "cannot parse as STL: vertex '" + tok + "' is not one of three finite numbers that fit a float");
