@@ -5,6 +5,7 @@
 #include <unistd.h>
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <condition_variable>
 #include <cstddef>
 #include <cstdint>
@@ -49,6 +50,7 @@ namespace parallel_detail {
 class HelperPool {
  public:
   static constexpr std::size_t kMaxHelpers = 64;
+  static constexpr std::chrono::microseconds kSpin{200};
   static HelperPool& instance() {
     static HelperPool* pool = new HelperPool;
     return *pool;
@@ -65,7 +67,7 @@ class HelperPool {
       std::lock_guard<std::mutex> lock(mutex_);
       task_ = std::make_shared<const std::function<void()>>(std::move(task));
       slots_ = helpers;
-      ++generation_;
+      generation_.fetch_add(1, std::memory_order_release);
       for (; started_ < helpers; ++started_) std::thread([this] { work(); }).detach();
     }
     wake_.notify_all();
@@ -84,16 +86,29 @@ class HelperPool {
   void work() {
     std::uint64_t seen = 0;
     for (;;) {
+      // A short spin before sleeping: a caller's loops often come in a row (the B-rep mesher's phases, a
+      // few hundred microseconds each with short serial steps between them), and a helper asleep in the
+      // condition variable takes tens of microseconds to run again once woken (more on a virtual machine).
+      const auto spinUntil = std::chrono::steady_clock::now() + kSpin;
+      while (generation_.load(std::memory_order_acquire) == seen && std::chrono::steady_clock::now() < spinUntil)
+        for (int k = 0; k < 64; ++k) pause();
       std::shared_ptr<const std::function<void()>> task;
       {
         std::unique_lock<std::mutex> lock(mutex_);
-        wake_.wait(lock, [&] { return generation_ != seen && slots_ > 0; });
-        seen = generation_;
+        wake_.wait(lock, [&] { return generation_.load(std::memory_order_relaxed) != seen && slots_ > 0; });
+        seen = generation_.load(std::memory_order_relaxed);
         --slots_;
         task = task_;
       }
       (*task)();
     }
+  }
+  static void pause() {
+#if defined(__x86_64__) || defined(__i386__)
+    __builtin_ia32_pause();
+#elif defined(__aarch64__)
+    asm volatile("yield");
+#endif
   }
 
   const pid_t owner_ = ::getpid();
@@ -101,14 +116,14 @@ class HelperPool {
   std::mutex mutex_;
   std::condition_variable wake_;
   std::shared_ptr<const std::function<void()>> task_;
-  std::uint64_t generation_ = 0;
+  std::atomic<std::uint64_t> generation_{0};
   std::size_t slots_ = 0, started_ = 0;
 };
 
 }  // namespace parallel_detail
 
 // parallelForShared: the same contract (body(i) writes only what item i owns, so results do not depend
-// on the thread count), but items are handed out one by one from a shared counter, so uneven items
+// on the thread count), but items are handed out in shrinking runs from a shared counter, so uneven items
 // (faces of very different sizes) balance, and the call returns once every item is done: a helper that the
 // scheduler starts late (up to milliseconds on a loaded machine) finds nothing left and does not hold up the
 // caller (helpers share only the counters with it, so they may outlive the call). Helpers come from
@@ -126,17 +141,26 @@ void parallelForShared(std::size_t count, int threads, std::size_t minPerThread,
   }
   struct Shared {
     std::atomic<std::size_t> next{0}, done{0};
-    std::size_t count = 0;
+    std::size_t count = 0, divisor = 1;
     const Body* body = nullptr;
   };
   auto shared = std::make_shared<Shared>();
   shared->count = count;
+  shared->divisor = 4 * workers;
   shared->body = &body;
+  // Claims are guided (as OpenMP's schedule(guided)): each takes 1/(4 workers) of what is left, at least one
+  // item, so a loop of many small items (the mesher's edges and knot spans, about a microsecond each) touches
+  // the shared counters a few dozen times instead of once per item, and threads write neighbouring output
+  // slots only at claim ends; the last claims are single items, so uneven items still balance.
   // Only a claimed item (i < count) touches body, and the caller waits for every claimed item to finish.
   auto run = [](Shared& s) {
-    for (std::size_t i; (i = s.next.fetch_add(1, std::memory_order_relaxed)) < s.count;) {
-      (*s.body)(i);
-      if (s.done.fetch_add(1, std::memory_order_acq_rel) + 1 == s.count) s.done.notify_all();
+    for (std::size_t begin = s.next.load(std::memory_order_relaxed);;) {
+      if (begin >= s.count) return;
+      const std::size_t end = begin + std::max<std::size_t>((s.count - begin) / s.divisor, 1);
+      if (!s.next.compare_exchange_weak(begin, end, std::memory_order_relaxed)) continue;  // begin reloaded
+      for (std::size_t i = begin; i < end; ++i) (*s.body)(i);
+      if (s.done.fetch_add(end - begin, std::memory_order_acq_rel) + (end - begin) == s.count) s.done.notify_all();
+      begin = s.next.load(std::memory_order_relaxed);
     }
   };
   parallel_detail::HelperPool& pool = parallel_detail::HelperPool::instance();

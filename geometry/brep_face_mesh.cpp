@@ -10,6 +10,7 @@
 #include <cmath>
 #include <exception>
 #include <optional>
+#include <span>
 
 namespace ab {
 namespace {
@@ -206,9 +207,11 @@ glm::dvec2 metricScale(const Surface& surface, const FaceGrid& g) {
 // along its straight lines, a sliver in 3D; the triangulation needs interior points there. Cells wider (in
 // the metric above) than twice the other direction's median cell are split evenly; new lines are not
 // span breaks.
-FaceGrid roundedCells(const FaceGrid& g, const glm::dvec2& metric) {
+// `out` is overwritten (its storage reused).
+void roundedCells(const FaceGrid& g, const glm::dvec2& metric, FaceGrid& out) {
+  thread_local std::vector<double> w;  // scratch kept per thread (every face asks)
   auto medianCell = [](const std::vector<double>& x, double scale) {
-    std::vector<double> w;
+    w.clear();
     for (std::size_t i = 0; i + 1 < x.size(); ++i)
       if (x[i + 1] > x[i]) w.push_back((x[i + 1] - x[i]) * scale);
     if (w.empty()) return HUGE_VAL;
@@ -218,6 +221,7 @@ FaceGrid roundedCells(const FaceGrid& g, const glm::dvec2& metric) {
   auto split = [](const std::vector<double>& x, const std::vector<bool>& isBreak, double scale, double target,
                   std::vector<double>& outX, std::vector<bool>& outBreak) {
     constexpr double kMaxLines = 2048;
+    outX.clear(), outBreak.clear();
     for (std::size_t i = 0; i < x.size(); ++i) {
       outX.push_back(x[i]);
       outBreak.push_back(isBreak[i]);
@@ -230,10 +234,8 @@ FaceGrid roundedCells(const FaceGrid& g, const glm::dvec2& metric) {
     }
   };
   const double cu = medianCell(g.u, metric.x), cv = medianCell(g.v, metric.y);
-  FaceGrid out;
   split(g.u, g.uIsBreak, metric.x, std::isfinite(cv) ? 2 * cv : HUGE_VAL, out.u, out.uIsBreak);
   split(g.v, g.vIsBreak, metric.y, std::isfinite(cu) ? 2 * cu : HUGE_VAL, out.v, out.vIsBreak);
-  return out;
 }
 
 // Grid points that lie inside the loops and farther than kClearance cells from them (closer ones would
@@ -241,7 +243,7 @@ FaceGrid roundedCells(const FaceGrid& g, const glm::dvec2& metric) {
 constexpr double kClearance = 0.35;
 
 // `id` is overwritten (its storage reused).
-void insertGridPoints(const std::vector<std::vector<Vertex>>& loops, const FaceGrid& g, const glm::dvec2& metric,
+void insertGridPoints(std::span<const std::vector<Vertex>> loops, const FaceGrid& g, const glm::dvec2& metric,
                       UvTriangulation& cdt, std::vector<Vertex>& vertices, std::vector<std::int64_t>& id) {
   const std::size_t nu = g.u.size(), nv = g.v.size();
   id.assign(nu * nv, -1);
@@ -443,11 +445,16 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
                           double tolerance) {
   BrepFaceMesh out;
   const ModelFace& face = model.faces[static_cast<std::size_t>(faceIndex)];
-  std::vector<std::vector<Vertex>> loops;
-  std::vector<std::vector<std::pair<int, std::uint32_t>>> owners;  // per loop point: (edge, segment) it starts
+  // Per loop its points and, per point, the (edge, segment) it starts; in storage kept per thread (meshBrepFace
+  // runs once per face, never nested), so that faces after the first allocate none of their scratch.
+  thread_local std::vector<std::vector<Vertex>> loopStore;
+  thread_local std::vector<std::vector<std::pair<int, std::uint32_t>>> ownerStore;
+  std::size_t loopCount = 0;
   for (const std::vector<LoopEdge>& loop : face.boundary) {
-    std::vector<Vertex> pts;
-    std::vector<std::pair<int, std::uint32_t>> own;
+    if (loopStore.size() == loopCount) loopStore.emplace_back(), ownerStore.emplace_back();
+    std::vector<Vertex>& pts = loopStore[loopCount];
+    std::vector<std::pair<int, std::uint32_t>>& own = ownerStore[loopCount];
+    pts.clear(), own.clear();
     std::size_t count = 0;
     for (const LoopEdge& le : loop) count += edgePoints[static_cast<std::size_t>(le.edge)].size();
     pts.reserve(count);
@@ -463,11 +470,10 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
         own.emplace_back(le.edge, static_cast<std::uint32_t>(le.reversed ? pick.size() - 2 - q : q));
       }
     }
-    if (pts.size() >= 3) {
-      loops.push_back(std::move(pts));
-      owners.push_back(std::move(own));
-    }
+    if (pts.size() >= 3) ++loopCount;
   }
+  const std::span<const std::vector<Vertex>> loops(loopStore.data(), loopCount);
+  const std::span<const std::vector<std::pair<int, std::uint32_t>>> owners(ownerStore.data(), loopCount);
   if (loops.empty()) return out;
   // The loop points, the grid points inside and the refinement's grow in a buffer kept per thread; the face
   // keeps an exact copy (below): one allocation of its size instead of a large guess per face.
@@ -477,7 +483,8 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
   try {
     const Surface& surface = *face.surface;
     const glm::dvec2 metric = metricScale(surface, planned);
-    const FaceGrid grid = roundedCells(planned, metric);
+    thread_local FaceGrid grid;
+    roundedCells(planned, metric, grid);
     UvTriangulation cdt;
     // Scratch kept per thread (meshBrepFace runs once per face, never nested): faces after the first reuse
     // its storage.
@@ -486,7 +493,8 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
     thread_local std::vector<std::array<std::uint32_t, 3>> tris;
     thread_local std::vector<std::array<std::uint32_t, 3>> fine, fineNow;
     thread_local std::vector<glm::dvec3> position, gap;  // gap: how far an edge point lies off this face's surface
-    std::vector<std::vector<std::uint32_t>> loopIds(loops.size());
+    thread_local std::vector<std::vector<std::uint32_t>> loopIds;
+    if (loopIds.size() < loops.size()) loopIds.resize(loops.size());
     for (std::size_t l = 0; l < loops.size(); ++l) {
       const std::vector<Vertex>& loop = loops[l];
       uv.clear();
@@ -509,7 +517,7 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
       double at;
       std::int64_t id;  // loop point, or -1 where a loop crosses between its points (no chain to it)
     };
-    std::vector<Crossing> crossings;  // per knot line, storage shared by the lines
+    thread_local std::vector<Crossing> crossings;  // per knot line, storage shared by the lines and faces
     auto knotLine = [&](int axis, std::size_t line) {
       const std::vector<double>&lines = axis == 0 ? grid.u : grid.v, &along = axis == 0 ? grid.v : grid.u;
       const double x = lines[line];
@@ -541,7 +549,8 @@ BrepFaceMesh meshBrepFace(const SurfaceModel& model, const KnotClippedEdges& edg
         constrain(previous, crossings[s + 1].id);
       }
     };
-    std::array<std::vector<double>, 2> knots;  // interior break values per axis, increasing
+    thread_local std::array<std::vector<double>, 2> knots;  // interior break values per axis, increasing
+    knots[0].clear(), knots[1].clear();
     for (int axis = 0; axis < 2; ++axis) {
       const std::vector<double>& lines = axis == 0 ? grid.u : grid.v;
       const std::vector<bool>& isBreak = axis == 0 ? grid.uIsBreak : grid.vIsBreak;

@@ -51,6 +51,7 @@ void checkKnots(const std::vector<double>& knots, int degree, int count, const c
 
 std::vector<double> breaks(const std::vector<double>& knots, int degree, int count) {
   std::vector<double> out;
+  out.reserve(static_cast<std::size_t>(std::max(count - degree + 1, 1)));  // at most one per knot from degree to count
   for (int i = degree; i <= count; ++i)
     if (out.empty() || knots[i] > out.back()) out.push_back(knots[i]);
   return out;

@@ -151,7 +151,8 @@ void balancedCell(const CellLimit& q, double& hu, double& hv) {
 void chooseCounts(const ModelFace& face, bool brepMeshed, FaceSpans& f, double tol, double maxEdge) {
   const std::vector<double>&bu = f.layout.breaksU, &bv = f.layout.breaksV;
   const size_t nsu = bu.size() - 1, nsv = bv.size() - 1;
-  std::vector<CellLimit> limits;  // per span: chordal, then edge length when asked for
+  thread_local std::vector<CellLimit> limits;  // per span: chordal, then edge length when asked for (kept per thread)
+  limits.clear();
   const size_t per = maxEdge > 0 ? 2 : 1;
   for (const SpanBounds& m : f.bounds) {
     limits.push_back({m.suu, m.suv, m.svv, 8 * tol});
@@ -288,6 +289,10 @@ FaceGrid makeGrid(const FaceSpans& f) {
   FaceGrid g;
   auto fill = [seams = f.layout.seams](const std::vector<double>& breaks, const std::vector<double>& cells,
                                        std::vector<double>& t, std::vector<bool>& isBreak) {
+    size_t size = 1;  // one allocation each, of the exact size
+    for (size_t i = 0; i + 1 < breaks.size(); ++i) size += static_cast<size_t>(cells[i]) + (seams && i > 0 ? 1 : 0);
+    t.reserve(size);
+    isBreak.reserve(size);
     for (size_t i = 0; i + 1 < breaks.size(); ++i) {
       if (seams && i > 0) {
         t.push_back(std::nextafter(breaks[i], -HUGE_VAL));
@@ -317,8 +322,10 @@ FaceSpanLayout faceSpanLayout(const ModelFace& face) {
   out.seams = spans.seams;
   out.triangular = face.surface->isTriangular();
   // The surface's breaks inside the face's domain (a trimmed or CAD face may use part of the surface).
-  out.breaksU = {d.u0};
-  out.breaksV = {d.v0};
+  out.breaksU.reserve(spans.breaksU.size() + 2);
+  out.breaksV.reserve(spans.breaksV.size() + 2);
+  out.breaksU.push_back(d.u0);
+  out.breaksV.push_back(d.v0);
   for (double k : spans.breaksU)
     if (k > d.u0 && k < d.u1) out.breaksU.push_back(k);
   for (double k : spans.breaksV)

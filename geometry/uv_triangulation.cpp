@@ -37,6 +37,27 @@ struct UvTriangulation::Impl {
   std::vector<Cdt::Vertex_handle> handles;
   std::vector<glm::dvec2> points;
 
+  // The id tables' storage is kept per thread from one triangulation to the next (the B-rep mesher makes
+  // one per face, a few dozen points each): later ones grow only past the largest so far.
+  struct Spare {
+    std::vector<Cdt::Vertex_handle> handles;
+    std::vector<glm::dvec2> points;
+  };
+  static Spare& spare() {
+    thread_local Spare s;
+    return s;
+  }
+  Impl() {
+    handles.swap(spare().handles);
+    points.swap(spare().points);
+    handles.clear(), points.clear();
+  }
+  ~Impl() {
+    Spare& s = spare();
+    if (handles.capacity() > s.handles.capacity()) handles.swap(s.handles);
+    if (points.capacity() > s.points.capacity()) points.swap(s.points);
+  }
+
   std::uint32_t idOf(Cdt::Vertex_handle v) {
     if (v->info().id == kNoId) {
       v->info().id = static_cast<std::uint32_t>(handles.size());
@@ -106,7 +127,19 @@ std::uint32_t UvTriangulation::insertPoint(const glm::dvec2& uv) {
 
 void UvTriangulation::insertConstraint(std::uint32_t a, std::uint32_t b) {
   if (a == b) return;
-  impl_->cdt.insert_constraint(impl_->handles.at(a), impl_->handles.at(b));
+  Cdt& cdt = impl_->cdt;
+  const Cdt::Vertex_handle va = impl_->handles.at(a), vb = impl_->handles.at(b);
+  // Most constraints (short loop segments, knot chains through grid points) are already edges of the
+  // triangulation: marked here on both sides, as CGAL's insert_constraint does for an edge it includes, without
+  // its per-call work stack (two allocations) and intersection search.
+  Cdt::Face_handle f;
+  int i = 0;
+  if (cdt.dimension() == 2 && cdt.is_edge(va, vb, f, i)) {
+    f->set_constraint(i, true);
+    f->neighbor(i)->set_constraint(cdt.mirror_index(f, i), true);
+    return;
+  }
+  cdt.insert_constraint(va, vb);
 }
 
 void UvTriangulation::insertLoop(const std::vector<glm::dvec2>& uv, std::vector<std::uint32_t>& ids) {
