@@ -379,13 +379,22 @@ std::optional<ModelEdge> clipKnotLines(const ModelEdge& edge, const std::vector<
     if (!edge.uses[ui].uv.empty()) to.uses[ui].uv.reserve(size);
   }
   newIndex.resize(n);
-  auto next = cuts.begin();
-  for (std::uint32_t k = 0; k < n; ++k) {
-    newIndex[k] = static_cast<std::uint32_t>(to.t.size());
-    to.t.push_back(edge.t[k]);
-    to.points.push_back(edge.points[k]);
+  // The samples between cuts are copied as runs (most of a clipped edge: a few cuts among dozens of samples).
+  std::uint32_t from = 0;  // the next sample of `edge` to copy
+  auto copyThrough = [&](std::uint32_t last) {
+    if (last + 1 <= from) return;
+    const auto first = static_cast<std::ptrdiff_t>(from), end = static_cast<std::ptrdiff_t>(last) + 1;
+    for (std::uint32_t k = from; k <= last; ++k) newIndex[k] = static_cast<std::uint32_t>(to.t.size() + (k - from));
+    to.t.insert(to.t.end(), edge.t.begin() + first, edge.t.begin() + end);
+    to.points.insert(to.points.end(), edge.points.begin() + first, edge.points.begin() + end);
     for (std::size_t ui = 0; ui < edge.uses.size(); ++ui)
-      if (!edge.uses[ui].uv.empty()) to.uses[ui].uv.push_back(edge.uses[ui].uv[k]);
+      if (!edge.uses[ui].uv.empty())
+        to.uses[ui].uv.insert(to.uses[ui].uv.end(), edge.uses[ui].uv.begin() + first, edge.uses[ui].uv.begin() + end);
+    from = last + 1;
+  };
+  for (auto next = cuts.begin(); next != cuts.end();) {
+    const std::uint32_t k = next->k;
+    copyThrough(k);
     for (; next != cuts.end() && next->k == k; ++next) {
       const double l = next->lambda;
       if (to.t.size() - 1 == newIndex[k] || l != (next - 1)->lambda) {  // a new sample (equal cuts share one)
@@ -399,6 +408,7 @@ std::optional<ModelEdge> clipKnotLines(const ModelEdge& edge, const std::vector<
       to.uses[next->use].uv.back()[next->axis] = next->value;
     }
   }
+  copyThrough(static_cast<std::uint32_t>(n - 1));
   for (std::uint32_t& k : onSample) k = newIndex[k];
   onKnot.insert(onKnot.end(), onSample.begin(), onSample.end());
   std::sort(onKnot.begin(), onKnot.end());

@@ -122,7 +122,14 @@ UvTriangulation::UvTriangulation() : impl_(std::make_unique<Impl>()) {}
 UvTriangulation::~UvTriangulation() = default;
 
 std::uint32_t UvTriangulation::insertPoint(const glm::dvec2& uv) {
-  return impl_->idOf(impl_->cdt.insert(K::Point_2(uv.x, uv.y)));
+  // The point location walks from a face of the last inserted vertex: consecutive insertions (a loop's
+  // points, a grid row) are neighbours, so the walk is a step or two instead of one across the triangulation.
+  // Where the walk starts decides only, for a point on an edge, which of the edge's two faces it reports, and so
+  // which of two equally Delaunay diagonals the flips keep among cocircular points (grid cells): the same
+  // vertices, another valid triangulation.
+  Impl& m = *impl_;
+  const Cdt::Face_handle start = m.handles.empty() ? Cdt::Face_handle() : m.handles.back()->face();
+  return m.idOf(m.cdt.insert(K::Point_2(uv.x, uv.y), start));
 }
 
 void UvTriangulation::insertConstraint(std::uint32_t a, std::uint32_t b) {
