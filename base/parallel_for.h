@@ -123,11 +123,17 @@ class HelperPool {
 }  // namespace parallel_detail
 
 // parallelForShared: the same contract (body(i) writes only what item i owns, so results do not depend
-// on the thread count), but items are handed out in shrinking runs from a shared counter, so uneven items
-// (faces of very different sizes) balance, and the call returns once every item is done: a helper that the
-// scheduler starts late (up to milliseconds on a loaded machine) finds nothing left and does not hold up the
-// caller (helpers share only the counters with it, so they may outlive the call). Helpers come from
-// parallel_detail::HelperPool (kept threads, woken per call), or are started and detached when the pool is busy.
+// on the thread count), but uneven items (faces of very different sizes) balance, and the call returns once
+// every item is done: a helper that the scheduler starts late (up to milliseconds on a loaded machine) finds
+// nothing left and does not hold up the caller (helpers share only the counters with it, so they may outlive
+// the call). Helpers come from parallel_detail::HelperPool (kept threads, woken per call), or are started and
+// detached when the pool is busy.
+// Each worker owns a contiguous share of the items (the caller the first) and takes runs from its front; a
+// worker out of items steals half of what another has left, from the back. Items therefore stay on the same
+// thread from one call to the next (a mesher called again on the same model finds its faces' data in that
+// core's cache instead of the other core's, which costs a few hundred nanoseconds per line on a virtual
+// machine), claims touch a counter no other worker is using, and threads write neighbouring output slots only
+// where a share ends.
 // `minPerThread`: items below which a further thread is not worth its start; count < 2 * minPerThread runs
 // on the calling thread alone.
 template <class Body>
@@ -135,40 +141,110 @@ void parallelForShared(std::size_t count, int threads, std::size_t minPerThread,
   std::size_t workers = threads > 0 ? static_cast<std::size_t>(threads) : std::thread::hardware_concurrency();
   workers =
       std::clamp<std::size_t>(workers, 1, std::max<std::size_t>(count / std::max<std::size_t>(minPerThread, 1), 1));
+  workers = std::min(workers, parallel_detail::HelperPool::kMaxHelpers + 1);
   if (workers == 1) {
     for (std::size_t i = 0; i < count; ++i) body(i);
     return;
   }
+  if (count > 0xffffffffu) {  // shares are packed as two 32-bit bounds: split such a loop statically
+    parallelFor(count, static_cast<int>(workers), body);
+    return;
+  }
+  struct alignas(64) Share {  // [begin, end) packed as begin << 32 | end, one cache line per worker
+    std::atomic<std::uint64_t> bounds{0};
+  };
   struct Shared {
-    std::atomic<std::size_t> next{0}, done{0};
-    std::size_t count = 0, divisor = 1;
+    std::unique_ptr<Share[]> shares;
+    std::atomic<std::size_t> done{0}, nextWorker{1};
+    std::size_t count = 0, workers = 0;
     const Body* body = nullptr;
   };
   auto shared = std::make_shared<Shared>();
+  shared->shares = std::make_unique<Share[]>(workers);
   shared->count = count;
-  shared->divisor = 4 * workers;
+  shared->workers = workers;
   shared->body = &body;
-  // Claims are guided (as OpenMP's schedule(guided)): each takes 1/(4 workers) of what is left, at least one
-  // item, so a loop of many small items (the mesher's edges and knot spans, about a microsecond each) touches
-  // the shared counters a few dozen times instead of once per item, and threads write neighbouring output
-  // slots only at claim ends; the last claims are single items, so uneven items still balance.
-  // Only a claimed item (i < count) touches body, and the caller waits for every claimed item to finish.
-  auto run = [](Shared& s) {
-    for (std::size_t begin = s.next.load(std::memory_order_relaxed);;) {
-      if (begin >= s.count) return;
-      const std::size_t end = begin + std::max<std::size_t>((s.count - begin) / s.divisor, 1);
-      if (!s.next.compare_exchange_weak(begin, end, std::memory_order_relaxed)) continue;  // begin reloaded
-      for (std::size_t i = begin; i < end; ++i) (*s.body)(i);
-      if (s.done.fetch_add(end - begin, std::memory_order_acq_rel) + (end - begin) == s.count) s.done.notify_all();
-      begin = s.next.load(std::memory_order_relaxed);
+  for (std::size_t w = 0; w < workers; ++w)
+    shared->shares[w].bounds.store((std::uint64_t{count * w / workers} << 32) | (count * (w + 1) / workers),
+                                   std::memory_order_relaxed);
+  // Takes a run from the front of share `w` (its owner: an eighth of what is left, at least one item) or from its
+  // back (a thief: half of what is left) as [first, last); false when the share is empty.
+  auto take = [](Shared& s, std::size_t w, bool front, std::size_t& first, std::size_t& last) {
+    std::atomic<std::uint64_t>& bounds = s.shares[w].bounds;
+    for (std::uint64_t b = bounds.load(std::memory_order_relaxed);;) {
+      const std::size_t begin = static_cast<std::size_t>(b >> 32), end = static_cast<std::size_t>(b & 0xffffffffu);
+      if (begin >= end) return false;
+      const std::size_t n = front ? std::max<std::size_t>((end - begin) / 8, 1) : (end - begin + 1) / 2;
+      first = front ? begin : end - n;
+      last = front ? begin + n : end;
+      const std::uint64_t next = front ? (std::uint64_t{last} << 32) | end : (std::uint64_t{begin} << 32) | first;
+      if (bounds.compare_exchange_weak(b, next, std::memory_order_relaxed)) return true;
     }
   };
+  // Only a claimed item (i < count) touches body, and the caller waits for every claimed item to finish.
+  auto run = [take](Shared& s, std::size_t w) {
+    auto work = [&s](std::size_t first, std::size_t last) {
+      for (std::size_t i = first; i < last; ++i) (*s.body)(i);
+      if (s.done.fetch_add(last - first, std::memory_order_acq_rel) + (last - first) == s.count) s.done.notify_all();
+    };
+    std::size_t first = 0, last = 0;
+    while (take(s, w, true, first, last)) work(first, last);
+    for (bool stole = true; stole;) {
+      stole = false;
+      for (std::size_t k = 1; k < s.workers; ++k)
+        while (take(s, (w + k) % s.workers, false, first, last)) work(first, last), stole = true;
+    }
+  };
+  auto helper = [shared, run] {
+    const std::size_t w = shared->nextWorker.fetch_add(1, std::memory_order_relaxed);
+    if (w < shared->workers) run(*shared, w);
+  };
   parallel_detail::HelperPool& pool = parallel_detail::HelperPool::instance();
-  const bool pooled = pool.post([shared, run] { run(*shared); }, workers - 1);
+  const bool pooled = pool.post(helper, workers - 1);
   if (!pooled)
-    for (std::size_t w = 1; w < workers; ++w) std::thread([shared, run] { run(*shared); }).detach();
-  run(*shared);
+    for (std::size_t w = 1; w < workers; ++w) std::thread(helper).detach();
+  run(*shared, 0);
   for (std::size_t d; (d = shared->done.load(std::memory_order_acquire)) < count;) shared->done.wait(d);
+  if (pooled) pool.release();
+}
+
+// parallelInvoke: runs `first` on the calling thread and `second` on a pool helper at the same time, and
+// returns when both are done; with threads < 2 (or the pool held by another call) both run here, first then
+// second. The caller keeps what `first` allocates and builds (the B-rep mesher's OpenMesh connectivity lives
+// on in the result), and runs `second` itself when no helper has started it by the time `first` is done.
+// Bodies must not throw.
+template <class First, class Second>
+void parallelInvoke(int threads, const First& first, const Second& second) {
+  const int workers = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
+  if (workers < 2) {
+    first();
+    second();
+    return;
+  }
+  struct Shared {
+    std::atomic<int> state{0};  // 0 waiting, 1 taken by a helper, 2 done by it, 3 taken by the caller
+    const Second* second = nullptr;
+  };
+  auto shared = std::make_shared<Shared>();
+  shared->second = &second;
+  parallel_detail::HelperPool& pool = parallel_detail::HelperPool::instance();
+  // A helper that wakes after the caller took `second` finds state 3 and touches nothing else.
+  const bool pooled = pool.post(
+      [shared] {
+        int expected = 0;
+        if (!shared->state.compare_exchange_strong(expected, 1, std::memory_order_acq_rel)) return;
+        (*shared->second)();
+        shared->state.store(2, std::memory_order_release);
+        shared->state.notify_all();
+      },
+      1);
+  first();
+  int expected = 0;
+  if (!pooled || shared->state.compare_exchange_strong(expected, 3, std::memory_order_acq_rel)) {
+    second();
+  } else {
+    for (int s; (s = shared->state.load(std::memory_order_acquire)) != 2;) shared->state.wait(s);
+  }
   if (pooled) pool.release();
 }
 

@@ -263,10 +263,10 @@ CandidateSet gatherCandidates(const SurfaceModel& model, const std::vector<FaceG
 }
 
 // Step 2: position, exact normal and attribute values of every candidate, in parallel, each slot written once.
-Evaluated evaluateCandidates(const SurfaceModel& model, const std::vector<Candidate>& candidates,
-                             const std::vector<Attribute>& attributes, const TessellationOptions& options) {
+// `ev` is resized (no allocation when the caller sized it).
+void evaluateCandidates(const SurfaceModel& model, const std::vector<Candidate>& candidates,
+                        const std::vector<Attribute>& attributes, const TessellationOptions& options, Evaluated& ev) {
   const size_t nattr = attributes.size();
-  Evaluated ev;
   ev.position.resize(candidates.size());
   ev.normal.resize(candidates.size());
   ev.values.resize(candidates.size() * nattr);
@@ -284,7 +284,6 @@ Evaluated evaluateCandidates(const SurfaceModel& model, const std::vector<Candid
         }
       },
       options.evaluation);
-  return ev;
 }
 
 // Step 3: the triangles (candidate indices) and which candidates they reference.
@@ -552,7 +551,7 @@ Tessellation::Tessellation(const SurfaceModel& model, std::vector<Attribute> att
   auto evaluate = [&](int threads) {
     TessellationOptions o = options;
     o.threads = threads;
-    ev = evaluateCandidates(model, set.candidates, m.attributes, o);
+    evaluateCandidates(model, set.candidates, m.attributes, o, ev);
     // Points of B-rep edges take the edge's position, the same on every face along it (watertight).
     for (const auto& [k, p] : set.edgePositions) ev.position[k] = p;
   };
@@ -573,15 +572,22 @@ Tessellation::Tessellation(const SurfaceModel& model, std::vector<Attribute> att
       evaluate(1);
       connect();
     } else {
-      // parallelForShared's bodies must not throw: an exception (allocation) comes back to this thread.
+      // This thread builds the connectivity (the mesh it allocates stays in the result, and is freed by whoever
+      // frees the result, not handed between threads); a helper evaluates into arrays sized here. Bodies of
+      // parallelInvoke must not throw: an exception (allocation) comes back to this thread.
+      ev.position.resize(set.candidates.size());
+      ev.normal.resize(set.candidates.size());
+      ev.values.resize(set.candidates.size() * m.attributes.size());
       std::exception_ptr failed[2];
-      parallelForShared(2, 2, 1, [&](size_t k) {
+      auto guarded = [&failed](int k, auto&& body) {
         try {
-          k == 0 ? connect() : evaluate(threads - 1);
+          body();
         } catch (...) {
           failed[k] = std::current_exception();
         }
-      });
+      };
+      parallelInvoke(
+          threads, [&] { guarded(0, connect); }, [&] { guarded(1, [&] { evaluate(threads - 1); }); });
       for (const std::exception_ptr& e : failed)
         if (e) std::rethrow_exception(e);
     }

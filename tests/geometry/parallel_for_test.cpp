@@ -1,5 +1,6 @@
-// parallelForShared (base/parallel_for.h): every item runs exactly once, whatever the thread count and the
-// per-thread minimum, and the call returns only after all of them (the helpers are detached or pooled).
+// parallelForShared and parallelInvoke (base/parallel_for.h): every item runs exactly once, whatever the thread
+// count and the per-thread minimum, and the call returns only after all of them (the helpers are detached or
+// pooled).
 #include "base/parallel_for.h"
 
 #include <gtest/gtest.h>
@@ -57,6 +58,54 @@ TEST(ParallelForShared, NestedConcurrentAndBackToBackCallsRunEveryItemOnce) {
     ASSERT_EQ(a[k].load(), 50) << "item " << k;
     ASSERT_EQ(b[k].load(), 50) << "item " << k;
   }
+}
+
+// Each worker starts on its own share (the caller on the first); one that runs out steals from the back of
+// another's. Here the caller's first item waits until some other thread has run an item of the caller's share,
+// which only a steal can do: without stealing the helper stops after its own share and the wait times out.
+TEST(ParallelForShared, IdleWorkersStealFromTheOthersShares) {
+  const std::thread::id caller = std::this_thread::get_id();
+  constexpr std::size_t kCount = 64;
+  std::vector<std::atomic<int>> hits(kCount);
+  std::atomic<bool> stolen{false}, timedOut{false};
+  parallelForShared(kCount, 2, 1, [&](std::size_t i) {
+    hits[i].fetch_add(1);
+    if (i < kCount / 2 && std::this_thread::get_id() != caller) stolen = true;
+    if (i == 0) {
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+      while (!stolen && std::chrono::steady_clock::now() < deadline)
+        std::this_thread::sleep_for(std::chrono::microseconds(100));
+      timedOut = !stolen;
+    }
+  });
+  EXPECT_FALSE(timedOut.load()) << "no other thread took an item of the caller's share";
+  for (std::size_t i = 0; i < kCount; ++i) ASSERT_EQ(hits[i].load(), 1) << "item " << i;
+}
+
+// parallelInvoke runs the first body on the calling thread and the second once, on a helper or (one thread, or
+// the pool busy in a nested call) on the caller after the first.
+TEST(ParallelInvoke, RunsBothOnceTheFirstOnTheCaller) {
+  const std::thread::id caller = std::this_thread::get_id();
+  for (int threads : {1, 2, 4}) {
+    std::atomic<int> first{0}, second{0};
+    std::thread::id firstOn;
+    parallelInvoke(
+        threads,
+        [&] {
+          firstOn = std::this_thread::get_id();
+          first.fetch_add(1);
+        },
+        [&] { second.fetch_add(1); });
+    EXPECT_EQ(first.load(), 1);
+    EXPECT_EQ(second.load(), 1);
+    EXPECT_EQ(firstOn, caller);
+  }
+  std::vector<std::atomic<int>> hits(2 * 32);
+  parallelForShared(32, 2, 1, [&](std::size_t i) {
+    parallelInvoke(
+        2, [&] { hits[2 * i].fetch_add(1); }, [&] { hits[2 * i + 1].fetch_add(1); });
+  });
+  for (std::size_t k = 0; k < hits.size(); ++k) ASSERT_EQ(hits[k].load(), 1) << "nested body " << k;
 }
 
 // A forked child (as the isolated CAD reader is) has none of the parent's pool threads: its calls start
