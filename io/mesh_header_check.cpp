@@ -549,4 +549,22 @@ void checkStlAscii(std::istream& in, const std::string& file) {
   }
 }
 
+void checkStlBinary(std::istream& in, const std::string& file, std::uint32_t triangles) {
+  char record[50];
+  for (std::uint32_t t = 0; t < triangles; ++t) {
+    if (!in.read(record, sizeof record))
+      throw InputError(file, 0, "cannot parse as STL: the file ends inside triangle " + std::to_string(t));
+    for (int k = 0; k < 9; ++k) {
+      std::uint32_t bits = 0;
+      for (int b = 3; b >= 0; --b) bits = (bits << 8) | static_cast<unsigned char>(record[12 + 4 * k + b]);
+      float x = 0.0f;
+      std::memcpy(&x, &bits, sizeof x);
+      if (!std::isfinite(x))
+        throw InputError(file, 0,
+                         "cannot parse as STL: triangle " + std::to_string(t) + " vertex " + std::to_string(k / 3) +
+                             " has a coordinate that is not finite");
+    }
+  }
+}
+
 }  // namespace ab::mesh_check

@@ -47,4 +47,9 @@ PlyShape checkPly(std::istream& in, const std::string& file, std::uintmax_t file
 // InputError(file, line, ...).
 void checkStlAscii(std::istream& in, const std::string& file);
 
+// Binary STL (the caller has matched the file size to the triangle count and read the 84-byte header): every
+// vertex coordinate finite (OpenMesh takes NaN, and its vertex merging then reports a manifold error instead).
+// The facet normals are not checked (the mesh does not use them). Throws InputError(file, 0, ...).
+void checkStlBinary(std::istream& in, const std::string& file, std::uint32_t triangles);
+
 }  // namespace ab::mesh_check

@@ -113,7 +113,10 @@ FileFacts scanStl(std::istream& in, const std::string& file, std::uintmax_t size
   if (in.gcount() == 84) {
     std::uint32_t n = 0;
     for (int k = 3; k >= 0; --k) n = (n << 8) | static_cast<unsigned char>(head[80 + k]);
-    if (size == 84 + 50ull * n) return {};
+    if (size == 84 + 50ull * n) {
+      mesh_check::checkStlBinary(in, file, n);
+      return {};
+    }
   }
   std::string text(head, static_cast<size_t>(in.gcount()));
   const size_t start = text.find_first_not_of(" \t\r\n");

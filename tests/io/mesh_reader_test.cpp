@@ -12,6 +12,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <map>
 
 namespace ab {
@@ -201,6 +202,12 @@ TEST(MeshReader, BadFilesAreInputErrorsNamingTheFile) {
                    "vertex '1e300' is not one of three finite numbers that fit a float", 6);
   expectInputError(writeFile("short.stl", std::string(stl).replace(stl.find("0 1 0"), 5, "0 1")),
                    "a vertex line with fewer than three numbers", 6);
+  // A binary STL corner that is NaN: OpenMesh took it, and its vertex merging made the mesh "no faces".
+  std::string binary = tetrahedronBinaryStl();
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  binary.replace(84 + 2 * 50 + 12 + 4 * 4, 4, reinterpret_cast<const char*>(&nan), 4);  // triangle 2, vertex 1, y
+  expectInputError(writeFile("nan_binary.stl", binary), "triangle 2 vertex 1 has a coordinate that is not finite");
+  EXPECT_EQ(readControlMesh(writeFile("finite_binary.stl", tetrahedronBinaryStl())).faceSizes.size(), 4u);
   expectInputError(writeFile("big.off", "OFF\n3 1 0\n0 0 0\n1e300 0 0\n0 1 0\n3 0 1 2\n"),
                    "vertex 1: coordinate '1e300' does not fit a float", 4);
   expectInputError(writeFile("colour.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2 45555555555555555555555\n"),
