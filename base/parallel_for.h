@@ -2,7 +2,7 @@
 // parallelFor: runs body(i) for i in [0, count) on a few std::threads. Indices are handed out in fixed
 // contiguous chunks, so a body that writes only to slot i gives the same result for any thread count.
 // body must not throw (evaluation code in hot loops reports NaN instead).
-#include <unistd.h>
+#include <pthread.h>
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -59,8 +59,9 @@ class HelperPool {
   // held by another call. The caller must call release() after its loop, whether or not helpers came.
   bool post(std::function<void()> task, std::size_t helpers) {
     // A forked child (the isolated CAD reader) has none of the pool's threads and may hold its mutex in
-    // whatever state the fork left it: it does not use the pool.
-    if (::getpid() != owner_) return false;
+    // whatever state the fork left it: it does not use the pool. (A flag set by a fork handler, not a getpid()
+    // per call: a system call costs about a microsecond on these virtual machines, five per B-rep mesh.)
+    if (forkedChild().load(std::memory_order_relaxed)) return false;
     if (busy_.exchange(true, std::memory_order_acquire)) return false;
     helpers = std::min(helpers, kMaxHelpers);
     {
@@ -111,7 +112,13 @@ class HelperPool {
 #endif
   }
 
-  const pid_t owner_ = ::getpid();
+  HelperPool() {
+    ::pthread_atfork(nullptr, nullptr, [] { forkedChild().store(true, std::memory_order_relaxed); });
+  }
+  static std::atomic<bool>& forkedChild() {
+    static std::atomic<bool> flag{false};
+    return flag;
+  }
   std::atomic<bool> busy_{false};
   std::mutex mutex_;
   std::condition_variable wake_;
