@@ -38,7 +38,7 @@ void evaluateAttributes(const SurfaceModel& model, std::span<const SurfaceLocati
         evaluators[face] = std::make_unique<NurbsBatchEvaluator>(*nurbs->surface);
     }
   }
-  // Blocks differ in size (a face's points end a block), so they are handed out from a shared counter; below
+  // Blocks differ in size (a face's points end a block), so they are shared with stealing; below
   // about a thousand points (0.2 us each) a helper is not worth waking.
   parallelForShared(blocks.size(), where.size() < 2 * kPointsPerThread ? 1 : threads, 1, [&](std::size_t b) {
     const Block& block = blocks[b];

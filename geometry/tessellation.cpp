@@ -492,8 +492,8 @@ std::vector<BrepFaceMesh> meshBrepFaces(const SurfaceModel& model, const std::ve
   // at the middle sample of their edge, for every face using it, until no segment crosses (or no sample
   // is left between the two points).
   for (int round = 0; round < 8; ++round) {
-    // Faces are few triangles each (about 8 on as1_pe_203) and uneven: handed out one by one, and a
-    // second thread only for enough of them to pay its start.
+    // Faces are few triangles each (about 8 on as1_pe_203) and uneven: shared with stealing
+    // (parallelForShared), and a second thread only for enough of them to pay its start.
     todo.clear();
     for (size_t f = 0; f < model.faces.size(); ++f)
       if (redo[f] && !model.faces[f].boundary.empty()) todo.push_back(f);
