@@ -1,9 +1,9 @@
 #include "geometry/nurbs_batch.h"
 
+#include "base/parallel_for.h"
 #include "geometry/nurbs_batch_kernels.h"
 
 #include <algorithm>
-#include <atomic>
 #include <cmath>
 #include <thread>
 #include <vector>
@@ -104,11 +104,11 @@ const detail::BatchKernels& pickKernels(BatchIsa wanted) {
   return detail::batchKernelsBaseline();
 }
 
-// Runs `work` on `threads` threads, the calling thread being one of them, and hands out the items [0, count)
-// in blocks of `block` from a shared counter, so that a thread that started late or runs slower simply
-// takes fewer blocks. (parallelFor starts a new thread per share and splits statically; on a busy 2-core
-// machine waiting for the extra thread to be scheduled costs up to a millisecond per call.) Every item
-// writes its own outputs, so the results do not depend on who computes what.
+// Runs `work` on `threads` threads, the calling thread being one of them, over the items [0, count) in blocks
+// of `block` (base/parallel_for.h's parallelForShared: kept helper threads, each with its own share of the
+// blocks, stealing from the others' when it runs out, so that a thread that started late or runs slower
+// simply takes fewer blocks). Every item writes its own outputs, so the results do not depend on who computes
+// what.
 template <class Work>
 void shareWork(std::size_t count, std::size_t block, int threads, const AttributeBatch& out, const Work& work) {
   const std::size_t blocks = (count + block - 1) / block;
@@ -119,16 +119,8 @@ void shareWork(std::size_t count, std::size_t block, int threads, const Attribut
   // 69 instead of 59 M points/s) and cost a single thread (38 instead of 53), so only that case streams.
   constexpr std::size_t kStreamBytes = std::size_t{16} << 20;
   const bool stream = workers > 1 && out.size() * kBatchFieldCount * sizeof(double) > kStreamBytes;
-  std::atomic<std::size_t> next{0};
-  auto run = [&] {
-    for (std::size_t b; (b = next.fetch_add(1, std::memory_order_relaxed)) < blocks;)
-      work(b * block, std::min(count, (b + 1) * block), stream);
-  };
-  std::vector<std::thread> helpers;
-  helpers.reserve(workers - 1);
-  for (std::size_t w = 1; w < workers; ++w) helpers.emplace_back(run);
-  run();
-  for (std::thread& t : helpers) t.join();
+  parallelForShared(blocks, static_cast<int>(workers), 1,
+                    [&](std::size_t b) { work(b * block, std::min(count, (b + 1) * block), stream); });
 }
 
 }  // namespace
