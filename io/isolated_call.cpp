@@ -8,6 +8,9 @@
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#ifdef AB_ADDRESS_SANITIZER
+#include <sanitizer/common_interface_defs.h>
+#endif
 
 #include <cerrno>
 #include <chrono>
@@ -40,6 +43,12 @@ void writeAll(int fd, const char* data, std::size_t size) {
   // The kernel's default action, so that the parent sees the signal (a sanitizer's handler would turn a
   // segfault into exit status 1).
   for (int sig : {SIGSEGV, SIGBUS, SIGFPE, SIGILL}) std::signal(sig, SIG_DFL);
+#ifdef AB_ADDRESS_SANITIZER
+  // ASan may keep its own SEGV handler all the same; its report here must not run the death callback that the
+  // parent registered: under libFuzzer that callback saves the input as a crash finding, though the parent
+  // contains the child's failure as it should (fuzz_cad_reader's smoke saved OpenCASCADE's IGES crashes).
+  __sanitizer_set_death_callback(nullptr);
+#endif
   const int devNull = ::open("/dev/null", O_WRONLY);
   if (devNull >= 0) {
     ::dup2(devNull, STDOUT_FILENO);
