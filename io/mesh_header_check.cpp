@@ -61,6 +61,16 @@ bool parseDouble(const std::string& t, double& x) {
 // OpenMesh reads coordinates as floats: a larger value fails its streams (OFF, PLY) or is clamped (STL).
 bool fitsFloat(double x) { return std::abs(x) <= std::numeric_limits<float>::max(); }
 
+// A little-endian 32-bit word of a binary file (binary OFF and STL), and the float it holds.
+std::uint32_t littleEndian32(const unsigned char* b) {
+  return b[0] | (b[1] << 8) | (std::uint32_t{b[2]} << 16) | (std::uint32_t{b[3]} << 24);
+}
+float floatOf(std::uint32_t word) {
+  float x = 0.0f;
+  std::memcpy(&x, &word, sizeof x);
+  return x;
+}
+
 std::string tooLarge(long count, const char* what, std::uintmax_t fileSize) {
   return "declares " + std::to_string(count) + " " + what + ", more than a file of " + std::to_string(fileSize) +
          " bytes can hold";
@@ -203,7 +213,7 @@ OffShape checkOffBinary(std::istream& raw, const std::string& file, std::uintmax
                        std::string("cannot parse as OFF: the binary file ends ") + where +
                            (of < 0 ? "" : " " + std::to_string(item) + " of " + std::to_string(of)));
     at += 4;
-    return b[0] | (b[1] << 8) | (std::uint32_t{b[2]} << 16) | (std::uint32_t{b[3]} << 24);
+    return littleEndian32(b);
   };
   auto readInt = [&](const char* where, long item = 0, long of = -1) {
     return long{static_cast<std::int32_t>(word(where, item, of))};
@@ -228,10 +238,7 @@ OffShape checkOffBinary(std::istream& raw, const std::string& file, std::uintmax
   if (colours) return shape;
   for (long v = 0; v < nv; ++v)
     for (int k = 0; k < perVertex; ++k) {
-      const std::uint32_t u = word("in vertex", v, nv);
-      float x = 0.0f;
-      std::memcpy(&x, &u, 4);
-      if (!std::isfinite(x))
+      if (!std::isfinite(floatOf(word("in vertex", v, nv))))
         throw InputError(file, 0, "vertex " + std::to_string(v) + " has a value that is not finite");
     }
   for (long f = 0; f < nf; ++f) {
@@ -550,20 +557,15 @@ void checkStlAscii(std::istream& in, const std::string& file) {
 }
 
 void checkStlBinary(std::istream& in, const std::string& file, std::uint32_t triangles) {
-  char record[50];
+  unsigned char record[50];  // normal, three corners (floats), attribute count
   for (std::uint32_t t = 0; t < triangles; ++t) {
-    if (!in.read(record, sizeof record))
+    if (!in.read(reinterpret_cast<char*>(record), sizeof record))
       throw InputError(file, 0, "cannot parse as STL: the file ends inside triangle " + std::to_string(t));
-    for (int k = 0; k < 9; ++k) {
-      std::uint32_t bits = 0;
-      for (int b = 3; b >= 0; --b) bits = (bits << 8) | static_cast<unsigned char>(record[12 + 4 * k + b]);
-      float x = 0.0f;
-      std::memcpy(&x, &bits, sizeof x);
-      if (!std::isfinite(x))
+    for (int k = 0; k < 9; ++k)
+      if (!std::isfinite(floatOf(littleEndian32(record + 12 + 4 * k))))
         throw InputError(file, 0,
                          "cannot parse as STL: triangle " + std::to_string(t) + " vertex " + std::to_string(k / 3) +
                              " has a coordinate that is not finite");
-    }
   }
 }
 

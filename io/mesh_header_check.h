@@ -48,7 +48,8 @@ PlyShape checkPly(std::istream& in, const std::string& file, std::uintmax_t file
 void checkStlAscii(std::istream& in, const std::string& file);
 
 // Binary STL (the caller has matched the file size to the triangle count and read the 84-byte header): every
-// vertex coordinate finite (OpenMesh takes NaN, and its vertex merging then reports a manifold error instead).
+// vertex coordinate finite (OpenMesh takes NaN: the mesh got a NaN vertex, or its vertex merging refused a face
+// for the wrong reason, or a one-facet file came out "no faces").
 // The facet normals are not checked (the mesh does not use them). Throws InputError(file, 0, ...).
 void checkStlBinary(std::istream& in, const std::string& file, std::uint32_t triangles);
 
