@@ -24,7 +24,10 @@ add_library(ab_app STATIC
   viewer/edit_session.cpp
   viewer/orbit_camera.cpp
   viewer/viewer_app.cpp
+  viewer/viewer_files.cpp
+  viewer/viewer_input.cpp
   viewer/viewer_panels.cpp
+  viewer/viewer_picture.cpp
   viewer/viewer_state.cpp
 )
 target_link_libraries(ab_app PUBLIC ab_io ab_geometry ab_render ab_stb CLI11::CLI11 nlohmann_json::nlohmann_json)

@@ -2,8 +2,8 @@
 // The records that `probe`, `pick` and the viewer's pick panel print: one exact evaluation at a surface
 // location with the keys face,u,v,point,normal,su,sv,suv,suu,svv,n,K,H,k1,k2 (JSON object or CSV row), so
 // every command reports an attribute the same way.
-#include "geometry/attributes.h"
-#include "geometry/surface_model.h"
+#include "geometry/model/attributes.h"
+#include "geometry/model/surface_model.h"
 
 #include <nlohmann/json.hpp>
 

@@ -7,6 +7,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -65,6 +66,11 @@ WarningsOnSuccess::~WarningsOnSuccess() {
 
 void WarningsOnSuccess::add(const SurfaceModel& model) {
   lines_.insert(lines_.end(), model.warnings.begin(), model.warnings.end());
+}
+
+GlContextOptions glContextOptions() {
+  const char* devices = std::getenv("AB_EGL_DEVICE");
+  return GlContextOptions{devices != nullptr && *devices != '\0'};
 }
 
 std::optional<SubdivScheme> parseScheme(const std::string& s) {

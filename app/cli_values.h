@@ -2,8 +2,9 @@
 // Parsing of command-line values shared by the subcommands: "U,V" pairs, "X,Y,Z" triples, uv files, and
 // the checked lookup of a query location in a model (face in range, (u,v) inside the face's domain).
 #include "base/format.h"
-#include "geometry/subdiv_surface.h"
-#include "geometry/surface_model.h"
+#include "geometry/model/surface_model.h"
+#include "geometry/subdiv/subdiv_surface.h"
+#include "render/gl_context.h"
 
 #include <optional>
 
@@ -39,6 +40,10 @@ void addSchemeOption(CLI::App& sub, std::string& scheme);
 void addFormatOption(CLI::App& sub, std::string& format);
 // "" -> automatic choice; otherwise the named scheme. Throws InputError on an unknown name.
 std::optional<SubdivScheme> parseScheme(const std::string& name);
+
+// The headless GL context's display order: AB_EGL_DEVICE set to anything non-empty (scripts/bench --gpu sets
+// it) tries EGL devices before Mesa's surfaceless platform, so a GPU wins over llvmpipe where both exist.
+GlContextOptions glContextOptions();
 
 // Parses `count` comma-separated numbers; throws InputError naming `what` (e.g. "--uv") on failure.
 std::vector<double> parseNumberList(const std::string& text, size_t count, const std::string& what);

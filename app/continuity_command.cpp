@@ -1,8 +1,8 @@
 // `attrblocks continuity`: derivative jumps and G1/G2 defects across every knot line and every edge that
-// two faces share (geometry/continuity.h), one record per line, then a summary of the worst defects.
+// two faces share (geometry/analysis/continuity.h), one record per line, then a summary of the worst defects.
 #include "app/cli_values.h"
 #include "app/commands.h"
-#include "geometry/continuity.h"
+#include "geometry/analysis/continuity.h"
 #include "io/model_loader.h"
 
 #include <CLI/CLI.hpp>

@@ -1,5 +1,5 @@
 // `attrblocks edit SURFACE.obj [--move I,J,DX,DY,DZ] [--weight I,J,W] [--insert-knot u|v,VALUE] ... -o OUT.obj`:
-// scripted control-point and knot edits of one OBJ free-form surface (geometry/nurbs_edit.h), applied in
+// scripted control-point and knot edits of one OBJ free-form surface (geometry/nurbs/nurbs_edit.h), applied in
 // the order given on the command line, written back as OBJ free-form (exact round trip) atomically.
 #include "app/cli_values.h"
 #include "app/commands.h"

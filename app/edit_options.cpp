@@ -111,11 +111,8 @@ std::vector<ScriptedEdit> editsInOrder(const CLI::App& sub, const std::string& f
 }
 
 void applyScriptedEdit(EditHistory& history, const ScriptedEdit& edit, const std::string& file) {
-  try {
-    history.apply(edit.edit);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(file, 0, edit.text + ": " + e.what());
-  }
+  inputErrorsAt(
+      file, 0, [&] { history.apply(edit.edit); }, edit.text + ": ");
 }
 
 }  // namespace ab

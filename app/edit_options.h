@@ -2,7 +2,7 @@
 // The edit options shared by `edit` and `view` (--move, --weight, --insert-knot, --remove-knot,
 // --move-knot, --knots, --elevate): registration on a CLI11 subcommand and the edits they name, in the
 // order they were given on the command line.
-#include "geometry/nurbs_edit.h"
+#include "geometry/nurbs/nurbs_edit.h"
 
 #include <string>
 #include <vector>

@@ -7,7 +7,7 @@
 #include "app/commands.h"
 #include "app/scene_model.h"
 #include "base/input_error.h"
-#include "geometry/tessellation.h"
+#include "geometry/tessellation/tessellation.h"
 #include "io/atomic_file.h"
 #include "io/export_formats.h"
 #include "io/model_loader.h"
@@ -83,90 +83,129 @@ void parseGrid(const std::string& text, int& nu, int& nv) {
   nv = static_cast<int>(x[1]);
 }
 
-void runExport(const ExportOptions& o, const CLI::App& sub) {
-  // 1. Everything that can be checked without reading the input.
-  const ExportFormat format = exportFormatFromPath(o.output);
-  const bool csv = format == ExportFormat::Csv;
-  const bool given[] = {sub.count("--tolerance") > 0, sub.count("--max-edge") > 0, sub.count("--max-triangles") > 0};
-  if (csv && o.grid.empty()) throw InputError(o.output, 0, "CSV export samples regular grids: give --grid NU,NV");
-  if (!csv && !o.grid.empty()) throw InputError(o.output, 0, "--grid applies to .csv output only");
-  if (csv && (given[0] || given[1] || given[2]))
-    throw InputError(o.output, 0, "--tolerance, --max-edge and --max-triangles apply to .ply and .vtu output only");
-  int nu = 0, nv = 0;
-  if (csv) parseGrid(o.grid, nu, nv);
-  if (given[0] && !(o.tolerance > 0 && std::isfinite(o.tolerance)))
-    throw InputError("", 0, "--tolerance must be a positive number");
-  if (given[1] && !(o.maxEdge >= 0 && std::isfinite(o.maxEdge)))
-    throw InputError("", 0, "--max-edge must be a non-negative number (0: no limit)");
-  if (given[2] && o.maxTriangles < 2) throw InputError("", 0, "--max-triangles must be at least 2");
-  if (o.threads < 0) throw InputError("", 0, "--threads must be >= 0 (0: all cores)");
-  const bool sceneInput = isSceneFile(o.file);
+// What the command line asks for, checked before the input is read (step 1 of runExport).
+struct ExportRequest {
+  ExportFormat format = ExportFormat::Ply;
+  bool csv = false;
+  bool given[3] = {};  // --tolerance, --max-edge, --max-triangles on the command line
+  int nu = 0, nv = 0;  // --grid
+  bool sceneInput = false;
   AttributeChoice attributes;
-  if (!o.attributes.empty())
-    attributes =
-        parseAttributeList(o.attributes, sceneInput ? fieldNamesOf(loadScene(o.file)) : std::vector<std::string>{});
-  checkOutputLocation(o.output);
+};
 
-  // 2. The input: a surface file, or a scene standing for its surfaces.
-  LoadOptions load;
-  load.scheme = parseScheme(o.scheme);
+// The input and what the work needs of it (step 2 of runExport).
+struct ExportInput {
   TessellationOptions topt;
   SurfaceModel model;
   SceneModel scene;  // fields of a scene input (they refer to `scene.model`'s faces by index only)
-  if (sceneInput) {
-    scene = loadSceneModel(o.file, load);
-    model = scene.model;
-    if (o.attributes.empty()) {
-      attributes.geometric = scene.attributes;
-      for (const SceneField& f : scene.fields) attributes.fields.push_back(f.name);
-    }
-    topt.chordalTolerance = scene.tolerance;
-    if (scene.maxTriangles > 0) topt.maxTriangles = static_cast<std::size_t>(scene.maxTriangles);
-  } else {
-    model = loadModel(o.file, load);
-  }
-  WarningsOnSuccess warnings;
-  warnings.add(model);
-  if (attributes.empty()) attributes.geometric.assign(kAllAttributes.begin(), kAllAttributes.end());
   std::vector<NamedField> fields;
-  for (const std::string& name : attributes.fields)
-    for (const SceneField& f : scene.fields)
-      if (f.name == name) fields.push_back({f.name, f.field.get()});
-  if (given[0]) topt.chordalTolerance = o.tolerance;
-  if (given[1]) topt.maxEdgeLength = o.maxEdge;
-  if (given[2]) topt.maxTriangles = static_cast<std::size_t>(o.maxTriangles);
-  topt.threads = o.threads;
+};
 
-  // 3. The work; a line on stderr when someone watches or it took a while.
-  const auto start = std::chrono::steady_clock::now();
-  std::string summary;
-  if (csv) {
-    writeGridCsvFile(model, attributes.geometric, nu, nv, o.output, o.threads, fields);
-    summary = countOf(static_cast<long long>(model.faces.size()), "face") + " x " + std::to_string(nu) + " x " +
-              std::to_string(nv) + " grid points";
-  } else {
-    std::optional<Tessellation> tessellation;
-    try {
-      tessellation.emplace(model, attributes.geometric, topt);
-    } catch (const TessellationLimitError& e) {
-      throw InputError(o.file, 0, e.what());
-    } catch (const std::invalid_argument& e) {
-      throw InputError(o.file, 0, std::string(given[2] ? "--max-triangles: " : "tessellation: ") + e.what());
+// 1. Everything that can be checked without reading the input.
+ExportRequest checkRequest(const ExportOptions& o, const CLI::App& sub) {
+  ExportRequest r;
+  r.format = exportFormatFromPath(o.output);
+  r.csv = r.format == ExportFormat::Csv;
+  r.given[0] = sub.count("--tolerance") > 0;
+  r.given[1] = sub.count("--max-edge") > 0;
+  r.given[2] = sub.count("--max-triangles") > 0;
+  if (r.csv && o.grid.empty()) throw InputError(o.output, 0, "CSV export samples regular grids: give --grid NU,NV");
+  if (!r.csv && !o.grid.empty()) throw InputError(o.output, 0, "--grid applies to .csv output only");
+  if (r.csv && (r.given[0] || r.given[1] || r.given[2]))
+    throw InputError(o.output, 0, "--tolerance, --max-edge and --max-triangles apply to .ply and .vtu output only");
+  if (r.csv) parseGrid(o.grid, r.nu, r.nv);
+  if (r.given[0] && !(o.tolerance > 0 && std::isfinite(o.tolerance)))
+    throw InputError("", 0, "--tolerance must be a positive number");
+  if (r.given[1] && !(o.maxEdge >= 0 && std::isfinite(o.maxEdge)))
+    throw InputError("", 0, "--max-edge must be a non-negative number (0: no limit)");
+  if (r.given[2] && o.maxTriangles < 2) throw InputError("", 0, "--max-triangles must be at least 2");
+  if (o.threads < 0) throw InputError("", 0, "--threads must be >= 0 (0: all cores)");
+  r.sceneInput = isSceneFile(o.file);
+  if (!o.attributes.empty())
+    r.attributes =
+        parseAttributeList(o.attributes, r.sceneInput ? fieldNamesOf(loadScene(o.file)) : std::vector<std::string>{});
+  checkOutputLocation(o.output);
+  return r;
+}
+
+// 2. The input: a surface file, or a scene standing for its surfaces (its attributes unless --attributes
+// names others, its tolerance and triangle cap).
+ExportInput loadInput(const ExportOptions& o, ExportRequest& r) {
+  LoadOptions load;
+  load.scheme = parseScheme(o.scheme);
+  ExportInput in;
+  if (r.sceneInput) {
+    in.scene = loadSceneModel(o.file, load);
+    in.model = in.scene.model;
+    if (o.attributes.empty()) {
+      r.attributes.geometric = in.scene.attributes;
+      for (const SceneField& f : in.scene.fields) r.attributes.fields.push_back(f.name);
     }
-    for (const NamedField& f : fields) tessellation->addField(f.name, *f.field, {}, o.threads);
-    const Tessellation& t = *tessellation;
-    if (format == ExportFormat::Ply)
-      writePlyFile(t, o.output);
-    else
-      writeVtuFile(t, o.output);
-    summary = std::to_string(t.vertexCount()) + " vertices, " + std::to_string(t.triangleCount()) +
-              " triangles, chordal tolerance " + formatNumber(t.effectiveTolerance()) +
-              (t.capped() ? " (coarsened to --max-triangles)" : "");
+    in.topt.chordalTolerance = in.scene.tolerance;
+    if (in.scene.maxTriangles > 0) in.topt.maxTriangles = static_cast<std::size_t>(in.scene.maxTriangles);
+  } else {
+    in.model = loadModel(o.file, load);
   }
+  return in;
+}
+
+// The attributes (all geometric ones when nothing chose any), the scene's fields among them and the
+// command line's tessellation options over the scene's.
+void finishOptions(const ExportOptions& o, ExportRequest& r, ExportInput& in) {
+  if (r.attributes.empty()) r.attributes.geometric.assign(kAllAttributes.begin(), kAllAttributes.end());
+  for (const std::string& name : r.attributes.fields)
+    for (const SceneField& f : in.scene.fields)
+      if (f.name == name) in.fields.push_back({f.name, f.field.get()});
+  if (r.given[0]) in.topt.chordalTolerance = o.tolerance;
+  if (r.given[1]) in.topt.maxEdgeLength = o.maxEdge;
+  if (r.given[2]) in.topt.maxTriangles = static_cast<std::size_t>(o.maxTriangles);
+  in.topt.threads = o.threads;
+}
+
+// The CSV grids; returns the summary line's words.
+std::string writeGrids(const ExportOptions& o, const ExportRequest& r, const ExportInput& in) {
+  writeGridCsvFile(in.model, r.attributes.geometric, r.nu, r.nv, o.output, o.threads, in.fields);
+  return countOf(static_cast<long long>(in.model.faces.size()), "face") + " x " + std::to_string(r.nu) + " x " +
+         std::to_string(r.nv) + " grid points";
+}
+
+// The tessellation as PLY or VTU; returns the summary line's words.
+std::string writeMesh(const ExportOptions& o, const ExportRequest& r, const ExportInput& in) {
+  const auto& given = r.given;
+  std::optional<Tessellation> tessellation;
+  try {
+    tessellation.emplace(in.model, r.attributes.geometric, in.topt);
+  } catch (const GeometryError& e) {
+    throw InputError(o.file, 0, tessellationRefusal(e, given[2] ? "--max-triangles: " : "tessellation: "));
+  }
+  for (const NamedField& f : in.fields) tessellation->addField(f.name, *f.field, {}, o.threads);
+  const Tessellation& t = *tessellation;
+  if (r.format == ExportFormat::Ply)
+    writePlyFile(t, o.output);
+  else
+    writeVtuFile(t, o.output);
+  return std::to_string(t.vertexCount()) + " vertices, " + std::to_string(t.triangleCount()) +
+         " triangles, chordal tolerance " + formatNumber(t.effectiveTolerance()) +
+         (t.capped() ? " (coarsened to --max-triangles)" : "");
+}
+
+// 3. The work; a line on stderr when someone watches or it took a while.
+void writeExport(const ExportOptions& o, const ExportRequest& r, const ExportInput& in) {
+  const auto start = std::chrono::steady_clock::now();
+  const std::string summary = r.csv ? writeGrids(o, r, in) : writeMesh(o, r, in);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (::isatty(STDERR_FILENO) || seconds > 1.0)
     std::cerr << "export: " << o.output << ": " << summary << " (" << formatNumber(std::round(seconds * 100) / 100)
               << " s)\n";
+}
+
+void runExport(const ExportOptions& o, const CLI::App& sub) {
+  ExportRequest request = checkRequest(o, sub);
+  ExportInput input = loadInput(o, request);
+  WarningsOnSuccess warnings;
+  warnings.add(input.model);
+  finishOptions(o, request, input);
+  writeExport(o, request, input);
 }
 
 }  // namespace

@@ -2,7 +2,7 @@
 // domains (or mesh counts and scheme), the model's bounding box and unit.
 #include "app/cli_values.h"
 #include "app/commands.h"
-#include "geometry/nurbs_surface.h"
+#include "geometry/nurbs/nurbs_surface.h"
 #include "io/model_loader.h"
 
 #include <CLI/CLI.hpp>

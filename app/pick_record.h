@@ -5,7 +5,7 @@
 // One code path for both, so they cannot differ.
 #include "render/picking.h"
 
-#include "geometry/attributes.h"
+#include "geometry/model/attributes.h"
 
 #include <nlohmann/json.hpp>
 

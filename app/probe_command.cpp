@@ -5,9 +5,9 @@
 #include "app/scene_fields.h"
 #include "app/scene_model.h"
 #include "base/input_error.h"
-#include "geometry/attributes.h"
-#include "geometry/closest_point.h"
-#include "geometry/trim_region.h"
+#include "geometry/analysis/closest_point.h"
+#include "geometry/brep/trim_region.h"
+#include "geometry/model/attributes.h"
 #include "io/model_loader.h"
 
 #include <CLI/CLI.hpp>

@@ -59,7 +59,8 @@ void runRender(const RenderOptions& o) {
   checkOutputLocation(o.frames > 0 ? framePath(o.output, 0) : o.output);
   const int width = o.width > 0 ? o.width : scene.width, height = o.height > 0 ? o.height : scene.height;
   const Backend backend = o.backend == "cpu" ? Backend::Cpu : Backend::Gl;
-  const auto renderer = std::make_unique<SceneRenderer>(scene, model, backend, loaded.prepareOptions());
+  const auto renderer =
+      std::make_unique<SceneRenderer>(scene, model, backend, loaded.prepareOptions(), glContextOptions());
   if (o.verbose) {
     const PreparedScene& p = renderer->prepared();
     std::cerr << "render: " << renderer->backendDescription() << "; " << p.indices.size() / 3 << " triangles\n";

@@ -1,8 +1,8 @@
 #include "app/scene_fields.h"
 
 #include "base/input_error.h"
-#include "geometry/reference_distance.h"
-#include "geometry/sample_field.h"
+#include "geometry/fields/reference_distance.h"
+#include "geometry/fields/sample_field.h"
 #include "io/sample_file.h"
 
 #include <filesystem>

@@ -2,8 +2,8 @@
 // The non-geometric attributes of a scene, made ready to evaluate on its model: each `samples` entry read
 // from its CSV file, placed on the model and turned into an IDW field; each `reference` entry's surface
 // file loaded (any supported type) into a signed-distance field. Owns the reference models.
-#include "geometry/scalar_field.h"
-#include "geometry/surface_model.h"
+#include "geometry/model/scalar_field.h"
+#include "geometry/model/surface_model.h"
 #include "io/model_loader.h"
 #include "render/scene.h"
 

@@ -2,8 +2,8 @@
 // A scene file as the non-rendering commands need it: the surfaces it names, read into one model (faces in
 // file order), and the attributes and tessellation settings it asks for.
 #include "app/scene_fields.h"
-#include "geometry/attributes.h"
-#include "geometry/surface_model.h"
+#include "geometry/model/attributes.h"
+#include "geometry/model/surface_model.h"
 #include "io/model_loader.h"
 #include "render/prepared_scene.h"
 #include "render/scene.h"

@@ -2,12 +2,13 @@
 // Shared pieces of attrblocks_bench: the run configuration (full sizes or the tiny smoke-test sizes),
 // the registration hooks of each benchmark file, and a failure flag that turns disagreement between our
 // results and OpenCASCADE's into a non-zero exit status (so the smoke test checks more than "it runs").
-#include "geometry/subdiv_surface.h"
+#include "geometry/subdiv/subdiv_surface.h"
 
 #include <benchmark/benchmark.h>
 
 #include <sys/resource.h>
 
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,13 @@ bool anyMismatch();
 
 // CPU seconds used by the whole process (all threads) so far. Google Benchmark's cpu_time covers the main
 // thread only; items per process CPU-second show whether extra threads do extra work or just wait.
+// AB_EGL_DEVICE set (scripts/bench --gpu): EGL devices before Mesa's surfaceless platform, as the app passes
+// it on (render/gl_context.h: render reads no environment).
+inline bool eglDevicesFirst() {
+  const char* s = std::getenv("AB_EGL_DEVICE");
+  return s != nullptr && *s != '\0';
+}
+
 inline double processCpuSeconds() {
   rusage r{};
   getrusage(RUSAGE_SELF, &r);

@@ -2,7 +2,7 @@
 // (BM_<Case>/ours/... and BM_<Case>/occt/...). `--smoke` registers tiny sizes for the CTest smoke run;
 // all other arguments are Google Benchmark's (--benchmark_filter, --benchmark_out, --benchmark_min_time).
 #include "benchmarks/bench_common.h"
-#include "geometry/nurbs_batch.h"
+#include "geometry/nurbs/nurbs_batch.h"
 
 #include <Standard_Version.hxx>
 

@@ -6,7 +6,7 @@
 // EGL headless (llvmpipe here).
 // No OCCT peer: OpenCASCADE has no counterpart of the attribute pipeline.
 #include "benchmarks/bench_common.h"
-#include "geometry/nurbs_edit.h"
+#include "geometry/nurbs/nurbs_edit.h"
 #include "render/camera.h"
 #include "render/default_scene.h"
 #include "render/gl_context.h"
@@ -24,7 +24,7 @@ void editUpdate(benchmark::State& state, int count, int width, int height, bool 
   std::optional<GlContext> context;
   std::optional<GlRenderer> renderer;
   try {
-    context.emplace();
+    context.emplace(GlContextOptions{eglDevicesFirst()});
     renderer.emplace(*context);
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());

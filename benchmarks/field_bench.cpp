@@ -6,9 +6,9 @@
 // BRepExtrema_DistShapeShape on the first 64 vertices as the peer check. Tessellation and field set-up are
 // outside the timed loop. Issue 11's targets: IDW < 1 s, distance < 2 s on the shared 2-core machine.
 #include "benchmarks/bench_common.h"
-#include "geometry/reference_distance.h"
-#include "geometry/sample_field.h"
-#include "geometry/tessellation.h"
+#include "geometry/fields/reference_distance.h"
+#include "geometry/fields/sample_field.h"
+#include "geometry/tessellation/tessellation.h"
 #include "tests/geometry/occt_peer.h"
 #include "tests/geometry/test_surfaces.h"
 

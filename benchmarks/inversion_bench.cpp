@@ -6,7 +6,7 @@
 // points (OCCT would take minutes there).
 #include "base/parallel_for.h"
 #include "benchmarks/bench_common.h"
-#include "geometry/closest_point.h"
+#include "geometry/analysis/closest_point.h"
 #include "tests/geometry/occt_peer.h"
 #include "tests/geometry/test_surfaces.h"
 

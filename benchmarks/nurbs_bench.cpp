@@ -8,7 +8,7 @@
 // Before timing, each case compares both results at the first points and fails the run if they disagree.
 #include "base/parallel_for.h"
 #include "benchmarks/bench_common.h"
-#include "geometry/nurbs_batch.h"
+#include "geometry/nurbs/nurbs_batch.h"
 #include "tests/geometry/occt_peer.h"
 #include "tests/geometry/test_surfaces.h"
 

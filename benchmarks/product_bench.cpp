@@ -5,10 +5,10 @@
 //    (face, u, v) of the tessellation that BM_Tessellate/ours builds;
 //  - BM_ExportGrid: `attrblocks export --grid 64,64` of 10 of the patches (writeGridCsv into memory),
 //    round-trip number formatting included (it dominates: 15 numbers per point).
-// Both paths give the same bits (tests/geometry/tessellation_test.cpp, tests/io/export_test.cpp).
+// Both paths give the same bits (tests/geometry/tessellation/tessellation_test.cpp, tests/io/export_test.cpp).
 #include "benchmarks/bench_common.h"
-#include "geometry/attribute_sampler.h"
-#include "geometry/tessellation.h"
+#include "geometry/model/attribute_sampler.h"
+#include "geometry/tessellation/tessellation.h"
 #include "io/export_formats.h"
 #include "tests/geometry/test_surfaces.h"
 

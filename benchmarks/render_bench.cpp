@@ -36,7 +36,7 @@ void reportCpuPerFrame(benchmark::State& state, double cpu0) {
 // A headless GL context for the benchmark `what`, or null after marking the run skipped and reported.
 std::unique_ptr<GlContext> openContext(benchmark::State& state, const char* what) {
   try {
-    return std::make_unique<GlContext>();
+    return std::make_unique<GlContext>(GlContextOptions{eglDevicesFirst()});
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
     reportMismatch(std::string(what) + ": no GL context: " + e.what());
@@ -69,7 +69,8 @@ void renderFrame(benchmark::State& state, int width, int height, const SurfaceMo
   scene.evaluation = exact ? Evaluation::Exact : Evaluation::Interpolated;
   std::unique_ptr<SceneRenderer> renderer;
   try {
-    renderer = std::make_unique<SceneRenderer>(scene, model, Backend::Gl);
+    renderer = std::make_unique<SceneRenderer>(scene, model, Backend::Gl, PrepareOptions{},
+                                               GlContextOptions{eglDevicesFirst()});
   } catch (const std::exception& e) {
     state.SkipWithError(e.what());
     reportMismatch(std::string("render: no GL backend: ") + e.what());

@@ -4,8 +4,8 @@
 // unit sphere. OpenCASCADE has no subdivision surfaces, so there is no peer.
 #include "base/parallel_for.h"
 #include "benchmarks/bench_common.h"
-#include "geometry/attributes.h"
-#include "geometry/subdiv_surface.h"
+#include "geometry/model/attributes.h"
+#include "geometry/subdiv/subdiv_surface.h"
 
 #include <glm/geometric.hpp>
 

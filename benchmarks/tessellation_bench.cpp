@@ -5,7 +5,7 @@
 // TopoDS_Face per patch in a compound. The two meshers place vertices differently, so the triangle counts
 // are reported next to the times (counters "triangles").
 #include "benchmarks/bench_common.h"
-#include "geometry/tessellation.h"
+#include "geometry/tessellation/tessellation.h"
 #include "io/cad_reader.h"
 #include "tests/geometry/occt_peer.h"
 #include "tests/geometry/test_surfaces.h"

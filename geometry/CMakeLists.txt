@@ -1,35 +1,36 @@
-# geometry: surfaces, evaluation, attributes, spatial queries (Embree). Uses base and kernels; knows nothing
-# of io, render or GL.
+# geometry: surfaces, evaluation, attributes, tessellation and spatial queries. Uses base and kernels; knows
+# nothing of io, render or GL. One library, built from rooms by concern (docs/architecture.md, "Rooms of
+# geometry/"); each room's room.cmake lists its public headers (included from anywhere above), its private
+# headers (under ROOM/internal/, included from that room and its tests only: tests/check_layering.cmake)
+# and its sources.
 find_package(embree 3 REQUIRED)
-# CGAL (header-only; Constrained_Delaunay_triangulation_2) is compiled in uv_triangulation.cpp only, in a
-# library of its own so that its flags (-frounding-math) stay off the evaluation code.
 find_package(CGAL REQUIRED)
-add_library(ab_uv_triangulation STATIC uv_triangulation.cpp)
-target_link_libraries(ab_uv_triangulation PUBLIC glm::glm ab_common PRIVATE CGAL::CGAL)
-add_library(ab_geometry
-  attribute_sampler.cpp
-  attributes.cpp
-  brep_face_mesh.cpp
-  closest_point.cpp
-  reference_distance.cpp
-  sample_field.cpp
-  nurbs_batch.cpp
-  nurbs_edit.cpp
-  nurbs_surface.cpp
-  surface.cpp
-  overlay_lines.cpp
-  reparam_nurbs_surface.cpp
-  continuity.cpp
-  continuity_brep.cpp
-  line_maximum.cpp
-  model_size.cpp
-  subdiv_surface.cpp
-  surface_newton.cpp
-  tessellation.cpp
-  tessellation_density.cpp
-  trim_region.cpp
-  triangle_index.cpp
-)
-target_link_libraries(ab_geometry PUBLIC ab_base ab_kernels glm::glm Threads::Threads PRIVATE opensubdiv_cpu OpenMeshCore ab_uv_triangulation
-                                                                                        embree)
-include(${CMAKE_CURRENT_SOURCE_DIR}/nurbs_batch_kernels.cmake)
+
+add_library(ab_geometry)
+target_link_libraries(ab_geometry PUBLIC ab_base ab_kernels glm::glm Threads::Threads
+                      PRIVATE opensubdiv_cpu OpenMeshCore embree)
+
+# ab_geometry_room(NAME PUBLIC_HEADERS ... PRIVATE_HEADERS ... SOURCES ...): adds a room's files to ab_geometry.
+# Headers are listed so that IDEs show them and the lists say which is which; only sources compile.
+function(ab_geometry_room name)
+  cmake_parse_arguments(R "" "" "PUBLIC_HEADERS;PRIVATE_HEADERS;SOURCES" ${ARGN})
+  foreach(h ${R_PRIVATE_HEADERS})
+    if(NOT h MATCHES "^internal/")
+      message(FATAL_ERROR "geometry/${name}: private header ${h} must live under ${name}/internal/")
+    endif()
+  endforeach()
+  list(TRANSFORM R_PUBLIC_HEADERS PREPEND ${name}/)
+  list(TRANSFORM R_PRIVATE_HEADERS PREPEND ${name}/)
+  list(TRANSFORM R_SOURCES PREPEND ${name}/)
+  target_sources(ab_geometry PRIVATE ${R_SOURCES} ${R_PUBLIC_HEADERS} ${R_PRIVATE_HEADERS})
+endfunction()
+
+# The rooms, from the bottom (each includes only those before it; tests/check_layering.cmake checks it):
+# model <- nurbs, subdiv, brep <- tessellation <- analysis <- fields.
+include(model/room.cmake)
+include(nurbs/room.cmake)
+include(subdiv/room.cmake)
+include(brep/room.cmake)
+include(tessellation/room.cmake)
+include(analysis/room.cmake)
+include(fields/room.cmake)

@@ -16,6 +16,7 @@ add_library(ab_io
   model_loader.cpp
   obj_freeform.cpp
   obj_subdiv_tags.cpp
+  ply_check.cpp
   sample_file.cpp
   sample_ply.cpp
 )

@@ -1,6 +1,7 @@
 #include "io/cad_face.h"
 
-#include "geometry/reparam_nurbs_surface.h"
+#include "base/input_error.h"
+#include "geometry/nurbs/reparam_nurbs_surface.h"
 
 #include <BRepTools.hxx>
 #include <BRepTools_WireExplorer.hxx>
@@ -131,7 +132,7 @@ std::shared_ptr<const Surface> matchParameterization(const Geom_Surface& occt,
   auto halfAngle = [](const std::vector<double>& breaks) -> std::optional<ParamMap> {
     try {
       return ParamMap::halfAngle(breaks);
-    } catch (const std::invalid_argument&) {
+    } catch (const GeometryError&) {
       return std::nullopt;
     }
   };

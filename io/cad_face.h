@@ -1,7 +1,7 @@
 #pragma once
 // Private to io/ (OpenCASCADE types): one TopoDS_Face becomes one ModelFace: its surface as a NURBS in the
 // face's native (u,v), its UV bounds and its boundary loops in UV. Used by cad_reader.cpp and its tests.
-#include "geometry/surface_model.h"
+#include "geometry/model/surface_model.h"
 
 #include <Geom_Surface.hxx>
 #include <TopoDS_Face.hxx>

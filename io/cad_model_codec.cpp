@@ -1,6 +1,6 @@
 #include "io/cad_model_codec.h"
 
-#include "geometry/reparam_nurbs_surface.h"
+#include "geometry/nurbs/reparam_nurbs_surface.h"
 #include "io/unconverted_surface.h"
 
 #include <cstring>

@@ -14,7 +14,7 @@
 //           boundary loops (edge, use, reversed). Absent: no topology (the faces keep empty boundaries).
 //   "FAIL"  the reader refused the file: message (then no other section is needed)
 // Strings are u32 length + bytes; counts are u32; a surface is u8 kind + its data.
-#include "geometry/surface_model.h"
+#include "geometry/model/surface_model.h"
 
 #include <cstdint>
 #include <optional>

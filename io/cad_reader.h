@@ -12,7 +12,7 @@
 // OpenCASCADE's readers crash, hang or exhaust memory on some malformed files, so readCadFile runs the
 // reading, transfer and conversion in a child process (io/isolated_call.h) under memory and time limits
 // and receives the converted model as bytes (io/cad_model_codec.h); OpenCASCADE never runs in our process.
-#include "geometry/surface_model.h"
+#include "geometry/model/surface_model.h"
 #include "io/isolated_call.h"
 
 #include <cstdint>

@@ -3,7 +3,7 @@
 // surfaces that share no edges (each face has its own copy of every boundary curve); CAD viewers sew
 // them first, and so do we: BRepBuilderAPI_Sewing with the file's resolution as tolerance merges boundary
 // edges that coincide, so neighbouring faces use one edge. The face order stays that of the file.
-#include "geometry/surface_model.h"
+#include "geometry/model/surface_model.h"
 
 #include <TopoDS_Face.hxx>
 #include <TopoDS_Shape.hxx>

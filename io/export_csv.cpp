@@ -1,7 +1,7 @@
 // CSV of regular uv grids per face with attributes (see export_formats.h).
 #include "base/format.h"
 #include "base/input_error.h"
-#include "geometry/trim_region.h"
+#include "geometry/brep/trim_region.h"
 #include "io/export_formats.h"
 
 #include <algorithm>

@@ -7,11 +7,11 @@
 // undefined, e.g. at poles: the data is exact, not smoothed), face, u, v (native parameters, double),
 // one float array per attribute, named by its CLI key (K, H, su, ...), and one per non-geometric attribute
 // (Tessellation::addField), named by its scene name.
-#include "geometry/attribute_sampler.h"
-#include "geometry/attributes.h"
-#include "geometry/scalar_field.h"
-#include "geometry/surface_model.h"
-#include "geometry/tessellation.h"
+#include "geometry/model/attribute_sampler.h"
+#include "geometry/model/attributes.h"
+#include "geometry/model/scalar_field.h"
+#include "geometry/model/surface_model.h"
+#include "geometry/tessellation/tessellation.h"
 
 #include <ostream>
 #include <string>

@@ -211,15 +211,9 @@ int firstDetachedFace(const PolyMesh& mesh, long expectedVertices, bool position
   return -1;
 }
 
-}  // namespace
-
-bool isPolygonMeshExtension(const std::string& extension) {
-  const std::string e = lower(extension);
-  return e == ".obj" || e == ".off" || e == ".ply" || e == ".stl";
-}
-
-ControlMesh readControlMesh(const std::string& path, ObjTagReport* tags) {
-  const std::string ext = lower(std::filesystem::path(path).extension().string());
+// The size of the mesh file at `path` (extension `ext`, lower case): refused unless a polygon mesh that
+// exists and is not empty.
+std::uintmax_t meshFileSize(const std::string& path, const std::string& ext) {
   if (!isPolygonMeshExtension(ext))
     throw InputError(path, 0, "not a polygon mesh file (expected .obj, .off, .ply or .stl)");
   std::error_code ec;
@@ -227,30 +221,39 @@ ControlMesh readControlMesh(const std::string& path, ObjTagReport* tags) {
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec) throw InputError(path, 0, "cannot read (" + ec.message() + ")");
   if (size == 0) throw InputError(path, 0, "empty file");
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, 0, "cannot open for reading");
+  return size;
+}
 
-  const std::string format = ext == ".obj" ? "OBJ" : ext == ".off" ? "OFF" : ext == ".ply" ? "PLY" : "STL";
+// OFF: the ASCII checks, or the binary ones on the raw file after a BINARY header. `offText` gets the text
+// without comments, as OpenMesh gets it.
+FileFacts scanOff(std::istream& in, const std::string& path, std::uintmax_t size, std::stringstream& offText) {
+  // OpenMesh's OFF reader stops at a comment line; '#' comments are common in OFF files, so strip them
+  // (blank lines kept for the check, so that its line numbers are the file's).
+  std::stringstream numbered;
+  for (std::string line; std::getline(in, line);) {
+    if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
+    numbered << line << '\n';
+    if (line.find_first_not_of(" \t\r") != std::string::npos) offText << line << '\n';
+  }
+  mesh_check::OffShape off = mesh_check::checkOff(numbered, path, size);
+  if (off.binary) {
+    in.clear();
+    in.seekg(0);
+    off = mesh_check::checkOffBinary(in, path, size);
+  }
   FileFacts facts;
-  std::stringstream offText;  // ASCII OFF without comments, as OpenMesh gets it
+  facts.vertices = off.vertices;
+  facts.faces = off.faces;
+  facts.binary = off.binary;
+  return facts;
+}
+
+// The pre-scan of each format (see FileFacts), then the counts it found refused where they are zero.
+FileFacts scanMeshFile(std::ifstream& in, const std::string& path, const std::string& ext, std::uintmax_t size,
+                       std::stringstream& offText) {
+  FileFacts facts;
   if (ext == ".off") {
-    // OpenMesh's OFF reader stops at a comment line; '#' comments are common in OFF files, so strip them
-    // (blank lines kept for the check, so that its line numbers are the file's).
-    std::stringstream numbered;
-    for (std::string line; std::getline(in, line);) {
-      if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
-      numbered << line << '\n';
-      if (line.find_first_not_of(" \t\r") != std::string::npos) offText << line << '\n';
-    }
-    mesh_check::OffShape off = mesh_check::checkOff(numbered, path, size);
-    if (off.binary) {
-      in.clear();
-      in.seekg(0);
-      off = mesh_check::checkOffBinary(in, path, size);
-    }
-    facts.vertices = off.vertices;
-    facts.faces = off.faces;
-    facts.binary = off.binary;
+    facts = scanOff(in, path, size, offText);
   } else if (ext == ".ply") {
     const mesh_check::PlyShape ply = mesh_check::checkPly(in, path, size);
     facts.vertices = ply.vertices;
@@ -261,23 +264,26 @@ ControlMesh readControlMesh(const std::string& path, ObjTagReport* tags) {
   in.close();
   if (facts.vertices == 0) throw InputError(path, 0, "no vertices");
   if (facts.faces == 0) throw InputError(path, 0, "no faces (a control mesh needs polygons)");
+  return facts;
+}
 
-  PolyMesh mesh;
+// OpenMesh's read of the file, quietly; false where it refuses it.
+bool readWithOpenMesh(PolyMesh& mesh, const std::string& path, const std::string& ext, const FileFacts& facts,
+                      const std::stringstream& offText) {
   OpenMesh::IO::Options options;
-  bool ok;
-  {
-    QuietOpenMesh quiet;
-    if (ext == ".off" && !facts.binary) {
-      // Through a file, not OpenMesh's stream API: its OFF reader is a singleton whose header flags
-      // (BINARY, colours, normals) are set only when it opens a file, so a stream read after a binary or
-      // COFF file reused them (a binary OFF, then an ASCII one: bad_alloc).
-      const TempFile stripped(offText.str(), ".off");
-      ok = OpenMesh::IO::read_mesh(mesh, stripped.path(), options);
-    } else {
-      ok = OpenMesh::IO::read_mesh(mesh, path, options);
-    }
+  QuietOpenMesh quiet;
+  if (ext == ".off" && !facts.binary) {
+    // Through a file, not OpenMesh's stream API: its OFF reader is a singleton whose header flags
+    // (BINARY, colours, normals) are set only when it opens a file, so a stream read after a binary or
+    // COFF file reused them (a binary OFF, then an ASCII one: bad_alloc).
+    const TempFile stripped(offText.str(), ".off");
+    return OpenMesh::IO::read_mesh(mesh, stripped.path(), options);
   }
-  if (!ok) throw InputError(path, 0, "cannot parse as " + format);
+  return OpenMesh::IO::read_mesh(mesh, path, options);
+}
+
+// What OpenMesh read against what the pre-scan found: every vertex, finite, every face, none detached.
+void checkReadMesh(const PolyMesh& mesh, const FileFacts& facts, const std::string& path, const std::string& format) {
   if (facts.vertices > 0 && static_cast<long>(mesh.n_vertices()) < facts.vertices)
     throw InputError(path, 0,
                      "cannot parse as " + format + ": read " + std::to_string(mesh.n_vertices()) + " of " +
@@ -301,9 +307,12 @@ ControlMesh readControlMesh(const std::string& path, ObjTagReport* tags) {
     throw InputError(path, 0,
                      "cannot parse as " + format + ": read " + std::to_string(mesh.n_faces()) + " of " +
                          std::to_string(facts.faces) + " faces (degenerate or invalid faces are dropped)");
+}
 
+// The control mesh of what OpenMesh read. The scanned doubles are used only where they are provably the
+// same vertices OpenMesh read (as floats).
+ControlMesh toControlMesh(const PolyMesh& mesh, const FileFacts& facts) {
   ControlMesh out;
-  // Use the scanned doubles only where they are provably the same vertices OpenMesh read (as floats).
   bool exact = facts.exactPoints.size() == mesh.n_vertices();
   for (size_t v = 0; exact && v < facts.exactPoints.size(); ++v) {
     const auto& p = mesh.point(PolyMesh::VertexHandle(static_cast<int>(v)));
@@ -324,6 +333,29 @@ ControlMesh readControlMesh(const std::string& path, ObjTagReport* tags) {
     }
     out.faceSizes.push_back(n);
   }
+  return out;
+}
+
+}  // namespace
+
+bool isPolygonMeshExtension(const std::string& extension) {
+  const std::string e = lower(extension);
+  return e == ".obj" || e == ".off" || e == ".ply" || e == ".stl";
+}
+
+ControlMesh readControlMesh(const std::string& path, ObjTagReport* tags) {
+  const std::string ext = lower(std::filesystem::path(path).extension().string());
+  const std::uintmax_t size = meshFileSize(path, ext);
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path, 0, "cannot open for reading");
+
+  const std::string format = ext == ".obj" ? "OBJ" : ext == ".off" ? "OFF" : ext == ".ply" ? "PLY" : "STL";
+  std::stringstream offText;  // ASCII OFF without comments, as OpenMesh gets it
+  const FileFacts facts = scanMeshFile(in, path, ext, size, offText);
+  PolyMesh mesh;
+  if (!readWithOpenMesh(mesh, path, ext, facts, offText)) throw InputError(path, 0, "cannot parse as " + format);
+  checkReadMesh(mesh, facts, path, format);
+  ControlMesh out = toControlMesh(mesh, facts);
   const ObjTagReport report = applyObjSubdivTags(facts.tagLines, path, out);
   if (tags) *tags = report;
   return out;

@@ -5,7 +5,7 @@
 // and, for OBJ, the line. Faces OpenMesh cannot connect (non-manifold edges, flipped neighbours) would be
 // split off silently by duplicating their vertices; that changes the limit surface, so it is an error too.
 // OpenMesh parses coordinates as float; for OBJ the exact double values of the `v` lines are kept.
-#include "geometry/subdiv_surface.h"
+#include "geometry/subdiv/subdiv_surface.h"
 #include "io/obj_subdiv_tags.h"
 
 #include <string>

@@ -27,12 +27,7 @@ SurfaceModel loadControlMeshModel(const std::string& path, const LoadOptions& op
   const ControlMesh mesh = readControlMesh(path, &tags);
   for (const std::string& w : tags.warnings) std::cerr << "warning: " << w << "\n";
   const SubdivScheme scheme = options.scheme.value_or(defaultScheme(mesh));
-  SurfaceModel model;
-  try {
-    model = buildSubdivModel(mesh, scheme);
-  } catch (const std::invalid_argument& e) {
-    throw InputError(path, 0, e.what());
-  }
+  SurfaceModel model = inputErrorsAt(path, 0, [&] { return buildSubdivModel(mesh, scheme); });
   model.source = path;
   model.properties.emplace_back("scheme", schemeName(scheme));
   model.properties.emplace_back("control vertices", std::to_string(mesh.points.size()));

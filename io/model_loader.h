@@ -2,8 +2,8 @@
 // loadModel: reads any supported surface file into a SurfaceModel, choosing the reader by extension and,
 // for .obj, by content (`surf` blocks: free-form NURBS; only `f` faces: a subdivision control mesh).
 // Throws InputError (file and line) on bad input.
-#include "geometry/subdiv_surface.h"
-#include "geometry/surface_model.h"
+#include "geometry/model/surface_model.h"
+#include "geometry/subdiv/subdiv_surface.h"
 
 #include <optional>
 #include <string>

@@ -2,8 +2,8 @@
 
 #include "base/format.h"
 #include "base/input_error.h"
-#include "geometry/nurbs_edit.h"
-#include "geometry/nurbs_surface.h"
+#include "geometry/nurbs/nurbs_edit.h"
+#include "geometry/nurbs/nurbs_surface.h"
 
 #include <charconv>
 #include <cmath>
@@ -225,7 +225,7 @@ class Parser {
     std::shared_ptr<NurbsSurface> surface;
     try {
       surface = std::make_shared<NurbsSurface>(s.degU, s.degV, *s.knotsU, *s.knotsV, nu, nv, points, weights);
-    } catch (const std::invalid_argument& e) {
+    } catch (const GeometryError& e) {
       fail(s.line, e.what());
     }
     ModelFace face;

@@ -2,7 +2,7 @@
 // Reader for Wavefront OBJ free-form surfaces (cstype [rat] bspline, deg, surf, parm, end). Control points
 // are `v x y z [w]`, u index fastest; indices may be negative (relative) and carry /vt/vn parts; `\` at the
 // end of a line continues it. Every surf block becomes one NurbsSurface face.
-#include "geometry/surface_model.h"
+#include "geometry/model/surface_model.h"
 
 #include <istream>
 #include <ostream>

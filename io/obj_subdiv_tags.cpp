@@ -1,7 +1,7 @@
 #include "io/obj_subdiv_tags.h"
 
 #include "base/input_error.h"
-#include "geometry/control_mesh_edges.h"
+#include "geometry/subdiv/control_mesh_edges.h"
 
 #include <algorithm>
 #include <charconv>

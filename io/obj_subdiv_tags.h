@@ -10,7 +10,7 @@
 //   smoothtriangles 0/0/1 catmark|smooth          smooth: a warning, Catmark triangles are evaluated
 // Tags that do not change the limit surface of the vertices (face-varying options) and unknown tags are
 // reported once per name as warnings; malformed tags are InputErrors naming the line.
-#include "geometry/subdiv_surface.h"
+#include "geometry/subdiv/subdiv_surface.h"
 
 #include <string>
 #include <vector>

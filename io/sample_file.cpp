@@ -1,8 +1,8 @@
 #include "io/sample_file.h"
 
 #include "base/input_error.h"
-#include "geometry/closest_point.h"
-#include "geometry/model_size.h"
+#include "geometry/analysis/closest_point.h"
+#include "geometry/model/model_size.h"
 #include "io/sample_mesh.h"
 
 #include <algorithm>

@@ -5,8 +5,8 @@
 // Blank lines and lines starting with '#' are skipped. Bad input throws InputError naming file and line.
 // PLY point sets (vertex x,y,z plus scalar properties) are sample files too, and a PLY that carries the
 // placement properties (written by writeSamplePly) is read as samples already placed at its (face,u,v).
-#include "geometry/sample_field.h"
-#include "geometry/surface_model.h"
+#include "geometry/fields/sample_field.h"
+#include "geometry/model/surface_model.h"
 
 #include <istream>
 #include <memory>

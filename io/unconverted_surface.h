@@ -2,7 +2,7 @@
 // UnconvertedSurface: stands in for a CAD face whose surface could not be converted, so face indices stay
 // those of the file: same domain, every value NaN (the convention for undefined values), kind
 // "unconverted". Private to io/ (the CAD reader and its model transport).
-#include "geometry/surface.h"
+#include "geometry/model/surface.h"
 
 #include <limits>
 

@@ -33,7 +33,7 @@ AB_CONST int kAttrField = 32;
 AB_CONST int kAttrZebra = 64;      // zebra stripes (reflected parallel light strips)
 AB_CONST int kAttrIsophotes = 65;  // isophote bands of N.L
 
-// Continuity attributes (geometry/continuity.h): defined on knot lines and shared edges only, drawn as bands
+// Continuity attributes (geometry/analysis/continuity.h): defined on knot lines and shared edges only, drawn as bands
 // on them from values sampled along each line (BandLine in gpu_layout.h), never evaluated in a lens.
 AB_CONST int kAttrC1Jump = 80;
 AB_CONST int kAttrC2Jump = 81;

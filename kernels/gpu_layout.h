@@ -94,14 +94,20 @@ struct BlockParams {
   ivec4 cells[kMaxCells / 4];
 };
 
+// How a face is evaluated per pixel (FaceParams::kind): written by the face's surface kind, which encodes itself
+// (Surface::encodeForGpu, geometry/model/gpu_encoding.h).
+AB_CONST int kFaceInterpolated = 0;  // no exact GPU form: per-vertex values
+AB_CONST int kFaceNurbs = 1;         // a NURBS (or a Bezier patch) in the knot and control point buffers
+AB_CONST int kFacePatches = 2;       // OpenSubdiv patches (PatchFace, SubPatch)
+
 // One face of the model: what exact evaluation and the span overlay need. Indices point into the knot,
 // control point and break buffers.
 struct FaceParams {
-  int degreeU, degreeV, countU, countV;  // degree 0: not a NURBS (per-vertex values)
-  int firstKnotU, firstKnotV, firstControlPoint, facePad0;
+  int degreeU, degreeV, countU, countV;                 // kFaceNurbs: the NURBS's degrees and control point counts
+  int firstKnotU, firstKnotV, firstControlPoint, kind;  // kind: kFace*
   int firstBreakU, breakCountU, firstBreakV, breakCountV;
   float u0, u1, v0, v1;  // the face's domain
-  // Native -> NURBS parameter maps (half-angle, geometry/reparam_nurbs_surface.h): the map's breaks in the
+  // Native -> NURBS parameter maps (half-angle, geometry/nurbs/reparam_nurbs_surface.h): the map's breaks in the
   // knot buffer; count 0: identity.
   int firstMapU, mapCountU, firstMapV, mapCountV;
   int firstBandLine, bandLineCount, facePad1, facePad2;  // the face's continuity band lines
@@ -120,7 +126,7 @@ struct BandLine {
 
 // A visible face evaluated through OpenSubdiv's patch basis (kernels/patch_eval.h): its patches in the
 // SubPatch buffer (count 0: not such a face). `columns` > 0: an n-gon (faceSize corners) tiled into
-// Bfr's sub-faces, `columns` tiles per row (geometry/subdiv_surface.h).
+// Bfr's sub-faces, `columns` tiles per row (geometry/subdiv/subdiv_surface.h).
 struct PatchFace {
   int firstPatch, patchCount, faceSize, columns;
 };
@@ -162,7 +168,7 @@ static_assert(sizeof(PatchFace) == 16);
 static_assert(sizeof(SubPatch) == 32);
 
 struct SurfaceDerivs;
-// The C++ side of patch faces: the CPU renderer evaluates them through Bfr (geometry/subdiv_surface.h),
+// The C++ side of patch faces: the CPU renderer evaluates them through Bfr (geometry/subdiv/subdiv_surface.h),
 // the surface the patch table's GLSL evaluation agrees with.
 using PatchFaceEvaluator = bool (*)(const void* user, int face, double u, double v, SurfaceDerivs& s);
 

@@ -35,17 +35,17 @@ AB_FUNC double mapParameter(AB_KNOTS_PARAM int first, int count, double t, AB_OU
 // evaluate in, from the fragment's triangle (PreparedScene::triangleSpans, kBindingTriangleSpans; the triangle lies in
 // them, so a point on a knot line gets the triangle's one-sided limit), -1: search the span at (u,v) (scenes
 // whose triangles all know their spans compile without the search, AB_SCENE_SPAN_SEARCH). Returns false when
-// the face is neither a NURBS the shader can evaluate (degree 1..kMaxShaderDegree) nor a patch face
+// the face is neither a NURBS (FaceParams::kind kFaceNurbs, degree 1..kMaxShaderDegree) nor a patch face
 // (patch_eval.h).
 AB_FUNC bool evaluateFace(AB_CTX int face, double u, double v, ivec2 span, AB_OUT(SurfaceDerivs) s) {
   FaceParams fp = AB_FACE(face);
 #if AB_SCENE_PATCH_FACES != 0
-  if (fp.degreeU == 0) return evaluatePatchFace(AB_CTX_ARG face, u, v, s);
+  if (fp.kind == kFacePatches) return evaluatePatchFace(AB_CTX_ARG face, u, v, s);
 #endif
 #if AB_SCENE_NURBS == 0
   return false;
 #else
-  if (fp.degreeU < 1 || fp.degreeV < 1 || fp.degreeU > kMaxShaderDegree || fp.degreeV > kMaxShaderDegree) return false;
+  if (fp.kind != kFaceNurbs) return false;
   double dsu = 1.0, ddsu = 0.0, dsv = 1.0, ddsv = 0.0;
 #if AB_SCENE_PARAM_MAPS != 0
   u = mapParameter(AB_KNOTS_ARG(ctx.knots) fp.firstMapU, fp.mapCountU, u, dsu, ddsu);

@@ -28,7 +28,7 @@ bool patchHolds(int type, OsdPatchParam param, inout double ab[2]) {
 }
 #endif
 
-// P and derivatives up to order two of patch face `face` at its (s,t) (geometry/subdiv_surface.h's
+// P and derivatives up to order two of patch face `face` at its (s,t) (geometry/subdiv/subdiv_surface.h's
 // parameterization). False when the face has no patches or (s,t) lies off its surface (n-gon tiles k >= n,
 // beyond a Loop triangle's diagonal).
 AB_FUNC bool evaluatePatchFace(AB_CTX int face, double u, double v, AB_OUT(SurfaceDerivs) s) {

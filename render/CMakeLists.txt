@@ -29,6 +29,7 @@ add_library(ab_render
   range_samples.cpp
   raster_fragment.cpp
   scene.cpp
+  scene_attributes.cpp
   scene_renderer.cpp
   scene_writer.cpp
   visible_triangles.cpp

@@ -76,20 +76,96 @@ double attributeNoiseFloor(Attribute a, double modelSize) {
   }
 }
 
-ResolvedRange resolveAttributeRange(const AttributeSpec& spec, const std::vector<WeightedValue>& samples,
-                                    double noiseFloor, const std::string& sceneFile) {
+namespace {
+
+// The samples a range can use (finite, of positive weight, positive on a log scale), noise snapped to 0.
+struct UsableSamples {
   std::vector<WeightedValue> v;
-  v.reserve(samples.size());
   double dataLo = std::numeric_limits<double>::infinity(), dataHi = -dataLo;
   bool anyZero = false;
+};
+
+UsableSamples usableSamples(const AttributeSpec& spec, const std::vector<WeightedValue>& samples, double noiseFloor) {
+  UsableSamples u;
+  u.v.reserve(samples.size());
   for (WeightedValue s : samples) {
     if (!std::isfinite(s.value) || !(s.weight > 0.0) || (spec.logScale && !(s.value > 0.0))) continue;
     if (std::abs(s.value) <= noiseFloor && !spec.logScale) s.value = 0.0;
-    anyZero = anyZero || s.value == 0.0;
-    dataLo = std::min(dataLo, s.value);
-    dataHi = std::max(dataHi, s.value);
-    v.push_back(s);
+    u.anyZero = u.anyZero || s.value == 0.0;
+    u.dataLo = std::min(u.dataLo, s.value);
+    u.dataHi = std::max(u.dataHi, s.value);
+    u.v.push_back(s);
   }
+  return u;
+}
+
+// A range of width 0 (relative to its ends).
+bool collapsed(double a, double b) { return !(b - a > 1e-9 * std::max(std::abs(a), std::abs(b))); }
+
+// The auto and percentile rules: area-weighted percentiles of the samples (reordered, and for auto on a
+// model with planar area, cut to the curved samples).
+void resolvePercentiles(ResolvedRange& r, const AttributeSpec& spec, UsableSamples& u, double noiseFloor) {
+  std::vector<WeightedValue>& v = u.v;
+  r.rule = spec.range.kind == RangeKind::Percentile ? RangeRule::Percentile : RangeRule::Auto;
+  r.percentileLo = r.rule == RangeRule::Auto ? 2.0 : spec.range.a;
+  r.percentileHi = r.rule == RangeRule::Auto ? 98.0 : spec.range.b;
+  if (r.rule == RangeRule::Auto && u.anyZero && noiseFloor > 0.0) {
+    // Planar (zero-curvature) area says nothing about the scale of the curved faces: on a machined part
+    // it is most of the area and would make the 2-98% range [0, 0]. Take the percentiles of the curved
+    // area and keep 0 inside the range.
+    const auto curved = std::partition(v.begin(), v.end(), [](const WeightedValue& s) { return s.value != 0.0; });
+    if (curved != v.begin()) v.erase(curved, v.end());
+  }
+  std::vector<WeightedValue>& work = v;  // reordered by the quantiles; v is not needed in order
+  r.lo = weightedQuantile(work, r.percentileLo / 100.0);
+  r.hi = weightedQuantile(work, r.percentileHi / 100.0);
+  // Most of the area at one value (|Sv| = 1 on every plane of a part) while the rest varies: widen to
+  // 0.5-99.5%, then to all of it, rather than call a varying attribute flat.
+  if (r.rule == RangeRule::Auto && collapsed(r.lo, r.hi) && !collapsed(u.dataLo, u.dataHi)) {
+    for (const auto& [qlo, qhi] : {std::pair{0.5, 99.5}, std::pair{0.0, 100.0}}) {
+      r.percentileLo = qlo;
+      r.percentileHi = qhi;
+      r.lo = weightedQuantile(work, qlo / 100.0);
+      r.hi = weightedQuantile(work, qhi / 100.0);
+      if (!collapsed(r.lo, r.hi)) break;
+    }
+  }
+  if (r.rule == RangeRule::Auto && u.anyZero && noiseFloor > 0.0) {
+    r.lo = std::min(r.lo, 0.0);
+    r.hi = std::max(r.hi, 0.0);
+  }
+}
+
+// Symmetric about the centre of a diverging ramp, or about 0 where an auto range changes sign.
+void symmetrize(ResolvedRange& r, const AttributeSpec& spec) {
+  if (spec.diverging && spec.symmetric) {
+    const double half = std::max(spec.center - r.lo, r.hi - spec.center);
+    r.lo = spec.center - half;
+    r.hi = spec.center + half;
+  } else if (r.rule == RangeRule::Auto && !spec.logScale && r.lo < 0.0 && r.hi > 0.0) {
+    const double half = std::max(-r.lo, r.hi);
+    r.lo = -half;
+    r.hi = half;
+  }
+}
+
+// Only noise or a constant: a range of width 0. The ramp still needs a span; centre the value on it
+// (on the centre colour of a diverging ramp when the value is the centre).
+void makeFlat(ResolvedRange& r, const AttributeSpec& spec, double noiseFloor) {
+  r.rule = RangeRule::Flat;
+  r.flatValue = 0.5 * (r.lo + r.hi);
+  const double d = std::max({1e3 * noiseFloor, 1e-3 * std::abs(r.flatValue), 1e-12});
+  const double mid = spec.diverging && std::abs(r.flatValue - spec.center) <= d ? spec.center : r.flatValue;
+  r.lo = mid - d;
+  r.hi = mid + d;
+  if (spec.logScale && r.lo <= 0.0) r.lo = 0.5 * r.flatValue;
+}
+
+}  // namespace
+
+ResolvedRange resolveAttributeRange(const AttributeSpec& spec, const std::vector<WeightedValue>& samples,
+                                    double noiseFloor, const std::string& sceneFile) {
+  UsableSamples u = usableSamples(spec, samples, noiseFloor);
   ResolvedRange r;
   if (spec.range.kind == RangeKind::Explicit) {
     r.lo = spec.range.a;
@@ -99,7 +175,7 @@ ResolvedRange resolveAttributeRange(const AttributeSpec& spec, const std::vector
     r.lo = spec.stops.front().value;
     r.hi = spec.stops.back().value;
     r.rule = RangeRule::Stops;
-  } else if (v.empty()) {
+  } else if (u.v.empty()) {
     if (spec.logScale)
       throw InputError(sceneFile, 0, "attribute '" + spec.name + "' has no positive values for its log scale");
     r.rule = RangeRule::Flat;
@@ -107,65 +183,21 @@ ResolvedRange resolveAttributeRange(const AttributeSpec& spec, const std::vector
     return r;  // nothing to show: the default [0, 1]
   } else {
     if (spec.range.kind == RangeKind::Minmax) {
-      r.lo = dataLo;
-      r.hi = dataHi;
+      r.lo = u.dataLo;
+      r.hi = u.dataHi;
       r.rule = RangeRule::Minmax;
     } else {
-      r.rule = spec.range.kind == RangeKind::Percentile ? RangeRule::Percentile : RangeRule::Auto;
-      r.percentileLo = r.rule == RangeRule::Auto ? 2.0 : spec.range.a;
-      r.percentileHi = r.rule == RangeRule::Auto ? 98.0 : spec.range.b;
-      if (r.rule == RangeRule::Auto && anyZero && noiseFloor > 0.0) {
-        // Planar (zero-curvature) area says nothing about the scale of the curved faces: on a machined part
-        // it is most of the area and would make the 2-98% range [0, 0]. Take the percentiles of the curved
-        // area and keep 0 inside the range.
-        const auto curved = std::partition(v.begin(), v.end(), [](const WeightedValue& s) { return s.value != 0.0; });
-        if (curved != v.begin()) v.erase(curved, v.end());
-      }
-      std::vector<WeightedValue>& work = v;  // reordered by the quantiles; v is not needed in order
-      r.lo = weightedQuantile(work, r.percentileLo / 100.0);
-      r.hi = weightedQuantile(work, r.percentileHi / 100.0);
-      // Most of the area at one value (|Sv| = 1 on every plane of a part) while the rest varies: widen to
-      // 0.5-99.5%, then to all of it, rather than call a varying attribute flat.
-      auto collapsed = [](double a, double b) { return !(b - a > 1e-9 * std::max(std::abs(a), std::abs(b))); };
-      if (r.rule == RangeRule::Auto && collapsed(r.lo, r.hi) && !collapsed(dataLo, dataHi)) {
-        for (const auto& [qlo, qhi] : {std::pair{0.5, 99.5}, std::pair{0.0, 100.0}}) {
-          r.percentileLo = qlo;
-          r.percentileHi = qhi;
-          r.lo = weightedQuantile(work, qlo / 100.0);
-          r.hi = weightedQuantile(work, qhi / 100.0);
-          if (!collapsed(r.lo, r.hi)) break;
-        }
-      }
-      if (r.rule == RangeRule::Auto && anyZero && noiseFloor > 0.0) {
-        r.lo = std::min(r.lo, 0.0);
-        r.hi = std::max(r.hi, 0.0);
-      }
+      resolvePercentiles(r, spec, u, noiseFloor);
     }
-    if (spec.diverging && spec.symmetric) {
-      const double half = std::max(spec.center - r.lo, r.hi - spec.center);
-      r.lo = spec.center - half;
-      r.hi = spec.center + half;
-    } else if (r.rule == RangeRule::Auto && !spec.logScale && r.lo < 0.0 && r.hi > 0.0) {
-      const double half = std::max(-r.lo, r.hi);
-      r.lo = -half;
-      r.hi = half;
-    }
-    if (!(r.hi - r.lo > 1e-9 * std::max(std::abs(r.lo), std::abs(r.hi)))) {
-      // Only noise or a constant: a range of width 0. The ramp still needs a span; centre the value on it
-      // (on the centre colour of a diverging ramp when the value is the centre).
-      r.rule = RangeRule::Flat;
-      r.flatValue = 0.5 * (r.lo + r.hi);
-      const double d = std::max({1e3 * noiseFloor, 1e-3 * std::abs(r.flatValue), 1e-12});
-      const double mid = spec.diverging && std::abs(r.flatValue - spec.center) <= d ? spec.center : r.flatValue;
-      r.lo = mid - d;
-      r.hi = mid + d;
-      if (spec.logScale && r.lo <= 0.0) r.lo = 0.5 * r.flatValue;
+    symmetrize(r, spec);
+    if (collapsed(r.lo, r.hi)) {
+      makeFlat(r, spec, noiseFloor);
       return r;
     }
   }
   const double eps = 1e-9 * (r.hi - r.lo);
-  r.extendLow = !v.empty() && dataLo < r.lo - eps;
-  r.extendHigh = !v.empty() && dataHi > r.hi + eps;
+  r.extendLow = !u.v.empty() && u.dataLo < r.lo - eps;
+  r.extendHigh = !u.v.empty() && u.dataHi > r.hi + eps;
   return r;
 }
 

@@ -3,7 +3,7 @@
 #include "render/raster_fragment.h"
 
 #include "base/parallel_for.h"
-#include "geometry/triangle_index.h"
+#include "geometry/analysis/triangle_index.h"
 
 #include <cmath>
 #include <limits>

@@ -12,7 +12,7 @@
 // smaller than a few pixels on screen.
 #include "render/scene.h"
 
-#include "geometry/surface_model.h"
+#include "geometry/model/surface_model.h"
 
 #include <cstddef>
 #include <string>

@@ -46,11 +46,8 @@ std::string tryDisplay(EGLDisplay display, EGLContext& context) {
 
 }  // namespace
 
-// Mesa's surfaceless platform first (llvmpipe in CI, Mesa GPU drivers); then EGL devices, which is how
-// vendor drivers without surfaceless support (NVIDIA) offer headless contexts. AB_EGL_DEVICE=1 (any
-// non-empty value; scripts/bench --gpu sets it) tries the devices first, so a GPU wins over llvmpipe on a
-// machine that has both.
-GlContext::GlContext() : impl_(std::make_unique<Impl>()) {
+// Surfaceless first, then EGL devices, or the other way round (GlContextOptions).
+GlContext::GlContext(GlContextOptions options) : impl_(std::make_unique<Impl>()) {
   auto getPlatformDisplay =
       reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
   if (!getPlatformDisplay)
@@ -74,8 +71,7 @@ GlContext::GlContext() : impl_(std::make_unique<Impl>()) {
                   tryDisplay(impl_->display, impl_->context);
     }
   };
-  const char* preferDevice = std::getenv("AB_EGL_DEVICE");
-  if (preferDevice && *preferDevice) {
+  if (options.devicesFirst) {
     tryDevices();
     trySurfaceless();
   } else {

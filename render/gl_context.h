@@ -7,9 +7,17 @@
 
 namespace ab {
 
+// Which EGL displays a context tries first. Mesa's surfaceless platform (llvmpipe in CI, Mesa GPU drivers)
+// comes first by default; EGL devices are how vendor drivers without surfaceless support (NVIDIA) offer
+// headless contexts, so on a machine with both a GPU and llvmpipe `devicesFirst` lets the GPU win. The caller
+// decides (the app from AB_EGL_DEVICE, app/cli_values.h); render reads no environment.
+struct GlContextOptions {
+  bool devicesFirst = false;
+};
+
 class GlContext {
  public:
-  GlContext();
+  explicit GlContext(GlContextOptions options = {});
   ~GlContext();
   GlContext(const GlContext&) = delete;
   GlContext& operator=(const GlContext&) = delete;

@@ -285,7 +285,8 @@ void GlRenderer::setScene(const PreparedScene& scene) {
                    std::to_string(m.controlPoints.uniformLength) + "\n";
   // What kinds of exact evaluation the scene's faces need (kernels/glsl_compat.h): the programs leave out
   // the others.
-  const bool nurbs = std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return f.degreeU > 0; });
+  const bool nurbs =
+      std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return f.kind == shared::kFaceNurbs; });
   const bool maps =
       std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return f.mapCountU >= 2 || f.mapCountV >= 2; });
   const bool spansComplete = scene.triangleSpans.size() * 3 >= scene.indices.size();
@@ -294,7 +295,7 @@ void GlRenderer::setScene(const PreparedScene& scene) {
   const bool flatSpan =
       nurbs && spansComplete && scene.trianglesWithoutSpans == 0 && scene.exactInFloat && scene.exactDegree <= 2;
   const bool patches =
-      std::any_of(scene.patchFaces.begin(), scene.patchFaces.end(), [](auto& f) { return f.patchCount > 0; });
+      std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return f.kind == shared::kFacePatches; });
   m.sceneDefines +=
       std::string("#define AB_SCENE_NURBS ") + (nurbs ? "1" : "0") + "\n#define AB_SCENE_PARAM_MAPS " +
       (maps ? "1" : "0") + "\n#define AB_SCENE_PATCH_FACES " + (patches ? "1" : "0") +

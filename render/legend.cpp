@@ -151,12 +151,15 @@ std::string fitLegendTitle(const Font& font, const std::string& name, const std:
   return best;
 }
 
-void drawLegends(Image& image, int x0, int panelWidth, const PreparedScene& prepared, const Font& font) {
-  const Scene& scene = prepared.scene;
-  // The ramps as the shaders see them (the viewport size does not matter to ramps).
-  const shared::UniformBlock block = makeUniformBlock(prepared, 1, 1, 0.0);
-  const shared::Context ctx = makeContext(prepared, block);
-  std::vector<int> shown;  // distinct attributes of the layout (and the background), in first-seen order
+namespace {
+
+const glm::vec3 kInk(0.1f), kNoData(0.5f), kFrame(0.3f);
+constexpr float kEntryLines = 5.2f;  // title, bar, ticks, range rule
+
+// The attributes with a legend entry, each once, in first-seen order: the layout's, the background's and the
+// continuity bands'.
+std::vector<int> legendAttributes(const Scene& scene) {
+  std::vector<int> shown;
   std::set<int> seen;
   for (const auto& row : scene.cells)
     for (int a : row)
@@ -165,99 +168,176 @@ void drawLegends(Image& image, int x0, int panelWidth, const PreparedScene& prep
     shown.push_back(scene.backgroundAttribute);
   if (scene.continuity.attribute >= 0 && seen.insert(scene.continuity.attribute).second)
     shown.push_back(scene.continuity.attribute);
-  const glm::vec3 ink(0.1f), noData(0.5f);
-  const int margin = std::max(8, panelWidth / 16);
-  const int barW = panelWidth - 2 * margin;
-  const int keyCell =
-      std::clamp(std::min(barW / std::max(scene.columns(), 1), image.height / (5 * std::max(scene.rows(), 1))), 10, 48);
-  const int keyH = keyCell * scene.rows() + 2 * margin + 24;  // 24: the "layout" label
-  const int available = image.height - keyH - margin;
-  constexpr float kEntryLines = 5.2f;  // title, bar, ticks, range rule
-  const float px =
-      std::clamp(static_cast<float>(available) / (std::max<std::size_t>(shown.size(), 1) * kEntryLines), 9.0f, 16.0f);
-  const int barH = static_cast<int>(px);
-  const int entryH = static_cast<int>(px * kEntryLines);
-  const int capW = std::max(4, barH * 3 / 4);  // room for the end caps, kept for every bar so they align
-  int y = margin;
-  for (int a : shown) {
-    const AttributeSpec& spec = scene.attributes[a];
-    const ResolvedRange& range = prepared.ranges[a];
-    float titlePx = px;
-    const std::string title =
-        fitLegendTitle(font, spec.name, attributeLegendDescription(scene, spec), px, barW, titlePx);
-    font.draw(image, x0 + margin, y + static_cast<int>(px), title, titlePx, ink);
-    const int barY = y + static_cast<int>(px * 1.4f);
-    auto valueAt = [&](double t) {
-      return spec.logScale ? range.lo * std::pow(range.hi / range.lo, t) : range.lo + t * (range.hi - range.lo);
-    };
-    const int bx = x0 + margin + capW, bw = barW - 2 * capW;
-    auto xOf = [&](double v) {
-      const double t = spec.logScale ? std::log(v / range.lo) / std::log(range.hi / range.lo)
-                                     : (v - range.lo) / (range.hi - range.lo);
-      return bx + static_cast<int>(std::lround(t * (bw - 1)));
-    };
-    const bool flat = range.rule == RangeRule::Flat;
-    for (int i = 0; i < bw; ++i) {
-      // A flat range is one colour: the ramp around it would suggest values that do not occur.
-      const double value = flat ? range.flatValue : valueAt((i + 0.5) / bw);
-      const glm::vec3 c = shared::rampColor(ctx, static_cast<float>(value), a, noData);
-      fillRect(image, bx + i, barY, 1, barH, c);
-    }
-    frameRect(image, bx - 1, barY - 1, bw + 2, barH + 2, glm::vec3(0.3f));
-    if (range.extendLow)
-      drawEndCap(image, bx - 2, bx - 1 - capW, barY, barH, shared::stopColor(ctx, 0.0f, a), glm::vec3(0.3f));
-    if (range.extendHigh)
-      drawEndCap(image, bx + bw + 1, bx + bw + capW, barY, barH, shared::stopColor(ctx, 1.0f, a), glm::vec3(0.3f));
-    const float tickPx = px * 0.85f;
-    std::vector<double> ticks = flat ? std::vector<double>{} : legendTicks(range.lo, range.hi, spec.logScale);
-    if (flat && std::isfinite(range.flatValue)) ticks = {range.flatValue};
-    // Thin out labels that would collide (every other tick), keeping at least three.
-    auto crowded = [&] {
-      int right = -1 << 30;
-      for (double t : ticks) {
-        const int lw = font.width(formatTick(t, range.lo, range.hi), tickPx);
-        if (xOf(t) - lw / 2 < right + 4) return true;
-        right = xOf(t) + lw / 2;
-      }
-      return false;
-    };
-    while (ticks.size() > 3 && crowded()) {
-      std::vector<double> half;
-      for (std::size_t i = 0; i < ticks.size(); i += 2) half.push_back(ticks[i]);
-      ticks = half;
-    }
-    for (double t : ticks) {
-      const int tx = xOf(t);
-      fillRect(image, tx, barY + barH, 1, static_cast<int>(px * 0.35f), ink);
-      const std::string label = formatTick(t, range.lo, range.hi);
-      const int lw = font.width(label, tickPx);
-      const int lx = std::clamp(tx - lw / 2, x0 + 2, x0 + panelWidth - lw - 2);
-      font.draw(image, lx, barY + barH + static_cast<int>(px * 0.35f + tickPx), label, tickPx, ink);
-    }
-    // How the range was chosen (auto 2-98%, minmax, manual, ...), so a reader knows what the ends mean.
-    font.draw(image, x0 + margin, barY + barH + static_cast<int>(px * 0.35f + tickPx + px * 1.05f),
-              rangeRuleLabel(range), tickPx, glm::vec3(0.35f));
-    y += entryH;
+  return shown;
+}
+
+// The panel's proportions: the layout key keeps its room at the bottom and the entries share the rest, so
+// the text shrinks (down to 9 px) as attributes are added.
+struct LegendLayout {
+  int margin = 0, barW = 0, keyCell = 0, keyH = 0;
+  float px = 0.0f;  // text height
+  int barH = 0, entryH = 0;
+  int capW = 0;  // room for the end caps, kept for every bar so they align
+};
+
+LegendLayout legendLayout(const Scene& scene, int imageHeight, int panelWidth, std::size_t entries) {
+  LegendLayout l;
+  l.margin = std::max(8, panelWidth / 16);
+  l.barW = panelWidth - 2 * l.margin;
+  l.keyCell = std::clamp(std::min(l.barW / std::max(scene.columns(), 1), imageHeight / (5 * std::max(scene.rows(), 1))),
+                         10, 48);
+  l.keyH = l.keyCell * scene.rows() + 2 * l.margin + 24;  // 24: the "layout" label
+  const int available = imageHeight - l.keyH - l.margin;
+  l.px = std::clamp(static_cast<float>(available) / (std::max<std::size_t>(entries, 1) * kEntryLines), 9.0f, 16.0f);
+  l.barH = static_cast<int>(l.px);
+  l.entryH = static_cast<int>(l.px * kEntryLines);
+  l.capW = std::max(4, l.barH * 3 / 4);
+  return l;
+}
+
+// What every part of the panel draws with: columns [x0, x0 + panelWidth) of `image`.
+struct LegendCanvas {
+  Image& image;
+  const Font& font;
+  const shared::Context& ctx;  // the ramps as the shaders see them
+  int x0, panelWidth;
+  LegendLayout layout;
+};
+
+// One entry's bar, columns [bx, bx + bw): where its values sit, linearly or on the attribute's log scale.
+struct BarAxis {
+  const AttributeSpec& spec;
+  const ResolvedRange& range;
+  int bx, bw;
+
+  double valueAt(double t) const {
+    return spec.logScale ? range.lo * std::pow(range.hi / range.lo, t) : range.lo + t * (range.hi - range.lo);
   }
-  // Layout key: which cell of the kr x kc block shows which attribute.
-  int ky = std::max(y + margin / 2, image.height - keyH);
-  font.draw(image, x0 + margin, ky + static_cast<int>(px), "layout", px, ink);
+  int xOf(double v) const {
+    const double t =
+        spec.logScale ? std::log(v / range.lo) / std::log(range.hi / range.lo) : (v - range.lo) / (range.hi - range.lo);
+    return bx + static_cast<int>(std::lround(t * (bw - 1)));
+  }
+};
+
+void drawBar(const LegendCanvas& c, const BarAxis& axis, int a, int barY) {
+  const ResolvedRange& range = axis.range;
+  const int bx = axis.bx, bw = axis.bw, barH = c.layout.barH, capW = c.layout.capW;
+  const bool flat = range.rule == RangeRule::Flat;
+  for (int i = 0; i < bw; ++i) {
+    // A flat range is one colour: the ramp around it would suggest values that do not occur.
+    const double value = flat ? range.flatValue : axis.valueAt((i + 0.5) / bw);
+    const glm::vec3 color = shared::rampColor(c.ctx, static_cast<float>(value), a, kNoData);
+    fillRect(c.image, bx + i, barY, 1, barH, color);
+  }
+  frameRect(c.image, bx - 1, barY - 1, bw + 2, barH + 2, kFrame);
+  if (range.extendLow)
+    drawEndCap(c.image, bx - 2, bx - 1 - capW, barY, barH, shared::stopColor(c.ctx, 0.0f, a), kFrame);
+  if (range.extendHigh)
+    drawEndCap(c.image, bx + bw + 1, bx + bw + capW, barY, barH, shared::stopColor(c.ctx, 1.0f, a), kFrame);
+}
+
+// Whether neighbouring tick labels would collide.
+bool ticksCrowded(const Font& font, const BarAxis& axis, const std::vector<double>& ticks, float tickPx) {
+  int right = -1 << 30;
+  for (double t : ticks) {
+    const int lw = font.width(formatTick(t, axis.range.lo, axis.range.hi), tickPx);
+    if (axis.xOf(t) - lw / 2 < right + 4) return true;
+    right = axis.xOf(t) + lw / 2;
+  }
+  return false;
+}
+
+// The ticks of a bar, thinned (every other tick) until their labels do not collide, keeping at least three.
+// A flat range has one tick, its value.
+std::vector<double> barTicks(const Font& font, const BarAxis& axis, float tickPx) {
+  const ResolvedRange& range = axis.range;
+  const bool flat = range.rule == RangeRule::Flat;
+  std::vector<double> ticks = flat ? std::vector<double>{} : legendTicks(range.lo, range.hi, axis.spec.logScale);
+  if (flat && std::isfinite(range.flatValue)) ticks = {range.flatValue};
+  while (ticks.size() > 3 && ticksCrowded(font, axis, ticks, tickPx)) {
+    std::vector<double> half;
+    for (std::size_t i = 0; i < ticks.size(); i += 2) half.push_back(ticks[i]);
+    ticks = half;
+  }
+  return ticks;
+}
+
+void drawTicks(const LegendCanvas& c, const BarAxis& axis, const std::vector<double>& ticks, int barY, float tickPx) {
+  const float px = c.layout.px;
+  const int barH = c.layout.barH;
+  for (double t : ticks) {
+    const int tx = axis.xOf(t);
+    fillRect(c.image, tx, barY + barH, 1, static_cast<int>(px * 0.35f), kInk);
+    const std::string label = formatTick(t, axis.range.lo, axis.range.hi);
+    const int lw = c.font.width(label, tickPx);
+    const int lx = std::clamp(tx - lw / 2, c.x0 + 2, c.x0 + c.panelWidth - lw - 2);
+    c.font.draw(c.image, lx, barY + barH + static_cast<int>(px * 0.35f + tickPx), label, tickPx, kInk);
+  }
+}
+
+// The entry of attribute `a` at row y: title, bar with end caps, ticks and the range rule.
+void drawLegendEntry(const LegendCanvas& c, const PreparedScene& prepared, int a, int y) {
+  const Scene& scene = prepared.scene;
+  const LegendLayout& l = c.layout;
+  const float px = l.px;
+  const AttributeSpec& spec = scene.attributes[a];
+  const ResolvedRange& range = prepared.ranges[a];
+  float titlePx = px;
+  const std::string title =
+      fitLegendTitle(c.font, spec.name, attributeLegendDescription(scene, spec), px, l.barW, titlePx);
+  c.font.draw(c.image, c.x0 + l.margin, y + static_cast<int>(px), title, titlePx, kInk);
+  const int barY = y + static_cast<int>(px * 1.4f);
+  const BarAxis axis{spec, range, c.x0 + l.margin + l.capW, l.barW - 2 * l.capW};
+  drawBar(c, axis, a, barY);
+  const float tickPx = px * 0.85f;
+  drawTicks(c, axis, barTicks(c.font, axis, tickPx), barY, tickPx);
+  // How the range was chosen (auto 2-98%, minmax, manual, ...), so a reader knows what the ends mean.
+  c.font.draw(c.image, c.x0 + l.margin, barY + l.barH + static_cast<int>(px * 0.35f + tickPx + px * 1.05f),
+              rangeRuleLabel(range), tickPx, glm::vec3(0.35f));
+}
+
+// Layout key: which cell of the kr x kc block shows which attribute, below the entries (which end at y).
+void drawLayoutKey(const LegendCanvas& c, const Scene& scene, int y) {
+  const LegendLayout& l = c.layout;
+  const float px = l.px;
+  const int keyCell = l.keyCell;
+  int ky = std::max(y + l.margin / 2, c.image.height - l.keyH);
+  c.font.draw(c.image, c.x0 + l.margin, ky + static_cast<int>(px), "layout", px, kInk);
   ky += static_cast<int>(px * 1.5f);
   for (int r = 0; r < scene.rows(); ++r)
-    for (int c = 0; c < scene.columns(); ++c) {
-      const int a = scene.cells[r][c];
-      const int cx = x0 + margin + c * keyCell, cy = ky + r * keyCell;
-      fillRect(image, cx, cy, keyCell, keyCell, glm::vec3(1.0f));
-      frameRect(image, cx, cy, keyCell, keyCell, glm::vec3(0.3f));
+    for (int col = 0; col < scene.columns(); ++col) {
+      const int a = scene.cells[r][col];
+      const int cx = c.x0 + l.margin + col * keyCell, cy = ky + r * keyCell;
+      fillRect(c.image, cx, cy, keyCell, keyCell, glm::vec3(1.0f));
+      frameRect(c.image, cx, cy, keyCell, keyCell, kFrame);
       if (a < 0) continue;
       // The name over a swatch of the cell's ramp (the lower third), so the key matches the lenses' colours.
       const int swatchH = std::max(3, keyCell / 3);
-      drawRampSwatch(image, cx + 1, cy + keyCell - 1 - swatchH, keyCell - 2, swatchH, ctx, a);
+      drawRampSwatch(c.image, cx + 1, cy + keyCell - 1 - swatchH, keyCell - 2, swatchH, c.ctx, a);
       const std::string& name = scene.attributes[a].name;
       const float kpx = std::min(px, keyCell * 0.45f);
       const int textBase = cy + (keyCell - swatchH) / 2 + static_cast<int>(kpx * 0.35f);
-      font.draw(image, cx + (keyCell - font.width(name, kpx)) / 2, textBase, name, kpx, ink);
+      c.font.draw(c.image, cx + (keyCell - c.font.width(name, kpx)) / 2, textBase, name, kpx, kInk);
     }
+}
+
+}  // namespace
+
+void drawLegends(Image& image, int x0, int panelWidth, const PreparedScene& prepared, const Font& font) {
+  const Scene& scene = prepared.scene;
+  // The ramps as the shaders see them (the viewport size does not matter to ramps).
+  const shared::UniformBlock block = makeUniformBlock(prepared, 1, 1, 0.0);
+  const shared::Context ctx = makeContext(prepared, block);
+  const std::vector<int> shown = legendAttributes(scene);
+  const LegendCanvas canvas{image, font,       ctx,
+                            x0,    panelWidth, legendLayout(scene, image.height, panelWidth, shown.size())};
+  int y = canvas.layout.margin;
+  for (int a : shown) {
+    drawLegendEntry(canvas, prepared, a, y);
+    y += canvas.layout.entryH;
+  }
+  drawLayoutKey(canvas, scene, y);
 }
 
 }  // namespace ab

@@ -2,9 +2,9 @@
 
 #include "render/raster_fragment.h"
 
-#include "geometry/attributes.h"
-#include "geometry/surface_newton.h"
-#include "geometry/triangle_index.h"
+#include "geometry/analysis/surface_newton.h"
+#include "geometry/analysis/triangle_index.h"
+#include "geometry/model/attributes.h"
 
 #include <algorithm>
 #include <cmath>

@@ -13,7 +13,7 @@
 #include "render/camera.h"
 #include "render/prepared_scene.h"
 
-#include "geometry/surface_model.h"
+#include "geometry/model/surface_model.h"
 
 #include <array>
 #include <memory>

@@ -1,16 +1,17 @@
 #include "render/prepared_scene.h"
 
+#include "base/check.h"
 #include "base/format.h"
 #include "render/ramps.h"
 #include "render/range_samples.h"
 #include "render/visible_triangles.h"
 
-#include "geometry/attribute_sampler.h"
-#include "geometry/attributes.h"
-#include "geometry/continuity.h"
-#include "geometry/model_size.h"
-#include "geometry/nurbs_surface.h"
-#include "geometry/tessellation.h"
+#include "geometry/analysis/continuity.h"
+#include "geometry/model/attribute_sampler.h"
+#include "geometry/model/attributes.h"
+#include "geometry/model/gpu_encoding.h"
+#include "geometry/model/model_size.h"
+#include "geometry/tessellation/tessellation.h"
 #include "kernels/nurbs_eval.h"
 
 #include <glm/geometric.hpp>
@@ -27,53 +28,6 @@
 namespace ab {
 
 namespace {
-
-// A limit-surface quad whose (s,t) parameterization is one bicubic polynomial (regular Catmull-Clark
-// patches are uniform bicubic B-splines) is exactly a degree 3 x 3 Bezier patch: interpolate it at the
-// 4 x 4 nodes {0, 1/3, 2/3, 1}^2 through the inverse Bernstein matrix, then confirm at other points.
-// Returns false (the face keeps per-vertex values) when the confirmation fails, e.g. near an
-// extraordinary vertex where the limit surface is not polynomial.
-bool fitBezierPatch(const Surface& surface, std::vector<glm::dvec4>& controlPoints) {
-  const glm::dmat4 bernstein = [] {
-    glm::dmat4 m(0.0);
-    const double binomial[4] = {1.0, 3.0, 3.0, 1.0};
-    for (int i = 0; i < 4; ++i)
-      for (int j = 0; j < 4; ++j) {
-        const double x = i / 3.0;
-        m[j][i] = binomial[j] * std::pow(x, j) * std::pow(1.0 - x, 3 - j);  // row i (node), column j (basis)
-      }
-    return m;
-  }();
-  const glm::dmat4 inv = glm::inverse(bernstein);
-  glm::dvec3 samples[4][4];
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) samples[i][j] = surface.evaluate(i / 3.0, j / 3.0).p;
-  glm::dvec3 c[4][4];
-  for (int a = 0; a < 4; ++a)
-    for (int b = 0; b < 4; ++b) {
-      c[a][b] = glm::dvec3(0.0);
-      for (int i = 0; i < 4; ++i)
-        for (int j = 0; j < 4; ++j) c[a][b] += inv[i][a] * inv[j][b] * samples[i][j];
-    }
-  // Confirm away from the nodes, relative to the patch size.
-  double size = 0.0;
-  for (int i = 0; i < 4; ++i)
-    for (int j = 0; j < 4; ++j) size = std::max(size, glm::length(samples[i][j] - samples[0][0]));
-  for (const glm::dvec2 st : {glm::dvec2(0.17, 0.61), glm::dvec2(0.83, 0.29), glm::dvec2(0.5, 0.05)}) {
-    glm::dvec3 p(0.0);
-    const double bs[4] = {std::pow(1 - st.x, 3), 3 * st.x * std::pow(1 - st.x, 2), 3 * st.x * st.x * (1 - st.x),
-                          std::pow(st.x, 3)};
-    const double bt[4] = {std::pow(1 - st.y, 3), 3 * st.y * std::pow(1 - st.y, 2), 3 * st.y * st.y * (1 - st.y),
-                          std::pow(st.y, 3)};
-    for (int a = 0; a < 4; ++a)
-      for (int b = 0; b < 4; ++b) p += bs[a] * bt[b] * c[a][b];
-    const glm::dvec3 q = surface.evaluate(st.x, st.y).p;
-    if (!(glm::length(p - q) <= 1e-9 * std::max(size, 1e-300))) return false;
-  }
-  for (int b = 0; b < 4; ++b)
-    for (int a = 0; a < 4; ++a) controlPoints.emplace_back(c[a][b], 1.0);  // u (s) index fastest
-  return true;
-}
 
 // The B-rep edges of the model for the visible faces: each use renumbered to its face's visible index, uses
 // on hidden faces dropped and the visible faces' loop entries pointing at the renumbered uses, so the
@@ -158,9 +112,10 @@ void flattenVertices(const Tessellation& tess, const SurfaceModel& visible, cons
   for (const glm::dvec3& p : tess.positions()) out.radius = std::max(out.radius, glm::length(p - centre));
 }
 
-// One face's FaceParams: span breaks for the overlay (from the tessellation's grid), NURBS data for exact
-// evaluation (the face's own, or a Bezier fit of a polynomial subdivision patch), or none.
-shared::FaceParams faceParams(const ModelFace& face, const FaceGrid& g, PreparedScene& out) {
+// One face's FaceParams and PatchFace: its domain and span breaks for the overlay (from the tessellation's grid),
+// then what its surface kind encodes for exact evaluation (Surface::encodeForGpu: a NURBS, OpenSubdiv
+// patches, or nothing: per-vertex values), with the kind's tag.
+void encodeFace(const ModelFace& face, const FaceGrid& g, GpuEncodingCache& cache, PreparedScene& out) {
   shared::FaceParams fp{};
   const ParamDomain& d = face.domain;
   fp.u0 = static_cast<float>(d.u0);
@@ -175,67 +130,17 @@ shared::FaceParams faceParams(const ModelFace& face, const FaceGrid& g, Prepared
   for (std::size_t i = 0; i < g.v.size(); ++i)
     if (g.vIsBreak[i]) out.breaks.push_back(static_cast<float>(g.v[i]));
   fp.breakCountV = static_cast<int>(out.breaks.size()) - fp.firstBreakV;
-  const Surface& surface = *face.surface;
-  const std::optional<NurbsData> nurbsData = surface.nurbsData();
-  const NurbsSurface* nurbs = nurbsData ? nurbsData->surface : nullptr;
-  if (nurbs && nurbs->degreeU() <= shared::kMaxShaderDegree && nurbs->degreeV() <= shared::kMaxShaderDegree) {
-    // The half-angle maps' breaks go into the knot buffer before the knots (none: identity).
-    auto addMap = [&](const std::vector<double>& breaks, int& first, int& count) {
-      first = static_cast<int>(out.knots.size());
-      count = static_cast<int>(breaks.size());
-      out.knots.insert(out.knots.end(), breaks.begin(), breaks.end());
-    };
-    addMap(nurbsData->mapBreaksU, fp.firstMapU, fp.mapCountU);
-    addMap(nurbsData->mapBreaksV, fp.firstMapV, fp.mapCountV);
-    fp.degreeU = nurbs->degreeU();
-    fp.degreeV = nurbs->degreeV();
-    fp.countU = nurbs->countU();
-    fp.countV = nurbs->countV();
-    fp.firstKnotU = static_cast<int>(out.knots.size());
-    fp.firstKnotV = static_cast<int>(out.knots.size() + nurbs->knotsU().size());
-    fp.firstControlPoint = static_cast<int>(out.controlPoints.size());
-    out.knots.insert(out.knots.end(), nurbs->knotsU().begin(), nurbs->knotsU().end());
-    out.knots.insert(out.knots.end(), nurbs->knotsV().begin(), nurbs->knotsV().end());
-    out.controlPoints.insert(out.controlPoints.end(), nurbs->homogeneousControlPoints().begin(),
-                             nurbs->homogeneousControlPoints().end());
-  } else if (!nurbs && d.u0 == 0.0 && d.u1 == 1.0 && d.v0 == 0.0 && d.v1 == 1.0 &&
-             fitBezierPatch(surface, out.controlPoints)) {
-    fp.degreeU = fp.degreeV = 3;
-    fp.countU = fp.countV = 4;
-    fp.firstKnotU = static_cast<int>(out.knots.size());
-    fp.firstKnotV = fp.firstKnotU + 8;
-    fp.firstControlPoint = static_cast<int>(out.controlPoints.size()) - 16;
-    for (int k = 0; k < 2; ++k) out.knots.insert(out.knots.end(), {0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0});
-  }
-  return fp;
-}
-
-// A subdivision face that is not one polynomial patch: its patches of OpenSubdiv's adaptive patch table
-// (patches of each control mesh built once, in `meshPatches`) for the GLSL patch basis, and its surface for
-// the C++ evaluator. Returns false (per-vertex values) for other faces and faces without a limit surface.
-bool addPatchFace(const ModelFace& face, LimitPatchCache& meshPatches, PreparedScene& out) {
-  shared::PatchFace& pf = out.patchFaces.emplace_back();
-  pf = {static_cast<int>(out.subPatches.size()), 0, 0, 0};
-  out.patchSurfaces.emplace_back();
-  const std::optional<LimitPatchFace> limit = face.surface->limitPatchFace(meshPatches);
-  if (!limit) return false;
-  const std::vector<LimitPatch>& patches = *limit->patches;
-  for (const LimitPatch& p : patches) {
-    shared::SubPatch sp{};
-    sp.type = p.type;
-    sp.subFace = p.subFace;
-    sp.field0 = static_cast<int>(p.field0);
-    sp.field1 = static_cast<int>(p.field1);
-    sp.firstControlPoint = static_cast<int>(out.controlPoints.size());
-    sp.controlPointCount = static_cast<int>(p.points.size());
-    for (const glm::dvec3& x : p.points) out.controlPoints.emplace_back(x, 1.0);
-    out.subPatches.push_back(sp);
-  }
-  pf.patchCount = static_cast<int>(patches.size());
-  pf.faceSize = limit->faceSize;
-  pf.columns = limit->columns;
-  out.patchSurfaces.back() = face.surface;
-  return true;
+  shared::PatchFace pf{static_cast<int>(out.subPatches.size()), 0, 0, 0};
+  GpuFaceEncoder encoder{out.knots, out.controlPoints, out.subPatches, fp, pf, cache};
+  fp.kind = face.surface->encodeForGpu(d, encoder);
+  out.faces.push_back(fp);
+  out.patchFaces.push_back(pf);
+  out.patchSurfaces.push_back(fp.kind == shared::kFacePatches ? face.surface : nullptr);
+  if (fp.kind == shared::kFaceNurbs) out.exactDegree = std::max({out.exactDegree, fp.degreeU, fp.degreeV});
+  if (fp.kind != shared::kFaceInterpolated)
+    out.exactFaces += 1;
+  else
+    out.allFacesExact = false;
 }
 
 // The C++ evaluator of patch faces (shared::Context::evaluatePatchFace): Bfr through the face's surface.
@@ -253,7 +158,7 @@ bool evaluatePatchSurface(const void* user, int face, double u, double v, shared
   return true;
 }
 
-// The value of a continuity attribute at sample i of a profile: a measure of geometry/continuity.h, or the
+// The value of a continuity attribute at sample i of a profile: a measure of geometry/analysis/continuity.h, or the
 // knot line's multiplicity or class (NaN on shared edges).
 double lineAttributeValue(LineAttribute a, const ContinuityProfile& profile, std::size_t i) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -270,7 +175,7 @@ double lineAttributeValue(LineAttribute a, const ContinuityProfile& profile, std
 }
 
 // The continuity profiles the scene's bands draw: the knot lines and shared edges it asks for among the
-// visible faces, in face order (the order FaceParams::firstBandLine needs), sampled by geometry/continuity.h
+// visible faces, in face order (the order FaceParams::firstBandLine needs), sampled by geometry/analysis/continuity.h
 // (what `attrblocks continuity` maximizes). None without bands.
 std::vector<ContinuityProfile> bandProfiles(const Scene& scene, const SurfaceModel& visible) {
   const ContinuityBandSpec& spec = scene.continuity;
@@ -398,7 +303,7 @@ void computeTriangleSpans(const Tessellation& tess, PreparedScene& out) {
   for (std::size_t t = 0; t < nt; ++t) {
     const std::uint32_t* tri = out.indices.data() + 3 * t;
     const shared::FaceParams& fp = out.faces[static_cast<std::size_t>(tess.faceIds()[tri[0]])];
-    if (fp.degreeU <= 0) continue;
+    if (fp.kind != shared::kFaceNurbs) continue;
     const double u[3] = {tess.u()[tri[0]], tess.u()[tri[1]], tess.u()[tri[2]]};
     const double v[3] = {tess.v()[tri[0]], tess.v()[tri[1]], tess.v()[tri[2]]};
     glm::ivec2& r = out.triangleSpans[t];
@@ -411,29 +316,36 @@ void computeTriangleSpans(const Tessellation& tess, PreparedScene& out) {
 
 }  // namespace
 
-PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const PrepareOptions& options) {
-  PreparedScene out;
-  out.scene = scene;
-  out.slotCount = static_cast<int>(scene.attributes.size());
-  const SurfaceModel visible = visibleFaces(scene, model);
-  if (options.fields.size() != scene.fields.size() ||
-      std::find(options.fields.begin(), options.fields.end(), nullptr) != options.fields.end())
-    throw std::invalid_argument("prepareScene: " + std::to_string(scene.fields.size()) +
-                                " non-geometric attributes in the scene, " + std::to_string(options.fields.size()) +
-                                " fields given");
-  out.fields = options.fields;
-  std::vector<Attribute> attributes;  // the geometric ones, in slot order
+namespace {
+
+// Where each slot's values come from, and the geometric attributes the tessellation evaluates, in slot order.
+struct SlotPlan {
+  std::vector<Attribute> attributes;
   std::vector<SlotSource> sources;
+};
+
+SlotPlan planSlots(const Scene& scene) {
+  SlotPlan plan;
   for (const AttributeSpec& a : scene.attributes) {
     if (a.field >= 0) {
-      sources.push_back({0, true, static_cast<std::size_t>(a.field)});
+      plan.sources.push_back({0, true, static_cast<std::size_t>(a.field)});
     } else {
-      sources.push_back({attributes.size(), false, attributes.size()});
-      attributes.push_back(a.attribute);
+      plan.sources.push_back({plan.attributes.size(), false, plan.attributes.size()});
+      plan.attributes.push_back(a.attribute);
     }
   }
-  for (SlotSource& src : sources)
-    if (src.field) src.sample = attributes.size() + src.index;
+  for (SlotSource& src : plan.sources)
+    if (src.field) src.sample = plan.attributes.size() + src.index;
+  return plan;
+}
+
+// The visible faces' tessellation with the slots' geometric attributes and the scene's fields at its vertices.
+// CAD faces are meshed through their shared B-rep edges, as `export` does: neighbouring faces share the
+// boundary points, so the picture has no cracks between trimmed faces. The mesh boundary is the edges'
+// discretisation, within the chordal tolerance of the trim polylines; the picker accepts refined points
+// of a boundary triangle that lie between the two (Picker::pick).
+Tessellation tessellateScene(const Scene& scene, const SurfaceModel& visible, const std::vector<Attribute>& attributes,
+                             const PrepareOptions& options) {
   TessellationOptions topt;
   topt.chordalTolerance = options.tolerance >= 0.0 ? options.tolerance : scene.tolerance;
   topt.maxTriangles = static_cast<std::size_t>(options.maxTriangles > 0 ? options.maxTriangles : scene.maxTriangles);
@@ -441,25 +353,20 @@ PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const 
   topt.maxEdgeLength = scene.maxEdge;
   if (scene.maxEdge == 0.0 && !scene.fields.empty())
     topt.maxEdgeLength = sampledModelSize(visible) / kFieldEdgeDivisions;
-  // CAD faces are meshed through their shared B-rep edges, as `export` does: neighbouring faces share the
-  // boundary points, so the picture has no cracks between trimmed faces. The mesh boundary is the edges'
-  // discretisation, within the chordal tolerance of the trim polylines; the picker accepts refined points
-  // of a boundary triangle that lie between the two (Picker::pick).
   std::optional<Tessellation> tessellation;
   try {
     tessellation.emplace(visible, attributes, topt);
-  } catch (const TessellationLimitError& e) {
-    throw InputError(scene.file, 0, e.what());
-  } catch (const std::invalid_argument& e) {
-    throw InputError(scene.file, 0, std::string("tessellation: ") + e.what());
+  } catch (const GeometryError& e) {
+    throw InputError(scene.file, 0, tessellationRefusal(e));
   }
-  Tessellation& tess = *tessellation;
   for (std::size_t i = 0; i < scene.fields.size(); ++i)
-    tess.addField(scene.fields[i].name, *options.fields[i], scene.faces);
-  for (int f = 0; f < tess.faceCount(); ++f) out.grids.push_back(tess.faceGrid(f));
-  flattenVertices(tess, visible, sources, out);
-  // Positions go to the GPU and to Embree as floats, and the camera frames the bounds: a control point at
-  // 1e300 would give infinite vertices and rays (Embree asserts on them), so such models are refused here.
+    tessellation->addField(scene.fields[i].name, *options.fields[i], scene.faces);
+  return std::move(*tessellation);
+}
+
+// Positions go to the GPU and to Embree as floats, and the camera frames the bounds: a control point at
+// 1e300 would give infinite vertices and rays (Embree asserts on them), so such models are refused here.
+void checkFloatSafe(const Scene& scene, const PreparedScene& out) {
   constexpr double kFloatSafe = 1e30;
   const double extent = std::max({std::abs(out.boundsMin.x), std::abs(out.boundsMin.y), std::abs(out.boundsMin.z),
                                   std::abs(out.boundsMax.x), std::abs(out.boundsMax.y), std::abs(out.boundsMax.z)});
@@ -471,37 +378,44 @@ PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const 
                   extent);
     throw InputError(scene.file, 0, buf);
   }
-  LimitPatchCache meshPatches;
-  for (int f = 0; f < tess.faceCount(); ++f) {
-    const shared::FaceParams fp = faceParams(visible.faces[f], tess.faceGrid(f), out);
-    out.faces.push_back(fp);
-    if (fp.degreeU > 0) {
-      out.exactFaces += 1;
-      out.exactDegree = std::max({out.exactDegree, fp.degreeU, fp.degreeV});
-      out.patchFaces.push_back({static_cast<int>(out.subPatches.size()), 0, 0, 0});
-      out.patchSurfaces.emplace_back();
-    } else if (addPatchFace(visible.faces[f], meshPatches, out)) {
-      out.exactFaces += 1;
-    } else {
-      out.allFacesExact = false;
-    }
-  }
-  if (scene.precision == Precision::Auto)
-    out.exactInFloat = floatIsEnough(attributes, out.faces, out.knots);
-  else
-    out.exactInFloat = scene.precision == Precision::Float;
-  const std::vector<ContinuityProfile> profiles = bandProfiles(scene, visible);
-  flattenBands(scene, profiles, out);
-  // Storage buffers may not be empty.
+}
+
+// Storage buffers may not be empty.
+void padEmptyBuffers(PreparedScene& out) {
   if (out.bandLines.empty()) out.bandLines.push_back({});
   if (out.bandSamples.empty()) out.bandSamples.push_back(0.0f);
   if (out.breaks.empty()) out.breaks.push_back(0.0f);
   if (out.knots.empty()) out.knots.push_back(0.0);
   if (out.controlPoints.empty()) out.controlPoints.emplace_back(0.0);
   if (out.subPatches.empty()) out.subPatches.push_back({});
-  computeTriangleSpans(tess, out);
+}
 
-  resolveRanges(scene, visible, tess, sources, profiles, out);
+}  // namespace
+
+PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const PrepareOptions& options) {
+  CHECK_EQ(options.fields.size(), scene.fields.size());  // one field per non-geometric attribute of the scene
+  CHECK(std::find(options.fields.begin(), options.fields.end(), nullptr) == options.fields.end());
+  PreparedScene out;
+  out.scene = scene;
+  out.slotCount = static_cast<int>(scene.attributes.size());
+  out.fields = options.fields;
+  const SurfaceModel visible = visibleFaces(scene, model);
+  const SlotPlan slots = planSlots(scene);
+  const Tessellation tess = tessellateScene(scene, visible, slots.attributes, options);
+  for (int f = 0; f < tess.faceCount(); ++f) out.grids.push_back(tess.faceGrid(f));
+  flattenVertices(tess, visible, slots.sources, out);
+  checkFloatSafe(scene, out);
+  GpuEncodingCache encodingCache;
+  for (int f = 0; f < tess.faceCount(); ++f) encodeFace(visible.faces[f], tess.faceGrid(f), encodingCache, out);
+  if (scene.precision == Precision::Auto)
+    out.exactInFloat = floatIsEnough(slots.attributes, out.faces, out.knots);
+  else
+    out.exactInFloat = scene.precision == Precision::Float;
+  const std::vector<ContinuityProfile> profiles = bandProfiles(scene, visible);
+  flattenBands(scene, profiles, out);
+  padEmptyBuffers(out);
+  computeTriangleSpans(tess, out);
+  resolveRanges(scene, visible, tess, slots.sources, profiles, out);
   return out;
 }
 
@@ -561,7 +475,7 @@ shared::UniformBlock makeUniformBlock(const PreparedScene& prepared, int viewpor
 double floatKnotRatio(const std::vector<shared::FaceParams>& faces, const std::vector<double>& knots) {
   double worst = 0.0;
   for (const shared::FaceParams& f : faces) {
-    if (f.degreeU <= 0) continue;
+    if (f.kind != shared::kFaceNurbs) continue;
     for (int dir = 0; dir < 2; ++dir) {
       const int first = dir == 0 ? f.firstKnotU : f.firstKnotV;
       const int count = (dir == 0 ? f.countU + f.degreeU : f.countV + f.degreeV) + 1;

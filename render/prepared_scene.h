@@ -8,9 +8,9 @@
 #include "render/auto_range.h"
 #include "render/scene.h"
 
-#include "geometry/scalar_field.h"
-#include "geometry/surface_model.h"
-#include "geometry/tessellation.h"
+#include "geometry/model/scalar_field.h"
+#include "geometry/model/surface_model.h"
+#include "geometry/tessellation/tessellation.h"
 
 #include <cstdint>
 #include <memory>
@@ -84,8 +84,8 @@ struct PrepareOptions {
 };
 
 // Tessellates the scene's faces of `model`, evaluates the fields at the vertices and resolves ranges.
-// Throws InputError for a face index out of range or a log-scale attribute without positive values, and
-// std::invalid_argument when options.fields does not match the scene's fields.
+// Throws InputError for a face index out of range or a log-scale attribute without positive values;
+// options.fields must hold one field per Scene::fields entry (CHECK).
 PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const PrepareOptions& options = {});
 
 // Parameters of one frame: viewport size in px and time in seconds (phase = phase + crawl * seconds).

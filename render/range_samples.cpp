@@ -1,7 +1,7 @@
 #include "render/range_samples.h"
 
-#include "geometry/attribute_sampler.h"
-#include "geometry/attributes.h"
+#include "geometry/model/attribute_sampler.h"
+#include "geometry/model/attributes.h"
 
 #include <glm/geometric.hpp>
 
@@ -40,7 +40,7 @@ std::vector<std::vector<WeightedValue>> rangeSamples(const SurfaceModel& model, 
   }
   if (na == 0) return out;
   // Centroids in (u,v) of the sampled triangles with area (the others keep weight 0), evaluated in bulk
-  // (geometry/attribute_sampler.h: the batch path for plain NURBS faces).
+  // (geometry/model/attribute_sampler.h: the batch path for plain NURBS faces).
   const std::vector<double>& u = tess.u();
   const std::vector<double>& v = tess.v();
   std::vector<SurfaceLocation> where;

@@ -6,8 +6,8 @@
 // triangles around it stay, a third of the way from it.
 #include "render/auto_range.h"
 
-#include "geometry/surface_model.h"
-#include "geometry/tessellation.h"
+#include "geometry/model/surface_model.h"
+#include "geometry/tessellation/tessellation.h"
 
 #include <cstddef>
 #include <cstdint>

@@ -4,7 +4,7 @@
 // and screen-space gradient lengths as GL's coarse derivatives (differences across the pixel's 2x2 quad,
 // helper pixels extrapolated on the triangle's plane). The CPU renderer draws with it and the picker
 // evaluates the colour of a pixel with it, so both see the footprint the GL renderer sees.
-#include "geometry/triangle_index.h"
+#include "geometry/analysis/triangle_index.h"
 #include "kernels/attribute_blocks.h"
 #include "render/camera.h"
 #include "render/prepared_scene.h"

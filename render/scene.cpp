@@ -1,290 +1,33 @@
+// The scene file's top level and the sections that place and show the attributes (surface, faces, layout,
+// tiling, lens, background, overlays, camera, image, tessellation, highlights, continuity bands). The
+// attribute entries themselves are read in scene_attributes.cpp; this half only refers to them by name.
 #include "render/scene.h"
 
 #include "kernels/gpu_layout.h"
 
 #include "render/json_locations.h"
-#include "render/ramps.h"
+#include "render/scene_reader.h"
 
 #include <glm/geometric.hpp>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <initializer_list>
-#include <set>
 #include <sstream>
-#include <string_view>
 
 namespace ab {
 
 namespace {
 
-using Json = nlohmann::json;
-
-// Walks the parsed JSON with the JSON pointer of each value, so every complaint names its line.
-class SceneReader {
- public:
-  SceneReader(const std::string& text, std::string file) : file_(std::move(file)), locations_(text) {}
-
-  [[noreturn]] void fail(const std::string& pointer, const std::string& message) const {
-    throw InputError(file_, locations_.line(pointer), message);
-  }
-
-  void allowKeys(const Json& object, const std::string& pointer, const std::vector<std::string_view>& keys) const {
-    if (!object.is_object()) fail(pointer, "'" + name(pointer) + "' must be an object");
-    for (const auto& item : object.items()) {
-      if (std::none_of(keys.begin(), keys.end(), [&](std::string_view k) { return item.key() == k; }))
-        fail(pointer + "/" + item.key(), "unknown key '" + item.key() + "' in " + where(pointer));
-    }
-  }
-
-  double number(const Json& j, const std::string& pointer) const {
-    if (!j.is_number()) fail(pointer, "'" + name(pointer) + "' must be a number");
-    return j.get<double>();
-  }
-  int line(const std::string& pointer) const { return locations_.line(pointer); }
-  int integer(const Json& j, const std::string& pointer, int lo, int hi) const {
-    if (!j.is_number_integer() || j.get<long long>() < lo || j.get<long long>() > hi)
-      fail(pointer,
-           "'" + name(pointer) + "' must be an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
-    return j.get<int>();
-  }
-  bool boolean(const Json& j, const std::string& pointer) const {
-    if (!j.is_boolean()) fail(pointer, "'" + name(pointer) + "' must be true or false");
-    return j.get<bool>();
-  }
-  std::string string(const Json& j, const std::string& pointer) const {
-    if (!j.is_string()) fail(pointer, "'" + name(pointer) + "' must be a string");
-    return j.get<std::string>();
-  }
-  glm::dvec2 pair(const Json& j, const std::string& pointer) const {
-    if (!j.is_array() || j.size() != 2) fail(pointer, "'" + name(pointer) + "' must be a list of 2 numbers");
-    return {number(j[0], pointer + "/0"), number(j[1], pointer + "/1")};
-  }
-  glm::dvec3 triple(const Json& j, const std::string& pointer) const {
-    if (!j.is_array() || j.size() != 3) fail(pointer, "'" + name(pointer) + "' must be a list of 3 numbers");
-    return {number(j[0], pointer + "/0"), number(j[1], pointer + "/1"), number(j[2], pointer + "/2")};
-  }
-  glm::vec3 color(const Json& j, const std::string& pointer) const {
-    if (j.is_string()) {
-      if (auto c = parseHexColor(j.get<std::string>())) return *c;
-      fail(pointer, "bad colour '" + j.get<std::string>() + "' (use \"#rrggbb\" or [r, g, b] in 0..1)");
-    }
-    glm::dvec3 c = triple(j, pointer);
-    if (std::min({c.x, c.y, c.z}) < 0.0 || std::max({c.x, c.y, c.z}) > 1.0)
-      fail(pointer, "colour components must lie in [0, 1]");
-    return glm::vec3(c);
-  }
-
- private:
-  static std::string name(const std::string& pointer) { return pointer.substr(pointer.rfind('/') + 1); }
-  static std::string where(const std::string& pointer) { return pointer.empty() ? "the scene" : "'" + pointer + "'"; }
-
-  std::string file_;
-  JsonLocations locations_;
-};
-
-RangeSpec readRange(const SceneReader& r, const Json& j, const std::string& p) {
-  RangeSpec range;
-  if (j.is_string()) {
-    const std::string name = j.get<std::string>();
-    if (name == "minmax")
-      range.kind = RangeKind::Minmax;
-    else if (name != "auto")
-      r.fail(p, "bad range '" + name + "' (use \"auto\", \"minmax\", [min, max] or {\"percentile\": [lo, hi]})");
-    return range;
-  }
-  if (j.is_array()) {
-    glm::dvec2 m = r.pair(j, p);
-    if (!(m.x < m.y)) r.fail(p, "bad range: min must be below max");
-    range.kind = RangeKind::Explicit;
-    range.a = m.x;
-    range.b = m.y;
-    return range;
-  }
-  if (j.is_object()) {
-    r.allowKeys(j, p, {"percentile"});
-    if (!j.contains("percentile")) r.fail(p, "bad range: expected {\"percentile\": [lo, hi]}");
-    glm::dvec2 q = r.pair(j["percentile"], p + "/percentile");
-    if (!(q.x >= 0.0 && q.x < q.y && q.y <= 100.0))
-      r.fail(p + "/percentile", "bad range: percentiles need 0 <= lo < hi <= 100");
-    range.kind = RangeKind::Percentile;
-    range.a = q.x;
-    range.b = q.y;
-    return range;
-  }
-  r.fail(p, "bad range (use \"auto\", \"minmax\", [min, max] or {\"percentile\": [lo, hi]})");
-}
-
-// "su sv ... k2", from the attribute table.
-std::string knownAttributes() {
-  std::string names;
-  for (Attribute a : kAllAttributes) names += (names.empty() ? "" : " ") + std::string(attributeName(a));
-  return names;
-}
-
-constexpr const char* kLineAttributeNames = "c1jump c2jump c3jump g1angle g2jump multiplicity class";
-
-LineAttribute lineAttributeFromName(const std::string& name) {
-  static const char* const names[] = {"c1jump", "c2jump", "c3jump", "g1angle", "g2jump", "multiplicity", "class"};
-  for (int i = 0; i < 7; ++i)
-    if (name == names[i]) return static_cast<LineAttribute>(i + 1);
-  return LineAttribute::None;
-}
-
-// Geometric attribute, highlight or continuity attribute of a.name. Continuity attributes default to magma
-// over the sampled range. Highlights default to hard black/white stripes over their
-// fixed range [0, 1] (black below 0.5, white above), which an explicit ramp, steps or range overrides.
-void resolveAttributeName(const SceneReader& r, AttributeSpec& a, const std::string& p) {
-  if (a.name == "zebra" || a.name == "isophotes") {
-    a.highlight = a.name == "zebra" ? Highlight::Zebra : Highlight::Isophotes;
-    a.attribute = Attribute::N;
-    a.ramp = "stops";
-    const glm::vec3 black(0.0f), white(1.0f);
-    a.stops = {{0.0, black}, {0.499, black}, {0.501, white}, {1.0, white}};
-    a.range = {RangeKind::Explicit, 0.0, 1.0};
-    return;
-  }
-  if (const LineAttribute line = lineAttributeFromName(a.name); line != LineAttribute::None) {
-    a.line = line;
-    a.attribute = Attribute::N;  // stand-in that fills the per-vertex slot
-    a.ramp = "magma";
-    a.range.kind = RangeKind::Minmax;
-    return;
-  }
-  auto attr = attributeFromName(a.name);
-  if (!attr)
-    r.fail(p, "unknown attribute '" + a.name + "' (known: " + knownAttributes() + " zebra isophotes " +
-                  kLineAttributeNames + ")");
-  a.attribute = *attr;
-}
-
-// The ramp keys of an attribute entry (geometric or not): ramp, colors, stops, center, symmetric, range,
-// steps and (`scaleKey`) the linear/log scale.
-void readRamp(const SceneReader& r, const Json& j, const std::string& p, AttributeSpec& a, const char* scaleKey) {
-  const bool hasColors = j.contains("colors"), hasStops = j.contains("stops");
-  if (j.contains("ramp")) {
-    a.stops.clear();
-    a.ramp = r.string(j["ramp"], p + "/ramp");
-    if (!isNamedRamp(a.ramp)) r.fail(p + "/ramp", "bad ramp '" + a.ramp + "' (known: " + namedRampList() + ")");
-    if (hasColors || hasStops) r.fail(p + "/ramp", "bad ramp: give either 'ramp', 'colors' or 'stops'");
-    a.diverging = isDivergingRamp(a.ramp);
-  }
-  if (hasColors && hasStops) r.fail(p + "/stops", "bad ramp: give either 'colors' or 'stops'");
-  if (hasColors || hasStops) a.stops.clear();
-  if (hasColors) {
-    const Json& c = j["colors"];
-    if (!c.is_array() || c.size() < 2 || c.size() > 3)
-      r.fail(p + "/colors", "bad ramp: 'colors' needs 2 (single) or 3 (double) colours");
-    for (std::size_t i = 0; i < c.size(); ++i) a.colors.push_back(r.color(c[i], p + "/colors/" + std::to_string(i)));
-    a.ramp = "colors";
-    a.diverging = c.size() == 3;
-  }
-  if (hasStops) {
-    const Json& s = j["stops"];
-    if (!s.is_array() || s.size() < 2 || s.size() > 16)
-      r.fail(p + "/stops", "bad ramp: 'stops' needs 2..16 [value, colour] pairs");
-    for (std::size_t i = 0; i < s.size(); ++i) {
-      const std::string q = p + "/stops/" + std::to_string(i);
-      if (!s[i].is_array() || s[i].size() != 2) r.fail(q, "bad ramp: a stop is [value, colour]");
-      ColorStop stop{r.number(s[i][0], q + "/0"), r.color(s[i][1], q + "/1")};
-      if (!a.stops.empty() && !(stop.value > a.stops.back().value)) r.fail(q, "bad ramp: stop values must increase");
-      a.stops.push_back(stop);
-    }
-    a.ramp = "stops";
-  }
-  if (j.contains("center")) {
-    a.center = r.number(j["center"], p + "/center");
-    if (!a.diverging)
-      r.fail(p + "/center", "bad ramp: 'center' needs a diverging ramp (" + divergingRampList() + " or 3 colors)");
-  }
-  if (j.contains("symmetric")) a.symmetric = r.boolean(j["symmetric"], p + "/symmetric");
-  if (j.contains("range")) a.range = readRange(r, j["range"], p + "/range");
-  const std::string scaleAt = p + "/" + (scaleKey ? scaleKey : "");
-  if (scaleKey && j.contains(scaleKey)) {
-    const std::string s = r.string(j[scaleKey], scaleAt);
-    if (s != "linear" && s != "log") r.fail(scaleAt, "bad scale '" + s + "' (linear or log)");
-    a.logScale = s == "log";
-    if (a.logScale && a.diverging) r.fail(scaleAt, "bad ramp: a log scale needs a sequential ramp");
-    if (a.logScale && a.range.kind == RangeKind::Explicit && !(a.range.a > 0.0))
-      r.fail(p + "/range", "bad range: a log scale needs min > 0");
-  }
-  if (j.contains("steps")) a.steps = r.integer(j["steps"], p + "/steps", 0, 64);
-  if (a.highlight != Highlight::None && a.range.kind != RangeKind::Explicit)
-    r.fail(p + "/range", "bad range: '" + a.name + "' has the fixed range [0, 1] (give [min, max] or leave it out)");
-  if (a.range.kind == RangeKind::Explicit && a.diverging && !(a.range.a < a.center && a.center < a.range.b))
-    r.fail(p + "/range", "bad range: the center must lie inside [min, max] of a diverging ramp");
-}
-
-// The keys of an entry: its own and the ramp keys readRamp reads.
-std::vector<std::string_view> keysWith(std::vector<std::string_view> keys) {
-  for (std::string_view k : {"ramp", "center", "range", "colors", "steps", "stops", "symmetric"}) keys.push_back(k);
-  return keys;
-}
-
-AttributeSpec readAttribute(const SceneReader& r, const Json& j, const std::string& p) {
-  AttributeSpec a;
-  if (j.is_string()) {
-    a.name = j.get<std::string>();
-    resolveAttributeName(r, a, p);
-    return a;
-  }
-  r.allowKeys(j, p, keysWith({"name", "scale"}));
-  if (!j.contains("name")) r.fail(p, "attribute needs a 'name'");
-  a.name = r.string(j["name"], p + "/name");
-  resolveAttributeName(r, a, p + "/name");
-  readRamp(r, j, p, a, "scale");
-  return a;
-}
-
-bool isFieldEntry(const Json& j) { return j.is_object() && (j.contains("samples") || j.contains("reference")); }
-
-// A non-geometric entry: its inputs (FieldSpec) and, in `a`, its name and ramp. `scale` is the ramp's
-// linear/log scale for samples and the spring constant (a number) for a reference.
-FieldSpec readField(const SceneReader& r, const Json& j, const std::string& p, AttributeSpec& a) {
-  FieldSpec f;
-  f.line = r.line(p);
-  if (!j.contains("name")) r.fail(p, "attribute needs a 'name'");
-  f.name = r.string(j["name"], p + "/name");
-  if (f.name.empty()) r.fail(p + "/name", "attribute name must not be empty");
-  if (attributeFromName(f.name)) r.fail(p + "/name", "'" + f.name + "' is a geometric attribute's name");
-  // The name becomes a key of probe/pick records, a CSV column and a PLY/VTU property.
-  const bool plain = std::isalpha(static_cast<unsigned char>(f.name[0])) &&
-                     std::all_of(f.name.begin(), f.name.end(),
-                                 [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '-' || c == '.'; });
-  if (!plain)
-    r.fail(p + "/name", "attribute name '" + f.name + "' must be a letter followed by letters, digits, _ - .");
-  for (const char* reserved :
-       {"face",     "u",      "v",     "point", "normal",    "x",     "y",     "z",    "nx",      "ny",    "nz",
-        "distance", "inside", "pixel", "hit",   "attribute", "shown", "color", "span", "refined", "zebra", "isophotes"})
-    if (f.name == reserved) r.fail(p + "/name", "attribute name '" + f.name + "' is a reserved record key");
-  if (j.contains("samples")) {
-    r.allowKeys(j, p, keysWith({"name", "samples", "column", "power", "neighbours", "space", "scale"}));
-    f.samples = r.string(j["samples"], p + "/samples");
-    f.column = j.contains("column") ? r.string(j["column"], p + "/column") : f.name;
-    if (j.contains("power")) {
-      f.power = r.number(j["power"], p + "/power");
-      if (!(f.power > 0.0)) r.fail(p + "/power", "'power' must be positive");
-    }
-    if (j.contains("neighbours")) f.neighbours = r.integer(j["neighbours"], p + "/neighbours", 1, 1 << 30);
-    if (j.contains("space")) {
-      const std::string sp = r.string(j["space"], p + "/space");
-      if (sp != "space" && sp != "parameter") r.fail(p + "/space", "'space' must be \"space\" or \"parameter\"");
-      f.parameterSpace = sp == "parameter";
-    }
-  } else {
-    r.allowKeys(j, p, keysWith({"name", "reference", "scale"}));
-    f.reference = r.string(j["reference"], p + "/reference");
-    if (j.contains("scale")) f.scale = r.number(j["scale"], p + "/scale");
-  }
-  a.name = f.name;
-  a.attribute = Attribute::N;
-  readRamp(r, j, p, a, f.samples.empty() ? nullptr : "scale");
-  return f;
-}
+using scene_parse::Json;
+using scene_parse::kLineAttributeNames;
+using scene_parse::lineAttributeFromName;
+using scene_parse::readAttributes;
+using scene_parse::resolveAttributeName;
+using scene_parse::SceneReader;
 
 // Index of a lens attribute (layout cells, background): continuity attributes are refused.
 int attributeIndex(const SceneReader& r, const Scene& s, const std::string& name, const std::string& p) {
@@ -537,14 +280,12 @@ void readRest(const SceneReader& r, const Json& j, Scene& s) {
   if (j.contains("continuity")) readContinuity(r, j, s);
 }
 
-}  // namespace
-
-Scene parseScene(const std::string& text, const std::string& file) {
+// The JSON document of `text`, or an InputError naming the line of what nlohmann::json refused.
+Json parseJson(const std::string& text, const std::string& file) {
   if (const int deep = lineDeeperThanLimit(text))
     throw InputError(file, deep, "bad JSON: nested deeper than " + std::to_string(kMaxJsonDepth) + " levels");
-  Json j;
   try {
-    j = Json::parse(text, nullptr, true, true);
+    return Json::parse(text, nullptr, true, true);
   } catch (const Json::parse_error& e) {
     const std::size_t end = std::min<std::size_t>(e.byte, text.size());
     const int line = 1 + static_cast<int>(std::count(text.begin(), text.begin() + static_cast<long>(end), '\n'));
@@ -562,12 +303,10 @@ Scene parseScene(const std::string& text, const std::string& file) {
     }
     throw InputError(file, line, "bad JSON: " + what);
   }
-  SceneReader r(text, file);
-  r.allowKeys(j, "",
-              {"surface", "faces", "attributes", "layout", "tiling", "lens", "background", "lighting", "overlays",
-               "evaluation", "precision", "camera", "image", "tessellation", "highlights", "continuity"});
-  Scene s;
-  s.file = file;
+}
+
+// The "surface" key: one file or a list of them.
+void readSurfaces(const SceneReader& r, const Json& j, Scene& s) {
   if (!j.contains("surface")) r.fail("", "the scene needs a 'surface'");
   const Json& surf = j["surface"];
   if (surf.is_array()) {
@@ -577,43 +316,47 @@ Scene parseScene(const std::string& text, const std::string& file) {
   } else {
     s.surfaces.push_back(r.string(surf, "/surface"));
   }
-  if (j.contains("faces")) {
-    const Json& f = j["faces"];
-    s.facesLine = r.line("/faces");
-    if (f.is_string() && f.get<std::string>() == "all") {
-    } else if (f.is_array()) {
-      for (std::size_t i = 0; i < f.size(); ++i)
-        s.faces.push_back(r.integer(f[i], "/faces/" + std::to_string(i), 0, 1 << 30));
-    } else {
-      r.fail("/faces", "'faces' must be \"all\" or a list of face indices");
-    }
+}
+
+// The "faces" section.
+void readFaces(const SceneReader& r, const Json& j, Scene& s) {
+  const Json& f = j["faces"];
+  s.facesLine = r.line("/faces");
+  if (f.is_string() && f.get<std::string>() == "all") {
+  } else if (f.is_array()) {
+    for (std::size_t i = 0; i < f.size(); ++i)
+      s.faces.push_back(r.integer(f[i], "/faces/" + std::to_string(i), 0, 1 << 30));
+  } else {
+    r.fail("/faces", "'faces' must be \"all\" or a list of face indices");
   }
-  if (!j.contains("attributes")) r.fail("", "the scene needs 'attributes'");
-  const Json& attrs = j["attributes"];
-  if (!attrs.is_array() || attrs.empty() || attrs.size() > static_cast<std::size_t>(shared::kMaxSlots))
-    r.fail("/attributes", "'attributes' must list 1.." + std::to_string(shared::kMaxSlots) + " attributes");
-  std::set<std::string> names;
-  for (std::size_t i = 0; i < attrs.size(); ++i) {
-    const std::string p = "/attributes/" + std::to_string(i);
-    if (isFieldEntry(attrs[i])) {
-      AttributeSpec a;
-      a.field = static_cast<int>(s.fields.size());
-      s.fields.push_back(readField(r, attrs[i], p, a));
-      s.attributes.push_back(std::move(a));
-    } else {
-      s.attributes.push_back(readAttribute(r, attrs[i], p));
-    }
-    if (!names.insert(s.attributes.back().name).second)
-      r.fail(p, "attribute '" + s.attributes.back().name + "' is listed twice");
-  }
+}
+
+// The layout without a "layout" section: one row of every lens attribute.
+void setDefaultLayout(Scene& s) {
+  // Continuity attributes are drawn on lines, not in the default layout; with only those, no lenses.
+  s.cells = {{}};
+  for (std::size_t i = 0; i < s.attributes.size(); ++i)
+    if (s.attributes[i].line == LineAttribute::None) s.cells[0].push_back(static_cast<int>(i));
+  if (s.cells[0].empty()) s.cells[0].push_back(-1);
+}
+
+}  // namespace
+
+Scene parseScene(const std::string& text, const std::string& file) {
+  const Json j = parseJson(text, file);
+  SceneReader r(text, file);
+  r.allowKeys(j, "",
+              {"surface", "faces", "attributes", "layout", "tiling", "lens", "background", "lighting", "overlays",
+               "evaluation", "precision", "camera", "image", "tessellation", "highlights", "continuity"});
+  Scene s;
+  s.file = file;
+  readSurfaces(r, j, s);
+  if (j.contains("faces")) readFaces(r, j, s);
+  readAttributes(r, j, s);
   if (j.contains("layout")) {
     readLayout(r, j["layout"], s);
   } else {
-    // Continuity attributes are drawn on lines, not in the default layout; with only those, no lenses.
-    s.cells = {{}};
-    for (std::size_t i = 0; i < s.attributes.size(); ++i)
-      if (s.attributes[i].line == LineAttribute::None) s.cells[0].push_back(static_cast<int>(i));
-    if (s.cells[0].empty()) s.cells[0].push_back(-1);
+    setDefaultLayout(s);
   }
   readRest(r, j, s);
   return s;

@@ -5,7 +5,7 @@
 // overlays, evaluation mode, camera and image size. The scene only names its surface files (relative to
 // the scene file); the caller loads them, since render does not read model files.
 #include "base/input_error.h"
-#include "geometry/attributes.h"
+#include "geometry/model/attributes.h"
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
@@ -38,7 +38,7 @@ struct ColorStop {
 // (kernels/attribute_blocks.h highlightValue): zebra stripes and isophotes.
 enum class Highlight { None, Zebra, Isophotes };
 
-// Continuity attributes (geometry/continuity.h): defined on knot lines and shared edges only, so they are
+// Continuity attributes (geometry/analysis/continuity.h): defined on knot lines and shared edges only, so they are
 // drawn as bands on those lines ("continuity" in the scene file), never in a lens.
 enum class LineAttribute { None, C1Jump, C2Jump, C3Jump, G1Angle, G2Jump, Multiplicity, Class };
 

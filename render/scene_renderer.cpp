@@ -22,12 +22,12 @@ struct SceneRenderer::Impl {
 };
 
 SceneRenderer::SceneRenderer(const Scene& scene, const SurfaceModel& model, Backend backend,
-                             const PrepareOptions& options)
+                             const PrepareOptions& options, GlContextOptions gl)
     : impl_(std::make_unique<Impl>()) {
   impl_->prepared = prepareScene(scene, model, options);
   impl_->backend = backend;
   if (backend == Backend::Gl) {
-    impl_->context.emplace();
+    impl_->context.emplace(gl);
     impl_->renderer = std::make_unique<GlRenderer>(*impl_->context);
   } else {
     impl_->renderer = std::make_unique<CpuRenderer>();

@@ -2,10 +2,11 @@
 // SceneRenderer: a scene bound to its model and a backend, rendering complete pictures (viewport plus
 // legend panel) for any time, so crawl animations are frames at t = i / fps. The app and the tests use it;
 // it owns the GL context (GL backend) or the Embree scene (CPU backend).
+#include "render/gl_context.h"
 #include "render/image.h"
 #include "render/prepared_scene.h"
 
-#include "geometry/surface_model.h"
+#include "geometry/model/surface_model.h"
 
 #include <memory>
 #include <string>
@@ -18,7 +19,8 @@ class SceneRenderer {
  public:
   // Prepares the scene (tessellation, ranges) and the backend. Throws InputError for scene/model
   // mismatches and std::runtime_error when the backend cannot start (no GL context).
-  SceneRenderer(const Scene& scene, const SurfaceModel& model, Backend backend, const PrepareOptions& options = {});
+  SceneRenderer(const Scene& scene, const SurfaceModel& model, Backend backend, const PrepareOptions& options = {},
+                GlContextOptions gl = {});
   ~SceneRenderer();
 
   // The whole picture, width x height pixels, legends included when the scene asks for them.

@@ -1,7 +1,7 @@
 #include "render/visible_triangles.h"
 
 #include "base/parallel_for.h"
-#include "geometry/triangle_index.h"
+#include "geometry/analysis/triangle_index.h"
 
 #include <glm/geometric.hpp>
 

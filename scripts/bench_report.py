@@ -19,7 +19,7 @@ import tempfile
 from collections import defaultdict
 
 # Floating-point operations of one bicubic rational point on the scattered path, counted from
-# geometry/nurbs_batch_kernels.inc (multiplications, additions, divisions and square roots, one each):
+# geometry/nurbs/internal/nurbs_batch_kernels.inc (multiplications, additions, divisions and square roots, one each):
 # basis functions with first and second derivatives 2 x 110, tensor product 16 x 3 x 4 x 2 (u pass) +
 # 4 x 6 x 4 x 2 (v pass), rational quotient rule 75, attributes (lengths, normal, K, H, k1, k2) 100.
 FLOPS_RANDOM_BICUBIC = 2 * 110 + 16 * 3 * 4 * 2 + 4 * 6 * 4 * 2 + 75 + 100

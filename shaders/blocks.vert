@@ -51,7 +51,7 @@ void main() {
   FaceParams fp = abFaces[v.face];
   int p = fp.degreeU, q = fp.degreeV;
   int base = fp.firstControlPoint + (vSpan.y - q) * fp.countU + vSpan.x - p;
-  bool nurbs = p > 0 && vSpan.x >= 0 && vSpan.y >= 0;
+  bool nurbs = fp.kind == kFaceNurbs && vSpan.x >= 0 && vSpan.y >= 0;
   for (int l = 0; l <= AB_MAX_DEGREE; ++l)
     for (int k = 0; k <= AB_MAX_DEGREE; ++k)
       vSpanCps[l * (AB_MAX_DEGREE + 1) + k] =

@@ -15,6 +15,7 @@ function(ab_add_test name)
                        WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
 endfunction()
 
+add_subdirectory(base)
 add_subdirectory(geometry)
 add_subdirectory(io)
 add_subdirectory(app)
@@ -22,10 +23,14 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/render/CMakeLists.txt AND TARGET ab_render
   add_subdirectory(render)
 endif()
 
-# Layering: geometry must not include io/render/app/shaders headers; render must not include io/app.
+# Layering: geometry must not include io/render/app/shaders headers; render must not include io/app; the rooms
+# of geometry/ point down and keep their private headers (tests/check_layering.cmake).
 add_test(NAME layering.dependencies_point_down
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 
 # Every tracked C++ file is formatted by the root .clang-format (clang-format 14): scripts/check-format
 # lists the files that are not; `scripts/check-format --fix` formats them.
 add_test(NAME format.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)
+
+# STYLE's size rules on the product: no function over 80 lines, no file over 600 (scripts/check-size).
+add_test(NAME size.functions_and_files COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-size)

@@ -1,7 +1,7 @@
 #include "app/viewer/edit_session.h"
 
 #include "base/input_error.h"
-#include "geometry/nurbs_edit.h"
+#include "geometry/nurbs/nurbs_edit.h"
 #include "io/atomic_file.h"
 #include "io/obj_freeform.h"
 
@@ -56,7 +56,7 @@ std::optional<std::string> EditSession::apply(ViewerState& st, const SurfaceEdit
   if (face_ < 0) return std::string("no NURBS face to edit");
   try {
     histories_[static_cast<size_t>(face_)]->apply(edit);
-  } catch (const std::invalid_argument& e) {
+  } catch (const GeometryError& e) {
     st.message = describeEdit(edit) + ": " + e.what();
     return std::string(e.what());
   }

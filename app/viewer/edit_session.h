@@ -1,12 +1,12 @@
 #pragma once
 // EditSession: the viewer's editing state apart from any UI code: which NURBS face is edited and its undo
-// history (geometry/nurbs_edit.h, whole-surface values, so undo is bitwise), the selected control points,
+// history (geometry/nurbs/nurbs_edit.h, whole-surface values, so undo is bitwise), the selected control points,
 // the compare / freeze / net toggles, the model as loaded (for compare mode) and, for subdivision input,
 // the control mesh (cage) to draw. Every change of the surface goes through here and updates the viewer's
 // model and prepared scene, timing the update.
 #include "app/viewer/viewer_state.h"
-#include "geometry/nurbs_edit.h"
-#include "geometry/subdiv_surface.h"
+#include "geometry/nurbs/nurbs_edit.h"
+#include "geometry/subdiv/subdiv_surface.h"
 
 #include <glm/vec2.hpp>
 

@@ -1,7 +1,7 @@
 // libFuzzer target: the OBJ free-form reader on arbitrary bytes, then every face it accepts evaluated
 // with all attributes at its domain corners and centre. Only InputError may come out of the reader.
 #include "base/input_error.h"
-#include "geometry/attributes.h"
+#include "geometry/model/attributes.h"
 #include "io/obj_freeform.h"
 
 #include <cstddef>

@@ -2,7 +2,7 @@
 // The OpenCASCADE twin of a NurbsSurface, for differential tests and benchmarks: the same poles,
 // weights and knots built as a Geom_BSplineSurface, which OCCT evaluates with its own code (BSplSLib),
 // so agreement is evidence rather than a restatement. OCCT types stay inside tests and benchmarks.
-#include "geometry/nurbs_surface.h"
+#include "geometry/nurbs/nurbs_surface.h"
 
 #include <Geom_BSplineSurface.hxx>
 

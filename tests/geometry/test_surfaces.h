@@ -2,7 +2,7 @@
 // Test surfaces shared by the geometry tests and the benchmarks: exact rational quadrics whose
 // curvatures are known in closed form, and seeded random rational NURBS for differential tests
 // (finite differences, OpenCASCADE). Everything here is deterministic for a given seed.
-#include "geometry/nurbs_surface.h"
+#include "geometry/nurbs/nurbs_surface.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,8 +1,8 @@
 // Point inversion on trimmed CAD faces read from the STEP files in tests/data: round trips inside the
 // trimmed regions, and points over holes and outside the trims land on the trimmed face (inside it or on
 // its loops), never in a hole, no farther than the nearest of dense samples of the trimmed region.
-#include "geometry/closest_point.h"
-#include "geometry/trim_region.h"
+#include "geometry/analysis/closest_point.h"
+#include "geometry/brep/trim_region.h"
 #include "io/cad_reader.h"
 
 #include <gtest/gtest.h>

@@ -1,10 +1,10 @@
-// Continuity across the shared B-rep edges of real STEP files (geometry/continuity_brep.cpp) against
+// Continuity across the shared B-rep edges of real STEP files (geometry/analysis/continuity_brep.cpp) against
 // OpenCASCADE on the same file: one record per shared edge (the count of OCCT's edge/face map), and at the
 // point each g1angle and g2jump maximum is reported, OCCT's LocalAnalysis_SurfaceContinuity built from the
 // edge's own pcurves at the edge parameter of that point (G1Angle, folded to [0, 90] as OCCT does), the
 // angle of OCCT's oriented face normals (which checks our orientation from the loops) and the normal
 // curvatures across the edge from GeomLProp's principal curvatures (Euler's formula).
-#include "geometry/continuity.h"
+#include "geometry/analysis/continuity.h"
 #include "io/cad_reader.h"
 
 #include <gtest/gtest.h>

@@ -4,7 +4,7 @@
 #include "io/cad_model_codec.h"
 
 #include "base/input_error.h"
-#include "geometry/reparam_nurbs_surface.h"
+#include "geometry/nurbs/reparam_nurbs_surface.h"
 #include "io/cad_reader.h"
 
 #include <gtest/gtest.h>

@@ -5,8 +5,8 @@
 // cases a file round trip cannot produce (periodic B-splines, faces across a seam).
 #include "io/cad_reader.h"
 #include "base/input_error.h"
-#include "geometry/attributes.h"
-#include "geometry/reparam_nurbs_surface.h"
+#include "geometry/model/attributes.h"
+#include "geometry/nurbs/reparam_nurbs_surface.h"
 #include "io/cad_face.h"
 #include "io/model_loader.h"
 

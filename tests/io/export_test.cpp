@@ -2,7 +2,7 @@
 // OpenMesh, VTU by VTK's own XML reader (python3-vtk, tests/io/read_vtu.py), CSV by strtod. Every value is
 // compared with computeAttributes at the (face,u,v) the file states. Also the atomic write helper.
 #include "base/input_error.h"
-#include "geometry/tessellation.h"
+#include "geometry/tessellation/tessellation.h"
 #include "io/atomic_file.h"
 #include "io/export_formats.h"
 #include "io/model_loader.h"
@@ -269,7 +269,7 @@ TEST(ExportCsv, GridRowsAreExactEvaluations) {
   EXPECT_EQ(rows[0], (std::vector<std::string>{"face", "u", "v", "x", "y", "z", "H", "suv", "k1", "inside"}));
   const ParamDomain& d = model.faces[0].domain;
   // The values are the point-by-point reference's to the batch evaluator's contract (1e-14 relative,
-  // tests/geometry/nurbs_batch_test.cpp; plus 1e-12 of the column's largest value for values that cancel
+  // tests/geometry/nurbs/nurbs_batch_test.cpp; plus 1e-12 of the column's largest value for values that cancel
   // to about zero), printed so that they read back exactly.
   std::vector<std::array<double, 6>> wants;
   std::array<double, 6> largest{};
@@ -297,7 +297,7 @@ TEST(ExportCsv, GridRowsAreExactEvaluations) {
   std::ostringstream bad;
   EXPECT_THROW(writeGridCsv(model, attrs, 1, 3, bad), InputError);
   // The batch evaluator (the default) and the point-by-point reference print the same rows, the numbers
-  // equal to the batch contract (1e-14 relative, tests/geometry/nurbs_batch_test.cpp; plus 1e-12 of the
+  // equal to the batch contract (1e-14 relative, tests/geometry/nurbs/nurbs_batch_test.cpp; plus 1e-12 of the
   // column's largest value for values that cancel to about zero).
   std::ostringstream batch, scalar;
   writeGridCsv(model, allAttributes(), 17, 13, batch, 2, EvaluationPath::Batch);

@@ -2,7 +2,7 @@
 // surfaces, restricted ranges) checked against NurbsSurface objects built directly from the same data.
 #include "io/obj_freeform.h"
 #include "base/input_error.h"
-#include "geometry/nurbs_surface.h"
+#include "geometry/nurbs/nurbs_surface.h"
 
 #include <gtest/gtest.h>
 

@@ -4,7 +4,7 @@
 // parsed here independently with the semantics of OpenSubdiv's own regression code (regression/common/
 // far_utils.h); ours goes through Bfr. Both must agree at many points of every face to ~1e-10.
 #include "base/input_error.h"
-#include "geometry/subdiv_surface.h"
+#include "geometry/subdiv/subdiv_surface.h"
 #include "io/mesh_reader.h"
 #include "io/model_loader.h"
 

@@ -1,7 +1,7 @@
 // OBJ free-form writer: what it writes reads back to the same bits (control points, weights, knots,
 // face domains) for random rational and non-rational, clamped and unclamped surfaces, after edits, and
 // with several faces in one file; the text lists every knot with 17 significant digits.
-#include "geometry/nurbs_edit.h"
+#include "geometry/nurbs/nurbs_edit.h"
 #include "io/obj_freeform.h"
 #include "tests/geometry/test_surfaces.h"
 

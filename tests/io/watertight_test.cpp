@@ -3,7 +3,7 @@
 // gives at the same deflection on the same faces (IGES sewn as the reader sews), and its chordal error
 // at every triangle's edge midpoints and centroid, measured against the exact surface at the (u,v)
 // midpoint, must stay below the tolerance (beyond the file's own gap between edge curve and surface).
-#include "geometry/tessellation.h"
+#include "geometry/tessellation/tessellation.h"
 #include "io/cad_reader.h"
 #include "tests/io/mesh_welding.h"
 

@@ -8,8 +8,9 @@
 #include "render/gl_program.h"
 #include "shaders/embedded.h"
 
-#include "geometry/attributes.h"
-#include "geometry/nurbs_surface.h"
+#include "geometry/model/attributes.h"
+#include "geometry/model/gpu_encoding.h"
+#include "geometry/nurbs/nurbs_surface.h"
 #include "io/model_loader.h"
 #include "render/prepared_scene.h"
 
@@ -261,15 +262,16 @@ TEST(SharedHeaderGlsl, ExactNurbsAttributesMatchGeometry) {
   const SurfaceModel model = loadModel(std::string(AB_SOURCE_DIR) + "/examples/torus.obj");
   ASSERT_TRUE(model.faces[0].surface->nurbsData());
   const NurbsSurface& nurbs = *model.faces[0].surface->nurbsData()->surface;
+  // The face's buffers as the product encodes them (geometry/nurbs/nurbs_gpu.cpp).
   shared::FaceParams fp{};
-  fp.degreeU = nurbs.degreeU();
-  fp.degreeV = nurbs.degreeV();
-  fp.countU = nurbs.countU();
-  fp.countV = nurbs.countV();
-  fp.firstKnotV = static_cast<int>(nurbs.knotsU().size());
-  std::vector<double> knots = nurbs.knotsU();
-  knots.insert(knots.end(), nurbs.knotsV().begin(), nurbs.knotsV().end());
-  const std::vector<glm::dvec4>& cps = nurbs.homogeneousControlPoints();
+  shared::PatchFace pf{};
+  std::vector<double> knots;
+  std::vector<glm::dvec4> cps;
+  std::vector<shared::SubPatch> subPatches;
+  GpuEncodingCache cache;
+  GpuFaceEncoder encoder{knots, cps, subPatches, fp, pf, cache};
+  fp.kind = model.faces[0].surface->encodeForGpu(model.faces[0].domain, encoder);
+  ASSERT_EQ(fp.kind, shared::kFaceNurbs);
   const std::vector<shared::FaceParams> faces = {fp};
   shared::UniformBlock block = testBlock();
   shared::Context ctx;
@@ -320,7 +322,7 @@ TEST(SharedHeaderGlsl, ReparameterizedCadFacesMatchGeometry) {
   std::vector<double> want;
   int mapped = 0;
   for (std::size_t f = 0; f < model.faces.size(); ++f) {
-    if (p.faces[f].degreeU == 0) continue;
+    if (p.faces[f].kind != shared::kFaceNurbs) continue;
     mapped += p.faces[f].mapCountU > 0 || p.faces[f].mapCountV > 0;
     const ParamDomain& d = model.faces[f].domain;
     for (double a : {0.2, 0.5, 0.8})

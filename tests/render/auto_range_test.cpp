@@ -7,7 +7,7 @@
 #include "render/prepared_scene.h"
 #include "render/visible_triangles.h"
 
-#include "geometry/nurbs_surface.h"
+#include "geometry/nurbs/nurbs_surface.h"
 
 #include <gtest/gtest.h>
 

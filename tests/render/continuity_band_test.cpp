@@ -11,8 +11,8 @@
 #include "kernels/attribute_blocks.h"
 #include "render/scene_renderer.h"
 
-#include "geometry/continuity.h"
-#include "geometry/nurbs_surface.h"
+#include "geometry/analysis/continuity.h"
+#include "geometry/nurbs/nurbs_surface.h"
 #include "io/model_loader.h"
 
 #include <gtest/gtest.h>

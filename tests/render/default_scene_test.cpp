@@ -9,7 +9,7 @@
 #include "render/prepared_scene.h"
 #include "render/ramps.h"
 
-#include "geometry/nurbs_surface.h"
+#include "geometry/nurbs/nurbs_surface.h"
 
 #include <gtest/gtest.h>
 

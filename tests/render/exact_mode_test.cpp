@@ -5,7 +5,7 @@
 
 #include "render/scene_renderer.h"
 
-#include "geometry/attributes.h"
+#include "geometry/model/attributes.h"
 #include "io/model_loader.h"
 #include "kernels/nurbs_eval.h"
 
@@ -110,13 +110,14 @@ SubdivError subdivError(Backend backend, Evaluation evaluation) {
   coarse.tolerance = 0.05;
   SceneRenderer renderer(scene, model, backend, coarse);
   SubdivError e;
-  for (const auto& f : renderer.prepared().faces) e.exactFaces += f.degreeU == 3;
+  for (const auto& f : renderer.prepared().faces)
+    e.exactFaces += f.kind == shared::kFaceNurbs;  // a bicubic Bezier patch
   const RenderResult r = renderer.renderViewport(96, 72, 0.0, true);
   for (std::size_t k = 0; k < r.covered.size(); ++k) {
     if (!r.covered[k]) continue;
     const glm::vec4 d = r.data[k];
     const int face = shared::pixelFace(d);
-    if (renderer.prepared().faces[face].degreeU != 3) continue;  // irregular faces stay per-vertex
+    if (renderer.prepared().faces[face].kind != shared::kFaceNurbs) continue;  // irregular faces stay per-vertex
     const double K = computeAttributes(model.faces[face].surface->evaluate(d.y, d.z)).K;
     e.worst = std::max(e.worst, std::abs(d.x - K));
     e.scale = std::max(e.scale, std::abs(K));
@@ -167,7 +168,7 @@ TEST(ExactMode, EveryTriangleKnowsTheKnotSpansItLiesIn) {
     for (std::size_t t = 0; t < sc.triangleSpans.size(); ++t) {
       const RenderVertex* v[3] = {&sc.vertices[sc.indices[3 * t]], &sc.vertices[sc.indices[3 * t + 1]],
                                   &sc.vertices[sc.indices[3 * t + 2]]};
-      if (sc.faces[v[0]->face].degreeU <= 0) continue;
+      if (sc.faces[v[0]->face].kind != shared::kFaceNurbs) continue;
       ++nurbsTriangles;
       const glm::ivec2 span = sc.triangleSpans[t];
       spans.insert({v[0]->face, span.x, span.y});

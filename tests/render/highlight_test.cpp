@@ -9,7 +9,7 @@
 
 #include "render/scene_renderer.h"
 
-#include "geometry/nurbs_surface.h"
+#include "geometry/nurbs/nurbs_surface.h"
 
 #include <gtest/gtest.h>
 

@@ -11,7 +11,10 @@
 #include "shaders/embedded.h"
 #include "tests/geometry/test_surfaces.h"
 
-#include "geometry/attributes.h"
+#include "base/check.h"
+#include "geometry/model/attributes.h"
+#include "geometry/model/gpu_encoding.h"
+#include "geometry/nurbs/nurbs_surface.h"
 
 #include <gtest/gtest.h>
 
@@ -37,18 +40,15 @@ struct FaceBuffers {
   std::vector<double> knots;
   std::vector<glm::dvec4> controlPoints;
 
+  // As the product encodes a face (geometry/nurbs/nurbs_gpu.cpp).
   void add(const NurbsSurface& s) {
     shared::FaceParams fp{};
-    fp.degreeU = s.degreeU();
-    fp.degreeV = s.degreeV();
-    fp.countU = s.countU();
-    fp.countV = s.countV();
-    fp.firstKnotU = static_cast<int>(knots.size());
-    fp.firstKnotV = static_cast<int>(knots.size() + s.knotsU().size());
-    fp.firstControlPoint = static_cast<int>(controlPoints.size());
-    knots.insert(knots.end(), s.knotsU().begin(), s.knotsU().end());
-    knots.insert(knots.end(), s.knotsV().begin(), s.knotsV().end());
-    controlPoints.insert(controlPoints.end(), s.homogeneousControlPoints().begin(), s.homogeneousControlPoints().end());
+    shared::PatchFace pf{};
+    std::vector<shared::SubPatch> subPatches;
+    GpuEncodingCache cache;
+    GpuFaceEncoder encoder{knots, controlPoints, subPatches, fp, pf, cache};
+    fp.kind = s.encodeForGpu(s.domain(), encoder);
+    CHECK_EQ(fp.kind, shared::kFaceNurbs);
     faces.push_back(fp);
   }
 };

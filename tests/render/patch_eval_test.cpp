@@ -10,8 +10,8 @@
 #include "render/prepared_scene.h"
 #include "render/scene_renderer.h"
 
-#include "geometry/attributes.h"
-#include "geometry/subdiv_surface.h"
+#include "geometry/model/attributes.h"
+#include "geometry/subdiv/subdiv_surface.h"
 #include "io/model_loader.h"
 
 #include <gtest/gtest.h>
@@ -74,7 +74,7 @@ TEST(PatchEval, GlslPatchBasisAgreesWithBfrOnEveryFaceType) {
     std::vector<GeometricAttributes> want;
     const auto points = randomPoints(type.model, 13);
     for (const auto& [f, st] : points) {
-      ASSERT_GT(p.patchFaces[static_cast<std::size_t>(f)].patchCount + p.faces[static_cast<std::size_t>(f)].degreeU, 0);
+      ASSERT_NE(p.faces[static_cast<std::size_t>(f)].kind, shared::kFaceInterpolated);
       want.push_back(computeAttributes(type.model.faces[f].surface->evaluate(st.x, st.y)));
       for (Attribute a : kAllAttributes) cases.push_back({{st.x, st.y, 0.0f, 0.0f}, {4, f, static_cast<int>(a), 0}});
     }
@@ -86,7 +86,7 @@ TEST(PatchEval, GlslPatchBasisAgreesWithBfrOnEveryFaceType) {
     Agreement r;
     int patchPoints = 0;
     for (std::size_t i = 0; i < points.size(); ++i) {
-      patchPoints += p.patchFaces[static_cast<std::size_t>(points[i].first)].patchCount > 0 ? 1 : 0;
+      patchPoints += p.faces[static_cast<std::size_t>(points[i].first)].kind == shared::kFacePatches ? 1 : 0;
       for (int a = 0; a < kAttributeCount; ++a) {
         const Attribute attr = kAllAttributes[a];
         const double x = want[i].value(attr);

@@ -8,7 +8,7 @@
 #include "render/picking.h"
 #include "render/scene_renderer.h"
 
-#include "geometry/trim_region.h"
+#include "geometry/brep/trim_region.h"
 
 #include <gtest/gtest.h>
 

@@ -9,7 +9,7 @@
 
 #include "render/prepared_scene.h"
 
-#include "geometry/attributes.h"
+#include "geometry/model/attributes.h"
 #include "io/model_loader.h"
 #include "tests/geometry/test_surfaces.h"
 
@@ -71,8 +71,8 @@ SetErrors measure(const std::string& name, const SurfaceModel& model, int perFac
   std::vector<double> want;
   std::vector<int> faceOf;
   for (std::size_t f = 0; f < model.faces.size(); ++f) {
-    const bool patchFace = p.patchFaces[f].patchCount > 0;  // OpenSubdiv patch table (bicubic / quartic)
-    if (p.faces[f].degreeU == 0 && !patchFace) continue;
+    const bool patchFace = p.faces[f].kind == shared::kFacePatches;  // OpenSubdiv patch table (bicubic / quartic)
+    if (p.faces[f].kind == shared::kFaceInterpolated) continue;
     out.faces += 1;
     out.maxDegree =
         std::max({out.maxDegree, p.faces[f].degreeU, p.faces[f].degreeV, patchFace ? patchDegree(p, f) : 0});

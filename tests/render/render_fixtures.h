@@ -7,9 +7,9 @@
 #include "render/image.h"
 #include "render/scene.h"
 
-#include "geometry/attributes.h"
-#include "geometry/subdiv_surface.h"
-#include "geometry/surface_model.h"
+#include "geometry/model/attributes.h"
+#include "geometry/model/surface_model.h"
+#include "geometry/subdiv/subdiv_surface.h"
 
 #include <gtest/gtest.h>
 

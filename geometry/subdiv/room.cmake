@@ -1,0 +1,5 @@
+# subdiv: faces of Catmull-Clark / Loop / bilinear control meshes on their limit surface (OpenSubdiv), the
+# control mesh's edges, and their GPU encoding (Bezier patches, OpenSubdiv's patch table).
+ab_geometry_room(subdiv
+  PUBLIC_HEADERS control_mesh_edges.h subdiv_surface.h
+  SOURCES subdiv_gpu.cpp subdiv_surface.cpp)

@@ -1,0 +1,101 @@
+// SubdivFace's GPU encoding (Surface::encodeForGpu): a face whose limit surface is one bicubic polynomial as
+// a Bezier patch in the NURBS buffers, any other face with a limit surface as its patches of OpenSubdiv's
+// adaptive patch table for the GLSL patch basis (kernels/patch_eval.h).
+#include "geometry/subdiv/subdiv_surface.h"
+
+#include <glm/geometric.hpp>
+#include <glm/matrix.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace ab {
+namespace {
+
+// A limit-surface quad whose (s,t) parameterization is one bicubic polynomial (regular Catmull-Clark
+// patches are uniform bicubic B-splines) is exactly a degree 3 x 3 Bezier patch: interpolate it at the
+// 4 x 4 nodes {0, 1/3, 2/3, 1}^2 through the inverse Bernstein matrix, then confirm at other points.
+// Returns false (the face keeps per-vertex values) when the confirmation fails, e.g. near an
+// extraordinary vertex where the limit surface is not polynomial.
+bool fitBezierPatch(const Surface& surface, std::vector<glm::dvec4>& controlPoints) {
+  const glm::dmat4 bernstein = [] {
+    glm::dmat4 m(0.0);
+    const double binomial[4] = {1.0, 3.0, 3.0, 1.0};
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        const double x = i / 3.0;
+        m[j][i] = binomial[j] * std::pow(x, j) * std::pow(1.0 - x, 3 - j);  // row i (node), column j (basis)
+      }
+    return m;
+  }();
+  const glm::dmat4 inv = glm::inverse(bernstein);
+  glm::dvec3 samples[4][4];
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) samples[i][j] = surface.evaluate(i / 3.0, j / 3.0).p;
+  glm::dvec3 c[4][4];
+  for (int a = 0; a < 4; ++a)
+    for (int b = 0; b < 4; ++b) {
+      c[a][b] = glm::dvec3(0.0);
+      for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j) c[a][b] += inv[i][a] * inv[j][b] * samples[i][j];
+    }
+  // Confirm away from the nodes, relative to the patch size.
+  double size = 0.0;
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) size = std::max(size, glm::length(samples[i][j] - samples[0][0]));
+  for (const glm::dvec2 st : {glm::dvec2(0.17, 0.61), glm::dvec2(0.83, 0.29), glm::dvec2(0.5, 0.05)}) {
+    glm::dvec3 p(0.0);
+    const double bs[4] = {std::pow(1 - st.x, 3), 3 * st.x * std::pow(1 - st.x, 2), 3 * st.x * st.x * (1 - st.x),
+                          std::pow(st.x, 3)};
+    const double bt[4] = {std::pow(1 - st.y, 3), 3 * st.y * std::pow(1 - st.y, 2), 3 * st.y * st.y * (1 - st.y),
+                          std::pow(st.y, 3)};
+    for (int a = 0; a < 4; ++a)
+      for (int b = 0; b < 4; ++b) p += bs[a] * bt[b] * c[a][b];
+    const glm::dvec3 q = surface.evaluate(st.x, st.y).p;
+    if (!(glm::length(p - q) <= 1e-9 * std::max(size, 1e-300))) return false;
+  }
+  for (int b = 0; b < 4; ++b)
+    for (int a = 0; a < 4; ++a) controlPoints.emplace_back(c[a][b], 1.0);  // u (s) index fastest
+  return true;
+}
+
+// The Bezier patch's FaceParams: degree 3 x 3, 4 x 4 control points (the last 16 added), two clamped knot
+// vectors on [0,1].
+void encodeBezierPatch(GpuFaceEncoder& out) {
+  shared::FaceParams& fp = out.face;
+  fp.degreeU = fp.degreeV = 3;
+  fp.countU = fp.countV = 4;
+  fp.firstKnotU = static_cast<int>(out.knots.size());
+  fp.firstKnotV = fp.firstKnotU + 8;
+  fp.firstControlPoint = static_cast<int>(out.controlPoints.size()) - 16;
+  for (int k = 0; k < 2; ++k) out.knots.insert(out.knots.end(), {0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0});
+}
+
+}  // namespace
+
+int SubdivFace::encodeForGpu(const ParamDomain& d, GpuFaceEncoder& out) const {
+  if (d.u0 == 0.0 && d.u1 == 1.0 && d.v0 == 0.0 && d.v1 == 1.0 && fitBezierPatch(*this, out.controlPoints)) {
+    encodeBezierPatch(out);
+    return shared::kFaceNurbs;
+  }
+  const std::optional<LimitPatchFace> limit = limitPatchFace(out.cache);
+  if (!limit) return shared::kFaceInterpolated;
+  const std::vector<LimitPatch>& patches = *limit->patches;
+  for (const LimitPatch& p : patches) {
+    shared::SubPatch sp{};
+    sp.type = p.type;
+    sp.subFace = p.subFace;
+    sp.field0 = static_cast<int>(p.field0);
+    sp.field1 = static_cast<int>(p.field1);
+    sp.firstControlPoint = static_cast<int>(out.controlPoints.size());
+    sp.controlPointCount = static_cast<int>(p.points.size());
+    for (const glm::dvec3& x : p.points) out.controlPoints.emplace_back(x, 1.0);
+    out.subPatches.push_back(sp);
+  }
+  out.patches.patchCount = static_cast<int>(patches.size());
+  out.patches.faceSize = limit->faceSize;
+  out.patches.columns = limit->columns;
+  return shared::kFacePatches;
+}
+
+}  // namespace ab

@@ -1,0 +1,65 @@
+#pragma once
+// Private to the tessellation's sources: the OpenMesh mesh that a Tessellation owns (MeshData) and the steps
+// 4 to 6 of Tessellation::Tessellation that build it from the candidates (tessellation_candidates.h). Shared
+// because Tessellation::Impl (tessellation.cpp) is this data, while tessellation_mesh.cpp builds it; only
+// these two sources compile OpenMesh.
+#include "geometry/tessellation/internal/tessellation_candidates.h"
+#include "geometry/tessellation/tessellation.h"
+
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+
+#include <glm/vec3.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace ab {
+namespace tessellation_detail {
+
+struct MeshTraits : OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+};
+using TriMesh = OpenMesh::TriMesh_ArrayKernelT<MeshTraits>;
+
+// The mesh owns the per-vertex data as OpenMesh vertex properties; the public arrays are views of their
+// storage (PropertyT::data_vector), so nothing is copied.
+struct MeshData {
+  TriMesh mesh;
+  OpenMesh::VPropHandleT<glm::dvec3> position, normal;
+  OpenMesh::VPropHandleT<std::int32_t> face;
+  OpenMesh::VPropHandleT<double> u, v;
+  std::vector<OpenMesh::VPropHandleT<float>> values;
+  std::vector<OpenMesh::VPropHandleT<float>> fieldValues;  // Tessellation::addField
+  std::vector<std::string> fieldNames;
+  OpenMesh::EPropHandleT<EdgeTag> tag;
+  std::vector<glm::vec3> shadingNormals;
+  std::vector<std::uint32_t> triangles;
+  std::vector<TessellationEdge> edges;
+  std::vector<Attribute> attributes;
+  std::vector<FaceGrid> grids;
+  double tolerance = 0.0;
+  bool capped = false;
+};
+
+// Step 4: referenced candidates become mesh vertices, in candidate order, and the triangles faces; returns the
+// candidate of each vertex. Connectivity only: positions and values come with fillVertexData.
+std::vector<std::uint32_t> buildConnectivity(MeshData& m, const std::vector<Candidate>& candidates,
+                                             const std::vector<std::uint32_t>& tri,
+                                             const std::vector<char>& referenced);
+
+// Step 4b: points and vertex properties from the evaluation. The properties come once the mesh is built,
+// each sized once (added earlier, every one of them grew with each add_vertex and add_face).
+void fillVertexData(MeshData& m, const std::vector<Candidate>& candidates, const Evaluated& ev,
+                    const std::vector<std::uint32_t>& candidateOfVertex);
+
+// Step 5: edges tagged as patch boundary, span boundary or interior.
+void tagEdges(MeshData& m, const SurfaceModel& model, const CandidateSet& set,
+              const std::vector<std::uint32_t>& candidateOfVertex);
+
+// Step 6: shading normals, the exact normal where it exists.
+void computeShadingNormals(MeshData& m, int threads);
+
+}  // namespace tessellation_detail
+}  // namespace ab

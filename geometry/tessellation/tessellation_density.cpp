@@ -1,0 +1,420 @@
+#include "geometry/tessellation/internal/tessellation_density.h"
+
+#include "base/input_error.h"
+#include "base/parallel_for.h"
+#include "geometry/brep/trim_region.h"
+#include "geometry/nurbs/nurbs_surface.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <stdexcept>
+#include <string>
+#include <tuple>
+
+namespace ab {
+namespace {
+
+// Sampled maxima over one knot span. They are estimates, not bounds: kSafety pads them.
+struct SpanBounds {
+  double su = 0, sv = 0, suu = 0, suv = 0, svv = 0, suDotSv = 0;
+};
+
+constexpr double kSafety = 1.25;
+constexpr double kMaxCellsPerSpan = 1e6;
+constexpr double kTrimCells = 24;
+
+struct FaceSpans {
+  FaceSpanLayout layout;
+  std::vector<SpanBounds> bounds;      // span (i, j) at i + j * (breaksU.size() - 1)
+  std::vector<double> cellsU, cellsV;  // cells per span column / row (integers kept as double)
+};
+
+constexpr int kMaxSpanSamples = 9;  // per direction
+
+// Whether the surface is affine along one direction inside every span: degree 1 there, no parameter map,
+// and each control row's weights constant along it (the denominator then does not depend on that
+// parameter). Along such a direction P, Su, Sv, Suu, Suv, Svv and Su.Sv are affine, so every norm, |Su.Sv|
+// and every coordinate is convex there and takes its maximum (minimum) over a span at the span's ends:
+// the two end samples give the same bounds as any denser sampling (planes, and cylinders and cones
+// along their axis).
+bool affineAlong(const NurbsData& nurbs, bool alongU) {
+  const NurbsSurface& s = *nurbs.surface;
+  if ((alongU ? s.degreeU() : s.degreeV()) != 1 || !(alongU ? nurbs.mapBreaksU : nurbs.mapBreaksV).empty())
+    return false;
+  if (!s.isRational()) return true;
+  const int along = alongU ? s.countU() : s.countV(), across = alongU ? s.countV() : s.countU();
+  for (int r = 0; r < across; ++r)
+    for (int k = 1; k < along; ++k)
+      if (alongU ? s.weight(k, r) != s.weight(0, r) : s.weight(r, k) != s.weight(r, 0)) return false;
+  return true;
+}
+
+int samplesPerSpan(const std::optional<NurbsData>& nurbs, bool alongU) {
+  // NURBS second derivatives vary like polynomials of degree p-2 inside a span: sample a few more points
+  // than that, at least 5 (2, the ends, where the surface is affine along the direction). Subdivision
+  // faces vary much more near extraordinary vertices: 9.
+  if (nurbs) {
+    if (affineAlong(*nurbs, alongU)) return 2;
+    return std::clamp((alongU ? nurbs->surface->degreeU() : nurbs->surface->degreeV()) + 3, 5, kMaxSpanSamples);
+  }
+  return kMaxSpanSamples;
+}
+
+struct SpanSample {
+  SpanBounds bounds;
+  glm::dvec3 lo{std::numeric_limits<double>::infinity()}, hi{-std::numeric_limits<double>::infinity()};
+};
+
+// ku, kv: samplesPerSpan of the face (one per face, not per span: nurbsData copies the map breaks).
+SpanSample sampleSpan(const ModelFace& face, bool ends, int ku, int kv, double u0, double u1, double v0, double v1) {
+  SpanSample out;
+  const ParamDomain d = face.surface->domain();
+  // NURBS second derivatives peak at span ends, so those are sampled (the upper one from inside the span:
+  // derivatives jump at knots). Subdivision surfaces have unbounded second derivatives at extraordinary
+  // vertices that the chordal error does not feel (it integrates them), so they are sampled inside only.
+  auto at = [ends](double t0, double t1, int k, int count) {
+    if (!ends) return t0 + (t1 - t0) * (k + 0.5) / count;
+    return k + 1 == count ? std::nextafter(t1, t0) : t0 + (t1 - t0) * k / (count - 1);
+  };
+  // The sample grid in one call: a NURBS computes each row's and column's basis once.
+  double us[kMaxSpanSamples], vs[kMaxSpanSamples];
+  // Per thread and kept (an array here would zero its 81 samples on every span).
+  thread_local std::vector<SurfaceSample> grid(kMaxSpanSamples * kMaxSpanSamples);
+  for (int a = 0; a < ku; ++a) us[a] = std::clamp(at(u0, u1, a, ku), d.u0, d.u1);
+  for (int b = 0; b < kv; ++b) vs[b] = std::clamp(at(v0, v1, b, kv), d.v0, d.v1);
+  face.surface->evaluateGrid(std::span<const double>(us, static_cast<std::size_t>(ku)),
+                             std::span<const double>(vs, static_cast<std::size_t>(kv)),
+                             std::span<SurfaceSample>(grid.data(), static_cast<std::size_t>(ku * kv)));
+  for (int b = 0; b < kv; ++b)
+    for (int a = 0; a < ku; ++a) {
+      const SurfaceSample& s = grid[a + b * ku];
+      const double vals[6] = {glm::length(s.su),  glm::length(s.sv),  glm::length(s.suu),
+                              glm::length(s.suv), glm::length(s.svv), glm::dot(s.su, s.sv)};
+      bool finite = std::isfinite(s.p.x) && std::isfinite(s.p.y) && std::isfinite(s.p.z);
+      for (double x : vals) finite = finite && std::isfinite(x);
+      if (!finite) continue;
+      SpanBounds& m = out.bounds;
+      m.su = std::max(m.su, vals[0]);
+      m.sv = std::max(m.sv, vals[1]);
+      m.suu = std::max(m.suu, vals[2]);
+      m.suv = std::max(m.suv, vals[3]);
+      m.svv = std::max(m.svv, vals[4]);
+      m.suDotSv = std::max(m.suDotSv, std::abs(vals[5]));
+      out.lo = glm::min(out.lo, s.p);
+      out.hi = glm::max(out.hi, s.p);
+    }
+  SpanBounds& m = out.bounds;
+  for (double* x : {&m.su, &m.sv, &m.suu, &m.suv, &m.svv, &m.suDotSv}) *x *= kSafety;
+  return out;
+}
+
+double ceilCount(double x) { return std::clamp(std::ceil(x - 1e-9), 1.0, kMaxCellsPerSpan); }
+
+// A limit a hu^2 + 2 b hu hv + c hv^2 <= r on the cell sizes of one span, all coefficients >= 0. Both
+// limits have this form: the chordal error of the cell's triangles (a, b, c the bounds on |Suu|, |Suv|,
+// |Svv|, r = 8 tol: the error of linear interpolation along an edge (du, dv) is at most
+// (du^2 |Suu| + 2 |du dv| |Suv| + dv^2 |Svv|) / 8, and the diagonal is the worst edge), and the length
+// of the cell diagonal (a = |Su|^2, b = |Su.Sv|, c = |Sv|^2, r = L^2; it bounds the other edges too).
+struct CellLimit {
+  double a = 0, b = 0, c = 0, r = 1;
+  CellLimit transposed() const { return {c, b, a, r}; }
+};
+
+// Largest hv for which the limit holds at this hu (infinite when nothing bounds it).
+double largestSecond(const CellLimit& q, double hu) {
+  const double rest = q.r - q.a * hu * hu;
+  if (rest <= 0) return 0;
+  const double den = q.b * hu + std::sqrt(q.b * q.b * hu * hu + q.c * rest);  // stable root of the quadratic
+  return den > 0 ? rest / den : std::numeric_limits<double>::infinity();
+}
+
+// The cell sizes with the largest area hu hv that the limit allows: with x = hu sqrt(a), y = hv sqrt(c)
+// the optimum is x = y. Vanishing a or c are raised a little, so that surfaces straight in one direction
+// (z = uv) still get square-ish cells rather than strips.
+void balancedCell(const CellLimit& q, double& hu, double& hv) {
+  const double floor = 1e-3 * std::max({q.a, q.b, q.c});
+  const double a = std::max(q.a, floor), c = std::max(q.c, floor);
+  if (!(a > 0)) {
+    hu = hv = std::numeric_limits<double>::infinity();
+    return;
+  }
+  const double x2 = q.r / (2 * (1 + q.b / std::sqrt(a * c)));
+  hu = std::sqrt(x2 / a);
+  hv = std::sqrt(x2 / c);
+}
+
+// Cell counts per span column and row such that every span's limits hold. Start from each span's
+// balanced cell (a column takes the finest of its spans, and so does a row: still within every limit,
+// as the limits only tighten with larger cells), then relax rows and columns in turn: each step gives a
+// row (column) the largest cells that all its spans allow with the current columns (rows).
+void chooseCounts(const ModelFace& face, bool brepMeshed, FaceSpans& f, double tol, double maxEdge) {
+  const std::vector<double>&bu = f.layout.breaksU, &bv = f.layout.breaksV;
+  const size_t nsu = bu.size() - 1, nsv = bv.size() - 1;
+  thread_local std::vector<CellLimit> limits;  // per span: chordal, then edge length when asked for (kept per thread)
+  limits.clear();
+  const size_t per = maxEdge > 0 ? 2 : 1;
+  for (const SpanBounds& m : f.bounds) {
+    limits.push_back({m.suu, m.suv, m.svv, 8 * tol});
+    if (maxEdge > 0) limits.push_back({m.su * m.su, m.suDotSv, m.sv * m.sv, maxEdge * maxEdge});
+  }
+  f.cellsU.assign(nsu, 1.0);
+  f.cellsV.assign(nsv, 1.0);
+  for (size_t j = 0; j < nsv; ++j)
+    for (size_t i = 0; i < nsu; ++i)
+      for (size_t k = 0; k < per; ++k) {
+        double hu, hv;
+        balancedCell(limits[(i + j * nsu) * per + k], hu, hv);
+        f.cellsU[i] = std::max(f.cellsU[i], ceilCount((bu[i + 1] - bu[i]) / hu));
+        f.cellsV[j] = std::max(f.cellsV[j], ceilCount((bv[j + 1] - bv[j]) / hv));
+      }
+  auto relax = [&](bool rows) {
+    const size_t lines = rows ? nsv : nsu, across = rows ? nsu : nsv;
+    std::vector<double>& cells = rows ? f.cellsV : f.cellsU;
+    const std::vector<double>& other = rows ? f.cellsU : f.cellsV;
+    const std::vector<double>&mine = rows ? bv : bu, &theirs = rows ? bu : bv;
+    for (size_t j = 0; j < lines; ++j) {
+      double h = std::numeric_limits<double>::infinity();
+      for (size_t i = 0; i < across; ++i) {
+        const size_t span = rows ? i + j * nsu : j + i * nsu;
+        const double hOther = (theirs[i + 1] - theirs[i]) / other[i];
+        for (size_t k = 0; k < per; ++k) {
+          const CellLimit& q = limits[span * per + k];
+          h = std::min(h, largestSecond(rows ? q : q.transposed(), hOther));
+        }
+      }
+      cells[j] = ceilCount((mine[j + 1] - mine[j]) / h);
+    }
+  };
+  relax(true);
+  relax(false);
+  relax(true);
+  // Trim loops are followed only as well as the grid resolves them (staircase, then snapping onto the
+  // loop): at least kTrimCells cells across the loops' bounding box whatever the curvature says. Faces
+  // meshed through their B-rep edges (boundary, and the model's edges present) do not need that: their loops are the
+  // exact boundary of a constrained triangulation (brep_face_mesh.h), and the grid only has to carry the curvature.
+  if (!face.trims.empty() && !brepMeshed) {
+    const ParamDomain b = trimBounds(face);
+    for (size_t i = 0; i < nsu; ++i)
+      f.cellsU[i] = std::max(f.cellsU[i], ceilCount(kTrimCells * (bu[i + 1] - bu[i]) / (b.u1 - b.u0)));
+    for (size_t j = 0; j < nsv; ++j)
+      f.cellsV[j] = std::max(f.cellsV[j], ceilCount(kTrimCells * (bv[j + 1] - bv[j]) / (b.v1 - b.v0)));
+  }
+  if (f.layout.triangular) {
+    const double n = std::max(f.cellsU[0], f.cellsV[0]);
+    f.cellsU.assign(f.cellsU.size(), n);
+    f.cellsV.assign(f.cellsV.size(), n);
+  }
+}
+
+// Neighbouring subdivision faces meet without cracks only if they cut their shared base edge alike.
+// A quad's tensor grid gives opposite edges the same count, so counts are equalised over quad strips:
+// union-find over base edges with the opposite edges of every quad joined. Other faces (Loop triangles,
+// n-gons made of sub-face tiles) join all their edges into one class. Each class takes the largest count
+// any of its faces asked for, so no face gets coarser than its own estimate.
+void conformSubdivisionEdges(const SurfaceModel& model, std::vector<FaceSpans>& faces) {
+  std::map<std::tuple<const void*, int, int>, int> edgeIds;
+  std::vector<int> parent;
+  auto find = [&](int e) {
+    while (parent[static_cast<size_t>(e)] != e)
+      e = parent[static_cast<size_t>(e)] = parent[static_cast<size_t>(parent[static_cast<size_t>(e)])];
+    return e;
+  };
+  auto join = [&](int a, int b) { parent[static_cast<size_t>(find(a))] = find(b); };
+  std::vector<std::vector<int>> faceEdges(faces.size());
+  std::vector<char> tensorQuad(faces.size(), 0);  // one span, one tensor grid: opposite edges share a count
+  for (size_t f = 0; f < faces.size(); ++f) {
+    const ControlFace control = model.faces[f].surface->controlFace();
+    if (!control.mesh) continue;
+    const int n = static_cast<int>(control.corners.size());
+    for (int k = 0; k < n; ++k) {
+      int a = control.corners[static_cast<size_t>(k)], b = control.corners[static_cast<size_t>((k + 1) % n)];
+      auto [it, added] =
+          edgeIds.try_emplace({control.mesh, std::min(a, b), std::max(a, b)}, static_cast<int>(parent.size()));
+      if (added) parent.push_back(it->second);
+      faceEdges[f].push_back(it->second);
+    }
+    const std::vector<int>& e = faceEdges[f];
+    tensorQuad[f] = n == 4 && faces[f].cellsU.size() == 1 && faces[f].cellsV.size() == 1 && !faces[f].layout.seams &&
+                    !faces[f].layout.triangular;
+    if (tensorQuad[f]) {
+      join(e[0], e[2]);
+      join(e[1], e[3]);
+    } else {
+      for (int k = 1; k < n; ++k) join(e[0], e[static_cast<size_t>(k)]);
+    }
+  }
+  if (parent.empty()) return;
+  std::vector<double> need(parent.size(), 1.0);
+  auto largest = [](const std::vector<double>& c) { return *std::max_element(c.begin(), c.end()); };
+  for (size_t f = 0; f < faces.size(); ++f) {
+    if (faceEdges[f].empty()) continue;
+    const std::vector<int>& e = faceEdges[f];
+    if (tensorQuad[f]) {
+      double& nu = need[static_cast<size_t>(find(e[0]))];
+      nu = std::max(nu, faces[f].cellsU[0]);
+      double& nv = need[static_cast<size_t>(find(e[1]))];
+      nv = std::max(nv, faces[f].cellsV[0]);
+    } else {
+      double& n = need[static_cast<size_t>(find(e[0]))];
+      n = std::max({n, largest(faces[f].cellsU), largest(faces[f].cellsV)});
+    }
+  }
+  for (size_t f = 0; f < faces.size(); ++f) {
+    if (faceEdges[f].empty()) continue;
+    const std::vector<int>& e = faceEdges[f];
+    if (tensorQuad[f]) {
+      faces[f].cellsU[0] = need[static_cast<size_t>(find(e[0]))];
+      faces[f].cellsV[0] = need[static_cast<size_t>(find(e[1]))];
+    } else {
+      const double n = need[static_cast<size_t>(find(e[0]))];
+      faces[f].cellsU.assign(faces[f].cellsU.size(), n);
+      faces[f].cellsV.assign(faces[f].cellsV.size(), n);
+    }
+  }
+}
+
+double totalTriangles(const std::vector<FaceSpans>& faces) {
+  double total = 0;
+  for (const FaceSpans& f : faces) {
+    double nu = 0, nv = 0;
+    for (double c : f.cellsU) nu += c;
+    for (double c : f.cellsV) nv += c;
+    total += 2 * nu * nv;
+  }
+  return total;
+}
+
+FaceGrid makeGrid(const FaceSpans& f) {
+  FaceGrid g;
+  auto fill = [seams = f.layout.seams](const std::vector<double>& breaks, const std::vector<double>& cells,
+                                       std::vector<double>& t, std::vector<bool>& isBreak) {
+    size_t size = 1;  // one allocation each, of the exact size
+    for (size_t i = 0; i + 1 < breaks.size(); ++i) size += static_cast<size_t>(cells[i]) + (seams && i > 0 ? 1 : 0);
+    t.reserve(size);
+    isBreak.reserve(size);
+    for (size_t i = 0; i + 1 < breaks.size(); ++i) {
+      if (seams && i > 0) {
+        t.push_back(std::nextafter(breaks[i], -HUGE_VAL));
+        isBreak.push_back(true);
+      }
+      const int n = static_cast<int>(cells[i]);
+      for (int k = 0; k < n; ++k) {
+        // Break values are copied, not computed, so knot lines carry the exact knot value.
+        t.push_back(k == 0 ? breaks[i] : breaks[i] + (breaks[i + 1] - breaks[i]) * k / n);
+        isBreak.push_back(k == 0);
+      }
+    }
+    t.push_back(breaks.back());
+    isBreak.push_back(true);
+  };
+  fill(f.layout.breaksU, f.cellsU, g.u, g.uIsBreak);
+  fill(f.layout.breaksV, f.cellsV, g.v, g.vIsBreak);
+  return g;
+}
+
+}  // namespace
+
+FaceSpanLayout faceSpanLayout(const ModelFace& face) {
+  const ParamDomain& d = face.domain;
+  const SpanLayout spans = face.surface->spanLayout();
+  FaceSpanLayout out;
+  out.seams = spans.seams;
+  out.triangular = face.surface->isTriangular();
+  // The surface's breaks inside the face's domain (a trimmed or CAD face may use part of the surface).
+  out.breaksU.reserve(spans.breaksU.size() + 2);
+  out.breaksV.reserve(spans.breaksV.size() + 2);
+  out.breaksU.push_back(d.u0);
+  out.breaksV.push_back(d.v0);
+  for (double k : spans.breaksU)
+    if (k > d.u0 && k < d.u1) out.breaksU.push_back(k);
+  for (double k : spans.breaksV)
+    if (k > d.v0 && k < d.v1) out.breaksV.push_back(k);
+  out.breaksU.push_back(d.u1);
+  out.breaksV.push_back(d.v1);
+  return out;
+}
+
+GridPlan planFaceGrids(const SurfaceModel& model, const TessellationOptions& options) {
+  std::vector<FaceSpans> faces(model.faces.size());
+  struct SpanRef {
+    size_t face, index;
+    double u0, u1, v0, v1;
+  };
+  std::vector<SpanRef> spans;
+  struct Sampling {
+    bool ends;
+    int ku, kv;
+  };
+  std::vector<Sampling> sampling(faces.size());
+  for (size_t f = 0; f < faces.size(); ++f) {
+    FaceSpans& fs = faces[f];
+    fs.layout = faceSpanLayout(model.faces[f]);
+    const std::optional<NurbsData> nurbs = model.faces[f].surface->nurbsData();
+    sampling[f] = {nurbs.has_value(), samplesPerSpan(nurbs, true), samplesPerSpan(nurbs, false)};
+    const size_t nsu = fs.layout.breaksU.size() - 1, nsv = fs.layout.breaksV.size() - 1;
+    fs.bounds.resize(nsu * nsv);
+    for (size_t j = 0; j < nsv; ++j)
+      for (size_t i = 0; i < nsu; ++i)
+        spans.push_back({f, i + j * nsu, fs.layout.breaksU[i], fs.layout.breaksU[i + 1], fs.layout.breaksV[j],
+                         fs.layout.breaksV[j + 1]});
+  }
+  std::vector<SpanSample> samples(spans.size());
+  parallelForShared(spans.size(), options.threads, 16, [&](size_t k) {
+    const SpanRef& s = spans[k];
+    const Sampling& m = sampling[s.face];
+    samples[k] = sampleSpan(model.faces[s.face], m.ends, m.ku, m.kv, s.u0, s.u1, s.v0, s.v1);
+  });
+  glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+  for (size_t k = 0; k < spans.size(); ++k) {
+    faces[spans[k].face].bounds[spans[k].index] = samples[k].bounds;
+    lo = glm::min(lo, samples[k].lo);
+    hi = glm::max(hi, samples[k].hi);
+  }
+  GridPlan plan;
+  plan.bboxDiagonal = lo.x <= hi.x ? glm::length(hi - lo) : 0.0;
+  double tol = options.chordalTolerance;
+  if (!(tol > 0) || !std::isfinite(tol)) tol = 1e-3 * plan.bboxDiagonal;
+  if (!(tol > 0)) tol = 1e-3;  // a model collapsed to a point: any grid will do
+  for (size_t f = 0; f < faces.size(); ++f)
+    chooseCounts(model.faces[f], !model.faces[f].boundary.empty() && !model.edges.empty(), faces[f], tol,
+                 options.maxEdgeLength);
+  conformSubdivisionEdges(model, faces);
+
+  // The cap coarsens every span by the same factor; the chordal error grows like 1 / triangle count.
+  const double cap = std::max<double>(static_cast<double>(options.maxTriangles), 2.0);
+  const double wanted = totalTriangles(faces);
+  double total = wanted;
+  // Each pass lowers every count above 1 by at least one, so this ends: at or below the cap, or at one
+  // cell per span.
+  for (int pass = 0; total > cap; ++pass) {
+    const double scale = std::sqrt(cap / total) * (pass == 0 ? 1.0 : 0.97);
+    bool shrunk = false;
+    for (FaceSpans& f : faces)
+      for (std::vector<double>* cells : {&f.cellsU, &f.cellsV})
+        for (double& c : *cells) {
+          const double next = std::max(1.0, std::floor(c * scale));
+          shrunk = shrunk || next < c;
+          c = next;
+        }
+    plan.capped = true;
+    total = totalTriangles(faces);
+    if (!shrunk) break;
+  }
+  if (total > cap) {
+    std::size_t spanCount = 0;
+    for (const FaceSpans& f : faces) spanCount += f.cellsU.size() * f.cellsV.size();
+    throw TessellationLimitError(TessellationLimitError::Limit::Triangles,
+                                 "a cap of " + std::to_string(options.maxTriangles) + " triangles is below the " +
+                                     std::to_string(static_cast<long long>(total)) + " of one cell per knot span (" +
+                                     std::to_string(spanCount) + " spans in " + std::to_string(faces.size()) +
+                                     (faces.size() == 1 ? " face)" : " faces)"));
+  }
+  plan.tolerance = plan.capped ? tol * wanted / total : tol;
+  plan.grids.reserve(faces.size());
+  for (const FaceSpans& f : faces) plan.grids.push_back(makeGrid(f));
+  return plan;
+}
+
+}  // namespace ab

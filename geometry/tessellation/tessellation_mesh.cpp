@@ -1,0 +1,170 @@
+// Steps 4 to 6 of the tessellation: the OpenMesh mesh built from the candidates and triangles that
+// tessellation_candidates.cpp chose, its vertex properties filled from the evaluation, its edges tagged and
+// its shading normals computed. Kept apart because this is the only part that needs OpenMesh's
+// connectivity (edge boundaries, vertex neighbourhoods), after every vertex and triangle is decided.
+#include "geometry/tessellation/internal/tessellation_mesh.h"
+
+#include "base/parallel_for.h"
+
+#include <glm/geometric.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+namespace ab {
+namespace tessellation_detail {
+namespace {
+
+EdgeTag gridEdgeTag(const FaceGrid& g, const Candidate& p, const Candidate& q) {
+  auto lineTag = [](const std::vector<bool>& isBreak, size_t line) {
+    if (!isBreak[line]) return EdgeTag::Interior;
+    return line == 0 || line + 1 == isBreak.size() ? EdgeTag::PatchBoundary : EdgeTag::SpanBoundary;
+  };
+  if (p.b == q.b) return lineTag(g.vIsBreak, p.b);  // along u on the line v = g.v[b]
+  if (p.a == q.a) return lineTag(g.uIsBreak, p.a);
+  return EdgeTag::Interior;  // cell diagonal
+}
+
+glm::vec3 averagedNormal(const TriMesh& mesh, TriMesh::VertexHandle vh, const std::vector<glm::dvec3>& normal,
+                         const std::vector<glm::dvec3>& position) {
+  glm::dvec3 sum(0.0);
+  for (TriMesh::VertexHandle nb : mesh.vv_range(vh)) {
+    const glm::dvec3& n = normal[static_cast<size_t>(nb.idx())];
+    if (std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z)) sum += n;
+  }
+  if (!(glm::length(sum) > 0)) {
+    // No neighbour with a defined normal: the area-weighted normal of the adjacent triangles.
+    for (TriMesh::FaceHandle fh : mesh.vf_range(vh)) {
+      glm::dvec3 p[3];
+      int k = 0;
+      for (TriMesh::VertexHandle fv : mesh.fv_range(fh)) p[k++] = position[static_cast<size_t>(fv.idx())];
+      sum += glm::cross(p[1] - p[0], p[2] - p[0]);
+    }
+  }
+  const double len = glm::length(sum);
+  return len > 0 && std::isfinite(len) ? glm::vec3(sum / len) : glm::vec3(0.0f, 0.0f, 1.0f);
+}
+
+// The tag of mesh edge eh between the vertices of candidates p and q.
+EdgeTag edgeTag(const MeshData& m, const SurfaceModel& model, const CandidateSet& set, TriMesh::EdgeHandle eh,
+                std::uint32_t p, std::uint32_t q) {
+  const Candidate& ca = set.candidates[p];
+  const Candidate& cb = set.candidates[q];
+  const size_t f = static_cast<size_t>(ca.face);
+  if (ca.a == kFree || cb.a == kFree)  // B-rep face: its loops bound it, knot lines were constrained
+    return m.mesh.is_boundary(eh) ? EdgeTag::PatchBoundary
+           : std::binary_search(set.knotPairs.begin(), set.knotPairs.end(), std::pair{std::min(p, q), std::max(p, q)})
+               ? EdgeTag::SpanBoundary
+               : EdgeTag::Interior;
+  EdgeTag tag = gridEdgeTag(m.grids[f], ca, cb);
+  // Trim boundaries, and the cut through cells with an undefined corner (the only anti-diagonals), bound
+  // the face too.
+  const bool antiDiagonal = ca.a != cb.a && ca.b != cb.b && (ca.a < cb.a) != (ca.b < cb.b);
+  if ((antiDiagonal || !model.faces[f].trims.empty()) && m.mesh.is_boundary(eh)) tag = EdgeTag::PatchBoundary;
+  return tag;
+}
+
+// Below this count a second thread costs more to start than it saves (a few operations per vertex).
+constexpr size_t kNormalsPerThread = 8192;
+
+}  // namespace
+
+std::vector<std::uint32_t> buildConnectivity(MeshData& m, const std::vector<Candidate>& candidates,
+                                             const std::vector<std::uint32_t>& tri,
+                                             const std::vector<char>& referenced) {
+  TriMesh& mesh = m.mesh;
+  size_t referencedCount = 0;
+  for (char r : referenced) referencedCount += r ? 1 : 0;
+  mesh.reserve(referencedCount, referencedCount + tri.size() / 3 + 1, tri.size() / 3);  // Euler, with slack
+  std::vector<std::uint32_t> vertexOf(candidates.size(), 0);
+  std::vector<std::uint32_t> candidateOfVertex;
+  // Vertices first (their properties are filled below, per property array, once all vertices exist).
+  auto addVertex = [&](std::uint32_t k) {
+    const TriMesh::VertexHandle vh = mesh.add_vertex(TriMesh::Point(0.0, 0.0, 0.0));
+    candidateOfVertex.push_back(k);
+    return vh;
+  };
+  for (size_t k = 0; k < candidates.size(); ++k)
+    if (referenced[k]) vertexOf[k] = static_cast<std::uint32_t>(addVertex(static_cast<std::uint32_t>(k)).idx());
+  m.triangles.reserve(tri.size());
+  for (size_t t = 0; t < tri.size(); t += 3) {
+    TriMesh::VertexHandle vh[3];
+    for (int k = 0; k < 3; ++k) vh[k] = mesh.vertex_handle(static_cast<unsigned>(vertexOf[tri[t + k]]));
+    TriMesh::FaceHandle fh = mesh.add_face(vh[0], vh[1], vh[2]);
+    if (!fh.is_valid()) {
+      // Trimming can leave cells that touch only at a corner in an order OpenMesh cannot link: give such a
+      // triangle its own copies of the vertices (same location and values) rather than lose it.
+      for (int k = 0; k < 3; ++k) vh[k] = addVertex(tri[t + k]);
+      fh = mesh.add_face(vh[0], vh[1], vh[2]);
+    }
+    for (int k = 0; k < 3; ++k) m.triangles.push_back(static_cast<std::uint32_t>(vh[k].idx()));
+  }
+  return candidateOfVertex;
+}
+
+void fillVertexData(MeshData& m, const std::vector<Candidate>& candidates, const Evaluated& ev,
+                    const std::vector<std::uint32_t>& candidateOfVertex) {
+  const size_t nattr = m.attributes.size();
+  TriMesh& mesh = m.mesh;
+  mesh.add_property(m.position, "position");
+  mesh.add_property(m.normal, "normal");
+  mesh.add_property(m.face, "face");
+  mesh.add_property(m.u, "u");
+  mesh.add_property(m.v, "v");
+  m.values.resize(nattr);
+  for (size_t i = 0; i < nattr; ++i) mesh.add_property(m.values[i], std::string(attributeName(m.attributes[i])));
+  std::vector<glm::dvec3>& position = mesh.property(m.position).data_vector();
+  std::vector<glm::dvec3>& normal = mesh.property(m.normal).data_vector();
+  std::vector<std::int32_t>& face = mesh.property(m.face).data_vector();
+  std::vector<double>& u = mesh.property(m.u).data_vector();
+  std::vector<double>& v = mesh.property(m.v).data_vector();
+  for (size_t vertex = 0; vertex < candidateOfVertex.size(); ++vertex) {
+    const std::uint32_t k = candidateOfVertex[vertex];
+    const Candidate& c = candidates[k];
+    position[vertex] = ev.position[k];
+    mesh.set_point(mesh.vertex_handle(static_cast<unsigned>(vertex)),
+                   TriMesh::Point(ev.position[k].x, ev.position[k].y, ev.position[k].z));
+    normal[vertex] = ev.normal[k];
+    face[vertex] = c.face;
+    u[vertex] = c.u;
+    v[vertex] = c.v;
+  }
+  for (size_t i = 0; i < nattr; ++i) {
+    std::vector<float>& values = mesh.property(m.values[i]).data_vector();
+    for (size_t vertex = 0; vertex < candidateOfVertex.size(); ++vertex)
+      values[vertex] = ev.values[candidateOfVertex[vertex] * nattr + i];
+  }
+}
+
+void tagEdges(MeshData& m, const SurfaceModel& model, const CandidateSet& set,
+              const std::vector<std::uint32_t>& candidateOfVertex) {
+  TriMesh& mesh = m.mesh;
+  mesh.add_property(m.tag, "tag");
+  m.edges.reserve(mesh.n_edges());
+  for (TriMesh::EdgeHandle eh : mesh.edges()) {
+    const TriMesh::HalfedgeHandle he = mesh.halfedge_handle(eh, 0);
+    std::uint32_t a = static_cast<std::uint32_t>(mesh.from_vertex_handle(he).idx());
+    std::uint32_t b = static_cast<std::uint32_t>(mesh.to_vertex_handle(he).idx());
+    const EdgeTag tag = edgeTag(m, model, set, eh, candidateOfVertex[a], candidateOfVertex[b]);
+    mesh.property(m.tag, eh) = tag;
+    if (a > b) std::swap(a, b);
+    m.edges.push_back({a, b, tag});
+  }
+}
+
+void computeShadingNormals(MeshData& m, int threads) {
+  TriMesh& mesh = m.mesh;
+  const std::vector<glm::dvec3>& normal = mesh.property(m.normal).data_vector();
+  const std::vector<glm::dvec3>& position = mesh.property(m.position).data_vector();
+  m.shadingNormals.resize(mesh.n_vertices());
+  parallelFor(mesh.n_vertices(), mesh.n_vertices() < 2 * kNormalsPerThread ? 1 : threads, [&](size_t k) {
+    const glm::dvec3& n = normal[k];
+    m.shadingNormals[k] = std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z)
+                              ? glm::vec3(n)
+                              : averagedNormal(mesh, mesh.vertex_handle(static_cast<unsigned>(k)), normal, position);
+  });
+}
+
+}  // namespace tessellation_detail
+}  // namespace ab
