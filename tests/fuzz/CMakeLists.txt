@@ -26,7 +26,8 @@ ab_add_fuzzer(fuzz_mesh_reader CORPUS mesh SOURCES fuzz_mesh_reader.cpp LIBS ab_
 ab_add_fuzzer(fuzz_cad_reader CORPUS cad SOURCES fuzz_cad_reader.cpp LIBS ab_io)
 # The scene reader alone: the rest of render/ (GL, Embree) plays no part in reading a scene.
 ab_add_fuzzer(fuzz_scene CORPUS scene
-  SOURCES fuzz_scene.cpp ${PROJECT_SOURCE_DIR}/render/scene.cpp ${PROJECT_SOURCE_DIR}/render/json_locations.cpp
+  SOURCES fuzz_scene.cpp ${PROJECT_SOURCE_DIR}/render/scene.cpp ${PROJECT_SOURCE_DIR}/render/scene_attributes.cpp
+          ${PROJECT_SOURCE_DIR}/render/json_locations.cpp
           ${PROJECT_SOURCE_DIR}/render/ramps.cpp
   LIBS ab_geometry nlohmann_json::nlohmann_json glm::glm)
 ab_add_fuzzer(fuzz_sample_file CORPUS sample SOURCES fuzz_sample_file.cpp LIBS ab_io)
