@@ -87,6 +87,10 @@ if(EXISTS ${PROJECT_SOURCE_DIR}/render/CMakeLists.txt)
   add_subdirectory(render)
 endif()
 add_subdirectory(app)
+option(AB_BUILD_PYTHON "Build the attrblocks Python module into build/python (pybind11)" ON)
+if(AB_BUILD_PYTHON AND NOT AB_SANITIZE)  # a sanitized module would need the runtime preloaded into Python
+  add_subdirectory(python)
+endif()
 
 if(AB_BUILD_TESTS)
   enable_testing()

@@ -9,6 +9,7 @@ add_library(ab_app STATIC
   edit_options.cpp
   export_command.cpp
   info_command.cpp
+  model_info.cpp
   pick_command.cpp
   pick_record.cpp
   png_output.cpp

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -174,6 +175,28 @@ const ModelFace& checkedFace(const SurfaceModel& model, const SurfaceLocation& l
                          " sub-face tiles of face " + std::to_string(loc.face) + " (" + n + " corners)");
   }
   return face;
+}
+
+AttributeChoice parseAttributeList(const std::string& text, const std::vector<std::string>& fieldNames) {
+  AttributeChoice out;
+  std::stringstream ss(text);
+  std::string name;
+  while (std::getline(ss, name, ',')) {
+    if (std::find(fieldNames.begin(), fieldNames.end(), name) != fieldNames.end()) {
+      out.fields.push_back(name);
+      continue;
+    }
+    const std::optional<Attribute> a = attributeFromName(name);
+    if (!a) {
+      std::string known;
+      for (Attribute k : kAllAttributes) known += (known.empty() ? "" : " ") + std::string(attributeName(k));
+      for (const std::string& f : fieldNames) known += " " + f;
+      throw InputError("", 0, "--attributes: unknown attribute '" + name + "' (known: " + known + ")");
+    }
+    out.geometric.push_back(*a);
+  }
+  if (out.empty() || text.back() == ',') throw InputError("", 0, "--attributes '" + text + "': expected K,H,...");
+  return out;
 }
 
 }  // namespace ab

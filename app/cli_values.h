@@ -2,6 +2,7 @@
 // Parsing of command-line values shared by the subcommands: "U,V" pairs, "X,Y,Z" triples, uv files, and
 // the checked lookup of a query location in a model (face in range, (u,v) inside the face's domain).
 #include "base/format.h"
+#include "geometry/model/attributes.h"
 #include "geometry/model/surface_model.h"
 #include "geometry/subdiv/subdiv_surface.h"
 #include "render/gl_context.h"
@@ -44,6 +45,17 @@ std::optional<SubdivScheme> parseScheme(const std::string& name);
 // The headless GL context's display order: AB_EGL_DEVICE set to anything non-empty (scripts/bench --gpu sets
 // it) tries EGL devices before Mesa's surfaceless platform, so a GPU wins over llvmpipe where both exist.
 GlContextOptions glContextOptions();
+
+// What --attributes (or a scene) asks for: geometric keys and names of a scene's fields.
+struct AttributeChoice {
+  std::vector<Attribute> geometric;
+  std::vector<std::string> fields;
+  bool empty() const { return geometric.empty() && fields.empty(); }
+};
+
+// Parses "K,H,..." (attribute keys, or names among `fieldNames`); throws InputError naming the unknown
+// attribute and listing the known ones.
+AttributeChoice parseAttributeList(const std::string& text, const std::vector<std::string>& fieldNames);
 
 // Parses `count` comma-separated numbers; throws InputError naming `what` (e.g. "--uv") on failure.
 std::vector<double> parseNumberList(const std::string& text, size_t count, const std::string& what);

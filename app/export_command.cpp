@@ -38,35 +38,6 @@ struct ExportOptions {
 
 constexpr int kMaxGridPoints = 100000;
 
-// What --attributes (or the scene) asks for: geometric keys and names of the scene's fields.
-struct AttributeChoice {
-  std::vector<Attribute> geometric;
-  std::vector<std::string> fields;
-  bool empty() const { return geometric.empty() && fields.empty(); }
-};
-
-AttributeChoice parseAttributeList(const std::string& text, const std::vector<std::string>& fieldNames) {
-  AttributeChoice out;
-  std::stringstream ss(text);
-  std::string name;
-  while (std::getline(ss, name, ',')) {
-    if (std::find(fieldNames.begin(), fieldNames.end(), name) != fieldNames.end()) {
-      out.fields.push_back(name);
-      continue;
-    }
-    const std::optional<Attribute> a = attributeFromName(name);
-    if (!a) {
-      std::string known;
-      for (Attribute k : kAllAttributes) known += (known.empty() ? "" : " ") + std::string(attributeName(k));
-      for (const std::string& f : fieldNames) known += " " + f;
-      throw InputError("", 0, "--attributes: unknown attribute '" + name + "' (known: " + known + ")");
-    }
-    out.geometric.push_back(*a);
-  }
-  if (out.empty() || text.back() == ',') throw InputError("", 0, "--attributes '" + text + "': expected K,H,...");
-  return out;
-}
-
 std::vector<std::string> fieldNamesOf(const Scene& scene) {
   std::vector<std::string> names;
   for (const FieldSpec& f : scene.fields) names.push_back(f.name);

@@ -2,11 +2,11 @@
 // main() only wires the subcommands and turns errors into one line on stderr with exit status 2.
 #include "app/commands.h"
 #include "base/input_error.h"
+#include "base/one_line.h"
 
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <cstdio>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -46,28 +46,6 @@ void checkSubcommandName(const CLI::App& app, int argc, char** argv) {
   throw CLI::ParseError("unknown subcommand '" + given + "'" + hint, CLI::ExitCodes::ExtrasError);
 }
 
-// Messages echo names and values from files and options; control characters in them (a newline in a
-// scene key, a tab in a path) are written as escapes, so that every error stays one line.
-std::string oneLine(const std::string& s) {
-  std::string out;
-  for (unsigned char c : s) {
-    if (c == '\n') {
-      out += "\\n";
-    } else if (c == '\r') {
-      out += "\\r";
-    } else if (c == '\t') {
-      out += "\\t";
-    } else if (c < 0x20 || c == 0x7f) {
-      char buf[8];
-      std::snprintf(buf, sizeof buf, "\\x%02x", c);
-      out += buf;
-    } else {
-      out += static_cast<char>(c);
-    }
-  }
-  return out;
-}
-
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -96,15 +74,15 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "attrblocks: " << oneLine(e.what()) << " (see --help)\n";
+    std::cerr << "attrblocks: " << ab::oneLine(e.what()) << " (see --help)\n";
     return 2;
   } catch (const ab::InputError& e) {
     std::cout.flush();
-    std::cerr << oneLine(e.what()) << "\n";
+    std::cerr << ab::oneLine(e.what()) << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cout.flush();
-    std::cerr << "attrblocks: error: " << oneLine(e.what()) << "\n";
+    std::cerr << "attrblocks: error: " << ab::oneLine(e.what()) << "\n";
     return 1;
   }
   return 0;

@@ -5,14 +5,9 @@
 #include "app/commands.h"
 #include "app/pick_record.h"
 #include "app/scene_model.h"
-#include "base/input_error.h"
-#include "render/legend.h"
-#include "render/picking.h"
-#include "render/prepared_scene.h"
 
 #include <CLI/CLI.hpp>
 
-#include <algorithm>
 #include <iostream>
 #include <memory>
 
@@ -37,27 +32,10 @@ void runPick(const PickOptions& o) {
   const Scene& scene = input.scene;
   const int width = o.width > 0 ? o.width : scene.width, height = o.height > 0 ? o.height : scene.height;
   std::vector<std::pair<int, int>> pixels;
-  for (const std::string& text : o.pixels) {
-    const auto [x, y] = parsePixel(text, "--pixel", o.input);
-    if (x >= width || y >= height)
-      throw InputError(o.input, 0,
-                       "--pixel " + text + " is not a pixel of the " + std::to_string(width) + " x " +
-                           std::to_string(height) + " image (0 <= X < width, 0 <= Y < height)");
-    pixels.emplace_back(x, y);
-  }
-  // No renderer and no GL context: the picker intersects the triangles the renderers draw and shades the
-  // pixel with their shared code. prepareScene throws InputError for scene/model mismatches.
-  const PreparedScene prepared = prepareScene(scene, input.model, input.prepareOptions());
-  const Picker picker(prepared, input.model);
-  // The viewport of `render`'s picture: the legend panel takes the right part (SceneRenderer::render).
-  const int viewportWidth = std::max(width - legendPanelWidth(scene, width), 16);
-  const CameraView view = renderCameraView(prepared, viewportWidth, height);
-  const shared::UniformBlock block = makeUniformBlock(prepared, viewportWidth, height, 0.0);
+  for (const std::string& text : o.pixels) pixels.push_back(parsePixel(text, "--pixel", o.input));
+  const std::vector<PickRecord> records = pickPixels(input, width, height, pixels);
   if (o.format == "csv") std::cout << pickCsvHeader(scene) << '\n';
-  for (const auto& [x, y] : pixels) {
-    const PickRecord r = pickRecord(picker, prepared, input.model, view, block, x, y);
-    std::cout << (o.format == "csv" ? pickCsv(r) : pickJson(r).dump()) << '\n';
-  }
+  for (const PickRecord& r : records) std::cout << (o.format == "csv" ? pickCsv(r) : pickJson(r).dump()) << '\n';
 }
 
 }  // namespace

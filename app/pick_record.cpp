@@ -2,6 +2,9 @@
 
 #include "app/attribute_records.h"
 #include "base/format.h"
+#include "base/input_error.h"
+#include "render/legend.h"
+#include "render/prepared_scene.h"
 
 #include <algorithm>
 #include <cmath>
@@ -22,6 +25,28 @@ PickRecord pickRecord(const Picker& picker, const PreparedScene& prepared, const
     r.fields[i].second = prepared.fields.at(i)->evaluate(r.hit->location, r.attributes.point);
   if (r.hit->slot >= 0) r.attribute = prepared.scene.attributes.at(static_cast<std::size_t>(r.hit->slot)).name;
   return r;
+}
+
+std::vector<PickRecord> pickPixels(const LoadedScene& input, int width, int height,
+                                   const std::vector<std::pair<int, int>>& pixels) {
+  const Scene& scene = input.scene;
+  for (const auto& [x, y] : pixels)
+    if (x < 0 || y < 0 || x >= width || y >= height)
+      throw InputError(scene.file, 0,
+                       "--pixel " + std::to_string(x) + "," + std::to_string(y) + " is not a pixel of the " +
+                           std::to_string(width) + " x " + std::to_string(height) +
+                           " image (0 <= X < width, 0 <= Y < height)");
+  // No renderer and no GL context: the picker intersects the triangles the renderers draw and shades the
+  // pixel with their shared code. prepareScene throws InputError for scene/model mismatches.
+  const PreparedScene prepared = prepareScene(scene, input.model, input.prepareOptions());
+  const Picker picker(prepared, input.model);
+  // The viewport of `render`'s picture: the legend panel takes the right part (SceneRenderer::render).
+  const int viewportWidth = std::max(width - legendPanelWidth(scene, width), 16);
+  const CameraView view = renderCameraView(prepared, viewportWidth, height);
+  const shared::UniformBlock block = makeUniformBlock(prepared, viewportWidth, height, 0.0);
+  std::vector<PickRecord> records;
+  for (const auto& [x, y] : pixels) records.push_back(pickRecord(picker, prepared, input.model, view, block, x, y));
+  return records;
 }
 
 nlohmann::ordered_json pickJson(const PickRecord& r) {

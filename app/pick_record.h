@@ -3,6 +3,7 @@
 // the Picker: ray hit refined on the exact surface), the exact attributes there (the same record as
 // `probe`), and which lens attribute the pixel shows with the value its ramp maps and the colour drawn.
 // One code path for both, so they cannot differ.
+#include "app/scene_model.h"
 #include "render/picking.h"
 
 #include "geometry/model/attributes.h"
@@ -29,6 +30,13 @@ struct PickRecord {
 // any, lies right of it and hits nothing). `view` and `block` are those of the rendered viewport.
 PickRecord pickRecord(const Picker& picker, const PreparedScene& prepared, const SurfaceModel& model,
                       const CameraView& view, const shared::UniformBlock& block, int x, int y);
+
+// What `pick` reports for `pixels` (x, y from the top-left corner) of the width x height picture `render` draws
+// of `input`: the camera ray through each pixel centre on the drawn triangles, refined on the exact surface.
+// Needs no GL context. Throws InputError naming input.scene.file for a pixel outside the picture and for
+// scene/model mismatches.
+std::vector<PickRecord> pickPixels(const LoadedScene& input, int width, int height,
+                                   const std::vector<std::pair<int, int>>& pixels);
 
 // {"pixel":[x,y],"hit":true, face..k2 and the scene's field keys as in probe, "attribute":name|null,
 // "shown":value|null, "color":[r,g,b], "span":[i,j]|null, "refined":bool}, or {"pixel":[x,y],"hit":false}.

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cctype>
 #include <filesystem>
+#include <utility>
 
 namespace ab {
 
@@ -40,16 +41,19 @@ SurfaceModel loadSceneSurfaces(const Scene& scene, const LoadOptions& load) {
 }
 
 LoadedScene loadSceneOrSurface(const std::string& path, const LoadOptions& load) {
+  if (isSceneFile(path)) return loadParsedScene(loadScene(path), load);
   LoadedScene out;
-  if (isSceneFile(path)) {
-    out.scene = loadScene(path);
-    out.model = loadSceneSurfaces(out.scene, load);
-    out.fields = loadSceneFields(out.scene, out.model, load, out.model.warnings);
-  } else {
-    out.scene = defaultScene(path);
-    out.model = loadSceneSurfaces(out.scene, load);
-    out.scene = defaultScene(path, out.model);
-  }
+  out.scene = defaultScene(path);
+  out.model = loadSceneSurfaces(out.scene, load);
+  out.scene = defaultScene(path, out.model);
+  return out;
+}
+
+LoadedScene loadParsedScene(Scene scene, const LoadOptions& load) {
+  LoadedScene out;
+  out.scene = std::move(scene);
+  out.model = loadSceneSurfaces(out.scene, load);
+  out.fields = loadSceneFields(out.scene, out.model, load, out.model.warnings);
   return out;
 }
 

@@ -41,5 +41,7 @@ struct LoadedScene {
   PrepareOptions prepareOptions() const;
 };
 LoadedScene loadSceneOrSurface(const std::string& path, const LoadOptions& load = {});
+// The same for a scene already parsed (parseScene: e.g. the Python module's scene dicts).
+LoadedScene loadParsedScene(Scene scene, const LoadOptions& load = {});
 
 }  // namespace ab

@@ -34,3 +34,18 @@ add_test(NAME format.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-fo
 
 # STYLE's size rules on the product: no function over 80 lines, no file over 600 (scripts/check-size).
 add_test(NAME size.functions_and_files COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-size)
+
+# The Python module (python/): pytest with the interpreter it was built for, one CTest test per file of
+# python/tests. pytest's "no tests collected" (exit 5) and any skip fail the test: none may pass unseen.
+if(TARGET ab_python)
+  file(GLOB ab_python_tests RELATIVE ${PROJECT_SOURCE_DIR}/python/tests ${PROJECT_SOURCE_DIR}/python/tests/test_*.py)
+  foreach(file ${ab_python_tests})
+    string(REGEX REPLACE "^test_(.*)\\.py$" "\\1" name ${file})
+    add_test(NAME python.${name}
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -rs -p no:cacheprovider ${PROJECT_SOURCE_DIR}/python/tests/${file}
+             WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+    set_tests_properties(python.${name} PROPERTIES
+      ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;AB_CLI=$<TARGET_FILE:attrblocks>;PYTHONDONTWRITEBYTECODE=1"
+      FAIL_REGULAR_EXPRESSION "[0-9]+ skipped|no tests ran")
+  endforeach()
+endif()
