@@ -8,6 +8,7 @@
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <memory>
@@ -55,21 +56,30 @@ Json recordJson(const ContinuityRecord& r) {
   Json at;
   for (int m = 0; m < kContinuityMeasureCount; ++m) at[continuityMeasureName(m)] = uvJson(r.measures[m].where);
   j["at"] = at;
+  if (r.degenerate) j["degenerate"] = true;
   return j;
 }
 
-// The worst value of each measure over all records (NaN never wins), with where it is.
+// The worst value of each measure: the largest finite one over the records that are not degenerate, with
+// where it is; "undefined" counts the records where a measure is not finite, "degenerate" the records left
+// out.
 Json summaryJson(const std::vector<ContinuityRecord>& records) {
   Json j;
   j["summary"] = true;
-  int lines = 0, edges = 0;
-  for (const ContinuityRecord& r : records) (r.sharedEdge ? edges : lines) += 1;
+  int lines = 0, edges = 0, degenerate = 0;
+  for (const ContinuityRecord& r : records) (r.sharedEdge ? edges : lines) += 1, degenerate += r.degenerate;
   j["knot_lines"] = lines;
   j["shared_edges"] = edges;
+  j["degenerate"] = degenerate;
+  Json undefined;
   for (int m = 0; m < kContinuityMeasureCount; ++m) {
+    undefined[continuityMeasureName(m)] = std::count_if(
+        records.begin(), records.end(), [m](const ContinuityRecord& r) { return !std::isfinite(r.measures[m].value); });
     const ContinuityRecord* worst = nullptr;
     for (const ContinuityRecord& r : records)
-      if (!std::isnan(r.measures[m].value) && (!worst || r.measures[m].value > worst->measures[m].value)) worst = &r;
+      if (!r.degenerate && std::isfinite(r.measures[m].value) &&
+          (!worst || r.measures[m].value > worst->measures[m].value))
+        worst = &r;
     if (!worst) {
       j[continuityMeasureName(m)] = nullptr;
       continue;
@@ -86,6 +96,7 @@ Json summaryJson(const std::vector<ContinuityRecord>& records) {
     w["where"] = uvJson(worst->measures[m].where);
     j[continuityMeasureName(m)] = w;
   }
+  j["undefined"] = undefined;
   return j;
 }
 
@@ -143,7 +154,8 @@ void addContinuityCommand(CLI::App& app) {
       "edge (CAD edges: unless the edge is an iso line of both faces), and c3jump is null on subdivision faces.");
   sub->add_option("file", o->file, "Surface file: OBJ (free-form or control mesh), OFF, PLY, STL, IGES, STEP")
       ->required();
-  sub->add_option("--face", o->face, "Only this face's knot lines and the edges it shares");
+  sub->add_option("--face", o->face, "Only this face's knot lines and the edges it shares (0-based)")
+      ->check(CLI::NonNegativeNumber);
   addFormatOption(*sub, o->format);
   addSchemeOption(*sub, o->scheme);
   sub->callback([o] { runContinuity(*o); });

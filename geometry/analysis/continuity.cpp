@@ -88,6 +88,14 @@ glm::dvec3 unitNormal(const CrossingSide& s) {
   return l > 1e-14 * (glm::dot(su, su) + glm::dot(sv, sv)) ? n / (s.flipNormal ? -l : l) : glm::dvec3(kNaN);
 }
 
+// Whether a side is nearly degenerate: |Su x Sv| at most 1e-5 (E + G), one parameter direction about 1e5
+// times slower than the other or the two within 1e-5 rad. Normals and curvatures there are defined but
+// dominated by the parameterization (a knot line where |Sv| = 4.8e-6 gave g2jump 2e15), not the shape.
+bool nearlyDegenerate(const CrossingSide& s) {
+  const glm::dvec3 su = s.d.d[1][0], sv = s.d.d[0][1];
+  return !(glm::length(glm::cross(su, sv)) > 1e-5 * (glm::dot(su, su) + glm::dot(sv, sv)));
+}
+
 // Whether measure m is reported without evaluation: 0 where the knot multiplicity guarantees it, NaN where
 // parametric jumps are undefined (shared edges whose parameterizations differ).
 std::optional<double> presetValue(const ContinuityRecord& r, int m) {
@@ -115,6 +123,7 @@ ContinuityRecord maximizeMeasures(const LineSetup& line) {
     const LineMaximum best = maximizeAlongLine(f, line.breaks);
     CrossingSide a, b;
     line.at(best.t, a, b, out.where, out.whereOther);
+    if (std::isfinite(best.value) && (nearlyDegenerate(a) || nearlyDegenerate(b))) record.degenerate = true;
     out.t = best.t;
     out.measured = best.value;
     out.value = out.guaranteed ? 0.0 : best.value;

@@ -56,6 +56,9 @@ struct ContinuityRecord {
   KnotLine line;                       // knot lines only
   bool sameOrientation = true;         // shared edges: whether the faces' normals agree (else B's is flipped)
   bool parameterizationsMatch = true;  // shared edges: parametric jumps defined
+  // A measure's maximum lies where a side is nearly degenerate (|Su x Sv| <= 1e-5 (E + G)): its values
+  // there say more about the parameterization than about the shape; summaries leave the record out.
+  bool degenerate = false;
   std::array<MeasureMaximum, kContinuityMeasureCount> measures;
 
   int continuityClass() const { return line.degree - line.multiplicity; }

@@ -167,5 +167,63 @@ TEST(ContinuityCli, BadInputExitsTwoWithOneLine) {
   EXPECT_NE(b.err.find("bad.obj:"), std::string::npos) << b.err;
 }
 
+// Two separate C0 patches (degree 1 x 2, a double knot at v = 0.5): the first's row below the knot lies
+// `gap` below the knot's row (in y only), so |Sv| there is 4 gap. With gap = 1e-7 that side is nearly degenerate (|Su x
+// Sv| = 4e-7 (E + G)): the record is flagged and the summary's worst is the other patch's, which it recomputes here as
+// the largest finite value of the records that are not degenerate.
+std::string twoC0Patches(double gap) {
+  std::ostringstream s;
+  const double ys[] = {0.0, 0.25, 0.5, 0.75, 1.0}, zs[] = {0.0, 0.2, 0.3, 0.1, 0.0};
+  for (int patch = 0; patch < 2; ++patch)
+    for (int j = 0; j < 5; ++j)
+      for (int i = 0; i < 2; ++i) {
+        const int row = patch == 0 && j == 1 ? 2 : j;  // the row below the knot: `gap` from the knot's row
+        s << "v " << number(5.0 * patch + i) << ' ' << number(patch == 0 && j == 1 ? 0.5 - gap : ys[j]) << ' '
+          << number(zs[row] + 0.05 * i * row) << '\n';
+      }
+  s << "cstype bspline\ndeg 1 2\n";
+  for (int patch = 0; patch < 2; ++patch) {
+    s << "surf 0 1 0 1";
+    for (int k = 1; k <= 10; ++k) s << ' ' << 10 * patch + k;
+    s << "\nparm u 0 0 1 1\nparm v 0 0 0 0.5 0.5 1 1 1\nend\n";
+  }
+  return s.str();
+}
+
+TEST(ContinuityCli, SummaryWorstIsTheLargestFiniteValueOfRecordsThatAreNotDegenerate) {
+  const auto dir = scratchDir();
+  const CliResult r = runCli({"continuity", writeFile(dir, "c0.obj", twoC0Patches(1e-7))});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto lines = jsonLines(r.out);
+  ASSERT_EQ(lines.size(), 3u) << r.out;
+  EXPECT_EQ(lines[0].value("degenerate", false), true) << lines[0];
+  EXPECT_FALSE(lines[1].contains("degenerate")) << lines[1];
+  const nlohmann::json& summary = lines[2];
+  EXPECT_EQ(summary["degenerate"], 1);
+  for (const char* m : {"c1jump", "c2jump", "g1angle", "g2jump"}) {
+    SCOPED_TRACE(m);
+    ASSERT_TRUE(summary[m].is_object()) << summary;
+    ASSERT_TRUE(lines[1][m].is_number()) << lines[1];
+    EXPECT_EQ(summary[m]["value"], lines[1][m]);
+    EXPECT_EQ(summary[m]["face"], 1);
+  }
+  int undefined = 0;
+  for (int k = 0; k < 2; ++k) undefined += lines[k]["c3jump"].is_null();
+  EXPECT_EQ(summary["undefined"]["c3jump"], undefined);
+  // Without the gap the first patch is an ordinary record and can be the worst again.
+  const auto plain = jsonLines(runCli({"continuity", writeFile(dir, "plain.obj", twoC0Patches(0.25))}).out);
+  ASSERT_EQ(plain.size(), 3u);
+  EXPECT_FALSE(plain[0].contains("degenerate"));
+  EXPECT_EQ(plain[2]["degenerate"], 0);
+}
+
+TEST(ContinuityCli, NegativeFaceIsRefused) {
+  const auto dir = scratchDir();
+  const CliResult r = runCli({"continuity", writeFile(dir, "two.obj", twoPatchObj(10.0)), "--face", "-1"});
+  EXPECT_EQ(r.status, 2) << r.out;
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+}
+
 }  // namespace
 }  // namespace ab::test
