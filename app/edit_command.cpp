@@ -4,6 +4,7 @@
 #include "app/cli_values.h"
 #include "app/commands.h"
 #include "app/edit_options.h"
+#include "base/file_checks.h"
 #include "base/input_error.h"
 #include "io/atomic_file.h"
 #include "io/obj_freeform.h"
@@ -31,6 +32,9 @@ bool endsWith(const std::string& s, const std::string& tail) {
 void runEdit(const EditOptions& o, const CLI::App& sub) {
   if (!endsWith(o.output, ".obj") && !endsWith(o.output, ".OBJ"))
     throw InputError(o.output, 0, "the output of 'edit' must be an OBJ file (.obj)");
+  checkInputFile(o.input, "not an OBJ file");
+  if (!endsWith(o.input, ".obj") && !endsWith(o.input, ".OBJ"))
+    throw InputError(o.input, 0, "'edit' takes OBJ free-form files (.obj); other formats can be viewed, not edited");
   checkOutputLocation(o.output);
   const std::vector<ScriptedEdit> edits = editsInOrder(sub, o.input);
   std::ifstream in(o.input, std::ios::binary);
@@ -53,9 +57,12 @@ void runEdit(const EditOptions& o, const CLI::App& sub) {
     applyScriptedEdit(history, e, o.input);
     if (o.verbose) std::cerr << "edit: " << describeEdit(e.edit) << "\n";
   }
-  target.surface = std::make_shared<NurbsSurface>(history.current());
-  writeStreamAtomically(
-      o.output, [&](std::ostream& out) { writeObjFreeform(out, model, "written by attrblocks edit from " + o.input); });
+  // The rest of the file (other surfaces, curves, trims, polygon faces, groups) is copied as it was.
+  std::ifstream again(o.input, std::ios::binary);
+  if (!again) throw InputError(o.input, 0, "cannot open file");
+  writeStreamAtomically(o.output, [&](std::ostream& out) {
+    rewriteObjFace(again, out, face, history.current(), target.domain, "written by attrblocks edit from " + o.input);
+  });
   if (o.verbose) {
     const NurbsSurface& s = history.current();
     std::cerr << "edit: wrote " << o.output << " (face " << face << ": degree " << s.degreeU() << " x " << s.degreeV()

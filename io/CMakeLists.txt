@@ -15,6 +15,7 @@ add_library(ab_io
   mesh_reader.cpp
   model_loader.cpp
   obj_freeform.cpp
+  obj_rewrite.cpp
   obj_subdiv_tags.cpp
   ply_check.cpp
   sample_file.cpp

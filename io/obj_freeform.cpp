@@ -143,6 +143,8 @@ class Parser {
       for (size_t i = 2; i < n; ++i) {
         if (st.tokens[i] == "closed") continue;  // a hint of some writers; the knots say it all
         knots.push_back(number(st, i));
+        // Knots of 1e308 overflow every span computation (all values NaN); models stay within 1e30.
+        if (std::abs(knots.back()) > 1e30) fail(st.line, "knot " + st.tokens[i] + " is beyond 1e30");
       }
       (st.tokens[1] == "u" ? pending_->knotsU : pending_->knotsV) = std::move(knots);
     } else if (kw == "end") {
@@ -286,39 +288,42 @@ std::string exact(double x) {
 
 }  // namespace
 
+void writeObjSurfaceBlock(std::ostream& out, const NurbsSurface& s, const ParamDomain& domain, long firstIndex) {
+  const bool rat = s.isRational();
+  for (int j = 0; j < s.countV(); ++j)
+    for (int i = 0; i < s.countU(); ++i) {
+      const glm::dvec3& p = s.point(i, j);
+      out << "v " << exact(p.x) << ' ' << exact(p.y) << ' ' << exact(p.z);
+      if (rat) out << ' ' << exact(s.weight(i, j));
+      out << '\n';
+    }
+  out << "cstype " << (rat ? "rat " : "") << "bspline\n";
+  out << "deg " << s.degreeU() << ' ' << s.degreeV() << '\n';
+  out << "surf " << exact(domain.u0) << ' ' << exact(domain.u1) << ' ' << exact(domain.v0) << ' ' << exact(domain.v1);
+  const long count = static_cast<long>(s.countU()) * s.countV();
+  for (long k = 0; k < count; ++k) out << ' ' << (firstIndex > 0 ? firstIndex + k : k - count);
+  out << '\n';
+  for (const auto& [name, knots] : {std::pair{"u", &s.knotsU()}, {"v", &s.knotsV()}}) {
+    out << "parm " << name;
+    for (double k : *knots) out << ' ' << exact(k);
+    out << '\n';
+  }
+}
+
 void writeObjFreeform(std::ostream& out, const SurfaceModel& model, const std::string& header) {
   if (!header.empty()) {
     std::istringstream lines(header);
     for (std::string line; std::getline(lines, line);) out << "# " << line << "\n";
   }
-  size_t written = 0;  // vertices so far: surf indices are absolute, 1-based
+  long written = 0;  // vertices so far: surf indices are absolute, 1-based
   for (size_t f = 0; f < model.faces.size(); ++f) {
     const ModelFace& face = model.faces[f];
     const NurbsSurface* s = plainNurbs(*face.surface);
     if (!s)
       throw std::invalid_argument("face " + std::to_string(f) + " (" + face.surface->kind() +
                                   ") is not a plain NURBS surface and cannot be written as OBJ free-form");
-    const bool rat = s->isRational();
-    for (int j = 0; j < s->countV(); ++j)
-      for (int i = 0; i < s->countU(); ++i) {
-        const glm::dvec3& p = s->point(i, j);
-        out << "v " << exact(p.x) << ' ' << exact(p.y) << ' ' << exact(p.z);
-        if (rat) out << ' ' << exact(s->weight(i, j));
-        out << '\n';
-      }
-    out << "cstype " << (rat ? "rat " : "") << "bspline\n";
-    out << "deg " << s->degreeU() << ' ' << s->degreeV() << '\n';
-    out << "surf " << exact(face.domain.u0) << ' ' << exact(face.domain.u1) << ' ' << exact(face.domain.v0) << ' '
-        << exact(face.domain.v1);
-    const size_t count = static_cast<size_t>(s->countU()) * s->countV();
-    for (size_t k = 0; k < count; ++k) out << ' ' << written + k + 1;
-    written += count;
-    out << '\n';
-    for (const auto& [name, knots] : {std::pair{"u", &s->knotsU()}, {"v", &s->knotsV()}}) {
-      out << "parm " << name;
-      for (double k : *knots) out << ' ' << exact(k);
-      out << '\n';
-    }
+    writeObjSurfaceBlock(out, *s, face.domain, written + 1);
+    written += static_cast<long>(s->countU()) * s->countV();
     out << "end\n";
   }
 }

@@ -110,5 +110,42 @@ TEST(EditCli, BadInputIsOneLineAndWritesNothing) {
   EXPECT_EQ(probe(out, 0.0, 0.0, 1)["point"][2].get<double>(), 1.0);
 }
 
+// The OBJ specification's Example 9 (vp, curv, curv2, sp, a trimmed rational surface) with a polygon face,
+// a group and two more surfaces after it: one by absolute indices of vertices defined after the edited
+// block (renumbered by the inserted points), one by relative indices of the edited face's own original
+// vertices (renumbered the other way). Every statement edit does not change is kept; the other surfaces
+// are the same surfaces.
+TEST(EditCli, KeepsEveryStatementItDoesNotEdit) {
+  const auto dir = scratchDir();
+  std::string text = slurp(std::string(AB_SOURCE_DIR) + "/tests/data/obj_spec_example9.obj");
+  text += "g extra\nf 6 7 8\nf -3 -2 -1\n";
+  for (int j = 0; j < 2; ++j)
+    for (int i = 0; i < 2; ++i) text += "v " + std::to_string(5 + i) + " " + std::to_string(j) + " 0.5\n";
+  text += "cstype bspline\ndeg 1 1\nsurf 0 1 0 1 15 16 17 18\nparm u 0 0 1 1\nparm v 0 0 1 1\nend\n";
+  text +=
+      "cstype rat bspline\ndeg 2 2\nsurf -1.0 2.5 -2.0 2.0 -13 -12 -11 -10 -9 -8 -7 -6 -5\n"
+      "parm u -1.00 -1.00 -1.00 2.50 2.50 2.50\nparm v -2.00 -2.00 -2.00 2.00 2.00 2.00\nend\n";
+  const std::string in = writeFile(dir, "example9.obj", text), out = (dir / "edited.obj").string();
+  const CliResult r = runCli({"edit", in, "--face", "0", "--insert-knot", "u,0.5", "-o", out});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string written = slurp(out);
+  std::istringstream lines(text);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.empty() || line[0] == '#' || line.rfind("surf", 0) == 0 || line.rfind("parm", 0) == 0 ||
+        line.rfind("f ", 0) == 0)
+      continue;
+    EXPECT_NE(written.find(line + "\n"), std::string::npos) << "lost: " << line;
+  }
+  EXPECT_NE(written.find("f 6 7 8\n"), std::string::npos) << written;        // before the inserted points
+  EXPECT_NE(written.find("f -15 -14 -13\n"), std::string::npos) << written;  // still vertices 12..14
+  for (double u : {-0.5, 1.0, 2.2})
+    for (double v : {-1.5, 0.3})
+      for (int face : {0, 2})
+        for (int k = 0; k < 3; ++k)
+          EXPECT_NEAR(probe(out, u, v, face)["point"][k].get<double>(), probe(in, u, v, face)["point"][k].get<double>(),
+                      1e-12);
+  EXPECT_EQ(probe(out, 0.3, 0.6, 1)["point"], probe(in, 0.3, 0.6, 1)["point"]);
+}
+
 }  // namespace
 }  // namespace ab::test
