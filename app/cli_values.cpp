@@ -1,5 +1,6 @@
 #include "app/cli_values.h"
 
+#include "base/file_checks.h"
 #include "base/input_error.h"
 
 #include <CLI/CLI.hpp>
@@ -42,6 +43,19 @@ std::vector<std::string> splitFields(const std::string& line) {
 }
 
 }  // namespace
+
+void refuseNonFiniteNumbers(CLI::App& app) {
+  const CLI::Validator finite(
+      [](std::string& text) {
+        double x = 0.0;
+        if (CLI::detail::lexical_cast(text, x) && !std::isfinite(x)) return "'" + text + "' is not a finite number";
+        return std::string();
+      },
+      "", "FINITE");
+  for (CLI::Option* option : app.get_options())
+    if (option->get_type_name().rfind("FLOAT", 0) == 0) option->check(finite);  // "FLOAT:<validators>"
+  for (CLI::App* sub : app.get_subcommands({})) refuseNonFiniteNumbers(*sub);
+}
 
 void addFormatOption(CLI::App& sub, std::string& format) {
   sub.add_option("--format", format, "Output format: json (one JSON object per line) or csv")
@@ -103,9 +117,7 @@ std::pair<int, int> parsePixel(const std::string& text, const std::string& what,
 }
 
 std::vector<NumberRow> readNumberRows(const std::string& path, size_t minCols, size_t maxCols) {
-  std::error_code ec;
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "is a directory, not a file of numbers");
-  if (!std::filesystem::exists(path, ec)) throw InputError(path, 0, "no such file");
+  checkInputFile(path, "not a file of numbers");
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "cannot open for reading");
   std::vector<NumberRow> rows;

@@ -34,6 +34,10 @@ class WarningsOnSuccess {
   std::vector<std::string> lines_;
 };
 
+// Adds to every floating-point option of `app` and its subcommands (CLI11 type FLOAT) a check that refuses
+// nan and inf: CLI::Range lets NaN through (every comparison with it is false).
+void refuseNonFiniteNumbers(CLI::App& app);
+
 // Adds the --scheme option (catmark|loop|bilinear) of commands that read control meshes.
 void addSchemeOption(CLI::App& sub, std::string& scheme);
 // Adds --format json|csv (the record commands' output choice); `format` holds the default.

@@ -17,6 +17,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -24,6 +25,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include <sys/statvfs.h>
 #include <unistd.h>
 
 namespace ab {
@@ -49,7 +51,11 @@ AttributeChoice parseAttributeList(const std::string& text, const std::vector<st
   AttributeChoice out;
   std::stringstream ss(text);
   std::string name;
+  std::vector<std::string> seen;
   while (std::getline(ss, name, ',')) {
+    if (std::find(seen.begin(), seen.end(), name) != seen.end())
+      throw InputError("", 0, "--attributes: '" + name + "' is listed twice");
+    seen.push_back(name);
     if (std::find(fieldNames.begin(), fieldNames.end(), name) != fieldNames.end()) {
       out.fields.push_back(name);
       continue;
@@ -114,14 +120,15 @@ ExportRequest checkRequest(const ExportOptions& o, const CLI::App& sub) {
   if (r.csv && (r.given[0] || r.given[1] || r.given[2]))
     throw InputError(o.output, 0, "--tolerance, --max-edge and --max-triangles apply to .ply and .vtu output only");
   if (r.csv) parseGrid(o.grid, r.nu, r.nv);
-  if (r.given[0] && !(o.tolerance > 0 && std::isfinite(o.tolerance)))
-    throw InputError("", 0, "--tolerance must be a positive number");
+  // As the scene's tolerance: a subnormal one would only make the triangle cap do all the work.
+  if (r.given[0] && !(o.tolerance >= 1e-300 && std::isfinite(o.tolerance)))
+    throw InputError("", 0, "--tolerance must be a positive number >= 1e-300");
   if (r.given[1] && !(o.maxEdge >= 0 && std::isfinite(o.maxEdge)))
     throw InputError("", 0, "--max-edge must be a non-negative number (0: no limit)");
   if (r.given[2] && o.maxTriangles < 2) throw InputError("", 0, "--max-triangles must be at least 2");
   if (o.threads < 0) throw InputError("", 0, "--threads must be >= 0 (0: all cores)");
   r.sceneInput = isSceneFile(o.file);
-  if (!o.attributes.empty())
+  if (sub.count("--attributes") > 0)  // given, even as "": an empty list is refused, not read as all
     r.attributes =
         parseAttributeList(o.attributes, r.sceneInput ? fieldNamesOf(loadScene(o.file)) : std::vector<std::string>{});
   checkOutputLocation(o.output);
@@ -162,8 +169,29 @@ void finishOptions(const ExportOptions& o, ExportRequest& r, ExportInput& in) {
   in.topt.threads = o.threads;
 }
 
+// Refuses grids whose CSV cannot fit the disk (--grid 100000,100000 is 1e10 rows per face, terabytes),
+// before the first row: at least 12 bytes per number is a lower bound of formatNumber's text with its comma.
+void checkGridSize(const ExportOptions& o, const ExportRequest& r, const ExportInput& in) {
+  const double rows = static_cast<double>(in.model.faces.size()) * r.nu * r.nv;
+  const double numbers = 7.0 + static_cast<double>(r.attributes.geometric.size() + in.fields.size());
+  const double need = rows * numbers * 12.0;
+  const std::filesystem::path dir = std::filesystem::path(o.output).has_parent_path()
+                                        ? std::filesystem::path(o.output).parent_path()
+                                        : std::filesystem::path(".");
+  struct statvfs fs {};
+  if (::statvfs(dir.c_str(), &fs) != 0) return;
+  const double space = static_cast<double>(fs.f_bavail) * static_cast<double>(fs.f_frsize);
+  if (need > space) {
+    char buf[256];
+    std::snprintf(buf, sizeof buf, "--grid %d,%d: %.3g rows would need at least %.3g GB of CSV, more than the %.3g GB",
+                  r.nu, r.nv, rows, need / 1e9, space / 1e9);
+    throw InputError(o.output, 0, std::string(buf) + " free in '" + dir.string() + "' (choose a coarser grid)");
+  }
+}
+
 // The CSV grids; returns the summary line's words.
 std::string writeGrids(const ExportOptions& o, const ExportRequest& r, const ExportInput& in) {
+  checkGridSize(o, r, in);
   writeGridCsvFile(in.model, r.attributes.geometric, r.nu, r.nv, o.output, o.threads, in.fields);
   return countOf(static_cast<long long>(in.model.faces.size()), "face") + " x " + std::to_string(r.nu) + " x " +
          std::to_string(r.nv) + " grid points";

@@ -1,5 +1,6 @@
 // attrblocks: many attributes of a parametric surface at once (Attribute Blocks, Miller).
 // main() only wires the subcommands and turns errors into one line on stderr with exit status 2.
+#include "app/cli_values.h"
 #include "app/commands.h"
 #include "base/input_error.h"
 
@@ -9,8 +10,12 @@
 #include <cstdio>
 #include <exception>
 #include <iostream>
+#include <new>
 #include <string>
+#include <thread>
 #include <vector>
+
+#include <unistd.h>
 
 namespace {
 
@@ -68,6 +73,61 @@ std::string oneLine(const std::string& s) {
   return out;
 }
 
+// "FILE: out of memory while running 'CMD'": the parsed subcommand and its first positional argument (the
+// input file of every subcommand), or what of them is known.
+std::string outOfMemoryMessage(const CLI::App& app) {
+  std::string file, command;
+  for (const CLI::App* sub : app.get_subcommands()) {
+    command = sub->get_name();
+    for (const CLI::Option* o : sub->get_options([](const CLI::Option* o) { return o->get_positional(); }))
+      if (file.empty() && !o->results().empty()) file = o->results().front();
+  }
+  return (file.empty() ? std::string("attrblocks") : file) + ": out of memory while running '" +
+         (command.empty() ? std::string("attrblocks") : command) + "' (a smaller input, grid or tolerance needs less)";
+}
+
+// Out of memory on a worker thread cannot unwind to main(): the new-handler prints main()'s line and exits
+// with status 2 there; on the main thread it throws std::bad_alloc as usual, for main() to catch.
+std::thread::id gMainThread;
+std::string gOutOfMemoryLine;
+
+void onOutOfMemory() {
+  if (std::this_thread::get_id() == gMainThread) throw std::bad_alloc();
+  const std::string& line = gOutOfMemoryLine;
+  [[maybe_unused]] const ssize_t written = ::write(STDERR_FILENO, line.data(), line.size());
+  std::_Exit(2);
+}
+
+// Messages quote offending text from files and options ('TEXT'); a quoted piece longer than 80 characters
+// (a 10 MB line, a 200 KB token) keeps its first 77 and an ellipsis, and the whole line stops at 1000.
+std::string shortened(const std::string& s) {
+  constexpr std::size_t kQuote = 80, kLine = 1000;
+  std::string out;
+  std::size_t open = std::string::npos;  // where the current quoted piece starts in `out`
+  for (char c : s) {
+    if (c == '\'') {
+      if (open != std::string::npos && out.size() - open > kQuote) out.resize(open + kQuote - 3), out += "...";
+      open = open == std::string::npos ? out.size() + 1 : std::string::npos;
+    }
+    out += c;
+    if (open != std::string::npos && out.size() - open > kQuote + 1024) {
+      // a long piece is cut as it grows, so that a huge quote costs no memory
+      out.resize(open + kQuote + 1);
+    }
+  }
+  if (open != std::string::npos && out.size() - open > kQuote) out.resize(open + kQuote - 3), out += "...";
+  if (out.size() > kLine) out.resize(kLine - 3), out += "...";
+  return out;
+}
+
+// An InputError's line from its parts (what() would stop at a NUL byte in the message).
+std::string inputErrorLine(const ab::InputError& e) {
+  std::string s = e.file();
+  if (e.line() > 0) s += ":" + std::to_string(e.line());
+  if (!s.empty()) s += ": ";
+  return s + e.message();
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -86,8 +146,14 @@ int main(int argc, char** argv) {
   ab::addContinuityCommand(app);
   ab::addEditCommand(app);
   ab::addSamplesCommand(app);
+  ab::refuseNonFiniteNumbers(app);
   try {
     checkSubcommandName(app, argc, argv);
+    gMainThread = std::this_thread::get_id();
+    app.parse_complete_callback([&app] {
+      gOutOfMemoryLine = oneLine(outOfMemoryMessage(app)) + "\n";
+      std::set_new_handler(onOutOfMemory);
+    });
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
@@ -96,15 +162,19 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "attrblocks: " << oneLine(e.what()) << " (see --help)\n";
+    std::cerr << "attrblocks: " << oneLine(shortened(e.what())) << " (see --help)\n";
     return 2;
   } catch (const ab::InputError& e) {
     std::cout.flush();
-    std::cerr << oneLine(e.what()) << "\n";
+    std::cerr << oneLine(shortened(inputErrorLine(e))) << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cout.flush();
+    std::cerr << oneLine(outOfMemoryMessage(app)) << "\n";
     return 2;
   } catch (const std::exception& e) {
     std::cout.flush();
-    std::cerr << "attrblocks: error: " << oneLine(e.what()) << "\n";
+    std::cerr << "attrblocks: error: " << oneLine(shortened(e.what())) << "\n";
     return 1;
   }
   return 0;

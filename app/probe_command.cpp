@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -69,10 +70,23 @@ SurfaceModel loadProbeModel(const std::string& file, const LoadOptions& load, st
   return std::move(scene.model);
 }
 
+// A query point beyond the 1e30 that models may reach: its distance to any surface squares past double
+// range (1e160 gave "distance": null), so it is refused rather than answered with NaN.
+void checkQueryPoint(const glm::dvec3& x, const std::string& file, int line, const std::string& what) {
+  constexpr double kFloatSafe = 1e30;
+  if (std::max({std::abs(x.x), std::abs(x.y), std::abs(x.z)}) > kFloatSafe)
+    throw InputError(file, line,
+                     what + " (" + formatNumber(x.x) + ", " + formatNumber(x.y) + ", " + formatNumber(x.z) +
+                         ") is beyond the 1e30 that models may reach");
+}
+
 // Reads `x y z` lines (spaces or commas; # comments) of a --point-file.
 std::vector<glm::dvec3> readPointFile(const std::string& path) {
   std::vector<glm::dvec3> out;
-  for (const NumberRow& row : readNumberRows(path, 3, 3)) out.emplace_back(row.values[0], row.values[1], row.values[2]);
+  for (const NumberRow& row : readNumberRows(path, 3, 3)) {
+    out.emplace_back(row.values[0], row.values[1], row.values[2]);
+    checkQueryPoint(out.back(), path, row.line, "point");
+  }
   return out;
 }
 
@@ -90,6 +104,7 @@ void runProbe(const ProbeOptions& o) {
   for (const std::string& p : o.points) {
     std::vector<double> x = parseNumberList(p, 3, "--point");
     pointQueries.emplace_back(x[0], x[1], x[2]);
+    checkQueryPoint(pointQueries.back(), "", 0, "--point " + p + ":");
   }
   if (!o.pointFile.empty()) {
     std::vector<glm::dvec3> more = readPointFile(o.pointFile);

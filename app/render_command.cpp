@@ -42,10 +42,16 @@ std::string framePath(const std::string& output, int frame) {
   return (p.parent_path() / (p.stem().string() + suffix + p.extension().string())).string();
 }
 
+// Every output name, checked before the first is written: a refused frame name leaves no earlier frames.
+void checkFrameOutputs(const RenderOptions& o) {
+  if (o.frames <= 0) return checkOutputLocation(o.output);
+  for (int f = 0; f < o.frames; ++f) checkOutputLocation(framePath(o.output, f));
+}
+
 void runRender(const RenderOptions& o) {
   // A bare surface file stands for the default scene (all faces, K, H, su, sv in a 2 x 2 layout).
   checkPngPath(o.output);
-  checkOutputLocation(o.frames > 0 ? framePath(o.output, 0) : o.output);
+  checkFrameOutputs(o);
   LoadOptions load;
   load.scheme = parseScheme(o.scheme);
   const LoadedScene loaded = loadSceneOrSurface(o.scene, load);
@@ -56,7 +62,7 @@ void runRender(const RenderOptions& o) {
               << " without lens crawl ('lens': {'crawl': [cu, cv]}) writes identical frames\n";
   WarningsOnSuccess warnings;
   warnings.add(model);
-  checkOutputLocation(o.frames > 0 ? framePath(o.output, 0) : o.output);
+  checkFrameOutputs(o);
   const int width = o.width > 0 ? o.width : scene.width, height = o.height > 0 ? o.height : scene.height;
   const Backend backend = o.backend == "cpu" ? Backend::Cpu : Backend::Gl;
   const auto renderer =

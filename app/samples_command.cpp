@@ -5,6 +5,7 @@
 #include "app/cli_values.h"
 #include "app/commands.h"
 #include "app/scene_model.h"
+#include "base/file_checks.h"
 #include "base/input_error.h"
 #include "io/atomic_file.h"
 #include "io/sample_file.h"
@@ -70,7 +71,7 @@ void runSamples(const SamplesOptions& o) {
     if (file.empty()) throw InputError(o.input, 0, "a surface file needs --samples FILE (a scene names its own)");
     model = loadModel(o.input, load);
   }
-  if (!std::filesystem::exists(file)) throw InputError(file, 0, "sample file does not exist");
+  checkInputFile(file, "not a sample file");
   SampleSet samples = readSampleTable(file);
   placeSamples(samples, model, &model.warnings);
   writeSamplePly(samples, o.output, o.ascii);

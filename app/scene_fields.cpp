@@ -18,7 +18,8 @@ std::vector<SceneField> loadSceneFields(const Scene& scene, const SurfaceModel& 
     SceneField sf;
     sf.name = f.name;
     const std::string path = scenePath(scene, f.samples.empty() ? f.reference : f.samples);
-    if (!std::filesystem::exists(path))
+    std::error_code missing;  // a symlink loop or special file is left to checkInputFile, with its reason
+    if (!std::filesystem::exists(path, missing) && !missing)
       throw InputError(scene.file, f.line, "attribute '" + f.name + "': file '" + path + "' does not exist");
     if (!f.samples.empty()) {
       auto set = sampleSets.find(path);

@@ -20,7 +20,9 @@ SurfaceModel loadSceneSurfaces(const Scene& scene, const LoadOptions& load) {
   SurfaceModel model;
   for (std::size_t i = 0; i < scene.surfaces.size(); ++i) {
     const std::string path = surfacePath(scene, i);
-    if (!std::filesystem::exists(path)) throw InputError(scene.file, 0, "surface file '" + path + "' does not exist");
+    std::error_code missing;  // a symlink loop or special file is left to checkInputFile, with its reason
+    if (!std::filesystem::exists(path, missing) && !missing)
+      throw InputError(scene.file, 0, "surface file '" + path + "' does not exist");
     SurfaceModel part = loadModel(path, load);
     model.source = model.source.empty() ? part.source : model.source + ";" + part.source;
     // B-rep edges follow their faces (watertight CAD tessellation, continuity across shared edges).

@@ -3,11 +3,15 @@
 #include "app/cli_values.h"
 #include "app/commands.h"
 #include "app/edit_options.h"
+#include "app/png_output.h"
 #include "app/viewer/viewer_app.h"
+#include "base/file_checks.h"
 #include "base/input_error.h"
+#include "io/atomic_file.h"
 
 #include <CLI/CLI.hpp>
 
+#include <filesystem>
 #include <memory>
 
 namespace ab {
@@ -20,8 +24,24 @@ struct ViewCommandOptions {
   std::vector<std::string> picks, select, sink;
 };
 
+// Every file the viewer will write, checked before the window opens (the input first, so that an output
+// naming it is refused here): a refused name leaves no screenshot and prints no pick.
+void checkViewOutputs(const ViewerOptions& v) {
+  checkInputFile(v.input, "not a scene or surface file");
+  for (const std::string* png : {&v.screenshot, &v.savePng})
+    if (!png->empty()) checkPngPath(*png), checkOutputLocation(*png);
+  if (!v.saveObj.empty()) {
+    const std::string ext = std::filesystem::path(v.saveObj).extension().string();
+    if (ext != ".obj" && ext != ".OBJ") throw InputError(v.saveObj, 0, "--save-obj writes an OBJ file (.obj)");
+    checkOutputLocation(v.saveObj);
+  }
+  for (const std::string* other : {&v.saveScene, &v.savePicks})
+    if (!other->empty()) checkOutputLocation(*other);
+}
+
 void runView(ViewCommandOptions& o, const CLI::App& sub) {
   const std::string& file = o.viewer.input;
+  checkViewOutputs(o.viewer);
   for (const std::string& p : o.picks) o.viewer.picks.push_back(parsePixel(p, "--pick", file));
   o.viewer.edits = editsInOrder(sub, file);
   if (!o.drag.empty()) {

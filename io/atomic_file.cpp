@@ -1,5 +1,6 @@
 #include "io/atomic_file.h"
 
+#include "base/file_checks.h"
 #include "base/input_error.h"
 
 #include <atomic>
@@ -42,7 +43,7 @@ void checkOutputLocation(const std::string& path) {
   const fs::path target(path);
   std::error_code ec;
   if (path.empty()) throw InputError(path, 0, "empty output path");
-  if (fs::is_directory(target, ec)) throw InputError(path, 0, "is a directory; expected an output file name");
+  checkOutputFile(path);
   const fs::path dir = target.has_parent_path() ? target.parent_path() : fs::path(".");
   if (!fs::is_directory(dir, ec)) throw InputError(path, 0, "directory '" + dir.string() + "' does not exist");
   if (::access(dir.c_str(), W_OK) != 0)

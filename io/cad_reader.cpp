@@ -97,7 +97,10 @@ TopoDS_Shape transferInUnit(Reader& reader, const std::optional<LengthUnit>& uni
   Interface_Static::SetCVal("xstep.cascade.unit", unit ? unit->occt : "MM");
   reader.TransferRoots();
   Interface_Static::SetCVal("xstep.cascade.unit", previous.c_str());
-  if (reader.NbShapes() <= 0) throw InputError(path, 0, "reader failure: transfer produced no shape");
+  if (reader.NbShapes() <= 0)
+    throw InputError(path, 0,
+                     "reader failure: transfer produced no shape (only B-rep surfaces are read; tessellated-only "
+                     "shapes, e.g. AP242 TESSELLATED_SHAPE_REPRESENTATION, are not supported)");
   return reader.OneShape();
 }
 

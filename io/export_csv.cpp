@@ -16,29 +16,29 @@ void writeGridCsv(const SurfaceModel& model, const std::vector<Attribute>& attri
   for (Attribute a : attributes) out << ',' << attributeName(a);
   for (const NamedField& f : fields) out << ',' << f.name;
   out << ",inside\n";
-  // Rows of the grid are evaluated a block at a time (bounded memory): every point goes through
-  // evaluateAttributes (points of a trimmed face outside its loops are still surface points, flagged rather
-  // than dropped, so every face has its nu x nv rows), the lines are formatted in parallel, then printed.
-  constexpr size_t kBlockRows = 64;
+  // The grid is evaluated a block of points at a time (bounded memory, whatever NU is): every point goes
+  // through evaluateAttributes (points of a trimmed face outside its loops are still surface points,
+  // flagged rather than dropped, so every face has its nu x nv rows), the lines are formatted in parallel,
+  // then printed. Point k of a face is (u index k % nu, v index k / nu): the rows in order.
+  constexpr size_t kBlockPoints = 1 << 16;
   std::vector<SurfaceLocation> where;
   std::vector<char> inside;  // per point of `where`
   std::vector<std::string> lines;
+  const size_t points = static_cast<size_t>(nu) * static_cast<size_t>(nv), columns = static_cast<size_t>(nu);
   for (size_t f = 0; f < model.faces.size(); ++f) {
     const ModelFace& face = model.faces[f];
     const ParamDomain& d = face.domain;
     // Ends are copied, not computed, so the grid contains the domain corners exactly.
-    auto param = [](double t0, double t1, int i, int n) { return i + 1 == n ? t1 : t0 + (t1 - t0) * i / (n - 1); };
-    for (size_t row0 = 0; row0 < static_cast<size_t>(nv); row0 += kBlockRows) {
-      const size_t rows = std::min(kBlockRows, static_cast<size_t>(nv) - row0);
+    auto param = [](double t0, double t1, size_t i, int n) {
+      return static_cast<int>(i) + 1 == n ? t1 : t0 + (t1 - t0) * static_cast<double>(i) / (n - 1);
+    };
+    for (size_t k0 = 0; k0 < points; k0 += kBlockPoints) {
       where.clear();
       inside.clear();
-      for (size_t r = 0; r < rows; ++r) {
-        const double v = param(d.v0, d.v1, static_cast<int>(row0 + r), nv);
-        for (int i = 0; i < nu; ++i) {
-          const double u = param(d.u0, d.u1, i, nu);
-          where.push_back({static_cast<int>(f), u, v});
-          inside.push_back(insideTrimmedRegion(face, u, v));
-        }
+      for (size_t k = k0; k < std::min(points, k0 + kBlockPoints); ++k) {
+        const double u = param(d.u0, d.u1, k % columns, nu), v = param(d.v0, d.v1, k / columns, nv);
+        where.push_back({static_cast<int>(f), u, v});
+        inside.push_back(insideTrimmedRegion(face, u, v));
       }
       lines.assign(where.size(), std::string());
       evaluateAttributes(

@@ -30,6 +30,8 @@ OffShape checkOffBinary(std::istream& raw, const std::string& file, std::uintmax
 
 struct PlyShape {
   long vertices = -1, faces = -1;
+  long vertexProperties = 0;  // of the vertex element, x, y, z included
+  bool tristrips = false;     // an element "tristrips" (OpenMesh reads no strips)
 };
 
 // A whole PLY file, header and body. Header: `format` one of ascii/binary_little_endian/binary_big_endian

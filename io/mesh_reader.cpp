@@ -1,7 +1,9 @@
 #include "io/mesh_reader.h"
 
+#include "base/file_checks.h"
 #include "base/input_error.h"
 #include "io/mesh_header_check.h"
+#include "io/quiet_openmesh.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
@@ -130,43 +132,6 @@ FileFacts scanStl(std::istream& in, const std::string& file, std::uintmax_t size
   return {};
 }
 
-// OpenMesh reports through global streams (and its OBJ reader prints to them); keep them quiet while we
-// read, our errors say what went wrong.
-// Some of its readers also write to std::cerr directly ("Unsupported entry type"): file descriptor 2 goes
-// to a temporary file meanwhile, so a refusal stays our one line.
-class QuietOpenMesh {
- public:
-  QuietOpenMesh() : err_(omerr().is_enabled()), log_(omlog().is_enabled()), out_(omout().is_enabled()) {
-    omerr().disable();
-    omlog().disable();
-    omout().disable();
-    std::cerr.flush();
-    std::fflush(stderr);
-    sink_ = std::tmpfile();
-    saved_ = sink_ ? ::dup(STDERR_FILENO) : -1;
-    if (saved_ >= 0) ::dup2(::fileno(sink_), STDERR_FILENO);
-  }
-  ~QuietOpenMesh() {
-    std::cerr.flush();
-    std::fflush(stderr);
-    if (saved_ >= 0) {
-      ::dup2(saved_, STDERR_FILENO);
-      ::close(saved_);
-    }
-    if (sink_) std::fclose(sink_);
-    if (err_) omerr().enable();
-    if (log_) omlog().enable();
-    if (out_) omout().enable();
-  }
-  QuietOpenMesh(const QuietOpenMesh&) = delete;
-  QuietOpenMesh& operator=(const QuietOpenMesh&) = delete;
-
- private:
-  bool err_, log_, out_;
-  std::FILE* sink_ = nullptr;
-  int saved_ = -1;
-};
-
 // A file in the temporary directory holding `content`, removed when this goes out of scope.
 class TempFile {
  public:
@@ -217,7 +182,7 @@ std::uintmax_t meshFileSize(const std::string& path, const std::string& ext) {
   if (!isPolygonMeshExtension(ext))
     throw InputError(path, 0, "not a polygon mesh file (expected .obj, .off, .ply or .stl)");
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(path, 0, "no such file");
+  checkInputFile(path, "not a polygon mesh file");
   const std::uintmax_t size = std::filesystem::file_size(path, ec);
   if (ec) throw InputError(path, 0, "cannot read (" + ec.message() + ")");
   if (size == 0) throw InputError(path, 0, "empty file");
@@ -258,6 +223,9 @@ FileFacts scanMeshFile(std::ifstream& in, const std::string& path, const std::st
     const mesh_check::PlyShape ply = mesh_check::checkPly(in, path, size);
     facts.vertices = ply.vertices;
     facts.faces = ply.faces;
+    if (ply.faces <= 0 && ply.tristrips)
+      throw InputError(path, 0,
+                       "triangle strips (element tristrips) are not supported: write the faces as 'element face'");
   } else {
     facts = ext == ".obj" ? scanObj(in, path) : scanStl(in, path, size);
   }

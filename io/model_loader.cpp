@@ -1,5 +1,6 @@
 #include "io/model_loader.h"
 
+#include "base/file_checks.h"
 #include "base/format.h"
 #include "base/input_error.h"
 #include "io/cad_reader.h"
@@ -43,8 +44,7 @@ SurfaceModel loadControlMeshModel(const std::string& path, const LoadOptions& op
 
 SurfaceModel loadModel(const std::string& path, const LoadOptions& options) {
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw InputError(path, 0, "no such file");
-  if (std::filesystem::is_directory(path, ec)) throw InputError(path, 0, "is a directory, not a surface file");
+  checkInputFile(path, "not a surface file");
   if (std::filesystem::file_size(path, ec) == 0 && !ec) throw InputError(path, 0, "empty file");
   const std::string ext = lowerExtension(path);
   if (ext == ".obj") {

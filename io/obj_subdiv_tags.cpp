@@ -57,7 +57,12 @@ Tag parseTag(const ObjTagLine& line, const std::string& file) {
   }
   for (long i = 0; i < n[1]; ++i, ++k) {
     float v = 0;
-    if (!parseNumber(args[k], v) || !std::isfinite(v)) fail("float argument '" + args[k] + "' is not a number");
+    if (!parseNumber(args[k], v) || !std::isfinite(v)) {
+      double wide = 0.0;  // a number, but not a float (1e308): say so
+      if (parseNumber(args[k], wide) && std::isfinite(wide))
+        fail("float argument '" + args[k] + "' is beyond the float range (3.4e38)");
+      fail("float argument '" + args[k] + "' is not a number");
+    }
     tag.floats.push_back(v);
   }
   for (long i = 0; i < n[2]; ++i, ++k) tag.strings.push_back(args[k]);

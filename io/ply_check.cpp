@@ -226,12 +226,18 @@ class PlyHeader {
   // The body after `end_header` (on line `lineNo`): first every element bounded by the file size.
   PlyShape checkBody(std::istream& in, int lineNo, std::uintmax_t fileSize) const {
     checkFitsFile(fileSize);
+    PlyShape shape = shape_;
+    for (const PlyElement& e : elements_)
+      if (e.name == "vertex")
+        shape.vertexProperties = static_cast<long>(e.properties.size());
+      else if (e.name == "tristrips")
+        shape.tristrips = true;
     const long vertices = std::max(shape_.vertices, 0L);
     if (ascii_)
       checkPlyAsciiBody(in, file_, lineNo, elements_, vertices);
     else
       checkPlyBinaryBody(in, file_, bigEndian_, elements_, vertices);
-    return shape_;
+    return shape;
   }
 
  private:

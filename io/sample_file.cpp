@@ -1,5 +1,6 @@
 #include "io/sample_file.h"
 
+#include "base/file_checks.h"
 #include "base/input_error.h"
 #include "geometry/analysis/closest_point.h"
 #include "geometry/model/model_size.h"
@@ -44,6 +45,10 @@ double parseNumber(const std::string& field, const std::string& column, const st
     throw InputError(file, line, "column '" + column + "': not a number: '" + field + "'");
   if (!std::isfinite(value))
     throw InputError(file, line, "column '" + column + "': value is not finite: '" + field + "'");
+  // Values are drawn in single precision and points lie on models that stay within 1e30: beyond that a
+  // value of 1e300 drew a "[0, 0] (flat)" range.
+  if (!(std::abs(value) <= 1e30))
+    throw InputError(file, line, "column '" + column + "': " + field + " is beyond the 1e30 that is drawn and placed");
   return value;
 }
 
@@ -141,6 +146,8 @@ SampleSet readSampleTable(std::istream& in, const std::string& file) {
   std::vector<std::string> header;
   while (std::getline(in, line)) {
     ++lineNo;
+    // Spreadsheets save CSV with a UTF-8 byte order mark before the header.
+    if (lineNo == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0) line.erase(0, 3);
     const std::string s = trim(line);
     if (s.empty() || s[0] == '#') continue;
     std::vector<std::string> fields = splitCsv(s);
@@ -161,6 +168,12 @@ SampleSet readSampleTable(std::istream& in, const std::string& file) {
         kind = SampleSet::Kind::Parameters;
       else
         throw InputError(file, lineNo, "header must start with x,y,z or face,u,v (got '" + s + "')");
+      // Each value column is an OpenMesh property, and OpenMesh adds a property by a linear search of the
+      // ones it has: 1e6 columns would take hours. No field needs thousands.
+      if (header.size() > 3 + kMaxSampleColumns)
+        throw InputError(file, lineNo,
+                         "header names " + std::to_string(header.size() - 3) + " value columns; at most " +
+                             std::to_string(kMaxSampleColumns) + " are read");
       if (header.size() < 4)
         throw InputError(file, lineNo,
                          "header names no value column after " + header[0] + "," + header[1] + "," + header[2]);
@@ -188,6 +201,7 @@ SampleSet readSampleTable(std::istream& in, const std::string& file) {
 SampleSet readSampleTable(const std::string& path) {
   std::string ext = std::filesystem::path(path).extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  checkInputFile(path, "not a sample file");
   if (ext == ".ply") return readPlySampleTable(path);
   std::ifstream in(path);
   if (!in) throw InputError(path, 0, "cannot open sample file");

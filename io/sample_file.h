@@ -19,6 +19,8 @@ namespace ab {
 // The vertex properties of a placed sample set in a PLY file: the face index (int), the face's native
 // parameters (double; not "u"/"v", which OpenMesh's PLY reader takes for texture coordinates) and the
 // distance from the sample's point to its place on the surface (double).
+// At most this many value columns (CSV) or vertex properties besides x, y, z (PLY) are read.
+inline constexpr std::size_t kMaxSampleColumns = 4096;
 inline constexpr const char* kSampleFaceProperty = "face";
 inline constexpr const char* kSampleUProperty = "face_u";
 inline constexpr const char* kSampleVProperty = "face_v";

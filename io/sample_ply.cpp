@@ -2,6 +2,7 @@
 #include "base/input_error.h"
 #include "io/atomic_file.h"
 #include "io/mesh_header_check.h"
+#include "io/quiet_openmesh.h"
 #include "io/sample_file.h"
 #include "io/sample_mesh.h"
 
@@ -50,11 +51,20 @@ SampleSet readPlySampleTable(const std::string& path) {
     if (!in) throw InputError(path, 0, "cannot open sample file");
     const mesh_check::PlyShape shape = mesh_check::checkPly(in, path, std::filesystem::file_size(path));
     if (shape.vertices <= 0) throw InputError(path, 0, "no sample vertices (element vertex)");
+    // OpenMesh adds a property by a linear search of those it has: quadratic in their count.
+    if (shape.vertexProperties > static_cast<long>(kMaxSampleColumns) + 3)
+      throw InputError(path, 0,
+                       "the vertex element has " + std::to_string(shape.vertexProperties) + " properties; at most " +
+                           std::to_string(kMaxSampleColumns) + " value properties besides x, y, z are read");
   }
   SamplePointMesh mesh;
   OpenMesh::IO::Options options = OpenMesh::IO::Options::Custom;
-  if (!OpenMesh::IO::read_mesh(mesh, path, options))
-    throw InputError(path, 0, "OpenMesh cannot read this PLY file (truncated or malformed data)");
+  bool read = false;
+  {
+    QuietOpenMesh quiet;  // its messages ("PLY header: ...") are not ours: the line below says it
+    read = OpenMesh::IO::read_mesh(mesh, path, options);
+  }
+  if (!read) throw InputError(path, 0, "OpenMesh cannot read this PLY file (truncated or malformed data)");
   const std::size_t n = mesh.n_vertices();
   auto* face = dynamic_cast<OpenMesh::PropertyT<int>*>(findProperty(mesh, kSampleFaceProperty));
   auto* u = dynamic_cast<OpenMesh::PropertyT<double>*>(findProperty(mesh, kSampleUProperty));

@@ -368,6 +368,12 @@ Tessellation tessellateScene(const Scene& scene, const SurfaceModel& visible, co
 // 1e300 would give infinite vertices and rays (Embree asserts on them), so such models are refused here.
 void checkFloatSafe(const Scene& scene, const PreparedScene& out) {
   constexpr double kFloatSafe = 1e30;
+  // No finite vertex at all (every face a hole, or a model so small that nothing is left): empty bounds,
+  // which would read as coordinates of 1.8e308 below.
+  if (!(out.boundsMin.x <= out.boundsMax.x))
+    throw InputError(scene.file, 0,
+                     "nothing to draw: the tessellation has no triangles (every face a hole, or the model below "
+                     "the renderers' single-precision resolution)");
   const double extent = std::max({std::abs(out.boundsMin.x), std::abs(out.boundsMin.y), std::abs(out.boundsMin.z),
                                   std::abs(out.boundsMax.x), std::abs(out.boundsMax.y), std::abs(out.boundsMax.z)});
   if (!(extent <= kFloatSafe && out.radius <= kFloatSafe)) {

@@ -3,6 +3,7 @@
 // attribute entries themselves are read in scene_attributes.cpp; this half only refers to them by name.
 #include "render/scene.h"
 
+#include "base/file_checks.h"
 #include "kernels/gpu_layout.h"
 
 #include "render/json_locations.h"
@@ -17,6 +18,7 @@
 #include <fstream>
 #include <initializer_list>
 #include <sstream>
+#include <unordered_set>
 
 namespace ab {
 
@@ -80,6 +82,10 @@ void readCamera(const SceneReader& r, const Json& j, CameraSpec& c) {
     r.fail("/camera", "a camera without 'auto' needs 'eye' and 'target'");
   }
   if (j.contains("up")) c.up = r.triple(j["up"], "/camera/up");
+  // Beyond the 1e30 models may reach, target - eye overflows or rounds away (1e308 read as "'up' is parallel").
+  for (const auto& [key, p] : {std::pair{"eye", c.eye}, {"target", c.target}})
+    if (!c.autoFrame && !(std::max({std::abs(p.x), std::abs(p.y), std::abs(p.z)}) <= 1e30))
+      r.fail(std::string("/camera/") + key, std::string("'") + key + "' is beyond the 1e30 that models may reach");
   if (!c.autoFrame && !(glm::length(glm::cross(glm::normalize(c.target - c.eye), c.up)) > 1e-9))
     r.fail(j.contains("up") ? "/camera/up" : "/camera/target",
            "'up' is parallel to the view direction (target - eye): the picture's orientation is undefined");
@@ -324,8 +330,16 @@ void readFaces(const SceneReader& r, const Json& j, Scene& s) {
   s.facesLine = r.line("/faces");
   if (f.is_string() && f.get<std::string>() == "all") {
   } else if (f.is_array()) {
-    for (std::size_t i = 0; i < f.size(); ++i)
-      s.faces.push_back(r.integer(f[i], "/faces/" + std::to_string(i), 0, 1 << 30));
+    // An empty list would draw every face, a repeated index draws it twice (3 million repeats cost
+    // gigabytes before any later check): both are refused here, before the model is read.
+    if (f.empty()) r.fail("/faces", "'faces' is an empty list: list the faces to draw, or \"all\"");
+    std::unordered_set<int> seen;
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const std::string pointer = "/faces/" + std::to_string(i);
+      s.faces.push_back(r.integer(f[i], pointer, 0, 1 << 30));
+      if (!seen.insert(s.faces.back()).second)
+        r.fail(pointer, "face " + std::to_string(s.faces.back()) + " is listed twice in 'faces'");
+    }
   } else {
     r.fail("/faces", "'faces' must be \"all\" or a list of face indices");
   }
@@ -363,6 +377,7 @@ Scene parseScene(const std::string& text, const std::string& file) {
 }
 
 Scene loadScene(const std::string& path) {
+  checkInputFile(path, "not a scene file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path, 0, "cannot open scene file");
   std::ostringstream text;

@@ -8,6 +8,7 @@
 #include "kernels/gpu_layout.h"
 
 #include <cctype>
+#include <cmath>
 #include <initializer_list>
 #include <set>
 
@@ -197,7 +198,8 @@ FieldSpec readField(const SceneReader& r, const Json& j, const std::string& p, A
     f.column = j.contains("column") ? r.string(j["column"], p + "/column") : f.name;
     if (j.contains("power")) {
       f.power = r.number(j["power"], p + "/power");
-      if (!(f.power > 0.0)) r.fail(p + "/power", "'power' must be positive");
+      // Weights d^-power: beyond 64 they underflow to 0 for every sample (NaN values, [nan, nan] ranges).
+      if (!(f.power > 0.0 && f.power <= 64.0)) r.fail(p + "/power", "'power' must be in (0, 64]");
     }
     if (j.contains("neighbours")) f.neighbours = r.integer(j["neighbours"], p + "/neighbours", 1, 1 << 30);
     if (j.contains("space")) {
@@ -209,6 +211,8 @@ FieldSpec readField(const SceneReader& r, const Json& j, const std::string& p, A
     r.allowKeys(j, p, keysWith({"name", "reference", "scale"}));
     f.reference = r.string(j["reference"], p + "/reference");
     if (j.contains("scale")) f.scale = r.number(j["scale"], p + "/scale");
+    // The renderers hold values in single precision: a scale of 1e50 drew a "[0, 0] (flat)" range.
+    if (!(std::abs(f.scale) <= 1e30)) r.fail(p + "/scale", "'scale' must be at most 1e30 in magnitude");
   }
   a.name = f.name;
   a.attribute = Attribute::N;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <stdexcept>
 
@@ -91,6 +92,13 @@ std::optional<TriangleRayHit> TriangleIndex::intersect(const glm::dvec3& origin,
   rh.ray.tfar = std::numeric_limits<float>::infinity();
   rh.ray.mask = 0xffffffffu;
   rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  // Embree asserts on a ray it cannot trace (NaN from a camera driven by NaN options, a point beyond float
+  // range): such a ray hits nothing.
+  const float parts[] = {rh.ray.org_x, rh.ray.org_y, rh.ray.org_z, rh.ray.dir_x,
+                         rh.ray.dir_y, rh.ray.dir_z, rh.ray.tnear};
+  if (!std::all_of(std::begin(parts), std::end(parts), [](float x) { return std::isfinite(x); }) ||
+      rh.ray.tnear < 0.0f || (rh.ray.dir_x == 0.0f && rh.ray.dir_y == 0.0f && rh.ray.dir_z == 0.0f))
+    return std::nullopt;
   rtcIntersect1(embree_->scene, &context, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
   TriangleRayHit hit;

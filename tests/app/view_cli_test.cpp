@@ -181,15 +181,16 @@ TEST(ViewCli, MovingCameraShowsTheInterpolatedPictureThenTheExactOne) {
 TEST(ViewCli, PickOutsideThePictureIsBadInput) {
   for (const std::string pick : {"520,10", "10,600", "1.5,3"}) {
     const CliResult r = runCliWith(kXvfb, {"view", kExamples + "sphere.obj", "--width", "900", "--height", "600",
-                                           "--screenshot", "/dev/null", "--pick", pick});
+                                           "--screenshot", (scratchDir() / "x.png").string(), "--pick", pick});
     EXPECT_EQ(r.status, 2) << pick;
+    EXPECT_NE(r.err.find("--pick"), std::string::npos) << r.err;
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
 }
 
 TEST(ViewCli, NoDisplayIsOneLineAndStatus2) {
   const CliResult r = runCliWith({"env", "-u", "DISPLAY", "-u", "WAYLAND_DISPLAY"},
-                                 {"view", kExamples + "sphere.obj", "--screenshot", "/dev/null"});
+                                 {"view", kExamples + "sphere.obj", "--screenshot", (scratchDir() / "x.png").string()});
   EXPECT_EQ(r.status, 2);
   EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   EXPECT_NE(r.err.find("display"), std::string::npos) << r.err;

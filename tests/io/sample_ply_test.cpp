@@ -42,6 +42,12 @@ void expectSameTable(const SampleSet& a, const SampleSet& b, double strain0) {
   }
 }
 
+// Spreadsheets write a UTF-8 byte order mark before the header: the table is the same as without it.
+TEST(SampleCsv, ByteOrderMarkBeforeTheHeaderIsAccepted) {
+  std::istringstream plain(kCsv), marked(std::string("\xEF\xBB\xBF") + kCsv);
+  expectSameTable(readSampleTable(marked, "bom.csv"), readSampleTable(plain, "plain.csv"), 0.001);
+}
+
 TEST(SamplePly, AsciiAndBinaryReadLikeTheCsv) {
   std::istringstream csv(kCsv);
   const SampleSet want = readSampleTable(csv, "samples.csv");

@@ -142,3 +142,25 @@ w('scene_missing_surface.json', '{"surface": "no_such_surface.obj", "attributes"
 w('scene_truncated.json', scene(attrs)[:40])
 w('scene_binary_garbage.json', bytes((i * 151 + 3) % 256 for i in range(500)))
 w('scene_unknown_attribute.json', scene('  "attributes": [{"name": "curvature\\u0007"}]'))
+# An empty face list (it drew every face) and repeated face indices (3 million took 35 s and 3.6 GB).
+w('scene_faces_empty.json', scene(attrs + ',\n  "faces": []'))
+w('scene_faces_repeated.json', scene(attrs + ',\n  "faces": [' + ','.join(['0'] * 10000) + ']'))
+
+# --- sample files (placed on examples/heated_plate.obj) ---
+plate_samples = ['samples', '{DIR}/../../../examples/heated_plate.obj', '--samples', '{FILE}', '-o', '{OUT}/out.ply']
+# OpenMesh adds a property by a linear search: 1e6 value columns took hours; more than 4096 are refused.
+w('samples_4100_columns.csv', 'x,y,z,' + ','.join(f'c{i}' for i in range(4100)) + '\n0,0,0' + ',0' * 4100 + '\n',
+  args=plate_samples, expect='{FILE}:')
+w('samples_4100_properties.ply', 'ply\nformat ascii 1.0\nelement vertex 1\nproperty float x\nproperty float y\n'
+  'property float z\n' + ''.join(f'property float p{i}\n' for i in range(4100)) + 'end_header\n0 0 0' + ' 0' * 4100 + '\n',
+  args=plate_samples, expect='{FILE}:')
+# Values past what can be computed or drawn: refused rather than NaN results and flat ranges.
+w('samples_value_1e300.csv', 'x,y,z,T\n0,0,0,1\n1,0,0,1e300\n', args=plate_samples, expect='{FILE}:')
+w('scene_reference_scale_1e50.json', scene('  "attributes": [{"name": "gap", "reference": "../../../examples/bicubic.obj", '
+                                           '"scale": 1e50}]'))
+w('scene_idw_power_200.json', '{"surface": "../../../examples/heated_plate.obj", "attributes": [{"name": "T", '
+  '"samples": "../../../examples/heated_plate_samples.csv", "power": 200}]}\n')
+w('nurbs_knot_1e308.obj', nurbs(pu='parm u -1e308 -1e308 -1e308 -1e308 1e308 1e308 1e308 1e308', surf=f'surf -1e308 1e308 0 1 {idx}'))
+w('probe_point_1e160.obj', nurbs(), args=['probe', '{FILE}', '--point', '1e160,0,0'], expect='--point 1e160,0,0:')
+# Error lines quote at most 80 characters of the offending text (a 20 KB header line here).
+w('samples_long_header.csv', 'q' * 20000 + '\n0\n', args=plate_samples, expect='{FILE}:')

@@ -245,5 +245,20 @@ TEST(TriangleIndex, NearestIsTheClosestTriangleOfAllAndRaysHit) {
   }
 }
 
+// A ray Embree cannot trace (NaN or beyond float range, a zero direction, a negative tnear) hits nothing
+// instead of tripping Embree's ray.valid() assertion.
+TEST(TriangleIndex, RaysThatCannotBeTracedHitNothing) {
+  const TriangleIndex index({{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}}, {0, 1, 2});
+  const glm::dvec3 up(0, 0, 1), from(0, 0, -1);
+  ASSERT_TRUE(index.intersect(from, up));
+  const double nan = std::nan(""), huge = 1e300;
+  EXPECT_FALSE(index.intersect({nan, 0, -1}, up));
+  EXPECT_FALSE(index.intersect(from, {0, nan, 1}));
+  EXPECT_FALSE(index.intersect({0, 0, -huge}, up));
+  EXPECT_FALSE(index.intersect(from, {0, 0, 0}));
+  EXPECT_FALSE(index.intersect(from, up, nan));
+  EXPECT_FALSE(index.intersect(from, up, -1.0));
+}
+
 }  // namespace
 }  // namespace ab
