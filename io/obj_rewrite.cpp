@@ -96,8 +96,8 @@ void rewriteObjFace(std::istream& original, std::ostream& out, int face, const N
   const long inserted = static_cast<long>(surface.countU()) * surface.countV();
   long seen = 0, before = -1;  // original vertices so far; before: those ahead of the new ones (-1: not yet)
   int surfaces = 0;
-  bool inBlock = false;          // inside the replaced face's surf ... end
-  std::string cstype, deg;       // the statements in effect in the original, as written
+  bool inBlock = false;     // inside the replaced face's surf ... end
+  std::string cstype, deg;  // the statements in effect in the original, as written
   RawStatement st;
   while (nextRawStatement(original, st)) {
     const std::string kw = st.tokens.empty() ? std::string() : st.tokens[0];

@@ -10,6 +10,7 @@
 #include <fstream>
 #include <iterator>
 #include <set>
+#include <sstream>
 
 #include <sys/stat.h>
 
@@ -86,11 +87,13 @@ TEST(BadInputCli, EveryInputIsRefusedInOneLineWithStatus2) {
     }
     const CliResult r = runCliWith(prefix, args);
     // The file named first: the input, or the path the arguments give (a missing file); NAME.expect
-    // replaces that for refusals of an option value, which name the option, or of a file named later ({FILE}).
+    // replaces that for refusals of an option value, which name the option, or of a file named later ({FILE}, {OUT}).
     fs::path expectFile = input;
     expectFile.replace_extension(".expect");
     const std::string named =
-        fs::exists(expectFile) ? replaceAll(lines(expectFile).at(0), "{FILE}", input.string()) : args[1] + ":";
+        fs::exists(expectFile)
+            ? replaceAll(replaceAll(lines(expectFile).at(0), "{FILE}", input.string()), "{OUT}", out.string())
+            : args[1] + ":";
     expectOneLineRefusal(r, named);
     EXPECT_TRUE(fs::is_empty(out)) << "output written for " << input;
   }
@@ -284,6 +287,38 @@ TEST(BadInputCli, RefusalsNameTheRealReason) {
     EXPECT_NE(r.err.find(c.reason), std::string::npos) << r.err;
   }
   EXPECT_TRUE(fs::is_empty(f.out));
+}
+
+// Out of memory is the one-line refusal with exit 2, not std::bad_alloc with exit 1: under an address-space
+// limit 16 MiB above the least that `info` of a one-quad mesh needs, `info` of a 400 x 400 quad mesh runs
+// out (it needs about 150 MiB more).
+TEST(BadInputCli, OutOfMemoryIsOneLineAndStatus2) {
+#ifdef AB_SANITIZED
+  GTEST_SKIP() << "ASan reserves terabytes of address space: no address-space limit to run out of";
+#else
+  SpecialFiles f;
+  const std::string small = writeFile(f.dir, "quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+  std::ostringstream mesh;
+  const int n = 400;
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) mesh << "v " << i << ' ' << j << ' ' << (i * j) % 7 * 0.1 << '\n';
+  for (int j = 0; j + 1 < n; ++j)
+    for (int i = 0; i + 1 < n; ++i)
+      mesh << "f " << j * n + i + 1 << ' ' << j * n + i + 2 << ' ' << (j + 1) * n + i + 2 << ' ' << (j + 1) * n + i + 1
+           << '\n';
+  const std::string big = writeFile(f.dir, "big.obj", mesh.str());
+  auto infoUnder = [](long mib, const std::string& file) {
+    return runCliWith({"prlimit", "--as=" + std::to_string(mib << 20), "--"}, {"info", file});
+  };
+  long lo = 16, hi = 2048;  // infoUnder(hi, small) succeeds, infoUnder(lo, small) does not
+  ASSERT_EQ(infoUnder(hi, small).status, 0);
+  while (hi - lo > 4) {
+    const long mid = (lo + hi) / 2;
+    (infoUnder(mid, small).status == 0 ? hi : lo) = mid;
+  }
+  const CliResult r = infoUnder(hi + 16, big);
+  expectOneLineRefusal(r, big + ": out of memory while running 'info'");
+#endif
 }
 
 }  // namespace

@@ -164,3 +164,6 @@ w('nurbs_knot_1e308.obj', nurbs(pu='parm u -1e308 -1e308 -1e308 -1e308 1e308 1e3
 w('probe_point_1e160.obj', nurbs(), args=['probe', '{FILE}', '--point', '1e160,0,0'], expect='--point 1e160,0,0:')
 # Error lines quote at most 80 characters of the offending text (a 20 KB header line here).
 w('samples_long_header.csv', 'q' * 20000 + '\n0\n', args=plate_samples, expect='{FILE}:')
+# --grid 100000,100000 (the documented maximum) is 1e10 rows: refused before the first, not terabytes later.
+w('export_grid_1e10_rows.obj', nurbs(), args=['export', '{FILE}', '--grid', '100000,100000', '-o', '{OUT}/out.csv'],
+  expect='{OUT}/out.csv:')
