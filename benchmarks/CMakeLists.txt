@@ -19,8 +19,9 @@ target_link_libraries(attrblocks_bench PRIVATE ab_geometry ab_io ab_occt benchma
 set_target_properties(attrblocks_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/benchmarks)
 # Frame benchmarks when the render library is part of the build.
 if(TARGET ab_render)
-  target_sources(attrblocks_bench PRIVATE render_bench.cpp edit_bench.cpp pick_bench.cpp)
-  target_link_libraries(attrblocks_bench PRIVATE ab_render)
+  target_sources(attrblocks_bench PRIVATE render_bench.cpp edit_bench.cpp pick_bench.cpp gpu_bench.cpp gpu_accuracy.cpp
+    gpu_report.cpp ${PROJECT_SOURCE_DIR}/tests/render/shared_cases.cpp)
+  target_link_libraries(attrblocks_bench PRIVATE ab_render ab_app)
   target_compile_definitions(attrblocks_bench PRIVATE AB_BENCH_RENDER)
 endif()
 
@@ -28,4 +29,12 @@ endif()
 # number), so the benchmarks keep building and their OCCT cross-checks keep passing.
 if(AB_BUILD_TESTS)
   add_test(NAME benchmarks.smoke COMMAND attrblocks_bench --smoke --benchmark_min_time=0.0001)
+endif()
+
+# The GPU bundle (scripts/gpu-bundle, scripts/run-gpu.sh): packs this build's binaries (no second build),
+# unpacks, checks the libraries with ldd and runs `run-gpu.sh --quick` in a bare environment (llvmpipe here).
+if(AB_BUILD_TESTS AND TARGET ab_render)
+  add_test(NAME gpu_bundle.quick_run
+           COMMAND ${PROJECT_SOURCE_DIR}/tests/bundle/bundle_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
+  set_tests_properties(gpu_bundle.quick_run PROPERTIES LABELS gpu_bundle TIMEOUT 300 RUN_SERIAL TRUE)
 endif()

@@ -15,7 +15,8 @@
 namespace ab::bench {
 
 struct BenchConfig {
-  bool smoke = false;  // tiny sizes: every case runs once, quickly (CTest)
+  bool smoke = false;                                 // tiny sizes: every case runs once, quickly (CTest)
+  std::string dataDir = AB_SOURCE_DIR "/tests/data";  // --data DIR: the files the GPU suite loads
 };
 
 // Called from main() before benchmark::Initialize; each file registers its cases.

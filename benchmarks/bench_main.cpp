@@ -1,7 +1,15 @@
 // attrblocks_bench: one binary, every case with its OpenCASCADE peer where OCCT can do the same work
 // (BM_<Case>/ours/... and BM_<Case>/occt/...). `--smoke` registers tiny sizes for the CTest smoke run;
 // all other arguments are Google Benchmark's (--benchmark_filter, --benchmark_out, --benchmark_min_time).
+// The GPU suite of scripts/run-gpu.sh (with the render library): `--gpu-suite [--results-md FILE]` runs only
+// its frames (gpu_bench.cpp), `--accuracy DIR` writes the compute-shader accuracy table (gpu_accuracy.cpp),
+// `--gl-info FILE` the GL vendor, renderer and version; `--data DIR` is where the suite's files are
+// (default: the source tree's tests/data).
 #include "benchmarks/bench_common.h"
+#if defined(AB_BENCH_RENDER)
+#include "benchmarks/gpu_report.h"
+#include "benchmarks/render_cases.h"
+#endif
 #include "geometry/nurbs/nurbs_batch.h"
 
 #include <Standard_Version.hxx>
@@ -15,6 +23,7 @@
 #include <cstdio>
 #include <cstring>
 #include <mutex>
+#include <string>
 
 namespace ab::bench {
 namespace {
@@ -72,6 +81,36 @@ void registerControlBenchmarks(const BenchConfig& config) {
 
 }  // namespace ab::bench
 
+namespace {
+
+// Which kernel build the batch evaluator picks on this CPU, and the OCCT version, for the report.
+void addContext() {
+  using namespace ab;
+  const NurbsSurface bilinear(1, 1, {0, 0, 1, 1}, {0, 0, 1, 1}, 2, 2, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}});
+  benchmark::AddCustomContext("batch_isa", batchIsaName(NurbsBatchEvaluator(bilinear).isa()));
+  benchmark::AddCustomContext("occt_version", OCC_VERSION_COMPLETE);
+}
+
+#if defined(AB_BENCH_RENDER)
+// Only the GPU suite's cases; with `resultsMd`, one Markdown row per case goes there as it finishes.
+int runGpuSuite(const ab::bench::BenchConfig& config, const std::string& resultsMd, int argc, char** argv) {
+  ab::bench::registerGpuSuite(config);
+  addContext();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  if (resultsMd.empty()) {
+    benchmark::RunSpecifiedBenchmarks();
+  } else {
+    ab::bench::MarkdownRowReporter reporter(resultsMd);
+    benchmark::RunSpecifiedBenchmarks(&reporter);
+  }
+  benchmark::Shutdown();
+  return 0;
+}
+#endif
+
+}  // namespace
+
 int main(int argc, char** argv) {
   using namespace ab;
   // The render frames allocate their read-back images anew (about 18 MB per 1080p frame). With glibc's dynamic
@@ -82,14 +121,38 @@ int main(int argc, char** argv) {
   mallopt(M_MMAP_THRESHOLD, 32 << 20);
   mallopt(M_TRIM_THRESHOLD, 256 << 20);
   ab::bench::BenchConfig config;
+  std::string glInfo, accuracy, resultsMd;
+  bool gpuSuite = false;
   int kept = 1;
   for (int i = 1; i < argc; ++i) {
+    const bool hasValue = i + 1 < argc;
     if (std::strcmp(argv[i], "--smoke") == 0)
       config.smoke = true;
+    else if (std::strcmp(argv[i], "--gpu-suite") == 0)
+      gpuSuite = true;
+    else if (std::strcmp(argv[i], "--data") == 0 && hasValue)
+      config.dataDir = argv[++i];
+    else if (std::strcmp(argv[i], "--gl-info") == 0 && hasValue)
+      glInfo = argv[++i];
+    else if (std::strcmp(argv[i], "--accuracy") == 0 && hasValue)
+      accuracy = argv[++i];
+    else if (std::strcmp(argv[i], "--results-md") == 0 && hasValue)
+      resultsMd = argv[++i];
     else
       argv[kept++] = argv[i];
   }
   argc = kept;
+#if defined(AB_BENCH_RENDER)
+  // The GPU suite's modes (scripts/run-gpu.sh): GL strings, the accuracy table, or only the suite's frames.
+  if (!glInfo.empty()) return ab::bench::writeGlInfo(glInfo);
+  if (!accuracy.empty()) return ab::bench::runAccuracy(config, accuracy);
+  if (gpuSuite) return runGpuSuite(config, resultsMd, argc, argv);
+#else
+  if (gpuSuite || !glInfo.empty() || !accuracy.empty()) {
+    std::fprintf(stderr, "attrblocks_bench: built without the render library (no GPU suite)\n");
+    return 2;
+  }
+#endif
   ab::bench::registerControlBenchmarks(config);
   ab::bench::registerNurbsBenchmarks(config);
   ab::bench::registerSubdivBenchmarks(config);
@@ -102,12 +165,7 @@ int main(int argc, char** argv) {
   ab::bench::registerEditBenchmarks(config);
   ab::bench::registerPickBenchmarks(config);
 #endif
-  {
-    // Which kernel build the batch evaluator picks on this CPU, for the report.
-    const NurbsSurface bilinear(1, 1, {0, 0, 1, 1}, {0, 0, 1, 1}, 2, 2, {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}});
-    benchmark::AddCustomContext("batch_isa", batchIsaName(NurbsBatchEvaluator(bilinear).isa()));
-    benchmark::AddCustomContext("occt_version", OCC_VERSION_COMPLETE);
-  }
+  addContext();
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

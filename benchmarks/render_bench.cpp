@@ -3,13 +3,14 @@
 // the control points) and interpolated mode (per-vertex values), for 1, 4, 9 (the 3 x 3 array) and 16
 // lens cells, exact in float and in double. There are ten geometric attributes, so 16 cells show each at least once and
 // six twice. Only the viewport is timed (no legends), including the read-back of the colour image. No OCCT peer; the
-// control BM_RenderFrame/fill draws two full-screen triangles with 16 interpolated varyings on the same kind
-// of EGL context and reads them back through the same code, so frame/fill is the cost of our fragment
-// stage over the rasterizer's fill rate, measured side by side.
+// control BM_RenderFrame/fill is a bare frame on the same kind of EGL context: glClear, two full-screen
+// triangles with 16 interpolated varyings, glReadPixels into a preallocated buffer. So frame/fill is the
+// cost of our fragment stage and of turning the pixels into an image over the rasterizer's fill rate and
+// the transfer, measured side by side.
 #include "benchmarks/bench_common.h"
+#include "benchmarks/render_cases.h"
 #include "render/auto_range.h"
 #include "render/gl_context.h"
-#include "render/gl_framebuffer.h"
 #include "render/gl_program.h"
 #include "render/gl_renderer.h"
 #include "render/picking.h"
@@ -33,7 +34,8 @@ void reportCpuPerFrame(benchmark::State& state, double cpu0) {
       1e3 * (processCpuSeconds() - cpu0) / static_cast<double>(std::max<int64_t>(state.iterations(), 1));
 }
 
-// A headless GL context for the benchmark `what`, or null after marking the run skipped and reported.
+}  // namespace
+
 std::unique_ptr<GlContext> openContext(benchmark::State& state, const char* what) {
   try {
     return std::make_unique<GlContext>(GlContextOptions{eglDevicesFirst()});
@@ -88,6 +90,8 @@ void renderFrame(benchmark::State& state, int width, int height, const SurfaceMo
   state.SetLabel(renderer->backendDescription());
 }
 
+namespace {
+
 // The viewer's crawling frame: the same scenes with GlRenderer's value cache on, the camera fixed and the
 // lenses moving every frame (0.05 s of crawl per frame), so each timed frame shades from the cached values
 // that one values pass (in the warm-up frame) wrote.
@@ -132,33 +136,51 @@ layout(location = 0) out vec4 outColor;
 void main() { outColor = vec4(clamp(0.25 * (vA.xyz + vB.xyz + vC.xyz + vD.xyz), 0.0, 1.0), 1.0); }
 )";
 
+}  // namespace
+
 void fillFrame(benchmark::State& state, int width, int height) {
   const std::unique_ptr<GlContext> context = openContext(state, "render fill");
   if (!context) return;
   context->makeCurrent();
   GlProgram program({{GL_VERTEX_SHADER, kFillVert}, {GL_FRAGMENT_SHADER, kFillFrag}});
-  GLuint vao = 0;
+  GLuint vao = 0, fbo = 0, rb[2] = {0, 0};
   glCreateVertexArrays(1, &vao);
-  GlFramebuffer target(width, height, false);
+  glCreateFramebuffers(1, &fbo);
+  glCreateRenderbuffers(2, rb);
+  glNamedRenderbufferStorage(rb[0], GL_RGBA8, width, height);
+  glNamedRenderbufferStorage(rb[1], GL_DEPTH_COMPONENT24, width, height);
+  glNamedFramebufferRenderbuffer(fbo, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
+  glNamedFramebufferRenderbuffer(fbo, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
+  std::vector<std::uint8_t> pixels(static_cast<std::size_t>(width) * height * 4);
   auto frame = [&] {
-    target.bindAndClear();
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
+    glViewport(0, 0, width, height);
+    glClearColor(1.0f, 1.0f, 1.0f, 0.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glEnable(GL_DEPTH_TEST);
     glUseProgram(program.id());
     glBindVertexArray(vao);
     glDrawArrays(GL_TRIANGLES, 0, 6);
-    return target.readBack();
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
   };
   frame();  // compiles the shaders
   const double cpu0 = processCpuSeconds();
   for (auto _ : state) {
-    RenderResult r = frame();
-    benchmark::DoNotOptimize(r.color.rgba.data());
+    frame();
+    benchmark::DoNotOptimize(pixels.data());
   }
   reportCpuPerFrame(state, cpu0);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glDeleteFramebuffers(1, &fbo);
+  glDeleteRenderbuffers(2, rb);
   glDeleteVertexArrays(1, &vao);
+  if (glGetError() != GL_NO_ERROR) state.SkipWithError("OpenGL error in the fill control");
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * width * height);
   state.SetLabel(context->description());
 }
+
+namespace {
 
 // The automatic range (area-weighted 2nd-98th percentiles, render/auto_range.h) of n samples: heavy-tailed
 // values (a pole's curvature) with random area weights, as prepareScene resolves it per attribute.

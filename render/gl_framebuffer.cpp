@@ -1,6 +1,8 @@
 #include "render/gl_framebuffer.h"
 
 #include <algorithm>
+#include <bit>
+#include <cstring>
 #include <stdexcept>
 
 namespace ab {
@@ -39,33 +41,39 @@ void GlFramebuffer::bindAndClear() {
   glClearNamedFramebufferfv(fbo_, GL_DEPTH, 0, &one);
 }
 
-RenderResult GlFramebuffer::readBack() const {
-  const int w = width_, h = height_;
+RenderResult GlFramebuffer::readBack() {
+  const std::size_t w = static_cast<std::size_t>(width_), h = static_cast<std::size_t>(height_);
   RenderResult out;
-  out.color = Image(w, h);
-  std::vector<std::uint8_t> rgba(static_cast<std::size_t>(w) * h * 4);
+  out.color.width = width_;
+  out.color.height = height_;
+  out.color.rgba.resize(w * h * 4);
+  out.covered.resize(w * h);
+  colorStaging_.resize(w * h);
   glNamedFramebufferReadBuffer(fbo_, GL_COLOR_ATTACHMENT0);
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-  out.covered.assign(static_cast<std::size_t>(w) * h, 0);
-  // GL rows start at the bottom; images start at the top.
-  for (int y = 0; y < h; ++y) {
-    const std::uint8_t* src = rgba.data() + static_cast<std::size_t>(h - 1 - y) * w * 4;
-    std::uint8_t* dst = out.color.pixel(0, y);
-    for (int x = 0; x < w; ++x) {
-      const bool cov = src[4 * x + 3] > 0;
-      out.covered[static_cast<std::size_t>(y) * w + x] = cov ? 1 : 0;
-      for (int c = 0; c < 3; ++c) dst[4 * x + c] = src[4 * x + c];
-      dst[4 * x + 3] = 255;
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, colorStaging_.data());
+  // GL rows start at the bottom; images start at the top. A pixel is one 32-bit word (R in the low byte
+  // on a little-endian host): alpha > 0 is coverage, and the image's alpha is opaque.
+  static_assert(std::endian::native == std::endian::little, "RGBA8 pixels are read as little-endian words");
+  constexpr std::uint32_t kAlpha = 0xff000000u;
+  for (std::size_t y = 0; y < h; ++y) {
+    const std::uint32_t* src = colorStaging_.data() + (h - 1 - y) * w;
+    std::uint8_t* dst = out.color.rgba.data() + y * w * 4;
+    std::uint8_t* cov = out.covered.data() + y * w;
+    for (std::size_t x = 0; x < w; ++x) {
+      const std::uint32_t p = src[x] | kAlpha;
+      cov[x] = (src[x] & kAlpha) != 0 ? 1 : 0;
+      std::memcpy(dst + 4 * x, &p, 4);
     }
   }
   if (withData_) {
-    std::vector<glm::vec4> data(static_cast<std::size_t>(w) * h);
+    dataStaging_.resize(w * h);
     glNamedFramebufferReadBuffer(fbo_, GL_COLOR_ATTACHMENT1);
-    glReadPixels(0, 0, w, h, GL_RGBA, GL_FLOAT, data.data());
-    out.data.resize(data.size());
-    for (int y = 0; y < h; ++y)
-      std::copy_n(data.begin() + static_cast<long>(h - 1 - y) * w, w, out.data.begin() + static_cast<long>(y) * w);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_FLOAT, dataStaging_.data());
+    out.data.resize(w * h);
+    for (std::size_t y = 0; y < h; ++y)
+      std::copy_n(dataStaging_.begin() + static_cast<long>((h - 1 - y) * w), w,
+                  out.data.begin() + static_cast<long>(y * w));
   }
   return out;
 }

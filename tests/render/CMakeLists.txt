@@ -17,6 +17,7 @@ ab_add_test(render_tests
     prepared_scene_test.cpp
     ${PROJECT_SOURCE_DIR}/tests/geometry/test_surfaces.cpp
     render_fixtures.cpp
+    shared_cases.cpp
     scene_test.cpp
     scene_writer_test.cpp
     value_cache_test.cpp

@@ -6,6 +6,7 @@
 #include "render/gl_context.h"
 #include "render/image.h"
 #include "render/scene.h"
+#include "tests/render/shared_cases.h"
 
 #include "geometry/model/attributes.h"
 #include "geometry/model/surface_model.h"
@@ -32,23 +33,13 @@ SurfaceModel sceneModel(const Scene& scene);
 // The process-wide GL context for tests that drive GL directly. Throws (the test fails) without one.
 GlContext& testContext();
 
-// One case of shaders/shared_test.comp: mode.x picks the function, args and mode.yz are its inputs.
-struct SharedCase {
-  glm::vec4 args;
-  glm::ivec4 mode;
-};
-// Runs the cases through shared_test.comp on the GPU (llvmpipe in CI) with these buffers; `inFloat`
-// compiles the kernels' float evaluation path (AB_EXACT_FLOAT 1; knots and control points go up in float).
-// Patch faces (kernels/patch_eval.h) need a PreparedScene's patchFaces and subPatches.
+// Runs the cases through shared_test.comp (tests/render/shared_cases.h) on the test context (llvmpipe in
+// CI), one SharedCaseRunner for the whole test binary.
 std::vector<glm::vec4> runSharedCases(const shared::UniformBlock& block, const std::vector<SharedCase>& cases,
                                       const std::vector<shared::FaceParams>& faces, const std::vector<double>& knots,
                                       const std::vector<glm::dvec4>& controlPoints, bool inFloat = false,
                                       const std::vector<shared::PatchFace>& patchFaces = {},
                                       const std::vector<shared::SubPatch>& subPatches = {});
-
-// The scale an attribute's error is relative to: its family's magnitude at that point (so a component
-// that is zero up to rounding, e.g. Suv on a surface of revolution, is not judged relative to itself).
-double attributeScale(Attribute a, const GeometricAttributes& g);
 
 // Control meshes whose faces are not one polynomial patch (exact mode evaluates them through OpenSubdiv's
 // patch table): a cube (extraordinary vertices at every corner), a pentagonal prism with a fanned top
