@@ -15,7 +15,8 @@
 #             surface kind
 #   render    one PNG through the attrblocks CLI (the product binary works on this machine)
 # and writes RESULTS_DIR/results.json and RESULTS_DIR/results.md. Whole run: at most 6 minutes; --quick
-# (fewer, shorter repetitions): under 3 minutes on llvmpipe. Exit status 0 when every step passed, 1 when
+# (one short run per case, without the irregular subdivision surface's exact 4K frames): under 3 minutes
+# on llvmpipe. Exit status 0 when every step passed, 1 when
 # one failed (the results still hold the others).
 set -u
 here=$(cd "$(dirname "$0")" && pwd)
@@ -39,6 +40,7 @@ step() {  # step NAME SECONDS COMMAND...: runs it under a time limit, its output
   timeout -k 5 "$limit" "$@" >"$results/$name.log" 2>&1
   rc=$?
   tail -n 40 "$results/$name.log"
+  eval "status_$name=$rc"
   if [ "$rc" != 0 ]; then
     [ "$rc" = 124 ] && failures+=("$name: over its ${limit} s limit") || failures+=("$name: exit status $rc")
     echo "== $name FAILED (status $rc)"
@@ -48,8 +50,10 @@ start=$(date +%s)
 
 step gl 60 "$bench" --gl-info "$results/gl.json"
 if [ "$quick" = 1 ]; then
-  timing=(--benchmark_min_time=0.01)
-  frames_limit=130
+  # One short run per case, and not the two slowest (on llvmpipe: 10-20 s a frame, the patch table's
+  # exact evaluation at 4K); the full run has them.
+  timing=(--benchmark_min_time=0.01 --benchmark_filter=-subdiv_irregular/3840x2160/exact:1)
+  frames_limit=150
 else
   timing=(--benchmark_min_time=0.3 --benchmark_repetitions=3 --benchmark_report_aggregates_only=true)
   frames_limit=270
@@ -68,7 +72,8 @@ json_or_null() { if [ -s "$1" ]; then cat "$1"; else echo null; fi; }
   echo " \"date\": \"$(date -u +%Y-%m-%dT%H:%M:%SZ)\", \"host_cpus\": $(nproc),"
   echo " \"commit\": \"$(cat "$here/COMMIT" 2>/dev/null || echo unknown)\","
   echo " \"gl\": $(json_or_null "$results/gl.json"),"
-  echo " \"frames\": $(json_or_null "$results/frames.json"),"
+  # Google Benchmark writes its JSON at the end: a frames step that was killed leaves a partial file.
+  if [ "$status_frames" = 0 ]; then echo " \"frames\": $(json_or_null "$results/frames.json"),"; else echo ' "frames": null,'; fi
   echo " \"accuracy\": $(json_or_null "$results/accuracy.json"),"
   printf ' "failures": ['
   sep=""

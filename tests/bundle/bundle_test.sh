@@ -9,7 +9,7 @@ set -euo pipefail
 src=$1 build=$2
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-"$src/scripts/gpu-bundle" --reuse "$build" "$work/out"
+"$src/scripts/gpu-bundle" --reuse "$build" --fast "$work/out"
 size=$(stat -c %s "$work/out/attrblocks-gpu.tar.xz")
 [ "$size" -le $((48 * 1024 * 1024)) ] || { echo "bundle is $size bytes, over 48 MiB"; exit 1; }
 mkdir "$work/unpacked"
@@ -21,6 +21,7 @@ bad=0
 for b in "$root"/bin/* "$root"/lib/*; do
   while read -r soname arrow path _; do
     [ "$arrow" = "=>" ] || continue
+    [ "$path" = not ] || path=$(realpath -m "$path")
     case "$path" in
       "$root"/lib/*) ;;
       not) echo "$b: $soname not found"; bad=1 ;;
@@ -34,9 +35,10 @@ env -i PATH=/usr/bin:/bin "$root/run-gpu.sh" --quick "$work/results"
 r=$work/results
 for f in results.json results.md torus.png; do [ -s "$r/$f" ] || { echo "run-gpu.sh wrote no $f"; exit 1; }; done
 grep -q '"renderer": "' "$r/results.json" || { echo "results.json has no GL renderer"; exit 1; }
-# Every frame case measured (a number of ms and a ratio), none failed; the accuracy table has both precisions.
+# Every frame case of --quick measured (a number of ms and a ratio; all but the two exact 4K frames of the
+# irregular subdivision surface), none failed; the accuracy table has both precisions.
 rows=$(grep -cE '^\| BM_(RenderFrame|ViewerFrame) \| [a-z0-9_]+ \| [0-9]+x[0-9]+ \| .* \| [0-9.]+ \| [0-9.]+x? \|$' "$r/results.md")
-[ "$rows" -eq 26 ] || { echo "results.md has $rows measured frame rows, want 26"; cat "$r/results.md"; exit 1; }
+[ "$rows" -eq 24 ] || { echo "results.md has $rows measured frame rows, want 24"; cat "$r/results.md"; exit 1; }
 ! grep -q FAILED "$r/results.md" || { echo "a case failed"; cat "$r/results.md"; exit 1; }
 [ "$(grep -cE '^\| (torus|subdiv_irregular|cad_as1_pe_203) \| (float|double) \|' "$r/results.md")" -eq 6 ] ||
   { echo "results.md lacks accuracy rows"; cat "$r/results.md"; exit 1; }
