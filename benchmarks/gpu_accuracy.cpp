@@ -35,11 +35,7 @@ struct KindErrors {
 KindErrors measureKind(const std::string& name, const SurfaceModel& model, test::SharedCaseRunner& runner) {
   KindErrors out;
   out.name = name;
-  const Scene scene = parseScene(R"({"surface": "x", "attributes": ["K"]})", name + ".scene.json");
-  PrepareOptions coarse;
-  coarse.tolerance = 1e30;  // only the face data matter here
-  coarse.maxTriangles = 1000;
-  const PreparedScene p = prepareScene(scene, model, coarse);
+  const PreparedScene p = test::prepareFaceData(model, name);
   std::vector<int> exactFaces;
   for (std::size_t f = 0; f < model.faces.size(); ++f)
     if (p.faces[f].kind != shared::kFaceInterpolated) exactFaces.push_back(static_cast<int>(f));

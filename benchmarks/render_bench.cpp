@@ -11,6 +11,7 @@
 #include "benchmarks/render_cases.h"
 #include "render/auto_range.h"
 #include "render/gl_context.h"
+#include "render/gl_framebuffer.h"
 #include "render/gl_program.h"
 #include "render/gl_renderer.h"
 #include "render/picking.h"
@@ -143,20 +144,14 @@ void fillFrame(benchmark::State& state, int width, int height) {
   if (!context) return;
   context->makeCurrent();
   GlProgram program({{GL_VERTEX_SHADER, kFillVert}, {GL_FRAGMENT_SHADER, kFillFrag}});
-  GLuint vao = 0, fbo = 0, rb[2] = {0, 0};
+  GLuint vao = 0;
   glCreateVertexArrays(1, &vao);
-  glCreateFramebuffers(1, &fbo);
-  glCreateRenderbuffers(2, rb);
-  glNamedRenderbufferStorage(rb[0], GL_RGBA8, width, height);
-  glNamedRenderbufferStorage(rb[1], GL_DEPTH_COMPONENT24, width, height);
-  glNamedFramebufferRenderbuffer(fbo, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, rb[0]);
-  glNamedFramebufferRenderbuffer(fbo, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, rb[1]);
+  // The renderer's kind of target (RGBA8 and depth), but none of its read-back: glReadPixels straight into
+  // a buffer allocated once (GL_COLOR_ATTACHMENT0 is a framebuffer object's default read buffer).
+  GlFramebuffer target(width, height, false);
   std::vector<std::uint8_t> pixels(static_cast<std::size_t>(width) * height * 4);
   auto frame = [&] {
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo);
-    glViewport(0, 0, width, height);
-    glClearColor(1.0f, 1.0f, 1.0f, 0.0f);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    target.bindAndClear();
     glEnable(GL_DEPTH_TEST);
     glUseProgram(program.id());
     glBindVertexArray(vao);
@@ -172,8 +167,6 @@ void fillFrame(benchmark::State& state, int width, int height) {
   }
   reportCpuPerFrame(state, cpu0);
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
-  glDeleteFramebuffers(1, &fbo);
-  glDeleteRenderbuffers(2, rb);
   glDeleteVertexArrays(1, &vao);
   if (glGetError() != GL_NO_ERROR) state.SkipWithError("OpenGL error in the fill control");
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * width * height);

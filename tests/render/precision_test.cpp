@@ -60,11 +60,7 @@ int patchDegree(const PreparedScene& p, std::size_t f) {
 SetErrors measure(const std::string& name, const SurfaceModel& model, int perFace, std::uint64_t seed) {
   SetErrors out;
   out.name = name;
-  const Scene scene = parseScene(R"({"surface": "x", "attributes": ["K"]})", name + ".scene.json");
-  PrepareOptions coarse;
-  coarse.tolerance = 1e30;  // only the face data matter here
-  coarse.maxTriangles = 1000;
-  const PreparedScene p = prepareScene(scene, model, coarse);
+  const PreparedScene p = test::prepareFaceData(model, name);
   const shared::UniformBlock block = makeUniformBlock(p, 64, 64, 0.0);
   out.knotRatio = floatKnotRatio(p.faces, p.knots);
   std::vector<test::SharedCase> cases;

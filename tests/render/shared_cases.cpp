@@ -52,6 +52,14 @@ std::vector<glm::vec4> SharedCaseRunner::run(const shared::UniformBlock& block, 
   return results;
 }
 
+PreparedScene prepareFaceData(const SurfaceModel& model, const std::string& name) {
+  const Scene scene = parseScene(R"({"surface": "x", "attributes": ["K"]})", name + ".scene.json");
+  PrepareOptions coarse;
+  coarse.tolerance = 1e30;
+  coarse.maxTriangles = 1000;
+  return prepareScene(scene, model, coarse);
+}
+
 double attributeScale(Attribute a, const GeometricAttributes& g) {
   const double curvature = std::max({std::abs(g.k1), std::abs(g.k2), 1e-3});
   switch (a) {

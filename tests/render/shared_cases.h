@@ -4,6 +4,7 @@
 // way: cases in, one vec4 per case out. Also the scale an attribute's error is judged relative to.
 #include "kernels/gpu_layout.h"
 #include "render/gl_program.h"
+#include "render/prepared_scene.h"
 
 #include "geometry/model/attributes.h"
 
@@ -36,6 +37,11 @@ class SharedCaseRunner {
  private:
   std::map<std::string, std::unique_ptr<GlProgram>> programs_;
 };
+
+// The face data (faces, knots, control points, patch tables) of `model` as the fragment stage gets them,
+// prepared with the coarsest tessellation (only the face data matter to the kernels); `name` names the
+// scene in errors.
+PreparedScene prepareFaceData(const SurfaceModel& model, const std::string& name);
 
 // The scale an attribute's error is relative to: its family's magnitude at that point (so a component
 // that is zero up to rounding, e.g. Suv on a surface of revolution, is not judged relative to itself).
