@@ -138,30 +138,35 @@ void withModel(benchmark::State& state, SuiteModel& m, Body body) {
     state.SkipWithError(("cannot load " + m.name + ": " + m.error).c_str());
 }
 
+// Order: 1920x1080 frames, the viewer loop, then 3840x2160 (so a run cut short by its time limit on a
+// slow rasterizer loses the 4K frames first). The fill control comes first at each size (gpu_report.cpp
+// divides by it).
+void registerFrames(std::vector<SuiteModel>& models, int w, int h) {
+  const std::string size = "/" + std::to_string(w) + "x" + std::to_string(h);
+  benchmark::RegisterBenchmark(("BM_RenderFrame/fill" + size).c_str(),
+                               [w, h](benchmark::State& s) { fillFrame(s, w, h); })
+      ->UseRealTime()
+      ->Unit(benchmark::kMillisecond);
+  for (SuiteModel& m : models) {
+    SuiteModel* mp = &m;
+    benchmark::RegisterBenchmark(("BM_RenderFrame/" + m.name + size).c_str(),
+                                 [w, h, mp](benchmark::State& s) {
+                                   withModel(s, *mp, [&](const SurfaceModel& model) { renderFrame(s, w, h, model); });
+                                 })
+        ->ArgNames({"exact", "side", "float"})
+        ->Args({0, 4, 0})
+        ->Args({1, 4, 1})
+        ->Args({1, 4, 0})
+        ->UseRealTime()
+        ->Unit(benchmark::kMillisecond);
+  }
+}
+
 }  // namespace
 
 void registerGpuSuite(const BenchConfig& config) {
   std::vector<SuiteModel>& models = suiteModels(config);
-  for (const auto& [w, h] : {std::pair{1920, 1080}, std::pair{3840, 2160}}) {
-    const std::string size = "/" + std::to_string(w) + "x" + std::to_string(h);
-    benchmark::RegisterBenchmark(("BM_RenderFrame/fill" + size).c_str(),
-                                 [w = w, h = h](benchmark::State& s) { fillFrame(s, w, h); })
-        ->UseRealTime()
-        ->Unit(benchmark::kMillisecond);
-    for (SuiteModel& m : models) {
-      SuiteModel* mp = &m;
-      benchmark::RegisterBenchmark(("BM_RenderFrame/" + m.name + size).c_str(),
-                                   [w = w, h = h, mp](benchmark::State& s) {
-                                     withModel(s, *mp, [&](const SurfaceModel& model) { renderFrame(s, w, h, model); });
-                                   })
-          ->ArgNames({"exact", "side", "float"})
-          ->Args({0, 4, 0})
-          ->Args({1, 4, 1})
-          ->Args({1, 4, 0})
-          ->UseRealTime()
-          ->Unit(benchmark::kMillisecond);
-    }
-  }
+  registerFrames(models, 1920, 1080);
   for (SuiteModel& m : models) {
     SuiteModel* mp = &m;
     benchmark::RegisterBenchmark(("BM_ViewerFrame/" + m.name + "/1920x1080").c_str(),
@@ -175,6 +180,7 @@ void registerGpuSuite(const BenchConfig& config) {
         ->UseRealTime()
         ->Unit(benchmark::kMillisecond);
   }
+  registerFrames(models, 3840, 2160);
 }
 
 }  // namespace ab::bench

@@ -48,7 +48,7 @@ step() {  # step NAME SECONDS COMMAND...: runs it under a time limit, its output
 }
 start=$(date +%s)
 
-step gl 60 "$bench" --gl-info "$results/gl.json"
+step gl 15 "$bench" --gl-info "$results/gl.json"
 if [ "$quick" = 1 ]; then
   # One short run per case, and not the two slowest (on llvmpipe: 10-20 s a frame, the patch table's
   # exact evaluation at 4K); the full run has them.
@@ -56,12 +56,12 @@ if [ "$quick" = 1 ]; then
   frames_limit=150
 else
   timing=(--benchmark_min_time=0.3 --benchmark_repetitions=3 --benchmark_report_aggregates_only=true)
-  frames_limit=270
+  frames_limit=290
 fi
 step frames "$frames_limit" "$bench" --gpu-suite --data "$here/data" --results-md "$results/frames.md" \
   --benchmark_out="$results/frames.json" --benchmark_out_format=json "${timing[@]}"
-step accuracy 120 "$bench" --accuracy "$results" --data "$here/data"
-step render 60 "$here/bin/attrblocks" render "$here/data/torus.obj" -o "$results/torus.png" --width 640 \
+step accuracy 40 "$bench" --accuracy "$results" --data "$here/data"
+step render 15 "$here/bin/attrblocks" render "$here/data/torus.obj" -o "$results/torus.png" --width 640 \
   --height 480 -v
 elapsed=$(($(date +%s) - start))
 
