@@ -40,6 +40,7 @@ step() {  # step NAME SECONDS COMMAND...: runs it under a time limit, its output
   timeout -k 5 "$limit" "$@" >"$results/$name.log" 2>&1
   rc=$?
   tail -n 40 "$results/$name.log"
+  echo
   eval "status_$name=$rc"
   if [ "$rc" != 0 ]; then
     [ "$rc" = 124 ] && failures+=("$name: over its ${limit} s limit") || failures+=("$name: exit status $rc")
