@@ -179,6 +179,8 @@ void autoRange(benchmark::State& state) {
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(n));
 }
 
+constexpr int kBenchDegrees[] = {3, 7, 11, 25};
+
 }  // namespace
 
 void registerRenderBenchmarks(const BenchConfig& config) {
@@ -208,6 +210,28 @@ void registerRenderBenchmarks(const BenchConfig& config) {
                                          [w, h](benchmark::State& s) { renderFrame(s, w, h, sphere); });
   p->ArgNames({"exact", "side", "float"})->UseRealTime()->Unit(benchmark::kMillisecond);
   p->Args({0, 2, 0})->Args({1, 2, 1})->Args({1, 2, 0});
+  // Exact frame cost against degree: one Bezier patch of degree d x d (a rational jittered grid, d + 1
+  // control points per direction), |Su| over the whole patch in double, the program compiled for degree d.
+  static const std::vector<SurfaceModel> patches = [] {
+    std::vector<SurfaceModel> v;
+    for (int d : kBenchDegrees) {
+      test::RandomSurfaceSpec spec;
+      spec.degreeU = spec.degreeV = d;
+      spec.countU = spec.countV = d + 1;
+      SurfaceModel m;
+      m.addFace(std::make_shared<NurbsSurface>(test::makeRandomSurface(7, spec)));
+      v.push_back(std::move(m));
+    }
+    return v;
+  }();
+  for (std::size_t i = 0; i < patches.size(); ++i)
+    benchmark::RegisterBenchmark(("BM_RenderFrame/degree" + std::to_string(kBenchDegrees[i])).c_str(),
+                                 [w, h, i](benchmark::State& s) { renderFrame(s, w, h, patches[i]); })
+        ->ArgNames({"exact", "side", "float"})
+        ->UseRealTime()
+        ->Unit(benchmark::kMillisecond)
+        ->Args({0, 1, 0})
+        ->Args({1, 1, 0});
   auto* c = benchmark::RegisterBenchmark("BM_RenderFrame/cached",
                                          [w, h](benchmark::State& s) { cachedFrame(s, w, h, torus); });
   c->ArgNames({"exact", "side", "float"})->UseRealTime()->Unit(benchmark::kMillisecond);

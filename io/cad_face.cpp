@@ -74,9 +74,9 @@ std::shared_ptr<const NurbsSurface> toNurbs(const Geom_BSplineSurface& b, double
 // Makes direction u (or v) of `b` non-periodic such that its parameter range, shifted by a whole number
 // of periods (returned in `shift`), covers [lo, hi]. Tries every knot as the origin of the period, so a
 // face across the surface's seam works too. SetUOrigin and SetUNotPeriodic only relabel and re-express
-// the same spline, so the parameterization is unchanged. Returns null when no period covers [lo, hi].
+// the same spline, so the parameterization is unchanged. Returns null when no knot origin covers [lo, hi].
 Handle(Geom_BSplineSurface)
-    unrollDirection(const Handle(Geom_BSplineSurface) & b, bool uDir, double lo, double hi, double& shift) {
+    unrollAtKnots(const Handle(Geom_BSplineSurface) & b, bool uDir, double lo, double hi, double& shift) {
   shift = 0.0;
   if (!(uDir ? b->IsUPeriodic() : b->IsVPeriodic())) return b;
   const double period = uDir ? b->UPeriod() : b->VPeriod(), tol = 1e-9 * period;
@@ -100,6 +100,23 @@ Handle(Geom_BSplineSurface)
     }
   }
   return {};
+}
+
+// unrollAtKnots, and where no knot starts a period that holds the face (a periodic spline with few knots,
+// e.g. one span of degree 12 whose face crosses the seam), first a knot inserted at the face's start: knot
+// insertion keeps the surface exactly (P&T A5.3), so the conversion stays exact.
+Handle(Geom_BSplineSurface)
+    unrollDirection(const Handle(Geom_BSplineSurface) & b, bool uDir, double lo, double hi, double& shift) {
+  if (Handle(Geom_BSplineSurface) c = unrollAtKnots(b, uDir, lo, hi, shift); !c.IsNull()) return c;
+  const double period = uDir ? b->UPeriod() : b->VPeriod();
+  const double first = uDir ? b->UKnot(1) : b->VKnot(1);
+  const double at = first + (lo - first) - std::floor((lo - first) / period) * period;  // lo in the first period
+  Handle(Geom_BSplineSurface) c = Handle(Geom_BSplineSurface)::DownCast(b->Copy());
+  if (uDir)
+    c->InsertUKnot(at, 1, 1e-12 * period);
+  else
+    c->InsertVKnot(at, 1, 1e-12 * period);
+  return unrollAtKnots(c, uDir, lo, hi, shift);
 }
 
 struct Rect {

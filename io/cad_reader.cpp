@@ -1,5 +1,6 @@
 #include "io/cad_reader.h"
 
+#include "base/format.h"
 #include "base/input_error.h"
 #include "io/cad_face.h"
 #include "io/cad_topology.h"
@@ -175,7 +176,7 @@ SurfaceModel readCadFileInProcess(const std::string& path) {
                                                    std::string(", converted to mm by OpenCASCADE"));
   std::map<std::string, int> types;
   int angular = 0;
-  std::string skipped;
+  std::string skipped, firstSkip;
   int skippedCount = 0;
   std::vector<TopoDS_Face> faces = cad::shapeFaces(read.shape);
   if (iges) {
@@ -204,12 +205,18 @@ SurfaceModel readCadFileInProcess(const std::string& path) {
                                ") skipped: " + c.skipReason);
       c.face.surface = std::make_shared<UnconvertedSurface>(c.face.domain);
       c.face.trims.clear();
+      if (skipped.empty()) firstSkip = "face " + std::to_string(index) + " (" + c.type + ") " + c.skipReason;
       skipped += (skipped.empty() ? "" : ", ") + std::to_string(index);
       ++skippedCount;
     }
     model.faces.push_back(std::move(c.face));
   }
   if (model.faces.empty()) throw InputError(path, 0, "reader failure: the file holds no faces");
+  // Nothing to draw, measure or export: one line with the first cause instead of NaN boxes and empty files.
+  if (skippedCount == static_cast<int>(model.faces.size()))
+    throw InputError(path, 0,
+                     "no face could be converted: " + firstSkip +
+                         (skippedCount > 1 ? " (and " + countOf(skippedCount - 1, "more face") + ")" : ""));
   cad::buildEdgeTopology(faces, converted, cad::edgeSampleDeflection(faces), model);
   model.properties.emplace_back("surface types", joinCounts(types));
   if (angular > 0)

@@ -13,11 +13,14 @@
 
 AB_NAMESPACE_BEGIN
 
-AB_CONST int kMaxShaderDegree = 7;  // exact per-pixel NURBS evaluation up to this degree
+// Degrees 1..25 everywhere, OpenCASCADE's Geom_BSplineSurface::MaxDegree(). The C++ arrays are sized for
+// the largest; the GLSL ones for the scene's largest degree (AB_MAX_DEGREE, GlRenderer's sceneDefines), so a
+// scene of low degrees pays nothing for the high ones.
+AB_CONST int kMaxShaderDegree = 25;  // exact per-pixel NURBS evaluation up to this degree
 #if defined(__cplusplus)
-AB_CONST int kMaxNurbsDegree = 10;  // what NurbsSurface accepts
+AB_CONST int kMaxNurbsDegree = 25;  // what NurbsSurface accepts
 #else
-AB_CONST int kMaxNurbsDegree = kMaxShaderDegree;  // GLSL arrays are sized by the shader's limit
+AB_CONST int kMaxNurbsDegree = AB_MAX_DEGREE;  // GLSL arrays are sized by the scene's largest degree
 #endif
 AB_CONST int kBasisSize = kMaxNurbsDegree + 1;
 

@@ -161,6 +161,13 @@ void makeFlat(ResolvedRange& r, const AttributeSpec& spec, double noiseFloor) {
   if (spec.logScale && r.lo <= 0.0) r.lo = 0.5 * r.flatValue;
 }
 
+// Samples that differ by no more than the round-off of their own evaluation (kRelativeNoise of their
+// magnitude, or the attribute's noise floor): a constant attribute, whatever its scale.
+bool onlyNoise(const UsableSamples& u, double noiseFloor) {
+  const double magnitude = std::max(std::abs(u.dataLo), std::abs(u.dataHi));
+  return u.dataHi - u.dataLo <= std::max(kRelativeNoise * magnitude, noiseFloor);
+}
+
 }  // namespace
 
 ResolvedRange resolveAttributeRange(const AttributeSpec& spec, const std::vector<WeightedValue>& samples,
@@ -181,6 +188,11 @@ ResolvedRange resolveAttributeRange(const AttributeSpec& spec, const std::vector
     r.rule = RangeRule::Flat;
     r.flatValue = std::numeric_limits<double>::quiet_NaN();
     return r;  // nothing to show: the default [0, 1]
+  } else if (onlyNoise(u, noiseFloor)) {
+    r.lo = u.dataLo;
+    r.hi = u.dataHi;
+    makeFlat(r, spec, noiseFloor);
+    return r;
   } else {
     if (spec.range.kind == RangeKind::Minmax) {
       r.lo = u.dataLo;

@@ -34,6 +34,12 @@ struct WeightedValue {
 // NaN for no samples of positive weight.
 double weightedQuantile(std::vector<WeightedValue>& samples, double q);
 
+// Samples of a data-derived range (auto, minmax, percentile) that all lie within kRelativeNoise of their
+// largest magnitude of each other, or within the attribute's noise floor, make it `flat`: an attribute that
+// is constant up to round-off (|Su| of an offset surface, |Sv| = 1 of an extrusion, a constant field) shows
+// one colour instead of stripes of its evaluation noise.
+inline constexpr double kRelativeNoise = 1e-6;
+
 // Values with |x| <= noise floor count as zero. Curvatures get a floor relative to the model's length scale
 // (`modelSize`, e.g. its bounding-box diagonal): 1e-6 / L for H, k1, k2; 1e-6 / L^2 for K. Other
 // attributes: 0 (they are flat only when constant).

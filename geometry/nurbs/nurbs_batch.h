@@ -6,7 +6,8 @@
 // reciprocals instead of dividing, and sum in their own order. What is different is the shape of the work:
 //  - span lookup is a table lookup prepared once per surface (no binary search per point);
 //  - basis functions are computed eight points at a time, lane i of a vector being point i, with the
-//    degree as a template parameter, so the Cox-de Boor recurrences are unrolled and live in registers;
+//    degree as a template parameter, so the Cox-de Boor recurrences are unrolled and live in registers
+//    (degrees 1..10; above, up to 25, the reference's A2.3 point by point: slower, never refused);
 //  - the tensor product uses degree-specialised loops for common degree pairs (with AVX-512: two control
 //    rows per register), a generic loop otherwise;
 //  - the rational quotient rule and the attributes run over structure-of-arrays chunks (vectorised sqrt,

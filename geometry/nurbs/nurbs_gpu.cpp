@@ -1,5 +1,6 @@
 // The NURBS kinds' GPU encoding (Surface::encodeForGpu): knots, the native -> NURBS parameter maps' breaks
-// and the homogeneous control points, for kernels/nurbs_eval.h, up to the shaders' degree limit.
+// and the homogeneous control points, for kernels/nurbs_eval.h, at every degree NurbsSurface takes (the GL program's
+// arrays are sized by the scene's largest degree).
 #include "geometry/model/gpu_encoding.h"
 #include "geometry/nurbs/nurbs_surface.h"
 #include "geometry/nurbs/reparam_nurbs_surface.h"
@@ -8,8 +9,7 @@ namespace ab {
 
 int encodeNurbsForGpu(const NurbsData& data, GpuFaceEncoder& out) {
   const NurbsSurface& nurbs = *data.surface;
-  if (nurbs.degreeU() > shared::kMaxShaderDegree || nurbs.degreeV() > shared::kMaxShaderDegree)
-    return shared::kFaceInterpolated;
+  static_assert(shared::kMaxShaderDegree >= kMaxNurbsDegree, "every NurbsSurface is exact per pixel");
   shared::FaceParams& fp = out.face;
   // The half-angle maps' breaks go into the knot buffer before the knots (none: identity).
   auto addMap = [&](const std::vector<double>& breaks, int& first, int& count) {

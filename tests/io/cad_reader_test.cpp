@@ -22,6 +22,7 @@
 #include <BRep_Tool.hxx>
 #include <GeomLProp_SLProps.hxx>
 #include <Geom_BSplineSurface.hxx>
+#include <Geom_OffsetSurface.hxx>
 #include <IGESControl_Controller.hxx>
 #include <IGESControl_Reader.hxx>
 #include <IGESControl_Writer.hxx>
@@ -47,6 +48,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
+#include <random>
 #include <sstream>
 #include <vector>
 
@@ -111,12 +114,24 @@ glm::dvec3 vec(const gp_XYZ& v) { return {v.X(), v.Y(), v.Z()}; }
 
 // |a - b| within 1e-9 of max(|b|, scale): relative where the value is large, against the face's natural
 // scale where it is near zero (a plane's curvature, the normal's small components).
-void expectNear(double a, double b, double scale, const std::string& what) {
-  EXPECT_LE(std::abs(a - b), 1e-9 * std::max(std::abs(b), scale)) << what << ": ours " << a << ", OCCT " << b;
+void expectNear(double a, double b, double scale, const std::string& what, double tol = 1e-9) {
+  EXPECT_LE(std::abs(a - b), tol * std::max(std::abs(b), scale)) << what << ": ours " << a << ", OCCT " << b;
 }
 
-// Compares our face with OCCT's on a grid inside the face's UV bounds. Returns the number of samples.
+// OpenCASCADE's own D1/D2 of a B-spline (BSplSLib) lose digits at high degree: at degree 25 its D2 point
+// differs from its D0 point by 3e-9 relative (ours equals D0 to 1e-16) and its |Sv| at a corner misses the
+// closed form q w_{q-1} / w_q |P_q - P_{q-1}| by 1.3e-6 (ours: 1e-12, EveryDegreeOcctReads... below). Above
+// degree 12 the point is held to D0 at 1e-9 and the derivatives and curvatures to OCCT at kHighDegreeTolerance;
+// the basis itself is held to the Cox-de Boor recursion at every degree (tests/geometry/nurbs).
+constexpr int kOcctAccurateDegree = 12;
+constexpr double kHighDegreeTolerance = 1e-4;
+
+// Compares our face with OCCT's on a grid and at seeded random points inside the face's UV bounds. Returns the number
+// of samples.
 int compareFace(const ModelFace& ours, const TopoDS_Face& face, const std::string& label) {
+  const auto nurbs = ours.surface->nurbsData();
+  const bool high = nurbs && std::max(nurbs->surface->degreeU(), nurbs->surface->degreeV()) > kOcctAccurateDegree;
+  const double tol = high ? kHighDegreeTolerance : 1e-9;
   const Handle(Geom_Surface) s = BRep_Tool::Surface(face);  // location applied by OCCT
   double u0, u1, v0, v1;
   BRepTools::UVBounds(face, u0, u1, v0, v1);
@@ -126,31 +141,38 @@ int compareFace(const ModelFace& ours, const TopoDS_Face& face, const std::strin
   EXPECT_NEAR(ours.domain.v0, v0, 1e-12 * std::max(1.0, dv)) << label;
   EXPECT_NEAR(ours.domain.v1, v1, 1e-12 * std::max(1.0, dv)) << label;
   int samples = 0;
+  // A grid with the bounds, then seeded random points.
+  std::vector<std::pair<double, double>> at;
   for (double fu : {0.0, 0.21, 0.5, 0.83, 1.0})
-    for (double fv : {0.0, 0.34, 0.77, 1.0}) {
-      const double u = u0 + du * fu, v = v0 + dv * fv;
-      GeomLProp_SLProps p(s, u, v, 2, 1e-12);
-      if (!p.IsNormalDefined() || !p.IsCurvatureDefined()) continue;  // poles: both sides give NaN/undefined
-      const GeometricAttributes a = computeAttributes(ours.surface->evaluate(u, v));
-      const std::string at = label + " at (" + std::to_string(u) + ", " + std::to_string(v) + ")";
-      const glm::dvec3 pt = vec(p.Value().XYZ());
-      const double size = std::max(glm::length(pt), 1.0);
-      for (int k = 0; k < 3; ++k) expectNear(a.point[k], pt[k], size, at + " point");
-      const double d1 = std::max(p.D1U().Magnitude(), p.D1V().Magnitude());
-      expectNear(a.su, p.D1U().Magnitude(), d1, at + " su");
-      expectNear(a.sv, p.D1V().Magnitude(), d1, at + " sv");
-      const double d2 = std::max({p.D2U().Magnitude(), p.D2V().Magnitude(), p.DUV().Magnitude(), d1});
-      expectNear(a.suu, p.D2U().Magnitude(), d2, at + " suu");
-      expectNear(a.svv, p.D2V().Magnitude(), d2, at + " svv");
-      expectNear(a.suv, p.DUV().Magnitude(), d2, at + " suv");
-      for (int k = 0; k < 3; ++k) expectNear(a.normal[k], vec(p.Normal().XYZ())[k], 1.0, at + " normal");
-      const double kScale = std::max(std::abs(p.MaxCurvature()), std::abs(p.MinCurvature())) + 1.0 / size;
-      expectNear(a.K, p.GaussianCurvature(), kScale * kScale, at + " K");
-      expectNear(a.H, p.MeanCurvature(), kScale, at + " H");
-      expectNear(a.k1, p.MaxCurvature(), kScale, at + " k1");
-      expectNear(a.k2, p.MinCurvature(), kScale, at + " k2");
-      ++samples;
-    }
+    for (double fv : {0.0, 0.34, 0.77, 1.0}) at.emplace_back(fu, fv);
+  std::mt19937 rng(static_cast<unsigned>(std::hash<std::string>{}(label)));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int k = 0; k < 12; ++k) at.emplace_back(unit(rng), unit(rng));
+  for (const auto& [fu, fv] : at) {
+    const double u = u0 + du * fu, v = v0 + dv * fv;
+    GeomLProp_SLProps p(s, u, v, 2, 1e-12);
+    if (!p.IsNormalDefined() || !p.IsCurvatureDefined()) continue;  // poles: both sides give NaN/undefined
+    const GeometricAttributes a = computeAttributes(ours.surface->evaluate(u, v));
+    const std::string at = label + " at (" + std::to_string(u) + ", " + std::to_string(v) + ")";
+    const glm::dvec3 pt = vec(p.Value().XYZ());
+    const double size = std::max(glm::length(pt), 1.0);
+    const glm::dvec3 p0 = vec(s->Value(u, v).XYZ());
+    for (int k = 0; k < 3; ++k) expectNear(a.point[k], high ? p0[k] : pt[k], size, at + " point");
+    const double d1 = std::max(p.D1U().Magnitude(), p.D1V().Magnitude());
+    expectNear(a.su, p.D1U().Magnitude(), d1, at + " su", tol);
+    expectNear(a.sv, p.D1V().Magnitude(), d1, at + " sv", tol);
+    const double d2 = std::max({p.D2U().Magnitude(), p.D2V().Magnitude(), p.DUV().Magnitude(), d1});
+    expectNear(a.suu, p.D2U().Magnitude(), d2, at + " suu", tol);
+    expectNear(a.svv, p.D2V().Magnitude(), d2, at + " svv", tol);
+    expectNear(a.suv, p.DUV().Magnitude(), d2, at + " suv", tol);
+    for (int k = 0; k < 3; ++k) expectNear(a.normal[k], vec(p.Normal().XYZ())[k], 1.0, at + " normal", tol);
+    const double kScale = std::max(std::abs(p.MaxCurvature()), std::abs(p.MinCurvature())) + 1.0 / size;
+    expectNear(a.K, p.GaussianCurvature(), kScale * kScale, at + " K", tol);
+    expectNear(a.H, p.MeanCurvature(), kScale, at + " H", tol);
+    expectNear(a.k1, p.MaxCurvature(), kScale, at + " k1", tol);
+    expectNear(a.k2, p.MinCurvature(), kScale, at + " k2", tol);
+    ++samples;
+  }
   return samples;
 }
 
@@ -350,20 +372,92 @@ TEST(CadReader, KeepsTheFilesLengthUnit) {
   EXPECT_EQ(std::string(Interface_Static::CVal("xstep.cascade.unit")), "MM");  // restored
 }
 
-TEST(CadReader, UnconvertibleFaceKeepsItsIndexAndIsReported) {
-  // Degree 11 in u: OCCT allows it, NurbsSurface stops at kMaxNurbsDegree = 10.
-  TColgp_Array2OfPnt poles(1, 12, 1, 2);
-  for (int i = 1; i <= 12; ++i)
-    for (int j = 1; j <= 2; ++j) poles(i, j) = gp_Pnt(i, j, std::sin(i));
+// A Bezier-knotted B-spline of degrees p x q (OCCT reads 1..25) with a wavy height and weights != 1.
+Handle(Geom_BSplineSurface) highDegreePatch(int p, int q) {
+  TColgp_Array2OfPnt poles(1, p + 1, 1, q + 1);
+  TColStd_Array2OfReal weights(1, p + 1, 1, q + 1);
+  for (int i = 1; i <= p + 1; ++i)
+    for (int j = 1; j <= q + 1; ++j) {
+      poles(i, j) = gp_Pnt(3.0 * i / p, 2.0 * j / q, 0.4 * std::sin(1.7 * i) * std::cos(0.9 * j));
+      weights(i, j) = 1.0 + 0.2 * ((i + j) % 3);
+    }
   TColStd_Array1OfReal ku(1, 2), kv(1, 2);
   TColStd_Array1OfInteger mu(1, 2), mv(1, 2);
-  ku(1) = kv(1) = 0.0, ku(2) = kv(2) = 1.0, mu(1) = mu(2) = 12, mv(1) = mv(2) = 2;
+  ku(1) = kv(1) = 0.0, ku(2) = kv(2) = 1.0, mu(1) = mu(2) = p + 1, mv(1) = mv(2) = q + 1;
+  return new Geom_BSplineSurface(poles, weights, ku, kv, mu, mv, p, q);
+}
+
+TEST(CadReader, EveryDegreeOcctReadsConvertsAndMatchesOcct) {
+  // No public file has degree 25: built here, written through both writers, read back through ours.
   TopoDS_Compound c;
   BRep_Builder b;
   b.MakeCompound(c);
-  b.Add(c, BRepBuilderAPI_MakeFace(new Geom_BSplineSurface(poles, ku, kv, mu, mv, 11, 1), 1e-7).Face());
+  for (auto [p, q] : {std::pair{11, 3}, std::pair{12, 12}, std::pair{25, 7}, std::pair{25, 25}})
+    b.Add(c, BRepBuilderAPI_MakeFace(highDegreePatch(p, q), 1e-7).Face());
+  const fs::path dir = scratch();
+  for (const std::string& path : {writeStep(c, dir / "degrees.step"), writeIges(c, dir / "degrees.igs")}) {
+    SCOPED_TRACE(path);
+    const SurfaceModel m = loadModel(path);
+    ASSERT_EQ(m.faces.size(), 4u);
+    EXPECT_EQ(m.faces[3].surface->nurbsData()->surface->degreeU(), 25);
+    compareModel(m, path);
+    // The corner (u, v) = (0, 1) of the 25 x 25 patch: Sv = q w_{1,q} / w_{1,q+1} (P_{1,q+1} - P_{1,q}), from
+    // the poles and weights as the file holds them (IGES rounds them).
+    const Handle(Geom_BSplineSurface) patch =
+        Handle(Geom_BSplineSurface)::DownCast(BRep_Tool::Surface(occtFaces(path)[3]));
+    ASSERT_FALSE(patch.IsNull());
+    const gp_Vec chord(patch->Pole(1, 25), patch->Pole(1, 26));
+    const double sv = 25.0 * patch->Weight(1, 25) / patch->Weight(1, 26) * chord.Magnitude();
+    EXPECT_NEAR(computeAttributes(m.faces[3].surface->evaluate(0.0, 1.0)).sv, sv, 1e-12 * sv);
+  }
+}
+
+// Public exports with B-spline faces of degree 8 to 13 (tests/data/README.md: OpenCASCADE's test data). Each
+// was refused in part before degrees above 10 were read ("degree in v is 11, must be 1..10"; the degree-12 torus
+// as "face bounds span more than one period").
+TEST(CadReader, HighDegreeRealFilesMatchOcctOnEveryFace) {
+  for (const char* name : {"trj3_t2-db-214.stp", "OCC26138_Torus.igs", "BUC50025.igs", "PRO20359-L15.igs"}) {
+    const std::string path = (fs::path(AB_TEST_DATA_DIR) / name).string();
+    SCOPED_TRACE(path);
+    const SurfaceModel m = loadModel(path);
+    int highest = 0;
+    for (const ModelFace& f : m.faces)
+      if (const auto n = f.surface->nurbsData())
+        highest = std::max({highest, n->surface->degreeU(), n->surface->degreeV()});
+    EXPECT_GE(highest, 9);
+    compareModel(m, path);
+  }
+}
+
+// An offset of a B-spline: GeomConvert only approximates it, so it is skipped (docs/cad-import.md).
+TopoDS_Face offsetFace() {
+  return BRepBuilderAPI_MakeFace(new Geom_OffsetSurface(highDegreePatch(3, 3), 0.3), 1e-7).Face();
+}
+
+TEST(CadReader, NoConvertibleFaceIsOneInputError) {
+  TopoDS_Compound c;
+  BRep_Builder b;
+  b.MakeCompound(c);
+  b.Add(c, offsetFace());
+  b.Add(c, offsetFace());
+  const std::string path = writeStep(c, scratch() / "offsets.step");
+  try {
+    (void)loadModel(path);
+    ADD_FAILURE() << "no InputError";
+  } catch (const InputError& e) {
+    EXPECT_EQ(e.file(), path);
+    EXPECT_EQ(std::string(e.what()).find(path + ": no face could be converted: face 0 (offset) "), 0u) << e.what();
+    EXPECT_NE(std::string(e.what()).find("(and 1 more face)"), std::string::npos) << e.what();
+  }
+}
+
+TEST(CadReader, UnconvertibleFaceKeepsItsIndexAndIsReported) {
+  TopoDS_Compound c;
+  BRep_Builder b;
+  b.MakeCompound(c);
+  b.Add(c, offsetFace());
   b.Add(c, BRepPrimAPI_MakeBox(1, 1, 1).Shape());
-  const std::string path = writeStep(c, scratch() / "degree11.step");
+  const std::string path = writeStep(c, scratch() / "offset.step");
   const SurfaceModel m = readCadFile(path);
   ASSERT_EQ(m.faces.size(), 7u);
   EXPECT_EQ(m.faces[0].surface->kind(), "unconverted");

@@ -6,6 +6,7 @@
 #include "render/scene_renderer.h"
 
 #include "geometry/model/attributes.h"
+#include "geometry/nurbs/nurbs_surface.h"
 #include "io/model_loader.h"
 #include "kernels/nurbs_eval.h"
 
@@ -74,6 +75,32 @@ TEST(ExactMode, GlFloatShowsTheAnalyticValue) {
   std::cout << "float exact H: worst relative error " << exact << " over " << n << " pixels\n";
   EXPECT_GT(n, 1000u);
   EXPECT_LT(exact, 1e-4);
+}
+
+// A degree-12 B-spline face (tests/data/OCC26138_Torus.igs, OpenCASCADE's test data): the GL program is
+// compiled for the scene's degree (AB_MAX_DEGREE 12) and shows |Su| of geometry's evaluation at each pixel.
+TEST(ExactMode, GlHighDegreeFaceShowsTheAnalyticValue) {
+  Scene scene = parseScene(R"({"surface": "OCC26138_Torus.igs", "attributes": [{"name": "su"}],
+    "layout": {"cells": [["su"]]}, "lens": {"size": 1.0}, "camera": {"auto": true}, "image": {"legend": false}})",
+                           std::string(AB_TEST_DATA_DIR) + "/degree12.scene.json");
+  scene.evaluation = Evaluation::Exact;
+  const SurfaceModel model = test::sceneModel(scene);
+  ASSERT_EQ(model.faces[0].surface->nurbsData()->surface->degreeU(), 12);
+  SceneRenderer renderer(scene, model, Backend::Gl, PrepareOptions{});
+  EXPECT_EQ(renderer.prepared().exactFaces, 1);
+  const RenderResult r = renderer.renderViewport(96, 72, 0.0, true);
+  double worst = 0.0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < r.covered.size(); ++k) {
+    if (!r.covered[k]) continue;
+    const glm::vec4 d = r.data[k];
+    const double su = computeAttributes(model.faces[0].surface->evaluate(d.y, d.z)).su;
+    const double e = std::abs(d.x - su) / std::abs(su);
+    worst = std::isnan(e) ? std::numeric_limits<double>::infinity() : std::max(worst, e);
+    ++n;
+  }
+  EXPECT_GT(n, 1000u);
+  EXPECT_LT(worst, 1e-5);
 }
 
 TEST(ExactMode, CpuShowsTheAnalyticValue) {

@@ -35,7 +35,7 @@ enum { kA00 = 0, kA10 = 4, kA01 = 8, kA20 = 12, kA11 = 16, kA02 = 20 };
 using BasisChunk = double[3][kM][kChunk];
 // Knot windows in structure-of-arrays layout: window[m][i] = knots[span_i - p + 1 + m], m < 2p, the knots
 // that the basis functions of point i read.
-using KnotWindow = double[2 * kMaxNurbsDegree][kChunk];
+using KnotWindow = double[2 * kMaxNurbsDegree][kChunk];  // used up to the unrolled degrees
 
 // Eight doubles with element-wise IEEE operations (a GCC vector extension): one AVX-512 register, two
 // AVX or four SSE2 registers, whatever the build targets. Chunks are padded to whole Vecs.
@@ -118,6 +118,18 @@ void basisChunk(const double* knots, const int* span, const double* t, int n, Kn
       for (int i = 0; i < n; ++i) ders[k][j][i] = 0.0;
 }
 
+// Degrees above kMaxUnrolledDegree (rare: some exporters write degree 11, OpenCASCADE reads up to 25):
+// the reference's own A2.3 (shared::basisDerivatives) point by point, slower but never refused.
+constexpr int kMaxUnrolledDegree = 10;
+void basisChunkAnyDegree(const double* knots, int p, const int* span, const double* t, int n, BasisChunk& ders) {
+  for (int i = 0; i < n; ++i) {
+    double d[3][shared::kBasisSize];
+    shared::basisDerivatives(knots, 0, span[i], p, t[i], d[0], d[1], d[2]);
+    for (int k = 0; k < 3; ++k)
+      for (int j = 0; j <= p; ++j) ders[k][j][i] = d[k][j];
+  }
+}
+
 using BasisFn = void (*)(const double*, const int*, const double*, int, KnotWindow&, BasisChunk&);
 
 template <int... Ps>
@@ -125,9 +137,13 @@ constexpr BasisFn basisFor(int degree, std::integer_sequence<int, Ps...>) {
   constexpr BasisFn table[] = {nullptr, &basisChunk<Ps + 1>...};
   return table[degree];
 }
-static_assert(kMaxNurbsDegree == 10, "basisFor instantiates degrees 1..10");
 
-BasisFn basisKernel(int degree) { return basisFor(degree, std::make_integer_sequence<int, kMaxNurbsDegree>{}); }
+// The basis of one direction for points [0, n): the unrolled kernel of its degree where there is one.
+void basisOf(int degree, const double* knots, const int* span, const double* t, int n, KnotWindow& window,
+             BasisChunk& ders) {
+  if (degree > kMaxUnrolledDegree) return basisChunkAnyDegree(knots, degree, span, t, n, ders);
+  basisFor(degree, std::make_integer_sequence<int, kMaxUnrolledDegree>{})(knots, span, t, n, window, ders);
+}
 
 struct V3 {
   double x, y, z;
@@ -468,7 +484,6 @@ bool specialised(int p, int q) { return tensorKernel(p, q) != &tensorChunk<-1, -
 void scattered(const NurbsSurface& s, const SpanTable& spansU, const SpanTable& spansV, const double* u,
                const double* v, std::size_t count, AttributeBatch& out, std::size_t first, bool stream) {
   Chunk& c = chunkScratch();
-  const BasisFn basisU = basisKernel(s.degreeU()), basisV = basisKernel(s.degreeV());
   const TensorKernel tensor = tensorKernel(s.degreeU(), s.degreeV());
   const double *knotsU = s.knotsU().data(), *knotsV = s.knotsV().data();
   for (std::size_t start = 0; start < count; start += kChunk) {
@@ -477,8 +492,8 @@ void scattered(const NurbsSurface& s, const SpanTable& spansU, const SpanTable& 
     std::copy_n(v + start, c.n, c.v);
     const int padded = prepareDirection(spansU, c.u, c.n, c.spanU);
     prepareDirection(spansV, c.v, c.n, c.spanV);
-    basisU(knotsU, c.spanU, c.u, padded, c.window, c.bu);
-    basisV(knotsV, c.spanV, c.v, padded, c.window, c.bv);
+    basisOf(s.degreeU(), knotsU, c.spanU, c.u, padded, c.window, c.bu);
+    basisOf(s.degreeV(), knotsV, c.spanV, c.v, padded, c.window, c.bv);
     tensor(s, c);
     finishInto(c, c.n, out, first + start, stream);
   }
@@ -505,8 +520,8 @@ void tile(const NurbsSurface& s, const SpanTable& spansU, const SpanTable& spans
     rowLo = std::min(rowLo, c.spanV[j] - q);
     rowHi = std::max(rowHi, c.spanV[j]);
   }
-  basisKernel(p)(s.knotsU().data(), c.spanU, c.u, paddedX, c.window, c.bu);
-  basisKernel(q)(s.knotsV().data(), c.spanV, c.v, paddedY, c.window, c.bv);
+  basisOf(p, s.knotsU().data(), c.spanU, c.u, paddedX, c.window, c.bu);
+  basisOf(q, s.knotsV().data(), c.spanV, c.v, paddedY, c.window, c.bv);
 
   // T laid out as [row - rowLo][d * 4 + component][column].
   constexpr std::size_t kRowStride = 12 * kChunk;

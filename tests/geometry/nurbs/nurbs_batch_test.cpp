@@ -164,9 +164,10 @@ struct Case {
   bool rational, clamped;
 };
 const Case kCases[] = {
-    {1, 1, false, true}, {1, 3, true, true},   {2, 2, true, false}, {2, 3, true, true}, {3, 1, true, true},
-    {3, 3, true, true},  {3, 3, false, false}, {4, 4, true, true},  {5, 5, true, true}, {5, 2, true, false},
-    {6, 3, true, true},  {7, 7, true, false},  {10, 1, true, true},
+    {1, 1, false, true}, {1, 3, true, true},   {2, 2, true, false}, {2, 3, true, true},  {3, 1, true, true},
+    {3, 3, true, true},  {3, 3, false, false}, {4, 4, true, true},  {5, 5, true, true},  {5, 2, true, false},
+    {6, 3, true, true},  {7, 7, true, false},  {10, 1, true, true}, {11, 3, true, true}, {12, 12, true, false},
+    {25, 2, true, true}, {25, 25, true, true},  // above the unrolled degrees: the generic basis loop
 };
 
 NurbsSurface caseSurface(const Case& c, std::uint64_t seed) {

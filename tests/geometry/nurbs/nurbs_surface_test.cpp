@@ -21,14 +21,20 @@ using test::RandomSurfaceSpec;
 using test::relativeError;
 
 // Cox-de Boor recursion with 0/0 = 0: an independent path to N_{i,p}(t) (half-open spans, so callers
-// stay off the knots).
+// stay off the knots). Level by level (N_{i+k,d} for d = 0..p), so degree 25 costs p^2, not 2^p calls.
 double coxDeBoor(const std::vector<double>& knots, int i, int p, double t) {
-  if (p == 0) return knots[i] <= t && t < knots[i + 1] ? 1.0 : 0.0;
-  double out = 0.0;
-  const double a = knots[i + p] - knots[i], b = knots[i + p + 1] - knots[i + 1];
-  if (a > 0) out += (t - knots[i]) / a * coxDeBoor(knots, i, p - 1, t);
-  if (b > 0) out += (knots[i + p + 1] - t) / b * coxDeBoor(knots, i + 1, p - 1, t);
-  return out;
+  std::vector<double> n(static_cast<size_t>(p + 1));
+  for (int k = 0; k <= p; ++k) n[k] = knots[i + k] <= t && t < knots[i + k + 1] ? 1.0 : 0.0;
+  for (int d = 1; d <= p; ++d)
+    for (int k = 0; k + d <= p; ++k) {
+      const int j = i + k;
+      const double a = knots[j + d] - knots[j], b = knots[j + d + 1] - knots[j + 1];
+      double out = 0.0;
+      if (a > 0) out += (t - knots[j]) / a * n[k];
+      if (b > 0) out += (knots[j + d + 1] - t) / b * n[k + 1];
+      n[k] = out;
+    }
+  return n[0];
 }
 
 // Fourth-order central differences (five-point stencils) of a vector function of one parameter.
@@ -317,8 +323,8 @@ TEST(NurbsOcct, PointAndDerivativesMatchGeomBSplineSurfaceD2) {
 }
 
 // Linear precision: with control points at the Greville abscissae (mean of `degree` consecutive inner
-// knots) any B-spline reproduces (u, v) on its domain, for every degree up to 10 and any knot vector.
-TEST(NurbsEdgeCases, GrevilleNetsReproduceTheParameterPlaneUpToDegreeTen) {
+// knots) any B-spline reproduces (u, v) on its domain, for every degree up to kMaxNurbsDegree (25) and any knot vector.
+TEST(NurbsEdgeCases, GrevilleNetsReproduceTheParameterPlaneAtEveryDegree) {
   std::mt19937_64 rng(17);
   double worst = 0;
   for (int trial = 0; trial < 40; ++trial) {
