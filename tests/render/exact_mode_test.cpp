@@ -31,6 +31,25 @@ const char* kScene = R"({
   "image": {"legend": false}
 })";
 
+// Largest relative error of the shown value (slot 0 of face 0) against `value` of geometry's evaluation at
+// each covered pixel's read-back (u,v), and how many pixels there were.
+std::pair<double, std::size_t> worstPixelError(const RenderResult& r, const SurfaceModel& model,
+                                               double (*value)(const GeometricAttributes&)) {
+  double worst = 0.0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < r.covered.size(); ++k) {
+    if (!r.covered[k]) continue;
+    const glm::vec4 d = r.data[k];
+    EXPECT_EQ(shared::pixelSlot(d), 0) << "every covered pixel shows slot 0";
+    EXPECT_EQ(shared::pixelFace(d), 0);
+    const double x = value(computeAttributes(model.faces[0].surface->evaluate(d.y, d.z)));
+    const double e = std::abs(d.x - x) / std::abs(x);
+    worst = std::isnan(e) ? std::numeric_limits<double>::infinity() : std::max(worst, e);
+    ++n;
+  }
+  return {worst, n};
+}
+
 // Largest relative error of the shown value against H over all covered pixels, and how many there were.
 std::pair<double, std::size_t> maxRelativeError(Backend backend, Evaluation evaluation,
                                                 Precision precision = Precision::Auto) {
@@ -42,20 +61,8 @@ std::pair<double, std::size_t> maxRelativeError(Backend backend, Evaluation eval
   coarse.tolerance = 0.25;  // a few hundred triangles: linear blends are visibly off
   SceneRenderer renderer(scene, model, backend, coarse);
   EXPECT_LT(renderer.prepared().indices.size() / 3, 5000u);
-  const RenderResult r = renderer.renderViewport(96, 72, 0.0, true);
-  double worst = 0.0;
-  std::size_t n = 0;
-  for (std::size_t k = 0; k < r.covered.size(); ++k) {
-    if (!r.covered[k]) continue;
-    const glm::vec4 d = r.data[k];
-    EXPECT_EQ(shared::pixelSlot(d), 0) << "every covered pixel shows slot 0";
-    EXPECT_EQ(shared::pixelFace(d), 0);
-    const double h = computeAttributes(model.faces[0].surface->evaluate(d.y, d.z)).H;
-    const double e = std::abs(d.x - h) / std::abs(h);
-    worst = std::isnan(e) ? std::numeric_limits<double>::infinity() : std::max(worst, e);
-    ++n;
-  }
-  return {worst, n};
+  return worstPixelError(renderer.renderViewport(96, 72, 0.0, true), model,
+                         [](const GeometricAttributes& a) { return a.H; });
 }
 
 TEST(ExactMode, GlShowsTheAnalyticValue) {
@@ -88,17 +95,8 @@ TEST(ExactMode, GlHighDegreeFaceShowsTheAnalyticValue) {
   ASSERT_EQ(model.faces[0].surface->nurbsData()->surface->degreeU(), 12);
   SceneRenderer renderer(scene, model, Backend::Gl, PrepareOptions{});
   EXPECT_EQ(renderer.prepared().exactFaces, 1);
-  const RenderResult r = renderer.renderViewport(96, 72, 0.0, true);
-  double worst = 0.0;
-  std::size_t n = 0;
-  for (std::size_t k = 0; k < r.covered.size(); ++k) {
-    if (!r.covered[k]) continue;
-    const glm::vec4 d = r.data[k];
-    const double su = computeAttributes(model.faces[0].surface->evaluate(d.y, d.z)).su;
-    const double e = std::abs(d.x - su) / std::abs(su);
-    worst = std::isnan(e) ? std::numeric_limits<double>::infinity() : std::max(worst, e);
-    ++n;
-  }
+  const auto [worst, n] = worstPixelError(renderer.renderViewport(96, 72, 0.0, true), model,
+                                          [](const GeometricAttributes& a) { return a.su; });
   EXPECT_GT(n, 1000u);
   EXPECT_LT(worst, 1e-5);
 }
