@@ -171,6 +171,33 @@ TEST(AutoRange, PlanarAreaDoesNotCollapseTheCurvatureRange) {
   EXPECT_EQ(r.hi, 0.5);
 }
 
+// Round-off of a constant attribute (|Su| = 93.6705 +- 5e-6 on an offset tube: 5e-8 relative) is flat for every
+// attribute and rule that reads the data, at any scale; a spread of 1e-5 relative is not.
+TEST(AutoRange, ConstantUpToRoundOffIsFlatForEveryAttribute) {
+  std::mt19937_64 rng(26);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  for (const Attribute a : {Attribute::Su, Attribute::Suv, Attribute::N, Attribute::H})
+    for (const double scale : {1e-6, 1.0, 93.6705, 1e8})
+      for (const double spread : {5e-8, 1e-5}) {
+        std::vector<WeightedValue> samples;
+        for (int i = 0; i < 500; ++i) samples.push_back({scale * (1.0 + spread * unit(rng)), 1.0 + unit(rng) * 0.5});
+        for (const RangeKind kind : {RangeKind::Auto, RangeKind::Minmax}) {
+          AttributeSpec spec;
+          spec.name = std::string(attributeName(a));
+          spec.attribute = a;
+          spec.range.kind = kind;
+          const ResolvedRange r = resolveAttributeRange(spec, samples, attributeNoiseFloor(a, 10.0), "x.json");
+          SCOPED_TRACE(spec.name + " scale " + std::to_string(scale) + " spread " + std::to_string(spread));
+          // H at 1e-6 spreads over less than its noise floor (1e-6 / L, L = 10): flat whatever its relative spread.
+          const bool underFloor = 2.0 * spread * scale <= attributeNoiseFloor(a, 10.0);
+          EXPECT_EQ(r.rule == RangeRule::Flat, spread < kRelativeNoise || underFloor);
+          if (r.rule == RangeRule::Flat && !underFloor) {
+            EXPECT_NEAR(r.flatValue, scale, 1e-6 * scale);
+          }
+        }
+      }
+}
+
 // Visibility for range samples is per face: a face on the outside counts with every triangle, however small
 // its triangles are against the ray grid's spacing; a face hidden inside the part counts with none.
 TEST(VisibleTriangles, WholeFacesOnTheOutsideHiddenFacesOut) {
