@@ -205,7 +205,7 @@ SurfaceModel readCadFileInProcess(const std::string& path) {
                                ") skipped: " + c.skipReason);
       c.face.surface = std::make_shared<UnconvertedSurface>(c.face.domain);
       c.face.trims.clear();
-      if (skipped.empty()) firstSkip = "face " + std::to_string(index) + " (" + c.type + ") " + c.skipReason;
+      if (skipped.empty()) firstSkip = "face " + std::to_string(index) + " (" + c.type + "): " + c.skipReason;
       skipped += (skipped.empty() ? "" : ", ") + std::to_string(index);
       ++skippedCount;
     }

@@ -446,7 +446,7 @@ TEST(CadReader, NoConvertibleFaceIsOneInputError) {
     ADD_FAILURE() << "no InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), path);
-    EXPECT_EQ(std::string(e.what()).find(path + ": no face could be converted: face 0 (offset) "), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).find(path + ": no face could be converted: face 0 (offset): "), 0u) << e.what();
     EXPECT_NE(std::string(e.what()).find("(and 1 more face)"), std::string::npos) << e.what();
   }
 }
