@@ -6,6 +6,7 @@
 #include "render/scene_renderer.h"
 
 #include "geometry/model/attributes.h"
+#include "geometry/nurbs/nurbs_surface.h"
 #include "io/model_loader.h"
 #include "kernels/nurbs_eval.h"
 
@@ -30,6 +31,25 @@ const char* kScene = R"({
   "image": {"legend": false}
 })";
 
+// Largest relative error of the shown value (slot 0 of face 0) against `value` of geometry's evaluation at
+// each covered pixel's read-back (u,v), and how many pixels there were.
+std::pair<double, std::size_t> worstPixelError(const RenderResult& r, const SurfaceModel& model,
+                                               double (*value)(const GeometricAttributes&)) {
+  double worst = 0.0;
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < r.covered.size(); ++k) {
+    if (!r.covered[k]) continue;
+    const glm::vec4 d = r.data[k];
+    EXPECT_EQ(shared::pixelSlot(d), 0) << "every covered pixel shows slot 0";
+    EXPECT_EQ(shared::pixelFace(d), 0);
+    const double x = value(computeAttributes(model.faces[0].surface->evaluate(d.y, d.z)));
+    const double e = std::abs(d.x - x) / std::abs(x);
+    worst = std::isnan(e) ? std::numeric_limits<double>::infinity() : std::max(worst, e);
+    ++n;
+  }
+  return {worst, n};
+}
+
 // Largest relative error of the shown value against H over all covered pixels, and how many there were.
 std::pair<double, std::size_t> maxRelativeError(Backend backend, Evaluation evaluation,
                                                 Precision precision = Precision::Auto) {
@@ -41,20 +61,8 @@ std::pair<double, std::size_t> maxRelativeError(Backend backend, Evaluation eval
   coarse.tolerance = 0.25;  // a few hundred triangles: linear blends are visibly off
   SceneRenderer renderer(scene, model, backend, coarse);
   EXPECT_LT(renderer.prepared().indices.size() / 3, 5000u);
-  const RenderResult r = renderer.renderViewport(96, 72, 0.0, true);
-  double worst = 0.0;
-  std::size_t n = 0;
-  for (std::size_t k = 0; k < r.covered.size(); ++k) {
-    if (!r.covered[k]) continue;
-    const glm::vec4 d = r.data[k];
-    EXPECT_EQ(shared::pixelSlot(d), 0) << "every covered pixel shows slot 0";
-    EXPECT_EQ(shared::pixelFace(d), 0);
-    const double h = computeAttributes(model.faces[0].surface->evaluate(d.y, d.z)).H;
-    const double e = std::abs(d.x - h) / std::abs(h);
-    worst = std::isnan(e) ? std::numeric_limits<double>::infinity() : std::max(worst, e);
-    ++n;
-  }
-  return {worst, n};
+  return worstPixelError(renderer.renderViewport(96, 72, 0.0, true), model,
+                         [](const GeometricAttributes& a) { return a.H; });
 }
 
 TEST(ExactMode, GlShowsTheAnalyticValue) {
@@ -74,6 +82,23 @@ TEST(ExactMode, GlFloatShowsTheAnalyticValue) {
   std::cout << "float exact H: worst relative error " << exact << " over " << n << " pixels\n";
   EXPECT_GT(n, 1000u);
   EXPECT_LT(exact, 1e-4);
+}
+
+// A degree-12 B-spline face (tests/data/OCC26138_Torus.igs, OpenCASCADE's test data): the GL program is
+// compiled for the scene's degree (AB_MAX_DEGREE 12) and shows |Su| of geometry's evaluation at each pixel.
+TEST(ExactMode, GlHighDegreeFaceShowsTheAnalyticValue) {
+  Scene scene = parseScene(R"({"surface": "OCC26138_Torus.igs", "attributes": [{"name": "su"}],
+    "layout": {"cells": [["su"]]}, "lens": {"size": 1.0}, "camera": {"auto": true}, "image": {"legend": false}})",
+                           std::string(AB_TEST_DATA_DIR) + "/degree12.scene.json");
+  scene.evaluation = Evaluation::Exact;
+  const SurfaceModel model = test::sceneModel(scene);
+  ASSERT_EQ(model.faces[0].surface->nurbsData()->surface->degreeU(), 12);
+  SceneRenderer renderer(scene, model, Backend::Gl, PrepareOptions{});
+  EXPECT_EQ(renderer.prepared().exactFaces, 1);
+  const auto [worst, n] = worstPixelError(renderer.renderViewport(96, 72, 0.0, true), model,
+                                          [](const GeometricAttributes& a) { return a.su; });
+  EXPECT_GT(n, 1000u);
+  EXPECT_LT(worst, 1e-5);
 }
 
 TEST(ExactMode, CpuShowsTheAnalyticValue) {
