@@ -3,6 +3,8 @@
 // adaptive patch table for the GLSL patch basis (kernels/patch_eval.h).
 #include "geometry/subdiv/subdiv_surface.h"
 
+#include "geometry/subdiv/internal/subdiv_limit.h"
+
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
@@ -72,6 +74,46 @@ void encodeBezierPatch(GpuFaceEncoder& out) {
 }
 
 }  // namespace
+
+std::optional<LimitPatchFace> SubdivFace::limitPatchFace(GpuEncodingCache& cache) const {
+  if (!hasLimitSurface()) return std::nullopt;
+  using MeshPatches = std::vector<std::vector<LimitPatch>>;
+  const MeshPatches& mesh = cache.get<MeshPatches>(meshId(), [this] { return meshLimitPatches(); });
+  const std::vector<LimitPatch>& patches = mesh[static_cast<std::size_t>(baseFace())];
+  if (patches.empty()) return std::nullopt;
+  return LimitPatchFace{faceSize(), subFaceColumns(), &patches};
+}
+
+std::vector<std::vector<LimitPatch>> SubdivFace::meshLimitPatches() const {
+  const SubdivLimit& limit = *limit_;
+  const size_t numFaces = limit.faceSizes.size();
+  std::vector<std::vector<LimitPatch>> out(numFaces);
+  // Bilinear: no patch tables
+  // Ptex faces -> (base face, sub-face).
+  std::vector<std::pair<int, int>> ptexFace;
+  for (size_t f = 0; f < numFaces; ++f) {
+    const int count = limit.subFaceColumns[f] > 0 ? limit.faceSizes[f] : 1;
+    for (int k = 0; k < count; ++k) ptexFace.emplace_back(static_cast<int>(f), k);
+  }
+  for (const SubdivLimit::Chunk& chunk : limit.chunks)
+    for (int array = 0; array < chunk.table->GetNumPatchArrays(); ++array)
+      for (int i = 0; i < chunk.table->GetNumPatches(array); ++i) {
+        const OpenSubdiv::Far::PatchParam param = chunk.table->GetPatchParam(array, i);
+        const OpenSubdiv::Far::ConstIndexArray tableCvs = chunk.table->GetPatchVertices(array, i);
+        const size_t first = static_cast<size_t>(&tableCvs[0] - chunk.table->GetPatchControlVerticesTable().data());
+        const auto [face, subFace] = ptexFace[static_cast<size_t>(param.GetFaceId())];
+        if (!(limit.flags[static_cast<size_t>(face)] & SubdivLimit::kHasLimit)) continue;
+        LimitPatch patch;
+        patch.type = static_cast<int>(chunk.table->GetPatchArrayDescriptor(array).GetType());
+        patch.subFace = subFace;
+        patch.field0 = param.field0;
+        patch.field1 = param.field1;
+        for (size_t c = 0; c < static_cast<size_t>(tableCvs.size()); ++c)
+          patch.points.push_back(limit.points[static_cast<size_t>(chunk.cvs[first + c])]);
+        out[static_cast<size_t>(face)].push_back(std::move(patch));
+      }
+  return out;
+}
 
 int SubdivFace::encodeForGpu(const ParamDomain& d, GpuFaceEncoder& out) const {
   if (d.u0 == 0.0 && d.u1 == 1.0 && d.v0 == 0.0 && d.v1 == 1.0 && fitBezierPatch(*this, out.controlPoints)) {

@@ -1,7 +1,7 @@
 #pragma once
-// Subdivision limit surfaces of polygon control meshes, evaluated exactly with OpenSubdiv (Bfr) in double
-// precision. A control mesh becomes a SurfaceModel with one SubdivFace per base face; all faces share one
-// prepared OpenSubdiv topology. OpenSubdiv types stay in subdiv_surface.cpp.
+// Subdivision limit surfaces of polygon control meshes, evaluated exactly with OpenSubdiv in double precision. A
+// control mesh becomes a SurfaceModel with one SubdivFace per base face; all share one Far patch table and patch
+// map built once per model (internal/subdiv_limit.h), through which every point is evaluated.
 //
 // Face-local parameters (s,t) in [0,1]^2, per base face with vertices c0..c(n-1) in file order:
 // - quad (Catmark, Bilinear): Bfr's own quad parameterization: c0 at (0,0), c1 at (1,0), c2 at (1,1),
@@ -18,9 +18,9 @@
 //   The surface is continuous across sub-faces, its parameterization is not (tile k's edge a = 1 meets
 //   tile k+1's edge b = 1); a tile edge inside the unit square belongs to the tile above or right of it.
 // Faces OpenSubdiv gives no limit surface (holes) evaluate to NaN everywhere.
-// Accuracy: regular regions are exact polynomial patches (to rounding). Bfr approximates the limit next
-// to extraordinary vertices and sharp features with Gregory patches; we refine to level 6, so that only
-// corners of 1/64 of the face's parameter extent are approximate.
+// Accuracy: regular regions are exact polynomial patches (to rounding). The patch table (as Bfr, the tests'
+// reference, subdiv_bfr.h) uses Gregory patches next to extraordinary vertices and sharp features; we refine
+// to level 6, so that only corners of 1/64 of the face's parameter extent are approximate.
 #include "geometry/model/gpu_encoding.h"
 #include "geometry/model/surface_model.h"
 
@@ -68,10 +68,10 @@ SurfaceModel buildSubdivModel(const ControlMesh& mesh, SubdivScheme scheme);
 const char* schemeName(SubdivScheme s);
 
 // One patch of OpenSubdiv's adaptive patch table of a control mesh (Far::PatchTable: feature-adaptive
-// refinement to the level the faces are evaluated at (kApproxLevel in subdiv_surface.cpp, Bfr's approximation
+// refinement to the level the faces are evaluated at (kApproxLevel in internal/subdiv_limit.h, Bfr's approximation
 // level), infinitely sharp patches, Gregory-basis end caps, double precision), as the fragment stage
-// evaluates it through OpenSubdiv's GLSL patch basis (kernels/patch_eval.h). Bfr builds the same patches
-// per face, so both evaluate the same surface.
+// evaluates it through OpenSubdiv's GLSL patch basis (kernels/patch_eval.h): copies of the patches of the
+// table SubdivFace::evaluate uses, so both evaluate the same surface.
 struct LimitPatch {
   int type = 0;     // Far::PatchDescriptor::Type: 5 LOOP, 6 REGULAR (B-spline), 9 GREGORY_BASIS, 10 GREGORY_TRIANGLE
   int subFace = 0;  // the base face's sub-face (ptex face) it lies in: 0 for quads and Loop triangles, k for
@@ -129,7 +129,7 @@ class SubdivFace final : public Surface {
   // Bfr's sub-face tiling of an n-gon: U (columns; 0 for quads and Loop triangles).
   int subFaceColumns() const;
   // The patches of every base face of this face's control mesh (index: base face; empty: no limit surface).
-  // Builds OpenSubdiv's patch table on each call (milliseconds for small meshes): call once per mesh.
+  // Copies them out of the mesh's shared patch table on each call: call once per mesh (limitPatchFace caches).
   std::vector<std::vector<LimitPatch>> meshLimitPatches() const;
   // The face's patches, its mesh's built once per cache (none: no limit surface, no patches).
   std::optional<LimitPatchFace> limitPatchFace(GpuEncodingCache& cache) const;

@@ -1,0 +1,75 @@
+#pragma once
+// Internal to geometry/subdiv: the one OpenSubdiv structure of a control mesh that every SubdivFace of it
+// shares (Far::PatchTable, Far::PatchMap and the patch points, built once per model), and the helpers the
+// room's files share. Not a public header: OpenSubdiv types stay inside the room.
+#include "geometry/subdiv/subdiv_surface.h"
+
+#include <opensubdiv/far/patchMap.h>
+#include <opensubdiv/far/patchTable.h>
+#include <opensubdiv/far/topologyRefiner.h>
+
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace ab {
+
+// Everything evaluation needs, prepared once for all faces. Per base face only a few integers (no heap
+// object per face): the patches live in adaptive Far::PatchTables (feature-adaptive refinement to
+// kApproxLevel, Gregory-basis end caps, double precision), found per (ptex face, u, v) by a Far::PatchMap,
+// their control points in one flat array. The faces are split into chunks of kChunkFaces consecutive faces,
+// one patch table and patch map each, built one after the other from the same base refiner (refined for the
+// chunk's faces only, then unrefined): Far's refined topology of a whole mesh of irregular vertices takes
+// about 10 KB per face while it is built, a chunk's only for the chunk. The chunks' patches are the same
+// patches one table of all faces would hold (a face's patches depend on its neighbourhood only).
+// Bilinear meshes (no adaptive patch tables in OpenSubdiv) keep only the control points: their limit surface
+// is the bilinear quad of each face or sub-face.
+struct SubdivLimit {
+  enum Flag : std::uint8_t { kHasLimit = 1, kRegular = 2 };
+  static constexpr int kChunkFaces = 8192;
+  // One chunk's patches: the table (its own control vertex indices refer to the chunk's refinement),
+  // its patch map and the control vertex indices into `points`, parallel to the table's.
+  struct Chunk {
+    std::unique_ptr<const OpenSubdiv::Far::PatchTable> table;
+    std::unique_ptr<const OpenSubdiv::Far::PatchMap> map;
+    std::vector<int> cvs;
+  };
+  SubdivScheme scheme = SubdivScheme::Catmark;
+  std::vector<int> faceSizes;
+  std::vector<size_t> faceVertexOffset;  // first entry of face f in faceVertices
+  std::vector<int> faceVertices;         // base-mesh vertex indices, as in ControlMesh
+  std::vector<std::uint8_t> subFaceColumns;  // U of the sub-face tiling (0 for faces without sub-faces)
+  std::vector<std::uint8_t> flags;           // Flag bits per face
+  std::vector<int> firstPtex;                // the ptex face of the face's first sub-face
+  std::vector<Chunk> chunks;  // face f's patches are in chunks[f / kChunkFaces]; none for Bilinear
+  // Patch control points: the mesh's points, then the refined and end-cap points the chunks use.
+  std::vector<glm::dvec3> points;
+};
+
+// Feature-adaptive refinement level of the patch table (and of Bfr's reference patch trees): Gregory end
+// caps (an approximation) only in corners of 1/64 of a face's parameter extent.
+inline constexpr int kApproxLevel = 6;
+// Slack for (s,t) printed with %.17g on a domain edge or triangle diagonal.
+inline constexpr double kParamTol = 1e-12;
+
+// "control mesh: " + what, as a GeometryError.
+[[noreturn]] void badControlMesh(const std::string& what);
+
+// Far's topology of a validated mesh (creases, corners, holes, boundary interpolation as given).
+std::unique_ptr<OpenSubdiv::Far::TopologyRefiner> createRefiner(const ControlMesh& mesh, SubdivScheme scheme);
+
+// Fills everything of `limit` but faceSizes/faceVertices/offsets (which it reads): flags, tiling, patch
+// table, patch map and points (subdiv_limit.cpp). Consumes the refiner's refinement.
+void buildLimit(const ControlMesh& mesh, OpenSubdiv::Far::TopologyRefiner& refiner, SubdivLimit& limit);
+
+// The face's sub-face (tile) of (s,t), its local (a,b) in [0,1]^2 and da/ds, db/dt; false off the tiles.
+struct SubFacePoint {
+  int subFace = 0;
+  double a = 0, b = 0, da = 1, db = 1;
+};
+bool locateSubFace(int faceSize, int columns, double s, double t, SubFacePoint& out);
+
+// P and derivatives at (s,t) of face f through the patch table (or the bilinear quads); NaN off the surface.
+SurfaceSample evaluateLimit(const SubdivLimit& limit, int face, double s, double t);
+
+}  // namespace ab

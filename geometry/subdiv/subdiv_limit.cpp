@@ -1,0 +1,272 @@
+// The one patch table of a control mesh (SubdivLimit, subdiv_limit.h): built once per model from Far's
+// feature-adaptive refinement, evaluated per (face, s, t) through Far::PatchMap's quadtree and
+// Far::PatchTable::EvaluateBasis (positions, first and second derivatives).
+#include "geometry/subdiv/internal/subdiv_limit.h"
+
+#include <opensubdiv/bfr/parameterization.h>
+#include <opensubdiv/bfr/refinerSurfaceFactory.h>
+#include <opensubdiv/far/patchTableFactory.h>
+#include <opensubdiv/far/primvarRefiner.h>
+#include <opensubdiv/far/ptexIndices.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace ab {
+
+namespace osd = OpenSubdiv;
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+SurfaceSample nanSample() {
+  const glm::dvec3 n(kNaN);
+  return {n, n, n, n, n, n};
+}
+
+// A point as Far::PrimvarRefiner and the local point stencils combine them.
+struct FarPoint {
+  glm::dvec3 p{0.0};
+  void Clear() { p = glm::dvec3(0.0); }
+  void AddWithWeight(const FarPoint& src, double w) { p += w * src.p; }
+};
+
+// U of Bfr's sub-face tiling, read back from Bfr's parameterization of an n-gon: vertex k of the face sits
+// at tile (k % U, k / U), so U is the first vertex whose tile starts a second row.
+int tilingColumns(const osd::Bfr::Parameterization& param) {
+  if (!param.HasSubFaces()) return 0;
+  for (int k = 1; k < param.GetFaceSize(); ++k) {
+    double uv[2];
+    param.GetVertexCoord(k, uv);
+    if (uv[1] > 0.0) return k;
+  }
+  return param.GetFaceSize();
+}
+
+// Which faces have a limit surface (Bfr's answer: holes and, without boundary interpolation, faces on the
+// boundary have none), their sub-face tiling and their first ptex face, all from the base level.
+void describeFaces(osd::Far::TopologyRefiner& refiner, SubdivLimit& limit) {
+  const int numFaces = static_cast<int>(limit.faceSizes.size());
+  const osd::Bfr::RefinerSurfaceFactory<> factory(refiner);
+  const osd::Far::PtexIndices ptex(refiner);
+  limit.flags.assign(static_cast<size_t>(numFaces), 0);
+  limit.subFaceColumns.assign(static_cast<size_t>(numFaces), 0);
+  limit.firstPtex.resize(static_cast<size_t>(numFaces));
+  const osd::Sdc::SchemeType scheme = refiner.GetSchemeType();
+  for (int f = 0; f < numFaces; ++f) {
+    if (factory.FaceHasLimitSurface(f)) limit.flags[static_cast<size_t>(f)] = SubdivLimit::kHasLimit;
+    const osd::Bfr::Parameterization param(scheme, limit.faceSizes[static_cast<size_t>(f)]);
+    limit.subFaceColumns[static_cast<size_t>(f)] = static_cast<std::uint8_t>(tilingColumns(param));
+    limit.firstPtex[static_cast<size_t>(f)] = ptex.GetFaceId(f);
+  }
+}
+
+// The options of Bfr's patch trees (Bfr::SurfaceFactory at approximation level kApproxLevel): sharp features
+// isolated like smooth ones, infinitely sharp patches, no legacy sharp corners, Gregory end caps, doubles.
+osd::Far::PatchTableFactory::Options patchOptions() {
+  using Factory = osd::Far::PatchTableFactory;
+  Factory::Options options(kApproxLevel);
+  options.SetEndCapType(Factory::Options::ENDCAP_GREGORY_BASIS);
+  options.SetPatchPrecision<double>();
+  options.useInfSharpPatch = true;
+  options.useSingleCreasePatch = false;
+  options.generateLegacySharpCornerPatches = false;
+  options.generateVaryingTables = false;
+  return options;
+}
+
+// The chunk's control vertices in limit.points: the table's indices count the refinement's vertices of every
+// level, then the end caps' local points; base vertices keep their index, the others the chunk uses are
+// appended.
+void addChunkPoints(const ControlMesh& mesh, const osd::Far::TopologyRefiner& refiner, SubdivLimit::Chunk& chunk,
+                    std::vector<glm::dvec3>& points) {
+  const osd::Far::PatchTable& table = *chunk.table;
+  const int refined = refiner.GetNumVerticesTotal();
+  std::vector<FarPoint> local(static_cast<size_t>(refined + table.GetNumLocalPoints()));
+  for (size_t i = 0; i < mesh.points.size(); ++i) local[i].p = mesh.points[i];
+  osd::Far::PrimvarRefinerReal<double> primvars(refiner);
+  FarPoint* src = local.data();
+  for (int level = 1; level <= refiner.GetMaxLevel(); ++level) {
+    FarPoint* dst = src + refiner.GetLevel(level - 1).GetNumVertices();
+    primvars.Interpolate(level, src, dst);
+    src = dst;
+  }
+  // PatchTable::ComputeLocalPointValues reads the stencils as float whatever their precision: apply the
+  // double table itself.
+  if (table.GetNumLocalPoints() > 0) {
+    if (!table.LocalPointStencilPrecisionMatchesType<double>())
+      throw std::logic_error("OpenSubdiv built single-precision local point stencils");
+    table.GetLocalPointStencilTable<double>()->UpdateValues(local.data(), local.data() + refined);
+  }
+  const int base = static_cast<int>(mesh.points.size());
+  std::vector<int> index(local.size(), -1);
+  chunk.cvs = table.GetPatchControlVerticesTable();
+  for (int& cv : chunk.cvs) {
+    if (cv < base) continue;
+    int& at = index[static_cast<size_t>(cv)];
+    if (at < 0) {
+      at = static_cast<int>(points.size());
+      points.push_back(local[static_cast<size_t>(cv)].p);
+    }
+    cv = at;
+  }
+}
+
+bool isRegularType(osd::Far::PatchDescriptor::Type t) {
+  return t == osd::Far::PatchDescriptor::REGULAR || t == osd::Far::PatchDescriptor::LOOP;
+}
+
+// A face is regular (one polynomial patch, as Bfr's Surface::IsRegular) when its only patch is a regular
+// one at depth 0 and it has no sub-faces.
+void markRegularFaces(SubdivLimit& limit) {
+  std::vector<int> faceOfPtex;
+  for (size_t f = 0; f < limit.faceSizes.size(); ++f)
+    if (limit.subFaceColumns[f] == 0) {
+      faceOfPtex.resize(static_cast<size_t>(limit.firstPtex[f]) + 1, -1);
+      faceOfPtex[static_cast<size_t>(limit.firstPtex[f])] = static_cast<int>(f);
+    }
+  std::vector<int> patchCount(limit.faceSizes.size(), 0);
+  std::vector<bool> regular(limit.faceSizes.size(), false);
+  for (const SubdivLimit::Chunk& chunk : limit.chunks) {
+    const osd::Far::PatchTable& table = *chunk.table;
+    for (int array = 0; array < table.GetNumPatchArrays(); ++array) {
+    const bool regularType = isRegularType(table.GetPatchArrayDescriptor(array).GetType());
+    for (int i = 0; i < table.GetNumPatches(array); ++i) {
+      const osd::Far::PatchParam param = table.GetPatchParam(array, i);
+      const size_t ptex = static_cast<size_t>(param.GetFaceId());
+      if (ptex >= faceOfPtex.size() || faceOfPtex[ptex] < 0) continue;
+      const size_t f = static_cast<size_t>(faceOfPtex[ptex]);
+      ++patchCount[f];
+      regular[f] = regularType && param.GetDepth() == 0;
+    }
+    }
+  }
+  for (size_t f = 0; f < limit.faceSizes.size(); ++f)
+    if ((limit.flags[f] & SubdivLimit::kHasLimit) && patchCount[f] == 1 && regular[f])
+      limit.flags[f] |= SubdivLimit::kRegular;
+}
+
+// Bilinear limit: the face's quad (c0 (0,0), c1 (1,0), c2 (1,1), c3 (0,1)) or, for sub-face k of an n-gon,
+// the quad of ck, the midpoint of edge k, the centre and the midpoint of edge k-1.
+SurfaceSample evaluateBilinear(const SubdivLimit& limit, int face, const SubFacePoint& at, bool subFaces) {
+  const int n = limit.faceSizes[static_cast<size_t>(face)];
+  const int* cv = &limit.faceVertices[limit.faceVertexOffset[static_cast<size_t>(face)]];
+  auto corner = [&](int k) { return limit.points[static_cast<size_t>(cv[(k % n + n) % n])]; };
+  glm::dvec3 q[4];  // at (0,0), (1,0), (1,1), (0,1)
+  if (!subFaces) {
+    for (int k = 0; k < 4; ++k) q[k] = corner(k);
+  } else {
+    const int k = at.subFace;
+    glm::dvec3 centre(0.0);
+    for (int i = 0; i < n; ++i) centre += corner(i);
+    q[0] = corner(k);
+    q[1] = 0.5 * (corner(k) + corner(k + 1));
+    q[2] = centre / static_cast<double>(n);
+    q[3] = 0.5 * (corner(k - 1) + corner(k));
+  }
+  const double a = at.a, b = at.b;
+  SurfaceSample r;
+  r.p = (1 - a) * (1 - b) * q[0] + a * (1 - b) * q[1] + a * b * q[2] + (1 - a) * b * q[3];
+  r.su = ((1 - b) * (q[1] - q[0]) + b * (q[2] - q[3])) * at.da;
+  r.sv = ((1 - a) * (q[3] - q[0]) + a * (q[2] - q[1])) * at.db;
+  r.suu = r.svv = glm::dvec3(0.0);
+  r.suv = (q[0] - q[1] + q[2] - q[3]) * (at.da * at.db);
+  return r;
+}
+
+}  // namespace
+
+void buildLimit(const ControlMesh& mesh, osd::Far::TopologyRefiner& refiner, SubdivLimit& limit) {
+  describeFaces(refiner, limit);
+  if (limit.scheme == SubdivScheme::Bilinear) {  // adaptive patch tables are Catmark and Loop only
+    limit.points = mesh.points;
+    for (size_t f = 0; f < limit.faceSizes.size(); ++f)
+      if ((limit.flags[f] & SubdivLimit::kHasLimit) && limit.faceSizes[f] == 4) limit.flags[f] |= SubdivLimit::kRegular;
+    return;
+  }
+  const osd::Far::PatchTableFactory::Options options = patchOptions();
+  limit.points = mesh.points;
+  const int numFaces = static_cast<int>(limit.faceSizes.size());
+  std::vector<int> faces;
+  for (int first = 0; first < numFaces; first += SubdivLimit::kChunkFaces) {
+    faces.clear();
+    for (int f = first; f < std::min(numFaces, first + SubdivLimit::kChunkFaces); ++f) faces.push_back(f);
+    const osd::Far::ConstIndexArray selected(faces.data(), static_cast<int>(faces.size()));
+    refiner.RefineAdaptive(options.GetRefineAdaptiveOptions(), selected);
+    SubdivLimit::Chunk chunk;
+    chunk.table.reset(osd::Far::PatchTableFactory::Create(refiner, options, selected));
+    addChunkPoints(mesh, refiner, chunk, limit.points);
+    chunk.map = std::make_unique<const osd::Far::PatchMap>(*chunk.table);
+    limit.chunks.push_back(std::move(chunk));
+    refiner.Unrefine();
+  }
+  limit.points.shrink_to_fit();
+  markRegularFaces(limit);
+}
+
+bool locateSubFace(int faceSize, int columns, double s, double t, SubFacePoint& out) {
+  const int rows = (faceSize + columns - 1) / columns;
+  const int i = std::clamp(static_cast<int>(std::floor(s * columns)), 0, columns - 1);
+  const int j = std::clamp(static_cast<int>(std::floor(t * rows)), 0, rows - 1);
+  out.subFace = j * columns + i;
+  out.da = columns;
+  out.db = rows;
+  out.a = s * columns - i;
+  out.b = t * rows - j;
+  return out.subFace < faceSize;
+}
+
+SurfaceSample evaluateLimit(const SubdivLimit& limit, int face, double s, double t) {
+  const size_t f = static_cast<size_t>(face);
+  if (!(limit.flags[f] & SubdivLimit::kHasLimit) || !std::isfinite(s) || !std::isfinite(t)) return nanSample();
+  const int n = limit.faceSizes[f], columns = limit.subFaceColumns[f];
+  const bool triangle = n == 3 && limit.scheme == SubdivScheme::Loop;
+  SubFacePoint at{0, s, t, 1.0, 1.0};
+  if (triangle) {
+    if (s < -kParamTol || t < -kParamTol || s + t > 1.0 + kParamTol) return nanSample();
+  } else if (columns > 0 && !locateSubFace(n, columns, s, t, at)) {
+    return nanSample();
+  }
+  if (limit.chunks.empty()) return evaluateBilinear(limit, face, at, columns > 0);
+
+  // The patch of the ptex face holding (a,b) (found at the point clamped into the face; the basis itself
+  // extends polynomially a rounding error beyond it), its basis and control points.
+  const SubdivLimit::Chunk& chunk = limit.chunks[f / SubdivLimit::kChunkFaces];
+  const int ptex = limit.firstPtex[f] + at.subFace;
+  const osd::Far::PatchTable::PatchHandle* handle =
+      chunk.map->FindPatch(ptex, std::clamp(at.a, 0.0, 1.0), std::clamp(at.b, 0.0, 1.0));
+  if (handle == nullptr) return nanSample();
+  double w[6][20];
+  chunk.table->EvaluateBasis(*handle, at.a, at.b, w[0], w[1], w[2], w[3], w[4], w[5]);
+  // The patch's first control vertex in the table's (and so in chunk.cvs).
+  const osd::Far::ConstIndexArray tableCvs = chunk.table->GetPatchVertices(*handle);
+  const int count = tableCvs.size();
+  const int* cvs = &chunk.cvs[static_cast<size_t>(&tableCvs[0] - chunk.table->GetPatchControlVerticesTable().data())];
+  glm::dvec3 d[6] = {glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0),
+                     glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
+  for (int c = 0; c < count; ++c) {
+    const glm::dvec3& x = limit.points[static_cast<size_t>(cvs[c])];
+    for (int k = 0; k < 6; ++k) d[k] += w[k][c] * x;
+  }
+  // OpenSubdiv 3.5 scales the second derivatives of rotated (middle) sub-triangles of a Loop face by -f^2
+  // instead of f^2 (Far::internal::EvaluatePatchBasis applies the rotation sign to d2Scale twice over
+  // through d1Scale): P, Du, Dv are right, Duu, Duv, Dvv come back negated.
+  // It also scales derivatives by 2^depth, depth counted from the base face: below an n-gon's split the
+  // ptex face is half of that, so derivatives per ptex unit take the patch's parameter fraction instead.
+  const osd::Far::PatchParam param = chunk.table->GetPatchParam(*handle);
+  const double first = 1.0 / (param.GetParamFraction() * static_cast<double>(1 << param.GetDepth()));
+  const double second = (triangle && param.IsTriangleRotated() ? -1.0 : 1.0) * first * first;
+  SurfaceSample r;
+  r.p = d[0];
+  r.su = d[1] * (first * at.da);
+  r.sv = d[2] * (first * at.db);
+  r.suu = d[3] * (second * at.da * at.da);
+  r.suv = d[4] * (second * at.da * at.db);
+  r.svv = d[5] * (second * at.db * at.db);
+  return r;
+}
+
+}  // namespace ab
