@@ -9,6 +9,7 @@ add_executable(attrblocks_bench
   nurbs_bench.cpp
   product_bench.cpp
   subdiv_bench.cpp
+  subdiv_osd_bench.cpp
   tessellation_bench.cpp
   ${PROJECT_SOURCE_DIR}/tests/geometry/occt_peer.cpp
   ${PROJECT_SOURCE_DIR}/tests/geometry/test_surfaces.cpp

@@ -1,7 +1,8 @@
-// Subdivision limit evaluation (exact P and derivatives through OpenSubdiv Bfr, then computeAttributes)
-// at random (face, s, t) on a Catmull-Clark control mesh of about 10k quads with extraordinary vertices:
-// a cube whose faces are split into k x k quads (6 k^2 faces, eight valence-3 corners), pushed onto the
-// unit sphere. OpenCASCADE has no subdivision surfaces, so there is no peer.
+// Subdivision limit evaluation (exact P and derivatives through the model's OpenSubdiv patch tables, then
+// computeAttributes) at random (face, s, t) on a Catmull-Clark control mesh of about 10k (k = 41) and 1M
+// (k = 409) quads with extraordinary vertices: a cube whose faces are split into k x k quads (6 k^2 faces,
+// eight valence-3 corners), pushed onto the unit sphere. OpenCASCADE has no subdivision surfaces; the peer
+// is OpenSubdiv's own pipeline at the same points (BM_SubdivLimit/osd, subdiv_osd_bench.cpp).
 #include "base/parallel_for.h"
 #include "benchmarks/bench_common.h"
 #include "geometry/model/attributes.h"
@@ -86,11 +87,15 @@ void subdivLimit(benchmark::State& state) {
 
 }  // namespace
 
+void registerSubdivOsdBenchmarks(const BenchConfig& config);  // subdiv_osd_bench.cpp
+
 void registerSubdivBenchmarks(const BenchConfig& config) {
   auto* b = benchmark::RegisterBenchmark("BM_SubdivLimit/ours", subdivLimit);
   b->ArgNames({"k", "n", "threads"})->UseRealTime()->Unit(benchmark::kMillisecond);
   // k = 41: 6 * 41^2 = 10086 faces.
   for (int t : kThreadCounts) b->Args({config.smoke ? 3 : 41, config.smoke ? 100 : 65536, t});
+  if (!config.smoke) b->Args({409, 65536, 1});  // 6 * 409^2 = 1003686 faces
+  registerSubdivOsdBenchmarks(config);
 }
 
 }  // namespace ab::bench

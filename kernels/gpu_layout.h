@@ -125,14 +125,20 @@ struct BandLine {
 };
 
 // A visible face evaluated through OpenSubdiv's patch basis (kernels/patch_eval.h): its patches in the
-// SubPatch buffer (count 0: not such a face). `columns` > 0: an n-gon (faceSize corners) tiled into
-// Bfr's sub-faces, `columns` tiles per row (geometry/subdiv/subdiv_surface.h).
+// SubPatch buffer (count 0: not such a face), entries firstPatch + [0, patchCount), followed by the face's
+// patch quadtree: the root node of sub-face k at entry patchCount + k, then the inner nodes. `columns` > 0:
+// an n-gon (faceSize corners) tiled into Bfr's sub-faces, `columns` tiles per row
+// (geometry/subdiv/subdiv_surface.h).
 struct PatchFace {
   int firstPatch, patchCount, faceSize, columns;
 };
 
 // One patch of OpenSubdiv's Far::PatchTable: descriptor type (OSD_PATCH_DESCRIPTOR_*), the sub-face it
-// lies in, Far::PatchParam bits and its control points (w = 1) in the control point buffer.
+// lies in, Far::PatchParam bits and its control points (w = 1) in the control point buffer. Or a node of a
+// face's patch quadtree (type kSubPatchNode), the same tree as Far::PatchMap's: its four quadrants' entries
+// (relative to the face's firstPatch; < patchCount: a patch, above: a node, -1: none) in field0, field1,
+// firstControlPoint, controlPointCount, quadrants numbered as Far::PatchMap numbers them.
+AB_CONST int kSubPatchNode = -1;
 struct SubPatch {
   int type, subFace, field0, field1;
   int firstControlPoint, controlPointCount, subPatchPad0, subPatchPad1;

@@ -143,7 +143,8 @@ void encodeFace(const ModelFace& face, const FaceGrid& g, GpuEncodingCache& cach
     out.allFacesExact = false;
 }
 
-// The C++ evaluator of patch faces (shared::Context::evaluatePatchFace): Bfr through the face's surface.
+// The C++ evaluator of patch faces (shared::Context::evaluatePatchFace): the face's surface (SubdivFace: its
+// patch table through Far::PatchMap).
 bool evaluatePatchSurface(const void* user, int face, double u, double v, shared::SurfaceDerivs& s) {
   const auto& surfaces = *static_cast<const std::vector<std::shared_ptr<const Surface>>*>(user);
   const Surface* surface = surfaces[static_cast<std::size_t>(face)].get();

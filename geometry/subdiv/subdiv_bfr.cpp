@@ -94,7 +94,9 @@ SubdivBfrReference::SubdivBfrReference(const ControlMesh& mesh, SubdivScheme sch
 
 SubdivBfrReference::~SubdivBfrReference() = default;
 
-bool SubdivBfrReference::hasLimitSurface(int face) const { return impl_->surfaces[static_cast<size_t>(face)].IsValid(); }
+bool SubdivBfrReference::hasLimitSurface(int face) const {
+  return impl_->surfaces[static_cast<size_t>(face)].IsValid();
+}
 
 bool SubdivBfrReference::isRegular(int face) const {
   return hasLimitSurface(face) && impl_->surfaces[static_cast<size_t>(face)].IsRegular();

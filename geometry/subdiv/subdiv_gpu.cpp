@@ -9,6 +9,7 @@
 #include <glm/matrix.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 namespace ab {
@@ -73,6 +74,86 @@ void encodeBezierPatch(GpuFaceEncoder& out) {
   for (int k = 0; k < 2; ++k) out.knots.insert(out.knots.end(), {0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0});
 }
 
+// The face's patch quadtree (kernels/gpu_layout.h's kSubPatchNode entries): Far::PatchMap's tree, read back
+// from the patch map itself by finding the patch at the centre of every quadrant (a quadrant whose patch is
+// deeper than the quadrant becomes a node), so that the fragment stage descends to the patch the CPU finds.
+// Quadrants are squares [u0, u0 + size]^2 for quads; for Loop triangles triangles (corners c[0..2], c[0]
+// the right angle) split as Far::PatchMap splits them: 0 at c[0], 1 at c[1], 2 at c[2], 3 the middle one.
+class PatchQuadtree {
+ public:
+  PatchQuadtree(const SubdivLimit::Chunk& chunk, const std::vector<LimitPatch>& patches, int ptex, bool triangle,
+                std::vector<shared::SubPatch>& out)
+      : chunk_(chunk), patches_(patches), ptex_(ptex), triangle_(triangle), out_(out), first_(out.size()) {}
+
+  // Appends the roots of `subFaces` sub-faces, then their inner nodes.
+  void build(int subFaces) {
+    for (int k = 0; k < subFaces; ++k) out_.push_back({shared::kSubPatchNode, k, -1, -1, -1, -1, 0, 0});
+    for (int k = 0; k < subFaces; ++k) {
+      const size_t root = first_ + static_cast<size_t>(k);
+      rootDepth_ = -1;
+      fill(root, ptex_ + k, {glm::dvec2(0, 0), glm::dvec2(1, 0), glm::dvec2(0, 1)}, 0);
+    }
+  }
+
+ private:
+  using Region = std::array<glm::dvec2, 3>;  // triangles: corners; quads: origin, origin + (size, 0), unused
+
+  Region child(const Region& r, int q) const {
+    if (triangle_) {
+      const glm::dvec2 m01 = 0.5 * (r[0] + r[1]), m02 = 0.5 * (r[0] + r[2]), m12 = 0.5 * (r[1] + r[2]);
+      const Region children[4] = {{r[0], m01, m02}, {m01, r[1], m12}, {m02, m12, r[2]}, {m12, m02, m01}};
+      return children[q];
+    }
+    const double half = 0.5 * (r[1].x - r[0].x);
+    const glm::dvec2 o = r[0] + glm::dvec2(q & 1 ? half : 0.0, q & 2 ? half : 0.0);
+    return {o, o + glm::dvec2(half, 0.0), o + glm::dvec2(0.0, half)};
+  }
+
+  glm::dvec2 centre(const Region& r) const {
+    if (triangle_) return (r[0] + r[1] + r[2]) / 3.0;
+    const double size = r[1].x - r[0].x;
+    return r[0] + glm::dvec2(0.5 * size);
+  }
+
+  // The entry (in the face's list) of the patch Far::PatchMap finds at p, its depth below the sub-face.
+  std::pair<int, int> patchAt(int ptex, glm::dvec2 p) {
+    const OpenSubdiv::Far::PatchTable::PatchHandle* h = chunk_.map->FindPatch(ptex, p.x, p.y);
+    if (h == nullptr) return {-1, 0};
+    const OpenSubdiv::Far::PatchParam param = chunk_.table->GetPatchParam(*h);
+    for (size_t i = 0; i < patches_.size(); ++i)
+      if (patches_[i].field0 == param.field0 && patches_[i].field1 == param.field1) {
+        const int depth = static_cast<int>(param.GetDepth());
+        if (rootDepth_ < 0) rootDepth_ = param.NonQuadRoot() ? 1 : 0;
+        return {static_cast<int>(i), depth - rootDepth_};
+      }
+    return {-1, 0};
+  }
+
+  void fill(size_t node, int ptex, const Region& r, int level) {
+    for (int q = 0; q < 4; ++q) {
+      const Region c = child(r, q);
+      const auto [entry, depth] = patchAt(ptex, centre(c));
+      int value = entry;
+      if (entry >= 0 && depth > level + 1) {
+        value = static_cast<int>(patches_.size() + (out_.size() - first_));
+        out_.push_back({shared::kSubPatchNode, 0, -1, -1, -1, -1, 0, 0});
+        fill(out_.size() - 1, ptex, c, level + 1);
+      }
+      int* slots[4] = {&out_[node].field0, &out_[node].field1, &out_[node].firstControlPoint,
+                       &out_[node].controlPointCount};
+      *slots[q] = value;
+    }
+  }
+
+  const SubdivLimit::Chunk& chunk_;
+  const std::vector<LimitPatch>& patches_;
+  int ptex_;
+  bool triangle_;
+  std::vector<shared::SubPatch>& out_;
+  size_t first_;
+  int rootDepth_ = -1;
+};
+
 }  // namespace
 
 std::optional<LimitPatchFace> SubdivFace::limitPatchFace(GpuEncodingCache& cache) const {
@@ -134,6 +215,11 @@ int SubdivFace::encodeForGpu(const ParamDomain& d, GpuFaceEncoder& out) const {
     for (const glm::dvec3& x : p.points) out.controlPoints.emplace_back(x, 1.0);
     out.subPatches.push_back(sp);
   }
+  const SubdivLimit& mesh = *limit_;
+  const int subFaces = limit->columns > 0 ? limit->faceSize : 1;
+  PatchQuadtree(mesh.chunks[static_cast<size_t>(face_ / SubdivLimit::kChunkFaces)], patches,
+                mesh.firstPtex[static_cast<size_t>(face_)], isTriangle(), out.subPatches)
+      .build(subFaces);
   out.patches.patchCount = static_cast<int>(patches.size());
   out.patches.faceSize = limit->faceSize;
   out.patches.columns = limit->columns;

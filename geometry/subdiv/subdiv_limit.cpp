@@ -133,15 +133,15 @@ void markRegularFaces(SubdivLimit& limit) {
   for (const SubdivLimit::Chunk& chunk : limit.chunks) {
     const osd::Far::PatchTable& table = *chunk.table;
     for (int array = 0; array < table.GetNumPatchArrays(); ++array) {
-    const bool regularType = isRegularType(table.GetPatchArrayDescriptor(array).GetType());
-    for (int i = 0; i < table.GetNumPatches(array); ++i) {
-      const osd::Far::PatchParam param = table.GetPatchParam(array, i);
-      const size_t ptex = static_cast<size_t>(param.GetFaceId());
-      if (ptex >= faceOfPtex.size() || faceOfPtex[ptex] < 0) continue;
-      const size_t f = static_cast<size_t>(faceOfPtex[ptex]);
-      ++patchCount[f];
-      regular[f] = regularType && param.GetDepth() == 0;
-    }
+      const bool regularType = isRegularType(table.GetPatchArrayDescriptor(array).GetType());
+      for (int i = 0; i < table.GetNumPatches(array); ++i) {
+        const osd::Far::PatchParam param = table.GetPatchParam(array, i);
+        const size_t ptex = static_cast<size_t>(param.GetFaceId());
+        if (ptex >= faceOfPtex.size() || faceOfPtex[ptex] < 0) continue;
+        const size_t f = static_cast<size_t>(faceOfPtex[ptex]);
+        ++patchCount[f];
+        regular[f] = regularType && param.GetDepth() == 0;
+      }
     }
   }
   for (size_t f = 0; f < limit.faceSizes.size(); ++f)

@@ -1,10 +1,11 @@
 // Exact mode on the subdivision faces that are not one polynomial patch: OpenSubdiv's adaptive patch table
 // evaluated through OpenSubdiv's GLSL patch basis (kernels/patch_eval.h), read back from a compute shader
-// (shaders/shared_test.comp) at 1000 random points per face type and compared with Bfr (SubdivFace::evaluate
-// + computeAttributes, what probe prints): irregular Catmull-Clark quads (a cube), creased quads, n-gon
-// sub-faces (triangles and pentagons under Catmull-Clark) and Loop triangles (an octahedron). Then the
-// rendered pixels: every pixel's value in the GL data target against Bfr at the pixel's (u,v), and the GL
-// picture against the CPU renderer (which evaluates those faces through Bfr directly).
+// (shaders/shared_test.comp) at 1000 random points per face type and compared with the CPU
+// (SubdivFace::evaluate + computeAttributes, what probe prints; the patch found through Far::PatchMap, on the
+// GPU through the face's copy of its quadtree, so the values agree only where both find the same patch):
+// irregular Catmull-Clark quads (a cube), creased quads, n-gon sub-faces (triangles and pentagons under
+// Catmull-Clark) and Loop triangles (an octahedron). Then the rendered pixels: every pixel's value in the GL
+// data target against the CPU at the pixel's (u,v), and the GL picture against the CPU renderer.
 #include "render_fixtures.h"
 
 #include "render/prepared_scene.h"

@@ -36,12 +36,12 @@ struct SubdivLimit {
   };
   SubdivScheme scheme = SubdivScheme::Catmark;
   std::vector<int> faceSizes;
-  std::vector<size_t> faceVertexOffset;  // first entry of face f in faceVertices
-  std::vector<int> faceVertices;         // base-mesh vertex indices, as in ControlMesh
+  std::vector<size_t> faceVertexOffset;      // first entry of face f in faceVertices
+  std::vector<int> faceVertices;             // base-mesh vertex indices, as in ControlMesh
   std::vector<std::uint8_t> subFaceColumns;  // U of the sub-face tiling (0 for faces without sub-faces)
   std::vector<std::uint8_t> flags;           // Flag bits per face
   std::vector<int> firstPtex;                // the ptex face of the face's first sub-face
-  std::vector<Chunk> chunks;  // face f's patches are in chunks[f / kChunkFaces]; none for Bilinear
+  std::vector<Chunk> chunks;                 // face f's patches are in chunks[f / kChunkFaces]; none for Bilinear
   // Patch control points: the mesh's points, then the refined and end-cap points the chunks use.
   std::vector<glm::dvec3> points;
 };

@@ -80,8 +80,8 @@ ControlMesh ngons() {
       m.points.emplace_back(std::cos(a), std::sin(a) * (1.0 + 0.2 * k), z ? 1.3 : 0.0);
     }
   m.faceSizes = {5, 4, 4, 4, 4, 4, 3, 3, 3};
-  m.faceVertices = {4, 3, 2, 1, 0, 0, 1, 6, 5, 1, 2, 7, 6, 2, 3, 8, 7, 3,
-                    4, 9, 8, 4, 0, 5, 9, 5, 6, 7, 5, 7, 8, 5, 8, 9};
+  m.faceVertices = {4, 3, 2, 1, 0, 0, 1, 6, 5, 1, 2, 7, 6, 2, 3, 8, 7,
+                    3, 4, 9, 8, 4, 0, 5, 9, 5, 6, 7, 5, 7, 8, 5, 8, 9};
   addRingedPolygon(m, 6, {6, 0, 0});
   addRingedPolygon(m, 10, {0, 7, 0});
   return m;
