@@ -11,6 +11,8 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 
 namespace ab {
 namespace {
@@ -81,7 +83,8 @@ void encodeBezierPatch(GpuFaceEncoder& out) {
 // the right angle) split as Far::PatchMap splits them: 0 at c[0], 1 at c[1], 2 at c[2], 3 the middle one.
 class PatchQuadtree {
  public:
-  PatchQuadtree(const SubdivLimit::Chunk& chunk, const std::vector<LimitPatch>& patches, int ptex, bool triangle,
+  using Params = std::vector<std::pair<std::uint32_t, std::uint32_t>>;  // the face's patches' PatchParam bits
+  PatchQuadtree(const SubdivLimit::Chunk& chunk, const Params& patches, int ptex, bool triangle,
                 std::vector<shared::SubPatch>& out)
       : chunk_(chunk), patches_(patches), ptex_(ptex), triangle_(triangle), out_(out), first_(out.size()) {}
 
@@ -121,7 +124,7 @@ class PatchQuadtree {
     if (h == nullptr) return {-1, 0};
     const OpenSubdiv::Far::PatchParam param = chunk_.table->GetPatchParam(*h);
     for (size_t i = 0; i < patches_.size(); ++i)
-      if (patches_[i].field0 == param.field0 && patches_[i].field1 == param.field1) {
+      if (patches_[i].first == param.field0 && patches_[i].second == param.field1) {
         const int depth = static_cast<int>(param.GetDepth());
         if (rootDepth_ < 0) rootDepth_ = param.NonQuadRoot() ? 1 : 0;
         return {static_cast<int>(i), depth - rootDepth_};
@@ -146,13 +149,44 @@ class PatchQuadtree {
   }
 
   const SubdivLimit::Chunk& chunk_;
-  const std::vector<LimitPatch>& patches_;
+  const Params& patches_;
   int ptex_;
   bool triangle_;
   std::vector<shared::SubPatch>& out_;
   size_t first_;
   int rootDepth_ = -1;
 };
+
+// Which patches of the mesh's chunk tables belong to each face (faces in order, (array, patch) pairs), so
+// the encoding reads patches and points straight from the tables instead of copies per patch.
+struct FacePatchIndex {
+  std::vector<size_t> first;                 // face f's pairs: [first[f], first[f + 1])
+  std::vector<std::pair<int, int>> patches;  // (patch array, patch in the array) of the face's chunk table
+};
+
+FacePatchIndex indexFacePatches(const SubdivLimit& limit) {
+  const size_t numFaces = limit.faceSizes.size();
+  std::vector<int> faceOfPtex;
+  for (size_t f = 0; f < numFaces; ++f) {
+    const int count = limit.subFaceColumns[f] > 0 ? limit.faceSizes[f] : 1;
+    for (int k = 0; k < count; ++k) faceOfPtex.push_back(static_cast<int>(f));
+  }
+  FacePatchIndex out;
+  out.first.assign(numFaces + 1, 0);
+  auto forEachPatch = [&](auto visit) {
+    for (const SubdivLimit::Chunk& chunk : limit.chunks)
+      for (int array = 0; array < chunk.table->GetNumPatchArrays(); ++array)
+        for (int i = 0; i < chunk.table->GetNumPatches(array); ++i)
+          visit(static_cast<size_t>(faceOfPtex[static_cast<size_t>(chunk.table->GetPatchParam(array, i).GetFaceId())]),
+                array, i);
+  };
+  forEachPatch([&](size_t f, int, int) { ++out.first[f + 1]; });
+  for (size_t f = 0; f < numFaces; ++f) out.first[f + 1] += out.first[f];
+  out.patches.resize(out.first[numFaces]);
+  std::vector<size_t> next(out.first.begin(), out.first.end() - 1);
+  forEachPatch([&](size_t f, int array, int i) { out.patches[next[f]++] = {array, i}; });
+  return out;
+}
 
 }  // namespace
 
@@ -201,28 +235,36 @@ int SubdivFace::encodeForGpu(const ParamDomain& d, GpuFaceEncoder& out) const {
     encodeBezierPatch(out);
     return shared::kFaceNurbs;
   }
-  const std::optional<LimitPatchFace> limit = limitPatchFace(out.cache);
-  if (!limit) return shared::kFaceInterpolated;
-  const std::vector<LimitPatch>& patches = *limit->patches;
-  for (const LimitPatch& p : patches) {
-    shared::SubPatch sp{};
-    sp.type = p.type;
-    sp.subFace = p.subFace;
-    sp.field0 = static_cast<int>(p.field0);
-    sp.field1 = static_cast<int>(p.field1);
-    sp.firstControlPoint = static_cast<int>(out.controlPoints.size());
-    sp.controlPointCount = static_cast<int>(p.points.size());
-    for (const glm::dvec3& x : p.points) out.controlPoints.emplace_back(x, 1.0);
-    out.subPatches.push_back(sp);
-  }
   const SubdivLimit& mesh = *limit_;
-  const int subFaces = limit->columns > 0 ? limit->faceSize : 1;
-  PatchQuadtree(mesh.chunks[static_cast<size_t>(face_ / SubdivLimit::kChunkFaces)], patches,
-                mesh.firstPtex[static_cast<size_t>(face_)], isTriangle(), out.subPatches)
-      .build(subFaces);
-  out.patches.patchCount = static_cast<int>(patches.size());
-  out.patches.faceSize = limit->faceSize;
-  out.patches.columns = limit->columns;
+  if (!hasLimitSurface() || mesh.chunks.empty()) return shared::kFaceInterpolated;
+  const FacePatchIndex& index = out.cache.get<FacePatchIndex>(&mesh.chunks, [&] { return indexFacePatches(mesh); });
+  const size_t f = static_cast<size_t>(face_);
+  if (index.first[f] == index.first[f + 1]) return shared::kFaceInterpolated;
+  const SubdivLimit::Chunk& chunk = mesh.chunks[f / SubdivLimit::kChunkFaces];
+  const OpenSubdiv::Far::PatchTable& table = *chunk.table;
+  PatchQuadtree::Params params;
+  for (size_t k = index.first[f]; k < index.first[f + 1]; ++k) {
+    const auto [array, i] = index.patches[k];
+    const OpenSubdiv::Far::PatchParam param = table.GetPatchParam(array, i);
+    const OpenSubdiv::Far::ConstIndexArray cvs = table.GetPatchVertices(array, i);
+    const size_t firstCv = static_cast<size_t>(&cvs[0] - table.GetPatchControlVerticesTable().data());
+    shared::SubPatch sp{};
+    sp.type = static_cast<int>(table.GetPatchArrayDescriptor(array).GetType());
+    sp.subFace = param.GetFaceId() - mesh.firstPtex[f];
+    sp.field0 = static_cast<int>(param.field0);
+    sp.field1 = static_cast<int>(param.field1);
+    sp.firstControlPoint = static_cast<int>(out.controlPoints.size());
+    sp.controlPointCount = cvs.size();
+    for (size_t c = 0; c < static_cast<size_t>(cvs.size()); ++c)
+      out.controlPoints.emplace_back(mesh.points[static_cast<size_t>(chunk.cvs[firstCv + c])], 1.0);
+    out.subPatches.push_back(sp);
+    params.emplace_back(param.field0, param.field1);
+  }
+  const int subFaces = subFaceColumns() > 0 ? faceSize() : 1;
+  PatchQuadtree(chunk, params, mesh.firstPtex[f], isTriangle(), out.subPatches).build(subFaces);
+  out.patches.patchCount = static_cast<int>(params.size());
+  out.patches.faceSize = faceSize();
+  out.patches.columns = subFaceColumns();
   return shared::kFacePatches;
 }
 
