@@ -11,6 +11,7 @@
 #include <glm/geometric.hpp>
 
 #include <array>
+#include <functional>
 #include <map>
 #include <random>
 
@@ -48,6 +49,29 @@ ControlMesh cubeSphere(int k) {
   return m;
 }
 
+// The seeded (face, s, t) of BM_SubdivLimit, ours and its OpenSubdiv twin alike.
+std::vector<SurfaceLocation> limitPoints(int faces, std::size_t n) {
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<int> face(0, faces - 1);
+  std::uniform_real_distribution<double> st(0.0, 1.0);
+  std::vector<SurfaceLocation> at(n);
+  for (SurfaceLocation& l : at) l = {face(rng), st(rng), st(rng)};
+  return at;
+}
+
+// The timed loop of both: `run` evaluates all n points, `out` is what it writes.
+void timeLimitRuns(benchmark::State& state, const std::function<void()>& run, const void* out, std::size_t n,
+                   std::size_t faces, int threads) {
+  for (auto _ : state) {
+    run();
+    benchmark::DoNotOptimize(out);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(n));
+  state.counters["faces"] = static_cast<double>(faces);
+  state.counters["threads"] = threads;
+}
+
 namespace {
 
 void subdivLimit(benchmark::State& state) {
@@ -55,11 +79,7 @@ void subdivLimit(benchmark::State& state) {
   const std::size_t n = static_cast<std::size_t>(state.range(1));
   const int threads = static_cast<int>(state.range(2));
   const SurfaceModel model = buildSubdivModel(cubeSphere(k), SubdivScheme::Catmark);
-  std::mt19937_64 rng(11);
-  std::uniform_int_distribution<int> face(0, static_cast<int>(model.faces.size()) - 1);
-  std::uniform_real_distribution<double> st(0.0, 1.0);
-  std::vector<SurfaceLocation> at(n);
-  for (SurfaceLocation& l : at) l = {face(rng), st(rng), st(rng)};
+  const std::vector<SurfaceLocation> at = limitPoints(static_cast<int>(model.faces.size()), n);
   std::vector<GeometricAttributes> out(n);
   const std::size_t workers = static_cast<std::size_t>(threads);
   auto run = [&] {
@@ -75,14 +95,7 @@ void subdivLimit(benchmark::State& state) {
       reportMismatch("subdiv limit: point off the sphere, |P| = " + std::to_string(glm::length(out[i].point)));
       break;
     }
-  for (auto _ : state) {
-    run();
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(n));
-  state.counters["faces"] = static_cast<double>(model.faces.size());
-  state.counters["threads"] = threads;
+  timeLimitRuns(state, run, out.data(), n, model.faces.size(), threads);
 }
 
 }  // namespace

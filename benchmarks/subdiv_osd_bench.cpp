@@ -15,12 +15,16 @@
 
 #include <glm/geometric.hpp>
 
+#include <functional>
 #include <memory>
-#include <random>
 
 namespace ab::bench {
 
+// subdiv_bench.cpp: the mesh, the points and the timed loop of BM_SubdivLimit.
 ControlMesh cubeSphere(int k);
+std::vector<SurfaceLocation> limitPoints(int faces, std::size_t n);
+void timeLimitRuns(benchmark::State& state, const std::function<void()>& run, const void* out, std::size_t n,
+                   std::size_t faces, int threads);
 
 namespace {
 
@@ -95,11 +99,7 @@ void subdivLimitOsd(benchmark::State& state) {
   const ControlMesh mesh = cubeSphere(k);
   const OsdLimit limit = buildOsd(mesh);
   // The same seeded points as BM_SubdivLimit/ours (quads: face = ptex face, (s,t) = ptex (u,v)).
-  std::mt19937_64 rng(11);
-  std::uniform_int_distribution<int> face(0, static_cast<int>(mesh.faceSizes.size()) - 1);
-  std::uniform_real_distribution<double> st(0.0, 1.0);
-  std::vector<SurfaceLocation> at(n);
-  for (SurfaceLocation& l : at) l = {face(rng), st(rng), st(rng)};
+  const std::vector<SurfaceLocation> at = limitPoints(static_cast<int>(mesh.faceSizes.size()), n);
   std::vector<OsdSample> out(n);
   const std::size_t workers = static_cast<std::size_t>(threads);
   auto run = [&] {
@@ -118,14 +118,7 @@ void subdivLimitOsd(benchmark::State& state) {
       break;
     }
   }
-  for (auto _ : state) {
-    run();
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(n));
-  state.counters["faces"] = static_cast<double>(mesh.faceSizes.size());
-  state.counters["threads"] = threads;
+  timeLimitRuns(state, run, out.data(), n, mesh.faceSizes.size(), threads);
 }
 
 }  // namespace

@@ -37,12 +37,17 @@ ControlMesh grid(int nu, int nv, std::uint64_t seed) {
   return m;
 }
 
+// The cube [-1,1]^3 (vertex index = x + 2y + 4z bits), jittered so that no symmetry hides an error: eight
+// valence-3 vertices.
 ControlMesh cube() {
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> jitter(-0.2, 0.2);
   ControlMesh m;
-  for (int v = 0; v < 8; ++v) m.points.push_back({v & 1 ? 1.0 : -1.0, v & 2 ? 1.0 : -1.0, v & 4 ? 1.0 : -1.0});
-  for (auto f :
-       {std::initializer_list<int>{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}})
-    addFace(m, f);
+  for (int v = 0; v < 8; ++v)
+    m.points.push_back(glm::dvec3(v & 1 ? 1 : -1, v & 2 ? 1 : -1, v & 4 ? 1 : -1) +
+                       glm::dvec3(jitter(rng), jitter(rng), jitter(rng)));
+  m.faceSizes.assign(6, 4);
+  m.faceVertices = {0, 2, 3, 1, 4, 5, 7, 6, 0, 1, 5, 4, 2, 6, 7, 3, 0, 4, 6, 2, 1, 3, 7, 5};
   return m;
 }
 
@@ -70,20 +75,14 @@ void addRingedPolygon(ControlMesh& m, int n, glm::dvec3 at) {
   for (int k = 0; k < n; ++k) addFace(m, {first + k, first + n + k, first + n + (k + 1) % n, first + (k + 1) % n});
 }
 
-// n-gon sub-faces of every tiling: a closed pentagonal prism whose top is three triangles (triangles under
-// Catmull-Clark), and open hexagon and 10-gon discs (tilings 3 x 2 and 4 x 3).
+// n-gon sub-faces of every tiling: open triangle, pentagon, hexagon and 10-gon discs under Catmull-Clark
+// (tilings 2 x 2, 3 x 2, 3 x 2 and 4 x 3).
 ControlMesh ngons() {
   ControlMesh m;
-  for (int z = 0; z < 2; ++z)
-    for (int k = 0; k < 5; ++k) {
-      const double a = 2.0 * M_PI * k / 5.0;
-      m.points.emplace_back(std::cos(a), std::sin(a) * (1.0 + 0.2 * k), z ? 1.3 : 0.0);
-    }
-  m.faceSizes = {5, 4, 4, 4, 4, 4, 3, 3, 3};
-  m.faceVertices = {4, 3, 2, 1, 0, 0, 1, 6, 5, 1, 2, 7, 6, 2, 3, 8, 7,
-                    3, 4, 9, 8, 4, 0, 5, 9, 5, 6, 7, 5, 7, 8, 5, 8, 9};
-  addRingedPolygon(m, 6, {6, 0, 0});
-  addRingedPolygon(m, 10, {0, 7, 0});
+  addRingedPolygon(m, 3, {0, 0, 0});
+  addRingedPolygon(m, 5, {6, 0, 0});
+  addRingedPolygon(m, 6, {0, 7, 0});
+  addRingedPolygon(m, 10, {7, 7, 0});
   return m;
 }
 
