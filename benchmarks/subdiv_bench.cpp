@@ -1,7 +1,8 @@
-// Subdivision limit evaluation (exact P and derivatives through OpenSubdiv Bfr, then computeAttributes)
-// at random (face, s, t) on a Catmull-Clark control mesh of about 10k quads with extraordinary vertices:
-// a cube whose faces are split into k x k quads (6 k^2 faces, eight valence-3 corners), pushed onto the
-// unit sphere. OpenCASCADE has no subdivision surfaces, so there is no peer.
+// Subdivision limit evaluation (exact P and derivatives through the model's OpenSubdiv patch tables, then
+// computeAttributes) at random (face, s, t) on a Catmull-Clark control mesh of about 10k (k = 41) and 1M
+// (k = 409) quads with extraordinary vertices: a cube whose faces are split into k x k quads (6 k^2 faces,
+// eight valence-3 corners), pushed onto the unit sphere. OpenCASCADE has no subdivision surfaces; the peer
+// is OpenSubdiv's own pipeline at the same points (BM_SubdivLimit/osd, subdiv_osd_bench.cpp).
 #include "base/parallel_for.h"
 #include "benchmarks/bench_common.h"
 #include "geometry/model/attributes.h"
@@ -10,6 +11,7 @@
 #include <glm/geometric.hpp>
 
 #include <array>
+#include <functional>
 #include <map>
 #include <random>
 
@@ -47,6 +49,29 @@ ControlMesh cubeSphere(int k) {
   return m;
 }
 
+// The seeded (face, s, t) of BM_SubdivLimit, ours and its OpenSubdiv twin alike.
+std::vector<SurfaceLocation> limitPoints(int faces, std::size_t n) {
+  std::mt19937_64 rng(11);
+  std::uniform_int_distribution<int> face(0, faces - 1);
+  std::uniform_real_distribution<double> st(0.0, 1.0);
+  std::vector<SurfaceLocation> at(n);
+  for (SurfaceLocation& l : at) l = {face(rng), st(rng), st(rng)};
+  return at;
+}
+
+// The timed loop of both: `run` evaluates all n points, `out` is what it writes.
+void timeLimitRuns(benchmark::State& state, const std::function<void()>& run, const void* out, std::size_t n,
+                   std::size_t faces, int threads) {
+  for (auto _ : state) {
+    run();
+    benchmark::DoNotOptimize(out);
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(n));
+  state.counters["faces"] = static_cast<double>(faces);
+  state.counters["threads"] = threads;
+}
+
 namespace {
 
 void subdivLimit(benchmark::State& state) {
@@ -54,11 +79,7 @@ void subdivLimit(benchmark::State& state) {
   const std::size_t n = static_cast<std::size_t>(state.range(1));
   const int threads = static_cast<int>(state.range(2));
   const SurfaceModel model = buildSubdivModel(cubeSphere(k), SubdivScheme::Catmark);
-  std::mt19937_64 rng(11);
-  std::uniform_int_distribution<int> face(0, static_cast<int>(model.faces.size()) - 1);
-  std::uniform_real_distribution<double> st(0.0, 1.0);
-  std::vector<SurfaceLocation> at(n);
-  for (SurfaceLocation& l : at) l = {face(rng), st(rng), st(rng)};
+  const std::vector<SurfaceLocation> at = limitPoints(static_cast<int>(model.faces.size()), n);
   std::vector<GeometricAttributes> out(n);
   const std::size_t workers = static_cast<std::size_t>(threads);
   auto run = [&] {
@@ -74,23 +95,20 @@ void subdivLimit(benchmark::State& state) {
       reportMismatch("subdiv limit: point off the sphere, |P| = " + std::to_string(glm::length(out[i].point)));
       break;
     }
-  for (auto _ : state) {
-    run();
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
-  state.SetItemsProcessed(static_cast<int64_t>(state.iterations()) * static_cast<int64_t>(n));
-  state.counters["faces"] = static_cast<double>(model.faces.size());
-  state.counters["threads"] = threads;
+  timeLimitRuns(state, run, out.data(), n, model.faces.size(), threads);
 }
 
 }  // namespace
+
+void registerSubdivOsdBenchmarks(const BenchConfig& config);  // subdiv_osd_bench.cpp
 
 void registerSubdivBenchmarks(const BenchConfig& config) {
   auto* b = benchmark::RegisterBenchmark("BM_SubdivLimit/ours", subdivLimit);
   b->ArgNames({"k", "n", "threads"})->UseRealTime()->Unit(benchmark::kMillisecond);
   // k = 41: 6 * 41^2 = 10086 faces.
   for (int t : kThreadCounts) b->Args({config.smoke ? 3 : 41, config.smoke ? 100 : 65536, t});
+  if (!config.smoke) b->Args({409, 65536, 1});  // 6 * 409^2 = 1003686 faces
+  registerSubdivOsdBenchmarks(config);
 }
 
 }  // namespace ab::bench

@@ -3,11 +3,16 @@
 // adaptive patch table for the GLSL patch basis (kernels/patch_eval.h).
 #include "geometry/subdiv/subdiv_surface.h"
 
+#include "geometry/subdiv/internal/subdiv_limit.h"
+
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <utility>
 
 namespace ab {
 namespace {
@@ -71,30 +76,195 @@ void encodeBezierPatch(GpuFaceEncoder& out) {
   for (int k = 0; k < 2; ++k) out.knots.insert(out.knots.end(), {0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0});
 }
 
+// The face's patch quadtree (kernels/gpu_layout.h's kSubPatchNode entries): Far::PatchMap's tree, read back
+// from the patch map itself by finding the patch at the centre of every quadrant (a quadrant whose patch is
+// deeper than the quadrant becomes a node), so that the fragment stage descends to the patch the CPU finds.
+// Quadrants are squares [u0, u0 + size]^2 for quads; for Loop triangles triangles (corners c[0..2], c[0]
+// the right angle) split as Far::PatchMap splits them: 0 at c[0], 1 at c[1], 2 at c[2], 3 the middle one.
+class PatchQuadtree {
+ public:
+  using Params = std::vector<std::pair<std::uint32_t, std::uint32_t>>;  // the face's patches' PatchParam bits
+  PatchQuadtree(const SubdivLimit::Chunk& chunk, const Params& patches, int ptex, bool triangle,
+                std::vector<shared::SubPatch>& out)
+      : chunk_(chunk), patches_(patches), ptex_(ptex), triangle_(triangle), out_(out), first_(out.size()) {}
+
+  // Appends the roots of `subFaces` sub-faces, then their inner nodes.
+  void build(int subFaces) {
+    for (int k = 0; k < subFaces; ++k) out_.push_back({shared::kSubPatchNode, k, -1, -1, -1, -1, 0, 0});
+    for (int k = 0; k < subFaces; ++k) {
+      const size_t root = first_ + static_cast<size_t>(k);
+      rootDepth_ = -1;
+      fill(root, ptex_ + k, {glm::dvec2(0, 0), glm::dvec2(1, 0), glm::dvec2(0, 1)}, 0);
+    }
+  }
+
+ private:
+  using Region = std::array<glm::dvec2, 3>;  // triangles: corners; quads: origin, origin + (size, 0), unused
+
+  Region child(const Region& r, int q) const {
+    if (triangle_) {
+      const glm::dvec2 m01 = 0.5 * (r[0] + r[1]), m02 = 0.5 * (r[0] + r[2]), m12 = 0.5 * (r[1] + r[2]);
+      const Region children[4] = {{r[0], m01, m02}, {m01, r[1], m12}, {m02, m12, r[2]}, {m12, m02, m01}};
+      return children[q];
+    }
+    const double half = 0.5 * (r[1].x - r[0].x);
+    const glm::dvec2 o = r[0] + glm::dvec2(q & 1 ? half : 0.0, q & 2 ? half : 0.0);
+    return {o, o + glm::dvec2(half, 0.0), o + glm::dvec2(0.0, half)};
+  }
+
+  glm::dvec2 centre(const Region& r) const {
+    if (triangle_) return (r[0] + r[1] + r[2]) / 3.0;
+    const double size = r[1].x - r[0].x;
+    return r[0] + glm::dvec2(0.5 * size);
+  }
+
+  // The entry (in the face's list) of the patch Far::PatchMap finds at p, its depth below the sub-face.
+  std::pair<int, int> patchAt(int ptex, glm::dvec2 p) {
+    const OpenSubdiv::Far::PatchTable::PatchHandle* h = chunk_.map->FindPatch(ptex, p.x, p.y);
+    if (h == nullptr) return {-1, 0};
+    const OpenSubdiv::Far::PatchParam param = chunk_.table->GetPatchParam(*h);
+    for (size_t i = 0; i < patches_.size(); ++i)
+      if (patches_[i].first == param.field0 && patches_[i].second == param.field1) {
+        const int depth = static_cast<int>(param.GetDepth());
+        if (rootDepth_ < 0) rootDepth_ = param.NonQuadRoot() ? 1 : 0;
+        return {static_cast<int>(i), depth - rootDepth_};
+      }
+    return {-1, 0};
+  }
+
+  void fill(size_t node, int ptex, const Region& r, int level) {
+    for (int q = 0; q < 4; ++q) {
+      const Region c = child(r, q);
+      const auto [entry, depth] = patchAt(ptex, centre(c));
+      int value = entry;
+      if (entry >= 0 && depth > level + 1) {
+        value = static_cast<int>(patches_.size() + (out_.size() - first_));
+        out_.push_back({shared::kSubPatchNode, 0, -1, -1, -1, -1, 0, 0});
+        fill(out_.size() - 1, ptex, c, level + 1);
+      }
+      int* slots[4] = {&out_[node].field0, &out_[node].field1, &out_[node].firstControlPoint,
+                       &out_[node].controlPointCount};
+      *slots[q] = value;
+    }
+  }
+
+  const SubdivLimit::Chunk& chunk_;
+  const Params& patches_;
+  int ptex_;
+  bool triangle_;
+  std::vector<shared::SubPatch>& out_;
+  size_t first_;
+  int rootDepth_ = -1;
+};
+
+// Which patches of the mesh's chunk tables belong to each face (faces in order, (array, patch) pairs), so
+// the encoding reads patches and points straight from the tables instead of copies per patch.
+struct FacePatchIndex {
+  std::vector<size_t> first;                 // face f's pairs: [first[f], first[f + 1])
+  std::vector<std::pair<int, int>> patches;  // (patch array, patch in the array) of the face's chunk table
+};
+
+FacePatchIndex indexFacePatches(const SubdivLimit& limit) {
+  const size_t numFaces = limit.faceSizes.size();
+  std::vector<int> faceOfPtex;
+  for (size_t f = 0; f < numFaces; ++f) {
+    const int count = limit.subFaceColumns[f] > 0 ? limit.faceSizes[f] : 1;
+    for (int k = 0; k < count; ++k) faceOfPtex.push_back(static_cast<int>(f));
+  }
+  FacePatchIndex out;
+  out.first.assign(numFaces + 1, 0);
+  auto forEachPatch = [&](auto visit) {
+    for (const SubdivLimit::Chunk& chunk : limit.chunks)
+      for (int array = 0; array < chunk.table->GetNumPatchArrays(); ++array)
+        for (int i = 0; i < chunk.table->GetNumPatches(array); ++i)
+          visit(static_cast<size_t>(faceOfPtex[static_cast<size_t>(chunk.table->GetPatchParam(array, i).GetFaceId())]),
+                array, i);
+  };
+  forEachPatch([&](size_t f, int, int) { ++out.first[f + 1]; });
+  for (size_t f = 0; f < numFaces; ++f) out.first[f + 1] += out.first[f];
+  out.patches.resize(out.first[numFaces]);
+  std::vector<size_t> next(out.first.begin(), out.first.end() - 1);
+  forEachPatch([&](size_t f, int array, int i) { out.patches[next[f]++] = {array, i}; });
+  return out;
+}
+
 }  // namespace
+
+std::optional<LimitPatchFace> SubdivFace::limitPatchFace(GpuEncodingCache& cache) const {
+  if (!hasLimitSurface()) return std::nullopt;
+  using MeshPatches = std::vector<std::vector<LimitPatch>>;
+  const MeshPatches& mesh = cache.get<MeshPatches>(meshId(), [this] { return meshLimitPatches(); });
+  const std::vector<LimitPatch>& patches = mesh[static_cast<std::size_t>(baseFace())];
+  if (patches.empty()) return std::nullopt;
+  return LimitPatchFace{faceSize(), subFaceColumns(), &patches};
+}
+
+std::vector<std::vector<LimitPatch>> SubdivFace::meshLimitPatches() const {
+  const SubdivLimit& limit = *limit_;
+  const size_t numFaces = limit.faceSizes.size();
+  std::vector<std::vector<LimitPatch>> out(numFaces);
+  // Bilinear: no patch tables
+  // Ptex faces -> (base face, sub-face).
+  std::vector<std::pair<int, int>> ptexFace;
+  for (size_t f = 0; f < numFaces; ++f) {
+    const int count = limit.subFaceColumns[f] > 0 ? limit.faceSizes[f] : 1;
+    for (int k = 0; k < count; ++k) ptexFace.emplace_back(static_cast<int>(f), k);
+  }
+  for (const SubdivLimit::Chunk& chunk : limit.chunks)
+    for (int array = 0; array < chunk.table->GetNumPatchArrays(); ++array)
+      for (int i = 0; i < chunk.table->GetNumPatches(array); ++i) {
+        const OpenSubdiv::Far::PatchParam param = chunk.table->GetPatchParam(array, i);
+        const OpenSubdiv::Far::ConstIndexArray tableCvs = chunk.table->GetPatchVertices(array, i);
+        const size_t first = static_cast<size_t>(&tableCvs[0] - chunk.table->GetPatchControlVerticesTable().data());
+        const auto [face, subFace] = ptexFace[static_cast<size_t>(param.GetFaceId())];
+        if (!(limit.flags[static_cast<size_t>(face)] & SubdivLimit::kHasLimit)) continue;
+        LimitPatch patch;
+        patch.type = static_cast<int>(chunk.table->GetPatchArrayDescriptor(array).GetType());
+        patch.subFace = subFace;
+        patch.field0 = param.field0;
+        patch.field1 = param.field1;
+        for (size_t c = 0; c < static_cast<size_t>(tableCvs.size()); ++c)
+          patch.points.push_back(limit.points[static_cast<size_t>(chunk.cvs[first + c])]);
+        out[static_cast<size_t>(face)].push_back(std::move(patch));
+      }
+  return out;
+}
 
 int SubdivFace::encodeForGpu(const ParamDomain& d, GpuFaceEncoder& out) const {
   if (d.u0 == 0.0 && d.u1 == 1.0 && d.v0 == 0.0 && d.v1 == 1.0 && fitBezierPatch(*this, out.controlPoints)) {
     encodeBezierPatch(out);
     return shared::kFaceNurbs;
   }
-  const std::optional<LimitPatchFace> limit = limitPatchFace(out.cache);
-  if (!limit) return shared::kFaceInterpolated;
-  const std::vector<LimitPatch>& patches = *limit->patches;
-  for (const LimitPatch& p : patches) {
+  const SubdivLimit& mesh = *limit_;
+  if (!hasLimitSurface() || mesh.chunks.empty()) return shared::kFaceInterpolated;
+  const FacePatchIndex& index = out.cache.get<FacePatchIndex>(&mesh.chunks, [&] { return indexFacePatches(mesh); });
+  const size_t f = static_cast<size_t>(face_);
+  if (index.first[f] == index.first[f + 1]) return shared::kFaceInterpolated;
+  const SubdivLimit::Chunk& chunk = mesh.chunks[f / SubdivLimit::kChunkFaces];
+  const OpenSubdiv::Far::PatchTable& table = *chunk.table;
+  PatchQuadtree::Params params;
+  for (size_t k = index.first[f]; k < index.first[f + 1]; ++k) {
+    const auto [array, i] = index.patches[k];
+    const OpenSubdiv::Far::PatchParam param = table.GetPatchParam(array, i);
+    const OpenSubdiv::Far::ConstIndexArray cvs = table.GetPatchVertices(array, i);
+    const size_t firstCv = static_cast<size_t>(&cvs[0] - table.GetPatchControlVerticesTable().data());
     shared::SubPatch sp{};
-    sp.type = p.type;
-    sp.subFace = p.subFace;
-    sp.field0 = static_cast<int>(p.field0);
-    sp.field1 = static_cast<int>(p.field1);
+    sp.type = static_cast<int>(table.GetPatchArrayDescriptor(array).GetType());
+    sp.subFace = param.GetFaceId() - mesh.firstPtex[f];
+    sp.field0 = static_cast<int>(param.field0);
+    sp.field1 = static_cast<int>(param.field1);
     sp.firstControlPoint = static_cast<int>(out.controlPoints.size());
-    sp.controlPointCount = static_cast<int>(p.points.size());
-    for (const glm::dvec3& x : p.points) out.controlPoints.emplace_back(x, 1.0);
+    sp.controlPointCount = cvs.size();
+    for (size_t c = 0; c < static_cast<size_t>(cvs.size()); ++c)
+      out.controlPoints.emplace_back(mesh.points[static_cast<size_t>(chunk.cvs[firstCv + c])], 1.0);
     out.subPatches.push_back(sp);
+    params.emplace_back(param.field0, param.field1);
   }
-  out.patches.patchCount = static_cast<int>(patches.size());
-  out.patches.faceSize = limit->faceSize;
-  out.patches.columns = limit->columns;
+  const int subFaces = subFaceColumns() > 0 ? faceSize() : 1;
+  PatchQuadtree(chunk, params, mesh.firstPtex[f], isTriangle(), out.subPatches).build(subFaces);
+  out.patches.patchCount = static_cast<int>(params.size());
+  out.patches.faceSize = faceSize();
+  out.patches.columns = subFaceColumns();
   return shared::kFacePatches;
 }
 
