@@ -12,8 +12,10 @@ namespace ab::test {
 struct KernelTestBuffers {
   GlBuffer params, faces, breaks, knots, controlPoints;
 
+  // Knots and control points in double (dvec4) or, for the float programs (AB_EXACT_FLOAT), in float (vec4).
+  template <class Knot, class ControlPoint>
   KernelTestBuffers(const shared::UniformBlock& block, const std::vector<shared::FaceParams>& faceData,
-                    const std::vector<double>& knotData, const std::vector<glm::dvec4>& controlPointData)
+                    const std::vector<Knot>& knotData, const std::vector<ControlPoint>& controlPointData)
       : faces(faceData), breaks(std::vector<float>{0.0f}), knots(knotData), controlPoints(controlPointData) {
     params.upload(&block, sizeof block);
     params.bindUniform(shared::kBindingParams);

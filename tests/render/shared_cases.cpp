@@ -1,9 +1,11 @@
 #include "tests/render/shared_cases.h"
 
 #include "shaders/embedded.h"
+#include "tests/render/kernel_test_buffers.h"
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 namespace ab::test {
@@ -18,16 +20,13 @@ std::vector<glm::vec4> SharedCaseRunner::run(const shared::UniformBlock& block, 
   if (!program)
     program = std::make_unique<GlProgram>(
         std::vector<std::pair<GLenum, std::string_view>>{{GL_COMPUTE_SHADER, shaders::kSharedTestComp}}, defines);
-  GlBuffer params, facesBuf(faces), breaks(std::vector<float>{0.0f}), input(cs),
-      output(std::vector<glm::vec4>(cs.size(), glm::vec4(-99.0f)));
-  GlBuffer knotsBuf = inFloat ? GlBuffer(std::vector<float>(knots.begin(), knots.end())) : GlBuffer(knots);
-  GlBuffer cpsBuf = inFloat ? GlBuffer(std::vector<glm::vec4>(cps.begin(), cps.end())) : GlBuffer(cps);
-  params.upload(&block, sizeof block);
-  params.bindUniform(shared::kBindingParams);
-  facesBuf.bindStorage(shared::kBindingFaces);
-  breaks.bindStorage(shared::kBindingBreaks);
-  knotsBuf.bindStorage(shared::kBindingKnots);
-  cpsBuf.bindStorage(shared::kBindingControlPoints);
+  GlBuffer input(cs), output(std::vector<glm::vec4>(cs.size(), glm::vec4(-99.0f)));
+  std::optional<KernelTestBuffers> buffers;
+  if (inFloat)
+    buffers.emplace(block, faces, std::vector<float>(knots.begin(), knots.end()),
+                    std::vector<glm::vec4>(cps.begin(), cps.end()));
+  else
+    buffers.emplace(block, faces, knots, cps);
   GlBuffer patchFacesBuf(patchFaces), subPatchesBuf(subPatches);
   patchFacesBuf.bindStorage(shared::kBindingPatchFaces);
   subPatchesBuf.bindStorage(shared::kBindingSubPatches);
