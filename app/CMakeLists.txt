@@ -14,6 +14,7 @@ add_library(ab_app STATIC
   pick_record.cpp
   png_output.cpp
   probe_command.cpp
+  progress_line.cpp
   render_command.cpp
   samples_command.cpp
   scene_fields.cpp
@@ -24,6 +25,7 @@ add_library(ab_app STATIC
   viewer/edit_panel.cpp
   viewer/edit_session.cpp
   viewer/orbit_camera.cpp
+  viewer/progress_bar.cpp
   viewer/viewer_app.cpp
   viewer/viewer_files.cpp
   viewer/viewer_input.cpp

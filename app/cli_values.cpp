@@ -64,6 +64,12 @@ void addFormatOption(CLI::App& sub, std::string& format) {
       ->capture_default_str();
 }
 
+void addQuietFlag(CLI::App& sub, bool& quiet) {
+  sub.add_flag("-q,--quiet", quiet,
+               "No progress line on stderr (shown otherwise while stderr is a terminal and the work has run\n"
+               "about 2 s: the phase, a percentage and the time left)");
+}
+
 void addSchemeOption(CLI::App& sub, std::string& scheme) {
   sub.add_option("--scheme", scheme,
                  "Subdivision scheme for control meshes: catmark, loop or bilinear (default: loop for\n"

@@ -39,6 +39,8 @@ class WarningsOnSuccess {
 // nan and inf: CLI::Range lets NaN through (every comparison with it is false).
 void refuseNonFiniteNumbers(CLI::App& app);
 
+// Adds -q/--quiet (every command): no progress line (app/progress_line.h).
+void addQuietFlag(CLI::App& sub, bool& quiet);
 // Adds the --scheme option (catmark|loop|bilinear) of commands that read control meshes.
 void addSchemeOption(CLI::App& sub, std::string& scheme);
 // Adds --format json|csv (the record commands' output choice); `format` holds the default.

@@ -2,6 +2,7 @@
 // two faces share (geometry/analysis/continuity.h), one record per line, then a summary of the worst defects.
 #include "app/cli_values.h"
 #include "app/commands.h"
+#include "app/progress_line.h"
 #include "geometry/analysis/continuity.h"
 #include "io/model_loader.h"
 
@@ -21,6 +22,7 @@ struct ContinuityCliOptions {
   int face = -1;
   std::string format = "json";
   std::string scheme;
+  bool quiet = false;
 };
 
 using Json = nlohmann::ordered_json;
@@ -117,13 +119,17 @@ void printCsv(const std::vector<ContinuityRecord>& records) {
 }
 
 void runContinuity(const ContinuityCliOptions& o) {
+  ProgressLine progress(o.quiet);
   LoadOptions load;
   load.scheme = parseScheme(o.scheme);
+  load.progress = progress.progress();
   const SurfaceModel model = loadModel(o.file, load);
   if (o.face >= 0) checkFaceIndex(model, o.face, o.file);
   ContinuityOptions options;
   options.face = o.face;
+  options.progress = progress.progress();
   const std::vector<ContinuityRecord> records = analyzeContinuity(model, options);
+  progress.finish();
   if (o.format == "csv") {
     printCsv(records);
     return;
@@ -158,6 +164,7 @@ void addContinuityCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   addFormatOption(*sub, o->format);
   addSchemeOption(*sub, o->scheme);
+  addQuietFlag(*sub, o->quiet);
   sub->callback([o] { runContinuity(*o); });
 }
 

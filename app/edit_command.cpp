@@ -22,6 +22,7 @@ struct EditOptions {
   std::string input, output;
   int face = -1;
   bool verbose = false;
+  bool quiet = false;  // accepted as by every command: edits take no time worth a progress line
   std::vector<std::string> sink;
 };
 
@@ -88,6 +89,7 @@ void addEditCommand(CLI::App& app) {
       ->check(CLI::NonNegativeNumber);
   addEditOptions(*sub, o->sink);
   sub->add_flag("-v,--verbose", o->verbose, "Print each edit and the result on stderr");
+  addQuietFlag(*sub, o->quiet);
   sub->callback([o, sub] { runEdit(*o, *sub); });
 }
 

@@ -5,6 +5,7 @@
 // so bad input exits with status 2 and leaves no file.
 #include "app/cli_values.h"
 #include "app/commands.h"
+#include "app/progress_line.h"
 #include "app/scene_model.h"
 #include "base/input_error.h"
 #include "geometry/tessellation/tessellation.h"
@@ -36,6 +37,7 @@ struct ExportOptions {
   double tolerance = 0, maxEdge = 0;
   long long maxTriangles = 0;
   int threads = 0;
+  bool quiet = false;
 };
 
 constexpr int kMaxGridPoints = 100000;
@@ -104,9 +106,10 @@ ExportRequest checkRequest(const ExportOptions& o, const CLI::App& sub) {
 
 // 2. The input: a surface file, or a scene standing for its surfaces (its attributes unless --attributes
 // names others, its tolerance and triangle cap).
-ExportInput loadInput(const ExportOptions& o, ExportRequest& r) {
+ExportInput loadInput(const ExportOptions& o, ExportRequest& r, Progress* progress) {
   LoadOptions load;
   load.scheme = parseScheme(o.scheme);
+  load.progress = progress;
   ExportInput in;
   if (r.sceneInput) {
     in.scene = loadSceneModel(o.file, load);
@@ -159,7 +162,7 @@ void checkGridSize(const ExportOptions& o, const ExportRequest& r, const ExportI
 // The CSV grids; returns the summary line's words.
 std::string writeGrids(const ExportOptions& o, const ExportRequest& r, const ExportInput& in) {
   checkGridSize(o, r, in);
-  writeGridCsvFile(in.model, r.attributes.geometric, r.nu, r.nv, o.output, o.threads, in.fields);
+  writeGridCsvFile(in.model, r.attributes.geometric, r.nu, r.nv, o.output, o.threads, in.fields, in.topt.progress);
   return countOf(static_cast<long long>(in.model.faces.size()), "face") + " x " + std::to_string(r.nu) + " x " +
          std::to_string(r.nv) + " grid points";
 }
@@ -175,6 +178,7 @@ std::string writeMesh(const ExportOptions& o, const ExportRequest& r, const Expo
   }
   for (const NamedField& f : in.fields) tessellation->addField(f.name, *f.field, {}, o.threads);
   const Tessellation& t = *tessellation;
+  const ProgressPhase writing(in.topt.progress, "writing " + o.output, 0);
   if (r.format == ExportFormat::Ply)
     writePlyFile(t, o.output);
   else
@@ -185,9 +189,10 @@ std::string writeMesh(const ExportOptions& o, const ExportRequest& r, const Expo
 }
 
 // 3. The work; a line on stderr when someone watches or it took a while.
-void writeExport(const ExportOptions& o, const ExportRequest& r, const ExportInput& in) {
+void writeExport(const ExportOptions& o, const ExportRequest& r, const ExportInput& in, ProgressLine& progress) {
   const auto start = std::chrono::steady_clock::now();
   const std::string summary = r.csv ? writeGrids(o, r, in) : writeMesh(o, r, in);
+  progress.finish();
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (::isatty(STDERR_FILENO) || seconds > 1.0)
     std::cerr << "export: " << o.output << ": " << summary << " (" << formatNumber(std::round(seconds * 100) / 100)
@@ -196,11 +201,13 @@ void writeExport(const ExportOptions& o, const ExportRequest& r, const ExportInp
 
 void runExport(const ExportOptions& o, const CLI::App& sub) {
   ExportRequest request = checkRequest(o, sub);
-  ExportInput input = loadInput(o, request);
   WarningsOnSuccess warnings;
+  ProgressLine progress(o.quiet);  // after `warnings`: the line is gone before they print
+  ExportInput input = loadInput(o, request, progress.progress());
   warnings.add(input.model);
   finishOptions(o, request, input);
-  writeExport(o, request, input);
+  input.topt.progress = progress.progress();
+  writeExport(o, request, input, progress);
 }
 
 }  // namespace
@@ -235,6 +242,7 @@ void addExportCommand(CLI::App& app) {
   sub->add_option("--grid", o->grid, "NU,NV: grid points per face along u and v (.csv output)");
   sub->add_option("--threads", o->threads, "Worker threads (default 0: all cores)");
   addSchemeOption(*sub, o->scheme);
+  addQuietFlag(*sub, o->quiet);
   sub->callback([o, sub] { runExport(*o, *sub); });
 }
 

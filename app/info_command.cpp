@@ -3,6 +3,7 @@
 #include "app/cli_values.h"
 #include "app/commands.h"
 #include "app/model_info.h"
+#include "app/progress_line.h"
 #include "io/model_loader.h"
 
 #include <CLI/CLI.hpp>
@@ -17,13 +18,17 @@ struct InfoOptions {
   std::string file;
   std::string scheme;
   bool knots = true;
+  bool quiet = false;
 };
 
 void runInfo(const InfoOptions& o) {
+  WarningsOnSuccess warnings;
+  ProgressLine progress(o.quiet);  // after `warnings`: the line is gone before they print
   LoadOptions load;
   load.scheme = parseScheme(o.scheme);
+  load.progress = progress.progress();
   const SurfaceModel model = loadModel(o.file, load);
-  WarningsOnSuccess warnings;
+  progress.finish();
   warnings.add(model);
   std::cout << modelInfoText(modelInfo(o.file, model, o.knots));
 }
@@ -42,6 +47,7 @@ void addInfoCommand(CLI::App& app) {
   sub->add_option("file", o->file, "Surface file: OBJ (free-form or control mesh), OFF, PLY, STL, IGES, STEP")
       ->required();
   addSchemeOption(*sub, o->scheme);
+  addQuietFlag(*sub, o->quiet);
   sub->add_flag("!--no-knots", o->knots, "Do not list knot vectors");
   sub->callback([o] { runInfo(*o); });
 }

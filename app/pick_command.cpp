@@ -4,6 +4,7 @@
 #include "app/cli_values.h"
 #include "app/commands.h"
 #include "app/pick_record.h"
+#include "app/progress_line.h"
 #include "app/scene_model.h"
 
 #include <CLI/CLI.hpp>
@@ -21,19 +22,23 @@ struct PickOptions {
   std::string backend = "gl";
   std::string format = "json";
   std::string scheme;
+  bool quiet = false;
 };
 
 void runPick(const PickOptions& o) {
+  WarningsOnSuccess warnings;
+  ProgressLine progress(o.quiet);  // after `warnings`: the line is gone before they print
   LoadOptions load;
   load.scheme = parseScheme(o.scheme);
+  load.progress = progress.progress();
   LoadedScene input = loadSceneOrSurface(o.input, load);
-  WarningsOnSuccess warnings;
   warnings.add(input.model);
   const Scene& scene = input.scene;
   const int width = o.width > 0 ? o.width : scene.width, height = o.height > 0 ? o.height : scene.height;
   std::vector<std::pair<int, int>> pixels;
   for (const std::string& text : o.pixels) pixels.push_back(parsePixel(text, "--pixel", o.input));
-  const std::vector<PickRecord> records = pickPixels(input, width, height, pixels);
+  const std::vector<PickRecord> records = pickPixels(input, width, height, pixels, progress.progress());
+  progress.finish();
   if (o.format == "csv") std::cout << pickCsvHeader(scene) << '\n';
   for (const PickRecord& r : records) std::cout << (o.format == "csv" ? pickCsv(r) : pickJson(r).dump()) << '\n';
 }
@@ -65,6 +70,7 @@ void addPickCommand(CLI::App& app) {
       ->capture_default_str();
   addFormatOption(*sub, o->format);
   addSchemeOption(*sub, o->scheme);
+  addQuietFlag(*sub, o->quiet);
   sub->callback([o] { runPick(*o); });
 }
 

@@ -28,7 +28,7 @@ PickRecord pickRecord(const Picker& picker, const PreparedScene& prepared, const
 }
 
 std::vector<PickRecord> pickPixels(const LoadedScene& input, int width, int height,
-                                   const std::vector<std::pair<int, int>>& pixels) {
+                                   const std::vector<std::pair<int, int>>& pixels, Progress* progress) {
   const Scene& scene = input.scene;
   for (const auto& [x, y] : pixels)
     if (x < 0 || y < 0 || x >= width || y >= height)
@@ -37,12 +37,21 @@ std::vector<PickRecord> pickPixels(const LoadedScene& input, int width, int heig
                            std::to_string(width) + " x " + std::to_string(height) +
                            " image (0 <= X < width, 0 <= Y < height)");
   // No renderer and no GL context: the picker intersects the triangles the renderers draw and shades the
-  // pixel with their shared code. prepareScene throws InputError for scene/model mismatches.
-  const PreparedScene prepared = prepareScene(scene, input.model, input.prepareOptions());
+  // pixel with their shared code. Of a render's preparation only what these pixels need: the tessellation,
+  // the ranges (the ramps' colours; also where nothing is hit, so that a scene `render` refuses is refused
+  // here too) and the exact data of the faces their rays pass. The preparation throws InputError for
+  // scene/model mismatches.
+  PrepareOptions options = input.prepareOptions();
+  options.progress = progress;
+  ScenePreparation preparation(scene, input.model, options);
+  const PreparedScene& prepared = preparation.prepared();
   const Picker picker(prepared, input.model);
   // The viewport of `render`'s picture: the legend panel takes the right part (SceneRenderer::render).
   const int viewportWidth = std::max(width - legendPanelWidth(scene, width), 16);
   const CameraView view = renderCameraView(prepared, viewportWidth, height);
+  const std::vector<int> faces = picker.facesUnder(view, pixels);
+  preparation.encodeFaces(&faces);
+  preparation.resolveRanges();
   const shared::UniformBlock block = makeUniformBlock(prepared, viewportWidth, height, 0.0);
   std::vector<PickRecord> records;
   for (const auto& [x, y] : pixels) records.push_back(pickRecord(picker, prepared, input.model, view, block, x, y));

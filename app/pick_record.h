@@ -36,7 +36,7 @@ PickRecord pickRecord(const Picker& picker, const PreparedScene& prepared, const
 // Needs no GL context. Throws InputError naming input.scene.file for a pixel outside the picture and for
 // scene/model mismatches.
 std::vector<PickRecord> pickPixels(const LoadedScene& input, int width, int height,
-                                   const std::vector<std::pair<int, int>>& pixels);
+                                   const std::vector<std::pair<int, int>>& pixels, Progress* progress = nullptr);
 
 // {"pixel":[x,y],"hit":true, face..k2 and the scene's field keys as in probe, "attribute":name|null,
 // "shown":value|null, "color":[r,g,b], "span":[i,j]|null, "refined":bool}, or {"pixel":[x,y],"hit":false}.

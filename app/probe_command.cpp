@@ -2,6 +2,7 @@
 #include "app/attribute_records.h"
 #include "app/cli_values.h"
 #include "app/commands.h"
+#include "app/progress_line.h"
 #include "app/scene_fields.h"
 #include "app/scene_model.h"
 #include "base/input_error.h"
@@ -32,6 +33,7 @@ struct ProbeOptions {
   bool faceGiven = false;
   std::string format = "json";
   std::string scheme;
+  bool quiet = false;
 };
 
 // One query: a location to evaluate, and for --point queries the distance from the query point.
@@ -110,11 +112,14 @@ void runProbe(const ProbeOptions& o) {
     std::vector<glm::dvec3> more = readPointFile(o.pointFile);
     pointQueries.insert(pointQueries.end(), more.begin(), more.end());
   }
+  WarningsOnSuccess warnings;
+  ProgressLine progress(o.quiet);  // after `warnings`: the line is gone before they print
   LoadOptions load;
   load.scheme = parseScheme(o.scheme);
+  load.progress = progress.progress();
   std::vector<SceneField> fields;
   const SurfaceModel model = loadProbeModel(o.file, load, fields);
-  WarningsOnSuccess warnings;
+  progress.finish();
   warnings.add(model);
   if (uvQueries.empty() && pointQueries.empty())
     throw InputError(o.file, 0, "no queries: give --uv U,V, --uv-file F, --point X,Y,Z or --point-file F");
@@ -187,6 +192,7 @@ void addProbeCommand(CLI::App& app) {
       ->each([o](const std::string&) { o->faceGiven = true; });
   addFormatOption(*sub, o->format);
   addSchemeOption(*sub, o->scheme);
+  addQuietFlag(*sub, o->quiet);
   sub->callback([o] { runProbe(*o); });
 }
 

@@ -5,6 +5,7 @@
 #include "app/cli_values.h"
 #include "app/commands.h"
 #include "app/png_output.h"
+#include "app/progress_line.h"
 #include "app/scene_model.h"
 #include "base/input_error.h"
 #include "io/atomic_file.h"
@@ -33,6 +34,7 @@ struct RenderOptions {
   int frames = 0;
   double fps = 24.0;
   bool verbose = false;
+  bool quiet = false;
 };
 
 std::string framePath(const std::string& output, int frame) {
@@ -52,21 +54,24 @@ void runRender(const RenderOptions& o) {
   // A bare surface file stands for the default scene (all faces, K, H, su, sv in a 2 x 2 layout).
   checkPngPath(o.output);
   checkFrameOutputs(o);
+  WarningsOnSuccess warnings;
+  ProgressLine progress(o.quiet);  // after `warnings`: the line is gone before they print
   LoadOptions load;
   load.scheme = parseScheme(o.scheme);
+  load.progress = progress.progress();
   const LoadedScene loaded = loadSceneOrSurface(o.scene, load);
   const Scene& scene = loaded.scene;
   const SurfaceModel& model = loaded.model;
   if (o.frames > 1 && scene.crawl == glm::dvec2(0.0))
     std::cerr << "warning: " << scene.file << ": --frames " << o.frames
               << " without lens crawl ('lens': {'crawl': [cu, cv]}) writes identical frames\n";
-  WarningsOnSuccess warnings;
   warnings.add(model);
   checkFrameOutputs(o);
   const int width = o.width > 0 ? o.width : scene.width, height = o.height > 0 ? o.height : scene.height;
   const Backend backend = o.backend == "cpu" ? Backend::Cpu : Backend::Gl;
-  const auto renderer =
-      std::make_unique<SceneRenderer>(scene, model, backend, loaded.prepareOptions(), glContextOptions());
+  PrepareOptions prepare = loaded.prepareOptions();
+  prepare.progress = progress.progress();
+  const auto renderer = std::make_unique<SceneRenderer>(scene, model, backend, prepare, glContextOptions());
   if (o.verbose) {
     const PreparedScene& p = renderer->prepared();
     std::cerr << "render: " << renderer->backendDescription() << "; " << p.indices.size() / 3 << " triangles\n";
@@ -101,10 +106,15 @@ void runRender(const RenderOptions& o) {
               << " px wide in a " << width << " x " << height
               << " picture (below a pixel: blank or moire); use fewer tiling blocks, a larger lens or image\n";
   if (o.frames <= 0) {
+    const ProgressPhase rendering(progress.progress(), "rendering", 0);
     writePngFile(o.output, renderer->render(width, height));
     return;
   }
-  for (int i = 0; i < o.frames; ++i) writePngFile(framePath(o.output, i), renderer->render(width, height, i / o.fps));
+  const ProgressPhase rendering(progress.progress(), "rendering frames", static_cast<std::uint64_t>(o.frames));
+  for (int i = 0; i < o.frames; ++i) {
+    writePngFile(framePath(o.output, i), renderer->render(width, height, i / o.fps));
+    rendering.tick();
+  }
 }
 
 }  // namespace
@@ -138,6 +148,7 @@ void addRenderCommand(CLI::App& app) {
           },
           "FPS>0"));
   addSchemeOption(*cmd, o->scheme);
+  addQuietFlag(*cmd, o->quiet);
   cmd->add_flag("-v,--verbose", o->verbose,
                 "Print the backend, the exact coverage ('exact: N of M faces (mode, precision)'), the continuity\n"
                 "band lines ('continuity bands: N lines (ATTRIBUTE)') and one line per\n"

@@ -4,6 +4,7 @@
 // itself a sample file: a scene that names it skips the projection.
 #include "app/cli_values.h"
 #include "app/commands.h"
+#include "app/progress_line.h"
 #include "app/scene_model.h"
 #include "base/file_checks.h"
 #include "base/input_error.h"
@@ -18,6 +19,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace ab {
 namespace {
@@ -29,6 +31,7 @@ struct SamplesOptions {
   std::string output;
   std::string scheme;
   bool ascii = false;
+  bool quiet = false;
 };
 
 // The sample file of the scene's `samples` entry named `attribute` (without one: the file all its entries
@@ -59,8 +62,10 @@ std::string sceneSampleFile(const Scene& scene, const std::string& attribute) {
 
 void runSamples(const SamplesOptions& o) {
   checkOutputLocation(o.output);
+  std::optional<ProgressLine> progress(std::in_place, o.quiet);
   LoadOptions load;
   load.scheme = parseScheme(o.scheme);
+  load.progress = progress->progress();
   SurfaceModel model;
   std::string file = o.samples;
   if (isSceneFile(o.input)) {
@@ -75,6 +80,7 @@ void runSamples(const SamplesOptions& o) {
   SampleSet samples = readSampleTable(file);
   placeSamples(samples, model, &model.warnings);
   writeSamplePly(samples, o.output, o.ascii);
+  progress.reset();
   WarningsOnSuccess warnings;
   warnings.add(model);
   double farthest = 0.0, sum = 0.0;
@@ -114,6 +120,7 @@ void addSamplesCommand(CLI::App& app) {
   sub->add_option("-o,--output", o->output, "Output PLY file (written atomically)")->required();
   sub->add_flag("--ascii", o->ascii, "Write ASCII PLY (17 significant digits) instead of binary");
   addSchemeOption(*sub, o->scheme);
+  addQuietFlag(*sub, o->quiet);
   sub->callback([o] { runSamples(*o); });
 }
 

@@ -115,6 +115,7 @@ void addViewCommand(CLI::App& app) {
   sub->add_option("--save-picks", o->viewer.savePicks,
                   "On exit, write the pick list as CSV (as 'export CSV'; the columns of 'pick --format csv')");
   addSchemeOption(*sub, o->viewer.scheme);
+  addQuietFlag(*sub, o->viewer.quiet);
   sub->add_option("--face", o->viewer.editFace, "NURBS face to edit (default: the first)")
       ->check(CLI::NonNegativeNumber);
   addEditOptions(*sub, o->sink);

@@ -3,10 +3,21 @@
 // The rational torus tessellated to about 1M triangles, a 1920 x 1080 view, pixels drawn at random among
 // those that show the surface. No GL context. No OCCT peer (OCCT has no equivalent of the lens shading; the
 // ray-surface part alone would compare IntCurvesFace_ShapeIntersector, not done here).
+//
+// BM_PickVsRender (issue 25: `pick` of 3 pixels at most half a render): the default scene of a Catmull-Clark
+// cube sphere (cubeSphere(k), 6 k^2 faces; the model built once, not timed), per iteration either
+// everything `attrblocks pick` does after loading (pickPixels: the preparation a pick needs, the picker, three
+// pixels) or everything `render` does after loading but the PNG file (a SceneRenderer on the GL backend:
+// the whole preparation, GL context and upload, one frame with legends), at 960 x 640.
+#include "app/pick_record.h"
 #include "benchmarks/bench_common.h"
+#include "render/default_scene.h"
 #include "render/picking.h"
+#include "render/scene_renderer.h"
 #include "tests/geometry/test_surfaces.h"
 
+#include <algorithm>
+#include <map>
 #include <memory>
 #include <random>
 
@@ -56,6 +67,36 @@ void pick(benchmark::State& state, bool smoke) {
   state.counters["triangles"] = static_cast<double>(prepared.indices.size() / 3);
 }
 
+const LoadedScene& subdivSphere(int k) {
+  static std::map<int, LoadedScene> scenes;
+  auto [it, added] = scenes.try_emplace(k);
+  if (added) {
+    it->second.model = buildSubdivModel(cubeSphere(k), SubdivScheme::Catmark);
+    it->second.scene = defaultScene("sphere.obj", it->second.model);
+  }
+  return it->second;
+}
+
+void pickVsRender(benchmark::State& state, bool pickOnly) {
+  const LoadedScene& input = subdivSphere(static_cast<int>(state.range(0)));
+  constexpr int kW = 960, kH = 640;
+  const std::vector<std::pair<int, int>> pixels = {{kW / 3, kH / 2}, {kW / 3 + 40, kH / 2 - 30}, {kW / 4, kH / 3}};
+  int hits = 0;
+  for (auto _ : state) {
+    if (pickOnly) {
+      const std::vector<PickRecord> records = pickPixels(input, kW, kH, pixels);
+      hits = static_cast<int>(std::count_if(records.begin(), records.end(), [](const PickRecord& r) { return r.hit; }));
+    } else {
+      SceneRenderer renderer(input.scene, input.model, Backend::Gl, input.prepareOptions(),
+                             GlContextOptions{eglDevicesFirst()});
+      const Image image = renderer.render(kW, kH);
+      benchmark::DoNotOptimize(image.rgba.data());
+    }
+  }
+  if (pickOnly && hits != static_cast<int>(pixels.size())) reportMismatch("BM_PickVsRender: a pixel missed the sphere");
+  state.counters["faces"] = static_cast<double>(input.model.faces.size());
+}
+
 }  // namespace
 
 void registerPickBenchmarks(const BenchConfig& config) {
@@ -63,6 +104,13 @@ void registerPickBenchmarks(const BenchConfig& config) {
   benchmark::RegisterBenchmark("BM_Pick/ours", [smoke](benchmark::State& s) { pick(s, smoke); })
       ->UseRealTime()
       ->Unit(benchmark::kMicrosecond);
+  for (bool pickOnly : {true, false})
+    benchmark::RegisterBenchmark(pickOnly ? "BM_PickVsRender/pick" : "BM_PickVsRender/render",
+                                 [pickOnly](benchmark::State& s) { pickVsRender(s, pickOnly); })
+        ->Arg(smoke ? 4 : 60)
+        ->Iterations(smoke ? 1 : 2)
+        ->UseRealTime()
+        ->Unit(benchmark::kMillisecond);
 }
 
 }  // namespace ab::bench

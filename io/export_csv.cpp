@@ -1,6 +1,7 @@
 // CSV of regular uv grids per face with attributes (see export_formats.h).
 #include "base/format.h"
 #include "base/input_error.h"
+#include "base/progress.h"
 #include "geometry/brep/trim_region.h"
 #include "io/export_formats.h"
 
@@ -10,7 +11,8 @@
 namespace ab {
 
 void writeGridCsv(const SurfaceModel& model, const std::vector<Attribute>& attributes, int nu, int nv,
-                  std::ostream& out, int threads, EvaluationPath path, const std::vector<NamedField>& fields) {
+                  std::ostream& out, int threads, EvaluationPath path, const std::vector<NamedField>& fields,
+                  Progress* progress) {
   if (nu < 2 || nv < 2) throw InputError("", 0, "--grid: need at least 2 x 2 points per face");
   out << "face,u,v,x,y,z";
   for (Attribute a : attributes) out << ',' << attributeName(a);
@@ -25,6 +27,7 @@ void writeGridCsv(const SurfaceModel& model, const std::vector<Attribute>& attri
   std::vector<char> inside;  // per point of `where`
   std::vector<std::string> lines;
   const size_t points = static_cast<size_t>(nu) * static_cast<size_t>(nv), columns = static_cast<size_t>(nu);
+  const ProgressPhase exporting(progress, "exporting", model.faces.size() * points);
   for (size_t f = 0; f < model.faces.size(); ++f) {
     const ModelFace& face = model.faces[f];
     const ParamDomain& d = face.domain;
@@ -58,6 +61,7 @@ void writeGridCsv(const SurfaceModel& model, const std::vector<Attribute>& attri
           },
           path);
       for (const std::string& l : lines) out << l;
+      exporting.tick(lines.size());
     }
   }
 }

@@ -27,9 +27,9 @@ void writeVtuFile(const Tessellation& t, const std::string& path) {
 }
 
 void writeGridCsvFile(const SurfaceModel& model, const std::vector<Attribute>& attributes, int nu, int nv,
-                      const std::string& path, int threads, const std::vector<NamedField>& fields) {
+                      const std::string& path, int threads, const std::vector<NamedField>& fields, Progress* progress) {
   writeStreamAtomically(path, [&](std::ostream& out) {
-    writeGridCsv(model, attributes, nu, nv, out, threads, EvaluationPath::Batch, fields);
+    writeGridCsv(model, attributes, nu, nv, out, threads, EvaluationPath::Batch, fields, progress);
   });
 }
 

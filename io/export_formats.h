@@ -37,13 +37,15 @@ void writeVtu(const Tessellation& t, std::ostream& out);
 // face's loops cut the point away; such points are evaluated on the untrimmed surface all the same), every number with
 // round-trip precision (NaN as "nan"). Every face has nu x nv rows. Evaluation runs on `threads` threads (0: all),
 // through the batch evaluator for plain NURBS faces unless `path` says otherwise (the same numbers either way).
+// `progress` (may be null) gets a phase "exporting" counting the grid points written.
 void writeGridCsv(const SurfaceModel& model, const std::vector<Attribute>& attributes, int nu, int nv,
                   std::ostream& out, int threads = 0, EvaluationPath path = EvaluationPath::Batch,
-                  const std::vector<NamedField>& fields = {});
+                  const std::vector<NamedField>& fields = {}, Progress* progress = nullptr);
 
 void writePlyFile(const Tessellation& t, const std::string& path);
 void writeVtuFile(const Tessellation& t, const std::string& path);
 void writeGridCsvFile(const SurfaceModel& model, const std::vector<Attribute>& attributes, int nu, int nv,
-                      const std::string& path, int threads = 0, const std::vector<NamedField>& fields = {});
+                      const std::string& path, int threads = 0, const std::vector<NamedField>& fields = {},
+                      Progress* progress = nullptr);
 
 }  // namespace ab

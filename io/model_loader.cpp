@@ -3,6 +3,7 @@
 #include "base/file_checks.h"
 #include "base/format.h"
 #include "base/input_error.h"
+#include "base/progress.h"
 #include "io/cad_reader.h"
 #include "io/mesh_reader.h"
 #include "io/obj_freeform.h"
@@ -28,6 +29,7 @@ SurfaceModel loadControlMeshModel(const std::string& path, const LoadOptions& op
   const ControlMesh mesh = readControlMesh(path, &tags);
   for (const std::string& w : tags.warnings) std::cerr << "warning: " << w << "\n";
   const SubdivScheme scheme = options.scheme.value_or(defaultScheme(mesh));
+  const ProgressPhase refining(options.progress, "refining " + path, 0);
   SurfaceModel model = inputErrorsAt(path, 0, [&] { return buildSubdivModel(mesh, scheme); });
   model.source = path;
   model.properties.emplace_back("scheme", schemeName(scheme));
@@ -43,6 +45,7 @@ SurfaceModel loadControlMeshModel(const std::string& path, const LoadOptions& op
 }  // namespace
 
 SurfaceModel loadModel(const std::string& path, const LoadOptions& options) {
+  const ProgressPhase reading(options.progress, "reading " + path, 0);
   std::error_code ec;
   checkInputFile(path, "not a surface file");
   if (std::filesystem::file_size(path, ec) == 0 && !ec) throw InputError(path, 0, "empty file");

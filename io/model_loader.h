@@ -10,8 +10,11 @@
 
 namespace ab {
 
+class Progress;
+
 struct LoadOptions {
   std::optional<SubdivScheme> scheme;  // overrides the automatic choice for control meshes
+  Progress* progress = nullptr;        // phases "reading FILE" and "refining FILE" (base/progress.h); may be null
 };
 
 SurfaceModel loadModel(const std::string& path, const LoadOptions& options = {});

@@ -54,6 +54,25 @@ std::optional<PixelHit> Picker::pick(int viewportWidth, int viewportHeight, doub
               makeUniformBlock(prepared_, viewportWidth, viewportHeight, seconds), x, y);
 }
 
+std::vector<int> Picker::facesUnder(const CameraView& view, const std::vector<std::pair<int, int>>& pixels) const {
+  std::vector<int> faces;
+  for (const auto& [x, y] : pixels) {
+    if (x < 0 || y < 0 || x >= view.width || y >= view.height) continue;
+    glm::dvec3 origin, dir;
+    pixelRay(view, x, y, origin, dir);
+    double tnear = 0.0;
+    for (int layer = 0; layer < kShadedLayers; ++layer) {
+      const std::optional<TriangleRayHit> hit = triangles_->intersect(origin, dir, tnear);
+      if (!hit) break;
+      faces.push_back(prepared_.vertices[triangles_->triangle(hit->triangle)[0]].face);
+      tnear = rayBehind(hit->t);
+    }
+  }
+  std::sort(faces.begin(), faces.end());
+  faces.erase(std::unique(faces.begin(), faces.end()), faces.end());
+  return faces;
+}
+
 std::optional<PixelHit> Picker::pick(const CameraView& view, const shared::UniformBlock& block, int x, int y) const {
   if (x < 0 || y < 0 || x >= view.width || y >= view.height)
     throw std::out_of_range("pick: pixel outside the viewport");

@@ -18,6 +18,8 @@
 #include <array>
 #include <memory>
 #include <optional>
+#include <utility>
+#include <vector>
 
 namespace ab {
 
@@ -51,6 +53,12 @@ class Picker {
   std::optional<PixelHit> pick(const CameraView& view, const shared::UniformBlock& block, int x, int y) const;
   // With the camera and parameters `render` uses for a viewport of that size at time `seconds`.
   std::optional<PixelHit> pick(int viewportWidth, int viewportHeight, double seconds, int x, int y) const;
+
+  // The visible faces (indices into PreparedScene::faces, increasing, each once) of every triangle the rays
+  // of these pixels of `view` pass, up to the 16 layers pick() looks through: what pick() may shade, so a
+  // scene prepared step by step (ScenePreparation) needs the exact data of these faces only. Pixels outside
+  // the viewport are left out.
+  std::vector<int> facesUnder(const CameraView& view, const std::vector<std::pair<int, int>>& pixels) const;
 
   // Bounding-box diagonal of the drawn triangles (the unit of the refinement tolerance).
   double modelSize() const { return size_; }

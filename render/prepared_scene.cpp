@@ -2,6 +2,7 @@
 
 #include "base/check.h"
 #include "base/format.h"
+#include "base/progress.h"
 #include "render/ramps.h"
 #include "render/range_samples.h"
 #include "render/visible_triangles.h"
@@ -112,10 +113,9 @@ void flattenVertices(const Tessellation& tess, const SurfaceModel& visible, cons
   for (const glm::dvec3& p : tess.positions()) out.radius = std::max(out.radius, glm::length(p - centre));
 }
 
-// One face's FaceParams and PatchFace: its domain and span breaks for the overlay (from the tessellation's grid),
-// then what its surface kind encodes for exact evaluation (Surface::encodeForGpu: a NURBS, OpenSubdiv
-// patches, or nothing: per-vertex values), with the kind's tag.
-void encodeFace(const ModelFace& face, const FaceGrid& g, GpuEncodingCache& cache, PreparedScene& out) {
+// One face's FaceParams (kind kFaceInterpolated until encodeExact) and an empty PatchFace: its domain and span
+// breaks for the overlay, from the tessellation's grid.
+void addFaceBreaks(const ModelFace& face, const FaceGrid& g, PreparedScene& out) {
   shared::FaceParams fp{};
   const ParamDomain& d = face.domain;
   fp.u0 = static_cast<float>(d.u0);
@@ -130,12 +130,21 @@ void encodeFace(const ModelFace& face, const FaceGrid& g, GpuEncodingCache& cach
   for (std::size_t i = 0; i < g.v.size(); ++i)
     if (g.vIsBreak[i]) out.breaks.push_back(static_cast<float>(g.v[i]));
   fp.breakCountV = static_cast<int>(out.breaks.size()) - fp.firstBreakV;
-  shared::PatchFace pf{static_cast<int>(out.subPatches.size()), 0, 0, 0};
-  GpuFaceEncoder encoder{out.knots, out.controlPoints, out.subPatches, fp, pf, cache};
-  fp.kind = face.surface->encodeForGpu(d, encoder);
+  fp.kind = shared::kFaceInterpolated;
   out.faces.push_back(fp);
-  out.patchFaces.push_back(pf);
-  out.patchSurfaces.push_back(fp.kind == shared::kFacePatches ? face.surface : nullptr);
+  out.patchFaces.push_back({0, 0, 0, 0});
+  out.patchSurfaces.push_back(nullptr);
+}
+
+// What visible face f's surface kind encodes for exact evaluation (Surface::encodeForGpu: a NURBS, OpenSubdiv
+// patches, or nothing: per-vertex values), with the kind's tag, into its FaceParams and PatchFace.
+void encodeExact(const ModelFace& face, std::size_t f, GpuEncodingCache& cache, PreparedScene& out) {
+  shared::FaceParams& fp = out.faces[f];
+  shared::PatchFace& pf = out.patchFaces[f];
+  pf = {static_cast<int>(out.subPatches.size()), 0, 0, 0};
+  GpuFaceEncoder encoder{out.knots, out.controlPoints, out.subPatches, fp, pf, cache};
+  fp.kind = face.surface->encodeForGpu(face.domain, encoder);
+  out.patchSurfaces[f] = fp.kind == shared::kFacePatches ? face.surface : nullptr;
   if (fp.kind == shared::kFaceNurbs) out.exactDegree = std::max({out.exactDegree, fp.degreeU, fp.degreeV});
   if (fp.kind != shared::kFaceInterpolated)
     out.exactFaces += 1;
@@ -253,15 +262,18 @@ void flattenBands(const Scene& scene, const std::vector<ContinuityProfile>& prof
 // attributes take theirs from the values along the band lines.
 void resolveRanges(const Scene& scene, const SurfaceModel& visible, const Tessellation& tess,
                    const std::vector<SlotSource>& sources, const std::vector<ContinuityProfile>& profiles,
-                   PreparedScene& out) {
+                   Progress* progress, PreparedScene& out) {
   // Only the faces on the outside of the model set automatic ranges; a see-through picture (background none)
   // shows all.
   const glm::dvec3 centre = 0.5 * (out.boundsMin + out.boundsMax);
+  std::optional<ProgressPhase> visibility(std::in_place, progress, "ranges: visible faces", 0);
   const std::vector<std::uint8_t> inView =
       scene.background == BackgroundMode::None
           ? std::vector<std::uint8_t>{}
           : visibleTriangles(tess.positions(), tess.triangles(), centre, out.radius, &tess.faceIds());
-  const std::vector<std::vector<WeightedValue>> samples = rangeSamples(visible, tess, inView);
+  visibility.reset();
+  const std::vector<std::vector<WeightedValue>> samples =
+      rangeSamples(visible, tess, inView, kMaxRangeCentroids, progress);
   const double modelSize = glm::length(out.boundsMax - out.boundsMin);
   for (int s = 0; s < out.slotCount; ++s) {
     const AttributeSpec& spec = scene.attributes[s];
@@ -351,6 +363,7 @@ Tessellation tessellateScene(const Scene& scene, const SurfaceModel& visible, co
   topt.chordalTolerance = options.tolerance >= 0.0 ? options.tolerance : scene.tolerance;
   topt.maxTriangles = static_cast<std::size_t>(options.maxTriangles > 0 ? options.maxTriangles : scene.maxTriangles);
   topt.grids = options.grids;
+  topt.progress = options.progress;
   topt.maxEdgeLength = scene.maxEdge;
   if (scene.maxEdge == 0.0 && !scene.fields.empty())
     topt.maxEdgeLength = sampledModelSize(visible) / kFieldEdgeDivisions;
@@ -399,31 +412,77 @@ void padEmptyBuffers(PreparedScene& out) {
 
 }  // namespace
 
-PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const PrepareOptions& options) {
+// What the steps after the constructor need of the first.
+struct ScenePreparation::Impl {
+  Scene scene;
+  PrepareOptions options;
+  SurfaceModel visible;
+  SlotPlan slots;
+  std::optional<Tessellation> tess;
+  std::vector<ContinuityProfile> profiles;
+  GpuEncodingCache encodingCache;
+  PreparedScene out;
+};
+
+ScenePreparation::ScenePreparation(const Scene& scene, const SurfaceModel& model, const PrepareOptions& options)
+    : impl_(std::make_unique<Impl>()) {
   CHECK_EQ(options.fields.size(), scene.fields.size());  // one field per non-geometric attribute of the scene
   CHECK(std::find(options.fields.begin(), options.fields.end(), nullptr) == options.fields.end());
-  PreparedScene out;
+  Impl& m = *impl_;
+  m.scene = scene;
+  m.options = options;
+  PreparedScene& out = m.out;
   out.scene = scene;
   out.slotCount = static_cast<int>(scene.attributes.size());
   out.fields = options.fields;
-  const SurfaceModel visible = visibleFaces(scene, model);
-  const SlotPlan slots = planSlots(scene);
-  const Tessellation tess = tessellateScene(scene, visible, slots.attributes, options);
+  m.visible = visibleFaces(scene, model);
+  m.slots = planSlots(scene);
+  m.tess.emplace(tessellateScene(scene, m.visible, m.slots.attributes, options));
+  const Tessellation& tess = *m.tess;
   for (int f = 0; f < tess.faceCount(); ++f) out.grids.push_back(tess.faceGrid(f));
-  flattenVertices(tess, visible, slots.sources, out);
+  flattenVertices(tess, m.visible, m.slots.sources, out);
   checkFloatSafe(scene, out);
-  GpuEncodingCache encodingCache;
-  for (int f = 0; f < tess.faceCount(); ++f) encodeFace(visible.faces[f], tess.faceGrid(f), encodingCache, out);
-  if (scene.precision == Precision::Auto)
-    out.exactInFloat = floatIsEnough(slots.attributes, out.faces, out.knots);
+  for (int f = 0; f < tess.faceCount(); ++f) addFaceBreaks(m.visible.faces[f], tess.faceGrid(f), out);
+  m.profiles = bandProfiles(scene, m.visible);
+  flattenBands(scene, m.profiles, out);
+}
+
+ScenePreparation::~ScenePreparation() = default;
+
+PreparedScene& ScenePreparation::prepared() { return impl_->out; }
+
+void ScenePreparation::encodeFaces(const std::vector<int>* faces) {
+  Impl& m = *impl_;
+  PreparedScene& out = m.out;
+  const std::size_t count = faces ? faces->size() : out.faces.size();
+  {
+    const ProgressPhase encoding(m.options.progress, "encoding faces", count);
+    for (std::size_t k = 0; k < count; ++k) {
+      const std::size_t f = faces ? static_cast<std::size_t>(faces->at(k)) : k;
+      encodeExact(m.visible.faces.at(f), f, m.encodingCache, out);
+      encoding.tick();
+    }
+  }
+  if (m.scene.precision == Precision::Auto)
+    out.exactInFloat = floatIsEnough(m.slots.attributes, out.faces, out.knots);
   else
-    out.exactInFloat = scene.precision == Precision::Float;
-  const std::vector<ContinuityProfile> profiles = bandProfiles(scene, visible);
-  flattenBands(scene, profiles, out);
+    out.exactInFloat = m.scene.precision == Precision::Float;
   padEmptyBuffers(out);
-  computeTriangleSpans(tess, out);
-  resolveRanges(scene, visible, tess, slots.sources, profiles, out);
-  return out;
+  computeTriangleSpans(*m.tess, out);
+}
+
+void ScenePreparation::resolveRanges() {
+  Impl& m = *impl_;
+  ab::resolveRanges(m.scene, m.visible, *m.tess, m.slots.sources, m.profiles, m.options.progress, m.out);
+}
+
+PreparedScene ScenePreparation::take() { return std::move(impl_->out); }
+
+PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const PrepareOptions& options) {
+  ScenePreparation preparation(scene, model, options);
+  preparation.encodeFaces();
+  preparation.resolveRanges();
+  return preparation.take();
 }
 
 shared::UniformBlock makeUniformBlock(const PreparedScene& prepared, int viewportWidth, int viewportHeight,

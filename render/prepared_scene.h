@@ -18,6 +18,7 @@
 
 namespace ab {
 
+class Progress;
 using shared::RenderVertex;
 
 struct PreparedScene {
@@ -81,12 +82,39 @@ struct PrepareOptions {
   // The non-geometric attributes of the scene, one per Scene::fields entry (app/scene_fields.h builds
   // them from the sample and reference files); they must outlive the prepared scene.
   std::vector<const ScalarField*> fields;
+  // The tessellation's phases, "encoding faces" and "ranges" (base/progress.h); null: not reported.
+  Progress* progress = nullptr;
 };
 
 // Tessellates the scene's faces of `model`, evaluates the fields at the vertices and resolves ranges.
 // Throws InputError for a face index out of range or a log-scale attribute without positive values;
 // options.fields must hold one field per Scene::fields entry (CHECK).
 PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const PrepareOptions& options = {});
+
+// prepareScene step by step, for callers that need less than a render (pickPixels: the exact data of the faces
+// under its pixels only, no ranges where nothing is hit). prepareScene is the constructor, encodeFaces() and
+// resolveRanges(), and any other order of those gives the same data for what it prepared.
+class ScenePreparation {
+ public:
+  // The tessellation, vertices, values, bounds, the faces' domains and span breaks (every face kFaceInterpolated
+  // until encoded) and the continuity bands. Throws as prepareScene.
+  ScenePreparation(const Scene& scene, const SurfaceModel& model, const PrepareOptions& options = {});
+  ~ScenePreparation();
+  ScenePreparation(const ScenePreparation&) = delete;
+  ScenePreparation& operator=(const ScenePreparation&) = delete;
+
+  PreparedScene& prepared();
+  // The exact evaluation data of these visible faces (each once; null: all, in order) and the triangles' knot
+  // spans; call once.
+  void encodeFaces(const std::vector<int>* faces = nullptr);
+  // Ranges and ramps of every slot. Throws InputError as prepareScene.
+  void resolveRanges();
+  PreparedScene take();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // Parameters of one frame: viewport size in px and time in seconds (phase = phase + crawl * seconds).
 shared::UniformBlock makeUniformBlock(const PreparedScene& prepared, int viewportWidth, int viewportHeight,

@@ -1,5 +1,7 @@
 #include "render/range_samples.h"
 
+#include "base/progress.h"
+
 #include "geometry/model/attribute_sampler.h"
 #include "geometry/model/attributes.h"
 
@@ -12,8 +14,8 @@
 namespace ab {
 
 std::vector<std::vector<WeightedValue>> rangeSamples(const SurfaceModel& model, const Tessellation& tess,
-                                                     const std::vector<std::uint8_t>& visible,
-                                                     std::size_t maxCentroids) {
+                                                     const std::vector<std::uint8_t>& visible, std::size_t maxCentroids,
+                                                     Progress* progress) {
   const std::vector<std::uint32_t>& tri = tess.triangles();
   const std::vector<glm::dvec3>& p = tess.positions();
   const std::size_t nt = tri.size() / 3, nv = tess.vertexCount();
@@ -53,7 +55,9 @@ std::vector<std::vector<WeightedValue>> rangeSamples(const SurfaceModel& model, 
     where.push_back({tess.faceIds()[a], (u[a] + u[b] + u[c]) / 3.0, (v[a] + v[b] + v[c]) / 3.0});
     slot.push_back(k);
   }
+  const ProgressPhase phase(progress, "ranges", where.size());
   evaluateAttributes(model, where, 0, [&](std::size_t first, std::span<const GeometricAttributes> block) {
+    phase.tick(block.size());
     for (std::size_t j = 0; j < block.size(); ++j) {
       const std::size_t k = slot[first + j];
       // The triangles skipped by the stride are represented by this one: its area times the stride, which

@@ -15,15 +15,18 @@
 
 namespace ab {
 
+inline constexpr std::size_t kMaxRangeCentroids = 400'000;
+
 // Non-geometric attributes (Tessellation::addField) are drawn interpolated from their vertex values, so
 // their samples are those values only, a third of each triangle's area per corner.
 //
 // One sample vector per attribute of `tess` (in its order), then one per field (fieldNames order).
 // `visible`: one flag per triangle
 // (visibleTriangles), empty for all. `maxCentroids` caps the exact evaluations (every k-th triangle then,
-// weighted k times).
+// weighted k times). `progress` (may be null) gets a phase "ranges" counting the centroids evaluated.
 std::vector<std::vector<WeightedValue>> rangeSamples(const SurfaceModel& model, const Tessellation& tess,
                                                      const std::vector<std::uint8_t>& visible = {},
-                                                     std::size_t maxCentroids = 400'000);
+                                                     std::size_t maxCentroids = kMaxRangeCentroids,
+                                                     Progress* progress = nullptr);
 
 }  // namespace ab

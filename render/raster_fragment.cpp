@@ -87,7 +87,7 @@ std::optional<ShadedHit> firstShadedHit(const PreparedScene& scene, const shared
                                         const TriangleIndex& triangles, const CameraView& view, int x, int y,
                                         const glm::dvec3& origin, const glm::dvec3& dir) {
   double tnear = 0.0;
-  for (int layer = 0; layer < 16; ++layer) {
+  for (int layer = 0; layer < kShadedLayers; ++layer) {
     const std::optional<TriangleRayHit> hit = triangles.intersect(origin, dir, tnear);
     if (!hit) return std::nullopt;
     ShadedHit out{*hit, rasterFragment(scene, view, hit->triangle, hit->bary, x, y), {}, -1, 0.0f};

@@ -31,6 +31,7 @@ double rayBehind(double t);
 // hit, fragment and colour with the slot and value shown. Background "none" lets rays pass through the
 // surface outside the lenses, so up to 16 layers are tried. What the CPU renderer draws and the picker
 // reports for the pixel; none where the ray shows nothing.
+inline constexpr int kShadedLayers = 16;
 struct ShadedHit {
   TriangleRayHit hit;
   shared::FragmentInput fragment;

@@ -5,10 +5,12 @@
 
 #include "app/cli_values.h"
 #include "app/png_output.h"
+#include "app/progress_line.h"
 #include "app/viewer/edit_input.h"
 #include "app/viewer/edit_overlay.h"
 #include "app/viewer/edit_panel.h"
 #include "app/viewer/edit_session.h"
+#include "app/viewer/progress_bar.h"
 #include "app/viewer/viewer_files.h"
 #include "app/viewer/viewer_input.h"
 #include "app/viewer/viewer_panels.h"
@@ -320,7 +322,9 @@ PanelRequests ViewerLoop::drawPanels(const Frame& f) {
 void ViewerLoop::followEdits(const PictureLayout& l) {
   if (session.compare != pictures.comparing()) {
     if (session.compare && !original) {
-      original = prepareScene(st.prepared.scene, session.original, st.input.prepareOptions());
+      PrepareOptions options = st.input.prepareOptions();
+      options.progress = st.progress;
+      st.runLongWork([&] { original = prepareScene(st.prepared.scene, session.original, options); });
       original->boundsMin = st.prepared.boundsMin;  // the same framing as the edited half
       original->boundsMax = st.prepared.boundsMax;
       original->radius = st.prepared.radius;
@@ -408,15 +412,23 @@ void ViewerLoop::saveOnExit() {
 }  // namespace
 
 void runViewer(const ViewerOptions& o) {
+  WarningsOnSuccess warnings;
+  // Reading the files comes before the window (bad input is refused without one): a terminal's progress line.
+  std::optional<ProgressLine> terminal(std::in_place, o.quiet);
   LoadOptions load;
   load.scheme = parseScheme(o.scheme);
+  load.progress = terminal->progress();
   LoadedScene loaded = loadSceneOrSurface(o.input, load);
-  WarningsOnSuccess warnings;
+  terminal.reset();
   warnings.add(loaded.model);
   std::optional<WindowContext> window;
   openWindow(window, o);
-  ViewerState st(std::move(loaded));
   ImGuiSession ui(*window);
+  // Tessellation and ranges, now and after edits: a progress bar in the window.
+  Progress progress;
+  ViewerState st(std::move(loaded), &progress, [&window, &progress](const std::function<void()>& work) {
+    runWithProgressBar(*window, progress, work);
+  });
   PictureRenderer pictures(st);
   EditSession session(st.input.model);
   readCage(session, st);

@@ -21,6 +21,7 @@ struct ViewerOptions {
   int frames = 3;
   bool crawl = false;                      // start with the lenses crawling (a new picture every frame)
   bool verbose = false;                    // on exit, print the frame times to stderr
+  bool quiet = false;                      // no progress line on the terminal while the files are read
   std::string motionLod = "interpolated";  // while the camera moves: interpolated, half or off (MotionLod)
   // Scripted camera motion (measurement, tests): the camera orbits `orbit` degrees of azimuth per frame
   // for the first `frames` frames. With `settle` the screenshot waits until the picture after the motion is

@@ -44,8 +44,12 @@ const char* motionLodName(MotionLod lod) {
   return lod == MotionLod::Interpolated ? "interpolated" : lod == MotionLod::Half ? "half" : "off";
 }
 
-ViewerState::ViewerState(LoadedScene loaded) : input(std::move(loaded)) {
-  prepared = prepareScene(input.scene, input.model, input.prepareOptions());
+ViewerState::ViewerState(LoadedScene loaded, Progress* progressIn,
+                         std::function<void(const std::function<void()>&)> runLongIn)
+    : input(std::move(loaded)), progress(progressIn), runLong(std::move(runLongIn)) {
+  PrepareOptions options = input.prepareOptions();
+  options.progress = progress;
+  runLongWork([&] { prepared = prepareScene(input.scene, input.model, options); });
   slots.resize(static_cast<std::size_t>(prepared.slotCount));
   resolveAutoRanges(true);
   const std::string base = stem(input.scene.file.empty() ? std::string("view") : input.scene.file);
@@ -72,13 +76,21 @@ void ViewerState::reprepare(bool keepGrid) {
   const double radius = prepared.radius;
   const std::vector<FaceGrid> grids = keepGrid ? prepared.grids : std::vector<FaceGrid>{};
   PrepareOptions options = input.prepareOptions();
+  options.progress = progress;
   if (keepGrid) options.grids = &grids;
-  prepared = prepareScene(prepared.scene, input.model, options);
+  runLongWork([&] { prepared = prepareScene(prepared.scene, input.model, options); });
   prepared.boundsMin = lo;
   prepared.boundsMax = hi;
   prepared.radius = radius;
   resolveAutoRanges(false);
   updateRamps();
+}
+
+void ViewerState::runLongWork(const std::function<void()>& work) {
+  if (runLong)
+    runLong(work);
+  else
+    work();
 }
 
 CameraSpec ViewerState::cameraSpec() const { return cameraMoved ? camera.spec() : prepared.scene.camera; }

@@ -8,6 +8,7 @@
 #include "app/viewer/orbit_camera.h"
 #include "render/prepared_scene.h"
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -57,8 +58,14 @@ struct ViewerState {
   MotionLod motionLod = MotionLod::Interpolated;  // what moving frames draw
   std::string showing = "exact";                  // what the picture is: "moving: interpolated", "exact", ...
 
+  // How the scene's preparation runs: on this thread, or handed to `runLong` (the app runs it on a worker
+  // and shows a progress bar of `progress` meanwhile: app/viewer/progress_bar.h). Empty in tests.
+  Progress* progress = nullptr;
+  std::function<void(const std::function<void()>&)> runLong;
+
   // Prepares the scene (tessellation, ranges); throws InputError like prepareScene.
-  explicit ViewerState(LoadedScene loaded);
+  explicit ViewerState(LoadedScene loaded, Progress* progress = nullptr,
+                       std::function<void(const std::function<void()>&)> runLong = {});
 
   // The camera the renderers use now.
   CameraSpec cameraSpec() const;
@@ -71,6 +78,8 @@ struct ViewerState {
   // stays, so the view does not jump; automatic ranges follow the new values (manual ones stay). With
   // keepGrid the tessellation keeps its grid (valid while the span breaks stay: control point edits).
   void reprepare(bool keepGrid);
+  // Runs `work` (a preparation) through runLong, or here when there is none.
+  void runLongWork(const std::function<void()>& work);
 
  private:
   // autoLo/autoHi of every slot from `prepared`; with fromScene also the manual flags and values.

@@ -1,6 +1,7 @@
 #include "geometry/analysis/continuity.h"
 
 #include "base/parallel_for.h"
+#include "base/progress.h"
 #include "geometry/analysis/internal/continuity_line.h"
 #include "geometry/analysis/internal/line_maximum.h"
 #include "geometry/brep/trim_region.h"
@@ -446,7 +447,11 @@ std::vector<ContinuityRecord> analyzeContinuity(const SurfaceModel& model, const
   const std::vector<LineSetup> lines = findLines(model, options, false);
   // Each record writes only its own slot: the same output for any thread count.
   std::vector<ContinuityRecord> out(lines.size());
-  parallelFor(out.size(), options.threads, [&](size_t i) { out[i] = maximizeMeasures(lines[i]); });
+  const ProgressPhase progress(options.progress, "continuity", out.size());
+  parallelFor(out.size(), options.threads, [&](size_t i) {
+    out[i] = maximizeMeasures(lines[i]);
+    progress.tick();
+  });
   return out;
 }
 

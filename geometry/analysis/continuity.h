@@ -36,6 +36,8 @@
 
 namespace ab {
 
+class Progress;
+
 enum ContinuityMeasure { kC1Jump, kC2Jump, kC3Jump, kG1Angle, kG2Jump, kContinuityMeasureCount };
 // "c1jump", "c2jump", "c3jump", "g1angle", "g2jump".
 const char* continuityMeasureName(int measure);
@@ -71,6 +73,7 @@ struct ContinuityOptions {
   int face = -1;                 // -1: every face; else only this face's knot lines and edges
   double matchTolerance = 1e-7;  // shared edges: distance, relative to the model's bounding-box diagonal
   int threads = 0;               // 0: all hardware threads (results do not depend on it)
+  Progress* progress = nullptr;  // analyzeContinuity's phase "continuity" (base/progress.h); may be null
 };
 
 // Knot lines (in face order, u lines then v lines) and then shared edges.

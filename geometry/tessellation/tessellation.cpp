@@ -6,6 +6,7 @@
 
 #include "base/input_error.h"
 #include "base/parallel_for.h"
+#include "base/progress.h"
 #include "geometry/tessellation/internal/brep_face_mesh.h"
 #include "geometry/tessellation/internal/tessellation_candidates.h"
 #include "geometry/tessellation/internal/tessellation_density.h"
@@ -242,6 +243,7 @@ Tessellation::Tessellation(const SurfaceModel& model, std::vector<Attribute> att
   m.attributes = std::move(attributes);
   // Of the planning samples; with reused grids, of the vertices (buildFromEvaluation).
   const double bboxDiagonal = setUpGrids(m, model, options);
+  const ProgressPhase meshing(options.progress, "tessellating: meshing", 0);
   const std::vector<BrepFaceMesh> brep = meshBrepFaces(model, m.grids, m.tolerance, options);
   const CandidateSet set = tessellation_detail::gatherCandidates(model, m.grids, options.threads, brep);
   const BuildInput in{model, options, set};

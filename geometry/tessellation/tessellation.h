@@ -34,6 +34,7 @@
 namespace ab {
 
 struct FaceGrid;
+class Progress;
 
 struct TessellationOptions {
   // Largest allowed distance between a triangle and the surface point at the same (u,v), in model units
@@ -57,6 +58,9 @@ struct TessellationOptions {
   // Memory budget: the planned grids' estimated footprint (vertices, triangles, OpenMesh connectivity)
   // is checked against it before anything is allocated. 0: half of the physical memory.
   std::size_t maxBytes = 0;
+  // Phases "tessellating: planning" (knot spans sampled), "tessellating: vertices" and "tessellating: meshing"
+  // (base/progress.h); null: not reported.
+  Progress* progress = nullptr;
 };
 
 // Thrown before tessellating when the planned mesh would not fit a limit: the triangle cap

@@ -5,6 +5,7 @@
 #include "geometry/tessellation/internal/tessellation_candidates.h"
 
 #include "base/parallel_for.h"
+#include "base/progress.h"
 #include "geometry/brep/trim_region.h"
 #include "geometry/tessellation/internal/tessellation_density.h"
 
@@ -212,9 +213,11 @@ void evaluateCandidates(const SurfaceModel& model, const std::vector<Candidate>&
   ev.values.resize(candidates.size() * nattr);
   std::vector<SurfaceLocation> where(candidates.size());
   for (size_t k = 0; k < candidates.size(); ++k) where[k] = {candidates[k].face, candidates[k].u, candidates[k].v};
+  const ProgressPhase progress(options.progress, "tessellating: vertices", candidates.size());
   evaluateAttributes(
       model, where, options.threads,
       [&](size_t first, std::span<const GeometricAttributes> values) {
+        progress.tick(values.size());
         for (size_t j = 0; j < values.size(); ++j) {
           const size_t k = first + j;
           const GeometricAttributes& a = values[j];

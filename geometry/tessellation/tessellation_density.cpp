@@ -2,6 +2,7 @@
 
 #include "base/input_error.h"
 #include "base/parallel_for.h"
+#include "base/progress.h"
 #include "geometry/brep/trim_region.h"
 #include "geometry/nurbs/nurbs_surface.h"
 
@@ -336,17 +337,23 @@ FaceSpanLayout faceSpanLayout(const ModelFace& face) {
   return out;
 }
 
+namespace {
+
+// One knot span of one face to sample (planFaceGrids), and how its face is sampled.
+struct SpanRef {
+  size_t face, index;
+  double u0, u1, v0, v1;
+};
+struct Sampling {
+  bool ends;
+  int ku, kv;
+};
+
+}  // namespace
+
 GridPlan planFaceGrids(const SurfaceModel& model, const TessellationOptions& options) {
   std::vector<FaceSpans> faces(model.faces.size());
-  struct SpanRef {
-    size_t face, index;
-    double u0, u1, v0, v1;
-  };
   std::vector<SpanRef> spans;
-  struct Sampling {
-    bool ends;
-    int ku, kv;
-  };
   std::vector<Sampling> sampling(faces.size());
   for (size_t f = 0; f < faces.size(); ++f) {
     FaceSpans& fs = faces[f];
@@ -361,10 +368,12 @@ GridPlan planFaceGrids(const SurfaceModel& model, const TessellationOptions& opt
                          fs.layout.breaksV[j + 1]});
   }
   std::vector<SpanSample> samples(spans.size());
+  const ProgressPhase progress(options.progress, "tessellating: planning", spans.size());
   parallelForShared(spans.size(), options.threads, 16, [&](size_t k) {
     const SpanRef& s = spans[k];
     const Sampling& m = sampling[s.face];
     samples[k] = sampleSpan(model.faces[s.face], m.ends, m.ku, m.kv, s.u0, s.u1, s.v0, s.v1);
+    progress.tick();
   });
   glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
   for (size_t k = 0; k < spans.size(); ++k) {

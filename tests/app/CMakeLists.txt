@@ -10,6 +10,7 @@ ab_add_test(app_tests
     fields_cli_test.cpp
     new_user_cli_test.cpp
     pick_cli_test.cpp
+    progress_cli_test.cpp
     view_cli_test.cpp
     render_cli_test.cpp
     run_cli.cpp
@@ -26,3 +27,7 @@ ab_add_test(viewer_panel_tests SOURCES viewer_panels_test.cpp LIBS ab_app)
 add_test(NAME demo.lists_each_example_png_once
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/demo_output_check.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
 set_tests_properties(demo.lists_each_example_png_once PROPERTIES TIMEOUT 300)
+
+# Pieces of ab_app without the executable: the progress line (app/progress_line.h) on a pipe standing for the
+# terminal, pickPixels against the whole preparation.
+ab_add_test(app_unit_tests SOURCES pick_record_test.cpp progress_line_test.cpp LIBS ab_app)
