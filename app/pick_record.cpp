@@ -3,6 +3,7 @@
 #include "app/attribute_records.h"
 #include "base/format.h"
 #include "base/input_error.h"
+#include "base/progress.h"
 #include "render/legend.h"
 #include "render/prepared_scene.h"
 
@@ -41,6 +42,7 @@ std::vector<PickRecord> pickPixels(const LoadedScene& input, int width, int heig
   // the ranges (the ramps' colours; also where nothing is hit, so that a scene `render` refuses is refused
   // here too) and the exact data of the faces their rays pass. The preparation throws InputError for
   // scene/model mismatches.
+  const ProgressPhase picking(progress, "picking", 0);
   PrepareOptions options = input.prepareOptions();
   options.progress = progress;
   ScenePreparation preparation(scene, input.model, options);

@@ -21,6 +21,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 namespace ab {
 namespace {
@@ -71,7 +72,9 @@ void runRender(const RenderOptions& o) {
   const Backend backend = o.backend == "cpu" ? Backend::Cpu : Backend::Gl;
   PrepareOptions prepare = loaded.prepareOptions();
   prepare.progress = progress.progress();
+  std::optional<ProgressPhase> preparing(std::in_place, progress.progress(), "preparing the picture", 0);
   const auto renderer = std::make_unique<SceneRenderer>(scene, model, backend, prepare, glContextOptions());
+  preparing.reset();
   if (o.verbose) {
     const PreparedScene& p = renderer->prepared();
     std::cerr << "render: " << renderer->backendDescription() << "; " << p.indices.size() / 3 << " triangles\n";

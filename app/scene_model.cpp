@@ -1,6 +1,7 @@
 #include "app/scene_model.h"
 
 #include "base/input_error.h"
+#include "base/progress.h"
 #include "render/default_scene.h"
 #include "render/scene.h"
 
@@ -47,6 +48,7 @@ LoadedScene loadSceneOrSurface(const std::string& path, const LoadOptions& load)
   LoadedScene out;
   out.scene = defaultScene(path);
   out.model = loadSceneSurfaces(out.scene, load);
+  const ProgressPhase framing(load.progress, "framing the default view", 0);  // it samples every face
   out.scene = defaultScene(path, out.model);
   return out;
 }

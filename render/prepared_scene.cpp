@@ -473,6 +473,7 @@ void ScenePreparation::encodeFaces(const std::vector<int>* faces) {
 
 void ScenePreparation::resolveRanges() {
   Impl& m = *impl_;
+  const ProgressPhase ranges(m.options.progress, "ranges", 0);  // sampling (inner phases), then percentiles
   ab::resolveRanges(m.scene, m.visible, *m.tess, m.slots.sources, m.profiles, m.options.progress, m.out);
 }
 

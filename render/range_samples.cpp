@@ -55,7 +55,7 @@ std::vector<std::vector<WeightedValue>> rangeSamples(const SurfaceModel& model, 
     where.push_back({tess.faceIds()[a], (u[a] + u[b] + u[c]) / 3.0, (v[a] + v[b] + v[c]) / 3.0});
     slot.push_back(k);
   }
-  const ProgressPhase phase(progress, "ranges", where.size());
+  const ProgressPhase phase(progress, "ranges: exact values", where.size());
   evaluateAttributes(model, where, 0, [&](std::size_t first, std::span<const GeometricAttributes> block) {
     phase.tick(block.size());
     for (std::size_t j = 0; j < block.size(); ++j) {

@@ -23,7 +23,7 @@ inline constexpr std::size_t kMaxRangeCentroids = 400'000;
 // One sample vector per attribute of `tess` (in its order), then one per field (fieldNames order).
 // `visible`: one flag per triangle
 // (visibleTriangles), empty for all. `maxCentroids` caps the exact evaluations (every k-th triangle then,
-// weighted k times). `progress` (may be null) gets a phase "ranges" counting the centroids evaluated.
+// weighted k times). `progress` (may be null) gets a phase "ranges: exact values" counting the centroids evaluated.
 std::vector<std::vector<WeightedValue>> rangeSamples(const SurfaceModel& model, const Tessellation& tess,
                                                      const std::vector<std::uint8_t>& visible = {},
                                                      std::size_t maxCentroids = kMaxRangeCentroids,

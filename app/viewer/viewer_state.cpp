@@ -1,5 +1,6 @@
 #include "app/viewer/viewer_state.h"
 
+#include "base/progress.h"
 #include "render/ramps.h"
 
 #include <algorithm>
@@ -87,10 +88,14 @@ void ViewerState::reprepare(bool keepGrid) {
 }
 
 void ViewerState::runLongWork(const std::function<void()>& work) {
-  if (runLong)
-    runLong(work);
-  else
+  auto named = [&] {
+    const ProgressPhase preparing(progress, "preparing the scene", 0);
     work();
+  };
+  if (runLong)
+    runLong(named);
+  else
+    named();
 }
 
 CameraSpec ViewerState::cameraSpec() const { return cameraMoved ? camera.spec() : prepared.scene.camera; }

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -355,7 +356,8 @@ GridPlan planFaceGrids(const SurfaceModel& model, const TessellationOptions& opt
   std::vector<FaceSpans> faces(model.faces.size());
   std::vector<SpanRef> spans;
   std::vector<Sampling> sampling(faces.size());
-  for (size_t f = 0; f < faces.size(); ++f) {
+  std::optional<ProgressPhase> spanLayout(std::in_place, options.progress, "tessellating: faces", faces.size());
+  for (size_t f = 0; f < faces.size(); ++f, spanLayout->tick()) {
     FaceSpans& fs = faces[f];
     fs.layout = faceSpanLayout(model.faces[f]);
     const std::optional<NurbsData> nurbs = model.faces[f].surface->nurbsData();
@@ -367,6 +369,7 @@ GridPlan planFaceGrids(const SurfaceModel& model, const TessellationOptions& opt
         spans.push_back({f, i + j * nsu, fs.layout.breaksU[i], fs.layout.breaksU[i + 1], fs.layout.breaksV[j],
                          fs.layout.breaksV[j + 1]});
   }
+  spanLayout.reset();
   std::vector<SpanSample> samples(spans.size());
   const ProgressPhase progress(options.progress, "tessellating: planning", spans.size());
   parallelForShared(spans.size(), options.threads, 16, [&](size_t k) {
