@@ -104,13 +104,16 @@ void registerPickBenchmarks(const BenchConfig& config) {
   benchmark::RegisterBenchmark("BM_Pick/ours", [smoke](benchmark::State& s) { pick(s, smoke); })
       ->UseRealTime()
       ->Unit(benchmark::kMicrosecond);
-  for (bool pickOnly : {true, false})
+  // The smoke run skips the render: its EGL context alone takes seconds on a busy machine.
+  for (bool pickOnly : {true, false}) {
+    if (smoke && !pickOnly) continue;
     benchmark::RegisterBenchmark(pickOnly ? "BM_PickVsRender/pick" : "BM_PickVsRender/render",
                                  [pickOnly](benchmark::State& s) { pickVsRender(s, pickOnly); })
         ->Arg(smoke ? 4 : 60)
         ->Iterations(smoke ? 1 : 2)
         ->UseRealTime()
         ->Unit(benchmark::kMillisecond);
+  }
 }
 
 }  // namespace ab::bench
