@@ -2,6 +2,7 @@
 
 #include "base/input_error.h"
 #include "base/parallel_for.h"
+#include "base/progress.h"
 #include "geometry/brep/trim_region.h"
 #include "geometry/nurbs/nurbs_surface.h"
 
@@ -9,6 +10,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <tuple>
@@ -336,19 +338,26 @@ FaceSpanLayout faceSpanLayout(const ModelFace& face) {
   return out;
 }
 
+namespace {
+
+// One knot span of one face to sample (planFaceGrids), and how its face is sampled.
+struct SpanRef {
+  size_t face, index;
+  double u0, u1, v0, v1;
+};
+struct Sampling {
+  bool ends;
+  int ku, kv;
+};
+
+}  // namespace
+
 GridPlan planFaceGrids(const SurfaceModel& model, const TessellationOptions& options) {
   std::vector<FaceSpans> faces(model.faces.size());
-  struct SpanRef {
-    size_t face, index;
-    double u0, u1, v0, v1;
-  };
   std::vector<SpanRef> spans;
-  struct Sampling {
-    bool ends;
-    int ku, kv;
-  };
   std::vector<Sampling> sampling(faces.size());
-  for (size_t f = 0; f < faces.size(); ++f) {
+  std::optional<ProgressPhase> spanLayout(std::in_place, options.progress, "tessellating: faces", faces.size());
+  for (size_t f = 0; f < faces.size(); ++f, spanLayout->tick()) {
     FaceSpans& fs = faces[f];
     fs.layout = faceSpanLayout(model.faces[f]);
     const std::optional<NurbsData> nurbs = model.faces[f].surface->nurbsData();
@@ -360,11 +369,14 @@ GridPlan planFaceGrids(const SurfaceModel& model, const TessellationOptions& opt
         spans.push_back({f, i + j * nsu, fs.layout.breaksU[i], fs.layout.breaksU[i + 1], fs.layout.breaksV[j],
                          fs.layout.breaksV[j + 1]});
   }
+  spanLayout.reset();
   std::vector<SpanSample> samples(spans.size());
+  const ProgressPhase progress(options.progress, "tessellating: planning", spans.size());
   parallelForShared(spans.size(), options.threads, 16, [&](size_t k) {
     const SpanRef& s = spans[k];
     const Sampling& m = sampling[s.face];
     samples[k] = sampleSpan(model.faces[s.face], m.ends, m.ku, m.kv, s.u0, s.u1, s.v0, s.v1);
+    progress.tick();
   });
   glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
   for (size_t k = 0; k < spans.size(); ++k) {
