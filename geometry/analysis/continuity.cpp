@@ -56,6 +56,8 @@ std::array<double, 3> jumpFloors(double size, double extent) {
 
 namespace {
 
+using continuity_detail::BoundaryPiece;
+using continuity_detail::EdgeMatch;
 using continuity_detail::faceSize;
 using continuity_detail::jumpFloors;
 using continuity_detail::LineSetup;
@@ -208,13 +210,6 @@ LineSetup knotLineSetup(const SurfaceModel& model, int faceIndex, const KnotLine
   return out;
 }
 
-// A boundary segment of a face with its 3D samples at t = 0, 1/4, 1/2, 3/4, 1.
-struct BoundaryPiece {
-  int face;
-  ParamSegment seg;
-  std::array<glm::dvec3, 5> p;
-};
-
 glm::dvec2 segmentPoint(const ParamSegment& s, double t) {
   return {s.u0 + (s.u1 - s.u0) * t, s.v0 + (s.v1 - s.v0) * t};
 }
@@ -245,21 +240,20 @@ double projectOnPiece(const SurfaceModel& model, const BoundaryPiece& b, const g
   return t;
 }
 
-std::vector<BoundaryPiece> boundaryPieces(const SurfaceModel& model, double tol) {
+// The boundary pieces left to match by position: those of untrimmed faces without B-rep topology that the
+// control-mesh matching did not take (`matched`, per face), poles (a side collapsed to a point) left out.
+std::vector<BoundaryPiece> boundaryPieces(const SurfaceModel& model, double tol,
+                                          const std::vector<std::vector<int>>& matched) {
   std::vector<BoundaryPiece> out;
   for (size_t f = 0; f < model.faces.size(); ++f) {
     const ModelFace& face = model.faces[f];
     // Trimmed faces are not matched by position; faces with B-rep topology share edges through it.
     if (!face.trims.empty() || !face.boundary.empty()) continue;
-    for (const ParamSegment& seg : face.surface->boundarySegments(face.domain)) {
-      BoundaryPiece piece{static_cast<int>(f), seg, {}};
-      bool finite = true;
-      for (int i = 0; i < 5; ++i) {
-        const glm::dvec2 uv = segmentPoint(seg, i / 4.0);
-        piece.p[i] = face.surface->evaluate(uv.x, uv.y).p;
-        finite = finite && std::isfinite(piece.p[i].x + piece.p[i].y + piece.p[i].z);
-      }
-      // Degenerate sides (poles) collapse to a point and share no edge.
+    const std::vector<ParamSegment> segs = face.surface->boundarySegments(face.domain);
+    for (size_t i = 0; i < segs.size(); ++i) {
+      if (std::count(matched[f].begin(), matched[f].end(), static_cast<int>(i))) continue;
+      BoundaryPiece piece;
+      const bool finite = continuity_detail::makePiece(model, static_cast<int>(f), segs[i], piece);
       const double extent = std::max(glm::length(piece.p[4] - piece.p[0]), glm::length(piece.p[2] - piece.p[0]));
       if (finite && extent > 10.0 * tol) out.push_back(piece);
     }
@@ -273,7 +267,9 @@ double modelSize(const SurfaceModel& model) {
   return size;
 }
 
-LineSetup sharedEdgeSetup(const SurfaceModel& model, const BoundaryPiece& pa, const BoundaryPiece& pb, bool reversed) {
+LineSetup sharedEdgeSetup(const SurfaceModel& model, const EdgeMatch& match, bool fromB) {
+  const BoundaryPiece &pa = fromB ? match.b : match.a, &pb = fromB ? match.a : match.b;
+  const bool reversed = match.reversed, exact = match.exact;
   const Surface& sa = *model.faces[static_cast<size_t>(pa.face)].surface;
   const Surface& sb = *model.faces[static_cast<size_t>(pb.face)].surface;
   LineSetup out;
@@ -285,10 +281,11 @@ LineSetup sharedEdgeSetup(const SurfaceModel& model, const BoundaryPiece& pa, co
   const glm::dvec2 outA = glm::normalize(glm::dvec2(dirA.y, -dirA.x));
   const glm::dvec2 outB = glm::normalize(glm::dvec2(dirB.y, -dirB.x));
   const bool flipB = !r.sameOrientation;
-  out.at = [&model, &sa, &sb, pa, pb, reversed, outA, outB, dirA, dirB, flipB](
+  out.at = [&model, &sa, &sb, pa, pb, reversed, exact, outA, outB, dirA, dirB, flipB](
                double t, CrossingSide& a, CrossingSide& b, SurfaceLocation& la, SurfaceLocation& lb) {
     a.d = evaluateInside(sa, pa.seg, t);
-    const double tb = projectOnPiece(model, pb, a.d.d[0][0], reversed ? 1.0 - t : t);
+    const double guess = reversed ? 1.0 - t : t;
+    const double tb = exact ? guess : projectOnPiece(model, pb, a.d.d[0][0], guess);
     b.d = evaluateInside(sb, pb.seg, tb);
     const glm::dvec2 uva = segmentPoint(pa.seg, t), uvb = segmentPoint(pb.seg, tb);
     la = {pa.face, uva.x, uva.y};
@@ -300,7 +297,7 @@ LineSetup sharedEdgeSetup(const SurfaceModel& model, const BoundaryPiece& pa, co
     b.flipNormal = flipB;
   };
   // The parametric jumps need one parameterization across: equal derivatives along the edge.
-  r.parameterizationsMatch = continuity_detail::alongDerivativesAgree(out.at, 0.0, 1.0);
+  r.parameterizationsMatch = !match.splitParameters && continuity_detail::alongDerivativesAgree(out.at, 0.0, 1.0);
   const ModelFace& faceA = model.faces[static_cast<size_t>(pa.face)];
   const double size = faceSize(faceA);
   const ParamDomain& d = faceA.domain;
@@ -366,29 +363,10 @@ std::array<double, kContinuityMeasureCount> crossingMeasures(const CrossingSide&
 
 namespace {
 
-// Every knot line strictly inside its face's domain and every matched shared edge (lower face first), in
-// face order. `bothSides`: each edge a second time from the other face (for drawing on both).
-std::vector<LineSetup> findLines(const SurfaceModel& model, const ContinuityOptions& options, bool bothSides) {
-  const auto wanted = [&options](int f) { return options.face < 0 || options.face == f; };
-  std::vector<std::pair<int, KnotLine>> lines;
-  for (size_t f = 0; f < model.faces.size(); ++f) {
-    if (!wanted(static_cast<int>(f))) continue;
-    const ModelFace& face = model.faces[f];
-    for (const KnotLine& line : face.surface->knotLines()) {
-      const ParamDomain& d = face.domain;
-      const bool inside =
-          line.direction == 0 ? line.value > d.u0 && line.value < d.u1 : line.value > d.v0 && line.value < d.v1;
-      if (inside) lines.emplace_back(static_cast<int>(f), line);
-    }
-  }
-
-  struct EdgeMatch {
-    BoundaryPiece a, b;
-    bool reversed;
-  };
+// Shared edges matched by 3D position among `pieces`: ends that coincide and interior points on each other.
+std::vector<EdgeMatch> matchByPosition(const SurfaceModel& model, std::vector<BoundaryPiece> pieces, double tol,
+                                       const std::function<bool(int)>& wanted) {
   std::vector<EdgeMatch> edges;
-  const double tol = options.matchTolerance * modelSize(model);
-  std::vector<BoundaryPiece> pieces = boundaryPieces(model, tol);
   // Sweep over the x of the segments' end midpoints: candidates lie within tol of each other.
   const auto key = [](const BoundaryPiece& p) { return 0.5 * (p.p[0].x + p.p[4].x); };
   std::sort(pieces.begin(), pieces.end(),
@@ -413,27 +391,53 @@ std::vector<LineSetup> findLines(const SurfaceModel& model, const ContinuityOpti
       edges.push_back({swap ? b : a, swap ? a : b, reversed});
     }
   }
+  return edges;
+}
+
+// The knot lines strictly inside their faces' domains (of trimmed faces: those that enter the trims).
+std::vector<LineSetup> knotLineSetups(const SurfaceModel& model, const std::function<bool(int)>& wanted) {
+  std::vector<LineSetup> out;
+  for (size_t f = 0; f < model.faces.size(); ++f) {
+    if (!wanted(static_cast<int>(f))) continue;
+    const ModelFace& face = model.faces[f];
+    const ParamDomain& d = face.domain;
+    for (const KnotLine& line : face.surface->knotLines()) {
+      const bool inside =
+          line.direction == 0 ? line.value > d.u0 && line.value < d.u1 : line.value > d.v0 && line.value < d.v1;
+      if (!inside) continue;
+      LineSetup setup = knotLineSetup(model, static_cast<int>(f), line);
+      // A knot line of a trimmed face that never enters the trimmed region is not part of the model.
+      bool inUse = !setup.trimmed;
+      for (size_t i = 0; i + 1 < setup.breaks.size() && !inUse; ++i)
+        for (int k = 1; k <= 3 && !inUse; ++k) {
+          const double t = setup.breaks[i] + (setup.breaks[i + 1] - setup.breaks[i]) * k / 4.0;
+          inUse = insideTrimmedRegion(*setup.trimmed, line.direction == 0 ? line.value : t,
+                                      line.direction == 0 ? t : line.value);
+        }
+      if (inUse) out.push_back(std::move(setup));
+    }
+  }
+  return out;
+}
+
+// Every knot line and every shared edge (lower face first), in face order. Control-mesh faces share edges
+// by their corners, other untrimmed faces by position, B-rep faces through their topology. `bothSides`:
+// each edge a second time from the other face (for drawing on both).
+std::vector<LineSetup> findLines(const SurfaceModel& model, const ContinuityOptions& options, bool bothSides) {
+  const std::function<bool(int)> wanted = [&options](int f) { return options.face < 0 || options.face == f; };
+  std::vector<std::vector<int>> matched;
+  std::vector<EdgeMatch> edges = continuity_detail::controlMeshEdges(model, wanted, matched);
+  const double tol = options.matchTolerance * modelSize(model);
+  for (EdgeMatch& e : matchByPosition(model, boundaryPieces(model, tol, matched), tol, wanted))
+    edges.push_back(std::move(e));
   // Edges in face order, so the output does not depend on the sweep.
   std::stable_sort(edges.begin(), edges.end(), [](const EdgeMatch& x, const EdgeMatch& y) {
     return std::pair(x.a.face, x.b.face) < std::pair(y.a.face, y.b.face);
   });
-
-  std::vector<LineSetup> out;
-  for (const auto& [face, line] : lines) {
-    LineSetup setup = knotLineSetup(model, face, line);
-    // A knot line of a trimmed face that never enters the trimmed region is not part of the model.
-    bool inUse = !setup.trimmed;
-    for (size_t i = 0; i + 1 < setup.breaks.size() && !inUse; ++i)
-      for (int k = 1; k <= 3 && !inUse; ++k) {
-        const double t = setup.breaks[i] + (setup.breaks[i + 1] - setup.breaks[i]) * k / 4.0;
-        inUse = insideTrimmedRegion(*setup.trimmed, line.direction == 0 ? line.value : t,
-                                    line.direction == 0 ? t : line.value);
-      }
-    if (inUse) out.push_back(std::move(setup));
-  }
+  std::vector<LineSetup> out = knotLineSetups(model, wanted);
   for (const EdgeMatch& e : edges) {
-    out.push_back(sharedEdgeSetup(model, e.a, e.b, e.reversed));
-    if (bothSides) out.push_back(sharedEdgeSetup(model, e.b, e.a, e.reversed));
+    out.push_back(sharedEdgeSetup(model, e, false));
+    if (bothSides) out.push_back(sharedEdgeSetup(model, e, true));
   }
   // B-rep edges (CAD faces): the file's own topology, not matched by position.
   for (LineSetup& line : continuity_detail::brepEdgeLines(model, wanted, bothSides)) out.push_back(std::move(line));

@@ -19,9 +19,12 @@
 // Shared edges of faces with B-rep topology (CAD files) are the file's own: each ModelEdge with uses on
 // two face sides (a seam's two pcurves on one face included) is one line, parameterized by the edge's
 // curve parameter t, each side at its pcurve's (u,v) at t (cubic interpolation of the reader's samples);
-// the faces' orientations come from their boundary loops. Other shared edges are found by 3D position: two
-// boundary segments (Surface::boundarySegments of untrimmed faces without B-rep topology) whose ends
-// coincide and whose interior points lie on each other within the tolerance; partial overlaps
+// the faces' orientations come from their boundary loops. Faces of one control mesh (Surface::controlFace)
+// share the edges whose corner vertices they share, each side at the same point of the limit curve; an
+// n-gon's edge lies in two sub-face tiles, so it is two records, one per half, with the neighbour's edge cut
+// at its midpoint (parametric jumps NaN: the tiles scale the parameters). Other shared edges are found by
+// 3D position: two boundary segments (Surface::boundarySegments of untrimmed faces without B-rep topology)
+// whose ends coincide and whose interior points lie on each other within the tolerance; partial overlaps
 // (T-junctions) are not matched. The parametric jumps of an edge are defined only where the two faces'
 // parameterizations agree along it (B-rep edges: an iso line on both faces; then equal derivatives along
 // the edge in each face's own parameter); elsewhere they are NaN, while g1angle and g2jump, which are

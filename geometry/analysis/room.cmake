@@ -3,5 +3,5 @@
 ab_geometry_room(analysis
   PUBLIC_HEADERS closest_point.h continuity.h surface_newton.h triangle_index.h
   PRIVATE_HEADERS internal/continuity_line.h internal/line_maximum.h
-  SOURCES closest_point.cpp continuity.cpp continuity_brep.cpp line_maximum.cpp surface_newton.cpp
+  SOURCES closest_point.cpp continuity.cpp continuity_brep.cpp continuity_mesh.cpp line_maximum.cpp surface_newton.cpp
           triangle_index.cpp)

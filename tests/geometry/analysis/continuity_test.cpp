@@ -16,7 +16,9 @@
 #include <GeomLProp_SLProps.hxx>
 #include <LocalAnalysis_SurfaceContinuity.hxx>
 
+#include <algorithm>
 #include <cmath>
+#include <map>
 #include <memory>
 #include <random>
 
@@ -388,6 +390,81 @@ TEST(Continuity, CatmullClarkCubeEdgesAreFoundAndTangentContinuous) {
     EXPECT_TRUE(r.sameOrientation);
     EXPECT_LT(r.measures[kG1Angle].value, 0.5);
     EXPECT_TRUE(std::isnan(r.measures[kC3Jump].value));  // Bfr gives two derivatives
+  }
+}
+
+// A cube (corners at +-1) with `cut` corners cut off at 0.3 of their edges: each cut corner becomes a
+// triangle and each face touching it gains a corner (quads, pentagons, hexagons and triangles side by side).
+ControlMesh cutCube(const std::vector<int>& cut) {
+  ControlMesh m;
+  const auto corner = [](int v) { return glm::dvec3(v & 1 ? 1.0 : -1.0, v & 2 ? 1.0 : -1.0, v & 4 ? 1.0 : -1.0); };
+  std::map<std::pair<int, int>, int> index;  // (corner, neighbour it moved towards; itself if kept) -> vertex
+  const auto vertex = [&](int c, int towards) {
+    auto [it, fresh] = index.try_emplace({c, towards}, 0);
+    if (fresh) {
+      it->second = static_cast<int>(m.points.size());
+      m.points.push_back(corner(c) + 0.3 * (corner(towards) - corner(c)));
+    }
+    return it->second;
+  };
+  std::map<int, std::map<int, int>> triangleEdges;  // cut corner -> directed edges of its new triangle
+  for (auto f : {std::vector<int>{0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}}) {
+    std::vector<int> face;
+    for (size_t k = 0; k < 4; ++k) {
+      const int c = f[k], prev = f[(k + 3) % 4], next = f[(k + 1) % 4];
+      if (std::count(cut.begin(), cut.end(), c)) {
+        const int a = vertex(c, prev), b = vertex(c, next);
+        face.push_back(a);
+        face.push_back(b);
+        triangleEdges[c][b] = a;  // the triangle runs against the face
+      } else {
+        face.push_back(vertex(c, c));
+      }
+    }
+    m.faceSizes.push_back(static_cast<int>(face.size()));
+    m.faceVertices.insert(m.faceVertices.end(), face.begin(), face.end());
+  }
+  for (auto& [c, edges] : triangleEdges) {
+    const int first = edges.begin()->first;
+    m.faceSizes.push_back(3);
+    for (int v = first, k = 0; k < 3; ++k, v = edges[v]) m.faceVertices.push_back(v);
+  }
+  return m;
+}
+
+// Issue 30: n-gons are split into sub-face tiles whose edge halves were matched to their neighbours at other
+// points of the edge (4.8-32.2 degrees on a limit surface that is G1). Matched by the control mesh, every
+// edge is found, both sides are evaluated at the same point, and the angle is rounding.
+TEST(Continuity, ControlMeshEdgesOfNGonSubFacesAreMatchedPointForPoint) {
+  for (const std::vector<int>& cut : {std::vector<int>{7}, {6, 7}, {0, 3, 5, 6}}) {
+    const ControlMesh mesh = cutCube(cut);
+    const SurfaceModel m = buildSubdivModel(mesh, SubdivScheme::Catmark);
+    const std::vector<ContinuityRecord> records = analyzeContinuity(m);
+    // Every edge of the cage bounds two faces: one record, or one per half where a side is an n-gon.
+    size_t first = 0, expected = 0;
+    std::map<std::pair<int, int>, std::vector<int>> edgeFaces;
+    for (size_t f = 0; f < mesh.faceSizes.size(); first += static_cast<size_t>(mesh.faceSizes[f++]))
+      for (int k = 0; k < mesh.faceSizes[f]; ++k) {
+        const int a = mesh.faceVertices[first + k], b = mesh.faceVertices[first + (k + 1) % mesh.faceSizes[f]];
+        edgeFaces[std::minmax(a, b)].push_back(static_cast<int>(f));
+      }
+    for (const auto& [edge, faces] : edgeFaces) {
+      ASSERT_EQ(faces.size(), 2u);
+      expected += mesh.faceSizes[faces[0]] == 4 && mesh.faceSizes[faces[1]] == 4 ? 1 : 2;
+    }
+    SCOPED_TRACE(cut.size());
+    ASSERT_EQ(records.size(), expected);
+    for (const ContinuityRecord& r : records) {
+      ASSERT_TRUE(r.sharedEdge);
+      EXPECT_TRUE(r.sameOrientation);
+      EXPECT_LT(r.measures[kG1Angle].value, 1e-6) << r.face << "-" << r.otherFace;
+      for (const MeasureMaximum& mm : r.measures) {
+        const glm::dvec3 here = m.faces[static_cast<size_t>(mm.where.face)].surface->evaluate(mm.where.u, mm.where.v).p;
+        const glm::dvec3 there =
+            m.faces[static_cast<size_t>(mm.whereOther.face)].surface->evaluate(mm.whereOther.u, mm.whereOther.v).p;
+        EXPECT_LT(glm::length(here - there), 1e-9) << r.face << "-" << r.otherFace;
+      }
+    }
   }
 }
 
