@@ -7,6 +7,7 @@
 #include "app/commands.h"
 #include "app/scene_model.h"
 #include "base/input_error.h"
+#include "geometry/analysis/chordal_error.h"
 #include "geometry/tessellation/tessellation.h"
 #include "io/atomic_file.h"
 #include "io/export_formats.h"
@@ -19,6 +20,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -156,41 +158,54 @@ void checkGridSize(const ExportOptions& o, const ExportRequest& r, const ExportI
   }
 }
 
-// The CSV grids; returns the summary line's words.
-std::string writeGrids(const ExportOptions& o, const ExportRequest& r, const ExportInput& in) {
-  checkGridSize(o, r, in);
-  writeGridCsvFile(in.model, r.attributes.geometric, r.nu, r.nv, o.output, o.threads, in.fields);
-  return countOf(static_cast<long long>(in.model.faces.size()), "face") + " x " + std::to_string(r.nu) + " x " +
-         std::to_string(r.nv) + " grid points";
+std::string threeDigits(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.3g", x);
+  return buf;
 }
 
-// The tessellation as PLY or VTU; returns the summary line's words.
-std::string writeMesh(const ExportOptions& o, const ExportRequest& r, const ExportInput& in) {
+// The words of the summary line, made only when it is printed (measuring the mesh costs evaluations).
+using SummaryWords = std::function<std::string()>;
+
+// The CSV grids.
+SummaryWords writeGrids(const ExportOptions& o, const ExportRequest& r, const ExportInput& in) {
+  checkGridSize(o, r, in);
+  writeGridCsvFile(in.model, r.attributes.geometric, r.nu, r.nv, o.output, o.threads, in.fields);
+  const std::string words = countOf(static_cast<long long>(in.model.faces.size()), "face") + " x " +
+                            std::to_string(r.nu) + " x " + std::to_string(r.nv) + " grid points";
+  return [words] { return words; };
+}
+
+// The tessellation as PLY or VTU; the summary gives the chordal error measured on the mesh written
+// (geometry/analysis/chordal_error.h) beside the tolerance it aimed at.
+SummaryWords writeMesh(const ExportOptions& o, const ExportRequest& r, const ExportInput& in) {
   const auto& given = r.given;
-  std::optional<Tessellation> tessellation;
+  std::shared_ptr<Tessellation> tessellation;
   try {
-    tessellation.emplace(in.model, r.attributes.geometric, in.topt);
+    tessellation = std::make_shared<Tessellation>(in.model, r.attributes.geometric, in.topt);
   } catch (const GeometryError& e) {
     throw InputError(o.file, 0, tessellationRefusal(e, given[2] ? "--max-triangles: " : "tessellation: "));
   }
   for (const NamedField& f : in.fields) tessellation->addField(f.name, *f.field, {}, o.threads);
-  const Tessellation& t = *tessellation;
   if (r.format == ExportFormat::Ply)
-    writePlyFile(t, o.output);
+    writePlyFile(*tessellation, o.output);
   else
-    writeVtuFile(t, o.output);
-  return std::to_string(t.vertexCount()) + " vertices, " + std::to_string(t.triangleCount()) +
-         " triangles, chordal tolerance " + formatNumber(t.effectiveTolerance()) +
-         (t.capped() ? " (coarsened to --max-triangles)" : "");
+    writeVtuFile(*tessellation, o.output);
+  return [tessellation, &in, threads = o.threads] {
+    const Tessellation& t = *tessellation;
+    return std::to_string(t.vertexCount()) + " vertices, " + std::to_string(t.triangleCount()) +
+           " triangles, chordal error " + threeDigits(measuredChordalError(in.model, t, threads)) + " (tolerance " +
+           formatNumber(t.effectiveTolerance()) + (t.capped() ? ", coarsened to --max-triangles)" : ")");
+  };
 }
 
 // 3. The work; a line on stderr when someone watches or it took a while.
 void writeExport(const ExportOptions& o, const ExportRequest& r, const ExportInput& in) {
   const auto start = std::chrono::steady_clock::now();
-  const std::string summary = r.csv ? writeGrids(o, r, in) : writeMesh(o, r, in);
+  const SummaryWords summary = r.csv ? writeGrids(o, r, in) : writeMesh(o, r, in);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (::isatty(STDERR_FILENO) || seconds > 1.0)
-    std::cerr << "export: " << o.output << ": " << summary << " (" << formatNumber(std::round(seconds * 100) / 100)
+    std::cerr << "export: " << o.output << ": " << summary() << " (" << formatNumber(std::round(seconds * 100) / 100)
               << " s)\n";
 }
 

@@ -10,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 
 namespace ab::test {
@@ -186,6 +187,27 @@ TEST(ExportCli, ExistingOutputSurvivesAFailedExport) {
     EXPECT_TRUE(listDir(locked).empty());
   }
   fs::permissions(locked, fs::perms::owner_all);
+}
+
+// Issue 30: the summary line (on a terminal) printed the tolerance asked for as if it were the result; it
+// gives the chordal error measured on the mesh written, below the tolerance and not equal to it.
+TEST(ExportCli, TerminalSummaryGivesTheMeasuredChordalError) {
+  if (std::system("command -v script > /dev/null 2>&1") != 0) GTEST_SKIP() << "no script(1) for a terminal";
+  const fs::path dir = scratchDir();
+  // script(1) runs the command on a pseudo-terminal and keeps what it printed in a transcript.
+  const std::string run = "script -qec '" + std::string(AB_EXECUTABLE) + " export " + kTorus + " -o " +
+                          (dir / "t.ply").string() + " --tolerance 0.01' " + (dir / "typescript").string() +
+                          " > /dev/null 2>&1";
+  ASSERT_EQ(std::system(run.c_str()), 0);
+  const std::string transcript = slurp(dir / "typescript");
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(transcript, m, std::regex(R"(chordal error ([0-9.e+-]+) \(tolerance ([0-9.e+-]+)\))")))
+      << transcript;
+  const double error = std::stod(m[1].str()), tolerance = std::stod(m[2].str());
+  EXPECT_EQ(tolerance, 0.01);
+  EXPECT_LE(error, tolerance);
+  EXPECT_GT(error, 0.05 * tolerance);
+  EXPECT_NE(error, tolerance);
 }
 
 }  // namespace

@@ -9,6 +9,7 @@ ab_add_test(geometry_tests
     subdiv/subdiv_patch_table_test.cpp
     subdiv/subdiv_surface_test.cpp
     tessellation/tessellation_test.cpp
+    analysis/chordal_error_test.cpp
     analysis/closest_point_test.cpp
     analysis/continuity_test.cpp
     fields/reference_distance_test.cpp

@@ -2,6 +2,7 @@
 // measured chordal error on sphere and torus, edge limits, the triangle cap, trims, subdivision faces,
 // determinism across thread counts and the overlay polylines.
 #include "geometry/tessellation/tessellation.h"
+#include "geometry/analysis/chordal_error.h"
 #include "geometry/brep/trim_region.h"
 #include "geometry/subdiv/subdiv_surface.h"
 #include "geometry/tessellation/overlay_lines.h"
@@ -37,29 +38,6 @@ bool sameFloat(float got, double want) {
 
 // Largest distance between a triangle and the surface at the same (u,v), sampled at edge midpoints, the
 // centroid and points near the corners (linear interpolation of position and of (u,v)).
-double measuredChordalError(const SurfaceModel& model, const Tessellation& t) {
-  const auto& tri = t.triangles();
-  const auto& p = t.positions();
-  double worst = 0;
-  const double bary[][3] = {{0.5, 0.5, 0},   {0, 0.5, 0.5},   {0.5, 0, 0.5},  {1 / 3.0, 1 / 3.0, 1 / 3.0},
-                            {0.6, 0.2, 0.2}, {0.2, 0.6, 0.2}, {0.2, 0.2, 0.6}};
-  for (size_t k = 0; k < tri.size(); k += 3) {
-    const uint32_t i[3] = {tri[k], tri[k + 1], tri[k + 2]};
-    const Surface& s = *model.faces[static_cast<size_t>(t.faceIds()[i[0]])].surface;
-    for (const auto& w : bary) {
-      glm::dvec3 q(0.0);
-      double u = 0, v = 0;
-      for (int c = 0; c < 3; ++c) {
-        q += w[c] * p[i[c]];
-        u += w[c] * t.u()[i[c]];
-        v += w[c] * t.v()[i[c]];
-      }
-      worst = std::max(worst, glm::length(s.evaluate(u, v).p - q));
-    }
-  }
-  return worst;
-}
-
 TEST(Tessellation, VertexValuesAreComputeAttributesAtTheirLocation) {
   const SurfaceModel model = modelOf(test::makeTorus());
   const Tessellation t(model, allAttributes());
