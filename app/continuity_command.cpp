@@ -66,10 +66,13 @@ Json recordJson(const ContinuityRecord& r) {
 Json summaryJson(const std::vector<ContinuityRecord>& records) {
   Json j;
   j["summary"] = true;
-  int lines = 0, edges = 0, degenerate = 0;
-  for (const ContinuityRecord& r : records) (r.sharedEdge ? edges : lines) += 1, degenerate += r.degenerate;
+  int lines = 0, edges = 0, seams = 0, degenerate = 0;
+  for (const ContinuityRecord& r : records)
+    (!r.sharedEdge ? lines : r.face == r.otherFace ? seams : edges) += 1, degenerate += r.degenerate;
   j["knot_lines"] = lines;
+  // As `info` counts a CAD file's edges (io/cad_topology.h): between two faces, and seams of one face.
   j["shared_edges"] = edges;
+  j["seams"] = seams;
   j["degenerate"] = degenerate;
   Json undefined;
   for (int m = 0; m < kContinuityMeasureCount; ++m) {

@@ -193,8 +193,9 @@ SurfaceModel readCadFileInProcess(const std::string& path) {
     model.properties.emplace_back("sewing", buf);
   }
   const cad::EdgeSharing sharing = cad::countSharedEdges(faces);
-  model.properties.emplace_back("shared edges", std::to_string(sharing.shared) + " of " +
-                                                    std::to_string(sharing.total) + " edges bound two faces");
+  model.properties.emplace_back(
+      "shared edges", std::to_string(sharing.shared) + " of " + std::to_string(sharing.total) +
+                          " edges bound two faces (seams of one face: " + std::to_string(sharing.seams) + ")");
   std::vector<bool> converted;
   for (const TopoDS_Face& face : faces) {
     const int index = static_cast<int>(model.faces.size());

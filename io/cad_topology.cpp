@@ -83,6 +83,10 @@ EdgeSharing countSharedEdges(const std::vector<TopoDS_Face>& faces) {
     for (TopTools_ListOfShape::Iterator a(list); a.More() && !shared; a.Next())
       for (TopTools_ListOfShape::Iterator b(list); b.More() && !shared; b.Next()) shared = !a.Value().IsSame(b.Value());
     s.shared += shared ? 1 : 0;
+    bool seam = false;
+    for (TopTools_ListOfShape::Iterator a(list); a.More() && !shared && !seam; a.Next())
+      seam = BRep_Tool::IsClosed(TopoDS::Edge(edgeFaces.FindKey(i)), TopoDS::Face(a.Value()));
+    s.seams += seam ? 1 : 0;
   }
   return s;
 }

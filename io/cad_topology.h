@@ -30,10 +30,12 @@ SewingTolerance sewingTolerance(const TopoDS_Shape& shape, double fileResolution
 // back as given.
 std::vector<TopoDS_Face> sewFaces(const std::vector<TopoDS_Face>& faces, double tolerance);
 
-// Edge use among `faces`: edges bounding two or more distinct faces, and all distinct edges (a seam edge
-// of a closed face counts once and is not shared).
+// Edge use among `faces`: edges bounding two or more distinct faces, seam edges (a closed face meets itself
+// there; they bound one face twice and are not shared) and all distinct edges. `continuity` counts its
+// records alike: "shared_edges" between two faces, "seams" of one.
 struct EdgeSharing {
   int shared = 0;
+  int seams = 0;
   int total = 0;
 };
 EdgeSharing countSharedEdges(const std::vector<TopoDS_Face>& faces);

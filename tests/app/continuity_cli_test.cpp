@@ -134,7 +134,13 @@ TEST(ContinuityCli, CadFileReportsEachSharedBrepEdgeOnceAndFiltersByFace) {
   std::sort(edges.begin(), edges.end());
   EXPECT_EQ(edges.size(), 19u);  // OCCT: 16 edges bound two faces, 3 are seams
   EXPECT_EQ(std::unique(edges.begin(), edges.end()), edges.end());
-  EXPECT_EQ(lines.back()["shared_edges"], 19);
+  EXPECT_EQ(lines.back()["shared_edges"], 16);
+  EXPECT_EQ(lines.back()["seams"], 3);
+  // Issue 30: info and continuity counted them differently (16 of 27 against 19): one definition, both.
+  const CliResult info = runCli({"info", file, "--no-knots"});
+  ASSERT_EQ(info.status, 0) << info.err;
+  EXPECT_NE(info.out.find("shared edges: 16 of 27 edges bound two faces (seams of one face: 3)"), std::string::npos)
+      << info.out;
   // --face 9 (the torus): its knot lines and the edges it takes part in, in JSON and CSV alike.
   const CliResult f = runCli({"continuity", file, "--face", "9"});
   ASSERT_EQ(f.status, 0) << f.err;
