@@ -19,7 +19,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <numbers>
+#include <regex>
+#include <string>
 
 namespace ab {
 namespace {
@@ -190,6 +193,31 @@ TEST(DefaultScene, ExampleScenesUseOneDivergingOrientationAndAZeroUnlikeTheBackg
     }
   }
   EXPECT_GT(diverging, 10);
+}
+
+// Issue 30: the README said "more than 16 faces, 20-64 px cells" while 6- and 8-face CAD parts got pixel
+// tiling with 32 px cells. Its rule must name the code's face count, size/aspect factor and cell limits.
+TEST(DefaultScene, ReadmeStatesThePixelTilingRuleOfTheCode) {
+  std::ifstream in(std::string(AB_SOURCE_DIR) + "/README.md");
+  std::string readme((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::replace(readme.begin(), readme.end(), '\n', ' ');
+  std::smatch m;
+  ASSERT_TRUE(std::regex_search(readme, m,
+                                std::regex(R"(Models of more than (\d+) faces[^.]*more than 2x larger or\s+)"
+                                           R"(smaller, or more than 2x more or less elongated[^.]*)"
+                                           R"(tiled in pixel space[^.]*at least (\d+) and at most (\d+) px)")));
+  EXPECT_EQ(std::stoul(m[1].str()), kDefaultSceneMaxParameterTiledFaces);
+  EXPECT_EQ(std::stod(m[2].str()), kPixelCellMin);
+  EXPECT_EQ(std::stod(m[3].str()), kPixelCellMax);
+  // The factor 2 of the rule: a face 2.5x larger than the others makes a 3-face model tile in pixels.
+  SurfaceModel three = strip(1.0);
+  for (double x : {2.0, 4.0}) {
+    const double w = x == 4.0 ? 2.5 : 1.0;
+    three.addFace(
+        std::make_shared<NurbsSurface>(1, 1, std::vector<double>{0, 0, 1, 1}, std::vector<double>{0, 0, 1, 1}, 2, 2,
+                                       std::vector<glm::dvec3>{{x, 0, 0}, {x + w, 0, 0}, {x, w, 0}, {x + w, w, 0}}));
+  }
+  EXPECT_EQ(defaultScene("three.obj", three).space, TilingSpace::Pixel);
 }
 
 }  // namespace
