@@ -132,23 +132,48 @@ void drawRampSwatch(Image& image, int x0, int y0, int w, int h, const shared::Co
 
 }  // namespace
 
-std::string fitLegendTitle(const Font& font, const std::string& name, const std::string& description, float px,
-                           int maxWidth, float& drawPx) {
+namespace {
+
+// The leading whole words of `text` that fit `maxWidth` (at least the first word), without a trailing ',' or
+// ':' and without an unclosed '(' group; `rest` receives what follows.
+std::string leadingWords(const Font& font, const std::string& text, float px, int maxWidth, std::string& rest) {
+  std::size_t cut = text.find(' ');
+  if (cut == std::string::npos || font.width(text, px) <= maxWidth) {
+    rest.clear();
+    return text;
+  }
+  for (std::size_t next = text.find(' ', cut + 1); next != std::string::npos; next = text.find(' ', next + 1)) {
+    if (font.width(text.substr(0, next), px) > maxWidth) break;
+    cut = next;
+  }
+  std::string head = text.substr(0, cut);
+  const std::size_t open = head.rfind('(');
+  if (open != std::string::npos && head.find(')', open) == std::string::npos && open > 0) {
+    cut = open - 1;  // the space before the group
+    head = text.substr(0, cut);
+  }
+  rest = cut < text.size() ? text.substr(cut + 1) : std::string();
+  while (!head.empty() && (head.back() == ',' || head.back() == ':')) head.pop_back();
+  return head;
+}
+
+}  // namespace
+
+LegendTitle wrapLegendTitle(const Font& font, const std::string& name, const std::string& description, float px,
+                            int maxWidth) {
+  LegendTitle out;
   const std::string full = name + ": " + description;
   for (float scale : {1.0f, 0.85f}) {
-    drawPx = px * scale;
-    if (font.width(full, drawPx) <= maxWidth) return full;
+    out.px = px * scale;
+    if (font.width(full, out.px) <= maxWidth) {
+      out.lines = {full};
+      return out;
+    }
   }
-  drawPx = px;
-  std::string best = name;
-  for (std::size_t end = description.find(' '); end != std::string::npos; end = description.find(' ', end + 1)) {
-    std::string words = description.substr(0, end);
-    if (!words.empty() && (words.back() == ',' || words.back() == ':')) words.pop_back();
-    const std::string candidate = name + ": " + words;
-    if (font.width(candidate, drawPx) > maxWidth) break;
-    best = candidate;
-  }
-  return best;
+  std::string rest, unused;
+  out.lines.push_back(leadingWords(font, full, out.px, maxWidth, rest));
+  if (!rest.empty()) out.lines.push_back(leadingWords(font, rest, out.px, maxWidth, unused));
+  return out;
 }
 
 namespace {
@@ -180,7 +205,8 @@ struct LegendLayout {
   int capW = 0;  // room for the end caps, kept for every bar so they align
 };
 
-LegendLayout legendLayout(const Scene& scene, int imageHeight, int panelWidth, std::size_t entries) {
+// `entries`: the number of entries, plus 1 / kEntryLines for each second title line.
+LegendLayout legendLayout(const Scene& scene, int imageHeight, int panelWidth, double entries) {
   LegendLayout l;
   l.margin = std::max(8, panelWidth / 16);
   l.barW = panelWidth - 2 * l.margin;
@@ -188,7 +214,7 @@ LegendLayout legendLayout(const Scene& scene, int imageHeight, int panelWidth, s
                          10, 48);
   l.keyH = l.keyCell * scene.rows() + 2 * l.margin + 24;  // 24: the "layout" label
   const int available = imageHeight - l.keyH - l.margin;
-  l.px = std::clamp(static_cast<float>(available) / (std::max<std::size_t>(entries, 1) * kEntryLines), 9.0f, 16.0f);
+  l.px = std::clamp(static_cast<float>(available / (std::max(entries, 1.0) * kEntryLines)), 9.0f, 16.0f);
   l.barH = static_cast<int>(l.px);
   l.entryH = static_cast<int>(l.px * kEntryLines);
   l.capW = std::max(4, l.barH * 3 / 4);
@@ -276,18 +302,22 @@ void drawTicks(const LegendCanvas& c, const BarAxis& axis, const std::vector<dou
   }
 }
 
-// The entry of attribute `a` at row y: title, bar with end caps, ticks and the range rule.
-void drawLegendEntry(const LegendCanvas& c, const PreparedScene& prepared, int a, int y) {
+// The room a second title line takes.
+int secondLineHeight(const LegendTitle& title) {
+  return title.lines.size() > 1 ? static_cast<int>(title.px * 1.15f) : 0;
+}
+
+// The entry of attribute `a` at row y: title (one or two lines), bar with end caps, ticks and the range rule.
+void drawLegendEntry(const LegendCanvas& c, const PreparedScene& prepared, int a, const LegendTitle& title, int y) {
   const Scene& scene = prepared.scene;
   const LegendLayout& l = c.layout;
   const float px = l.px;
   const AttributeSpec& spec = scene.attributes[a];
   const ResolvedRange& range = prepared.ranges[a];
-  float titlePx = px;
-  const std::string title =
-      fitLegendTitle(c.font, spec.name, attributeLegendDescription(scene, spec), px, l.barW, titlePx);
-  c.font.draw(c.image, c.x0 + l.margin, y + static_cast<int>(px), title, titlePx, kInk);
-  const int barY = y + static_cast<int>(px * 1.4f);
+  for (std::size_t i = 0; i < title.lines.size(); ++i)
+    c.font.draw(c.image, c.x0 + l.margin, y + static_cast<int>(px) + static_cast<int>(i) * secondLineHeight(title),
+                title.lines[i], title.px, kInk);
+  const int barY = y + static_cast<int>(px * 1.4f) + secondLineHeight(title);
   const BarAxis axis{spec, range, c.x0 + l.margin + l.capW, l.barW - 2 * l.capW};
   drawBar(c, axis, a, barY);
   const float tickPx = px * 0.85f;
@@ -322,6 +352,19 @@ void drawLayoutKey(const LegendCanvas& c, const Scene& scene, int y) {
     }
 }
 
+// The titles of the entries at the layout's text size; returns how many take a second line.
+int wrapTitles(const Font& font, const Scene& scene, const std::vector<int>& shown, const LegendLayout& layout,
+               std::vector<LegendTitle>& titles) {
+  titles.clear();
+  int second = 0;
+  for (int a : shown) {
+    const AttributeSpec& spec = scene.attributes[a];
+    titles.push_back(wrapLegendTitle(font, spec.name, attributeLegendDescription(scene, spec), layout.px, layout.barW));
+    second += titles.back().lines.size() > 1 ? 1 : 0;
+  }
+  return second;
+}
+
 }  // namespace
 
 void drawLegends(Image& image, int x0, int panelWidth, const PreparedScene& prepared, const Font& font) {
@@ -330,12 +373,20 @@ void drawLegends(Image& image, int x0, int panelWidth, const PreparedScene& prep
   const shared::UniformBlock block = makeUniformBlock(prepared, 1, 1, 0.0);
   const shared::Context ctx = makeContext(prepared, block);
   const std::vector<int> shown = legendAttributes(scene);
-  const LegendCanvas canvas{image, font,       ctx,
-                            x0,    panelWidth, legendLayout(scene, image.height, panelWidth, shown.size())};
+  // Titles that need two lines make room for them (the text shrinks as for more entries).
+  const double entries = static_cast<double>(shown.size());
+  LegendLayout layout = legendLayout(scene, image.height, panelWidth, entries);
+  std::vector<LegendTitle> titles;
+  const int second = wrapTitles(font, scene, shown, layout, titles);
+  if (second > 0) {
+    layout = legendLayout(scene, image.height, panelWidth, entries + second / kEntryLines);
+    wrapTitles(font, scene, shown, layout, titles);
+  }
+  const LegendCanvas canvas{image, font, ctx, x0, panelWidth, layout};
   int y = canvas.layout.margin;
-  for (int a : shown) {
-    drawLegendEntry(canvas, prepared, a, y);
-    y += canvas.layout.entryH;
+  for (std::size_t i = 0; i < shown.size(); ++i) {
+    drawLegendEntry(canvas, prepared, shown[i], titles[i], y);
+    y += canvas.layout.entryH + secondLineHeight(titles[i]);
   }
   drawLayoutKey(canvas, scene, y);
 }

@@ -36,11 +36,16 @@ int legendPanelWidth(const Scene& scene, int width);
 // Tick values for a ramp over [lo, hi]: "nice" round numbers, at least three (log scales: decades).
 std::vector<double> legendTicks(double lo, double hi, bool logScale);
 
-// A legend title that fits `maxWidth` pixels, chosen deliberately rather than cut mid-word: "K: Gaussian
-// curvature" at `px`, else the same at 0.85 px, else the name with the leading whole words of the
-// description that fit ("K: Gaussian"), else the name alone. `drawPx` receives the size to draw it at.
-std::string fitLegendTitle(const Font& font, const std::string& name, const std::string& description, float px,
-                           int maxWidth, float& drawPx);
+// A legend title on one line, or on two where it does not fit on one (issue 30: "force: distance to" lost
+// the reference's name and scale): the whole "name: description" at `px` or 0.85 px on one line; else at
+// 0.85 px the leading whole words that fit on the first line and the rest on the second, the rest shortened
+// by whole words (never leaving a parenthesis open) only when even it does not fit.
+struct LegendTitle {
+  std::vector<std::string> lines;
+  float px = 0.0f;
+};
+LegendTitle wrapLegendTitle(const Font& font, const std::string& name, const std::string& description, float px,
+                            int maxWidth);
 
 // Draws the legends into columns [x0, x0 + panelWidth) of `image`.
 void drawLegends(Image& image, int x0, int panelWidth, const PreparedScene& prepared, const Font& font);

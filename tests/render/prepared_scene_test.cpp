@@ -63,27 +63,47 @@ TEST(Ranges, ExplicitPercentileAndLog) {
   EXPECT_LT(p.ranges[3].lo, p.ranges[3].hi);
 }
 
-// Titles never end cut mid-word ("K: Gaussian curva.."): the full title, the same a little smaller, whole
-// leading words, or the name alone, whichever fits first; and what is returned fits.
-TEST(Legend, TitlesShortenByWholeWords) {
+// Titles never end cut mid-word ("K: Gaussian curva.."): the full title, the same a little smaller, or two
+// lines of whole words (issue 30: "force: distance to" lost the reference name and scale, "zebra: zebra
+// (reflected light" a parenthesis); every line fits, and two lines together keep every word that fits.
+TEST(Legend, TitlesWrapToTwoLinesOfWholeWords) {
   const Font font;
-  float px = 0;
   const std::string full = "K: Gaussian curvature";
-  EXPECT_EQ(fitLegendTitle(font, "K", "Gaussian curvature", 14.0f, 1000, px), full);
-  EXPECT_EQ(px, 14.0f);
-  const int fullWidth = font.width(full, 14.0f);
-  EXPECT_EQ(fitLegendTitle(font, "K", "Gaussian curvature", 14.0f, font.width(full, 14.0f * 0.85f), px), full);
-  EXPECT_LT(px, 14.0f);
-  EXPECT_EQ(fitLegendTitle(font, "K", "Gaussian curvature", 14.0f, fullWidth / 2 + 10, px), "K: Gaussian");
-  EXPECT_EQ(px, 14.0f);
-  EXPECT_EQ(fitLegendTitle(font, "n", "|Su x Sv|, area element", 14.0f, font.width("n: |Su x Sv|", 14.0f), px),
-            "n: |Su x Sv|");
-  EXPECT_EQ(fitLegendTitle(font, "K", "Gaussian curvature", 14.0f, 12, px), "K");
-  for (int w = 10; w < fullWidth + 20; w += 7) {
-    const std::string t = fitLegendTitle(font, "K", "Gaussian curvature", 14.0f, w, px);
-    EXPECT_EQ(t.find(".."), std::string::npos) << t;
-    if (t != "K") {
-      EXPECT_LE(font.width(t, px), w) << t;
+  LegendTitle t = wrapLegendTitle(font, "K", "Gaussian curvature", 14.0f, 1000);
+  EXPECT_EQ(t.lines, std::vector<std::string>{full});
+  EXPECT_EQ(t.px, 14.0f);
+  t = wrapLegendTitle(font, "K", "Gaussian curvature", 14.0f, font.width(full, 14.0f * 0.85f));
+  EXPECT_EQ(t.lines, std::vector<std::string>{full});
+  EXPECT_LT(t.px, 14.0f);
+  const std::string force = "distance to sheet_rest x 40";
+  t = wrapLegendTitle(font, "force", force, 14.0f, font.width("force: distance to sheet_rest", 14.0f * 0.85f));
+  EXPECT_EQ(t.lines, (std::vector<std::string>{"force: distance to sheet_rest", "x 40"}));
+  t = wrapLegendTitle(font, "force", force, 14.0f, font.width("force: distance to", 14.0f * 0.85f));
+  EXPECT_EQ(t.lines, (std::vector<std::string>{"force: distance to", "sheet_rest x 40"}));
+  // A parenthesis group stays whole on one line.
+  t = wrapLegendTitle(font, "zebra", "zebra (reflected light strips)", 14.0f,
+                      font.width("zebra: zebra (reflected light", 14.0f * 0.85f));
+  EXPECT_EQ(t.lines, (std::vector<std::string>{"zebra: zebra", "(reflected light strips)"}));
+  for (const std::string& d : {std::string("Gaussian curvature"), force, std::string("|Su x Sv|, area element")}) {
+    const int fullWidth = font.width("K: " + d, 14.0f);
+    for (int w = font.width("K: " + d.substr(0, d.find(' ')), 14.0f); w < fullWidth + 20; w += 7) {
+      t = wrapLegendTitle(font, "K", d, 14.0f, w);
+      ASSERT_GE(t.lines.size(), 1u);
+      ASSERT_LE(t.lines.size(), 2u);
+      const std::string all = "K: " + d;
+      for (const std::string& line : t.lines) {
+        EXPECT_LE(font.width(line, t.px), w) << line;
+        EXPECT_EQ(line.find(".."), std::string::npos) << line;
+      }
+      // The first line is a prefix of whole words; the second is the rest wherever the rest fits.
+      ASSERT_EQ(all.rfind(t.lines[0], 0), 0u) << t.lines[0];
+      std::string rest = all.substr(t.lines[0].size());
+      rest.erase(0, rest.find_first_not_of(", "));
+      if (t.lines.size() == 1) {
+        EXPECT_EQ(rest, "") << w;
+      } else if (font.width(rest, t.px) <= w) {
+        EXPECT_EQ(t.lines[1], rest) << w;
+      }
     }
   }
 }
