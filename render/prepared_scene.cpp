@@ -459,8 +459,11 @@ shared::UniformBlock makeUniformBlock(const PreparedScene& prepared, int viewpor
   p.isoWidth = w;
   p.bandWidth = static_cast<float>(s.continuity.width);
   p.bandSlot = s.continuity.attribute;
-  p.baseColor = glm::vec4(0.66f, 0.66f, 0.64f, 1.0f);  // darker than the light ends of the ramps
-  p.noDataColor = glm::vec4(0.4f, 0.4f, 0.4f, 1.0f);
+  // The shaded background between lenses is a mid grey well below the ramps' light ends, so that white lenses
+  // (K = 0 on a flat face) stand apart from it under any lighting (issue 30: at 0.66 a lit plane's white
+  // lenses were 1.47x the background, a fandisk top read as an empty grid); the no-data grey is darker still.
+  p.baseColor = glm::vec4(0.52f, 0.52f, 0.50f, 1.0f);
+  p.noDataColor = glm::vec4(0.34f, 0.34f, 0.34f, 1.0f);
   p.edgeColor = glm::vec4(0.15f, 0.15f, 0.15f, 1.0f);
   p.spanColor = glm::vec4(0.05f, 0.05f, 0.05f, 1.0f);
   p.ambient = 0.3f;

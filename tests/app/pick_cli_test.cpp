@@ -187,6 +187,31 @@ TEST(PickCli, ColourIsWhatRenderDraws) {
   }
 }
 
+// Issue 30: on a flat face the white K and H lenses (K = H = 0) were barely lighter than the shaded grey
+// between the lenses (1.47x on this plane seen at a slant). Both are lit alike there: the lenses must stay
+// clearly lighter.
+TEST(PickCli, WhiteLensesStandApartFromTheShadedBackgroundOnAFlatFace) {
+  std::vector<std::string> args{"pick", kExamples + "polygon.obj"};
+  for (int x = 100; x < 860; x += 3) args.insert(args.end(), {"--pixel", std::to_string(x) + ",480"});
+  const CliResult r = runCli(args);
+  ASSERT_EQ(r.status, 0) << r.err;
+  double lensMin = 1e9, backgroundMax = 0.0;
+  int lens = 0, background = 0;
+  for (const Json& j : jsonLines(r.out)) {
+    if (!j["hit"].get<bool>()) continue;
+    const double luminance = 0.2126 * j["color"][0].get<double>() + 0.7152 * j["color"][1].get<double>() +
+                             0.0722 * j["color"][2].get<double>();
+    if (j["shown"].is_null()) {
+      backgroundMax = std::max(backgroundMax, luminance), ++background;
+    } else if (j["shown"] == "K" || j["shown"] == "H") {
+      lensMin = std::min(lensMin, luminance), ++lens;
+    }
+  }
+  ASSERT_GT(lens, 20);
+  ASSERT_GT(background, 10);
+  EXPECT_GE(lensMin, 1.7 * backgroundMax) << lensMin << " against " << backgroundMax;
+}
+
 TEST(PickCli, NeedsNoGlContext) {
   // Without any EGL vendor library (libglvnd finds none) `render` cannot start its GL backend; `pick`
   // prints the same records as with one.
