@@ -130,7 +130,13 @@ void applyCommandLineEditing(EditSession& session, ViewerState& st, const Viewer
     }
   }
   session.compare = o.compare;
-  session.showNet = !o.hideNet;
+  // A CAD part (B-rep topology: STEP, IGES) is mostly looked at, not edited: one face's control net over the
+  // model and an open Edit window only get in the way (issue 30). Editing options open both.
+  const SurfaceModel& model = session.original;
+  const bool cad = !model.edges.empty() || std::any_of(model.faces.begin(), model.faces.end(),
+                                                       [](const ModelFace& f) { return !f.boundary.empty(); });
+  session.showNet = !o.hideNet && (!cad || editing);
+  session.panelCollapsed = cad && !editing;
 }
 
 }  // namespace ab

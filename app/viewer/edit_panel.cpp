@@ -101,7 +101,11 @@ void knotSection(EditSession& session, ViewerState& st, ParamDirection dir) {
 void drawEditPanel(EditSession& session, ViewerState& st, float right, float top) {
   ImGui::SetNextWindowPos(ImVec2(right, top), ImGuiCond_FirstUseEver, ImVec2(1.0f, 0.0f));
   ImGui::SetNextWindowBgAlpha(0.9f);
-  ImGui::Begin("Edit", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  ImGui::SetNextWindowCollapsed(session.panelCollapsed, ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("Edit", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::End();  // collapsed: its title bar only
+    return;
+  }
   if (session.cage) ImGui::Checkbox("show cage", &session.showNet);
   if (!session.hasNurbs()) {
     ImGui::TextDisabled("no NURBS face to edit");

@@ -64,6 +64,7 @@ class EditSession {
 
   std::vector<ControlIndex> selection;
   bool showNet = true;
+  bool panelCollapsed = false;  // the Edit window starts as its title bar only (CAD input)
   bool compare = false;
   std::string objPath = "edited.obj";
   std::optional<ControlMesh> cage;  // subdivision input: the control mesh, drawn as the cage

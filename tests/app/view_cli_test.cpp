@@ -43,6 +43,36 @@ TEST(ViewCli, ScreenshotHasTheWindowSizeAndShowsPanelAndSurface) {
   EXPECT_GT(png.colours.size(), 500u);
 }
 
+// Issue 30: a CAD file opened with the Edit window open and one face's control net drawn over the part. By
+// default a CAD part shows neither (the same window as with --hide-net), while an OBJ free-form surface,
+// which is there to be edited, still shows its net.
+TEST(ViewCli, CadInputOpensWithoutControlNetOrEditWindow) {
+  const auto dir = scratchDir();
+  const auto shot = [&](const std::string& file, const std::string& name, bool hideNet) {
+    std::vector<std::string> args{
+        "view", file, "--width", "640", "--height", "480", "--screenshot", (dir / name).string(), "--frames", "2"};
+    if (hideNet) args.push_back("--hide-net");
+    const CliResult r = runCliWith(kXvfb, args);
+    EXPECT_EQ(r.status, 0) << r.err;
+    return readPng((dir / name).string());
+  };
+  // The picture right of the sidebar (whose status line may say how long a frame took).
+  const auto picture = [](const Png& png) {
+    std::vector<unsigned> out;
+    for (int y = 0; y < png.height; ++y)
+      for (int x = kPanelWidth; x < png.width; ++x) out.push_back(png.pixels[static_cast<size_t>(y * png.width + x)]);
+    return out;
+  };
+  const std::string cad = std::string(AB_TEST_DATA_DIR) + "/cad_sample.step";
+  const Png plain = shot(cad, "cad.png", false), hidden = shot(cad, "cad_hidden.png", true);
+  ASSERT_EQ(plain.width, 900);
+  EXPECT_EQ(picture(plain), picture(hidden));
+  const Png net = shot(kExamples + "bicubic.obj", "obj.png", false),
+            none = shot(kExamples + "bicubic.obj", "n.png", true);
+  ASSERT_EQ(net.width, 900);
+  EXPECT_NE(picture(net), picture(none));
+}
+
 TEST(ViewCli, PickAtStartPrintsWhatPickPrints) {
   const auto dir = scratchDir();
   const std::string shot = (dir / "view.png").string();
