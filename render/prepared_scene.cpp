@@ -274,6 +274,14 @@ void resolveRanges(const Scene& scene, const SurfaceModel& visible, const Tessel
     const double noiseFloor = onLines || spec.field >= 0 ? 0.0 : attributeNoiseFloor(spec.attribute, modelSize);
     out.ranges.push_back(
         resolveAttributeRange(spec, onLines ? lineSamples : samples[sources[s].sample], noiseFloor, scene.file));
+    if (spec.highlight != Highlight::None) {
+      // Highlights are computed per fragment, fract(...) in [0, 1) on any curved part, and have no samples of
+      // their own (their stand-in attribute's said nothing about them: a [0, 1] zebra got an above-range
+      // cap): values lie beyond exactly the part of [0, 1) the range leaves out.
+      ResolvedRange& r = out.ranges.back();
+      r.extendLow = r.lo > 0.0;
+      r.extendHigh = r.hi < 1.0;
+    }
     out.ramps.push_back(makeRampParams(spec, out.ranges.back().lo, out.ranges.back().hi, rampAttributeCode(spec)));
   }
 }

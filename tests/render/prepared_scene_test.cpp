@@ -10,6 +10,8 @@
 #include <gtest/gtest.h>
 
 #include <set>
+#include <string>
+#include <tuple>
 
 namespace ab {
 namespace {
@@ -31,6 +33,21 @@ TEST(Ranges, DivergingMinmaxIsSymmetricAboutTheCentre) {
   const PreparedScene p = prepareScene(s, test::sceneModel(s));
   EXPECT_NEAR(p.ranges[0].lo, 0.1 - 0.6, 1e-6);
   EXPECT_NEAR(p.ranges[0].hi, 0.1 + 0.6, 1e-6);
+}
+
+// Issue 30: the zebra's end caps came from its stand-in attribute's samples (a fixed [0, 1] range drew an
+// above-range cap). Its values fill [0, 1): caps exactly where a range leaves part of that out.
+TEST(Ranges, HighlightCapsFollowTheirOwnValueRange) {
+  for (const auto& [range, low, high] : {std::tuple<std::string, bool, bool>{"", false, false},
+                                         {R"(, "range": [0, 1])", false, false},
+                                         {R"(, "range": [0.2, 0.8])", true, true},
+                                         {R"(, "range": [0, 0.5])", false, true}}) {
+    const Scene s = torusScene(R"({"name": "zebra")" + range + "}");
+    const PreparedScene p = prepareScene(s, test::sceneModel(s));
+    SCOPED_TRACE(range);
+    EXPECT_EQ(p.ranges[0].extendLow, low);
+    EXPECT_EQ(p.ranges[0].extendHigh, high);
+  }
 }
 
 TEST(Ranges, ExplicitPercentileAndLog) {
