@@ -201,9 +201,9 @@ TEST(PickCli, WhiteLensesStandApartFromTheShadedBackgroundOnAFlatFace) {
     if (!j["hit"].get<bool>()) continue;
     const double luminance = 0.2126 * j["color"][0].get<double>() + 0.7152 * j["color"][1].get<double>() +
                              0.0722 * j["color"][2].get<double>();
-    if (j["shown"].is_null()) {
+    if (j["attribute"].is_null()) {
       backgroundMax = std::max(backgroundMax, luminance), ++background;
-    } else if (j["shown"] == "K" || j["shown"] == "H") {
+    } else if (j["attribute"] == "K" || j["attribute"] == "H") {
       lensMin = std::min(lensMin, luminance), ++lens;
     }
   }
