@@ -50,7 +50,7 @@ TEST(ViewCli, CadInputOpensWithoutControlNetOrEditWindow) {
   const auto dir = scratchDir();
   const auto shot = [&](const std::string& file, const std::string& name, bool hideNet) {
     std::vector<std::string> args{
-        "view", file, "--width", "640", "--height", "480", "--screenshot", (dir / name).string(), "--frames", "2"};
+        "view", file, "--width", "900", "--height", "480", "--screenshot", (dir / name).string(), "--frames", "2"};
     if (hideNet) args.push_back("--hide-net");
     const CliResult r = runCliWith(kXvfb, args);
     EXPECT_EQ(r.status, 0) << r.err;
