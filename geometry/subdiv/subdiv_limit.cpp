@@ -20,13 +20,6 @@ namespace osd = OpenSubdiv;
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-SurfaceSample nanSample() {
-  const glm::dvec3 n(kNaN);
-  return {n, n, n, n, n, n};
-}
-
 // A point as Far::PrimvarRefiner and the local point stencils combine them.
 struct FarPoint {
   glm::dvec3 p{0.0};
@@ -113,6 +106,12 @@ void addChunkPoints(const ControlMesh& mesh, const osd::Far::TopologyRefiner& re
     }
     cv = at;
   }
+  const int* first = table.GetPatchControlVerticesTable().data();
+  for (int array = 0; array < table.GetNumPatchArrays(); ++array) {
+    const bool any = table.GetNumPatches(array) > 0;
+    chunk.arrayFirstCv.push_back(any ? static_cast<int>(&table.GetPatchArrayVertices(array)[0] - first) : 0);
+    chunk.arrayCvCount.push_back(table.GetPatchArrayDescriptor(array).GetNumControlVertices());
+  }
 }
 
 bool isRegularType(osd::Far::PatchDescriptor::Type t) {
@@ -149,8 +148,13 @@ void markRegularFaces(SubdivLimit& limit) {
       limit.flags[f] |= SubdivLimit::kRegular;
 }
 
-// Bilinear limit: the face's quad (c0 (0,0), c1 (1,0), c2 (1,1), c3 (0,1)) or, for sub-face k of an n-gon,
-// the quad of ck, the midpoint of edge k, the centre and the midpoint of edge k-1.
+}  // namespace
+
+SurfaceSample nanSample() {
+  const glm::dvec3 n(std::numeric_limits<double>::quiet_NaN());
+  return {n, n, n, n, n, n};
+}
+
 SurfaceSample evaluateBilinear(const SubdivLimit& limit, int face, const SubFacePoint& at, bool subFaces) {
   const int n = limit.faceSizes[static_cast<size_t>(face)];
   const int* cv = &limit.faceVertices[limit.faceVertexOffset[static_cast<size_t>(face)]];
@@ -176,8 +180,6 @@ SurfaceSample evaluateBilinear(const SubdivLimit& limit, int face, const SubFace
   r.suv = (q[0] - q[1] + q[2] - q[3]) * (at.da * at.db);
   return r;
 }
-
-}  // namespace
 
 void buildLimit(const ControlMesh& mesh, osd::Far::TopologyRefiner& refiner, SubdivLimit& limit) {
   describeFaces(refiner, limit);
@@ -219,32 +221,31 @@ bool locateSubFace(int faceSize, int columns, double s, double t, SubFacePoint& 
   return out.subFace < faceSize;
 }
 
-SurfaceSample evaluateLimit(const SubdivLimit& limit, int face, double s, double t) {
+bool locateLimit(const SubdivLimit& limit, int face, double s, double t, LimitLocation& out) {
   const size_t f = static_cast<size_t>(face);
-  if (!(limit.flags[f] & SubdivLimit::kHasLimit) || !std::isfinite(s) || !std::isfinite(t)) return nanSample();
+  if (!(limit.flags[f] & SubdivLimit::kHasLimit) || !std::isfinite(s) || !std::isfinite(t)) return false;
   const int n = limit.faceSizes[f], columns = limit.subFaceColumns[f];
-  const bool triangle = n == 3 && limit.scheme == SubdivScheme::Loop;
-  SubFacePoint at{0, s, t, 1.0, 1.0};
-  if (triangle) {
-    if (s < -kParamTol || t < -kParamTol || s + t > 1.0 + kParamTol) return nanSample();
-  } else if (columns > 0 && !locateSubFace(n, columns, s, t, at)) {
-    return nanSample();
+  out.triangle = n == 3 && limit.scheme == SubdivScheme::Loop;
+  out.subFaces = columns > 0;
+  out.at = {0, s, t, 1.0, 1.0};
+  if (out.triangle) {
+    if (s < -kParamTol || t < -kParamTol || s + t > 1.0 + kParamTol) return false;
+  } else if (columns > 0 && !locateSubFace(n, columns, s, t, out.at)) {
+    return false;
   }
-  if (limit.chunks.empty()) return evaluateBilinear(limit, face, at, columns > 0);
+  out.ptex = limit.firstPtex[f] + out.at.subFace;
+  return true;
+}
 
-  // The patch of the ptex face holding (a,b) (found at the point clamped into the face; the basis itself
-  // extends polynomially a rounding error beyond it), its basis and control points.
-  const SubdivLimit::Chunk& chunk = limit.chunks[f / SubdivLimit::kChunkFaces];
-  const int ptex = limit.firstPtex[f] + at.subFace;
-  const osd::Far::PatchTable::PatchHandle* handle =
-      chunk.map->FindPatch(ptex, std::clamp(at.a, 0.0, 1.0), std::clamp(at.b, 0.0, 1.0));
-  if (handle == nullptr) return nanSample();
+SurfaceSample evaluatePatch(const SubdivLimit& limit, const SubdivLimit::Chunk& chunk,
+                            const osd::Far::PatchTable::PatchHandle& handle, const LimitLocation& where) {
+  const SubFacePoint& at = where.at;
   double w[6][20];
-  chunk.table->EvaluateBasis(*handle, at.a, at.b, w[0], w[1], w[2], w[3], w[4], w[5]);
-  // The patch's first control vertex in the table's (and so in chunk.cvs).
-  const osd::Far::ConstIndexArray tableCvs = chunk.table->GetPatchVertices(*handle);
-  const int count = tableCvs.size();
-  const int* cvs = &chunk.cvs[static_cast<size_t>(&tableCvs[0] - chunk.table->GetPatchControlVerticesTable().data())];
+  chunk.table->EvaluateBasis(handle, at.a, at.b, w[0], w[1], w[2], w[3], w[4], w[5]);
+  // The patch's control vertices (handle.vertIndex: its first in its array's, so in chunk.cvs).
+  const size_t array = static_cast<size_t>(handle.arrayIndex);
+  const int count = chunk.arrayCvCount[array];
+  const int* cvs = &chunk.cvs[static_cast<size_t>(chunk.arrayFirstCv[array] + handle.vertIndex)];
   glm::dvec3 d[6] = {glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0),
                      glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
   for (int c = 0; c < count; ++c) {
@@ -256,9 +257,9 @@ SurfaceSample evaluateLimit(const SubdivLimit& limit, int face, double s, double
   // through d1Scale): P, Du, Dv are right, Duu, Duv, Dvv come back negated.
   // It also scales derivatives by 2^depth, depth counted from the base face: below an n-gon's split the
   // ptex face is half of that, so derivatives per ptex unit take the patch's parameter fraction instead.
-  const osd::Far::PatchParam param = chunk.table->GetPatchParam(*handle);
+  const osd::Far::PatchParam param = chunk.table->GetPatchParam(handle);
   const double first = 1.0 / (param.GetParamFraction() * static_cast<double>(1 << param.GetDepth()));
-  const double second = (triangle && param.IsTriangleRotated() ? -1.0 : 1.0) * first * first;
+  const double second = (where.triangle && param.IsTriangleRotated() ? -1.0 : 1.0) * first * first;
   SurfaceSample r;
   r.p = d[0];
   r.su = d[1] * (first * at.da);
@@ -267,6 +268,18 @@ SurfaceSample evaluateLimit(const SubdivLimit& limit, int face, double s, double
   r.suv = d[4] * (second * at.da * at.db);
   r.svv = d[5] * (second * at.db * at.db);
   return r;
+}
+
+SurfaceSample evaluateLimit(const SubdivLimit& limit, int face, double s, double t) {
+  LimitLocation where;
+  if (!locateLimit(limit, face, s, t, where)) return nanSample();
+  if (limit.chunks.empty()) return evaluateBilinear(limit, face, where.at, where.subFaces);
+  // The patch of the ptex face holding (a,b) (found at the point clamped into the face; the basis itself
+  // extends polynomially a rounding error beyond it).
+  const SubdivLimit::Chunk& chunk = limit.chunks[static_cast<size_t>(face) / SubdivLimit::kChunkFaces];
+  const osd::Far::PatchTable::PatchHandle* handle =
+      chunk.map->FindPatch(where.ptex, std::clamp(where.at.a, 0.0, 1.0), std::clamp(where.at.b, 0.0, 1.0));
+  return handle == nullptr ? nanSample() : evaluatePatch(limit, chunk, *handle, where);
 }
 
 }  // namespace ab

@@ -136,6 +136,9 @@ class SubdivFace final : public Surface {
   // A polynomial face (regular Catmull-Clark) as one bicubic Bezier patch, others as their OpenSubdiv
   // patches (subdiv_gpu.cpp).
   int encodeForGpu(const ParamDomain& inUse, GpuFaceEncoder& out) const override;
+  // Attributes of many (s,t) at once, evaluate() + computeAttributes bit for bit, the face's patch lookup
+  // shared between the points of a batch (subdiv_batch.cpp). Valid while the face's model lives.
+  std::unique_ptr<BatchAttributeEvaluator> batchEvaluator() const override;
 
  private:
   std::shared_ptr<const SubdivLimit> limit_;

@@ -6,8 +6,10 @@ ab_add_test(geometry_tests
     nurbs/nurbs_edit_test.cpp
     nurbs/nurbs_surface_test.cpp
     nurbs/reparam_nurbs_surface_test.cpp
+    subdiv/subdiv_batch_test.cpp
     subdiv/subdiv_patch_table_test.cpp
     subdiv/subdiv_surface_test.cpp
+    subdiv/subdiv_test_meshes.cpp
     tessellation/tessellation_test.cpp
     analysis/closest_point_test.cpp
     analysis/continuity_test.cpp

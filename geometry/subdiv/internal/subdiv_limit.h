@@ -33,6 +33,9 @@ struct SubdivLimit {
     std::unique_ptr<const OpenSubdiv::Far::PatchTable> table;
     std::unique_ptr<const OpenSubdiv::Far::PatchMap> map;
     std::vector<int> cvs;
+    // Per patch array: its first control vertex in cvs and its patches' control vertex count (a patch
+    // handle's vertIndex counts from its array's first).
+    std::vector<int> arrayFirstCv, arrayCvCount;
   };
   SubdivScheme scheme = SubdivScheme::Catmark;
   std::vector<int> faceSizes;
@@ -68,6 +71,25 @@ struct SubFacePoint {
   double a = 0, b = 0, da = 1, db = 1;
 };
 bool locateSubFace(int faceSize, int columns, double s, double t, SubFacePoint& out);
+
+// Where (s,t) of face f lies on the limit surface: its sub-face point and ptex face; false off the surface
+// (no limit surface, non-finite parameters, n-gon tiles k >= n, beyond a Loop triangle's diagonal).
+struct LimitLocation {
+  SubFacePoint at;
+  int ptex = 0;
+  bool triangle = false;  // a Loop triangle (parameterized over s + t <= 1)
+  bool subFaces = false;  // an n-gon split into sub-face tiles
+};
+bool locateLimit(const SubdivLimit& limit, int face, double s, double t, LimitLocation& out);
+
+// Every component NaN: what a point off the surface evaluates to.
+SurfaceSample nanSample();
+// Bilinear limit (meshes without patch tables): the face's quad (c0 (0,0), c1 (1,0), c2 (1,1), c3 (0,1)) or,
+// for sub-face k of an n-gon, the quad of ck, the midpoint of edge k, the centre and the midpoint of edge k-1.
+SurfaceSample evaluateBilinear(const SubdivLimit& limit, int face, const SubFacePoint& at, bool subFaces);
+// P and derivatives at `where` of the chunk's patch `handle` (the patch Far::PatchMap finds for it).
+SurfaceSample evaluatePatch(const SubdivLimit& limit, const SubdivLimit::Chunk& chunk,
+                            const OpenSubdiv::Far::PatchTable::PatchHandle& handle, const LimitLocation& where);
 
 // P and derivatives at (s,t) of face f through the patch table (or the bilinear quads); NaN off the surface.
 SurfaceSample evaluateLimit(const SubdivLimit& limit, int face, double s, double t);
