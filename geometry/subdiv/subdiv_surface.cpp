@@ -48,6 +48,29 @@ osd::Sdc::SchemeType sdcScheme(SubdivScheme s) {
 
 [[noreturn]] void bad(const std::string& what) { badControlMesh(what); }
 
+// The largest face and vertex valence accepted: OpenSubdiv's Gregory end-cap patches around a vertex of
+// valence n (an n-gon's centre is one) each hold stencils over the vertex's whole ring, n^2 weights in all
+// (1000: about 250 MB and several seconds to build; 4000: out of memory).
+constexpr int kMaxValence = 1000;
+const char* const kValenceReason = " (OpenSubdiv's patches around a vertex cost the square of its valence)";
+
+// Refuses faces and vertices beyond kMaxValence (vertex valence counted as the faces sharing the vertex).
+void checkValences(const ControlMesh& mesh) {
+  std::vector<int> faces(mesh.points.size(), 0);
+  size_t first = 0;
+  for (size_t f = 0; f < mesh.faceSizes.size(); first += static_cast<size_t>(mesh.faceSizes[f++])) {
+    const int n = mesh.faceSizes[f];
+    if (n > kMaxValence)
+      bad("face " + std::to_string(f) + " has " + std::to_string(n) + " corners: at most " +
+          std::to_string(kMaxValence) + kValenceReason);
+    for (int k = 0; k < n; ++k) ++faces[static_cast<size_t>(mesh.faceVertices[first + static_cast<size_t>(k)])];
+  }
+  for (size_t v = 0; v < faces.size(); ++v)
+    if (faces[v] > kMaxValence)
+      bad("vertex " + std::to_string(v) + " is shared by " + std::to_string(faces[v]) + " faces: at most " +
+          std::to_string(kMaxValence) + kValenceReason);
+}
+
 // Checks what OpenSubdiv would either reject with a terse message or accept and then misbehave on.
 void validate(const ControlMesh& mesh, SubdivScheme scheme) {
   if (mesh.points.empty()) bad("no vertices");
@@ -75,6 +98,7 @@ void validate(const ControlMesh& mesh, SubdivScheme scheme) {
     first += n;
   }
   if (first != mesh.faceVertices.size()) bad("more vertex indices than the face sizes add up to");
+  checkValences(mesh);
   if (mesh.creaseEdges.size() != 2 * mesh.creaseSharpness.size())
     bad("crease edges need two vertex indices and one sharpness each");
   if (mesh.cornerVertices.size() != mesh.cornerSharpness.size()) bad("corners need one sharpness each");

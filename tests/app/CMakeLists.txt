@@ -14,6 +14,7 @@ ab_add_test(app_tests
     render_cli_test.cpp
     run_cli.cpp
     samples_cli_test.cpp
+    subdiv_limits_cli_test.cpp
   LIBS nlohmann_json::nlohmann_json glm::glm ab_stb)
 target_compile_definitions(app_tests PRIVATE AB_EXECUTABLE="$<TARGET_FILE:attrblocks>"
                                             $<$<BOOL:${AB_SANITIZE}>:AB_SANITIZED>)

@@ -291,6 +291,44 @@ TEST(SubdivSurface, BadTopologyThrowsWithAClearMessage) {
   expectThrow(ControlMesh{}, SubdivScheme::Catmark, "no vertices");
 }
 
+// A disc: one n-gon (fan = false) or a fan of n quads around vertex 0 (fan = true, valence n).
+ControlMesh bigValence(int n, bool fan) {
+  ControlMesh m;
+  if (fan) m.points.push_back({0, 0, 0});
+  const int ring = fan ? 2 * n : n;
+  for (int k = 0; k < ring; ++k) {
+    const double a = 2 * M_PI * k / ring, r = fan && k % 2 ? 1.5 : 1.0;
+    m.points.push_back({r * std::cos(a), r * std::sin(a), 0.1 * (k % 3)});
+  }
+  for (int k = 0; k < n && fan; ++k) {
+    m.faceSizes.push_back(4);
+    m.faceVertices.insert(m.faceVertices.end(), {0, 1 + 2 * k, 2 + 2 * k, 1 + (2 * k + 2) % ring});
+  }
+  if (!fan) {
+    m.faceSizes.push_back(n);
+    for (int k = 0; k < n; ++k) m.faceVertices.push_back(k);
+  }
+  return m;
+}
+
+// OpenSubdiv's end caps around a vertex of valence n cost n^2 (issue 30): faces of more than 1000 corners and
+// vertices of more than 1000 faces are refused at once, naming the face or vertex and the limit; below it
+// the surface is built.
+TEST(SubdivSurface, FacesAndValencesBeyondTheLimitAreRefusedAtOnce) {
+  for (bool fan : {false, true}) {
+    try {
+      buildSubdivModel(bigValence(4000, fan), SubdivScheme::Catmark);
+      ADD_FAILURE() << "no exception";
+    } catch (const std::invalid_argument& e) {
+      const std::string want =
+          fan ? "vertex 0 is shared by 4000 faces: at most 1000" : "face 0 has 4000 corners: at most 1000";
+      EXPECT_NE(std::string(e.what()).find(want), std::string::npos) << e.what();
+    }
+  }
+  const SurfaceModel model = buildSubdivModel(bigValence(100, false), SubdivScheme::Catmark);
+  EXPECT_TRUE(std::isfinite(model.faces[0].surface->evaluate(0.05, 0.05).p.x));
+}
+
 TEST(SubdivSurface, BilinearSchemeInterpolatesTheQuads) {
   const SurfaceModel model = buildSubdivModel(cube(), SubdivScheme::Bilinear);
   const Surface& top = *model.faces[1].surface;  // vertices 4, 5, 7, 6
