@@ -111,6 +111,7 @@ void addChunkPoints(const ControlMesh& mesh, const osd::Far::TopologyRefiner& re
     const bool any = table.GetNumPatches(array) > 0;
     chunk.arrayFirstCv.push_back(any ? static_cast<int>(&table.GetPatchArrayVertices(array)[0] - first) : 0);
     chunk.arrayCvCount.push_back(table.GetPatchArrayDescriptor(array).GetNumControlVertices());
+    chunk.arrayRegular.push_back(table.GetPatchArrayDescriptor(array).GetType() == osd::Far::PatchDescriptor::REGULAR);
   }
 }
 
@@ -237,15 +238,79 @@ bool locateLimit(const SubdivLimit& limit, int face, double s, double t, LimitLo
   return true;
 }
 
+namespace {
+
+// The uniform cubic B-spline basis at t and its first and second derivatives, w[order][k], with the phantom
+// point of a boundary folded in (OpenSubdiv's boundary mask: the point beyond the edge is 2 P1 - P2, so its
+// weight goes to its two neighbours: w1 += 2 w0, w2 -= w0, w0 = 0; or the mirror image at the far end).
+void bsplineBasis(double t, bool lowBoundary, bool highBoundary, double w[3][4]) {
+  const double t2 = t * t, t3 = t2 * t, c = 1.0 - t;
+  w[0][0] = c * c * c / 6.0;
+  w[0][1] = (3.0 * t3 - 6.0 * t2 + 4.0) / 6.0;
+  w[0][2] = (-3.0 * t3 + 3.0 * t2 + 3.0 * t + 1.0) / 6.0;
+  w[0][3] = t3 / 6.0;
+  w[1][0] = -0.5 * c * c;
+  w[1][1] = 1.5 * t2 - 2.0 * t;
+  w[1][2] = -1.5 * t2 + t + 0.5;
+  w[1][3] = 0.5 * t2;
+  w[2][0] = c;
+  w[2][1] = 3.0 * t - 2.0;
+  w[2][2] = 1.0 - 3.0 * t;
+  w[2][3] = t;
+  for (int order = 0; order < 3; ++order) {
+    double* x = w[order];
+    if (lowBoundary) x[1] += 2.0 * x[0], x[2] -= x[0], x[0] = 0.0;
+    if (highBoundary) x[2] += 2.0 * x[3], x[1] -= x[3], x[3] = 0.0;
+  }
+}
+
+}  // namespace
+
+// A regular (B-spline) patch as a tensor product: each of the 4 control rows combined along u with the basis
+// and its two derivatives, then the rows along v, 216 multiply-adds instead of the 96 weights and 288
+// multiply-adds of EvaluateBasis and a sum over its weights (the same polynomial, to rounding).
+SurfaceSample evaluateBSplinePatch(const SubdivLimit& limit, const int* cvs, const osd::Far::PatchParam& param,
+                                   const SubFacePoint& at) {
+  // (a,b) in the patch's own [0,1]^2 (PatchParam::Normalize) and the ptex units per patch unit.
+  const double fracInv = 1.0 / static_cast<double>(param.GetParamFraction());
+  const double u = at.a * fracInv - param.GetU(), v = at.b * fracInv - param.GetV();
+  const int boundary = param.GetBoundary();  // bit 0: v = 0 edge, 1: u = 1, 2: v = 1, 3: u = 0
+  double su[3][4], sv[3][4];
+  bsplineBasis(u, boundary & 8, boundary & 2, su);
+  bsplineBasis(v, boundary & 1, boundary & 4, sv);
+  glm::dvec3 row[4][3];
+  for (int i = 0; i < 4; ++i) {
+    glm::dvec3 r0(0.0), r1(0.0), r2(0.0);
+    for (int j = 0; j < 4; ++j) {
+      const glm::dvec3& x = limit.points[static_cast<size_t>(cvs[4 * i + j])];
+      r0 += su[0][j] * x, r1 += su[1][j] * x, r2 += su[2][j] * x;
+    }
+    row[i][0] = r0, row[i][1] = r1, row[i][2] = r2;
+  }
+  glm::dvec3 d[6] = {glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0),
+                     glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
+  for (int i = 0; i < 4; ++i) {
+    d[0] += sv[0][i] * row[i][0];
+    d[1] += sv[0][i] * row[i][1];
+    d[2] += sv[1][i] * row[i][0];
+    d[3] += sv[0][i] * row[i][2];
+    d[4] += sv[1][i] * row[i][1];
+    d[5] += sv[2][i] * row[i][0];
+  }
+  const double du = fracInv * at.da, dv = fracInv * at.db;
+  return {d[0], d[1] * du, d[2] * dv, d[3] * (du * du), d[4] * (du * dv), d[5] * (dv * dv)};
+}
+
 SurfaceSample evaluatePatch(const SubdivLimit& limit, const SubdivLimit::Chunk& chunk,
                             const osd::Far::PatchTable::PatchHandle& handle, const LimitLocation& where) {
   const SubFacePoint& at = where.at;
-  double w[6][20];
-  chunk.table->EvaluateBasis(handle, at.a, at.b, w[0], w[1], w[2], w[3], w[4], w[5]);
   // The patch's control vertices (handle.vertIndex: its first in its array's, so in chunk.cvs).
   const size_t array = static_cast<size_t>(handle.arrayIndex);
   const int count = chunk.arrayCvCount[array];
   const int* cvs = &chunk.cvs[static_cast<size_t>(chunk.arrayFirstCv[array] + handle.vertIndex)];
+  if (chunk.arrayRegular[array]) return evaluateBSplinePatch(limit, cvs, chunk.table->GetPatchParam(handle), at);
+  double w[6][20];
+  chunk.table->EvaluateBasis(handle, at.a, at.b, w[0], w[1], w[2], w[3], w[4], w[5]);
   glm::dvec3 d[6] = {glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0),
                      glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
   for (int c = 0; c < count; ++c) {

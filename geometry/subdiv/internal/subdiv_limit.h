@@ -36,6 +36,7 @@ struct SubdivLimit {
     // Per patch array: its first control vertex in cvs and its patches' control vertex count (a patch
     // handle's vertIndex counts from its array's first).
     std::vector<int> arrayFirstCv, arrayCvCount;
+    std::vector<std::uint8_t> arrayRegular;  // the array's patches are regular B-spline patches
   };
   SubdivScheme scheme = SubdivScheme::Catmark;
   std::vector<int> faceSizes;
@@ -87,6 +88,10 @@ SurfaceSample nanSample();
 // Bilinear limit (meshes without patch tables): the face's quad (c0 (0,0), c1 (1,0), c2 (1,1), c3 (0,1)) or,
 // for sub-face k of an n-gon, the quad of ck, the midpoint of edge k, the centre and the midpoint of edge k-1.
 SurfaceSample evaluateBilinear(const SubdivLimit& limit, int face, const SubFacePoint& at, bool subFaces);
+// P and derivatives of a regular B-spline patch (16 control vertices cvs, row by row, indices into
+// limit.points) at the sub-face point `at` of its ptex face.
+SurfaceSample evaluateBSplinePatch(const SubdivLimit& limit, const int* cvs, const OpenSubdiv::Far::PatchParam& param,
+                                   const SubFacePoint& at);
 // P and derivatives at `where` of the chunk's patch `handle` (the patch Far::PatchMap finds for it).
 SurfaceSample evaluatePatch(const SubdivLimit& limit, const SubdivLimit::Chunk& chunk,
                             const OpenSubdiv::Far::PatchTable::PatchHandle& handle, const LimitLocation& where);
