@@ -39,3 +39,8 @@ if(AB_BUILD_TESTS AND TARGET ab_render)
            COMMAND ${PROJECT_SOURCE_DIR}/tests/bundle/bundle_test.sh ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR})
   set_tests_properties(gpu_bundle.quick_run PROPERTIES LABELS gpu_bundle TIMEOUT 300 RUN_SERIAL TRUE)
 endif()
+
+# OpenSubdiv's own pipeline on an OBJ, the peer of scripts/subdiv-growth's cost-growth table (no attrblocks code).
+add_executable(subdiv_peer_pipeline subdiv_peer_pipeline.cpp)
+target_link_libraries(subdiv_peer_pipeline PRIVATE opensubdiv_cpu ab_common)
+set_target_properties(subdiv_peer_pipeline PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/benchmarks)

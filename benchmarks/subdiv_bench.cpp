@@ -5,11 +5,13 @@
 // is OpenSubdiv's own pipeline at the same points (BM_SubdivLimit/osd, subdiv_osd_bench.cpp).
 #include "base/parallel_for.h"
 #include "benchmarks/bench_common.h"
+#include "geometry/model/attribute_sampler.h"
 #include "geometry/model/attributes.h"
 #include "geometry/subdiv/subdiv_surface.h"
 
 #include <glm/geometric.hpp>
 
+#include <algorithm>
 #include <array>
 #include <functional>
 #include <map>
@@ -49,13 +51,17 @@ ControlMesh cubeSphere(int k) {
   return m;
 }
 
-// The seeded (face, s, t) of BM_SubdivLimit, ours and its OpenSubdiv twin alike.
-std::vector<SurfaceLocation> limitPoints(int faces, std::size_t n) {
+// The seeded (face, s, t) of BM_SubdivLimit, ours and its OpenSubdiv twin alike; sorted: the same points in
+// face order (stable), as the product's bulk paths hand them over (runs of points per face).
+std::vector<SurfaceLocation> limitPoints(int faces, std::size_t n, bool sorted) {
   std::mt19937_64 rng(11);
   std::uniform_int_distribution<int> face(0, faces - 1);
   std::uniform_real_distribution<double> st(0.0, 1.0);
   std::vector<SurfaceLocation> at(n);
   for (SurfaceLocation& l : at) l = {face(rng), st(rng), st(rng)};
+  if (sorted)
+    std::stable_sort(at.begin(), at.end(),
+                     [](const SurfaceLocation& a, const SurfaceLocation& b) { return a.face < b.face; });
   return at;
 }
 
@@ -78,11 +84,20 @@ void subdivLimit(benchmark::State& state) {
   const int k = static_cast<int>(state.range(0));
   const std::size_t n = static_cast<std::size_t>(state.range(1));
   const int threads = static_cast<int>(state.range(2));
+  const bool sorted = state.range(3) != 0;
   const SurfaceModel model = buildSubdivModel(cubeSphere(k), SubdivScheme::Catmark);
-  const std::vector<SurfaceLocation> at = limitPoints(static_cast<int>(model.faces.size()), n);
+  const std::vector<SurfaceLocation> at = limitPoints(static_cast<int>(model.faces.size()), n, sorted);
   std::vector<GeometricAttributes> out(n);
   const std::size_t workers = static_cast<std::size_t>(threads);
+  // Scattered points: SubdivFace::evaluate + computeAttributes per point. Sorted: the bulk path,
+  // evaluateAttributes through each face's batch evaluator.
   auto run = [&] {
+    if (sorted) {
+      evaluateAttributes(model, at, threads, [&](std::size_t first, std::span<const GeometricAttributes> values) {
+        std::copy(values.begin(), values.end(), out.begin() + static_cast<std::ptrdiff_t>(first));
+      });
+      return;
+    }
     parallelFor(workers, threads, [&](std::size_t w) {
       for (std::size_t i = n * w / workers; i < n * (w + 1) / workers; ++i)
         out[i] = computeAttributes(model.faces[at[i].face].surface->evaluate(at[i].u, at[i].v));
@@ -104,10 +119,12 @@ void registerSubdivOsdBenchmarks(const BenchConfig& config);  // subdiv_osd_benc
 
 void registerSubdivBenchmarks(const BenchConfig& config) {
   auto* b = benchmark::RegisterBenchmark("BM_SubdivLimit/ours", subdivLimit);
-  b->ArgNames({"k", "n", "threads"})->UseRealTime()->Unit(benchmark::kMillisecond);
-  // k = 41: 6 * 41^2 = 10086 faces.
-  for (int t : kThreadCounts) b->Args({config.smoke ? 3 : 41, config.smoke ? 100 : 65536, t});
-  if (!config.smoke) b->Args({409, 65536, 1});  // 6 * 409^2 = 1003686 faces
+  b->ArgNames({"k", "n", "threads", "sorted"})->UseRealTime()->Unit(benchmark::kMillisecond);
+  // k = 41: 6 * 41^2 = 10086 faces; sorted 1: the same points in face order, through the batch path.
+  for (int sorted : {0, 1})
+    for (int t : kThreadCounts) b->Args({config.smoke ? 3 : 41, config.smoke ? 100 : 65536, t, sorted});
+  if (!config.smoke)
+    for (int sorted : {0, 1}) b->Args({409, 65536, 1, sorted});  // 6 * 409^2 = 1003686 faces
   registerSubdivOsdBenchmarks(config);
 }
 

@@ -3,6 +3,7 @@
 // adaptive Far::PatchTable (level 6, Gregory-basis end caps, double precision, as ours), Far::PatchMap, then
 // per point FindPatch + PatchTable::EvaluateBasis and the sums of P and its first and second derivatives
 // over the patch's control points. Ours (BM_SubdivLimit/ours) does the same and computeAttributes on top.
+// sorted 1: the same points in face order for both (ours then through the batch path).
 #include "base/parallel_for.h"
 #include "benchmarks/bench_common.h"
 #include "geometry/subdiv/subdiv_surface.h"
@@ -22,7 +23,7 @@ namespace ab::bench {
 
 // subdiv_bench.cpp: the mesh, the points and the timed loop of BM_SubdivLimit.
 ControlMesh cubeSphere(int k);
-std::vector<SurfaceLocation> limitPoints(int faces, std::size_t n);
+std::vector<SurfaceLocation> limitPoints(int faces, std::size_t n, bool sorted);
 void timeLimitRuns(benchmark::State& state, const std::function<void()>& run, const void* out, std::size_t n,
                    std::size_t faces, int threads);
 
@@ -96,10 +97,11 @@ void subdivLimitOsd(benchmark::State& state) {
   const int k = static_cast<int>(state.range(0));
   const std::size_t n = static_cast<std::size_t>(state.range(1));
   const int threads = static_cast<int>(state.range(2));
+  const bool sorted = state.range(3) != 0;
   const ControlMesh mesh = cubeSphere(k);
   const OsdLimit limit = buildOsd(mesh);
   // The same seeded points as BM_SubdivLimit/ours (quads: face = ptex face, (s,t) = ptex (u,v)).
-  const std::vector<SurfaceLocation> at = limitPoints(static_cast<int>(mesh.faceSizes.size()), n);
+  const std::vector<SurfaceLocation> at = limitPoints(static_cast<int>(mesh.faceSizes.size()), n, sorted);
   std::vector<OsdSample> out(n);
   const std::size_t workers = static_cast<std::size_t>(threads);
   auto run = [&] {
@@ -125,9 +127,11 @@ void subdivLimitOsd(benchmark::State& state) {
 
 void registerSubdivOsdBenchmarks(const BenchConfig& config) {
   auto* b = benchmark::RegisterBenchmark("BM_SubdivLimit/osd", subdivLimitOsd);
-  b->ArgNames({"k", "n", "threads"})->UseRealTime()->Unit(benchmark::kMillisecond);
-  for (int t : kThreadCounts) b->Args({config.smoke ? 3 : 41, config.smoke ? 100 : 65536, t});
-  if (!config.smoke) b->Args({409, 65536, 1});  // 6 * 409^2 = 1003686 faces
+  b->ArgNames({"k", "n", "threads", "sorted"})->UseRealTime()->Unit(benchmark::kMillisecond);
+  for (int sorted : {0, 1})
+    for (int t : kThreadCounts) b->Args({config.smoke ? 3 : 41, config.smoke ? 100 : 65536, t, sorted});
+  if (!config.smoke)
+    for (int sorted : {0, 1}) b->Args({409, 65536, 1, sorted});  // 6 * 409^2 = 1003686 faces
 }
 
 }  // namespace ab::bench
