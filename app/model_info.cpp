@@ -27,7 +27,7 @@ Json sampledBounds(const SurfaceModel& model) {
     const ParamDomain& d = f.domain;
     for (int j = 0; j <= kN; ++j)
       for (int i = 0; i <= kN; ++i) {
-        glm::dvec3 p = f.surface->evaluate(d.u0 + (d.u1 - d.u0) * i / kN, d.v0 + (d.v1 - d.v0) * j / kN).p;
+        glm::dvec3 p = f.surface->position(d.u0 + (d.u1 - d.u0) * i / kN, d.v0 + (d.v1 - d.v0) * j / kN);
         lo = glm::min(lo, p);
         hi = glm::max(hi, p);
       }

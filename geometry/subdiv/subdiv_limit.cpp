@@ -264,13 +264,13 @@ void bsplineBasis(double t, bool lowBoundary, bool highBoundary, double w[3][4])
   }
 }
 
-}  // namespace
-
 // A regular (B-spline) patch as a tensor product: each of the 4 control rows combined along u with the basis
 // and its two derivatives, then the rows along v, 216 multiply-adds instead of the 96 weights and 288
-// multiply-adds of EvaluateBasis and a sum over its weights (the same polynomial, to rounding).
-SurfaceSample evaluateBSplinePatch(const SubdivLimit& limit, const int* cvs, const osd::Far::PatchParam& param,
-                                   const SubFacePoint& at) {
+// multiply-adds of EvaluateBasis and a sum over its weights (the same polynomial, to rounding). Without
+// derivatives, P alone by the same operations (so bit for bit the P with them).
+template <bool kDerivatives>
+SurfaceSample bsplinePatch(const SubdivLimit& limit, const int* cvs, const osd::Far::PatchParam& param,
+                           const SubFacePoint& at) {
   // (a,b) in the patch's own [0,1]^2 (PatchParam::Normalize) and the ptex units per patch unit.
   const double fracInv = 1.0 / static_cast<double>(param.GetParamFraction());
   const double u = at.a * fracInv - param.GetU(), v = at.b * fracInv - param.GetV();
@@ -283,7 +283,8 @@ SurfaceSample evaluateBSplinePatch(const SubdivLimit& limit, const int* cvs, con
     glm::dvec3 r0(0.0), r1(0.0), r2(0.0);
     for (int j = 0; j < 4; ++j) {
       const glm::dvec3& x = limit.points[static_cast<size_t>(cvs[4 * i + j])];
-      r0 += su[0][j] * x, r1 += su[1][j] * x, r2 += su[2][j] * x;
+      r0 += su[0][j] * x;
+      if constexpr (kDerivatives) r1 += su[1][j] * x, r2 += su[2][j] * x;
     }
     row[i][0] = r0, row[i][1] = r1, row[i][2] = r2;
   }
@@ -291,6 +292,7 @@ SurfaceSample evaluateBSplinePatch(const SubdivLimit& limit, const int* cvs, con
                      glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
   for (int i = 0; i < 4; ++i) {
     d[0] += sv[0][i] * row[i][0];
+    if constexpr (!kDerivatives) continue;
     d[1] += sv[0][i] * row[i][1];
     d[2] += sv[1][i] * row[i][0];
     d[3] += sv[0][i] * row[i][2];
@@ -299,6 +301,30 @@ SurfaceSample evaluateBSplinePatch(const SubdivLimit& limit, const int* cvs, con
   }
   const double du = fracInv * at.da, dv = fracInv * at.db;
   return {d[0], d[1] * du, d[2] * dv, d[3] * (du * du), d[4] * (du * dv), d[5] * (dv * dv)};
+}
+
+// The patch holding (s,t) of face f: false off the surface; chunk null for Bilinear meshes (no patch
+// tables), handle null where the patch map has no patch. The patch is found at the point clamped into the
+// ptex face (the basis itself extends polynomially a rounding error beyond it).
+struct LimitPatchAt {
+  LimitLocation where;
+  const SubdivLimit::Chunk* chunk = nullptr;
+  const osd::Far::PatchTable::PatchHandle* handle = nullptr;
+};
+bool findLimitPatch(const SubdivLimit& limit, int face, double s, double t, LimitPatchAt& out) {
+  if (!locateLimit(limit, face, s, t, out.where)) return false;
+  if (limit.chunks.empty()) return true;
+  out.chunk = &limit.chunks[static_cast<size_t>(face) / SubdivLimit::kChunkFaces];
+  out.handle = out.chunk->map->FindPatch(out.where.ptex, std::clamp(out.where.at.a, 0.0, 1.0),
+                                         std::clamp(out.where.at.b, 0.0, 1.0));
+  return true;
+}
+
+}  // namespace
+
+SurfaceSample evaluateBSplinePatch(const SubdivLimit& limit, const int* cvs, const osd::Far::PatchParam& param,
+                                   const SubFacePoint& at) {
+  return bsplinePatch<true>(limit, cvs, param, at);
 }
 
 SurfaceSample evaluatePatch(const SubdivLimit& limit, const SubdivLimit::Chunk& chunk,
@@ -336,15 +362,21 @@ SurfaceSample evaluatePatch(const SubdivLimit& limit, const SubdivLimit::Chunk& 
 }
 
 SurfaceSample evaluateLimit(const SubdivLimit& limit, int face, double s, double t) {
-  LimitLocation where;
-  if (!locateLimit(limit, face, s, t, where)) return nanSample();
-  if (limit.chunks.empty()) return evaluateBilinear(limit, face, where.at, where.subFaces);
-  // The patch of the ptex face holding (a,b) (found at the point clamped into the face; the basis itself
-  // extends polynomially a rounding error beyond it).
-  const SubdivLimit::Chunk& chunk = limit.chunks[static_cast<size_t>(face) / SubdivLimit::kChunkFaces];
-  const osd::Far::PatchTable::PatchHandle* handle =
-      chunk.map->FindPatch(where.ptex, std::clamp(where.at.a, 0.0, 1.0), std::clamp(where.at.b, 0.0, 1.0));
-  return handle == nullptr ? nanSample() : evaluatePatch(limit, chunk, *handle, where);
+  LimitPatchAt at;
+  if (!findLimitPatch(limit, face, s, t, at)) return nanSample();
+  if (at.chunk == nullptr) return evaluateBilinear(limit, face, at.where.at, at.where.subFaces);
+  return at.handle == nullptr ? nanSample() : evaluatePatch(limit, *at.chunk, *at.handle, at.where);
+}
+
+glm::dvec3 limitPosition(const SubdivLimit& limit, int face, double s, double t) {
+  LimitPatchAt at;
+  if (!findLimitPatch(limit, face, s, t, at) || (at.chunk != nullptr && at.handle == nullptr)) return nanSample().p;
+  if (at.chunk == nullptr) return evaluateBilinear(limit, face, at.where.at, at.where.subFaces).p;
+  const SubdivLimit::Chunk& chunk = *at.chunk;
+  const size_t array = static_cast<size_t>(at.handle->arrayIndex);
+  if (!chunk.arrayRegular[array]) return evaluatePatch(limit, chunk, *at.handle, at.where).p;
+  const int* cvs = &chunk.cvs[static_cast<size_t>(chunk.arrayFirstCv[array] + at.handle->vertIndex)];
+  return bsplinePatch<false>(limit, cvs, chunk.table->GetPatchParam(*at.handle), at.where.at).p;
 }
 
 }  // namespace ab

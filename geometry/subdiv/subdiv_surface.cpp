@@ -276,4 +276,6 @@ int SubdivFace::subFaceColumns() const { return limit_->subFaceColumns[face_]; }
 
 SurfaceSample SubdivFace::evaluate(double s, double t) const { return evaluateLimit(*limit_, face_, s, t); }
 
+glm::dvec3 SubdivFace::position(double s, double t) const { return limitPosition(*limit_, face_, s, t); }
+
 }  // namespace ab

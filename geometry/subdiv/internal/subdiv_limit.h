@@ -98,5 +98,7 @@ SurfaceSample evaluatePatch(const SubdivLimit& limit, const SubdivLimit::Chunk& 
 
 // P and derivatives at (s,t) of face f through the patch table (or the bilinear quads); NaN off the surface.
 SurfaceSample evaluateLimit(const SubdivLimit& limit, int face, double s, double t);
+// evaluateLimit(...).p bit for bit, without the derivatives where the patch is a regular one.
+glm::dvec3 limitPosition(const SubdivLimit& limit, int face, double s, double t);
 
 }  // namespace ab

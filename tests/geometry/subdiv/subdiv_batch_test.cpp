@@ -3,7 +3,7 @@
 // points on one face as the product's bulk paths hand them over (tessellation rows inside one patch, patch
 // cell edges at multiples of 1/64, scattered points, points off the surface). The batch takes the same
 // locate, patch basis and sums, so it equals the pointwise path bit for bit (stronger than the 1e-12
-// relative asked for), and Bfr to the face type's tolerance.
+// relative asked for), and Bfr to the face type's tolerance. SubdivFace::position equals evaluate's P bit for bit.
 #include "geometry/model/attribute_sampler.h"
 #include "geometry/model/attributes.h"
 #include "geometry/subdiv/subdiv_bfr.h"
@@ -63,7 +63,7 @@ TEST(SubdivBatch, EqualsPointwiseAndBfrAtRandomPointsOfEveryFaceType) {
     std::mt19937_64 rng(seed++);
     std::vector<double> s, t;
     std::vector<GeometricAttributes> batch, pointwise, reference;
-    int differing = 0, onSurface = 0;
+    int differing = 0, differingPositions = 0, onSurface = 0;
     while (batch.size() < 1000) {
       const int f = static_cast<int>(rng() % model.faces.size());
       const Surface& face = *model.faces[static_cast<size_t>(f)].surface;
@@ -77,6 +77,9 @@ TEST(SubdivBatch, EqualsPointwiseAndBfrAtRandomPointsOfEveryFaceType) {
       for (size_t i = 0; i < s.size(); ++i) {
         const GeometricAttributes want = computeAttributes(face.evaluate(s[i], t[i]));
         if (!sameBits(out[i], want)) ++differing;
+        GeometricAttributes position = want;  // Surface::position: P alone, evaluate's bit for bit
+        position.point = face.position(s[i], t[i]);
+        if (!sameBits(position, want)) ++differingPositions;
         if (std::isnan(want.point.x) || !scattered || s[i] > 1.0) continue;
         ++onSurface;
         batch.push_back(out[i]);
@@ -84,6 +87,7 @@ TEST(SubdivBatch, EqualsPointwiseAndBfrAtRandomPointsOfEveryFaceType) {
       }
     }
     EXPECT_EQ(differing, 0) << type.name;
+    EXPECT_EQ(differingPositions, 0) << type.name;
     EXPECT_GE(onSurface, 1000) << type.name;
     // Against Bfr: P and the derivative lengths, each relative to its largest magnitude over the samples.
     auto fields = [](const GeometricAttributes& a) {
