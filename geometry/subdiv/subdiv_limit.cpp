@@ -240,24 +240,29 @@ bool locateLimit(const SubdivLimit& limit, int face, double s, double t, LimitLo
 
 namespace {
 
-// The uniform cubic B-spline basis at t and its first and second derivatives, w[order][k], with the phantom
-// point of a boundary folded in (OpenSubdiv's boundary mask: the point beyond the edge is 2 P1 - P2, so its
-// weight goes to its two neighbours: w1 += 2 w0, w2 -= w0, w0 = 0; or the mirror image at the far end).
+// The uniform cubic B-spline basis at t and, with kDerivatives, its first and second derivatives, w[order][k],
+// with the phantom point of a boundary folded in (OpenSubdiv's boundary mask: the point beyond the edge is
+// 2 P1 - P2, so its weight goes to its two neighbours: w1 += 2 w0, w2 -= w0, w0 = 0; or the mirror image at
+// the far end). w[0] is the same with or without the derivatives.
+template <bool kDerivatives>
 void bsplineBasis(double t, bool lowBoundary, bool highBoundary, double w[3][4]) {
+  constexpr double kSixth = 1.0 / 6.0;
   const double t2 = t * t, t3 = t2 * t, c = 1.0 - t;
-  w[0][0] = c * c * c / 6.0;
-  w[0][1] = (3.0 * t3 - 6.0 * t2 + 4.0) / 6.0;
-  w[0][2] = (-3.0 * t3 + 3.0 * t2 + 3.0 * t + 1.0) / 6.0;
-  w[0][3] = t3 / 6.0;
-  w[1][0] = -0.5 * c * c;
-  w[1][1] = 1.5 * t2 - 2.0 * t;
-  w[1][2] = -1.5 * t2 + t + 0.5;
-  w[1][3] = 0.5 * t2;
-  w[2][0] = c;
-  w[2][1] = 3.0 * t - 2.0;
-  w[2][2] = 1.0 - 3.0 * t;
-  w[2][3] = t;
-  for (int order = 0; order < 3; ++order) {
+  w[0][0] = c * c * c * kSixth;
+  w[0][1] = (3.0 * t3 - 6.0 * t2 + 4.0) * kSixth;
+  w[0][2] = (-3.0 * t3 + 3.0 * t2 + 3.0 * t + 1.0) * kSixth;
+  w[0][3] = t3 * kSixth;
+  if constexpr (kDerivatives) {
+    w[1][0] = -0.5 * c * c;
+    w[1][1] = 1.5 * t2 - 2.0 * t;
+    w[1][2] = -1.5 * t2 + t + 0.5;
+    w[1][3] = 0.5 * t2;
+    w[2][0] = c;
+    w[2][1] = 3.0 * t - 2.0;
+    w[2][2] = 1.0 - 3.0 * t;
+    w[2][3] = t;
+  }
+  for (int order = 0; order < (kDerivatives ? 3 : 1); ++order) {
     double* x = w[order];
     if (lowBoundary) x[1] += 2.0 * x[0], x[2] -= x[0], x[0] = 0.0;
     if (highBoundary) x[2] += 2.0 * x[3], x[1] -= x[3], x[3] = 0.0;
@@ -276,8 +281,8 @@ SurfaceSample bsplinePatch(const SubdivLimit& limit, const int* cvs, const osd::
   const double u = at.a * fracInv - param.GetU(), v = at.b * fracInv - param.GetV();
   const int boundary = param.GetBoundary();  // bit 0: v = 0 edge, 1: u = 1, 2: v = 1, 3: u = 0
   double su[3][4], sv[3][4];
-  bsplineBasis(u, boundary & 8, boundary & 2, su);
-  bsplineBasis(v, boundary & 1, boundary & 4, sv);
+  bsplineBasis<kDerivatives>(u, boundary & 8, boundary & 2, su);
+  bsplineBasis<kDerivatives>(v, boundary & 1, boundary & 4, sv);
   glm::dvec3 row[4][3];
   for (int i = 0; i < 4; ++i) {
     glm::dvec3 r0(0.0), r1(0.0), r2(0.0);
