@@ -20,13 +20,6 @@ namespace osd = OpenSubdiv;
 
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-
-SurfaceSample nanSample() {
-  const glm::dvec3 n(kNaN);
-  return {n, n, n, n, n, n};
-}
-
 // A point as Far::PrimvarRefiner and the local point stencils combine them.
 struct FarPoint {
   glm::dvec3 p{0.0};
@@ -113,6 +106,13 @@ void addChunkPoints(const ControlMesh& mesh, const osd::Far::TopologyRefiner& re
     }
     cv = at;
   }
+  const int* first = table.GetPatchControlVerticesTable().data();
+  for (int array = 0; array < table.GetNumPatchArrays(); ++array) {
+    const bool any = table.GetNumPatches(array) > 0;
+    chunk.arrayFirstCv.push_back(any ? static_cast<int>(&table.GetPatchArrayVertices(array)[0] - first) : 0);
+    chunk.arrayCvCount.push_back(table.GetPatchArrayDescriptor(array).GetNumControlVertices());
+    chunk.arrayRegular.push_back(table.GetPatchArrayDescriptor(array).GetType() == osd::Far::PatchDescriptor::REGULAR);
+  }
 }
 
 bool isRegularType(osd::Far::PatchDescriptor::Type t) {
@@ -149,8 +149,13 @@ void markRegularFaces(SubdivLimit& limit) {
       limit.flags[f] |= SubdivLimit::kRegular;
 }
 
-// Bilinear limit: the face's quad (c0 (0,0), c1 (1,0), c2 (1,1), c3 (0,1)) or, for sub-face k of an n-gon,
-// the quad of ck, the midpoint of edge k, the centre and the midpoint of edge k-1.
+}  // namespace
+
+SurfaceSample nanSample() {
+  const glm::dvec3 n(std::numeric_limits<double>::quiet_NaN());
+  return {n, n, n, n, n, n};
+}
+
 SurfaceSample evaluateBilinear(const SubdivLimit& limit, int face, const SubFacePoint& at, bool subFaces) {
   const int n = limit.faceSizes[static_cast<size_t>(face)];
   const int* cv = &limit.faceVertices[limit.faceVertexOffset[static_cast<size_t>(face)]];
@@ -176,8 +181,6 @@ SurfaceSample evaluateBilinear(const SubdivLimit& limit, int face, const SubFace
   r.suv = (q[0] - q[1] + q[2] - q[3]) * (at.da * at.db);
   return r;
 }
-
-}  // namespace
 
 void buildLimit(const ControlMesh& mesh, osd::Far::TopologyRefiner& refiner, SubdivLimit& limit) {
   describeFaces(refiner, limit);
@@ -219,32 +222,126 @@ bool locateSubFace(int faceSize, int columns, double s, double t, SubFacePoint& 
   return out.subFace < faceSize;
 }
 
-SurfaceSample evaluateLimit(const SubdivLimit& limit, int face, double s, double t) {
+bool locateLimit(const SubdivLimit& limit, int face, double s, double t, LimitLocation& out) {
   const size_t f = static_cast<size_t>(face);
-  if (!(limit.flags[f] & SubdivLimit::kHasLimit) || !std::isfinite(s) || !std::isfinite(t)) return nanSample();
+  if (!(limit.flags[f] & SubdivLimit::kHasLimit) || !std::isfinite(s) || !std::isfinite(t)) return false;
   const int n = limit.faceSizes[f], columns = limit.subFaceColumns[f];
-  const bool triangle = n == 3 && limit.scheme == SubdivScheme::Loop;
-  SubFacePoint at{0, s, t, 1.0, 1.0};
-  if (triangle) {
-    if (s < -kParamTol || t < -kParamTol || s + t > 1.0 + kParamTol) return nanSample();
-  } else if (columns > 0 && !locateSubFace(n, columns, s, t, at)) {
-    return nanSample();
+  out.triangle = n == 3 && limit.scheme == SubdivScheme::Loop;
+  out.subFaces = columns > 0;
+  out.at = {0, s, t, 1.0, 1.0};
+  if (out.triangle) {
+    if (s < -kParamTol || t < -kParamTol || s + t > 1.0 + kParamTol) return false;
+  } else if (columns > 0 && !locateSubFace(n, columns, s, t, out.at)) {
+    return false;
   }
-  if (limit.chunks.empty()) return evaluateBilinear(limit, face, at, columns > 0);
+  out.ptex = limit.firstPtex[f] + out.at.subFace;
+  return true;
+}
 
-  // The patch of the ptex face holding (a,b) (found at the point clamped into the face; the basis itself
-  // extends polynomially a rounding error beyond it), its basis and control points.
-  const SubdivLimit::Chunk& chunk = limit.chunks[f / SubdivLimit::kChunkFaces];
-  const int ptex = limit.firstPtex[f] + at.subFace;
-  const osd::Far::PatchTable::PatchHandle* handle =
-      chunk.map->FindPatch(ptex, std::clamp(at.a, 0.0, 1.0), std::clamp(at.b, 0.0, 1.0));
-  if (handle == nullptr) return nanSample();
+namespace {
+
+// The uniform cubic B-spline basis at t and, with kDerivatives, its first and second derivatives, w[order][k],
+// with the phantom point of a boundary folded in (OpenSubdiv's boundary mask: the point beyond the edge is
+// 2 P1 - P2, so its weight goes to its two neighbours: w1 += 2 w0, w2 -= w0, w0 = 0; or the mirror image at
+// the far end). w[0] is the same with or without the derivatives.
+template <bool kDerivatives>
+void bsplineBasis(double t, bool lowBoundary, bool highBoundary, double w[3][4]) {
+  constexpr double kSixth = 1.0 / 6.0;
+  const double t2 = t * t, t3 = t2 * t, c = 1.0 - t;
+  w[0][0] = c * c * c * kSixth;
+  w[0][1] = (3.0 * t3 - 6.0 * t2 + 4.0) * kSixth;
+  w[0][2] = (-3.0 * t3 + 3.0 * t2 + 3.0 * t + 1.0) * kSixth;
+  w[0][3] = t3 * kSixth;
+  if constexpr (kDerivatives) {
+    w[1][0] = -0.5 * c * c;
+    w[1][1] = 1.5 * t2 - 2.0 * t;
+    w[1][2] = -1.5 * t2 + t + 0.5;
+    w[1][3] = 0.5 * t2;
+    w[2][0] = c;
+    w[2][1] = 3.0 * t - 2.0;
+    w[2][2] = 1.0 - 3.0 * t;
+    w[2][3] = t;
+  }
+  for (int order = 0; order < (kDerivatives ? 3 : 1); ++order) {
+    double* x = w[order];
+    if (lowBoundary) x[1] += 2.0 * x[0], x[2] -= x[0], x[0] = 0.0;
+    if (highBoundary) x[2] += 2.0 * x[3], x[1] -= x[3], x[3] = 0.0;
+  }
+}
+
+// A regular (B-spline) patch as a tensor product: each of the 4 control rows combined along u with the basis
+// and its two derivatives, then the rows along v, 216 multiply-adds instead of the 96 weights and 288
+// multiply-adds of EvaluateBasis and a sum over its weights (the same polynomial, to rounding). Without
+// derivatives, P alone by the same operations (so bit for bit the P with them).
+template <bool kDerivatives>
+SurfaceSample bsplinePatch(const SubdivLimit& limit, const int* cvs, const osd::Far::PatchParam& param,
+                           const SubFacePoint& at) {
+  // (a,b) in the patch's own [0,1]^2 (PatchParam::Normalize) and the ptex units per patch unit.
+  const double fracInv = 1.0 / static_cast<double>(param.GetParamFraction());
+  const double u = at.a * fracInv - param.GetU(), v = at.b * fracInv - param.GetV();
+  const int boundary = param.GetBoundary();  // bit 0: v = 0 edge, 1: u = 1, 2: v = 1, 3: u = 0
+  double su[3][4], sv[3][4];
+  bsplineBasis<kDerivatives>(u, boundary & 8, boundary & 2, su);
+  bsplineBasis<kDerivatives>(v, boundary & 1, boundary & 4, sv);
+  glm::dvec3 row[4][3];
+  for (int i = 0; i < 4; ++i) {
+    glm::dvec3 r0(0.0), r1(0.0), r2(0.0);
+    for (int j = 0; j < 4; ++j) {
+      const glm::dvec3& x = limit.points[static_cast<size_t>(cvs[4 * i + j])];
+      r0 += su[0][j] * x;
+      if constexpr (kDerivatives) r1 += su[1][j] * x, r2 += su[2][j] * x;
+    }
+    row[i][0] = r0, row[i][1] = r1, row[i][2] = r2;
+  }
+  glm::dvec3 d[6] = {glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0),
+                     glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
+  for (int i = 0; i < 4; ++i) {
+    d[0] += sv[0][i] * row[i][0];
+    if constexpr (!kDerivatives) continue;
+    d[1] += sv[0][i] * row[i][1];
+    d[2] += sv[1][i] * row[i][0];
+    d[3] += sv[0][i] * row[i][2];
+    d[4] += sv[1][i] * row[i][1];
+    d[5] += sv[2][i] * row[i][0];
+  }
+  const double du = fracInv * at.da, dv = fracInv * at.db;
+  return {d[0], d[1] * du, d[2] * dv, d[3] * (du * du), d[4] * (du * dv), d[5] * (dv * dv)};
+}
+
+// The patch holding (s,t) of face f: false off the surface; chunk null for Bilinear meshes (no patch
+// tables), handle null where the patch map has no patch. The patch is found at the point clamped into the
+// ptex face (the basis itself extends polynomially a rounding error beyond it).
+struct LimitPatchAt {
+  LimitLocation where;
+  const SubdivLimit::Chunk* chunk = nullptr;
+  const osd::Far::PatchTable::PatchHandle* handle = nullptr;
+};
+bool findLimitPatch(const SubdivLimit& limit, int face, double s, double t, LimitPatchAt& out) {
+  if (!locateLimit(limit, face, s, t, out.where)) return false;
+  if (limit.chunks.empty()) return true;
+  out.chunk = &limit.chunks[static_cast<size_t>(face) / SubdivLimit::kChunkFaces];
+  out.handle = out.chunk->map->FindPatch(out.where.ptex, std::clamp(out.where.at.a, 0.0, 1.0),
+                                         std::clamp(out.where.at.b, 0.0, 1.0));
+  return true;
+}
+
+}  // namespace
+
+SurfaceSample evaluateBSplinePatch(const SubdivLimit& limit, const int* cvs, const osd::Far::PatchParam& param,
+                                   const SubFacePoint& at) {
+  return bsplinePatch<true>(limit, cvs, param, at);
+}
+
+SurfaceSample evaluatePatch(const SubdivLimit& limit, const SubdivLimit::Chunk& chunk,
+                            const osd::Far::PatchTable::PatchHandle& handle, const LimitLocation& where) {
+  const SubFacePoint& at = where.at;
+  // The patch's control vertices (handle.vertIndex: its first in its array's, so in chunk.cvs).
+  const size_t array = static_cast<size_t>(handle.arrayIndex);
+  const int count = chunk.arrayCvCount[array];
+  const int* cvs = &chunk.cvs[static_cast<size_t>(chunk.arrayFirstCv[array] + handle.vertIndex)];
+  if (chunk.arrayRegular[array]) return evaluateBSplinePatch(limit, cvs, chunk.table->GetPatchParam(handle), at);
   double w[6][20];
-  chunk.table->EvaluateBasis(*handle, at.a, at.b, w[0], w[1], w[2], w[3], w[4], w[5]);
-  // The patch's first control vertex in the table's (and so in chunk.cvs).
-  const osd::Far::ConstIndexArray tableCvs = chunk.table->GetPatchVertices(*handle);
-  const int count = tableCvs.size();
-  const int* cvs = &chunk.cvs[static_cast<size_t>(&tableCvs[0] - chunk.table->GetPatchControlVerticesTable().data())];
+  chunk.table->EvaluateBasis(handle, at.a, at.b, w[0], w[1], w[2], w[3], w[4], w[5]);
   glm::dvec3 d[6] = {glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0),
                      glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
   for (int c = 0; c < count; ++c) {
@@ -256,9 +353,9 @@ SurfaceSample evaluateLimit(const SubdivLimit& limit, int face, double s, double
   // through d1Scale): P, Du, Dv are right, Duu, Duv, Dvv come back negated.
   // It also scales derivatives by 2^depth, depth counted from the base face: below an n-gon's split the
   // ptex face is half of that, so derivatives per ptex unit take the patch's parameter fraction instead.
-  const osd::Far::PatchParam param = chunk.table->GetPatchParam(*handle);
+  const osd::Far::PatchParam param = chunk.table->GetPatchParam(handle);
   const double first = 1.0 / (param.GetParamFraction() * static_cast<double>(1 << param.GetDepth()));
-  const double second = (triangle && param.IsTriangleRotated() ? -1.0 : 1.0) * first * first;
+  const double second = (where.triangle && param.IsTriangleRotated() ? -1.0 : 1.0) * first * first;
   SurfaceSample r;
   r.p = d[0];
   r.su = d[1] * (first * at.da);
@@ -267,6 +364,24 @@ SurfaceSample evaluateLimit(const SubdivLimit& limit, int face, double s, double
   r.suv = d[4] * (second * at.da * at.db);
   r.svv = d[5] * (second * at.db * at.db);
   return r;
+}
+
+SurfaceSample evaluateLimit(const SubdivLimit& limit, int face, double s, double t) {
+  LimitPatchAt at;
+  if (!findLimitPatch(limit, face, s, t, at)) return nanSample();
+  if (at.chunk == nullptr) return evaluateBilinear(limit, face, at.where.at, at.where.subFaces);
+  return at.handle == nullptr ? nanSample() : evaluatePatch(limit, *at.chunk, *at.handle, at.where);
+}
+
+glm::dvec3 limitPosition(const SubdivLimit& limit, int face, double s, double t) {
+  LimitPatchAt at;
+  if (!findLimitPatch(limit, face, s, t, at) || (at.chunk != nullptr && at.handle == nullptr)) return nanSample().p;
+  if (at.chunk == nullptr) return evaluateBilinear(limit, face, at.where.at, at.where.subFaces).p;
+  const SubdivLimit::Chunk& chunk = *at.chunk;
+  const size_t array = static_cast<size_t>(at.handle->arrayIndex);
+  if (!chunk.arrayRegular[array]) return evaluatePatch(limit, chunk, *at.handle, at.where).p;
+  const int* cvs = &chunk.cvs[static_cast<size_t>(chunk.arrayFirstCv[array] + at.handle->vertIndex)];
+  return bsplinePatch<false>(limit, cvs, chunk.table->GetPatchParam(*at.handle), at.where.at).p;
 }
 
 }  // namespace ab

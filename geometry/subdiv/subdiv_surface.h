@@ -100,6 +100,7 @@ class SubdivFace final : public Surface {
 
   ParamDomain domain() const override { return {}; }
   SurfaceSample evaluate(double s, double t) const override;
+  glm::dvec3 position(double s, double t) const override;  // evaluate(s, t).p bit for bit
   std::string kind() const override;
   // The base face's edges in (s,t): the unit square's sides for quads, the triangle's three sides under
   // Loop, and for other n-gons the two boundary edges of every sub-face tile (ck to the midpoint of edge k,
@@ -136,6 +137,9 @@ class SubdivFace final : public Surface {
   // A polynomial face (regular Catmull-Clark) as one bicubic Bezier patch, others as their OpenSubdiv
   // patches (subdiv_gpu.cpp).
   int encodeForGpu(const ParamDomain& inUse, GpuFaceEncoder& out) const override;
+  // Attributes of many (s,t) at once, evaluate() + computeAttributes bit for bit, the face's patch lookup
+  // shared between the points of a batch (subdiv_batch.cpp). Valid while the face's model lives.
+  std::unique_ptr<BatchAttributeEvaluator> batchEvaluator() const override;
 
  private:
   std::shared_ptr<const SubdivLimit> limit_;
