@@ -1,5 +1,7 @@
 #include "app/cli_values.h"
 
+#include "geometry/model/attribute_catalogue.h"
+
 #include "base/file_checks.h"
 #include "base/input_error.h"
 
@@ -204,8 +206,7 @@ AttributeChoice parseAttributeList(const std::string& text, const std::vector<st
     }
     const std::optional<Attribute> a = attributeFromName(name);
     if (!a) {
-      std::string known;
-      for (Attribute k : kAllAttributes) known += (known.empty() ? "" : " ") + std::string(attributeName(k));
+      std::string known = catalogueNames(AttributeFamily::Surface);
       for (const std::string& f : fieldNames) known += " " + f;
       throw InputError("", 0, "--attributes: unknown attribute '" + name + "' (known: " + known + ")");
     }

@@ -7,6 +7,7 @@
 #include "app/commands.h"
 #include "app/scene_model.h"
 #include "base/input_error.h"
+#include "geometry/model/attribute_catalogue.h"
 #include "geometry/tessellation/tessellation.h"
 #include "io/atomic_file.h"
 #include "io/export_formats.h"
@@ -42,7 +43,8 @@ constexpr int kMaxGridPoints = 100000;
 
 std::vector<std::string> fieldNamesOf(const Scene& scene) {
   std::vector<std::string> names;
-  for (const FieldSpec& f : scene.fields) names.push_back(f.name);
+  for (const AttributeSpec& a : scene.attributes)
+    if (a.field >= 0 || isLabelledEntry(a)) names.push_back(a.name);
   return names;
 }
 
@@ -223,8 +225,8 @@ void addExportCommand(CLI::App& app) {
   sub->add_option("file", o->file, "Surface file (as for probe) or scene file (.json)")->required();
   sub->add_option("-o,--output", o->output, "Output file: .ply, .vtu or .csv")->required();
   sub->add_option("--attributes", o->attributes,
-                  "Comma-separated attribute keys (su,sv,suv,suu,svv,n,K,H,k1,k2, or a scene's field names); default:\n"
-                  "all (or the scene's)");
+                  "Comma-separated attribute keys (" + catalogueNames(AttributeFamily::Surface) +
+                      ", or a scene's field names and labels); default: su .. k2 (or the scene's)");
   sub->add_option("--tolerance", o->tolerance,
                   "Chordal tolerance in model units (default: 1e-3 of the bounding-box diagonal)");
   sub->add_option("--max-edge", o->maxEdge, "Longest edge in model units (default 0: no limit)");

@@ -1,6 +1,7 @@
 #include "app/pick_record.h"
 
 #include "app/attribute_records.h"
+#include "app/scene_fields.h"
 #include "base/format.h"
 #include "base/input_error.h"
 #include "render/legend.h"
@@ -19,10 +20,16 @@ PickRecord pickRecord(const Picker& picker, const PreparedScene& prepared, const
   for (const FieldSpec& f : prepared.scene.fields) r.fields.emplace_back(f.name, std::nan(""));
   if (x >= view.width || y >= view.height) return r;
   r.hit = picker.pick(view, block, x, y);
-  if (!r.hit) return r;
+  if (!r.hit) {
+    for (const AttributeSpec& a : prepared.scene.attributes)
+      if (isLabelledEntry(a)) r.fields.emplace_back(a.name, std::nan(""));
+    return r;
+  }
   r.attributes = evaluateAttributes(model, r.hit->location);
-  for (std::size_t i = 0; i < r.fields.size(); ++i)
-    r.fields[i].second = prepared.fields.at(i)->evaluate(r.hit->location, r.attributes.point);
+  for (std::size_t i = 0; i < prepared.fields.size(); ++i)
+    r.fields[i].second = prepared.fields[i]->evaluate(r.hit->location, r.attributes.point);
+  for (const AttributeSpec& a : prepared.scene.attributes)
+    if (isLabelledEntry(a)) r.fields.emplace_back(a.name, r.attributes.value(a.attribute, a.params));
   if (r.hit->slot >= 0) r.attribute = prepared.scene.attributes.at(static_cast<std::size_t>(r.hit->slot)).name;
   return r;
 }
@@ -77,6 +84,8 @@ std::string csvHeader(const std::vector<std::pair<std::string, double>>& fields)
 std::string pickCsvHeader(const Scene& scene) {
   std::vector<std::pair<std::string, double>> fields;
   for (const FieldSpec& f : scene.fields) fields.emplace_back(f.name, 0.0);
+  for (const AttributeSpec& a : scene.attributes)
+    if (isLabelledEntry(a)) fields.emplace_back(a.name, 0.0);
   return csvHeader(fields);
 }
 

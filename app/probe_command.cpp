@@ -67,6 +67,7 @@ SurfaceModel loadProbeModel(const std::string& file, const LoadOptions& load, st
   if (!isSceneFile(file)) return loadModel(file, load);
   LoadedScene scene = loadSceneOrSurface(file, load);
   fields = std::move(scene.fields);
+  for (SceneField& f : labelledEntryFields(scene.scene, scene.model)) fields.push_back(std::move(f));
   return std::move(scene.model);
 }
 

@@ -81,7 +81,8 @@ void runRender(const RenderOptions& o) {
     // the reference), so exact mode interpolates them too.
     for (int s = 0; s < p.slotCount; ++s) {
       const AttributeSpec& a = p.scene.attributes[static_cast<std::size_t>(s)];
-      std::cerr << rangeReport(a.name, p.ranges[s]) << (a.field >= 0 ? " interpolated from vertices" : "") << "\n";
+      std::cerr << rangeReport(a.name, p.displays[static_cast<std::size_t>(s)].range())
+                << (a.field >= 0 ? " interpolated from vertices" : "") << "\n";
     }
     if (scene.continuity.attribute >= 0) {
       long long lines = 0;

@@ -3,8 +3,10 @@
 #include "base/input_error.h"
 #include "geometry/fields/reference_distance.h"
 #include "geometry/fields/sample_field.h"
+#include "geometry/model/attributes.h"
 #include "io/sample_file.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 
@@ -41,6 +43,42 @@ std::vector<SceneField> loadSceneFields(const Scene& scene, const SurfaceModel& 
     }
     out.push_back(std::move(sf));
   }
+  return out;
+}
+
+namespace {
+
+// A surface attribute with its entry's parameters, as a field: an exact evaluation at the location.
+class EntryField : public ScalarField {
+ public:
+  EntryField(const SurfaceModel& model, Attribute attribute, const glm::dvec4& params)
+      : attribute_(attribute), params_(params) {
+    for (const ModelFace& f : model.faces) faces_.push_back({f.surface, f.domain});
+  }
+  double evaluate(const SurfaceLocation& where, const glm::dvec3&) const override {
+    const auto& [surface, d] = faces_.at(static_cast<std::size_t>(where.face));
+    const SurfaceSample s = surface->evaluate(std::clamp(where.u, d.u0, d.u1), std::clamp(where.v, d.v0, d.v1));
+    return computeAttributes(s).value(attribute_, params_);
+  }
+
+ private:
+  std::vector<std::pair<std::shared_ptr<const Surface>, ParamDomain>> faces_;
+  Attribute attribute_;
+  glm::dvec4 params_;
+};
+
+}  // namespace
+
+bool isLabelledEntry(const AttributeSpec& spec) {
+  return spec.field < 0 && shared::isSurfaceCode(spec.code) &&
+         (spec.code >= shared::kGeometricAttributeCount || spec.name != spec.kind);
+}
+
+std::vector<SceneField> labelledEntryFields(const Scene& scene, const SurfaceModel& model) {
+  std::vector<SceneField> out;
+  for (const AttributeSpec& a : scene.attributes)
+    if (isLabelledEntry(a))
+      out.push_back({a.name, nullptr, std::make_unique<EntryField>(model, a.attribute, a.params)});
   return out;
 }
 

@@ -24,6 +24,14 @@ struct SceneField {
 std::vector<SceneField> loadSceneFields(const Scene& scene, const SurfaceModel& model, const LoadOptions& load,
                                         std::vector<std::string>& warnings);
 
+// The surface entries of a scene that the probe record does not hold (geometry/model/attribute_catalogue.h:
+// the attributes past the record's su .. k2, and any entry with a label of its own): `probe`, `pick` and
+// `export` print them under their labels, after the record, as they do the fields.
+bool isLabelledEntry(const AttributeSpec& spec);
+// Those entries as fields that evaluate the surface at a location (the model's faces are shared, not copied),
+// in scene order.
+std::vector<SceneField> labelledEntryFields(const Scene& scene, const SurfaceModel& model);
+
 // The fields as PrepareOptions::fields and the exports take them.
 std::vector<const ScalarField*> fieldPointers(const std::vector<SceneField>& fields);
 

@@ -71,8 +71,11 @@ SceneModel loadSceneModel(const std::string& scenePath, const LoadOptions& load)
   out.model = loadSceneSurfaces(scene, load);
   out.fields = loadSceneFields(scene, out.model, load, out.model.warnings);
   for (const AttributeSpec& a : scene.attributes)
-    if (a.field < 0 && std::find(out.attributes.begin(), out.attributes.end(), a.attribute) == out.attributes.end())
+    if (a.field < 0 && !isLabelledEntry(a) &&
+        std::find(out.attributes.begin(), out.attributes.end(), a.attribute) == out.attributes.end())
       out.attributes.push_back(a.attribute);
+  // The other surface entries (past the record's attributes, or labelled) go out as fields, under their labels.
+  for (SceneField& f : labelledEntryFields(scene, out.model)) out.fields.push_back(std::move(f));
   out.tolerance = scene.tolerance;
   out.maxTriangles = scene.maxTriangles;
   return out;

@@ -128,9 +128,12 @@ AB_FUNC vec4 rampMap(AB_CTX int ramp) {
 }
 
 // Position in [0,1] of a value on ramp `ramp` with position map m (rampPositionMap) before any banding, or
-// -1 when the value has no colour (NaN, infinite, <= 0 on a log scale).
+// -1 when the value has no colour (NaN, <= 0 on a log scale); an infinite value takes the end it points to
+// (a flat direction's infinite radius of curvature shows the above-range colour).
 AB_FUNC float mapPosition(AB_CTX float value, int ramp, vec4 m) {
-  if (isnan(value) || isinf(value)) return -1.0f;
+  if (isnan(value)) return -1.0f;
+  if (isinf(value))
+    return value > 0.0f ? 1.0f : (AB_SWITCH_LOG != 0 && AB_RAMP(ramp).scale == kScaleLog ? -1.0f : 0.0f);
   float x = value;
   if (AB_SWITCH_LOG != 0 && AB_RAMP(ramp).scale == kScaleLog) {
     if (!(value > 0.0f)) return -1.0f;
@@ -164,6 +167,7 @@ AB_FUNC vec3 rampColor(AB_CTX float value, int ramp, vec3 noData) {
   vec4 m = rampMap(AB_CTX_ARG ramp);
   float t = mapPosition(AB_CTX_ARG value, ramp, m);
   if (t < 0.0f) return noData;
+  if (AB_RAMP(ramp).limited != 0 && value < AB_RAMP(ramp).below) t = 0.0f;
   int n = int(m.w);
   int i = min(int(t * m.w), n - 1);
 #if !defined(__cplusplus) && defined(AB_RAMP_TABLE) && AB_RAMP_TABLE != 0
@@ -341,9 +345,8 @@ AB_FUNC float slotValue(AB_CTX AB_IN(FragmentInput) f, int slot) {
   return texelFetch(abCachedValues, ivec3(at, slot >> 2), 0)[slot & 3];
 #else
   int code = AB_RAMP(slot).attributeCode;
-  if (code >= kAttrC1Jump) return AB_NAN;  // continuity attributes live on lines (bandCoverage)
-  bool highlight = AB_SWITCH_HIGHLIGHT != 0 && code >= kAttrZebra,
-       geometric = code >= 0 && code < kGeometricAttributeCount;
+  if (isLineCode(code)) return AB_NAN;  // continuity attributes live on lines (bandCoverage)
+  bool highlight = AB_SWITCH_HIGHLIGHT != 0 && isHighlightCode(code), geometric = isSurfaceCode(code);
   // One evaluation of the face serves the exact attribute and the highlights' exact normal (Su x Sv): llvmpipe
   // runs both sides of every branch on a value it cannot prove uniform at compile time (here the slot's
   // attribute), even where no lane of the pixel group takes one, so two calls cost two evaluations per pixel
@@ -353,7 +356,7 @@ AB_FUNC float slotValue(AB_CTX AB_IN(FragmentInput) f, int slot) {
                evaluateFace(AB_CTX_ARG f.face, double(f.uv.x), double(f.uv.y), f.span, s);
   if (highlight) return highlightValue(AB_CTX_ARG code, exact ? vec3(cross(s.su, s.sv)) : f.normal, f.toEye);
   if (exact) {
-    double value = attributeValue(geometricAttributes(s), code);
+    double value = surfaceAttributeValue(geometricAttributes(s), code, dvec4(AB_RAMP(slot).attributeParams));
     return isnan(value) ? AB_NAN : float(value);
   }
   return interpolatedSlotValue(AB_CTX_ARG f, slot);
@@ -376,12 +379,12 @@ AB_FUNC void allSlotValues(AB_CTX AB_IN(FragmentInput) f, AB_OUT_ARRAY(float, va
     values[slot] = 0.0f;
     if (slot >= AB_PARAMS.slotCount) continue;
     int code = AB_RAMP(slot).attributeCode;
-    if (code >= kAttrC1Jump) {
+    if (isLineCode(code)) {
       values[slot] = AB_NAN;
-    } else if (code >= kAttrZebra) {
+    } else if (isHighlightCode(code)) {
       values[slot] = highlightValue(AB_CTX_ARG code, normal, f.toEye);
-    } else if (exact && code >= 0 && code < kGeometricAttributeCount) {
-      double value = attributeValue(a, code);
+    } else if (exact && isSurfaceCode(code)) {
+      double value = surfaceAttributeValue(a, code, dvec4(AB_RAMP(slot).attributeParams));
       values[slot] = isnan(value) ? AB_NAN : float(value);
     } else {
       values[slot] = interpolatedSlotValue(AB_CTX_ARG f, slot);

@@ -74,6 +74,52 @@ AB_FUNC double attributeValue(AB_IN(AttributeValues) a, int code) {
   return AB_DNAN;
 }
 
+// asin in double for both languages (GLSL has no double trigonometry): the Maclaurin series, whose terms
+// fall by at least 4 per step for |y| <= 1/2, and asin x = pi/2 - 2 asin sqrt((1 - x) / 2) above; to about
+// 4 ulp. NaN outside [-1, 1].
+AB_FUNC double seriesAsin(double y) {
+  double y2 = y * y, term = y, sum = y;
+  for (int n = 1; n < 28; ++n) {
+    term *= y2 * double(2 * n - 1) * double(2 * n - 1) / (double(2 * n) * double(2 * n + 1));
+    sum += term;
+  }
+  return sum;
+}
+AB_FUNC double asinDouble(double x) {
+  double ax = abs(x);
+  if (!(ax <= 1.0)) return AB_DNAN;
+  if (ax <= 0.5) return seriesAsin(x);
+  double r = AB_DOUBLE(1.5707963267948966) - 2.0 * seriesAsin(sqrt(0.5 * (1.0 - ax)));
+  return x < 0.0 ? -r : r;
+}
+
+// Radius of curvature from the principal curvatures: the smallest 1 / max(|k1|, |k2|) or the largest
+// 1 / min(|k1|, |k2|); inf along a flat direction, NaN where the curvatures are.
+AB_FUNC double radiusOfCurvature(double k1, double k2, bool largest) {
+  if (isnan(k1) || isnan(k2)) return AB_DNAN;
+  double a = abs(k1), b = abs(k2);
+  return 1.0 / (largest ? min(a, b) : max(a, b));
+}
+
+// Angle in degrees, in [-90, 90], between the tangent plane and the direction `d` (any nonzero length):
+// asin(N.d / |d|) with N along Su x Sv, the angle a mould's pull direction makes with the face.
+AB_FUNC double draftAngle(dvec3 normal, dvec3 d) {
+  double s = dot(normal, d) / length(d);
+  return AB_DOUBLE(57.29577951308232) * asinDouble(clamp(s, -1.0, 1.0));
+}
+
+// The surface attribute of code `code` with its slot's parameters (RampParams::attributeParams): the
+// derivatives' attributes, the radii and the angle to a direction; NaN for an unknown code.
+AB_FUNC double surfaceAttributeValue(AB_IN(AttributeValues) a, int code, dvec4 params) {
+  if (code == kAttrRmin) return radiusOfCurvature(a.k1, a.k2, false);
+  if (code == kAttrRmax) return radiusOfCurvature(a.k1, a.k2, true);
+  if (code == kAttrDraft) {
+    if (isnan(a.normal.x)) return AB_DNAN;
+    return draftAngle(a.normal, dvec3(params.x, params.y, params.z));
+  }
+  return attributeValue(a, code);
+}
+
 AB_NAMESPACE_END
 
 #endif  // AB_KERNELS_ATTRIBUTE_FORMULAS_H

@@ -47,6 +47,7 @@
 #define AB_DEGREE_BOUND(p) (p)
 #define AB_NAN std::numeric_limits<float>::quiet_NaN()
 #define AB_DNAN std::numeric_limits<double>::quiet_NaN()
+#define AB_DOUBLE(x) x  // a double literal beyond float's precision (GLSL: the lf suffix)
 
 #else  // GLSL
 
@@ -89,8 +90,10 @@
 #define dvec3 vec3
 #define dvec4 vec4
 #define AB_DNAN AB_NAN
+#define AB_DOUBLE(x) x
 #else
 #define AB_DNAN packDouble2x32(uvec2(0u, 0x7ff80000u))
+#define AB_DOUBLE(x) x##lf
 #endif
 
 #endif

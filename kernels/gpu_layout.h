@@ -65,9 +65,12 @@ AB_CONST int kScaleLog = 1;
 
 // One attribute's colour ramp.
 struct RampParams {
-  float lo, hi, center, rampPad0;                   // range of the values; centre of a diverging ramp
-  int kind, scale, steps, stopCount;                // kRamp*, kScale*, bands (0: continuous), stops in use
-  int attributeCode, rampPad1, rampPad2, rampPad3;  // attribute_codes.h; kAttrNone, kAttrField: per-vertex values only
+  float lo, hi, center, below;        // range of the values; centre of a diverging ramp; see `limited`
+  int kind, scale, steps, stopCount;  // kRamp*, kScale*, bands (0: continuous), stops in use
+  // attribute_codes.h (kAttrNone, kAttrField: per-vertex values only); limited != 0: values below `below`
+  // take the ramp's lowest colour (a limit an attribute's entry sets, e.g. the least acceptable angle).
+  int attributeCode, limited, rampPad2, rampPad3;
+  vec4 attributeParams;       // the attribute's parameters (attribute_formulas.h surfaceAttributeValue)
   vec4 stops[kMaxRampStops];  // rgb in 0..1, position in 0..1 (increasing) in the fourth component
 };
 
@@ -165,7 +168,7 @@ AB_FUNC int pixelFace(vec4 d) { return int(d.w); }
 AB_FUNC int pixelSlot(vec4 d) { return int((d.w - float(pixelFace(d))) * 16.0f + 0.5f) - 1; }
 
 #if defined(__cplusplus)
-static_assert(sizeof(RampParams) == 48 + 16 * kMaxRampStops);
+static_assert(sizeof(RampParams) == 64 + 16 * kMaxRampStops);
 static_assert(sizeof(BlockParams) == 8 * 16 + 6 * 16 + 4 * kMaxCells);
 static_assert(sizeof(FaceParams) == 6 * 16);
 static_assert(sizeof(BandLine) == 2 * 16);

@@ -12,6 +12,7 @@ target_include_directories(ab_stb SYSTEM INTERFACE ${STB_INCLUDE_DIR})
 target_link_libraries(ab_stb INTERFACE ${STB_LIBRARY})
 
 add_library(ab_render
+  attribute_display.cpp
   auto_range.cpp
   camera.cpp
   cpu_renderer.cpp

@@ -1,5 +1,7 @@
 #include "render/auto_range.h"
 
+#include "geometry/model/attribute_catalogue.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -62,18 +64,18 @@ double weightedQuantile(std::vector<WeightedValue>& samples, double q) {
   return (hi - 1)->value;
 }
 
-double attributeNoiseFloor(Attribute a, double modelSize) {
+double attributeNoiseFloor(int code, double modelSize) {
   if (!(modelSize > 0.0) || !std::isfinite(modelSize)) return 0.0;
-  switch (a) {
-    case Attribute::H:
-    case Attribute::K1:
-    case Attribute::K2:
+  const AttributeRow* row = catalogueRow(code);
+  switch (row ? row->noiseFloor : NoiseFloorRule::None) {
+    case NoiseFloorRule::PerLength:
       return 1e-6 / modelSize;
-    case Attribute::K:
+    case NoiseFloorRule::PerArea:
       return 1e-6 / (modelSize * modelSize);
-    default:
-      return 0.0;
+    case NoiseFloorRule::None:
+      break;
   }
+  return 0.0;
 }
 
 namespace {

@@ -41,9 +41,12 @@ double weightedQuantile(std::vector<WeightedValue>& samples, double q);
 inline constexpr double kRelativeNoise = 1e-6;
 
 // Values with |x| <= noise floor count as zero. Curvatures get a floor relative to the model's length scale
-// (`modelSize`, e.g. its bounding-box diagonal): 1e-6 / L for H, k1, k2; 1e-6 / L^2 for K. Other
-// attributes: 0 (they are flat only when constant).
-double attributeNoiseFloor(Attribute a, double modelSize);
+// (`modelSize`, e.g. its bounding-box diagonal), by the catalogue's rule (geometry/model/attribute_catalogue.h):
+// 1e-6 / L for H, k1, k2; 1e-6 / L^2 for K. Other attributes and codes: 0 (flat only when constant).
+double attributeNoiseFloor(int code, double modelSize);
+inline double attributeNoiseFloor(Attribute a, double modelSize) {
+  return attributeNoiseFloor(attributeCode(a), modelSize);
+}
 
 // Resolves the range of `spec` from `samples` (any order; copied where a quantile needs reordering).
 // `noiseFloor` as attributeNoiseFloor. Throws InputError (scene file) for a log scale without positive

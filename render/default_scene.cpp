@@ -2,6 +2,8 @@
 
 #include "render/legend.h"
 
+#include "geometry/model/attribute_catalogue.h"
+
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
@@ -15,12 +17,16 @@ namespace ab {
 
 namespace {
 
-AttributeSpec attributeSpec(Attribute a, const char* ramp, bool diverging) {
+// An entry of the default scene: the attribute with its catalogue row's overview ramp.
+AttributeSpec attributeSpec(Attribute a) {
+  const AttributeRow& row = *catalogueRow(attributeCode(a));
   AttributeSpec spec;
-  spec.name = std::string(attributeName(a));
+  spec.name = spec.kind = std::string(row.name);
+  spec.code = row.code;
+  spec.params = defaultParameters(row.code);
   spec.attribute = a;
-  spec.ramp = ramp;
-  spec.diverging = diverging;
+  spec.ramp = std::string(row.overview.name);
+  spec.diverging = row.overview.diverging;
   return spec;
 }
 
@@ -30,13 +36,13 @@ Scene baseScene(const std::string& surfaceFile, bool controlMesh) {
   // the path the caller gave.
   s.file = surfaceFile;
   s.surfaces = {std::filesystem::path(surfaceFile).filename().string()};
-  s.attributes = {attributeSpec(Attribute::K, "BuRd", true), attributeSpec(Attribute::H, "BuRd", true)};
+  s.attributes = {attributeSpec(Attribute::K), attributeSpec(Attribute::H)};
   if (controlMesh) {
-    s.attributes.push_back(attributeSpec(Attribute::K1, "BuRd", true));
-    s.attributes.push_back(attributeSpec(Attribute::K2, "BuRd", true));
+    s.attributes.push_back(attributeSpec(Attribute::K1));
+    s.attributes.push_back(attributeSpec(Attribute::K2));
   } else {
-    s.attributes.push_back(attributeSpec(Attribute::Su, "viridis", false));
-    s.attributes.push_back(attributeSpec(Attribute::Sv, "magma", false));
+    s.attributes.push_back(attributeSpec(Attribute::Su));
+    s.attributes.push_back(attributeSpec(Attribute::Sv));
   }
   s.cells = {{0, 1}, {2, 3}};
   return s;

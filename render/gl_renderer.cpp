@@ -33,7 +33,7 @@ ProgramKey programKey(const shared::UniformBlock& block, Pass pass) {
   int highlight = 0, logScale = 0;
   for (int i = 0; i < std::min(p.slotCount, shared::kMaxSlots); ++i) {
     const int code = block.ramps[i].attributeCode;
-    if (code >= shared::kAttrZebra && code < shared::kAttrC1Jump) highlight = 1;
+    if (shared::isHighlightCode(code)) highlight = 1;
     if (block.ramps[i].scale == shared::kScaleLog) logScale = 1;
   }
   if (p.bandSlot >= 0 && p.bandSlot < shared::kMaxSlots && block.ramps[p.bandSlot].scale == shared::kScaleLog)

@@ -282,7 +282,7 @@ void drawLegendEntry(const LegendCanvas& c, const PreparedScene& prepared, int a
   const LegendLayout& l = c.layout;
   const float px = l.px;
   const AttributeSpec& spec = scene.attributes[a];
-  const ResolvedRange& range = prepared.ranges[a];
+  const ResolvedRange range = prepared.displays[a].range();
   float titlePx = px;
   const std::string title =
       fitLegendTitle(c.font, spec.name, attributeLegendDescription(scene, spec), px, l.barW, titlePx);

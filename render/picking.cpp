@@ -106,7 +106,7 @@ std::optional<PixelHit> Picker::pick(const CameraView& view, const shared::Unifo
     const AttributeSpec& spec = sc.scene.attributes.at(static_cast<std::size_t>(shownSlot));
     const double e = spec.line != LineAttribute::None ? std::nan("")
                      : spec.field >= 0 ? sc.fields.at(static_cast<std::size_t>(spec.field))->evaluate(r.location, s.p)
-                                       : exact.value(spec.attribute);
+                                       : exact.value(spec.attribute, spec.params);
     out.shown = r.refined && std::isfinite(e) ? e : static_cast<double>(value);
   }
   for (int c = 0; c < 3; ++c) out.color[c] = static_cast<int>(std::lround(shaded->color[c] * 255.0f));

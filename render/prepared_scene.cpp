@@ -7,6 +7,7 @@
 #include "render/visible_triangles.h"
 
 #include "geometry/analysis/continuity.h"
+#include "geometry/model/attribute_catalogue.h"
 #include "geometry/model/attribute_sampler.h"
 #include "geometry/model/attributes.h"
 #include "geometry/model/gpu_encoding.h"
@@ -159,6 +160,11 @@ bool evaluatePatchSurface(const void* user, int face, double u, double v, shared
   return true;
 }
 
+// LineAttribute C1Jump .. G2Jump index the profile's measures, and follow the codes kAttrC1Jump .. (scene.h).
+static_assert(static_cast<int>(LineAttribute::G2Jump) - static_cast<int>(LineAttribute::C1Jump) == kG2Jump - kC1Jump);
+static_assert(static_cast<int>(LineAttribute::Class) - static_cast<int>(LineAttribute::C1Jump) ==
+              shared::kAttrContinuityClass - shared::kAttrC1Jump);
+
 // The value of a continuity attribute at sample i of a profile: a measure of geometry/analysis/continuity.h, or the
 // knot line's multiplicity or class (NaN on shared edges).
 double lineAttributeValue(LineAttribute a, const ContinuityProfile& profile, std::size_t i) {
@@ -271,10 +277,10 @@ void resolveRanges(const Scene& scene, const SurfaceModel& visible, const Tessel
         for (std::size_t i = 0; i < p.values.size(); ++i)
           lineSamples.push_back({lineAttributeValue(spec.line, p, i), 1.0});
     const bool onLines = spec.line != LineAttribute::None;
-    const double noiseFloor = onLines || spec.field >= 0 ? 0.0 : attributeNoiseFloor(spec.attribute, modelSize);
-    out.ranges.push_back(
-        resolveAttributeRange(spec, onLines ? lineSamples : samples[sources[s].sample], noiseFloor, scene.file));
-    out.ramps.push_back(makeRampParams(spec, out.ranges.back().lo, out.ranges.back().hi, rampAttributeCode(spec)));
+    const double noiseFloor = attributeNoiseFloor(rampAttributeCode(spec), modelSize);
+    AttributeDisplay& d = out.displays.emplace_back();
+    d.resolved =
+        resolveAttributeRange(spec, onLines ? lineSamples : samples[sources[s].sample], noiseFloor, scene.file);
   }
 }
 
@@ -322,6 +328,8 @@ namespace {
 // Where each slot's values come from, and the geometric attributes the tessellation evaluates, in slot order.
 struct SlotPlan {
   std::vector<Attribute> attributes;
+  std::vector<glm::dvec4> params;  // of each attribute
+  std::vector<int> codes;          // of every slot
   std::vector<SlotSource> sources;
 };
 
@@ -333,7 +341,9 @@ SlotPlan planSlots(const Scene& scene) {
     } else {
       plan.sources.push_back({plan.attributes.size(), false, plan.attributes.size()});
       plan.attributes.push_back(a.attribute);
+      plan.params.push_back(a.params);
     }
+    plan.codes.push_back(rampAttributeCode(a));
   }
   for (SlotSource& src : plan.sources)
     if (src.field) src.sample = plan.attributes.size() + src.index;
@@ -345,9 +355,10 @@ SlotPlan planSlots(const Scene& scene) {
 // boundary points, so the picture has no cracks between trimmed faces. The mesh boundary is the edges'
 // discretisation, within the chordal tolerance of the trim polylines; the picker accepts refined points
 // of a boundary triangle that lie between the two (Picker::pick).
-Tessellation tessellateScene(const Scene& scene, const SurfaceModel& visible, const std::vector<Attribute>& attributes,
+Tessellation tessellateScene(const Scene& scene, const SurfaceModel& visible, const SlotPlan& slots,
                              const PrepareOptions& options) {
   TessellationOptions topt;
+  topt.attributeParams = slots.params;
   topt.chordalTolerance = options.tolerance >= 0.0 ? options.tolerance : scene.tolerance;
   topt.maxTriangles = static_cast<std::size_t>(options.maxTriangles > 0 ? options.maxTriangles : scene.maxTriangles);
   topt.grids = options.grids;
@@ -356,7 +367,7 @@ Tessellation tessellateScene(const Scene& scene, const SurfaceModel& visible, co
     topt.maxEdgeLength = sampledModelSize(visible) / kFieldEdgeDivisions;
   std::optional<Tessellation> tessellation;
   try {
-    tessellation.emplace(visible, attributes, topt);
+    tessellation.emplace(visible, slots.attributes, topt);
   } catch (const GeometryError& e) {
     throw InputError(scene.file, 0, tessellationRefusal(e));
   }
@@ -408,14 +419,14 @@ PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const 
   out.fields = options.fields;
   const SurfaceModel visible = visibleFaces(scene, model);
   const SlotPlan slots = planSlots(scene);
-  const Tessellation tess = tessellateScene(scene, visible, slots.attributes, options);
+  const Tessellation tess = tessellateScene(scene, visible, slots, options);
   for (int f = 0; f < tess.faceCount(); ++f) out.grids.push_back(tess.faceGrid(f));
   flattenVertices(tess, visible, slots.sources, out);
   checkFloatSafe(scene, out);
   GpuEncodingCache encodingCache;
   for (int f = 0; f < tess.faceCount(); ++f) encodeFace(visible.faces[f], tess.faceGrid(f), encodingCache, out);
   if (scene.precision == Precision::Auto)
-    out.exactInFloat = floatIsEnough(slots.attributes, out.faces, out.knots);
+    out.exactInFloat = floatIsEnough(slots.codes, out.faces, out.knots);
   else
     out.exactInFloat = scene.precision == Precision::Float;
   const std::vector<ContinuityProfile> profiles = bandProfiles(scene, visible);
@@ -475,7 +486,8 @@ shared::UniformBlock makeUniformBlock(const PreparedScene& prepared, int viewpor
       const int i = r * s.columns() + c;
       p.cells[i / 4][i % 4] = s.cells[r][c];
     }
-  for (int i = 0; i < prepared.slotCount; ++i) b.ramps[i] = prepared.ramps[i];
+  for (int i = 0; i < prepared.slotCount; ++i)
+    b.ramps[i] = prepared.displays[static_cast<std::size_t>(i)].ramp(s.attributes[static_cast<std::size_t>(i)]);
   return b;
 }
 
@@ -500,10 +512,13 @@ double floatKnotRatio(const std::vector<shared::FaceParams>& faces, const std::v
   return worst;
 }
 
-bool floatIsEnough(const std::vector<Attribute>& shown, const std::vector<shared::FaceParams>& faces,
+bool floatIsEnough(const std::vector<int>& shown, const std::vector<shared::FaceParams>& faces,
                    const std::vector<double>& knots) {
-  for (Attribute a : shown)
-    if (a != Attribute::Su && a != Attribute::Sv && a != Attribute::N) return false;
+  // Codes without a row (the fields, kAttrNone) are interpolated from vertices: float is enough for them.
+  for (int code : shown)
+    if (const AttributeRow* row = catalogueRow(code);
+        row && row->family == AttributeFamily::Surface && !row->floatIsEnough)
+      return false;
   return floatKnotRatio(faces, knots) <= kFloatKnotRatio;
 }
 

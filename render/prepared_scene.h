@@ -5,6 +5,7 @@
 // breaks), the resolved attribute ranges and ramps. Built once; frames differ only in the UniformBlock
 // (phase moves with crawl) and the camera.
 #include "kernels/gpu_layout.h"
+#include "render/attribute_display.h"
 #include "render/auto_range.h"
 #include "render/scene.h"
 
@@ -42,9 +43,9 @@ struct PreparedScene {
   std::vector<shared::SubPatch> subPatches;
   std::vector<std::shared_ptr<const Surface>> patchSurfaces;
   glm::dvec3 boundsMin{0.0}, boundsMax{0.0};
-  double radius = 0.0;                // largest vertex distance from the bounding-box centre (camera framing)
-  std::vector<ResolvedRange> ranges;  // per attribute
-  std::vector<shared::RampParams> ramps;
+  double radius = 0.0;  // largest vertex distance from the bounding-box centre (camera framing)
+  // Per attribute slot: its resolved range, a manual one, and from them its ramp (render/attribute_display.h).
+  std::vector<AttributeDisplay> displays;
   bool allFacesExact = true;  // every face is evaluated per pixel in exact mode (else per-vertex values there)
   int exactFaces = 0;         // faces evaluated per pixel in exact mode
   int exactDegree = 1;        // largest degree of those (the GL program's loop bound)
@@ -62,13 +63,14 @@ struct PreparedScene {
 };
 
 // Whether float evaluation meets the plan of docs/gpu-precision.md (p99 relative error < 1e-4 above the
-// noise floor) for these exact faces and attributes: only first-order attributes (su, sv, n; second
+// noise floor) for these exact faces and attribute codes: only first-order attributes (the catalogue's
+// floatIsEnough: su, sv, n; second
 // derivatives and curvatures lose up to 1e-3 in float at umbilics, near poles and on fitted subdivision
 // patches) and faces whose knots are well represented in float (largest |knot| over the smallest span
 // at most kFloatKnotRatio). `faces`/`knots` as in PreparedScene.
 inline constexpr double kFloatKnotRatio = 64.0;
 double floatKnotRatio(const std::vector<shared::FaceParams>& faces, const std::vector<double>& knots);
-bool floatIsEnough(const std::vector<Attribute>& shown, const std::vector<shared::FaceParams>& faces,
+bool floatIsEnough(const std::vector<int>& shownCodes, const std::vector<shared::FaceParams>& faces,
                    const std::vector<double>& knots);
 
 // Options that override the scene (tests use coarse tessellations).

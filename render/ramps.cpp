@@ -1,6 +1,7 @@
 #include "render/ramps.h"
 
 #include "base/format.h"
+#include "geometry/model/attribute_catalogue.h"
 
 #include <algorithm>
 #include <array>
@@ -93,20 +94,7 @@ std::optional<glm::vec3> parseHexColor(const std::string& text) {
          255.0f;
 }
 
-int rampAttributeCode(const AttributeSpec& spec) {
-  if (spec.line != LineAttribute::None)
-    return shared::kAttrC1Jump + static_cast<int>(spec.line) - static_cast<int>(LineAttribute::C1Jump);
-  if (spec.field >= 0) return shared::kAttrField;
-  switch (spec.highlight) {
-    case Highlight::Zebra:
-      return shared::kAttrZebra;
-    case Highlight::Isophotes:
-      return shared::kAttrIsophotes;
-    case Highlight::None:
-      break;
-  }
-  return attributeCode(spec.attribute);
-}
+int rampAttributeCode(const AttributeSpec& spec) { return spec.field >= 0 ? shared::kAttrField : spec.code; }
 
 std::string attributeLegendDescription(const Scene& scene, const AttributeSpec& spec) {
   if (spec.field >= 0) {
@@ -117,33 +105,8 @@ std::string attributeLegendDescription(const Scene& scene, const AttributeSpec& 
              (f.scale == 1.0 ? std::string() : " x " + formatNumber(f.scale));
     return "IDW samples" + (f.column == f.name ? std::string() : " (" + f.column + ")");
   }
-  switch (spec.line) {
-    case LineAttribute::C1Jump:
-      return "1st derivative jump";
-    case LineAttribute::C2Jump:
-      return "2nd derivative jump";
-    case LineAttribute::C3Jump:
-      return "3rd derivative jump";
-    case LineAttribute::G1Angle:
-      return "normal angle (degrees)";
-    case LineAttribute::G2Jump:
-      return "normal curvature jump";
-    case LineAttribute::Multiplicity:
-      return "knot multiplicity";
-    case LineAttribute::Class:
-      return "continuity class p - m";
-    case LineAttribute::None:
-      break;
-  }
-  switch (spec.highlight) {
-    case Highlight::Zebra:
-      return "zebra (reflected light strips)";
-    case Highlight::Isophotes:
-      return "isophotes (bands of N.L)";
-    case Highlight::None:
-      break;
-  }
-  return std::string(attributeDescription(spec.attribute));
+  const AttributeRow* row = catalogueRow(spec.code);
+  return row ? std::string(row->description) : std::string();
 }
 
 shared::RampParams makeRampParams(const AttributeSpec& spec, double lo, double hi, int code) {
@@ -155,6 +118,9 @@ shared::RampParams makeRampParams(const AttributeSpec& spec, double lo, double h
   r.scale = spec.logScale ? shared::kScaleLog : shared::kScaleLinear;
   r.steps = spec.steps;
   r.attributeCode = code;
+  r.attributeParams = glm::vec4(spec.params);
+  r.limited = spec.limited ? 1 : 0;
+  r.below = static_cast<float>(spec.below);
   std::vector<glm::vec4> stops;
   if (!spec.stops.empty()) {
     // User stops sit at their values: positions relative to the range (stops outside it clamp).

@@ -59,7 +59,8 @@ std::vector<std::vector<WeightedValue>> rangeSamples(const SurfaceModel& model, 
       // The triangles skipped by the stride are represented by this one: its area times the stride, which
       // keeps the centroids' share of the total weight at one half.
       const double w = 0.5 * area[k * stride] * static_cast<double>(stride);
-      for (std::size_t s = 0; s < na; ++s) out[s][nv + k] = {block[j].value(tess.attributes()[s]), w};
+      for (std::size_t s = 0; s < na; ++s)
+        out[s][nv + k] = {block[j].value(tess.attributes()[s], tess.attributeParams(s)), w};
     }
   });
   return out;

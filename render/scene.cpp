@@ -25,8 +25,8 @@ namespace ab {
 namespace {
 
 using scene_parse::Json;
-using scene_parse::kLineAttributeNames;
 using scene_parse::lineAttributeFromName;
+using scene_parse::lineAttributeNames;
 using scene_parse::readAttributes;
 using scene_parse::resolveAttributeName;
 using scene_parse::SceneReader;
@@ -239,10 +239,10 @@ void readContinuity(const SceneReader& r, const Json& j, Scene& s) {
   const Json& c = j["continuity"];
   r.allowKeys(c, "/continuity", {"attribute", "width", "lines", "samples"});
   if (!c.contains("attribute"))
-    r.fail("/continuity", "'continuity' needs an 'attribute' (" + std::string(kLineAttributeNames) + ")");
+    r.fail("/continuity", "'continuity' needs an 'attribute' (" + lineAttributeNames() + ")");
   const std::string name = r.string(c["attribute"], "/continuity/attribute");
   if (lineAttributeFromName(name) == LineAttribute::None)
-    r.fail("/continuity/attribute", "'" + name + "' is not a continuity attribute (" + kLineAttributeNames + ")");
+    r.fail("/continuity/attribute", "'" + name + "' is not a continuity attribute (" + lineAttributeNames() + ")");
   const auto listed = std::find_if(s.attributes.begin(), s.attributes.end(),
                                    [&name](const AttributeSpec& a) { return a.name == name; });
   if (listed == s.attributes.end()) {
@@ -250,7 +250,7 @@ void readContinuity(const SceneReader& r, const Json& j, Scene& s) {
       r.fail("/continuity/attribute",
              "no room for '" + name + "': 'attributes' already has " + std::to_string(shared::kMaxSlots) + " entries");
     AttributeSpec a;
-    a.name = name;
+    a.name = a.kind = name;
     resolveAttributeName(r, a, "/continuity/attribute");
     s.attributes.push_back(a);
     s.continuity.attribute = static_cast<int>(s.attributes.size()) - 1;

@@ -6,9 +6,11 @@
 // the scene file); the caller loads them, since render does not read model files.
 #include "base/input_error.h"
 #include "geometry/model/attributes.h"
+#include "kernels/attribute_codes.h"
 
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
 
 #include <optional>
 #include <stdexcept>
@@ -42,10 +44,16 @@ enum class Highlight { None, Zebra, Isophotes };
 // drawn as bands on those lines ("continuity" in the scene file), never in a lens.
 enum class LineAttribute { None, C1Jump, C2Jump, C3Jump, G1Angle, G2Jump, Multiplicity, Class };
 
-// One entry of "attributes": a named attribute and its ramp.
+// One entry of "attributes": an attribute of the catalogue (geometry/model/attribute_catalogue.h) with its
+// parameters, the label that calls it, and its ramp.
 struct AttributeSpec {
-  std::string name;
-  Attribute attribute = Attribute::K;  // for highlights and fields a stand-in, not evaluated
+  std::string name;  // the entry's label ("label", default the kind's name): the key of layouts, legends, records
+  std::string kind;  // the catalogue name ("name" in the file); empty for fields
+  int code = shared::kAttrK;  // kernels/attribute_codes.h
+  glm::dvec4 params{0.0};     // the catalogue's parameters (RampParams::attributeParams)
+  bool limited = false;       // values below `below` take the ramp's lowest colour
+  double below = 0.0;
+  Attribute attribute = Attribute::K;  // the surface attribute; for highlights and fields a stand-in, not evaluated
   Highlight highlight = Highlight::None;
   LineAttribute line = LineAttribute::None;
   int field = -1;                 // >= 0: a non-geometric attribute, index into Scene::fields

@@ -5,7 +5,10 @@
 // continuity bands).
 #include "render/scene_reader.h"
 
+#include "geometry/model/attribute_catalogue.h"
 #include "kernels/gpu_layout.h"
+
+#include <glm/geometric.hpp>
 
 #include <cctype>
 #include <cmath>
@@ -48,50 +51,96 @@ RangeSpec readRange(const SceneReader& r, const Json& j, const std::string& p) {
   r.fail(p, "bad range (use \"auto\", \"minmax\", [min, max] or {\"percentile\": [lo, hi]})");
 }
 
-// "su sv ... k2", from the attribute table.
+// Every name an entry may give, from the catalogue.
 std::string knownAttributes() {
-  std::string names;
-  for (Attribute a : kAllAttributes) names += (names.empty() ? "" : " ") + std::string(attributeName(a));
-  return names;
+  return catalogueNames(AttributeFamily::Surface) + " " + catalogueNames(AttributeFamily::Highlight) + " " +
+         catalogueNames(AttributeFamily::Line);
 }
 
 }  // namespace
 
+std::string lineAttributeNames() { return catalogueNames(AttributeFamily::Line); }
+
 LineAttribute lineAttributeFromName(const std::string& name) {
-  static const char* const names[] = {"c1jump", "c2jump", "c3jump", "g1angle", "g2jump", "multiplicity", "class"};
-  for (int i = 0; i < 7; ++i)
-    if (name == names[i]) return static_cast<LineAttribute>(i + 1);
-  return LineAttribute::None;
+  const AttributeRow* row = catalogueRow(name);
+  if (!row || row->family != AttributeFamily::Line) return LineAttribute::None;
+  return static_cast<LineAttribute>(row->code - shared::kAttrC1Jump + 1);
 }
 
-// Geometric attribute, highlight or continuity attribute of a.name. Continuity attributes default to magma
-// over the sampled range. Highlights default to hard black/white stripes over their
-// fixed range [0, 1] (black below 0.5, white above), which an explicit ramp, steps or range overrides.
+// The catalogue row of a.kind and its defaults: parameters, ramp. Continuity attributes take theirs over the
+// sampled range (minmax). Highlights default to hard black/white stripes over their fixed range [0, 1]
+// (black below 0.5, white above), which an explicit ramp, steps or range overrides.
 void resolveAttributeName(const SceneReader& r, AttributeSpec& a, const std::string& p) {
-  if (a.name == "zebra" || a.name == "isophotes") {
-    a.highlight = a.name == "zebra" ? Highlight::Zebra : Highlight::Isophotes;
-    a.attribute = Attribute::N;
-    a.ramp = "stops";
-    const glm::vec3 black(0.0f), white(1.0f);
-    a.stops = {{0.0, black}, {0.499, black}, {0.501, white}, {1.0, white}};
-    a.range = {RangeKind::Explicit, 0.0, 1.0};
-    return;
+  const AttributeRow* row = catalogueRow(a.kind);
+  if (!row) r.fail(p, "unknown attribute '" + a.kind + "' (known: " + knownAttributes() + ")");
+  a.code = row->code;
+  a.params = defaultParameters(row->code);
+  a.ramp = std::string(row->ramp.name);
+  a.diverging = row->ramp.diverging;
+  a.attribute = Attribute::N;  // the stand-in of highlights and continuity attributes (fills the per-vertex slot)
+  switch (row->family) {
+    case AttributeFamily::Highlight: {
+      a.highlight = row->code == shared::kAttrZebra ? Highlight::Zebra : Highlight::Isophotes;
+      const glm::vec3 black(0.0f), white(1.0f);
+      a.stops = {{0.0, black}, {0.499, black}, {0.501, white}, {1.0, white}};
+      a.range = {RangeKind::Explicit, 0.0, 1.0};
+      return;
+    }
+    case AttributeFamily::Line:
+      a.line = lineAttributeFromName(a.kind);
+      a.range.kind = RangeKind::Minmax;
+      return;
+    case AttributeFamily::Surface:
+      a.attribute = static_cast<Attribute>(row->code);
+      return;
+    case AttributeFamily::Field:
+      break;
   }
-  if (const LineAttribute line = lineAttributeFromName(a.name); line != LineAttribute::None) {
-    a.line = line;
-    a.attribute = Attribute::N;  // stand-in that fills the per-vertex slot
-    a.ramp = "magma";
-    a.range.kind = RangeKind::Minmax;
-    return;
-  }
-  auto attr = attributeFromName(a.name);
-  if (!attr)
-    r.fail(p, "unknown attribute '" + a.name + "' (known: " + knownAttributes() + " zebra isophotes " +
-                  kLineAttributeNames + ")");
-  a.attribute = *attr;
+  r.fail(p, "unknown attribute '" + a.kind + "' (known: " + knownAttributes() + ")");
 }
 
 namespace {
+
+// The parameters of an entry (the catalogue row's keys): a direction of finite, nonzero length, or a limit.
+void readParameters(const SceneReader& r, const Json& j, const std::string& p, AttributeSpec& a) {
+  for (const AttributeParameter& param : catalogueRow(a.code)->params()) {
+    const std::string key(param.key);
+    if (!j.contains(key)) continue;
+    const std::string q = p + "/" + key;
+    if (param.offset == kLimitParameter) {
+      a.below = r.number(j[key], q);
+      a.limited = true;
+      continue;
+    }
+    const glm::dvec3 d = r.triple(j[key], q);
+    if (!(std::isfinite(glm::length(d)) && glm::length(d) > 0.0))
+      r.fail(q, "'" + key + "' must be a direction of finite, nonzero length");
+    for (int i = 0; i < 3; ++i) a.params[param.offset + i] = d[i];
+  }
+}
+
+// A field's name or an entry's label becomes a key of probe/pick records, a CSV column and a PLY/VTU property.
+void checkRecordKey(const SceneReader& r, const std::string& key, const std::string& p, const std::string& what) {
+  const bool plain = !key.empty() && std::isalpha(static_cast<unsigned char>(key[0])) &&
+                     std::all_of(key.begin(), key.end(),
+                                 [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '-' || c == '.'; });
+  if (!plain) r.fail(p, what + " '" + key + "' must be a letter followed by letters, digits, _ - .");
+  for (const char* reserved :
+       {"face",     "u",      "v",     "point", "normal",    "x",     "y",     "z",    "nx",      "ny",    "nz",
+        "distance", "inside", "pixel", "hit",   "attribute", "shown", "color", "span", "refined", "zebra", "isophotes"})
+    if (key == reserved) r.fail(p, what + " '" + key + "' is a reserved record key");
+}
+
+// The label of an entry (default: its kind's name).
+std::string readLabel(const SceneReader& r, const Json& j, const std::string& p, const std::string& kind) {
+  if (!j.contains("label")) return kind;
+  const std::string label = r.string(j["label"], p + "/label");
+  if (label == kind) return label;
+  checkRecordKey(r, label, p + "/label", "label");
+  if (catalogueRow(label))
+    r.fail(p + "/label", "label '" + label + "' is the name of another attribute (choose one of its own)");
+  return label;
+}
 
 // The ramp keys of an attribute entry (geometric or not): ramp, colors, stops, center, symmetric, range,
 // steps and (`scaleKey`) the linear/log scale.
@@ -159,14 +208,20 @@ std::vector<std::string_view> keysWith(std::vector<std::string_view> keys) {
 AttributeSpec readAttribute(const SceneReader& r, const Json& j, const std::string& p) {
   AttributeSpec a;
   if (j.is_string()) {
-    a.name = j.get<std::string>();
+    a.name = a.kind = j.get<std::string>();
     resolveAttributeName(r, a, p);
     return a;
   }
-  r.allowKeys(j, p, keysWith({"name", "scale"}));
+  std::vector<std::string_view> keys = keysWith({"name", "scale", "label"});
+  if (j.is_object() && j.contains("name")) {
+    a.kind = r.string(j["name"], p + "/name");
+    resolveAttributeName(r, a, p + "/name");
+    for (const AttributeParameter& param : catalogueRow(a.code)->params()) keys.push_back(param.key);
+  }
+  r.allowKeys(j, p, keys);
   if (!j.contains("name")) r.fail(p, "attribute needs a 'name'");
-  a.name = r.string(j["name"], p + "/name");
-  resolveAttributeName(r, a, p + "/name");
+  a.name = readLabel(r, j, p, a.kind);
+  readParameters(r, j, p, a);
   readRamp(r, j, p, a, "scale");
   return a;
 }
@@ -182,16 +237,7 @@ FieldSpec readField(const SceneReader& r, const Json& j, const std::string& p, A
   f.name = r.string(j["name"], p + "/name");
   if (f.name.empty()) r.fail(p + "/name", "attribute name must not be empty");
   if (attributeFromName(f.name)) r.fail(p + "/name", "'" + f.name + "' is a geometric attribute's name");
-  // The name becomes a key of probe/pick records, a CSV column and a PLY/VTU property.
-  const bool plain = std::isalpha(static_cast<unsigned char>(f.name[0])) &&
-                     std::all_of(f.name.begin(), f.name.end(),
-                                 [](unsigned char c) { return std::isalnum(c) || c == '_' || c == '-' || c == '.'; });
-  if (!plain)
-    r.fail(p + "/name", "attribute name '" + f.name + "' must be a letter followed by letters, digits, _ - .");
-  for (const char* reserved :
-       {"face",     "u",      "v",     "point", "normal",    "x",     "y",     "z",    "nx",      "ny",    "nz",
-        "distance", "inside", "pixel", "hit",   "attribute", "shown", "color", "span", "refined", "zebra", "isophotes"})
-    if (f.name == reserved) r.fail(p + "/name", "attribute name '" + f.name + "' is a reserved record key");
+  checkRecordKey(r, f.name, p + "/name", "attribute name");
   if (j.contains("samples")) {
     r.allowKeys(j, p, keysWith({"name", "samples", "column", "power", "neighbours", "space", "scale"}));
     f.samples = r.string(j["samples"], p + "/samples");
@@ -215,6 +261,7 @@ FieldSpec readField(const SceneReader& r, const Json& j, const std::string& p, A
     if (!(std::abs(f.scale) <= 1e30)) r.fail(p + "/scale", "'scale' must be at most 1e30 in magnitude");
   }
   a.name = f.name;
+  a.code = shared::kAttrField;
   a.attribute = Attribute::N;
   readRamp(r, j, p, a, f.samples.empty() ? nullptr : "scale");
   return f;
@@ -239,7 +286,7 @@ void readAttributes(const SceneReader& r, const Json& j, Scene& s) {
       s.attributes.push_back(readAttribute(r, attrs[i], p));
     }
     if (!names.insert(s.attributes.back().name).second)
-      r.fail(p, "attribute '" + s.attributes.back().name + "' is listed twice");
+      r.fail(p, "attribute '" + s.attributes.back().name + "' is listed twice (give one of them a 'label')");
   }
 }
 

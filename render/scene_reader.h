@@ -83,13 +83,13 @@ class SceneReader {
   JsonLocations locations_;
 };
 
-// The continuity attributes' names, for messages.
-inline constexpr const char* kLineAttributeNames = "c1jump c2jump c3jump g1angle g2jump multiplicity class";
+// The continuity attributes' names, for messages (the catalogue's line family).
+std::string lineAttributeNames();
 
 // The continuity attribute called `name`, or LineAttribute::None.
 LineAttribute lineAttributeFromName(const std::string& name);
 
-// Geometric attribute, highlight or continuity attribute of a.name, with the defaults of its kind.
+// The catalogue's attribute a.kind (geometric, highlight or continuity), with the defaults of its row.
 void resolveAttributeName(const SceneReader& r, AttributeSpec& a, const std::string& p);
 
 // The "attributes" list into s.attributes (and s.fields for the non-geometric entries).

@@ -1,5 +1,7 @@
 #include "render/scene_writer.h"
 
+#include "geometry/model/attribute_catalogue.h"
+
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -48,6 +50,20 @@ void addRampJson(const AttributeSpec& a, Json& j, bool withScale) {
   j["steps"] = a.steps;
 }
 
+// The catalogue attribute of an entry: its name, its label where that differs, its parameters.
+void addEntryJson(const AttributeSpec& a, Json& j) {
+  const std::string kind = a.kind.empty() ? a.name : a.kind;
+  j["name"] = kind;
+  if (a.name != kind) j["label"] = a.name;
+  if (const AttributeRow* row = catalogueRow(a.code))
+    for (const AttributeParameter& p : row->params()) {
+      if (p.offset != kLimitParameter)
+        j[std::string(p.key)] = triple(glm::dvec3(a.params[p.offset], a.params[p.offset + 1], a.params[p.offset + 2]));
+      else if (a.limited)
+        j[std::string(p.key)] = a.below;
+    }
+}
+
 // A non-geometric attribute entry, with its file as seen from the written scene's folder.
 Json fieldJson(const FieldSpec& f, const std::string& file) {
   Json j;
@@ -92,7 +108,7 @@ std::string sceneToJson(const Scene& s, const std::string& targetFile) {
       entry = fieldJson(f, relativeTo(scenePath(s, f.samples.empty() ? f.reference : f.samples), folder));
       addRampJson(a, entry, !f.samples.empty());  // a reference's "scale" is its spring constant
     } else {
-      entry["name"] = a.name;
+      addEntryJson(a, entry);
       addRampJson(a, entry, true);
     }
     j["attributes"].push_back(entry);

@@ -1,4 +1,4 @@
-// kernels_test.comp: evaluates every geometric attribute of a face at double-precision (u,v) through the
+// kernels_test.comp: evaluates every surface attribute of a face at double-precision (u,v) through the
 // shared kernels (nurbs_eval.h -> nurbs_basis.h -> attribute_formulas.h), for the C++/GLSL property test of
 // tests/render (kernels_property_test.cpp). One invocation per case; undefined values are flagged 0.
 layout(local_size_x = 1) in;
@@ -17,9 +17,10 @@ void main() {
   SurfaceDerivs s;
   bool ok = evaluateFace(c.face.x, c.uv.x, c.uv.y, ivec2(-1), s);
   AttributeValues a = geometricAttributes(s);
-  for (int code = 0; code < kGeometricAttributeCount; ++code) {
-    double x = attributeValue(a, code);
-    abEvalResults[int(i) * kGeometricAttributeCount + code] = x;
-    abEvalDefined[int(i) * kGeometricAttributeCount + code] = ok && !isnan(x) ? 1 : 0;
+  // The parameters of parameterised attributes come with ramp 0 of the uniform block.
+  for (int code = 0; code < kSurfaceAttributeEnd; ++code) {
+    double x = surfaceAttributeValue(a, code, dvec4(abRamps[0].attributeParams));
+    abEvalResults[int(i) * kSurfaceAttributeEnd + code] = x;
+    abEvalDefined[int(i) * kSurfaceAttributeEnd + code] = ok && !isnan(x) ? 1 : 0;
   }
 }

@@ -28,6 +28,12 @@ endif()
 add_test(NAME layering.dependencies_point_down
          COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
 
+# The attribute catalogue's promise: the draft angle, a parameterised attribute, is named in at most 4 product
+# files (its catalogue row, its code, its formula, the Attribute enum).
+add_test(NAME catalogue.draft_in_at_most_4_files
+         COMMAND ${CMAKE_COMMAND} -DROOT=${PROJECT_SOURCE_DIR} -DWORD=draft -DMAX=4 -P
+                 ${CMAKE_CURRENT_SOURCE_DIR}/check_catalogue_spread.cmake)
+
 # Every tracked C++ file is formatted by the root .clang-format (clang-format 14): scripts/check-format
 # lists the files that are not; `scripts/check-format --fix` formats them.
 add_test(NAME format.clang_format COMMAND ${PROJECT_SOURCE_DIR}/scripts/check-format)

@@ -106,16 +106,15 @@ void EditSession::setFrozen(ViewerState& st, bool frozen) {
   frozen_ = frozen;
   if (frozen) {
     manualBeforeFreeze_.clear();
-    for (SlotDisplay& d : st.slots) {
+    for (AttributeDisplay& d : st.prepared.displays) {
       manualBeforeFreeze_.push_back(d.manual);
-      if (!d.manual) d.manualRange = d.automatic;
-      d.manual = true;
+      if (!d.manual) d.manual = manualRange(d.resolved.lo, d.resolved.hi);
     }
   } else {
-    for (size_t k = 0; k < st.slots.size() && k < manualBeforeFreeze_.size(); ++k)
-      st.slots[k].manual = manualBeforeFreeze_[k];
+    for (size_t k = 0; k < st.prepared.displays.size() && k < manualBeforeFreeze_.size(); ++k)
+      st.prepared.displays[k].manual = manualBeforeFreeze_[k];
   }
-  st.updateRamps();
+  st.dirty = true;
 }
 
 void EditSession::saveObj(ViewerState& st, const std::string& path) const {

@@ -82,7 +82,7 @@ class EditSession {
   ControlIndex grabbed_{0, 0};
   glm::dvec2 dragMouse_{0.0};
   bool frozen_ = false;
-  std::vector<bool> manualBeforeFreeze_;
+  std::vector<std::optional<ResolvedRange>> manualBeforeFreeze_;  // each display's manual range before freezing
 };
 
 // The Greville abscissa of control point i (mean of knots i+1 .. i+p), clamped into the domain: where the

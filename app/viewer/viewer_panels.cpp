@@ -86,8 +86,9 @@ void attributePanel(ViewerState& st) {
   const std::vector<std::string> names = rampNames();
   bool changed = false;
   for (int k = 0; k < st.prepared.slotCount; ++k) {
-    SlotDisplay& d = st.slots[static_cast<std::size_t>(k)];
-    AttributeSpec& a = d.spec;
+    // The slot's spec and display (render/attribute_display.h): what the legend and the renderers read.
+    AttributeDisplay& d = st.prepared.displays[static_cast<std::size_t>(k)];
+    AttributeSpec& a = st.prepared.scene.attributes[static_cast<std::size_t>(k)];
     ImGui::PushID(k);
     ImGui::Text("%s", a.name.c_str());
     ImGui::SameLine(60.0f);
@@ -104,23 +105,27 @@ void attributePanel(ViewerState& st) {
       ImGui::EndCombo();
     }
     ImGui::SameLine();
-    changed |= ImGui::Checkbox("manual", &d.manual);
+    bool manual = d.manual.has_value();
+    if (ImGui::Checkbox("manual", &manual)) {
+      d.manual = manual ? std::optional<ResolvedRange>(manualRange(d.resolved.lo, d.resolved.hi)) : std::nullopt;
+      changed = true;
+    }
     if (d.manual) {
-      double range[2] = {d.manualRange.lo, d.manualRange.hi};
-      const double step = std::max(1e-6, 0.002 * (d.automatic.hi - d.automatic.lo));
+      double range[2] = {d.manual->lo, d.manual->hi};
+      const double step = std::max(1e-6, 0.002 * (d.resolved.hi - d.resolved.lo));
       if (ImGui::DragScalarN("range", ImGuiDataType_Double, range, 2, static_cast<float>(step), nullptr, nullptr,
                              "%.4g")) {
-        d.manualRange = {range[0], std::max(range[1], range[0])};
+        d.manual = manualRange(range[0], range[1]);
         changed = true;
       }
-      if (a.diverging && !(d.manualRange.lo < a.center && a.center < d.manualRange.hi))
+      if (a.diverging && !(d.manual->lo < a.center && a.center < d.manual->hi))
         ImGui::TextColored({0.8f, 0.2f, 0.1f, 1.0f}, "centre %g is outside the range", a.center);
     } else {
-      ImGui::TextDisabled("auto [%.4g, %.4g]", d.automatic.lo, d.automatic.hi);
+      ImGui::TextDisabled("%s", d.summary().c_str());  // as the legend words it
     }
     ImGui::PopID();
   }
-  if (changed) st.updateRamps();
+  if (changed) st.dirty = true;
 }
 
 void lookPanel(ViewerState& st) {

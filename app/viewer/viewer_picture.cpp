@@ -139,7 +139,11 @@ Image PictureRenderer::viewport(GlRenderer& r, int width, int height, Quality q)
 std::string PictureRenderer::legendKey(const PictureLayout& l) const {
   const PreparedScene& p = state_.prepared;
   std::string k = std::to_string(l.width) + "x" + std::to_string(l.height) + "/" + std::to_string(l.viewportWidth);
-  k.append(reinterpret_cast<const char*>(p.ramps.data()), p.ramps.size() * sizeof(shared::RampParams));
+  for (std::size_t s = 0; s < p.displays.size(); ++s) {
+    const shared::RampParams ramp = p.displays[s].ramp(p.scene.attributes[s]);
+    k.append(reinterpret_cast<const char*>(&ramp), sizeof ramp);
+    k += rangeRuleLabel(p.displays[s].range());
+  }
   for (const auto& row : p.scene.cells)
     for (int c : row) k += "," + std::to_string(c);
   k += "/" + std::to_string(p.scene.backgroundAttribute);

@@ -11,26 +11,6 @@ namespace ab {
 
 namespace {
 
-// The extent of a slot's per-vertex values (finite, positive for log scales), symmetric about the centre
-// of diverging ramps: the automatic range of an attribute whose scene range was not automatic.
-ResolvedRange vertexRange(const PreparedScene& p, int slot) {
-  const AttributeSpec& spec = p.scene.attributes[static_cast<std::size_t>(slot)];
-  double lo = std::numeric_limits<double>::infinity(), hi = -lo;
-  for (std::size_t i = static_cast<std::size_t>(slot); i < p.values.size();
-       i += static_cast<std::size_t>(p.slotCount)) {
-    const double x = p.values[i];
-    if (!std::isfinite(x) || (spec.logScale && x <= 0.0)) continue;
-    lo = std::min(lo, x);
-    hi = std::max(hi, x);
-  }
-  if (!(lo < hi)) return p.ranges[static_cast<std::size_t>(slot)];
-  if (spec.diverging && spec.symmetric) {
-    const double half = std::max(spec.center - lo, hi - spec.center);
-    return {spec.center - half, spec.center + half};
-  }
-  return {lo, hi};
-}
-
 // "torus_2x2.scene.json" -> "torus_2x2", "torus.obj" -> "torus".
 std::string stem(const std::string& path) {
   std::string s = std::filesystem::path(path).stem().string();
@@ -46,25 +26,10 @@ const char* motionLodName(MotionLod lod) {
 
 ViewerState::ViewerState(LoadedScene loaded) : input(std::move(loaded)) {
   prepared = prepareScene(input.scene, input.model, input.prepareOptions());
-  slots.resize(static_cast<std::size_t>(prepared.slotCount));
-  resolveAutoRanges(true);
   const std::string base = stem(input.scene.file.empty() ? std::string("view") : input.scene.file);
   scenePath = base + ".view.scene.json";
   pngPath = base + ".view.png";
   picksPath = base + ".picks.csv";
-}
-
-void ViewerState::resolveAutoRanges(bool fromScene) {
-  for (int s = 0; s < prepared.slotCount; ++s) {
-    SlotDisplay& d = slots[static_cast<std::size_t>(s)];
-    const ResolvedRange resolved = prepared.ranges[static_cast<std::size_t>(s)];
-    if (fromScene) {
-      d.spec = prepared.scene.attributes[static_cast<std::size_t>(s)];
-      d.manual = d.spec.range.kind != RangeKind::Auto;
-      d.manualRange = resolved;
-    }
-    d.automatic = d.spec.range.kind == RangeKind::Auto ? resolved : vertexRange(prepared, s);
-  }
 }
 
 void ViewerState::reprepare(bool keepGrid) {
@@ -73,12 +38,15 @@ void ViewerState::reprepare(bool keepGrid) {
   const std::vector<FaceGrid> grids = keepGrid ? prepared.grids : std::vector<FaceGrid>{};
   PrepareOptions options = input.prepareOptions();
   if (keepGrid) options.grids = &grids;
+  std::vector<AttributeDisplay> displays = std::move(prepared.displays);
   prepared = prepareScene(prepared.scene, input.model, options);
   prepared.boundsMin = lo;
   prepared.boundsMax = hi;
   prepared.radius = radius;
-  resolveAutoRanges(false);
-  updateRamps();
+  // Manual ranges stay; the resolved ones follow the new values.
+  for (std::size_t s = 0; s < displays.size() && s < prepared.displays.size(); ++s)
+    prepared.displays[s].manual = displays[s].manual;
+  dirty = true;
 }
 
 CameraSpec ViewerState::cameraSpec() const { return cameraMoved ? camera.spec() : prepared.scene.camera; }
@@ -89,35 +57,13 @@ Scene ViewerState::currentScene(int width, int height) const {
   s.phase += s.crawl * seconds;
   s.width = width;
   s.height = height;
-  for (std::size_t i = 0; i < slots.size(); ++i) {
-    const SlotDisplay& d = slots[i];
-    AttributeSpec& a = s.attributes[i];
-    a = d.spec;
-    if (d.manual) {
-      a.range = {RangeKind::Explicit, d.manualRange.lo, d.manualRange.hi};
-    } else if (a.range.kind != RangeKind::Auto) {
-      // The viewer's automatic range is the vertex extent: write it so `render` shows the same colours.
-      a.range = {RangeKind::Explicit, d.automatic.lo, d.automatic.hi};
+  // A manual range is written as [min, max]; the others keep their rule, which `render` resolves the same way.
+  for (std::size_t i = 0; i < prepared.displays.size(); ++i)
+    if (const AttributeDisplay& d = prepared.displays[i]; d.manual) {
+      const ResolvedRange r = d.range();
+      s.attributes[i].range = {RangeKind::Explicit, r.lo, r.hi};
     }
-  }
   return s;
-}
-
-ResolvedRange SlotDisplay::resolved() const {
-  ResolvedRange range = manual ? manualRange : automatic;
-  if (!(range.lo < range.hi)) range.hi = range.lo + std::max(1e-12, 1e-6 * std::abs(range.lo));
-  return range;
-}
-
-void ViewerState::updateRamps() {
-  for (std::size_t s = 0; s < slots.size(); ++s) {
-    const SlotDisplay& d = slots[s];
-    const ResolvedRange range = d.resolved();
-    prepared.scene.attributes[s] = d.spec;
-    prepared.ranges[s] = range;
-    prepared.ramps[s] = makeRampParams(d.spec, range.lo, range.hi, rampAttributeCode(d.spec));
-  }
-  dirty = true;
 }
 
 }  // namespace ab

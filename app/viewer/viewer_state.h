@@ -1,8 +1,8 @@
 #pragma once
 // ViewerState: the data of the interactive viewer, apart from any window, GPU or UI code: the model and the
-// prepared scene (whose `scene` is the working copy the panels edit), the camera, per-attribute range
-// modes, crawl time, the last pick, the pick list and the file names of the save actions. The panels edit it, the app
-// loop renders it; both meet only here.
+// prepared scene (whose `scene` is the working copy the panels edit, and whose `displays` hold each slot's
+// range, resolved or manual: render/attribute_display.h), the camera, crawl time, the last pick, the pick list and the
+// file names of the save actions. The panels edit it, the app loop renders it; both meet only here.
 #include "app/pick_record.h"
 #include "app/scene_model.h"
 #include "app/viewer/orbit_camera.h"
@@ -13,18 +13,6 @@
 #include <vector>
 
 namespace ab {
-
-// One attribute slot as the viewer shows it, all in one place (like polyscope's ScalarQuantity): the
-// spec with its ramp choice, the range rule (automatic: what the scene's preparation resolved, or the
-// vertex values' extent where the scene had set a range; or manual with its values) and the range resolved
-// from them. The panels edit only this; ViewerState::updateRamps derives the prepared scene's spec, range
-// and ramp parameters from it.
-struct SlotDisplay {
-  AttributeSpec spec;
-  bool manual = false;
-  ResolvedRange automatic, manualRange;
-  ResolvedRange resolved() const;  // the rule applied (a degenerate manual range is widened)
-};
 
 // What the viewer draws while the camera moves (orbit, pan, zoom, scripted --orbit), before it draws the
 // scene's own picture once the camera has been still for a moment (ParaView's level of detail): the
@@ -40,8 +28,7 @@ struct ViewerState {
   LoadedScene input;
   PreparedScene prepared;
   OrbitCamera camera;
-  bool cameraMoved = false;        // false: the scene's own camera (auto framing follows the window's aspect)
-  std::vector<SlotDisplay> slots;  // one per attribute slot
+  bool cameraMoved = false;  // false: the scene's own camera (auto framing follows the window's aspect)
   bool crawling = false;
   double seconds = 0.0;                       // crawl time: phase = scene phase + crawl * seconds
   std::optional<PickRecord> pick;             // the last click
@@ -65,16 +52,10 @@ struct ViewerState {
   // The scene as shown: camera, current phase (crawl time folded in) and image size; what "save scene"
   // writes, so `render` at that size draws the same picture.
   Scene currentScene(int width, int height) const;
-  // Applies `slots` (ramp choices and ranges) to the prepared scene and its ramps (after a panel edit).
-  void updateRamps();
   // Prepares the scene again after `input.model` changed (an edit). The camera framing (bounds, radius)
   // stays, so the view does not jump; automatic ranges follow the new values (manual ones stay). With
   // keepGrid the tessellation keeps its grid (valid while the span breaks stay: control point edits).
   void reprepare(bool keepGrid);
-
- private:
-  // autoLo/autoHi of every slot from `prepared`; with fromScene also the manual flags and values.
-  void resolveAutoRanges(bool fromScene);
 };
 
 }  // namespace ab

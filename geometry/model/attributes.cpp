@@ -1,66 +1,30 @@
 #include "geometry/model/attributes.h"
 
+#include "geometry/model/attribute_catalogue.h"
 #include "kernels/attribute_formulas.h"
 
-#include <limits>
+#include <cmath>
 
 namespace ab {
-namespace {
 
-struct AttributeInfo {
-  Attribute attribute;
-  std::string_view name;
-  std::string_view description;
-};
-
-constexpr AttributeInfo kInfo[kAttributeCount] = {
-    {Attribute::Su, "su", "|Su|"},
-    {Attribute::Sv, "sv", "|Sv|"},
-    {Attribute::Suv, "suv", "|Suv|"},
-    {Attribute::Suu, "suu", "|Suu|"},
-    {Attribute::Svv, "svv", "|Svv|"},
-    {Attribute::N, "n", "|Su x Sv|, area element"},
-    {Attribute::K, "K", "Gaussian curvature"},
-    {Attribute::H, "H", "mean curvature"},
-    {Attribute::K1, "k1", "max principal"},
-    {Attribute::K2, "k2", "min principal"},
-};
-
-}  // namespace
-
-std::string_view attributeName(Attribute a) { return kInfo[static_cast<int>(a)].name; }
-std::string_view attributeDescription(Attribute a) { return kInfo[static_cast<int>(a)].description; }
+std::string_view attributeName(Attribute a) { return catalogueRow(attributeCode(a))->name; }
+std::string_view attributeDescription(Attribute a) { return catalogueRow(attributeCode(a))->description; }
 
 std::optional<Attribute> attributeFromName(std::string_view name) {
-  for (const auto& info : kInfo)
-    if (info.name == name) return info.attribute;
-  return std::nullopt;
+  const AttributeRow* r = catalogueRow(name);
+  if (!r || r->family != AttributeFamily::Surface) return std::nullopt;
+  return static_cast<Attribute>(r->code);
 }
 
 double GeometricAttributes::value(Attribute a) const {
-  switch (a) {
-    case Attribute::Su:
-      return su;
-    case Attribute::Sv:
-      return sv;
-    case Attribute::Suv:
-      return suv;
-    case Attribute::Suu:
-      return suu;
-    case Attribute::Svv:
-      return svv;
-    case Attribute::N:
-      return n;
-    case Attribute::K:
-      return K;
-    case Attribute::H:
-      return H;
-    case Attribute::K1:
-      return k1;
-    case Attribute::K2:
-      return k2;
-  }
-  return std::numeric_limits<double>::quiet_NaN();
+  // The record's attributes take no parameters (and this is the tessellation's inner loop).
+  const int code = attributeCode(a);
+  return value(a, code < shared::kGeometricAttributeCount ? glm::dvec4(0.0) : defaultParameters(code));
+}
+
+double GeometricAttributes::value(Attribute a, const glm::dvec4& params) const {
+  const shared::AttributeValues v{normal, su, sv, suv, suu, svv, n, K, H, k1, k2, !std::isnan(normal.x)};
+  return shared::surfaceAttributeValue(v, attributeCode(a), params);
 }
 
 GeometricAttributes computeAttributes(const SurfaceSample& s) {

@@ -11,7 +11,8 @@
 
 namespace ab {
 
-// The scalar attributes, in the order of their CLI keys. The values are the shared attribute codes
+// The surface attributes (geometry/model/attribute_catalogue.h holds one row per code); kAllAttributes
+// lists those of the probe record, in the order of their CLI keys. The values are the shared attribute codes
 // (kernels/attribute_codes.h) that ramps carry to the shaders, so inserting an attribute there and here
 // cannot shift one side only.
 enum class Attribute {
@@ -25,6 +26,10 @@ enum class Attribute {
   H = shared::kAttrH,
   K1 = shared::kAttrK1,
   K2 = shared::kAttrK2,
+  // Derived from the ones above (and a slot's parameters); not in the probe record (kAllAttributes).
+  Rmin = shared::kAttrRmin,
+  Rmax = shared::kAttrRmax,
+  Draft = shared::kAttrDraft,
 };
 inline constexpr int kAttributeCount = shared::kGeometricAttributeCount;
 inline constexpr std::array<Attribute, kAttributeCount> kAllAttributes = {
@@ -42,9 +47,9 @@ static_assert([] {
 }());
 static_assert(attributeCode(Attribute::K2) == shared::kGeometricAttributeCount - 1);
 
-// CLI / scene key of an attribute: su sv suv suu svv n K H k1 k2.
+// CLI / scene key of an attribute: su sv suv suu svv n K H k1 k2 rmin rmax ... (the catalogue's name).
 std::string_view attributeName(Attribute a);
-// Inverse of attributeName (exact match).
+// Inverse of attributeName (exact match, surface attributes only).
 std::optional<Attribute> attributeFromName(std::string_view name);
 // Short human-readable description for legends, e.g. "Gaussian curvature" or "|Su|".
 std::string_view attributeDescription(Attribute a);
@@ -54,7 +59,9 @@ struct GeometricAttributes {
   double su = 0, sv = 0, suv = 0, suu = 0, svv = 0, n = 0;
   double K = 0, H = 0, k1 = 0, k2 = 0;
 
+  // The attribute with the catalogue's default parameters, or with `params` (AttributeSpec::params).
   double value(Attribute a) const;
+  double value(Attribute a, const glm::dvec4& params) const;
 };
 
 GeometricAttributes computeAttributes(const SurfaceSample& s);

@@ -6,6 +6,7 @@
 
 #include "base/input_error.h"
 #include "base/parallel_for.h"
+#include "geometry/model/attribute_catalogue.h"
 #include "geometry/tessellation/internal/brep_face_mesh.h"
 #include "geometry/tessellation/internal/tessellation_candidates.h"
 #include "geometry/tessellation/internal/tessellation_density.h"
@@ -145,10 +146,10 @@ struct BuildInput {
 
 // Step 2 on `threads` threads. Points of B-rep edges take the edge's position, the same on every face
 // along it (watertight).
-void evaluateVertices(const BuildInput& in, const std::vector<Attribute>& attributes, int threads, Evaluated& ev) {
+void evaluateVertices(const BuildInput& in, const MeshData& m, int threads, Evaluated& ev) {
   TessellationOptions o = in.options;
   o.threads = threads;
-  tessellation_detail::evaluateCandidates(in.model, in.set.candidates, attributes, o, ev);
+  tessellation_detail::evaluateCandidates(in.model, in.set.candidates, m.attributes, m.attributeParams, o, ev);
   for (const auto& [k, p] : in.set.edgePositions) ev.position[k] = p;
 }
 
@@ -189,14 +190,14 @@ void buildFromBrepMeshes(MeshData& m, const BuildInput& in, double bboxDiagonal)
   const int threads =
       in.options.threads > 0 ? in.options.threads : static_cast<int>(std::thread::hardware_concurrency());
   if (threads < 2) {
-    evaluateVertices(in, m.attributes, 1, ev);
+    evaluateVertices(in, m, 1, ev);
     connect();
   } else {
     // The helper evaluates into arrays sized here.
     ev.position.resize(set.candidates.size());
     ev.normal.resize(set.candidates.size());
     ev.values.resize(set.candidates.size() * m.attributes.size());
-    connectWhileEvaluating(threads, connect, [&] { evaluateVertices(in, m.attributes, threads - 1, ev); });
+    connectWhileEvaluating(threads, connect, [&] { evaluateVertices(in, m, threads - 1, ev); });
   }
   tessellation_detail::fillVertexData(m, set.candidates, ev, candidateOfVertex);
   tessellation_detail::computeShadingNormals(m, in.options.threads);
@@ -218,7 +219,7 @@ double finiteBoxDiagonal(const std::vector<glm::dvec3>& points) {
 void buildFromEvaluation(MeshData& m, const BuildInput& in, double bboxDiagonal) {
   const CandidateSet& set = in.set;
   Evaluated ev;
-  evaluateVertices(in, m.attributes, in.options.threads, ev);
+  evaluateVertices(in, m, in.options.threads, ev);
   if (bboxDiagonal < 0.0) bboxDiagonal = finiteBoxDiagonal(ev.position);
   std::vector<char> referenced;
   const std::vector<std::uint32_t> tri =
@@ -240,6 +241,9 @@ Tessellation::Tessellation(const SurfaceModel& model, std::vector<Attribute> att
     if (!model.faces[f].surface) throw GeometryError("tessellation: face " + std::to_string(f) + " has no surface");
   Impl& m = *impl_;
   m.attributes = std::move(attributes);
+  for (std::size_t i = 0; i < m.attributes.size(); ++i)
+    m.attributeParams.push_back(i < options.attributeParams.size() ? options.attributeParams[i]
+                                                                   : defaultParameters(attributeCode(m.attributes[i])));
   // Of the planning samples; with reused grids, of the vertices (buildFromEvaluation).
   const double bboxDiagonal = setUpGrids(m, model, options);
   const std::vector<BrepFaceMesh> brep = meshBrepFaces(model, m.grids, m.tolerance, options);
@@ -276,6 +280,7 @@ const std::vector<Attribute>& Tessellation::attributes() const { return impl_->a
 const std::vector<float>& Tessellation::attributeValues(std::size_t i) const {
   return impl_->mesh.property(impl_->values.at(i)).data_vector();
 }
+const glm::dvec4& Tessellation::attributeParams(std::size_t i) const { return impl_->attributeParams.at(i); }
 std::optional<std::size_t> Tessellation::attributeIndex(Attribute a) const {
   for (size_t i = 0; i < impl_->attributes.size(); ++i)
     if (impl_->attributes[i] == a) return i;

@@ -54,6 +54,9 @@ struct TessellationOptions {
   // How vertices are evaluated (geometry/model/attribute_sampler.h): the batch evaluator for plain NURBS faces, or
   // point by point. Both give the same bits; the choice is for tests and benchmarks.
   EvaluationPath evaluation = EvaluationPath::Batch;
+  // Parameters of each requested attribute, in request order (AttributeSpec::params; GeometricAttributes::value);
+  // missing entries: the catalogue's defaults (geometry/model/attribute_catalogue.h).
+  std::vector<glm::dvec4> attributeParams;
   // Memory budget: the planned grids' estimated footprint (vertices, triangles, OpenMesh connectivity)
   // is checked against it before anything is allocated. 0: half of the physical memory.
   std::size_t maxBytes = 0;
@@ -123,6 +126,8 @@ class Tessellation {
   // The requested attributes in request order and their values per vertex (NaN where undefined).
   const std::vector<Attribute>& attributes() const;
   const std::vector<float>& attributeValues(std::size_t attributeIndex) const;
+  // The parameters attribute i was evaluated with (TessellationOptions::attributeParams or the defaults).
+  const glm::dvec4& attributeParams(std::size_t attributeIndex) const;
   // Index into attributes() or nullopt when the attribute was not requested.
   std::optional<std::size_t> attributeIndex(Attribute a) const;
 

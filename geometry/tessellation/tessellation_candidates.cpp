@@ -205,7 +205,8 @@ CandidateSet gatherCandidates(const SurfaceModel& model, const std::vector<FaceG
 }
 
 void evaluateCandidates(const SurfaceModel& model, const std::vector<Candidate>& candidates,
-                        const std::vector<Attribute>& attributes, const TessellationOptions& options, Evaluated& ev) {
+                        const std::vector<Attribute>& attributes, const std::vector<glm::dvec4>& params,
+                        const TessellationOptions& options, Evaluated& ev) {
   const size_t nattr = attributes.size();
   ev.position.resize(candidates.size());
   ev.normal.resize(candidates.size());
@@ -220,7 +221,8 @@ void evaluateCandidates(const SurfaceModel& model, const std::vector<Candidate>&
           const GeometricAttributes& a = values[j];
           ev.position[k] = a.point;
           ev.normal[k] = a.normal;
-          for (size_t i = 0; i < nattr; ++i) ev.values[k * nattr + i] = static_cast<float>(a.value(attributes[i]));
+          for (size_t i = 0; i < nattr; ++i)
+            ev.values[k * nattr + i] = static_cast<float>(a.value(attributes[i], params[i]));
         }
       },
       options.evaluation);

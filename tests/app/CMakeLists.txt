@@ -6,6 +6,7 @@ ab_add_test(app_tests
     cli_test.cpp
     continuity_cli_test.cpp
     edit_cli_test.cpp
+    entries_cli_test.cpp
     export_cli_test.cpp
     fields_cli_test.cpp
     new_user_cli_test.cpp

@@ -62,6 +62,29 @@ TEST(ViewerPanels, EveryLabelFitsTheSidebarInParameterAndPixelSpace) {
   }
 }
 
+// Issue 30: the panel's range of each attribute is the legend's. Both read the slot's AttributeDisplay (the
+// panel prints summary(), the legend rangeRuleLabel of range()): a flat K (a developable sheet) reads
+// "flat 0" in both, not an "auto" range of round-off beside a "flat" legend; a manual range set in the panel
+// is the legend's and the ramp's.
+TEST(ViewerPanels, TheRangeTextIsTheLegends) {
+  ImGuiContextForTest context;
+  ViewerState st(loadSceneOrSurface(example("bent_sheet.obj")));
+  ASSERT_EQ(st.prepared.scene.attributes[0].name, "K");
+  ASSERT_EQ(st.prepared.displays[0].range().rule, RangeRule::Flat);
+  EXPECT_EQ(st.prepared.displays[0].summary(), "flat 0");
+  for (const AttributeDisplay& d : st.prepared.displays) {
+    const std::string label = rangeRuleLabel(d.range());
+    EXPECT_EQ(d.summary().substr(0, label.size()), label);
+  }
+  st.prepared.displays[1].manual = manualRange(-0.25, 0.5);
+  EXPECT_LE(overhang(st), 0.5f);  // the panel draws the manual range's widgets
+  EXPECT_EQ(st.prepared.displays[1].summary(), "manual [-0.25, 0.5]");
+  const shared::UniformBlock block = makeUniformBlock(st.prepared, 640, 480, 0.0);
+  EXPECT_EQ(block.ramps[1].lo, -0.25f);
+  EXPECT_EQ(block.ramps[1].hi, 0.5f);
+  EXPECT_EQ(st.currentScene(640, 480).attributes[1].range.kind, RangeKind::Explicit);
+}
+
 // The measure itself: a label wider than the sidebar is seen.
 TEST(ViewerPanels, AClippedLabelIsMeasured) {
   ImGuiContextForTest context;

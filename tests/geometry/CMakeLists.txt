@@ -1,6 +1,7 @@
 # One binary for geometry/, its sources in folders that mirror the rooms.
 ab_add_test(geometry_tests
   SOURCES
+    model/attribute_catalogue_test.cpp
     model/attributes_test.cpp
     nurbs/nurbs_batch_test.cpp
     nurbs/nurbs_edit_test.cpp

@@ -38,6 +38,10 @@ NurbsSurface makeTorus(double majorRadius, double minorRadius) {
 
 NurbsSurface makeUnitSphere() { return revolve({{0, -1, 1}, {1, -1, kW}, {1, 0, 1}, {1, 1, kW}, {0, 1, 1}}, kKnots5); }
 
+NurbsSurface makeCylinder(double radius, double height) {
+  return revolve({{radius, 0.0, 1.0}, {radius, 0.5 * height, 1.0}, {radius, height, 1.0}}, {0, 0, 0, 1, 1, 1});
+}
+
 TorusClosedForm torusClosedForm(const glm::dvec3& onSurface, double majorRadius, double minorRadius) {
   const double big = majorRadius, r = minorRadius;
   const double theta = std::atan2(onSurface.y, onSurface.x);

@@ -23,6 +23,11 @@ NurbsSurface makeTorus(double majorRadius = 3.0, double minorRadius = 1.0);
 // v from the south pole (v=0) to the north pole (v=1). Su x Sv points outward; Su vanishes at the poles.
 NurbsSurface makeUnitSphere();
 
+// Cylinder about the z axis of radius r from z = 0 to z = height (9 x 3 control net, the profile a straight
+// line as a quadratic): u around the axis from +x, v upwards. Su x Sv points outward; k1 = 0 along the axis,
+// k2 = -1/r around it.
+NurbsSurface makeCylinder(double radius = 2.0, double height = 3.0);
+
 // Closed-form differential geometry of the torus at a point on it, for the outward normal.
 struct TorusClosedForm {
   double phi = 0;  // tube angle, 0 on the outer equator, pi on the inner one

@@ -2,6 +2,7 @@ find_package(OpenGL REQUIRED COMPONENTS OpenGL EGL)
 ab_add_test(render_tests
   SOURCES
     attribute_blocks_test.cpp
+    attribute_entries_test.cpp
     auto_range_test.cpp
     default_scene_test.cpp
     kernels_property_test.cpp

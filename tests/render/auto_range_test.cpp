@@ -100,7 +100,7 @@ TEST(AutoRange, ConeApexDoesNotDominateMeanCurvature) {
     const double a = lo < 0.0 && hi > 0.0 ? 0.0 : std::min(std::abs(lo), std::abs(hi));
     return areaBelow(std::max(std::abs(lo), std::abs(hi))) - areaBelow(a);
   };
-  for (const ResolvedRange& r : {p.ranges[0], sequential.ranges[0]}) {
+  for (const ResolvedRange& r : {p.displays[0].range(), sequential.displays[0].range()}) {
     SCOPED_TRACE(rangeReport("H", r) + ", " + std::to_string(p.indices.size() / 3) + " triangles");
     EXPECT_EQ(r.rule, RangeRule::Auto);
     const double reach = std::max(std::abs(r.lo), std::abs(r.hi));
@@ -110,17 +110,18 @@ TEST(AutoRange, ConeApexDoesNotDominateMeanCurvature) {
     EXPECT_TRUE(r.extendLow || r.extendHigh) << "the apex values lie beyond the range";
   }
   // The diverging ramp is symmetric about 0.
-  EXPECT_NEAR(p.ranges[0].lo, -p.ranges[0].hi, 1e-12 * p.ranges[0].hi);
+  EXPECT_NEAR(p.displays[0].range().lo, -p.displays[0].range().hi, 1e-12 * p.displays[0].range().hi);
   // K is round-off only: flat, reported as its value (0), no end caps.
-  EXPECT_EQ(p.ranges[1].rule, RangeRule::Flat);
-  EXPECT_EQ(p.ranges[1].flatValue, 0.0);
-  EXPECT_FALSE(p.ranges[1].extendLow || p.ranges[1].extendHigh);
-  EXPECT_EQ(rangeReport("K", p.ranges[1]), "attribute K range [0, 0] (flat)");
+  EXPECT_EQ(p.displays[1].range().rule, RangeRule::Flat);
+  EXPECT_EQ(p.displays[1].range().flatValue, 0.0);
+  EXPECT_FALSE(p.displays[1].range().extendLow || p.displays[1].range().extendHigh);
+  EXPECT_EQ(rangeReport("K", p.displays[1].range()), "attribute K range [0, 0] (flat)");
   // minmax reaches beyond the auto range (towards the apex) and needs no end caps.
   const PreparedScene q = prepareScene(sceneOf(R"({"name": "H", "range": "minmax"})"), cone(R, h), fine);
-  EXPECT_EQ(q.ranges[0].rule, RangeRule::Minmax);
-  EXPECT_GT(std::max(std::abs(q.ranges[0].lo), std::abs(q.ranges[0].hi)), std::abs(p.ranges[0].hi));
-  EXPECT_FALSE(q.ranges[0].extendLow || q.ranges[0].extendHigh);
+  EXPECT_EQ(q.displays[0].range().rule, RangeRule::Minmax);
+  EXPECT_GT(std::max(std::abs(q.displays[0].range().lo), std::abs(q.displays[0].range().hi)),
+            std::abs(p.displays[0].range().hi));
+  EXPECT_FALSE(q.displays[0].range().extendLow || q.displays[0].range().extendHigh);
 }
 
 TEST(AutoRange, SignChangingValuesAreSymmetricAboutZero) {
@@ -130,7 +131,7 @@ TEST(AutoRange, SignChangingValuesAreSymmetricAboutZero) {
     const Scene s =
         parseScene(R"({"surface": "torus.obj", "attributes": [)" + attribute + R"(], "image": {"legend": false}})",
                    test::examplePath("ranges.scene.json"));
-    return prepareScene(s, test::sceneModel(s)).ranges[0];
+    return prepareScene(s, test::sceneModel(s)).displays[0].range();
   };
   const ResolvedRange automatic = torus(R"({"name": "K"})"), minmax = torus(R"({"name": "K", "range": "minmax"})");
   EXPECT_EQ(automatic.lo, -automatic.hi);

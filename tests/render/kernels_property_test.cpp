@@ -54,15 +54,20 @@ struct FaceBuffers {
 };
 
 struct GlslValues {
-  std::vector<double> values;  // kAttributeCount per case
+  std::vector<double> values;  // kSurfaceAttributeEnd per case
   std::vector<int> defined;
 };
+
+constexpr std::size_t kCodes = shared::kSurfaceAttributeEnd;
+// The parameters of the parameterised attributes (a pull direction of no particular length).
+const glm::dvec4 kParams(0.3, -0.4, 0.87, 0.0);
 
 GlslValues runGlsl(const FaceBuffers& b, const std::vector<EvalCase>& cases) {
   test::testContext();
   GlProgram program({{GL_COMPUTE_SHADER, shaders::kKernelsTestComp}});
-  const std::size_t n = cases.size() * kAttributeCount;
+  const std::size_t n = cases.size() * kCodes;
   shared::UniformBlock block{};
+  block.ramps[0].attributeParams = glm::vec4(kParams);
   const test::KernelTestBuffers buffers(block, b.faces, b.knots, b.controlPoints);
   GlBuffer input(cases), output(std::vector<double>(n, -99.0)), defined(std::vector<int>(n, -1));
   input.bindStorage(shared::kBindingTestInput);
@@ -115,9 +120,12 @@ TEST(KernelsProperty, GlslAgreesWithCppOnRandomSurfacesAndTheSphere) {
   for (std::size_t i = 0; i < cases.size(); ++i) {
     const NurbsSurface& s = surfaces[cases[i].face.x];
     const GeometricAttributes cpp = computeAttributes(s.evaluate(cases[i].uv.x, cases[i].uv.y));
-    for (Attribute a : kAllAttributes) {
-      const std::size_t k = i * kAttributeCount + static_cast<std::size_t>(a);
-      const double want = cpp.value(a);
+    for (int code = 0; code < shared::kSurfaceAttributeEnd; ++code) {
+      const Attribute a = static_cast<Attribute>(code);
+      const std::size_t k = i * kCodes + static_cast<std::size_t>(code);
+      // The C++ path with the parameters as the GPU has them (float).
+      const double want = cpp.value(a, glm::dvec4(glm::vec4(kParams)));
+      if (std::isinf(want) && glsl.values[k] == want) continue;  // a radius along a flat direction
       if (!std::isfinite(want)) {
         ++undefined;
         if (glsl.defined[k] != 0 && failures++ < 20)
@@ -125,8 +133,12 @@ TEST(KernelsProperty, GlslAgreesWithCppOnRandomSurfacesAndTheSphere) {
                         << attributeName(a) << ": C++ undefined, GLSL " << glsl.values[k];
         continue;
       }
-      const double scale = test::attributeScale(a, cpp);
-      const double diff = std::abs(glsl.values[k] - want);
+      const bool radius = a == Attribute::Rmin || a == Attribute::Rmax;
+      // Radii compare as curvatures (their reciprocals), angles in degrees against 90.
+      const double scale = radius                                     ? test::attributeScale(Attribute::K1, cpp)
+                           : code >= shared::kGeometricAttributeCount ? 90.0
+                                                                      : test::attributeScale(a, cpp);
+      const double diff = radius ? std::abs(1.0 / glsl.values[k] - 1.0 / want) : std::abs(glsl.values[k] - want);
       const double err = !glsl.defined[k] ? INFINITY : diff == 0.0 ? 0.0 : diff / scale;
       worst = std::max(worst, err);
       if (!(err <= 1e-12) && failures++ < 20)

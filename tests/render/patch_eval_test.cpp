@@ -134,8 +134,8 @@ TEST(PatchEval, RenderedPixelsAreExact) {
       SceneRenderer gl(scene, type.model, Backend::Gl, coarse);
       const RenderResult image = gl.renderViewport(160, 120, 0.0, true);
       double scale = 0.0;
-      for (const ResolvedRange& range : gl.prepared().ranges)
-        scale = std::max({scale, std::abs(range.lo), std::abs(range.hi)});
+      for (const AttributeDisplay& d : gl.prepared().displays)
+        scale = std::max({scale, std::abs(d.range().lo), std::abs(d.range().hi)});
       for (std::size_t k = 0; k < image.data.size(); ++k) {
         if (!image.covered[k] || shared::pixelSlot(image.data[k]) < 0) continue;
         const glm::vec2 uv = shared::pixelUv(image.data[k]);

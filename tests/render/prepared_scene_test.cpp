@@ -22,28 +22,28 @@ Scene torusScene(const std::string& attributes) {
 TEST(Ranges, MinmaxIsTheExactExtremeRange) {
   const Scene s = torusScene(R"({"name": "K", "range": "minmax"})");
   const PreparedScene p = prepareScene(s, test::sceneModel(s));
-  EXPECT_NEAR(p.ranges[0].lo, -0.5, 1e-6);
-  EXPECT_NEAR(p.ranges[0].hi, 0.25, 1e-6);
+  EXPECT_NEAR(p.displays[0].range().lo, -0.5, 1e-6);
+  EXPECT_NEAR(p.displays[0].range().hi, 0.25, 1e-6);
 }
 
 TEST(Ranges, DivergingMinmaxIsSymmetricAboutTheCentre) {
   const Scene s = torusScene(R"({"name": "K", "ramp": "coolwarm", "center": 0.1, "range": "minmax"})");
   const PreparedScene p = prepareScene(s, test::sceneModel(s));
-  EXPECT_NEAR(p.ranges[0].lo, 0.1 - 0.6, 1e-6);
-  EXPECT_NEAR(p.ranges[0].hi, 0.1 + 0.6, 1e-6);
+  EXPECT_NEAR(p.displays[0].range().lo, 0.1 - 0.6, 1e-6);
+  EXPECT_NEAR(p.displays[0].range().hi, 0.1 + 0.6, 1e-6);
 }
 
 TEST(Ranges, ExplicitPercentileAndLog) {
   const Scene s = torusScene(R"({"name": "K", "range": [-2, 3]}, {"name": "H", "range": {"percentile": [0, 100]}},
       {"name": "su", "scale": "log"}, {"name": "sv", "range": {"percentile": [10, 90]}})");
   const PreparedScene p = prepareScene(s, test::sceneModel(s));
-  EXPECT_EQ(p.ranges[0].lo, -2.0);
-  EXPECT_EQ(p.ranges[0].hi, 3.0);
+  EXPECT_EQ(p.displays[0].range().lo, -2.0);
+  EXPECT_EQ(p.displays[0].range().hi, 3.0);
   // |H| = (R + 2 cos(phi)) / (2 (R + cos(phi))) (the sign depends on the normal's side): 5/8 at phi = 0,
   // 1/4 at phi = pi; the 0..100 percentiles of the vertex values, which include both, are the extremes.
-  EXPECT_NEAR(std::min(std::abs(p.ranges[1].lo), std::abs(p.ranges[1].hi)), 1.0 / 4.0, 1e-6);
-  EXPECT_NEAR(std::max(std::abs(p.ranges[1].lo), std::abs(p.ranges[1].hi)), 5.0 / 8.0, 1e-6);
-  EXPECT_GT(p.ranges[2].lo, 0.0);
+  EXPECT_NEAR(std::min(std::abs(p.displays[1].range().lo), std::abs(p.displays[1].range().hi)), 1.0 / 4.0, 1e-6);
+  EXPECT_NEAR(std::max(std::abs(p.displays[1].range().lo), std::abs(p.displays[1].range().hi)), 5.0 / 8.0, 1e-6);
+  EXPECT_GT(p.displays[2].range().lo, 0.0);
   // 10..90 area-weighted percentiles of |Sv|: against a fine midpoint rule over the torus (area element
   // |Su x Sv| du dv, exact evaluation), about 10% of the area lies below lo and 10% above hi.
   const SurfaceModel model = test::sceneModel(s);
@@ -54,13 +54,13 @@ TEST(Ranges, ExplicitPercentileAndLog) {
     for (int i = 0; i < kGrid; ++i) {
       const GeometricAttributes g = computeAttributes(torus.evaluate((i + 0.5) / kGrid, (j + 0.5) / kGrid));
       total += g.n;
-      below += g.sv < p.ranges[3].lo ? g.n : 0.0;
-      above += g.sv > p.ranges[3].hi ? g.n : 0.0;
+      below += g.sv < p.displays[3].range().lo ? g.n : 0.0;
+      above += g.sv > p.displays[3].range().hi ? g.n : 0.0;
     }
   EXPECT_NEAR(below / total, 0.1, 0.03);
   EXPECT_NEAR(above / total, 0.1, 0.03);
-  EXPECT_TRUE(p.ranges[3].extendLow && p.ranges[3].extendHigh);
-  EXPECT_LT(p.ranges[3].lo, p.ranges[3].hi);
+  EXPECT_TRUE(p.displays[3].range().extendLow && p.displays[3].range().extendHigh);
+  EXPECT_LT(p.displays[3].range().lo, p.displays[3].range().hi);
 }
 
 // Titles never end cut mid-word ("K: Gaussian curva.."): the full title, the same a little smaller, whole

@@ -49,7 +49,8 @@ CandidateSet gatherCandidates(const SurfaceModel& model, const std::vector<FaceG
 // Step 2: position, exact normal and attribute values of every candidate, in parallel, each slot written once.
 // `ev` is resized (no allocation when the caller sized it).
 void evaluateCandidates(const SurfaceModel& model, const std::vector<Candidate>& candidates,
-                        const std::vector<Attribute>& attributes, const TessellationOptions& options, Evaluated& ev);
+                        const std::vector<Attribute>& attributes, const std::vector<glm::dvec4>& params,
+                        const TessellationOptions& options, Evaluated& ev);
 
 // Step 3: the triangles (candidate indices) and which candidates they reference.
 std::vector<std::uint32_t> collectTriangles(const SurfaceModel& model, const std::vector<FaceGrid>& grids,

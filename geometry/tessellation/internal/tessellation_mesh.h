@@ -38,6 +38,7 @@ struct MeshData {
   std::vector<std::uint32_t> triangles;
   std::vector<TessellationEdge> edges;
   std::vector<Attribute> attributes;
+  std::vector<glm::dvec4> attributeParams;  // one per attribute
   std::vector<FaceGrid> grids;
   double tolerance = 0.0;
   bool capped = false;

@@ -1,0 +1,28 @@
+# The attribute catalogue's promise (docs/architecture.md, "Adding an attribute"): one attribute lives in a
+# handful of product files. Counts the files below app/ base/ geometry/ io/ kernels/ render/ shaders/ python/
+# that name WORD (case-insensitive; docs, tests and examples do not count) and fails above MAX.
+# cmake -DROOT=... -DWORD=draft -DMAX=4 -P check_catalogue_spread.cmake
+set(hits "")
+foreach(dir app base geometry io kernels render shaders python)
+  file(GLOB_RECURSE found LIST_DIRECTORIES false ${ROOT}/${dir}/*)
+  foreach(f ${found})
+    if(f MATCHES "/(tests|__pycache__)/")
+      continue()
+    endif()
+    file(READ ${f} text)
+    string(TOLOWER "${text}" text)
+    string(FIND "${text}" "${WORD}" at)
+    if(NOT at EQUAL -1)
+      file(RELATIVE_PATH rel ${ROOT} ${f})
+      list(APPEND hits ${rel})
+    endif()
+  endforeach()
+endforeach()
+list(LENGTH hits count)
+message(STATUS "'${WORD}' in ${count} product files: ${hits}")
+if(count GREATER ${MAX})
+  message(FATAL_ERROR "'${WORD}' appears in ${count} product files (at most ${MAX}): ${hits}")
+endif()
+if(count EQUAL 0)
+  message(FATAL_ERROR "'${WORD}' appears in no product file: the check looks in the wrong place")
+endif()
