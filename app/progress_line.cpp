@@ -13,6 +13,8 @@
 namespace ab {
 namespace {
 
+// The line is redrawn this often, or as often as the delay before it when that is shorter (at least every
+// millisecond: tests set the delay to 0 and must see phases of a few milliseconds).
 constexpr std::chrono::milliseconds kRedraw{100};
 
 void writeAll(int fd, std::string_view text) {
@@ -87,8 +89,9 @@ void ProgressLine::finish() {
 void ProgressLine::draw() {
   const auto start = std::chrono::steady_clock::now();
   std::string shown;
+  const auto period = std::clamp(after_, std::chrono::milliseconds(1), kRedraw);
   std::unique_lock<std::mutex> lock(mutex_);
-  while (!wake_.wait_for(lock, kRedraw, [this] { return stop_; })) {
+  while (!wake_.wait_for(lock, period, [this] { return stop_; })) {
     if (std::chrono::steady_clock::now() - start < after_) continue;
     const Progress::Snapshot s = progress_->snapshot();
     // Between phases the line goes, so that what a command prints there starts on a clean line.

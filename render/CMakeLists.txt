@@ -12,6 +12,7 @@ target_include_directories(ab_stb SYSTEM INTERFACE ${STB_INCLUDE_DIR})
 target_link_libraries(ab_stb INTERFACE ${STB_LIBRARY})
 
 add_library(ab_render
+  attribute_display.cpp
   auto_range.cpp
   camera.cpp
   cpu_renderer.cpp
@@ -30,6 +31,7 @@ add_library(ab_render
   raster_fragment.cpp
   scene.cpp
   scene_attributes.cpp
+  scene_bands.cpp
   scene_renderer.cpp
   scene_writer.cpp
   visible_triangles.cpp

@@ -313,7 +313,7 @@ void drawLegendEntry(const LegendCanvas& c, const PreparedScene& prepared, int a
   const LegendLayout& l = c.layout;
   const float px = l.px;
   const AttributeSpec& spec = scene.attributes[a];
-  const ResolvedRange& range = prepared.ranges[a];
+  const ResolvedRange range = prepared.displays[a].range();
   for (std::size_t i = 0; i < title.lines.size(); ++i)
     c.font.draw(c.image, c.x0 + l.margin, y + static_cast<int>(px) + static_cast<int>(i) * secondLineHeight(title),
                 title.lines[i], title.px, kInk);

@@ -5,9 +5,11 @@
 #include "base/progress.h"
 #include "render/ramps.h"
 #include "render/range_samples.h"
+#include "render/scene_bands.h"
 #include "render/visible_triangles.h"
 
 #include "geometry/analysis/continuity.h"
+#include "geometry/model/attribute_catalogue.h"
 #include "geometry/model/attribute_sampler.h"
 #include "geometry/model/attributes.h"
 #include "geometry/model/gpu_encoding.h"
@@ -168,96 +170,6 @@ bool evaluatePatchSurface(const void* user, int face, double u, double v, shared
   return true;
 }
 
-// The value of a continuity attribute at sample i of a profile: a measure of geometry/analysis/continuity.h, or the
-// knot line's multiplicity or class (NaN on shared edges).
-double lineAttributeValue(LineAttribute a, const ContinuityProfile& profile, std::size_t i) {
-  constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-  switch (a) {
-    case LineAttribute::Multiplicity:
-      return profile.sharedEdge ? kNaN : profile.line.multiplicity;
-    case LineAttribute::Class:
-      return profile.sharedEdge ? kNaN : profile.line.degree - profile.line.multiplicity;
-    case LineAttribute::None:
-      return kNaN;
-    default:
-      return profile.values[i][static_cast<int>(a) - static_cast<int>(LineAttribute::C1Jump)];
-  }
-}
-
-// The continuity profiles the scene's bands draw: the knot lines and shared edges it asks for among the
-// visible faces, in face order (the order FaceParams::firstBandLine needs), sampled by geometry/analysis/continuity.h
-// (what `attrblocks continuity` maximizes). None without bands.
-std::vector<ContinuityProfile> bandProfiles(const Scene& scene, const SurfaceModel& visible) {
-  const ContinuityBandSpec& spec = scene.continuity;
-  if (spec.attribute < 0) return {};
-  std::vector<ContinuityProfile> profiles = continuityProfiles(visible, {}, spec.samples);
-  std::erase_if(profiles,
-                [&spec](const ContinuityProfile& p) { return p.sharedEdge ? !spec.sharedEdges : !spec.knotLines; });
-  std::stable_sort(profiles.begin(), profiles.end(),
-                   [](const ContinuityProfile& a, const ContinuityProfile& b) { return a.face < b.face; });
-  return profiles;
-}
-
-// Links a band line to its face (lines arrive in face order).
-void addBandLine(const shared::BandLine& line, int face, PreparedScene& out) {
-  shared::FaceParams& fp = out.faces[static_cast<std::size_t>(face)];
-  if (fp.bandLineCount == 0) fp.firstBandLine = static_cast<int>(out.bandLines.size());
-  ++fp.bandLineCount;
-  out.bandLines.push_back(line);
-}
-
-// A profile that is not straight in u or v as polyline bands of at most 16 segments each, so that a fragment
-// measures its distance only to the pieces whose bounding box (grown by the band's reach) holds it.
-void addPolylineBands(const ContinuityProfile& p, LineAttribute shown, PreparedScene& out) {
-  constexpr std::size_t kSegments = 16;
-  for (std::size_t k0 = 0; k0 + 1 < p.uv.size(); k0 += kSegments) {
-    const std::size_t k1 = std::min(k0 + kSegments, p.uv.size() - 1);
-    shared::BandLine line{};
-    line.direction = shared::kBandPolyline;
-    line.firstSample = static_cast<int>(out.bandSamples.size());
-    line.sampleCount = static_cast<int>(k1 - k0 + 1);
-    glm::dvec2 lo = p.uv[k0], hi = p.uv[k0];
-    for (std::size_t k = k0; k <= k1; ++k) lo = glm::min(lo, p.uv[k]), hi = glm::max(hi, p.uv[k]);
-    for (double x : {lo.x, lo.y, hi.x, hi.y}) out.bandSamples.push_back(static_cast<float>(x));
-    for (std::size_t k = k0; k <= k1; ++k)
-      for (double x : {p.uv[k].x, p.uv[k].y, lineAttributeValue(shown, p, k)})
-        out.bandSamples.push_back(static_cast<float>(x));
-    addBandLine(line, p.face, out);
-  }
-}
-
-// BandLines and samples of the band attribute for each profile: straight lines in u or v as such, others
-// (B-rep edges along their pcurves, slanted tile edges) as polylines; linked from their faces.
-void flattenBands(const Scene& scene, const std::vector<ContinuityProfile>& profiles, PreparedScene& out) {
-  if (scene.continuity.attribute < 0) return;
-  const LineAttribute shown = scene.attributes[static_cast<std::size_t>(scene.continuity.attribute)].line;
-  for (shared::FaceParams& fp : out.faces) fp.firstBandLine = fp.bandLineCount = 0;
-  for (const ContinuityProfile& p : profiles) {
-    const ParamSegment& g = p.segment;
-    shared::BandLine line{};
-    if (p.straight && g.u0 == g.u1) {
-      line.direction = 0;
-      line.value = static_cast<float>(g.u0);
-      line.from = static_cast<float>(g.v0);
-      line.to = static_cast<float>(g.v1);
-    } else if (p.straight && g.v0 == g.v1) {
-      line.direction = 1;
-      line.value = static_cast<float>(g.v0);
-      line.from = static_cast<float>(g.u0);
-      line.to = static_cast<float>(g.u1);
-    } else {
-      addPolylineBands(p, shown, out);
-      ++out.bandPolylines;
-      continue;
-    }
-    line.firstSample = static_cast<int>(out.bandSamples.size());
-    line.sampleCount = static_cast<int>(p.values.size());
-    for (std::size_t i = 0; i < p.values.size(); ++i)
-      out.bandSamples.push_back(static_cast<float>(lineAttributeValue(shown, p, i)));
-    addBandLine(line, p.face, out);
-  }
-}
-
 // Ranges (render/auto_range.h) from samples of what a picture can show, and the ramps over them. Continuity
 // attributes take theirs from the values along the band lines.
 void resolveRanges(const Scene& scene, const SurfaceModel& visible, const Tessellation& tess,
@@ -283,18 +195,17 @@ void resolveRanges(const Scene& scene, const SurfaceModel& visible, const Tessel
         for (std::size_t i = 0; i < p.values.size(); ++i)
           lineSamples.push_back({lineAttributeValue(spec.line, p, i), 1.0});
     const bool onLines = spec.line != LineAttribute::None;
-    const double noiseFloor = onLines || spec.field >= 0 ? 0.0 : attributeNoiseFloor(spec.attribute, modelSize);
-    out.ranges.push_back(
-        resolveAttributeRange(spec, onLines ? lineSamples : samples[sources[s].sample], noiseFloor, scene.file));
+    const double noiseFloor = attributeNoiseFloor(rampAttributeCode(spec), modelSize);
+    AttributeDisplay& d = out.displays.emplace_back();
+    d.resolved =
+        resolveAttributeRange(spec, onLines ? lineSamples : samples[sources[s].sample], noiseFloor, scene.file);
     if (spec.highlight != Highlight::None) {
       // Highlights are computed per fragment, fract(...) in [0, 1) on any curved part, and have no samples of
       // their own (their stand-in attribute's said nothing about them: a [0, 1] zebra got an above-range
       // cap): values lie beyond exactly the part of [0, 1) the range leaves out.
-      ResolvedRange& r = out.ranges.back();
-      r.extendLow = r.lo > 0.0;
-      r.extendHigh = r.hi < 1.0;
+      d.resolved.extendLow = d.resolved.lo > 0.0;
+      d.resolved.extendHigh = d.resolved.hi < 1.0;
     }
-    out.ramps.push_back(makeRampParams(spec, out.ranges.back().lo, out.ranges.back().hi, rampAttributeCode(spec)));
   }
 }
 
@@ -342,6 +253,8 @@ namespace {
 // Where each slot's values come from, and the geometric attributes the tessellation evaluates, in slot order.
 struct SlotPlan {
   std::vector<Attribute> attributes;
+  std::vector<glm::dvec4> params;  // of each attribute
+  std::vector<int> codes;          // of every slot
   std::vector<SlotSource> sources;
 };
 
@@ -353,7 +266,9 @@ SlotPlan planSlots(const Scene& scene) {
     } else {
       plan.sources.push_back({plan.attributes.size(), false, plan.attributes.size()});
       plan.attributes.push_back(a.attribute);
+      plan.params.push_back(a.params);
     }
+    plan.codes.push_back(rampAttributeCode(a));
   }
   for (SlotSource& src : plan.sources)
     if (src.field) src.sample = plan.attributes.size() + src.index;
@@ -365,9 +280,10 @@ SlotPlan planSlots(const Scene& scene) {
 // boundary points, so the picture has no cracks between trimmed faces. The mesh boundary is the edges'
 // discretisation, within the chordal tolerance of the trim polylines; the picker accepts refined points
 // of a boundary triangle that lie between the two (Picker::pick).
-Tessellation tessellateScene(const Scene& scene, const SurfaceModel& visible, const std::vector<Attribute>& attributes,
+Tessellation tessellateScene(const Scene& scene, const SurfaceModel& visible, const SlotPlan& slots,
                              const PrepareOptions& options) {
   TessellationOptions topt;
+  topt.attributeParams = slots.params;
   topt.chordalTolerance = options.tolerance >= 0.0 ? options.tolerance : scene.tolerance;
   topt.maxTriangles = static_cast<std::size_t>(options.maxTriangles > 0 ? options.maxTriangles : scene.maxTriangles);
   topt.grids = options.grids;
@@ -377,7 +293,7 @@ Tessellation tessellateScene(const Scene& scene, const SurfaceModel& visible, co
     topt.maxEdgeLength = sampledModelSize(visible) / kFieldEdgeDivisions;
   std::optional<Tessellation> tessellation;
   try {
-    tessellation.emplace(visible, attributes, topt);
+    tessellation.emplace(visible, slots.attributes, topt);
   } catch (const GeometryError& e) {
     throw InputError(scene.file, 0, tessellationRefusal(e));
   }
@@ -445,7 +361,7 @@ ScenePreparation::ScenePreparation(const Scene& scene, const SurfaceModel& model
   out.fields = options.fields;
   m.visible = visibleFaces(scene, model);
   m.slots = planSlots(scene);
-  m.tess.emplace(tessellateScene(scene, m.visible, m.slots.attributes, options));
+  m.tess.emplace(tessellateScene(scene, m.visible, m.slots, options));
   const Tessellation& tess = *m.tess;
   for (int f = 0; f < tess.faceCount(); ++f) out.grids.push_back(tess.faceGrid(f));
   flattenVertices(tess, m.visible, m.slots.sources, out);
@@ -472,7 +388,7 @@ void ScenePreparation::encodeFaces(const std::vector<int>* faces) {
     }
   }
   if (m.scene.precision == Precision::Auto)
-    out.exactInFloat = floatIsEnough(m.slots.attributes, out.faces, out.knots);
+    out.exactInFloat = floatIsEnough(m.slots.codes, out.faces, out.knots);
   else
     out.exactInFloat = m.scene.precision == Precision::Float;
   padEmptyBuffers(out);
@@ -546,7 +462,8 @@ shared::UniformBlock makeUniformBlock(const PreparedScene& prepared, int viewpor
       const int i = r * s.columns() + c;
       p.cells[i / 4][i % 4] = s.cells[r][c];
     }
-  for (int i = 0; i < prepared.slotCount; ++i) b.ramps[i] = prepared.ramps[i];
+  for (int i = 0; i < prepared.slotCount; ++i)
+    b.ramps[i] = prepared.displays[static_cast<std::size_t>(i)].ramp(s.attributes[static_cast<std::size_t>(i)]);
   return b;
 }
 
@@ -571,10 +488,13 @@ double floatKnotRatio(const std::vector<shared::FaceParams>& faces, const std::v
   return worst;
 }
 
-bool floatIsEnough(const std::vector<Attribute>& shown, const std::vector<shared::FaceParams>& faces,
+bool floatIsEnough(const std::vector<int>& shown, const std::vector<shared::FaceParams>& faces,
                    const std::vector<double>& knots) {
-  for (Attribute a : shown)
-    if (a != Attribute::Su && a != Attribute::Sv && a != Attribute::N) return false;
+  // Codes without a row (the fields, kAttrNone) are interpolated from vertices: float is enough for them.
+  for (int code : shown)
+    if (const AttributeRow* row = catalogueRow(code);
+        row && row->family == AttributeFamily::Surface && !row->floatIsEnough)
+      return false;
   return floatKnotRatio(faces, knots) <= kFloatKnotRatio;
 }
 

@@ -15,7 +15,7 @@ namespace {
 
 const std::string kExamples = std::string(AB_SOURCE_DIR) + "/examples/";
 const std::string kOnTerminal = std::string(AB_SOURCE_DIR) + "/tests/app/stderr_on_terminal.py";
-constexpr int kFrames = 12;
+constexpr int kFrames = 40;  // a phase of tens of milliseconds: redrawn every millisecond at delay 0
 
 std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
