@@ -1,6 +1,7 @@
 #include "io/cad_face.h"
 
 #include "base/input_error.h"
+#include "geometry/nurbs/offset_surface.h"
 #include "geometry/nurbs/reparam_nurbs_surface.h"
 
 #include <BRepTools.hxx>
@@ -125,20 +126,24 @@ struct Rect {
 
 // Largest distance between OpenCASCADE's surface and ours at a grid over the face's bounds, relative to
 // the size of the sampled points. Fractions avoid the midpoints and ends where the half-angle map and
-// the identity agree.
-double relativeMismatch(const Geom_Surface& occt, const Surface& ours, const Rect& r) {
+// the identity agree. `undefinedNormals`: an offset surface, NaN where its basis's normal is undefined (poles);
+// such points are left out; NaN when that leaves none.
+double relativeMismatch(const Geom_Surface& occt, const Surface& ours, const Rect& r, bool undefinedNormals = false) {
   constexpr double kFractions[] = {0.0, 0.13, 0.37, 0.61, 0.89, 1.0};
   double worst = 0.0, size = 0.0;
+  int compared = 0;
   for (double fu : kFractions)
     for (double fv : kFractions) {
       const double u = r.u0 + (r.u1 - r.u0) * fu, v = r.v0 + (r.v1 - r.v0) * fv;
-      const gp_Pnt p = occt.Value(u, v);
       const glm::dvec3 q = ours.evaluate(u, v).p;
+      if (undefinedNormals && std::isnan(q.x + q.y + q.z)) continue;
+      const gp_Pnt p = occt.Value(u, v);
+      ++compared;
       if (!std::isfinite(q.x + q.y + q.z)) return INFINITY;
       worst = std::max(worst, glm::length(q - glm::dvec3(p.X(), p.Y(), p.Z())));
       size = std::max({size, std::abs(p.X()), std::abs(p.Y()), std::abs(p.Z())});
     }
-  return worst / std::max(size, 1e-300);
+  return compared == 0 ? NAN : worst / std::max(size, 1e-300);
 }
 
 // The parameter maps that make `nurbs` reproduce `occt` at native (u,v): identity where GeomConvert kept
@@ -265,9 +270,9 @@ Handle(Geom_Surface) turnedToStart(const Handle(Geom_Surface) & basis, double an
   return {};
 }
 
-// Surface in native parameters over r, or null with `why`.
-std::shared_ptr<const Surface> convertSurface(const Handle(Geom_Surface) & located, const Rect& r, bool& angular,
-                                              std::string& why) {
+// A surface that is not an offset in native parameters over r, or null with `why`.
+std::shared_ptr<const Surface> convertBasis(const Handle(Geom_Surface) & located, const Rect& r, bool& angular,
+                                            std::string& why) {
   const Handle(Geom_Surface) basis = withoutTrim(located);
   Handle(Geom_BSplineSurface) b = Handle(Geom_BSplineSurface)::DownCast(basis);
   double du = 0.0, dv = 0.0;
@@ -306,6 +311,41 @@ std::shared_ptr<const Surface> convertSurface(const Handle(Geom_Surface) & locat
                   "deviation %.3g; GeomConvert approximates or reparameterizes it)",
                   mismatch);
     why = buf;
+  }
+  return s;
+}
+
+// Surface in native parameters over r, or null with `why`. An offset (Geom_OffsetSurface, nested ones and
+// rectangular trims between them included: their distances add up) becomes an OffsetSurface of its basis's exact
+// conversion, evaluated exactly from the basis (kernels/offset_eval.h), never GeomConvert's approximation.
+std::shared_ptr<const Surface> convertSurface(const Handle(Geom_Surface) & located, const Rect& r, bool& angular,
+                                              std::string& why) {
+  Handle(Geom_Surface) basis = withoutTrim(located);
+  double distance = 0.0;
+  bool offset = false;
+  while (auto o = Handle(Geom_OffsetSurface)::DownCast(basis)) {
+    distance += o->Offset();
+    basis = withoutTrim(o->BasisSurface());
+    offset = true;
+  }
+  if (!offset) return convertBasis(located, r, angular, why);
+  std::shared_ptr<const Surface> inner = convertBasis(basis, r, angular, why);
+  if (!inner) {
+    why = "the basis (" + surfaceTypeName(basis) + ") of the offset surface: " + why;
+    return nullptr;
+  }
+  auto s = std::make_shared<OffsetSurface>(std::move(inner), distance);
+  const double mismatch = relativeMismatch(*withoutTrim(located), *s, r, true);
+  if (std::isnan(mismatch)) {
+    why = "the basis of the offset surface has no normal at any sample (Su x Sv = 0)";
+    return nullptr;
+  }
+  if (!(mismatch <= kMatchTolerance)) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, "the offset of its basis surface deviates from OpenCASCADE's by %.3g (relative)",
+                  mismatch);
+    why = buf;
+    return nullptr;
   }
   return s;
 }

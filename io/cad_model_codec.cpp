@@ -1,5 +1,6 @@
 #include "io/cad_model_codec.h"
 
+#include "geometry/nurbs/offset_surface.h"
 #include "geometry/nurbs/reparam_nurbs_surface.h"
 #include "io/unconverted_surface.h"
 
@@ -13,7 +14,7 @@ namespace {
 
 constexpr char kMagic[8] = {'A', 'B', 'C', 'A', 'D', 'M', 'D', 'L'};
 
-enum class SurfaceCode : std::uint8_t { None = 0, Nurbs = 1, Reparam = 2 };
+enum class SurfaceCode : std::uint8_t { None = 0, Nurbs = 1, Reparam = 2, Offset = 3 };
 
 class ByteWriter {
  public:
@@ -101,39 +102,58 @@ std::shared_ptr<const NurbsSurface> getNurbs(ByteReader& r) {
       NurbsSurface::fromHomogeneous(p, q, std::move(ku), std::move(kv), nu, nv, std::move(cw)));
 }
 
-// The surface answers with its NURBS data (Surface::nurbsData): the NURBS itself, or a NURBS under the
-// half-angle parameter maps of a reparameterized CAD face.
-void putSurface(ByteWriter& w, const Surface* s) {
-  const std::optional<NurbsData> data = s ? s->nurbsData() : std::nullopt;
-  if (!data || !data->surface) {  // UnconvertedSurface (or none): the face keeps its index and domain
-    w.put(SurfaceCode::None);
-  } else if (static_cast<const Surface*>(data->surface) == s) {
-    w.put(SurfaceCode::Nurbs);
-    putNurbs(w, *data->surface);
-  } else {
-    w.put(SurfaceCode::Reparam);
-    putNurbs(w, *data->surface);
-    w.putDoubles(data->mapBreaksU);
-    w.putDoubles(data->mapBreaksV);
-  }
-}
-
 ParamMap getMap(ByteReader& r) {
   std::vector<double> breaks = r.getDoubles();
   return breaks.empty() ? ParamMap::identity() : ParamMap::halfAngle(std::move(breaks));
 }
 
+// A NURBS (Nurbs) or a NURBS under the half-angle parameter maps of a reparameterized CAD face (Reparam).
+void putBasis(ByteWriter& w, const NurbsData& data) {
+  const bool maps = !data.mapBreaksU.empty() || !data.mapBreaksV.empty();
+  w.put(maps ? SurfaceCode::Reparam : SurfaceCode::Nurbs);
+  putNurbs(w, *data.surface);
+  if (maps) {
+    w.putDoubles(data.mapBreaksU);
+    w.putDoubles(data.mapBreaksV);
+  }
+}
+
+std::shared_ptr<const Surface> getBasis(ByteReader& r, SurfaceCode code) {
+  std::shared_ptr<const NurbsSurface> n = getNurbs(r);
+  if (code == SurfaceCode::Nurbs) return n;
+  ParamMap mu = getMap(r);
+  ParamMap mv = getMap(r);
+  return std::make_shared<ReparamNurbsSurface>(std::move(n), std::move(mu), std::move(mv));
+}
+
+// The surface answers with its NURBS data (Surface::nurbsData): the NURBS itself, or a NURBS under the
+// half-angle parameter maps, or the offset of either (Offset: the distance, then the basis).
+void putSurface(ByteWriter& w, const Surface* s) {
+  const std::optional<NurbsData> data = s ? s->nurbsData() : std::nullopt;
+  if (!data || !data->surface) {  // UnconvertedSurface (or none): the face keeps its index and domain
+    w.put(SurfaceCode::None);
+    return;
+  }
+  if (data->offset != 0.0) {
+    w.put(SurfaceCode::Offset);
+    w.put(data->offset);
+  }
+  putBasis(w, *data);
+}
+
 std::shared_ptr<const Surface> getSurface(ByteReader& r, const ParamDomain& domain) {
-  switch (r.get<SurfaceCode>()) {
+  switch (const SurfaceCode code = r.get<SurfaceCode>()) {
     case SurfaceCode::None:
       return std::make_shared<UnconvertedSurface>(domain);
     case SurfaceCode::Nurbs:
-      return getNurbs(r);
-    case SurfaceCode::Reparam: {
-      std::shared_ptr<const NurbsSurface> n = getNurbs(r);
-      ParamMap mu = getMap(r);
-      ParamMap mv = getMap(r);
-      return std::make_shared<ReparamNurbsSurface>(std::move(n), std::move(mu), std::move(mv));
+    case SurfaceCode::Reparam:
+      return getBasis(r, code);
+    case SurfaceCode::Offset: {
+      const double distance = r.get<double>();
+      const SurfaceCode basis = r.get<SurfaceCode>();
+      if (basis != SurfaceCode::Nurbs && basis != SurfaceCode::Reparam)
+        throw std::runtime_error("CAD transfer: bad offset basis code");
+      return std::make_shared<OffsetSurface>(getBasis(r, basis), distance);
     }
   }
   throw std::runtime_error("CAD transfer: unknown surface code");

@@ -9,7 +9,8 @@
 // such as shared edges goes into a new section without touching the others; a change to an existing
 // section's payload bumps kCadModelVersion):
 //   "META"  length unit, properties (key/value strings), warnings
-//   "FACE"  faces: name, domain, surface (none | NURBS | NURBS through half-angle maps), trim loops
+//   "FACE"  faces: name, domain, surface (none | NURBS | NURBS through half-angle maps | offset of either:
+//           distance, then the basis), trim loops
 //   "EDGE"  B-rep edges (version 2): per edge degenerate flag, t, points, uses (face, uv); per face its
 //           boundary loops (edge, use, reversed). Absent: no topology (the faces keep empty boundaries).
 //   "FAIL"  the reader refused the file: message (then no other section is needed)
@@ -23,7 +24,7 @@
 
 namespace ab::cad {
 
-inline constexpr std::uint32_t kCadModelVersion = 2;  // 2: "EDGE" section
+inline constexpr std::uint32_t kCadModelVersion = 3;  // 2: "EDGE" section, 3: offset surfaces
 
 // What the child process sends: a model (its warnings included), or the reader's refusal.
 struct CadTransfer {

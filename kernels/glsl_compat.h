@@ -123,6 +123,10 @@
 #ifndef AB_SCENE_PARAM_MAPS
 #define AB_SCENE_PARAM_MAPS 1
 #endif
+// Whether the scene has offset faces (kFaceOffset: order-three basis derivatives per pixel).
+#ifndef AB_SCENE_OFFSETS
+#define AB_SCENE_OFFSETS 1
+#endif
 #ifndef AB_SCENE_PATCH_FACES
 #define AB_SCENE_PATCH_FACES 1
 #endif

@@ -99,6 +99,10 @@ struct BlockParams {
 AB_CONST int kFaceInterpolated = 0;  // no exact GPU form: per-vertex values
 AB_CONST int kFaceNurbs = 1;         // a NURBS (or a Bezier patch) in the knot and control point buffers
 AB_CONST int kFacePatches = 2;       // OpenSubdiv patches (PatchFace, SubPatch)
+AB_CONST int kFaceOffset = 3;        // S + d N of a NURBS (as kFaceNurbs) by the distance d at knots[offsetKnot]
+
+// The kinds evaluated from a NURBS in the knot and control point buffers (degrees, spans, parameter maps).
+AB_FUNC bool nurbsBasedFace(int kind) { return kind == kFaceNurbs || kind == kFaceOffset; }
 
 // One face of the model: what exact evaluation and the span overlay need. Indices point into the knot,
 // control point and break buffers.
@@ -110,7 +114,8 @@ struct FaceParams {
   // Native -> NURBS parameter maps (half-angle, geometry/nurbs/reparam_nurbs_surface.h): the map's breaks in the
   // knot buffer; count 0: identity.
   int firstMapU, mapCountU, firstMapV, mapCountV;
-  int firstBandLine, bandLineCount, facePad1, facePad2;  // the face's continuity band lines
+  int firstBandLine, bandLineCount;  // the face's continuity band lines
+  int offsetKnot, facePad2;          // kFaceOffset: where the offset distance is in the knot buffer
 };
 
 // One continuity band: a straight line of a face's parameter plane, u = value (direction 0, running along

@@ -59,6 +59,73 @@ AB_FUNC int findSpan(AB_KNOTS_PARAM int first, int p, int n, double t) {
   return low;
 }
 
+// A2.3 up to order nd <= 3, in both languages: d0..d3[j] are N_{span-p+j,p} and its first three derivatives (zero
+// above nd and above p). C++'s basisDerivatives is its order-two case; the GLSL offset kernel (offset_eval.h) takes
+// order three from it (its loops index arrays by the degree, so the fast order-two GLSL path below stays apart).
+AB_FUNC void basisDerivativesToOrder(AB_KNOTS_PARAM int first, int span, int p, double t, int nd,
+                                     AB_OUT_ARRAY(double, d0, kBasisSize), AB_OUT_ARRAY(double, d1, kBasisSize),
+                                     AB_OUT_ARRAY(double, d2, kBasisSize), AB_OUT_ARRAY(double, d3, kBasisSize)) {
+  double ndu[kBasisSize][kBasisSize];
+  double left[kBasisSize], right[kBasisSize];
+  ndu[0][0] = 1.0;
+  for (int j = 1; j <= p; ++j) {
+    left[j] = t - abKnots[first + span + 1 - j];
+    right[j] = abKnots[first + span + j] - t;
+    double saved = 0.0;
+    for (int r = 0; r < j; ++r) {
+      ndu[j][r] = right[r + 1] + left[j - r];  // lower triangle: knot differences
+      double temp = ndu[r][j - 1] / ndu[j][r];
+      ndu[r][j] = saved + right[r + 1] * temp;
+      saved = left[j - r] * temp;
+    }
+    ndu[j][j] = saved;
+  }
+  for (int j = 0; j <= p; ++j) {
+    d0[j] = ndu[j][p];
+    d1[j] = 0.0;
+    d2[j] = 0.0;
+    d3[j] = 0.0;
+  }
+  double a[2][kBasisSize];
+  for (int r = 0; r <= p; ++r) {
+    int s1 = 0, s2 = 1;
+    a[0][0] = 1.0;
+    for (int k = 1; k <= nd && k <= p; ++k) {
+      double d = 0.0;
+      int rk = r - k, pk = p - k;
+      if (r >= k) {
+        a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
+        d = a[s2][0] * ndu[rk][pk];
+      }
+      int j1 = rk >= -1 ? 1 : -rk;
+      int j2 = (r - 1 <= pk) ? k - 1 : p - r;
+      for (int j = j1; j <= j2; ++j) {
+        a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
+        d += a[s2][j] * ndu[rk + j][pk];
+      }
+      if (r <= pk) {
+        a[s2][k] = -a[s1][k - 1] / ndu[pk + 1][r];
+        d += a[s2][k] * ndu[r][pk];
+      }
+      if (k == 1)
+        d1[r] = d;
+      else if (k == 2)
+        d2[r] = d;
+      else
+        d3[r] = d;
+      int tmp = s1;
+      s1 = s2;
+      s2 = tmp;
+    }
+  }
+  double f = double(p);
+  for (int j = 0; j <= p; ++j) d1[j] *= f;
+  f *= double(p - 1);
+  for (int j = 0; j <= p; ++j) d2[j] *= f;
+  f *= double(p - 2);
+  for (int j = 0; j <= p; ++j) d3[j] *= f;
+}
+
 #if defined(__cplusplus)
 // A2.2: the basis values alone, b[j] = N_{span-p+j,p}(t), with the same operations in the same order as
 // basisDerivatives' value column (so NurbsSurface::position is bit for bit evaluate().p).
@@ -82,60 +149,8 @@ AB_FUNC void basisValues(AB_KNOTS_PARAM int first, int span, int p, double t, AB
 // (zero where p < 2).
 AB_FUNC void basisDerivatives(AB_KNOTS_PARAM int first, int span, int p, double t, AB_OUT_ARRAY(double, d0, kBasisSize),
                               AB_OUT_ARRAY(double, d1, kBasisSize), AB_OUT_ARRAY(double, d2, kBasisSize)) {
-  double ndu[kBasisSize][kBasisSize];
-  double left[kBasisSize], right[kBasisSize];
-  ndu[0][0] = 1.0;
-  for (int j = 1; j <= p; ++j) {
-    left[j] = t - abKnots[first + span + 1 - j];
-    right[j] = abKnots[first + span + j] - t;
-    double saved = 0.0;
-    for (int r = 0; r < j; ++r) {
-      ndu[j][r] = right[r + 1] + left[j - r];  // lower triangle: knot differences
-      double temp = ndu[r][j - 1] / ndu[j][r];
-      ndu[r][j] = saved + right[r + 1] * temp;
-      saved = left[j - r] * temp;
-    }
-    ndu[j][j] = saved;
-  }
-  for (int j = 0; j <= p; ++j) {
-    d0[j] = ndu[j][p];
-    d1[j] = 0.0;
-    d2[j] = 0.0;
-  }
-  double a[2][kBasisSize];
-  for (int r = 0; r <= p; ++r) {
-    int s1 = 0, s2 = 1;
-    a[0][0] = 1.0;
-    for (int k = 1; k <= 2 && k <= p; ++k) {
-      double d = 0.0;
-      int rk = r - k, pk = p - k;
-      if (r >= k) {
-        a[s2][0] = a[s1][0] / ndu[pk + 1][rk];
-        d = a[s2][0] * ndu[rk][pk];
-      }
-      int j1 = rk >= -1 ? 1 : -rk;
-      int j2 = (r - 1 <= pk) ? k - 1 : p - r;
-      for (int j = j1; j <= j2; ++j) {
-        a[s2][j] = (a[s1][j] - a[s1][j - 1]) / ndu[pk + 1][rk + j];
-        d += a[s2][j] * ndu[rk + j][pk];
-      }
-      if (r <= pk) {
-        a[s2][k] = -a[s1][k - 1] / ndu[pk + 1][r];
-        d += a[s2][k] * ndu[r][pk];
-      }
-      if (k == 1)
-        d1[r] = d;
-      else
-        d2[r] = d;
-      int tmp = s1;
-      s1 = s2;
-      s2 = tmp;
-    }
-  }
-  double f = double(p);
-  for (int j = 0; j <= p; ++j) d1[j] *= f;
-  f *= double(p - 1);
-  for (int j = 0; j <= p; ++j) d2[j] *= f;
+  double unused[kBasisSize];
+  basisDerivativesToOrder(AB_KNOTS_ARG(abKnots) first, span, p, t, 2, d0, d1, d2, unused);
 }
 #else
 // GLSL: the same basis and derivatives through the Cox-de Boor triangle (A2.2) that keeps the basis of

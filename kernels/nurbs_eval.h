@@ -8,6 +8,7 @@
 #include "kernels/attribute_formulas.h"
 #include "kernels/gpu_layout.h"
 #include "kernels/nurbs_basis.h"
+#include "kernels/offset_eval.h"
 #include "kernels/patch_eval.h"
 #endif
 
@@ -31,12 +32,22 @@ AB_FUNC double mapParameter(AB_KNOTS_PARAM int first, int count, double t, AB_OU
   return mid + d * tx / (2.0 * c);
 }
 
+// The third derivative of mapParameter's map from its first two (tan((t-m)/2) = dds / ds), as ParamMap::at gives it;
+// 0 for the identity.
+AB_FUNC double mapThirdDerivative(int count, double ds, double dds) {
+  if (count < 2) return 0.0;
+  double tx = dds / ds;
+  return dds * tx + 0.5 * ds * (1.0 + tx * tx);
+}
+
+AB_FUNC double knotAt(AB_KNOTS_PARAM int i) { return abKnots[i]; }
+
 // P and derivatives up to order two of face `face` at native (u,v). `span`: the NURBS knot spans (u, v) to
 // evaluate in, from the fragment's triangle (PreparedScene::triangleSpans, kBindingTriangleSpans; the triangle lies in
 // them, so a point on a knot line gets the triangle's one-sided limit), -1: search the span at (u,v) (scenes
 // whose triangles all know their spans compile without the search, AB_SCENE_SPAN_SEARCH). Returns false when
-// the face is neither a NURBS (FaceParams::kind kFaceNurbs, degree 1..kMaxShaderDegree) nor a patch face
-// (patch_eval.h).
+// the face is neither a NURBS (FaceParams::kind kFaceNurbs, degree 1..kMaxShaderDegree), nor the offset of one
+// (kFaceOffset: its basis's order-three derivatives, then offset_eval.h), nor a patch face (patch_eval.h).
 AB_FUNC bool evaluateFace(AB_CTX int face, double u, double v, ivec2 span, AB_OUT(SurfaceDerivs) s) {
   FaceParams fp = AB_FACE(face);
 #if AB_SCENE_PATCH_FACES != 0
@@ -45,7 +56,7 @@ AB_FUNC bool evaluateFace(AB_CTX int face, double u, double v, ivec2 span, AB_OU
 #if AB_SCENE_NURBS == 0
   return false;
 #else
-  if (fp.kind != kFaceNurbs) return false;
+  if (fp.kind != kFaceNurbs && fp.kind != kFaceOffset) return false;
   double dsu = 1.0, ddsu = 0.0, dsv = 1.0, ddsv = 0.0;
 #if AB_SCENE_PARAM_MAPS != 0
   u = mapParameter(AB_KNOTS_ARG(ctx.knots) fp.firstMapU, fp.mapCountU, u, dsu, ddsu);
@@ -55,6 +66,17 @@ AB_FUNC bool evaluateFace(AB_CTX int face, double u, double v, ivec2 span, AB_OU
 #if AB_SCENE_SPAN_SEARCH != 0
   if (spanU < 0) spanU = findSpan(AB_KNOTS_ARG(ctx.knots) fp.firstKnotU, fp.degreeU, fp.countU - 1, u);
   if (spanV < 0) spanV = findSpan(AB_KNOTS_ARG(ctx.knots) fp.firstKnotV, fp.degreeV, fp.countV - 1, v);
+#endif
+#if AB_SCENE_OFFSETS != 0
+  if (fp.kind == kFaceOffset) {
+    dvec3 a = dvec3(dsu, ddsu, mapThirdDerivative(fp.mapCountU, dsu, ddsu));
+    dvec3 b = dvec3(dsv, ddsv, mapThirdDerivative(fp.mapCountV, dsv, ddsv));
+    SurfaceDerivs3 n = nurbsDerivs3InSpans(AB_KNOTS_ARG(ctx.knots) fp.firstKnotU, AB_KNOTS_ARG(ctx.knots) fp.firstKnotV,
+                                           AB_CPS_ARG(ctx.controlPoints) fp.firstControlPoint, fp.degreeU, fp.degreeV,
+                                           fp.countU, spanU, spanV, u, v);
+    s = offsetDerivatives(chainDerivs3(n, a, b), knotAt(AB_KNOTS_ARG(ctx.knots) fp.offsetKnot));
+    return true;
+  }
 #endif
   s = evaluateNurbsInSpans(AB_KNOTS_ARG(ctx.knots) fp.firstKnotU, AB_KNOTS_ARG(ctx.knots) fp.firstKnotV,
                            AB_CPS_ARG(ctx.controlPoints) fp.firstControlPoint, fp.degreeU, fp.degreeV, fp.countU, spanU,

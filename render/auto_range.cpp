@@ -76,6 +76,22 @@ double attributeNoiseFloor(Attribute a, double modelSize) {
   }
 }
 
+double attributeFlatFloor(Attribute a, double modelSize) {
+  if (!(modelSize > 0.0) || !std::isfinite(modelSize)) return 0.0;
+  switch (a) {
+    case Attribute::Su:
+    case Attribute::Sv:
+    case Attribute::Suv:
+    case Attribute::Suu:
+    case Attribute::Svv:
+      return 1e-6 * modelSize;
+    case Attribute::N:
+      return 1e-6 * modelSize * modelSize;
+    default:
+      return attributeNoiseFloor(a, modelSize);
+  }
+}
+
 namespace {
 
 // The samples a range can use (finite, of positive weight, positive on a log scale), noise snapped to 0.
@@ -171,7 +187,7 @@ bool onlyNoise(const UsableSamples& u, double noiseFloor) {
 }  // namespace
 
 ResolvedRange resolveAttributeRange(const AttributeSpec& spec, const std::vector<WeightedValue>& samples,
-                                    double noiseFloor, const std::string& sceneFile) {
+                                    double noiseFloor, const std::string& sceneFile, double flatFloor) {
   UsableSamples u = usableSamples(spec, samples, noiseFloor);
   ResolvedRange r;
   if (spec.range.kind == RangeKind::Explicit) {
@@ -188,7 +204,7 @@ ResolvedRange resolveAttributeRange(const AttributeSpec& spec, const std::vector
     r.rule = RangeRule::Flat;
     r.flatValue = std::numeric_limits<double>::quiet_NaN();
     return r;  // nothing to show: the default [0, 1]
-  } else if (onlyNoise(u, noiseFloor)) {
+  } else if (onlyNoise(u, std::max(noiseFloor, flatFloor))) {
     r.lo = u.dataLo;
     r.hi = u.dataHi;
     makeFlat(r, spec, noiseFloor);

@@ -45,11 +45,16 @@ inline constexpr double kRelativeNoise = 1e-6;
 // attributes: 0 (they are flat only when constant).
 double attributeNoiseFloor(Attribute a, double modelSize);
 
+// The absolute spread under which a data-derived range is flat whatever its relative spread: the noise floor of
+// curvatures; for lengths (|Su|, |Sv|, |Suv|, |Suu|, |Svv|) 1e-6 * L and for |N| = |Su x Sv| 1e-6 * L^2 (L the
+// model size), so that an attribute that is 0 up to round-off (|Suv| of a tube, 1e-12) is flat too; 0 otherwise.
+double attributeFlatFloor(Attribute a, double modelSize);
+
 // Resolves the range of `spec` from `samples` (any order; copied where a quantile needs reordering).
-// `noiseFloor` as attributeNoiseFloor. Throws InputError (scene file) for a log scale without positive
-// samples.
+// `noiseFloor` as attributeNoiseFloor, `flatFloor` as attributeFlatFloor (the larger of the two counts). Throws
+// InputError (scene file) for a log scale without positive samples.
 ResolvedRange resolveAttributeRange(const AttributeSpec& spec, const std::vector<WeightedValue>& samples,
-                                    double noiseFloor, const std::string& sceneFile);
+                                    double noiseFloor, const std::string& sceneFile, double flatFloor = 0.0);
 
 // What the legend and `render -v` say about the rule: "auto 2-98%", "minmax", "manual", "percentile 1-99%",
 // "stops", "flat".

@@ -47,8 +47,8 @@ std::string shaderPrelude(const std::string& defines) {
                                 shaders::kBuffersGlsl, shaders::kNurbsBasisH})
     s.append(part).append("\n");
   s.append(patchBasisSource()).append("\n");
-  for (std::string_view part :
-       {shaders::kPatchEvalH, shaders::kAttributeFormulasH, shaders::kNurbsEvalH, shaders::kAttributeBlocksH})
+  for (std::string_view part : {shaders::kPatchEvalH, shaders::kAttributeFormulasH, shaders::kOffsetEvalH,
+                                shaders::kNurbsEvalH, shaders::kAttributeBlocksH})
     s.append(part).append("\n");
   return s;
 }

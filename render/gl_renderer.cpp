@@ -286,21 +286,24 @@ void GlRenderer::setScene(const PreparedScene& scene) {
   // What kinds of exact evaluation the scene's faces need (kernels/glsl_compat.h): the programs leave out
   // the others.
   const bool nurbs =
-      std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return f.kind == shared::kFaceNurbs; });
+      std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return shared::nurbsBasedFace(f.kind); });
+  const bool offsets =
+      std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return f.kind == shared::kFaceOffset; });
   const bool maps =
       std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return f.mapCountU >= 2 || f.mapCountV >= 2; });
   const bool spansComplete = scene.triangleSpans.size() * 3 >= scene.indices.size();
   // Every triangle's control block as flat inputs (kernels/nurbs_basis.h) where the spans are known and the
   // block fits the fragment inputs beside the others: (p+1)(q+1) float vec4s up to degree 2.
-  const bool flatSpan =
-      nurbs && spansComplete && scene.trianglesWithoutSpans == 0 && scene.exactInFloat && scene.exactDegree <= 2;
+  const bool flatSpan = nurbs && !offsets && spansComplete && scene.trianglesWithoutSpans == 0 && scene.exactInFloat &&
+                        scene.exactDegree <= 2;
   const bool patches =
       std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return f.kind == shared::kFacePatches; });
-  m.sceneDefines +=
-      std::string("#define AB_SCENE_NURBS ") + (nurbs ? "1" : "0") + "\n#define AB_SCENE_PARAM_MAPS " +
-      (maps ? "1" : "0") + "\n#define AB_SCENE_PATCH_FACES " + (patches ? "1" : "0") +
-      "\n#define AB_SCENE_SPAN_SEARCH " + (scene.trianglesWithoutSpans > 0 || !spansComplete ? "1" : "0") +
-      "\n#define AB_CORNER_VALUES 1\n#define AB_RAMP_TABLE 1\n#define AB_FLAT_SPAN " + (flatSpan ? "1" : "0") + "\n";
+  m.sceneDefines += std::string("#define AB_SCENE_NURBS ") + (nurbs ? "1" : "0") + "\n#define AB_SCENE_PARAM_MAPS " +
+                    (maps ? "1" : "0") + "\n#define AB_SCENE_OFFSETS " + (offsets ? "1" : "0") +
+                    "\n#define AB_SCENE_PATCH_FACES " + (patches ? "1" : "0") + "\n#define AB_SCENE_SPAN_SEARCH " +
+                    (scene.trianglesWithoutSpans > 0 || !spansComplete ? "1" : "0") +
+                    "\n#define AB_CORNER_VALUES 1\n#define AB_RAMP_TABLE 1\n#define AB_FLAT_SPAN " +
+                    (flatSpan ? "1" : "0") + "\n";
   m.programs.clear();
   m.params.emplace();
   m.vertices.emplace(scene.vertices);

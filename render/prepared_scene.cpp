@@ -136,7 +136,7 @@ void encodeFace(const ModelFace& face, const FaceGrid& g, GpuEncodingCache& cach
   out.faces.push_back(fp);
   out.patchFaces.push_back(pf);
   out.patchSurfaces.push_back(fp.kind == shared::kFacePatches ? face.surface : nullptr);
-  if (fp.kind == shared::kFaceNurbs) out.exactDegree = std::max({out.exactDegree, fp.degreeU, fp.degreeV});
+  if (shared::nurbsBasedFace(fp.kind)) out.exactDegree = std::max({out.exactDegree, fp.degreeU, fp.degreeV});
   if (fp.kind != shared::kFaceInterpolated)
     out.exactFaces += 1;
   else
@@ -271,9 +271,11 @@ void resolveRanges(const Scene& scene, const SurfaceModel& visible, const Tessel
         for (std::size_t i = 0; i < p.values.size(); ++i)
           lineSamples.push_back({lineAttributeValue(spec.line, p, i), 1.0});
     const bool onLines = spec.line != LineAttribute::None;
-    const double noiseFloor = onLines || spec.field >= 0 ? 0.0 : attributeNoiseFloor(spec.attribute, modelSize);
-    out.ranges.push_back(
-        resolveAttributeRange(spec, onLines ? lineSamples : samples[sources[s].sample], noiseFloor, scene.file));
+    const bool geometric = !onLines && spec.field < 0;
+    const double noiseFloor = geometric ? attributeNoiseFloor(spec.attribute, modelSize) : 0.0;
+    const double flatFloor = geometric ? attributeFlatFloor(spec.attribute, modelSize) : 0.0;
+    out.ranges.push_back(resolveAttributeRange(spec, onLines ? lineSamples : samples[sources[s].sample], noiseFloor,
+                                               scene.file, flatFloor));
     out.ramps.push_back(makeRampParams(spec, out.ranges.back().lo, out.ranges.back().hi, rampAttributeCode(spec)));
   }
 }
@@ -304,7 +306,7 @@ void computeTriangleSpans(const Tessellation& tess, PreparedScene& out) {
   for (std::size_t t = 0; t < nt; ++t) {
     const std::uint32_t* tri = out.indices.data() + 3 * t;
     const shared::FaceParams& fp = out.faces[static_cast<std::size_t>(tess.faceIds()[tri[0]])];
-    if (fp.kind != shared::kFaceNurbs) continue;
+    if (!shared::nurbsBasedFace(fp.kind)) continue;
     const double u[3] = {tess.u()[tri[0]], tess.u()[tri[1]], tess.u()[tri[2]]};
     const double v[3] = {tess.v()[tri[0]], tess.v()[tri[1]], tess.v()[tri[2]]};
     glm::ivec2& r = out.triangleSpans[t];
@@ -482,7 +484,7 @@ shared::UniformBlock makeUniformBlock(const PreparedScene& prepared, int viewpor
 double floatKnotRatio(const std::vector<shared::FaceParams>& faces, const std::vector<double>& knots) {
   double worst = 0.0;
   for (const shared::FaceParams& f : faces) {
-    if (f.kind != shared::kFaceNurbs) continue;
+    if (!shared::nurbsBasedFace(f.kind)) continue;
     for (int dir = 0; dir < 2; ++dir) {
       const int first = dir == 0 ? f.firstKnotU : f.firstKnotV;
       const int count = (dir == 0 ? f.countU + f.degreeU : f.countV + f.degreeV) + 1;

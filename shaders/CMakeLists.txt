@@ -9,6 +9,7 @@ set(AB_SHADER_SOURCES
   ../kernels/nurbs_basis.h
   ../kernels/patch_eval.h
   ../kernels/attribute_formulas.h
+  ../kernels/offset_eval.h
   ../kernels/nurbs_eval.h
   ../kernels/attribute_blocks.h
   buffers.glsl

@@ -81,10 +81,12 @@ struct SpanLayout {
 
 // The NURBS behind a patch, for exact per-pixel evaluation and knot listings: the surface in its own
 // parameters and the breaks of the native -> NURBS half-angle maps (empty: identity; see
-// geometry/nurbs/reparam_nurbs_surface.h).
+// geometry/nurbs/reparam_nurbs_surface.h). offset != 0: the patch is not that surface but its offset S + offset N
+// (geometry/nurbs/offset_surface.h), which shares its knots and parameters.
 struct NurbsData {
   const NurbsSurface* surface = nullptr;
   std::vector<double> mapBreaksU, mapBreaksV;
+  double offset = 0.0;
 };
 
 // The control-mesh face a limit patch belongs to: the mesh's identity and the face's corner vertices in

@@ -17,11 +17,11 @@
 
 namespace ab {
 
-// The surface's NURBS when its parameters are the NURBS's own (no half-angle maps), else null: what can
-// be edited and written as OBJ free-form without changing any (u,v).
+// The surface's NURBS when it is that NURBS in the NURBS's own parameters (no half-angle maps, no offset), else
+// null: what can be edited and written as OBJ free-form without changing any (u,v).
 inline const NurbsSurface* plainNurbs(const Surface& surface) {
   const std::optional<NurbsData> d = surface.nurbsData();
-  return d && d->mapBreaksU.empty() && d->mapBreaksV.empty() ? d->surface : nullptr;
+  return d && d->mapBreaksU.empty() && d->mapBreaksV.empty() && d->offset == 0.0 ? d->surface : nullptr;
 }
 
 enum class ParamDirection { U, V };

@@ -1,8 +1,9 @@
 // The NURBS kinds' GPU encoding (Surface::encodeForGpu): knots, the native -> NURBS parameter maps' breaks
-// and the homogeneous control points, for kernels/nurbs_eval.h, at every degree NurbsSurface takes (the GL program's
-// arrays are sized by the scene's largest degree).
+// and the homogeneous control points (and an offset surface's distance), for kernels/nurbs_eval.h, at every degree
+// NurbsSurface takes (the GL program's arrays are sized by the scene's largest degree).
 #include "geometry/model/gpu_encoding.h"
 #include "geometry/nurbs/nurbs_surface.h"
+#include "geometry/nurbs/offset_surface.h"
 #include "geometry/nurbs/reparam_nurbs_surface.h"
 
 namespace ab {
@@ -30,7 +31,11 @@ int encodeNurbsForGpu(const NurbsData& data, GpuFaceEncoder& out) {
   out.knots.insert(out.knots.end(), nurbs.knotsV().begin(), nurbs.knotsV().end());
   out.controlPoints.insert(out.controlPoints.end(), nurbs.homogeneousControlPoints().begin(),
                            nurbs.homogeneousControlPoints().end());
-  return shared::kFaceNurbs;
+  if (data.offset == 0.0) return shared::kFaceNurbs;
+  // An offset surface (kernels/offset_eval.h): the distance goes into the knot buffer, a double like the knots.
+  fp.offsetKnot = static_cast<int>(out.knots.size());
+  out.knots.push_back(data.offset);
+  return shared::kFaceOffset;
 }
 
 int NurbsSurface::encodeForGpu(const ParamDomain&, GpuFaceEncoder& out) const {
@@ -38,6 +43,10 @@ int NurbsSurface::encodeForGpu(const ParamDomain&, GpuFaceEncoder& out) const {
 }
 
 int ReparamNurbsSurface::encodeForGpu(const ParamDomain&, GpuFaceEncoder& out) const {
+  return encodeNurbsForGpu(*nurbsData(), out);
+}
+
+int OffsetSurface::encodeForGpu(const ParamDomain&, GpuFaceEncoder& out) const {
   return encodeNurbsForGpu(*nurbsData(), out);
 }
 

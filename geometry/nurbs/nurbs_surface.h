@@ -97,7 +97,7 @@ void basisThirdDerivatives(const std::vector<double>& knots, int span, int degre
                            double d3[kMaxNurbsDegree + 1]);
 
 // The GPU encoding of a NURBS under its parameter maps (the NURBS kinds' Surface::encodeForGpu): kFaceNurbs, or
-// kFaceInterpolated above the shaders' degree limit (kMaxShaderDegree).
+// kFaceOffset for the offset of one (NurbsData::offset != 0).
 int encodeNurbsForGpu(const NurbsData& data, GpuFaceEncoder& out);
 
 }  // namespace ab

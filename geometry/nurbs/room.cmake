@@ -1,9 +1,9 @@
-# nurbs: exact rational NURBS (Piegl & Tiller), the half-angle reparameterized CAD faces, the batch
+# nurbs: exact rational NURBS (Piegl & Tiller), the half-angle reparameterized CAD faces, offsets of both, the batch
 # evaluator and its SIMD kernels, control-point and knot editing, and their GPU encoding.
 ab_geometry_room(nurbs
-  PUBLIC_HEADERS nurbs_batch.h nurbs_edit.h nurbs_surface.h reparam_nurbs_surface.h
+  PUBLIC_HEADERS nurbs_batch.h nurbs_edit.h nurbs_surface.h offset_surface.h reparam_nurbs_surface.h
   PRIVATE_HEADERS internal/nurbs_batch_kernels.h internal/nurbs_batch_kernels.inc
-  SOURCES nurbs_batch.cpp nurbs_edit.cpp nurbs_gpu.cpp nurbs_surface.cpp reparam_nurbs_surface.cpp)
+  SOURCES nurbs_batch.cpp nurbs_edit.cpp nurbs_gpu.cpp nurbs_surface.cpp offset_surface.cpp reparam_nurbs_surface.cpp)
 
 # The batch kernels (internal/nurbs_batch_kernels.h): no errno from sqrt and no trapping maths (so that the
 # sqrt and select loops vectorise), and FMA contraction where the target has FMA (the contract is agreement

@@ -5,6 +5,7 @@ ab_add_test(geometry_tests
     nurbs/nurbs_batch_test.cpp
     nurbs/nurbs_edit_test.cpp
     nurbs/nurbs_surface_test.cpp
+    nurbs/offset_surface_test.cpp
     nurbs/reparam_nurbs_surface_test.cpp
     subdiv/subdiv_patch_table_test.cpp
     subdiv/subdiv_surface_test.cpp

@@ -75,6 +75,7 @@ void expectSameModel(const SurfaceModel& a, const SurfaceModel& b) {
       EXPECT_EQ(n->surface->homogeneousControlPoints(), m->surface->homogeneousControlPoints()) << at;
       EXPECT_EQ(n->mapBreaksU, m->mapBreaksU) << at;
       EXPECT_EQ(n->mapBreaksV, m->mapBreaksV) << at;
+      EXPECT_TRUE(same(n->offset, m->offset)) << at;
     }
     for (double s : {0.0, 0.17, 0.5, 0.91, 1.0})
       for (double t : {0.0, 0.33, 0.72, 1.0}) {
@@ -86,7 +87,8 @@ void expectSameModel(const SurfaceModel& a, const SurfaceModel& b) {
 }
 
 TEST(CadModelCodec, IsolatedReadEqualsInProcessReadOnTheSampleFiles) {
-  for (const char* name : {"cad_sample.step", "cad_sample.igs", "screw.step", "face_recognition_sample_part.stp"}) {
+  for (const char* name : {"cad_sample.step", "cad_sample.igs", "screw.step", "face_recognition_sample_part.stp",
+                           "bug23171_tube_surf.igs"}) {
     SCOPED_TRACE(name);
     const SurfaceModel isolated = readCadFile(kData + "/" + name), direct = readCadFileInProcess(kData + "/" + name);
     EXPECT_EQ(isolated.source, kData + "/" + name);

@@ -22,7 +22,9 @@
 #include <BRep_Tool.hxx>
 #include <GeomLProp_SLProps.hxx>
 #include <Geom_BSplineSurface.hxx>
+#include <Geom_CylindricalSurface.hxx>
 #include <Geom_OffsetSurface.hxx>
+#include <Geom_RectangularTrimmedSurface.hxx>
 #include <IGESControl_Controller.hxx>
 #include <IGESControl_Reader.hxx>
 #include <IGESControl_Writer.hxx>
@@ -42,6 +44,7 @@
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Face.hxx>
 #include <gp_Cylinder.hxx>
+#include <gp_Pln.hxx>
 #include <gp_Torus.hxx>
 
 #include <gtest/gtest.h>
@@ -429,43 +432,116 @@ TEST(CadReader, HighDegreeRealFilesMatchOcctOnEveryFace) {
   }
 }
 
-// An offset of a B-spline: GeomConvert only approximates it, so it is skipped (docs/cad-import.md).
-TopoDS_Face offsetFace() {
-  return BRepBuilderAPI_MakeFace(new Geom_OffsetSurface(highDegreePatch(3, 3), 0.3), 1e-7).Face();
-}
-
-TEST(CadReader, NoConvertibleFaceIsOneInputError) {
+// Offsets of B-splines (a trimmed one too), of an offset (OCCT adds the distances) and of a cylinder (the
+// basis through the half-angle map) are OffsetSurfaces of their basis's exact conversion, equal to OCCT's
+// Geom_OffsetSurface to 1e-9 through both writers.
+TEST(CadReader, OffsetSurfacesAreExactOffsetsOfTheirBasis) {
   TopoDS_Compound c;
   BRep_Builder b;
   b.MakeCompound(c);
-  b.Add(c, offsetFace());
-  b.Add(c, offsetFace());
-  const std::string path = writeStep(c, scratch() / "offsets.step");
+  const Handle(Geom_Surface) patch = highDegreePatch(3, 3);
+  b.Add(c, BRepBuilderAPI_MakeFace(new Geom_OffsetSurface(patch, 0.3), 1e-7).Face());
+  b.Add(c,
+        BRepBuilderAPI_MakeFace(new Geom_OffsetSurface(new Geom_OffsetSurface(highDegreePatch(5, 4), 0.1), -0.25), 1e-7)
+            .Face());
+  b.Add(c,
+        BRepBuilderAPI_MakeFace(
+            new Geom_OffsetSurface(new Geom_RectangularTrimmedSurface(highDegreePatch(11, 2), 0.1, 0.8, 0.2, 0.9), 0.2),
+            1e-7)
+            .Face());
+  b.Add(c, BRepBuilderAPI_MakeFace(new Geom_OffsetSurface(new Geom_CylindricalSurface(gp_Ax3(), 2.0), 0.5), 0.3, 2.9,
+                                   -1.0, 1.0, 1e-7)
+               .Face());
+  const fs::path dir = scratch();
+  for (const std::string& path : {writeStep(c, dir / "offsets.step"), writeIges(c, dir / "offsets.igs")}) {
+    SCOPED_TRACE(path);
+    const SurfaceModel m = loadModel(path);
+    std::string kinds;
+    for (const ModelFace& f : m.faces) kinds += f.surface->kind() + "; ";
+    // OCCT's IGES writer leaves the offset cylinder out (STEP keeps it: the half-angle basis).
+    const bool iges = path.ends_with(".igs");
+    ASSERT_EQ(m.faces.size(), iges ? 3u : 4u) << kinds;
+    if (!iges) EXPECT_NE(m.faces[3].surface->kind().find("angular"), std::string::npos) << kinds;
+    for (const ModelFace& f : m.faces) {
+      EXPECT_EQ(f.surface->kind().rfind("offset of ", 0), 0u) << f.surface->kind();
+      ASSERT_TRUE(f.surface->nurbsData());
+      EXPECT_NE(f.surface->nurbsData()->offset, 0.0);
+    }
+    EXPECT_NEAR(m.faces[1].surface->nurbsData()->offset, -0.15, 1e-12);
+    compareModel(m, path);
+  }
+}
+
+// OpenCASCADE's bug23171_tube_surf.igs (tests/data/README.md): a tube of two offset surfaces of surfaces of
+// revolution, each face exact and equal to OCCT.
+TEST(CadReader, OffsetTubeIsExactOnEveryFace) {
+  const std::string path = (fs::path(AB_TEST_DATA_DIR) / "bug23171_tube_surf.igs").string();
+  const SurfaceModel m = loadModel(path);
+  ASSERT_EQ(m.faces.size(), 2u);
+  for (const ModelFace& f : m.faces) {
+    EXPECT_EQ(f.surface->kind().rfind("offset of ", 0), 0u) << f.surface->kind();
+    EXPECT_NE(f.surface->nurbsData()->offset, 0.0);
+  }
+  compareModel(m, path);
+}
+
+// Every kind converts exactly now (offsets included). What stays unconvertible is a face whose file is broken as a
+// fuzzing mutant broke tests/data/cad_skipped_face.step: its ADVANCED_FACE lists its plane as its bound, so OCCT
+// reads an unbounded plane. Writes `faces` unit squares (the first `broken` of them broken) and a box.
+std::string stepWithBrokenFaces(const fs::path& path, int faces, int broken, bool box) {
+  TopoDS_Compound c;
+  BRep_Builder b;
+  b.MakeCompound(c);
+  for (int i = 0; i < faces; ++i)
+    b.Add(c, BRepBuilderAPI_MakeFace(gp_Pln(gp_Pnt(0, 0, i), gp_Dir(0, 0, 1)), 0, 1, 0, 1));
+  if (box) b.Add(c, BRepPrimAPI_MakeBox(1, 1, 1).Shape());
+  writeStep(c, path);
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string s = text.str();
+  std::size_t at = 0;
+  for (int i = 0; i < broken; ++i) {
+    at = s.find("ADVANCED_FACE('',(#", at);
+    EXPECT_NE(at, std::string::npos);
+    // ADVANCED_FACE('',(#bounds),#surface,...): the bound list names the face's surface instead.
+    const std::size_t from = at + 19, to = s.find(')', from), surface = to + 3, end = s.find(',', surface);
+    s.replace(from, to - from, s.substr(surface, end - surface));
+    at = from;
+  }
+  std::ofstream(path) << s;
+  return path.string();
+}
+
+TEST(CadReader, NoConvertibleFaceIsOneInputError) {
+  const std::string path = stepWithBrokenFaces(scratch() / "unconvertible.step", 2, 2, false);
   try {
     (void)loadModel(path);
     ADD_FAILURE() << "no InputError";
   } catch (const InputError& e) {
     EXPECT_EQ(e.file(), path);
-    EXPECT_EQ(std::string(e.what()).find(path + ": no face could be converted: face 0 (offset): "), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).find(path + ": no face could be converted: face 0 (plane): "), 0u) << e.what();
     EXPECT_NE(std::string(e.what()).find("(and 1 more face)"), std::string::npos) << e.what();
   }
 }
 
 TEST(CadReader, UnconvertibleFaceKeepsItsIndexAndIsReported) {
-  TopoDS_Compound c;
-  BRep_Builder b;
-  b.MakeCompound(c);
-  b.Add(c, offsetFace());
-  b.Add(c, BRepPrimAPI_MakeBox(1, 1, 1).Shape());
-  const std::string path = writeStep(c, scratch() / "offset.step");
+  const std::string path = stepWithBrokenFaces(scratch() / "unconvertible_and_box.step", 1, 1, true);
   const SurfaceModel m = readCadFile(path);
   ASSERT_EQ(m.faces.size(), 7u);
-  EXPECT_EQ(m.faces[0].surface->kind(), "unconverted");
-  EXPECT_TRUE(std::isnan(m.faces[0].surface->evaluate(0.5, 0.5).p.x));
-  EXPECT_EQ(m.faces[0].domain.u1, 1.0);
+  std::size_t skipped = m.faces.size();
+  for (std::size_t i = 0; i < m.faces.size(); ++i)
+    if (m.faces[i].surface->kind() == "unconverted") {
+      EXPECT_EQ(skipped, m.faces.size()) << "one face only";
+      skipped = i;
+    } else {
+      EXPECT_TRUE(m.faces[i].surface->nurbsData().has_value());
+    }
+  ASSERT_LT(skipped, m.faces.size());
+  EXPECT_TRUE(std::isnan(m.faces[skipped].surface->evaluate(0.5, 0.5).p.x));
   ASSERT_NE(property(m, "skipped faces"), nullptr);
-  EXPECT_EQ(property(m, "skipped faces")->rfind("1 (faces 0;", 0), 0u) << *property(m, "skipped faces");
-  for (size_t i = 1; i < m.faces.size(); ++i) EXPECT_TRUE(m.faces[i].surface->nurbsData().has_value());
+  EXPECT_EQ(property(m, "skipped faces")->rfind("1 (faces " + std::to_string(skipped) + ";", 0), 0u)
+      << *property(m, "skipped faces");
 }
 
 // Conversion of in-memory faces, compared with OCCT on the same face.

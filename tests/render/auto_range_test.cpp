@@ -171,6 +171,27 @@ TEST(AutoRange, PlanarAreaDoesNotCollapseTheCurvatureRange) {
   EXPECT_EQ(r.hi, 0.5);
 }
 
+// Lengths near 0 (|Suv| of a tube: round-off around 0) have no magnitude to be relative to: they are flat when
+// they spread over at most 1e-6 of the model size (|N|: 1e-6 L^2), and vary otherwise.
+TEST(AutoRange, LengthsWithinTheModelSizeFloorAreFlat) {
+  const double modelSize = 187.3;  // the offset tube's diagonal
+  EXPECT_EQ(attributeFlatFloor(Attribute::Suv, modelSize), 1e-6 * modelSize);
+  EXPECT_EQ(attributeFlatFloor(Attribute::N, modelSize), 1e-6 * modelSize * modelSize);
+  EXPECT_EQ(attributeFlatFloor(Attribute::H, modelSize), attributeNoiseFloor(Attribute::H, modelSize));
+  for (const Attribute a : {Attribute::Su, Attribute::Suv, Attribute::Svv, Attribute::N})
+    for (const double spread : {1e-12, 1e-6 * modelSize * 0.9, 1e-3 * modelSize}) {
+      std::vector<WeightedValue> samples;
+      for (int i = 0; i < 200; ++i) samples.push_back({spread * (i % 7) / 6.0, 1.0});
+      AttributeSpec spec;
+      spec.name = std::string(attributeName(a));
+      spec.attribute = a;
+      const ResolvedRange r = resolveAttributeRange(spec, samples, attributeNoiseFloor(a, modelSize), "x.json",
+                                                    attributeFlatFloor(a, modelSize));
+      SCOPED_TRACE(spec.name + " spread " + std::to_string(spread));
+      EXPECT_EQ(r.rule == RangeRule::Flat, spread <= attributeFlatFloor(a, modelSize));
+    }
+}
+
 // Round-off of a constant attribute (|Su| = 93.6705 +- 5e-6 on an offset tube: 5e-8 relative) is flat for every
 // attribute and rule that reads the data, at any scale; a spread of 1e-5 relative is not.
 TEST(AutoRange, ConstantUpToRoundOffIsFlatForEveryAttribute) {

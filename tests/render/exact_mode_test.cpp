@@ -101,6 +101,50 @@ TEST(ExactMode, GlHighDegreeFaceShowsTheAnalyticValue) {
   EXPECT_LT(worst, 1e-5);
 }
 
+// The offset tube (tests/data/bug23171_tube_surf.igs, two offset surfaces of surfaces of revolution): both faces
+// are kFaceOffset and every pixel shows geometry's OffsetSurface value at its read-back (face, u, v), in double
+// (H) and in float (|Su|, which the precision table takes in float) on the GL program and on the CPU renderer.
+TEST(ExactMode, OffsetTubeIsExactPerPixel) {
+  struct Case {
+    Backend backend;
+    const char* attribute;
+    bool inFloat;
+    double tolerance;
+  };
+  for (const Case c : {Case{Backend::Gl, "H", false, 1e-5}, Case{Backend::Gl, "su", true, 1e-4},
+                       Case{Backend::Cpu, "H", false, 1e-5}}) {
+    SCOPED_TRACE(c.attribute);
+    Scene scene =
+        parseScene(std::string(R"({"surface": "bug23171_tube_surf.igs", "attributes": [{"name": ")") + c.attribute +
+                       R"("}], "layout": {"cells": [[")" + c.attribute +
+                       R"("]]}, "lens": {"size": 1.0}, "camera": {"auto": true}, "image": {"legend": false}})",
+                   std::string(AB_TEST_DATA_DIR) + "/tube.scene.json");
+    scene.evaluation = Evaluation::Exact;
+    const SurfaceModel model = test::sceneModel(scene);
+    SceneRenderer renderer(scene, model, c.backend, PrepareOptions{});
+    const PreparedScene& p = renderer.prepared();
+    ASSERT_EQ(p.faces.size(), 2u);
+    EXPECT_EQ(p.exactFaces, 2);
+    for (const shared::FaceParams& f : p.faces) EXPECT_EQ(f.kind, shared::kFaceOffset);
+    if (c.backend == Backend::Gl) EXPECT_EQ(p.exactInFloat, c.inFloat);
+    const Attribute a = *attributeFromName(c.attribute);
+    const RenderResult r = renderer.renderViewport(96, 72, 0.0, true);
+    double worst = 0.0;
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < r.covered.size(); ++k) {
+      if (!r.covered[k]) continue;
+      const glm::vec4 d = r.data[k];
+      const auto face = static_cast<std::size_t>(shared::pixelFace(d));
+      const double x = computeAttributes(model.faces[face].surface->evaluate(d.y, d.z)).value(a);
+      const double e = std::abs(d.x - x) / std::abs(x);
+      worst = std::isnan(e) ? std::numeric_limits<double>::infinity() : std::max(worst, e);
+      ++n;
+    }
+    EXPECT_GT(n, 500u);
+    EXPECT_LT(worst, c.tolerance);
+  }
+}
+
 TEST(ExactMode, CpuShowsTheAnalyticValue) {
   const auto [exact, n] = maxRelativeError(Backend::Cpu, Evaluation::Exact);
   EXPECT_GT(n, 1000u);

@@ -15,6 +15,8 @@
 #include "geometry/model/attributes.h"
 #include "geometry/model/gpu_encoding.h"
 #include "geometry/nurbs/nurbs_surface.h"
+#include "geometry/nurbs/offset_surface.h"
+#include "geometry/nurbs/reparam_nurbs_surface.h"
 
 #include <gtest/gtest.h>
 
@@ -41,14 +43,14 @@ struct FaceBuffers {
   std::vector<glm::dvec4> controlPoints;
 
   // As the product encodes a face (geometry/nurbs/nurbs_gpu.cpp).
-  void add(const NurbsSurface& s) {
+  void add(const Surface& s, int kind = shared::kFaceNurbs) {
     shared::FaceParams fp{};
     shared::PatchFace pf{};
     std::vector<shared::SubPatch> subPatches;
     GpuEncodingCache cache;
     GpuFaceEncoder encoder{knots, controlPoints, subPatches, fp, pf, cache};
     fp.kind = s.encodeForGpu(s.domain(), encoder);
-    CHECK_EQ(fp.kind, shared::kFaceNurbs);
+    CHECK_EQ(fp.kind, kind);
     faces.push_back(fp);
   }
 };
@@ -138,6 +140,67 @@ TEST(KernelsProperty, GlslAgreesWithCppOnRandomSurfacesAndTheSphere) {
   EXPECT_EQ(failures, 0) << "worst relative error " << worst;
   EXPECT_GT(undefined, 0) << "the sphere's poles should have undefined curvatures";
   std::cout << cases.size() << " cases, worst relative error " << worst << ", " << undefined << " undefined\n";
+}
+
+// kFaceOffset faces: the GLSL offset kernel (order-three basis of nurbs_basis.h, offset_eval.h) against geometry's
+// OffsetSurface (NurbsSurface::derivativesInSpan's order three, the same offset formula) on offsets of random
+// rational NURBS of degrees 1..6 and of the sphere (poles: NaN on both sides), to 1e-11 of the attribute's scale;
+// offsets of a half-angle mapped sphere to 1e-6 (the GLSL map's tangents are single precision).
+TEST(KernelsProperty, GlslOffsetKernelAgreesWithOffsetSurface) {
+  std::vector<std::shared_ptr<const Surface>> surfaces;
+  std::vector<double> tolerances;
+  std::mt19937_64 rng(20261225);
+  for (int k = 0; k < 60; ++k) {
+    test::RandomSurfaceSpec spec;
+    spec.degreeU = 1 + static_cast<int>(rng() % 6);
+    spec.degreeV = 1 + static_cast<int>(rng() % 6);
+    spec.rational = k % 4 != 0;
+    spec.clamped = k % 3 != 0;
+    auto basis = std::make_shared<NurbsSurface>(test::makeRandomSurface(5000 + k, spec));
+    surfaces.push_back(std::make_shared<OffsetSurface>(basis, k % 2 ? 0.08 : -0.13));
+    tolerances.push_back(1e-11);
+  }
+  auto sphere = std::make_shared<NurbsSurface>(test::makeUnitSphere());
+  surfaces.push_back(std::make_shared<OffsetSurface>(sphere, 0.4));
+  tolerances.push_back(1e-11);
+  surfaces.push_back(std::make_shared<OffsetSurface>(
+      std::make_shared<ReparamNurbsSurface>(sphere, ParamMap::halfAngle({0.0, 0.25, 0.5, 0.75, 1.0}),
+                                            ParamMap::halfAngle({0.0, 0.5, 1.0})),
+      -0.3));
+  tolerances.push_back(1e-6);
+  FaceBuffers buffers;
+  std::vector<EvalCase> cases;
+  for (std::size_t f = 0; f < surfaces.size(); ++f) {
+    buffers.add(*surfaces[f], shared::kFaceOffset);
+    std::vector<std::pair<double, double>> uvs = test::randomParameters(surfaces[f]->domain(), 16, 91 + f);
+    if (f + 2 >= surfaces.size())
+      for (double u : {0.0, 0.3}) uvs.emplace_back(u, 0.0), uvs.emplace_back(u, 1.0);  // the poles
+    for (const auto& [u, v] : uvs) cases.push_back({{u, v}, {static_cast<int>(f), 0}});
+  }
+  const GlslValues glsl = runGlsl(buffers, cases);
+  int failures = 0, undefined = 0;
+  double worst = 0.0;
+  for (std::size_t i = 0; i < cases.size(); ++i) {
+    const std::size_t f = static_cast<std::size_t>(cases[i].face.x);
+    const GeometricAttributes cpp = computeAttributes(surfaces[f]->evaluate(cases[i].uv.x, cases[i].uv.y));
+    for (Attribute a : kAllAttributes) {
+      const std::size_t k = i * kAttributeCount + static_cast<std::size_t>(a);
+      const double want = cpp.value(a);
+      if (!std::isfinite(want)) {
+        ++undefined;
+        if (glsl.defined[k] != 0 && failures++ < 20) ADD_FAILURE() << "face " << f << ": C++ undefined, GLSL defined";
+        continue;
+      }
+      const double diff = std::abs(glsl.values[k] - want);
+      const double err = !glsl.defined[k] ? INFINITY : diff == 0.0 ? 0.0 : diff / test::attributeScale(a, cpp);
+      worst = std::max(worst, err / tolerances[f]);
+      if (!(err <= tolerances[f]) && failures++ < 20)
+        ADD_FAILURE() << "face " << f << " (" << cases[i].uv.x << ", " << cases[i].uv.y << ") " << attributeName(a)
+                      << ": GLSL " << glsl.values[k] << " C++ " << want << " relative error " << err;
+    }
+  }
+  EXPECT_EQ(failures, 0) << "worst error over tolerance " << worst;
+  EXPECT_GT(undefined, 0) << "the sphere's poles should be undefined";
 }
 
 }  // namespace
