@@ -461,7 +461,9 @@ TEST(CadReader, OffsetSurfacesAreExactOffsetsOfTheirBasis) {
     // OCCT's IGES writer leaves the offset cylinder out (STEP keeps it: the half-angle basis).
     const bool iges = path.ends_with(".igs");
     ASSERT_EQ(m.faces.size(), iges ? 3u : 4u) << kinds;
-    if (!iges) EXPECT_NE(m.faces[3].surface->kind().find("angular"), std::string::npos) << kinds;
+    if (!iges) {
+      EXPECT_NE(m.faces[3].surface->kind().find("angular"), std::string::npos) << kinds;
+    }
     for (const ModelFace& f : m.faces) {
       EXPECT_EQ(f.surface->kind().rfind("offset of ", 0), 0u) << f.surface->kind();
       ASSERT_TRUE(f.surface->nurbsData());
@@ -486,8 +488,8 @@ TEST(CadReader, OffsetTubeIsExactOnEveryFace) {
 }
 
 // Every kind converts exactly now (offsets included). What stays unconvertible is a face whose file is broken as a
-// fuzzing mutant broke tests/data/cad_skipped_face.step: its ADVANCED_FACE lists its plane as its bound, so OCCT
-// reads an unbounded plane. Writes `faces` unit squares (the first `broken` of them broken) and a box.
+// fuzzing mutant broke tests/data/cad_skipped_face.step: its ADVANCED_FACE lists no bound, so OCCT reads an
+// unbounded plane (UV bounds +-2e100). Writes `faces` unit squares (the first `broken` of them broken) and a box.
 std::string stepWithBrokenFaces(const fs::path& path, int faces, int broken, bool box) {
   TopoDS_Compound c;
   BRep_Builder b;
@@ -504,9 +506,9 @@ std::string stepWithBrokenFaces(const fs::path& path, int faces, int broken, boo
   for (int i = 0; i < broken; ++i) {
     at = s.find("ADVANCED_FACE('',(#", at);
     EXPECT_NE(at, std::string::npos);
-    // ADVANCED_FACE('',(#bounds),#surface,...): the bound list names the face's surface instead.
-    const std::size_t from = at + 19, to = s.find(')', from), surface = to + 3, end = s.find(',', surface);
-    s.replace(from, to - from, s.substr(surface, end - surface));
+    // ADVANCED_FACE('',(#bounds),#surface,...): an empty bound list.
+    const std::size_t from = at + 18, to = s.find(')', from);
+    s.erase(from, to - from);
     at = from;
   }
   std::ofstream(path) << s;
