@@ -3,12 +3,14 @@
 #include "base/file_checks.h"
 #include "base/format.h"
 #include "base/input_error.h"
+#include "geometry/model/attributes.h"
 #include "io/cad_reader.h"
 #include "io/mesh_reader.h"
 #include "io/obj_freeform.h"
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -22,6 +24,28 @@ std::string lowerExtension(const std::string& path) {
   return ext;
 }
 
+// Nothing to draw, probe or export: every face of the mesh lacks a limit surface (holes; boundary faces under
+// boundary interpolation none) or a tangent plane (zero area, collinear corners). One line instead of NaN bounding
+// boxes, empty exports and all-null probes. A few points inside each face decide; the first good face ends it.
+void refuseNothingToDraw(const std::string& path, const SurfaceModel& model) {
+  constexpr double kAt[] = {0.2, 0.45};  // inside Loop triangles (s + t <= 1) too
+  bool anyPoint = false;
+  for (const ModelFace& f : model.faces)
+    for (double a : kAt)
+      for (double b : kAt) {
+        const double u = f.domain.u0 + a * (f.domain.u1 - f.domain.u0),
+                     v = f.domain.v0 + b * (f.domain.v1 - f.domain.v0);
+        if (!f.surface->coversParameter(u, v)) continue;
+        const GeometricAttributes g = computeAttributes(f.surface->evaluate(u, v));
+        if (std::isfinite(g.point.x + g.point.y + g.point.z)) anyPoint = true;
+        if (std::isfinite(g.normal.x + g.normal.y + g.normal.z)) return;
+      }
+  throw InputError(path, 0,
+                   anyPoint ? "every face is degenerate: no face has a tangent plane (zero area or collinear corners)"
+                            : "no face has a limit surface (holes, or boundary faces under boundary interpolation "
+                              "none)");
+}
+
 // A polygon mesh as the limit surface of its subdivision; topology errors OpenSubdiv finds are input errors.
 SurfaceModel loadControlMeshModel(const std::string& path, const LoadOptions& options) {
   ObjTagReport tags;
@@ -30,6 +54,7 @@ SurfaceModel loadControlMeshModel(const std::string& path, const LoadOptions& op
   const SubdivScheme scheme = options.scheme.value_or(defaultScheme(mesh));
   SurfaceModel model = inputErrorsAt(path, 0, [&] { return buildSubdivModel(mesh, scheme); });
   model.source = path;
+  refuseNothingToDraw(path, model);
   model.properties.emplace_back("scheme", schemeName(scheme));
   model.properties.emplace_back("control vertices", std::to_string(mesh.points.size()));
   model.properties.emplace_back("control faces", std::to_string(mesh.faceSizes.size()));

@@ -77,6 +77,27 @@ TEST(RenderCli, VerbosePrintsEachAttributesRangeAndRule) {
   EXPECT_EQ(m[0], "attribute K range [-1, 2] (manual)");
 }
 
+// One flat rule (issue 30): K = 1 on the unit sphere is constant up to the round-off of its evaluation (the float
+// vertex values differ from 1 by ~1e-7), which spread beyond the old 1e-9 "collapsed" test, so the diverging
+// ramp's symmetric range made it [-1, 1]. Every data-derived range within 1e-6 of its magnitude is flat now, and so
+// are |Su| of the offset tube (93.6705 +- 5e-6) and |Sv| = 1 there, whose two faces are both exact.
+TEST(RenderCli, ConstantAttributesPrintFlat) {
+  const auto dir = scratchDir();
+  auto verbose = [&](const std::string& input) {
+    const CliResult r =
+        runCli({"render", input, "-o", (dir / "f.png").string(), "--width", "160", "--height", "120", "-v"});
+    EXPECT_EQ(r.status, 0) << r.err;
+    return r.err;
+  };
+  const std::string sphere = verbose(kExamples + "sphere.obj");
+  EXPECT_NE(sphere.find("attribute K range [1, 1] (flat)\n"), std::string::npos) << sphere;
+  EXPECT_NE(sphere.find("attribute H range [-1, -1] (flat)\n"), std::string::npos) << sphere;
+  const std::string tube = verbose(std::string(AB_SOURCE_DIR) + "/tests/data/bug23171_tube_surf.igs");
+  EXPECT_NE(tube.find("exact: 2 of 2 faces (exact mode, double)\n"), std::string::npos) << tube;
+  EXPECT_NE(tube.find("attribute su range [93.6705, 93.6705] (flat)\n"), std::string::npos) << tube;
+  EXPECT_NE(tube.find("attribute sv range [1, 1] (flat)\n"), std::string::npos) << tube;
+}
+
 // AB_EGL_DEVICE puts EGL devices before Mesa's surfaceless platform (for GPUs beside llvmpipe). Without a
 // GPU either path reaches llvmpipe, and the picture must not change.
 TEST(RenderCli, EglDevicePreferenceStillRenders) {

@@ -21,10 +21,14 @@
 #include <BRep_Builder.hxx>
 #include <BRep_Tool.hxx>
 #include <GeomLProp_SLProps.hxx>
+#include <Geom_BSplineCurve.hxx>
 #include <Geom_BSplineSurface.hxx>
+#include <Geom_BezierSurface.hxx>
 #include <Geom_CylindricalSurface.hxx>
 #include <Geom_OffsetSurface.hxx>
 #include <Geom_RectangularTrimmedSurface.hxx>
+#include <Geom_SurfaceOfLinearExtrusion.hxx>
+#include <Geom_SurfaceOfRevolution.hxx>
 #include <IGESControl_Controller.hxx>
 #include <IGESControl_Reader.hxx>
 #include <IGESControl_Writer.hxx>
@@ -38,11 +42,13 @@
 #include <TColStd_Array1OfInteger.hxx>
 #include <TColStd_Array1OfReal.hxx>
 #include <TColStd_Array2OfReal.hxx>
+#include <TColgp_Array1OfPnt.hxx>
 #include <TColgp_Array2OfPnt.hxx>
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 #include <TopoDS_Compound.hxx>
 #include <TopoDS_Face.hxx>
+#include <gp_Ax1.hxx>
 #include <gp_Cylinder.hxx>
 #include <gp_Pln.hxx>
 #include <gp_Torus.hxx>
@@ -52,6 +58,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <random>
 #include <sstream>
 #include <vector>
@@ -470,6 +477,47 @@ TEST(CadReader, OffsetSurfacesAreExactOffsetsOfTheirBasis) {
       EXPECT_NE(f.surface->nurbsData()->offset, 0.0);
     }
     EXPECT_NEAR(m.faces[1].surface->nurbsData()->offset, -0.15, 1e-12);
+    compareModel(m, path);
+  }
+}
+
+// The kinds the other tests do not build: a surface of revolution and a linear extrusion of a rational B-spline
+// curve, a rational Bezier patch, and offsets of the first two. Each face equals OCCT's at its grid and random
+// points (GeomLProp_SLProps, 1e-9), through both writers; with the tests above every kind of docs/cad-import.md is
+// held to OCCT: plane, cylinder, cone, sphere, torus (analytic solids), B-spline of every degree, offset.
+TEST(CadReader, RevolutionExtrusionAndBezierMatchOcct) {
+  TColgp_Array1OfPnt poles(1, 4);
+  poles(1) = gp_Pnt(2.0, 0.0, 0.0), poles(2) = gp_Pnt(3.0, 0.0, 1.0), poles(3) = gp_Pnt(2.5, 0.0, 2.0);
+  poles(4) = gp_Pnt(3.5, 0.0, 3.0);
+  TColStd_Array1OfReal weights(1, 4), knots(1, 2);
+  TColStd_Array1OfInteger mults(1, 2);
+  weights(1) = 1.0, weights(2) = 0.7, weights(3) = 1.3, weights(4) = 1.0;
+  knots(1) = 0.0, knots(2) = 1.0, mults(1) = mults(2) = 4;
+  const Handle(Geom_BSplineCurve) curve = new Geom_BSplineCurve(poles, weights, knots, mults, 3);
+  const Handle(Geom_Surface) revolution = new Geom_SurfaceOfRevolution(curve, gp::OZ());
+  const Handle(Geom_Surface) extrusion = new Geom_SurfaceOfLinearExtrusion(curve, gp_Dir(0.2, 1.0, 0.1));
+  TColgp_Array2OfPnt net(1, 4, 1, 3);
+  TColStd_Array2OfReal netWeights(1, 4, 1, 3);
+  for (int i = 1; i <= 4; ++i)
+    for (int j = 1; j <= 3; ++j) {
+      net(i, j) = gp_Pnt(i, j, 0.3 * std::sin(1.3 * i + j));
+      netWeights(i, j) = 1.0 + 0.25 * ((i * j) % 3);
+    }
+  TopoDS_Compound c;
+  BRep_Builder b;
+  b.MakeCompound(c);
+  b.Add(c, BRepBuilderAPI_MakeFace(revolution, 0.2, 4.5, 0.0, 1.0, 1e-7).Face());
+  b.Add(c, BRepBuilderAPI_MakeFace(extrusion, 0.0, 1.0, -1.0, 2.0, 1e-7).Face());
+  b.Add(c, BRepBuilderAPI_MakeFace(new Geom_BezierSurface(net, netWeights), 1e-7).Face());
+  b.Add(c, BRepBuilderAPI_MakeFace(new Geom_OffsetSurface(revolution, 0.4), 0.2, 4.5, 0.0, 1.0, 1e-7).Face());
+  b.Add(c, BRepBuilderAPI_MakeFace(new Geom_OffsetSurface(extrusion, -0.3), 0.0, 1.0, -1.0, 2.0, 1e-7).Face());
+  const fs::path dir = scratch();
+  for (const std::string& path : {writeStep(c, dir / "kinds.step"), writeIges(c, dir / "kinds.igs")}) {
+    SCOPED_TRACE(path);
+    const SurfaceModel m = loadModel(path);
+    EXPECT_GE(m.faces.size(), 4u);
+    ASSERT_NE(property(m, "surface types"), nullptr);
+    std::cout << path << ": " << *property(m, "surface types") << "\n";
     compareModel(m, path);
   }
 }

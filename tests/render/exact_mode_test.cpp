@@ -126,7 +126,9 @@ TEST(ExactMode, OffsetTubeIsExactPerPixel) {
     ASSERT_EQ(p.faces.size(), 2u);
     EXPECT_EQ(p.exactFaces, 2);
     for (const shared::FaceParams& f : p.faces) EXPECT_EQ(f.kind, shared::kFaceOffset);
-    if (c.backend == Backend::Gl) EXPECT_EQ(p.exactInFloat, c.inFloat);
+    if (c.backend == Backend::Gl) {
+      EXPECT_EQ(p.exactInFloat, c.inFloat);
+    }
     const Attribute a = *attributeFromName(c.attribute);
     const RenderResult r = renderer.renderViewport(96, 72, 0.0, true);
     double worst = 0.0;

@@ -54,6 +54,12 @@ cube_f = 'f 1 4 3 2\nf 5 6 7 8\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n'
 w('mesh_nan_vertex.obj', cube_v.replace('v 1 1 1', 'v 1 nan 1') + cube_f)
 w('mesh_index_out_of_range.obj', cube_v + cube_f.replace('f 5 6 7 8', 'f 5 6 7 80'))
 w('mesh_face_with_two_vertices.obj', cube_v + 'f 1 2\n')
+# Every face of zero area (collinear corners): nothing to draw for any command (issue 26).
+degenerate = 'v 0 0 0\nv 1 0 0\nv 2 0 0\nv 3 0 0\nf 1 2 3\nf 2 4 3\n'
+w('mesh_all_degenerate.obj', degenerate)
+w('mesh_all_degenerate_info.obj', degenerate, args=['info', '{FILE}'])
+w('mesh_all_degenerate_render.obj', degenerate, args=['render', '{FILE}', '-o', '{OUT}/out.png'])
+w('mesh_all_degenerate_probe.obj', degenerate, args=['probe', '{FILE}', '--face', '0', '--uv', '0.2,0.2'])
 off_v = '0 0 0\n1 0 0\n1 1 0\n0 1 0\n0 0 1\n1 0 1\n1 1 1\n0 1 1\n'
 off_f = '4 0 3 2 1\n4 4 5 6 7\n4 0 1 5 4\n4 1 2 6 5\n4 2 3 7 6\n4 3 0 4 7\n'
 w('off_face_size_minus_1.off', 'OFF\n8 6 0\n' + off_v + off_f.replace('4 4 5 6 7', '-1 4 5 6 7'))
