@@ -142,7 +142,7 @@ TEST(ExactMode, OffsetTubeIsExactPerPixel) {
       worst = std::isnan(e) ? std::numeric_limits<double>::infinity() : std::max(worst, e);
       ++n;
     }
-    EXPECT_GT(n, 500u);
+    EXPECT_GT(n, 300u);  // a thin tube: about 460 of the 96 x 72 pixels
     EXPECT_LT(worst, c.tolerance);
   }
 }
