@@ -41,9 +41,10 @@ void refuseNothingToDraw(const std::string& path, const SurfaceModel& model) {
         if (std::isfinite(g.normal.x + g.normal.y + g.normal.z)) return;
       }
   throw InputError(path, 0,
-                   anyPoint ? "every face is degenerate: no face has a tangent plane (zero area or collinear corners)"
-                            : "no face has a limit surface (holes, or boundary faces under boundary interpolation "
-                              "none)");
+                   anyPoint ? "nothing to draw: every face is degenerate (no tangent plane: zero area or collinear "
+                              "corners)"
+                            : "nothing to draw: no face has a limit surface (holes, or boundary faces under boundary "
+                              "interpolation none)");
 }
 
 // A polygon mesh as the limit surface of its subdivision; topology errors OpenSubdiv finds are input errors.
