@@ -482,9 +482,10 @@ TEST(CadReader, OffsetSurfacesAreExactOffsetsOfTheirBasis) {
 }
 
 // The kinds the other tests do not build: a surface of revolution and a linear extrusion of a rational B-spline
-// curve, a rational Bezier patch, and offsets of the first two. Each face equals OCCT's at its grid and random
-// points (GeomLProp_SLProps, 1e-9), through both writers; with the tests above every kind of docs/cad-import.md is
-// held to OCCT: plane, cylinder, cone, sphere, torus (analytic solids), B-spline of every degree, offset.
+// curve, a rational Bezier patch (in memory: the writers make it a B-spline), and offsets of the first two. Each face
+// equals OCCT's at its grid and random points (GeomLProp_SLProps, 1e-9), through both writers; with the tests above
+// every kind of docs/cad-import.md is held to OCCT: plane, cylinder, cone, sphere, torus (analytic solids), B-spline of
+// every degree, offset.
 TEST(CadReader, RevolutionExtrusionAndBezierMatchOcct) {
   TColgp_Array1OfPnt poles(1, 4);
   poles(1) = gp_Pnt(2.0, 0.0, 0.0), poles(2) = gp_Pnt(3.0, 0.0, 1.0), poles(3) = gp_Pnt(2.5, 0.0, 2.0);
@@ -517,9 +518,15 @@ TEST(CadReader, RevolutionExtrusionAndBezierMatchOcct) {
     const SurfaceModel m = loadModel(path);
     EXPECT_GE(m.faces.size(), 4u);
     ASSERT_NE(property(m, "surface types"), nullptr);
-    std::cout << path << ": " << *property(m, "surface types") << "\n";
+    EXPECT_EQ(*property(m, "surface types"), "bspline 1, extrusion 1, offset 2, revolution 1");
     compareModel(m, path);
   }
+  // Both writers turn the Bezier patch into a B-spline: the in-memory face goes through our Bezier conversion.
+  const TopoDS_Face bezier = BRepBuilderAPI_MakeFace(new Geom_BezierSurface(net, netWeights), 1e-7).Face();
+  const cad::FaceConversion converted = cad::convertFace(bezier);
+  ASSERT_NE(converted.face.surface, nullptr) << converted.skipReason;
+  EXPECT_EQ(converted.type, "bezier");
+  EXPECT_GT(compareFace(converted.face, bezier, "bezier"), 0);
 }
 
 // OpenCASCADE's bug23171_tube_surf.igs (tests/data/README.md): a tube of two offset surfaces of surfaces of
