@@ -73,9 +73,24 @@ double attributeNoiseFloor(int code, double modelSize) {
     case NoiseFloorRule::PerArea:
       return 1e-6 / (modelSize * modelSize);
     case NoiseFloorRule::None:
+    case NoiseFloorRule::Length:
+    case NoiseFloorRule::Area:
       break;
   }
   return 0.0;
+}
+
+double attributeFlatFloor(int code, double modelSize) {
+  if (!(modelSize > 0.0) || !std::isfinite(modelSize)) return 0.0;
+  const AttributeRow* row = catalogueRow(code);
+  switch (row ? row->noiseFloor : NoiseFloorRule::None) {
+    case NoiseFloorRule::Length:
+      return 1e-6 * modelSize;
+    case NoiseFloorRule::Area:
+      return 1e-6 * modelSize * modelSize;
+    default:
+      return attributeNoiseFloor(code, modelSize);
+  }
 }
 
 namespace {
@@ -173,7 +188,7 @@ bool onlyNoise(const UsableSamples& u, double noiseFloor) {
 }  // namespace
 
 ResolvedRange resolveAttributeRange(const AttributeSpec& spec, const std::vector<WeightedValue>& samples,
-                                    double noiseFloor, const std::string& sceneFile) {
+                                    double noiseFloor, const std::string& sceneFile, double flatFloor) {
   UsableSamples u = usableSamples(spec, samples, noiseFloor);
   ResolvedRange r;
   if (spec.range.kind == RangeKind::Explicit) {
@@ -190,7 +205,7 @@ ResolvedRange resolveAttributeRange(const AttributeSpec& spec, const std::vector
     r.rule = RangeRule::Flat;
     r.flatValue = std::numeric_limits<double>::quiet_NaN();
     return r;  // nothing to show: the default [0, 1]
-  } else if (onlyNoise(u, noiseFloor)) {
+  } else if (onlyNoise(u, std::max(noiseFloor, flatFloor))) {
     r.lo = u.dataLo;
     r.hi = u.dataHi;
     makeFlat(r, spec, noiseFloor);

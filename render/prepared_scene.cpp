@@ -147,7 +147,7 @@ void encodeExact(const ModelFace& face, std::size_t f, GpuEncodingCache& cache, 
   GpuFaceEncoder encoder{out.knots, out.controlPoints, out.subPatches, fp, pf, cache};
   fp.kind = face.surface->encodeForGpu(face.domain, encoder);
   out.patchSurfaces[f] = fp.kind == shared::kFacePatches ? face.surface : nullptr;
-  if (fp.kind == shared::kFaceNurbs) out.exactDegree = std::max({out.exactDegree, fp.degreeU, fp.degreeV});
+  if (shared::nurbsBasedFace(fp.kind)) out.exactDegree = std::max({out.exactDegree, fp.degreeU, fp.degreeV});
   if (fp.kind != shared::kFaceInterpolated)
     out.exactFaces += 1;
   else
@@ -195,10 +195,11 @@ void resolveRanges(const Scene& scene, const SurfaceModel& visible, const Tessel
         for (std::size_t i = 0; i < p.values.size(); ++i)
           lineSamples.push_back({lineAttributeValue(spec.line, p, i), 1.0});
     const bool onLines = spec.line != LineAttribute::None;
-    const double noiseFloor = attributeNoiseFloor(rampAttributeCode(spec), modelSize);
+    const int code = rampAttributeCode(spec);
     AttributeDisplay& d = out.displays.emplace_back();
     d.resolved =
-        resolveAttributeRange(spec, onLines ? lineSamples : samples[sources[s].sample], noiseFloor, scene.file);
+        resolveAttributeRange(spec, onLines ? lineSamples : samples[sources[s].sample],
+                              attributeNoiseFloor(code, modelSize), scene.file, attributeFlatFloor(code, modelSize));
     if (spec.highlight != Highlight::None) {
       // Highlights are computed per fragment, fract(...) in [0, 1) on any curved part, and have no samples of
       // their own (their stand-in attribute's said nothing about them: a [0, 1] zebra got an above-range
@@ -235,7 +236,7 @@ void computeTriangleSpans(const Tessellation& tess, PreparedScene& out) {
   for (std::size_t t = 0; t < nt; ++t) {
     const std::uint32_t* tri = out.indices.data() + 3 * t;
     const shared::FaceParams& fp = out.faces[static_cast<std::size_t>(tess.faceIds()[tri[0]])];
-    if (fp.kind != shared::kFaceNurbs) continue;
+    if (!shared::nurbsBasedFace(fp.kind)) continue;
     const double u[3] = {tess.u()[tri[0]], tess.u()[tri[1]], tess.u()[tri[2]]};
     const double v[3] = {tess.v()[tri[0]], tess.v()[tri[1]], tess.v()[tri[2]]};
     glm::ivec2& r = out.triangleSpans[t];
@@ -470,7 +471,7 @@ shared::UniformBlock makeUniformBlock(const PreparedScene& prepared, int viewpor
 double floatKnotRatio(const std::vector<shared::FaceParams>& faces, const std::vector<double>& knots) {
   double worst = 0.0;
   for (const shared::FaceParams& f : faces) {
-    if (f.kind != shared::kFaceNurbs) continue;
+    if (!shared::nurbsBasedFace(f.kind)) continue;
     for (int dir = 0; dir < 2; ++dir) {
       const int first = dir == 0 ? f.firstKnotU : f.firstKnotV;
       const int count = (dir == 0 ? f.countU + f.degreeU : f.countV + f.degreeV) + 1;

@@ -20,9 +20,11 @@ namespace ab {
 // samples or reference surface, interpolated from the vertices.
 enum class AttributeFamily { Surface, Highlight, Line, Field };
 
-// Values within the floor count as zero in automatic ranges (render/auto_range.h): 1e-6 / L for
-// curvatures, 1e-6 / L^2 for Gaussian curvature, none for the others.
-enum class NoiseFloorRule { None, PerLength, PerArea };
+// Values within the noise floor count as zero in automatic ranges (render/auto_range.h): 1e-6 / L for
+// curvatures (PerLength), 1e-6 / L^2 for Gaussian curvature (PerArea). Lengths (Length: |Su| .. |Svv|, the radii)
+// and areas (Area: |Su x Sv|) snap nothing to zero, but their range is flat when it spreads less than 1e-6 L
+// or 1e-6 L^2 (attributeFlatFloor). L is the model size; None: neither.
+enum class NoiseFloorRule { None, PerLength, PerArea, Length, Area };
 
 // One parameter of an attribute's scene entry: a direction (3 numbers, finite, nonzero length) stored at
 // AttributeSpec::params[offset..offset+2], or a number that sets the ramp's lower limit (offset
