@@ -5,6 +5,8 @@
 #include "geometry/analysis/internal/continuity_line.h"
 #include "geometry/analysis/internal/line_maximum.h"
 #include "geometry/brep/trim_region.h"
+#include "geometry/model/attribute_catalogue.h"
+#include "kernels/attribute_codes.h"
 
 #include <glm/geometric.hpp>
 
@@ -324,9 +326,11 @@ bool near(const glm::dvec3& a, const glm::dvec3& b, double tol) { return glm::le
 
 }  // namespace
 
+// The measures follow the catalogue's codes kAttrC1Jump .. kAttrG2Jump, whose rows name them.
+static_assert(kG2Jump - kC1Jump == shared::kAttrG2Jump - shared::kAttrC1Jump);
+
 const char* continuityMeasureName(int measure) {
-  static constexpr const char* kNames[] = {"c1jump", "c2jump", "c3jump", "g1angle", "g2jump"};
-  return kNames[measure];
+  return catalogueRow(shared::kAttrC1Jump + measure)->name.data();  // the rows' names are NUL-terminated literals
 }
 
 int ContinuityRecord::leadingMeasure() const {
