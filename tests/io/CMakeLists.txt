@@ -3,6 +3,8 @@ ab_add_test(io_tests
     cad_model_codec_test.cpp
     cad_closest_point_test.cpp
     cad_continuity_test.cpp
+    cad_kinds_test.cpp
+    cad_occt_compare.cpp
     cad_reader_test.cpp
     watertight_test.cpp
     mesh_welding.cpp
