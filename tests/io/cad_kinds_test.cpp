@@ -1,13 +1,13 @@
 // CAD surface kinds against OpenCASCADE: B-splines of every degree OCCT reads (1..25), offset surfaces (exact
 // offsets of their basis), surfaces of revolution and extrusion and Bezier patches, in memory and through STEP
 // and IGES files; the comparison itself is tests/io/cad_occt_compare.h.
-#include "io/cad_reader.h"
-#include "tests/io/cad_occt_compare.h"
 #include "base/input_error.h"
 #include "geometry/model/attributes.h"
 #include "geometry/nurbs/reparam_nurbs_surface.h"
 #include "io/cad_face.h"
+#include "io/cad_reader.h"
 #include "io/model_loader.h"
+#include "tests/io/cad_occt_compare.h"
 
 #include <BRepAlgoAPI_Cut.hxx>
 #include <BRepBuilderAPI_MakeFace.hxx>

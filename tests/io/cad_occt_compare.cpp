@@ -17,8 +17,8 @@
 #include <TopExp_Explorer.hxx>
 #include <TopoDS.hxx>
 
-#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
+#include <glm/geometric.hpp>
 
 #include <algorithm>
 #include <cmath>
