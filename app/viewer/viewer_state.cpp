@@ -44,14 +44,15 @@ void ViewerState::reprepare(bool keepGrid) {
   PrepareOptions options = input.prepareOptions();
   options.progress = progress;
   if (keepGrid) options.grids = &grids;
-  std::vector<AttributeDisplay> displays = std::move(prepared.displays);
+  std::vector<std::optional<ResolvedRange>> manual;  // copied, so a preparation that throws leaves `prepared` whole
+  for (const AttributeDisplay& d : prepared.displays) manual.push_back(d.manual);
   runLongWork([&] { prepared = prepareScene(prepared.scene, input.model, options); });
   prepared.boundsMin = lo;
   prepared.boundsMax = hi;
   prepared.radius = radius;
   // Manual ranges stay; the resolved ones follow the new values.
-  for (std::size_t s = 0; s < displays.size() && s < prepared.displays.size(); ++s)
-    prepared.displays[s].manual = displays[s].manual;
+  for (std::size_t s = 0; s < manual.size() && s < prepared.displays.size(); ++s)
+    prepared.displays[s].manual = manual[s];
   dirty = true;
 }
 
