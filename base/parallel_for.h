@@ -17,10 +17,18 @@
 
 namespace ab {
 
-// threads <= 0: std::thread::hardware_concurrency(). Small counts run on the calling thread.
+// std::thread::hardware_concurrency(), asked once: glibc reads it from /sys on every call (an open, a read
+// and a close, tens of microseconds on a virtual machine), which a loop asking per face (a tessellation of
+// 1M subdivision faces) pays a million times.
+inline std::size_t hardwareThreads() {
+  static const std::size_t n = std::max<std::size_t>(1, std::thread::hardware_concurrency());
+  return n;
+}
+
+// threads <= 0: hardwareThreads(). Small counts run on the calling thread.
 template <class Body>
 void parallelFor(std::size_t count, int threads, const Body& body) {
-  std::size_t workers = threads > 0 ? static_cast<std::size_t>(threads) : std::thread::hardware_concurrency();
+  std::size_t workers = threads > 0 ? static_cast<std::size_t>(threads) : hardwareThreads();
   workers = std::clamp<std::size_t>(workers, 1, std::max<std::size_t>(count, 1));
   if (workers == 1) {
     for (std::size_t i = 0; i < count; ++i) body(i);
@@ -145,7 +153,7 @@ class HelperPool {
 // on the calling thread alone.
 template <class Body>
 void parallelForShared(std::size_t count, int threads, std::size_t minPerThread, const Body& body) {
-  std::size_t workers = threads > 0 ? static_cast<std::size_t>(threads) : std::thread::hardware_concurrency();
+  std::size_t workers = threads > 0 ? static_cast<std::size_t>(threads) : hardwareThreads();
   workers =
       std::clamp<std::size_t>(workers, 1, std::max<std::size_t>(count / std::max<std::size_t>(minPerThread, 1), 1));
   workers = std::min(workers, parallel_detail::HelperPool::kMaxHelpers + 1);
@@ -222,7 +230,7 @@ void parallelForShared(std::size_t count, int threads, std::size_t minPerThread,
 // Bodies must not throw.
 template <class First, class Second>
 void parallelInvoke(int threads, const First& first, const Second& second) {
-  const int workers = threads > 0 ? threads : static_cast<int>(std::thread::hardware_concurrency());
+  const int workers = threads > 0 ? threads : static_cast<int>(hardwareThreads());
   if (workers < 2) {
     first();
     second();

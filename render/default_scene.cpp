@@ -2,6 +2,7 @@
 
 #include "render/legend.h"
 
+#include "base/parallel_for.h"
 #include "geometry/model/attribute_catalogue.h"
 
 #include <glm/geometric.hpp>
@@ -48,13 +49,23 @@ Scene baseScene(const std::string& surfaceFile, bool controlMesh) {
   return s;
 }
 
-// Mean lengths of a face's u and v iso lines (five of each across the domain, eight chords each) and a
-// few points of it for the model's extent. Trims are ignored: the lens array spans the whole domain.
+// A box grown by finite points only (a Loop triangle evaluates to NaN beyond its diagonal).
+struct Box {
+  glm::dvec3 lo{std::numeric_limits<double>::max()}, hi{-std::numeric_limits<double>::max()};
+  void add(const glm::dvec3& q) {
+    if (!(std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z))) return;
+    lo = glm::min(lo, q);
+    hi = glm::max(hi, q);
+  }
+};
+
+// Mean lengths of a face's u and v iso lines (five of each across the domain, eight chords each) and the
+// box of their points, for the model's extent. Trims are ignored: the lens array spans the whole domain.
 struct FaceExtent {
   double lu = 0.0, lv = 0.0;
 };
 
-FaceExtent faceExtent(const ModelFace& f, glm::dvec3& lo, glm::dvec3& hi) {
+FaceExtent faceExtent(const ModelFace& f, Box& box) {
   constexpr int kLines = 5, kChords = 8;
   const ParamDomain& d = f.domain;
   auto finite = [](const glm::dvec3& q) { return std::isfinite(q.x) && std::isfinite(q.y) && std::isfinite(q.z); };
@@ -64,17 +75,14 @@ FaceExtent faceExtent(const ModelFace& f, glm::dvec3& lo, glm::dvec3& hi) {
   int nu = 0, nv = 0;
   for (int l = 0; l < kLines; ++l) {
     const double a = (l + 0.5) / kLines;
-    glm::dvec3 pu = f.surface->evaluate(d.u0, d.v0 + a * (d.v1 - d.v0)).p;
-    glm::dvec3 pv = f.surface->evaluate(d.u0 + a * (d.u1 - d.u0), d.v0).p;
+    glm::dvec3 pu = f.surface->position(d.u0, d.v0 + a * (d.v1 - d.v0));
+    glm::dvec3 pv = f.surface->position(d.u0 + a * (d.u1 - d.u0), d.v0);
     for (int k = 1; k <= kChords; ++k) {
       const double t = static_cast<double>(k) / kChords;
-      const glm::dvec3 qu = f.surface->evaluate(d.u0 + t * (d.u1 - d.u0), d.v0 + a * (d.v1 - d.v0)).p;
-      const glm::dvec3 qv = f.surface->evaluate(d.u0 + a * (d.u1 - d.u0), d.v0 + t * (d.v1 - d.v0)).p;
-      for (const glm::dvec3& q : {qu, qv})
-        if (finite(q)) {
-          lo = glm::min(lo, q);
-          hi = glm::max(hi, q);
-        }
+      const glm::dvec3 qu = f.surface->position(d.u0 + t * (d.u1 - d.u0), d.v0 + a * (d.v1 - d.v0));
+      const glm::dvec3 qv = f.surface->position(d.u0 + a * (d.u1 - d.u0), d.v0 + t * (d.v1 - d.v0));
+      box.add(qu);
+      box.add(qv);
       if (finite(pu) && finite(qu)) su += glm::length(qu - pu), ++nu;
       if (finite(pv) && finite(qv)) sv += glm::length(qv - pv), ++nv;
       pu = qu;
@@ -86,6 +94,17 @@ FaceExtent faceExtent(const ModelFace& f, glm::dvec3& lo, glm::dvec3& hi) {
   if (nv > 0) e.lv = sv / nv * kChords;
   return e;
 }
+
+// The points of a face's 3 x 3 grid: its share of the model's extent where its iso lines are not measured.
+void faceGridBox(const ModelFace& f, Box& box) {
+  const ParamDomain& d = f.domain;
+  for (int j = 0; j <= 2; ++j)
+    for (int i = 0; i <= 2; ++i) box.add(f.surface->position(d.u0 + 0.5 * i * (d.u1 - d.u0), d.v0 + 0.5 * j * (d.v1 - d.v0)));
+}
+
+// Faces whose iso lines are measured: all of them up to this many, evenly spread ones beyond (the medians and
+// the tenth percentile the scene takes of their sizes settle long before a million faces).
+constexpr std::size_t kMeasuredFaces = 20000;
 
 // The automatic camera fits the bounding sphere (render/camera.cpp), which leaves a long thin part small
 // in the middle of the picture. The largest zoom (1..4) at which the eight corners of the bounding box
@@ -142,11 +161,25 @@ Scene defaultScene(const std::string& surfaceFile, const SurfaceModel& model) {
         return f.surface && f.surface->controlFace().mesh != nullptr;
       });
   Scene s = baseScene(surfaceFile, controlMesh);
+  // Per face in parallel, then gathered in face order (the same scene for any thread count).
+  const std::size_t count = model.faces.size(), stride = (count + kMeasuredFaces - 1) / kMeasuredFaces;
+  std::vector<FaceExtent> extents(count);
+  std::vector<Box> boxes(count);
+  parallelFor(count, 0, [&](std::size_t i) {
+    const ModelFace& f = model.faces[i];
+    if (!f.surface) return;
+    if (i % stride == 0) {
+      extents[i] = faceExtent(f, boxes[i]);
+    } else {
+      faceGridBox(f, boxes[i]);
+    }
+  });
   glm::dvec3 lo(std::numeric_limits<double>::max()), hi(-std::numeric_limits<double>::max());
-  std::vector<double> sizes, aspects;  // per face: sqrt(lu lv), log(lu / lv)
-  for (const ModelFace& f : model.faces) {
-    if (!f.surface) continue;
-    const FaceExtent e = faceExtent(f, lo, hi);
+  std::vector<double> sizes, aspects;  // per measured face: sqrt(lu lv), log(lu / lv)
+  for (std::size_t i = 0; i < count; ++i) {
+    lo = glm::min(lo, boxes[i].lo);
+    hi = glm::max(hi, boxes[i].hi);
+    const FaceExtent& e = extents[i];
     if (!(e.lu > 0.0 && e.lv > 0.0)) continue;
     sizes.push_back(std::sqrt(e.lu * e.lv));
     aspects.push_back(std::log(e.lu / e.lv));

@@ -113,7 +113,7 @@ const detail::BatchKernels& pickKernels(BatchIsa wanted) {
 template <class Work>
 void shareWork(std::size_t count, std::size_t block, int threads, const AttributeBatch& out, const Work& work) {
   const std::size_t blocks = (count + block - 1) / block;
-  const std::size_t wanted = threads > 0 ? static_cast<std::size_t>(threads) : std::thread::hardware_concurrency();
+  const std::size_t wanted = threads > 0 ? static_cast<std::size_t>(threads) : hardwareThreads();
   const std::size_t workers = std::max<std::size_t>(1, std::min(blocks, wanted));
   // Non-temporal stores skip the read-for-ownership of each output line. Measured on the benchmark
   // machine (316 x 316 grid, 25 MB out) they pay once several threads share the memory bus (2 threads:

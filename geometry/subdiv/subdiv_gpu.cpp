@@ -64,6 +64,45 @@ bool fitBezierPatch(const Surface& surface, std::vector<glm::dvec4>& controlPoin
   return true;
 }
 
+// A regular Catmull-Clark face (one B-spline patch at depth 0, SubdivLimit::kRegular) as its bicubic Bezier
+// patch, exactly: OpenSubdiv's phantom points beyond a boundary (2 P1 - P2, the boundary masks of
+// bsplinePatch) folded into the 4 x 4 B-spline points, then each row and column converted from the uniform
+// B-spline basis to Bernstein's (b0 = (P0 + 4 P1 + P2) / 6, b1 = (2 P1 + P2) / 3, b2 = (P1 + 2 P2) / 3,
+// b3 = (P1 + 4 P2 + P3) / 6). No evaluation: about 200 operations instead of fitBezierPatch's 19 points.
+bool convertRegularPatch(const SubdivLimit& limit, int face, std::vector<glm::dvec4>& controlPoints) {
+  const SubdivLimit::Chunk& chunk = limit.chunks[static_cast<size_t>(face) / SubdivLimit::kChunkFaces];
+  const OpenSubdiv::Far::PatchTable::PatchHandle* h = chunk.map->FindPatch(limit.firstPtex[static_cast<size_t>(face)], 0.5, 0.5);
+  if (h == nullptr) return false;
+  const size_t array = static_cast<size_t>(h->arrayIndex);
+  const OpenSubdiv::Far::PatchParam param = chunk.table->GetPatchParam(*h);
+  if (!chunk.arrayRegular[array] || param.GetDepth() != 0) return false;
+  const int* cvs = &chunk.cvs[static_cast<size_t>(chunk.arrayFirstCv[array] + h->vertIndex)];
+  glm::dvec3 b[4][4];  // b[row (v)][column (u)]
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) b[i][j] = limit.points[static_cast<size_t>(cvs[4 * i + j])];
+  const int boundary = param.GetBoundary();  // bit 0: v = 0 edge, 1: u = 1, 2: v = 1, 3: u = 0
+  for (int k = 0; k < 4; ++k) {
+    if (boundary & 8) b[k][0] = 2.0 * b[k][1] - b[k][2];
+    if (boundary & 2) b[k][3] = 2.0 * b[k][2] - b[k][1];
+  }
+  for (int k = 0; k < 4; ++k) {
+    if (boundary & 1) b[0][k] = 2.0 * b[1][k] - b[2][k];
+    if (boundary & 4) b[3][k] = 2.0 * b[2][k] - b[1][k];
+  }
+  auto toBezier = [](glm::dvec3 p0, glm::dvec3 p1, glm::dvec3 p2, glm::dvec3 p3, glm::dvec3* out, int step) {
+    out[0] = (p0 + 4.0 * p1 + p2) / 6.0;
+    out[step] = (2.0 * p1 + p2) / 3.0;
+    out[2 * step] = (p1 + 2.0 * p2) / 3.0;
+    out[3 * step] = (p1 + 4.0 * p2 + p3) / 6.0;
+  };
+  glm::dvec3 rows[4][4], c[4][4];
+  for (int i = 0; i < 4; ++i) toBezier(b[i][0], b[i][1], b[i][2], b[i][3], &rows[i][0], 1);
+  for (int j = 0; j < 4; ++j) toBezier(rows[0][j], rows[1][j], rows[2][j], rows[3][j], &c[0][j], 4);
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 4; ++j) controlPoints.emplace_back(c[i][j], 1.0);  // u (s) index fastest
+  return true;
+}
+
 // The Bezier patch's FaceParams: degree 3 x 3, 4 x 4 control points (the last 16 added), two clamped knot
 // vectors on [0,1].
 void encodeBezierPatch(GpuFaceEncoder& out) {
@@ -231,11 +270,17 @@ std::vector<std::vector<LimitPatch>> SubdivFace::meshLimitPatches() const {
 }
 
 int SubdivFace::encodeForGpu(const ParamDomain& d, GpuFaceEncoder& out) const {
-  if (d.u0 == 0.0 && d.u1 == 1.0 && d.v0 == 0.0 && d.v1 == 1.0 && fitBezierPatch(*this, out.controlPoints)) {
+  const SubdivLimit& mesh = *limit_;
+  const bool whole = d.u0 == 0.0 && d.u1 == 1.0 && d.v0 == 0.0 && d.v1 == 1.0;
+  // Regular Catmull-Clark faces convert exactly; the others of a patch table have Gregory end caps or
+  // several patches (not one polynomial), so only bilinear quads (no tables) are fitted.
+  const bool bezier = whole && (mesh.chunks.empty() ? fitBezierPatch(*this, out.controlPoints)
+                                                    : mesh.scheme == SubdivScheme::Catmark && isRegular() &&
+                                                          convertRegularPatch(mesh, face_, out.controlPoints));
+  if (bezier) {
     encodeBezierPatch(out);
     return shared::kFaceNurbs;
   }
-  const SubdivLimit& mesh = *limit_;
   if (!hasLimitSurface() || mesh.chunks.empty()) return shared::kFaceInterpolated;
   const FacePatchIndex& index = out.cache.get<FacePatchIndex>(&mesh.chunks, [&] { return indexFacePatches(mesh); });
   const size_t f = static_cast<size_t>(face_);

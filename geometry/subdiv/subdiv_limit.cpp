@@ -10,6 +10,7 @@
 #include <opensubdiv/far/ptexIndices.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -71,15 +72,28 @@ osd::Far::PatchTableFactory::Options patchOptions() {
   return options;
 }
 
+// Buffers addChunkPoints keeps from one chunk to the next: the base points at the front of `local` are
+// copied once (a chunk's refinement adds its own vertices after them), and `index` is reset where a chunk set it.
+struct ChunkScratch {
+  std::vector<FarPoint> local;
+  std::vector<int> index;
+  std::vector<int> touched;
+};
+
 // The chunk's control vertices in limit.points: the table's indices count the refinement's vertices of every
 // level, then the end caps' local points; base vertices keep their index, the others the chunk uses are
 // appended.
 void addChunkPoints(const ControlMesh& mesh, const osd::Far::TopologyRefiner& refiner, SubdivLimit::Chunk& chunk,
-                    std::vector<glm::dvec3>& points) {
+                    std::vector<glm::dvec3>& points, ChunkScratch& scratch) {
   const osd::Far::PatchTable& table = *chunk.table;
   const int refined = refiner.GetNumVerticesTotal();
-  std::vector<FarPoint> local(static_cast<size_t>(refined + table.GetNumLocalPoints()));
-  for (size_t i = 0; i < mesh.points.size(); ++i) local[i].p = mesh.points[i];
+  std::vector<FarPoint>& local = scratch.local;
+  const size_t base = mesh.points.size();
+  if (local.size() < base) {
+    local.resize(base);
+    for (size_t i = 0; i < base; ++i) local[i].p = mesh.points[i];
+  }
+  local.resize(static_cast<size_t>(refined + table.GetNumLocalPoints()));
   osd::Far::PrimvarRefinerReal<double> primvars(refiner);
   FarPoint* src = local.data();
   for (int level = 1; level <= refiner.GetMaxLevel(); ++level) {
@@ -94,18 +108,21 @@ void addChunkPoints(const ControlMesh& mesh, const osd::Far::TopologyRefiner& re
       throw std::logic_error("OpenSubdiv built single-precision local point stencils");
     table.GetLocalPointStencilTable<double>()->UpdateValues(local.data(), local.data() + refined);
   }
-  const int base = static_cast<int>(mesh.points.size());
-  std::vector<int> index(local.size(), -1);
+  std::vector<int>& index = scratch.index;
+  if (index.size() < local.size()) index.resize(local.size(), -1);
   chunk.cvs = table.GetPatchControlVerticesTable();
   for (int& cv : chunk.cvs) {
-    if (cv < base) continue;
+    if (static_cast<size_t>(cv) < base) continue;
     int& at = index[static_cast<size_t>(cv)];
     if (at < 0) {
       at = static_cast<int>(points.size());
+      scratch.touched.push_back(cv);
       points.push_back(local[static_cast<size_t>(cv)].p);
     }
     cv = at;
   }
+  for (int cv : scratch.touched) index[static_cast<size_t>(cv)] = -1;
+  scratch.touched.clear();
   const int* first = table.GetPatchControlVerticesTable().data();
   for (int array = 0; array < table.GetNumPatchArrays(); ++array) {
     const bool any = table.GetNumPatches(array) > 0;
@@ -194,6 +211,7 @@ void buildLimit(const ControlMesh& mesh, osd::Far::TopologyRefiner& refiner, Sub
   limit.points = mesh.points;
   const int numFaces = static_cast<int>(limit.faceSizes.size());
   std::vector<int> faces;
+  ChunkScratch scratch;
   for (int first = 0; first < numFaces; first += SubdivLimit::kChunkFaces) {
     faces.clear();
     for (int f = first; f < std::min(numFaces, first + SubdivLimit::kChunkFaces); ++f) faces.push_back(f);
@@ -201,7 +219,7 @@ void buildLimit(const ControlMesh& mesh, osd::Far::TopologyRefiner& refiner, Sub
     refiner.RefineAdaptive(options.GetRefineAdaptiveOptions(), selected);
     SubdivLimit::Chunk chunk;
     chunk.table.reset(osd::Far::PatchTableFactory::Create(refiner, options, selected));
-    addChunkPoints(mesh, refiner, chunk, limit.points);
+    addChunkPoints(mesh, refiner, chunk, limit.points, scratch);
     chunk.map = std::make_unique<const osd::Far::PatchMap>(*chunk.table);
     limit.chunks.push_back(std::move(chunk));
     refiner.Unrefine();
@@ -308,6 +326,51 @@ SurfaceSample bsplinePatch(const SubdivLimit& limit, const int* cvs, const osd::
   return {d[0], d[1] * du, d[2] * dv, d[3] * (du * du), d[4] * (du * dv), d[5] * (dv * dv)};
 }
 
+// bsplinePatch<true> on the tensor grid us x vs of one patch: the rows along u of each us[a] once (shared by
+// every vs[b]), then per point the same sums along v as bsplinePatch, so out[a + b * us.size()] is
+// bsplinePatch's value bit for bit.
+void bsplinePatchGrid(const SubdivLimit& limit, const int* cvs, const osd::Far::PatchParam& param,
+                      std::span<const double> us, std::span<const double> vs, std::span<SurfaceSample> out) {
+  const double fracInv = 1.0 / static_cast<double>(param.GetParamFraction());
+  const int boundary = param.GetBoundary();
+  glm::dvec3 x[16];
+  for (int k = 0; k < 16; ++k) x[k] = limit.points[static_cast<size_t>(cvs[k])];
+  thread_local std::vector<std::array<glm::dvec3, 12>> rows;  // per us[a]: row[i][order] at 3 i + order
+  rows.resize(us.size());
+  for (size_t a = 0; a < us.size(); ++a) {
+    double su[3][4];
+    bsplineBasis<true>(us[a] * fracInv - param.GetU(), boundary & 8, boundary & 2, su);
+    for (int i = 0; i < 4; ++i) {
+      glm::dvec3 r0(0.0), r1(0.0), r2(0.0);
+      for (int j = 0; j < 4; ++j) {
+        const glm::dvec3& p = x[4 * i + j];
+        r0 += su[0][j] * p;
+        r1 += su[1][j] * p, r2 += su[2][j] * p;
+      }
+      rows[a][3 * i] = r0, rows[a][3 * i + 1] = r1, rows[a][3 * i + 2] = r2;
+    }
+  }
+  const double du = fracInv, dv = fracInv;
+  for (size_t b = 0; b < vs.size(); ++b) {
+    double sv[3][4];
+    bsplineBasis<true>(vs[b] * fracInv - param.GetV(), boundary & 1, boundary & 4, sv);
+    for (size_t a = 0; a < us.size(); ++a) {
+      const std::array<glm::dvec3, 12>& row = rows[a];
+      glm::dvec3 d[6] = {glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0),
+                         glm::dvec3(0.0), glm::dvec3(0.0), glm::dvec3(0.0)};
+      for (int i = 0; i < 4; ++i) {
+        d[0] += sv[0][i] * row[3 * i];
+        d[1] += sv[0][i] * row[3 * i + 1];
+        d[2] += sv[1][i] * row[3 * i];
+        d[3] += sv[0][i] * row[3 * i + 2];
+        d[4] += sv[1][i] * row[3 * i + 1];
+        d[5] += sv[2][i] * row[3 * i];
+      }
+      out[a + b * us.size()] = {d[0], d[1] * du, d[2] * dv, d[3] * (du * du), d[4] * (du * dv), d[5] * (dv * dv)};
+    }
+  }
+}
+
 // The patch holding (s,t) of face f: false off the surface; chunk null for Bilinear meshes (no patch
 // tables), handle null where the patch map has no patch. The patch is found at the point clamped into the
 // ptex face (the basis itself extends polynomially a rounding error beyond it).
@@ -382,6 +445,26 @@ glm::dvec3 limitPosition(const SubdivLimit& limit, int face, double s, double t)
   if (!chunk.arrayRegular[array]) return evaluatePatch(limit, chunk, *at.handle, at.where).p;
   const int* cvs = &chunk.cvs[static_cast<size_t>(chunk.arrayFirstCv[array] + at.handle->vertIndex)];
   return bsplinePatch<false>(limit, cvs, chunk.table->GetPatchParam(*at.handle), at.where.at).p;
+}
+
+bool evaluateRegularGrid(const SubdivLimit& limit, int face, std::span<const double> us, std::span<const double> vs,
+                         std::span<SurfaceSample> out) {
+  const size_t f = static_cast<size_t>(face);
+  if (limit.chunks.empty() || !(limit.flags[f] & SubdivLimit::kRegular) || limit.subFaceColumns[f] != 0 ||
+      limit.scheme != SubdivScheme::Catmark || us.empty() || vs.empty())
+    return false;
+  for (double x : us)
+    if (!(x >= 0.0 && x <= 1.0)) return false;
+  for (double x : vs)
+    if (!(x >= 0.0 && x <= 1.0)) return false;
+  const SubdivLimit::Chunk& chunk = limit.chunks[f / SubdivLimit::kChunkFaces];
+  // A regular face is one patch at depth 0: the one FindPatch gives for every (s,t) in [0,1]^2.
+  const osd::Far::PatchTable::PatchHandle* h = chunk.map->FindPatch(limit.firstPtex[f], us[0], vs[0]);
+  if (h == nullptr || !chunk.arrayRegular[static_cast<size_t>(h->arrayIndex)]) return false;
+  const int* cvs =
+      &chunk.cvs[static_cast<size_t>(chunk.arrayFirstCv[static_cast<size_t>(h->arrayIndex)] + h->vertIndex)];
+  bsplinePatchGrid(limit, cvs, chunk.table->GetPatchParam(*h), us, vs, out);
+  return true;
 }
 
 }  // namespace ab

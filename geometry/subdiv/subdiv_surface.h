@@ -101,6 +101,10 @@ class SubdivFace final : public Surface {
   ParamDomain domain() const override { return {}; }
   SurfaceSample evaluate(double s, double t) const override;
   glm::dvec3 position(double s, double t) const override;  // evaluate(s, t).p bit for bit
+  // Bit for bit evaluate() per point; regular Catmull-Clark faces find their patch once and share each
+  // column's basis and rows along s between the grid's points.
+  void evaluateGrid(std::span<const double> us, std::span<const double> vs,
+                    std::span<SurfaceSample> out) const override;
   std::string kind() const override;
   // The base face's edges in (s,t): the unit square's sides for quads, the triangle's three sides under
   // Loop, and for other n-gons the two boundary edges of every sub-face tile (ck to the midpoint of edge k,

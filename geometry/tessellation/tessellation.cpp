@@ -189,7 +189,7 @@ void buildFromBrepMeshes(MeshData& m, const BuildInput& in, double bboxDiagonal)
     tessellation_detail::tagEdges(m, in.model, set, candidateOfVertex);
   };
   const int threads =
-      in.options.threads > 0 ? in.options.threads : static_cast<int>(std::thread::hardware_concurrency());
+      in.options.threads > 0 ? in.options.threads : static_cast<int>(hardwareThreads());
   if (threads < 2) {
     evaluateVertices(in, m, 1, ev);
     connect();

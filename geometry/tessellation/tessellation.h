@@ -46,7 +46,7 @@ struct TessellationOptions {
   // same factor. Every knot span keeps at least one cell (two triangles): when even that exceeds the cap,
   // the constructor throws GeometryError (a cap is a cap, never silently exceeded).
   std::size_t maxTriangles = 4'000'000;
-  // Worker threads; 0: std::thread::hardware_concurrency().
+  // Worker threads; 0: hardwareThreads() (base/parallel_for.h).
   int threads = 0;
   // Grids to reuse instead of planning new ones (one per face, from an earlier tessellation of faces with
   // the same span breaks, e.g. before a control point moved): the viewer's edits keep the triangles where

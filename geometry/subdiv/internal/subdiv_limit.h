@@ -10,6 +10,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 namespace ab {
@@ -100,5 +101,11 @@ SurfaceSample evaluatePatch(const SubdivLimit& limit, const SubdivLimit::Chunk& 
 SurfaceSample evaluateLimit(const SubdivLimit& limit, int face, double s, double t);
 // evaluateLimit(...).p bit for bit, without the derivatives where the patch is a regular one.
 glm::dvec3 limitPosition(const SubdivLimit& limit, int face, double s, double t);
+
+// evaluateLimit on the tensor grid us x vs (out[a + b * us.size()]) of a regular Catmull-Clark face, bit for
+// bit, with the patch found once and each us[a]'s rows along u computed once; false (nothing written) for
+// other faces and parameters outside [0,1].
+bool evaluateRegularGrid(const SubdivLimit& limit, int face, std::span<const double> us, std::span<const double> vs,
+                         std::span<SurfaceSample> out);
 
 }  // namespace ab

@@ -136,5 +136,31 @@ TEST(SubdivBatch, SamplerBatchPathEqualsScalarPath) {
   }
 }
 
+// SubdivFace::evaluateGrid (the tessellation planner's span samples) is evaluate() at every grid point, bit
+// for bit, on every face type: regular faces take the shared-rows grid path, the others evaluate per point.
+TEST(SubdivBatch, EvaluateGridEqualsPointwise) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (const test::FaceType& type : test::subdivFaceTypes()) {
+    const SurfaceModel model = buildSubdivModel(type.mesh, type.scheme);
+    int differing = 0;
+    for (size_t f = 0; f < model.faces.size(); ++f) {
+      const Surface& face = *model.faces[f].surface;
+      std::vector<double> us(1 + rng() % 9), vs(1 + rng() % 9);
+      for (double& u : us) u = unit(rng);
+      for (double& v : vs) v = unit(rng);
+      us[0] = 0.0, vs.back() = 1.0;
+      std::vector<SurfaceSample> grid(us.size() * vs.size());
+      face.evaluateGrid(us, vs, grid);
+      for (size_t b = 0; b < vs.size(); ++b)
+        for (size_t a = 0; a < us.size(); ++a)
+          differing += sameBits(computeAttributes(grid[a + b * us.size()]), computeAttributes(face.evaluate(us[a], vs[b])))
+                           ? 0
+                           : 1;
+    }
+    EXPECT_EQ(differing, 0) << type.name;
+  }
+}
+
 }  // namespace
 }  // namespace ab

@@ -4,6 +4,7 @@
 // derivatives: regular and boundary Catmull-Clark quads (a jittered open grid), irregular quads (a cube),
 // semi-sharp and infinitely sharp creases and corners, n-gon sub-faces (triangles, pentagons, a hexagon),
 // Loop triangles (icosahedron, an open fan with a boundary), holes and bilinear faces.
+#include "geometry/model/gpu_encoding.h"
 #include "geometry/subdiv/subdiv_bfr.h"
 #include "geometry/subdiv/subdiv_surface.h"
 #include "tests/geometry/subdiv/subdiv_test_meshes.h"
@@ -77,6 +78,49 @@ TEST(SubdivPatchTable, EqualsBfrAtRandomPointsOfEveryFaceType) {
     std::snprintf(worst, sizeof worst, "%.3g", w.relative);
     RecordProperty("worst_relative_" + std::to_string(seed - 1), worst);
   }
+}
+
+// A regular Catmull-Clark face's GPU encoding is its B-spline patch converted to Bernstein form (boundary
+// phantom points folded in): the Bezier patch equals SubdivFace::evaluate at random points to rounding, on
+// every face type's regular faces (the jittered open grid has boundary and corner faces).
+TEST(SubdivPatchTable, RegularFacesEncodeAsTheirBezierPatch) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  int encoded = 0;
+  for (const test::FaceType& type : test::subdivFaceTypes()) {
+    if (type.scheme != SubdivScheme::Catmark) continue;
+    const SurfaceModel model = buildSubdivModel(type.mesh, type.scheme);
+    GpuEncodingCache cache;
+    for (size_t f = 0; f < model.faces.size(); ++f) {
+      const auto& face = static_cast<const SubdivFace&>(*model.faces[f].surface);
+      std::vector<double> knots;
+      std::vector<glm::dvec4> cps;
+      std::vector<shared::SubPatch> subPatches;
+      shared::FaceParams fp{};
+      shared::PatchFace pf{};
+      GpuFaceEncoder out{knots, cps, subPatches, fp, pf, cache};
+      const int kind = face.encodeForGpu(model.faces[f].domain, out);
+      if (!face.isRegular()) {
+        EXPECT_NE(kind, shared::kFaceNurbs) << type.name << " face " << f;
+        continue;
+      }
+      ASSERT_EQ(kind, shared::kFaceNurbs) << type.name << " face " << f;
+      ASSERT_EQ(cps.size(), 16u);
+      ++encoded;
+      double size = 0.0;
+      for (const glm::dvec4& c : cps) size = std::max(size, glm::length(glm::dvec3(c) - glm::dvec3(cps[0])));
+      for (int k = 0; k < 20; ++k) {
+        const double s = unit(rng), t = unit(rng);
+        const double bs[4] = {(1 - s) * (1 - s) * (1 - s), 3 * s * (1 - s) * (1 - s), 3 * s * s * (1 - s), s * s * s};
+        const double bt[4] = {(1 - t) * (1 - t) * (1 - t), 3 * t * (1 - t) * (1 - t), 3 * t * t * (1 - t), t * t * t};
+        glm::dvec3 p(0.0);
+        for (int b = 0; b < 4; ++b)
+          for (int a = 0; a < 4; ++a) p += bs[a] * bt[b] * glm::dvec3(cps[static_cast<size_t>(4 * b + a)]);
+        EXPECT_LE(glm::length(p - face.evaluate(s, t).p), 1e-12 * size) << type.name << " face " << f;
+      }
+    }
+  }
+  EXPECT_GT(encoded, 100);
 }
 
 }  // namespace
