@@ -99,7 +99,8 @@ FaceExtent faceExtent(const ModelFace& f, Box& box) {
 void faceGridBox(const ModelFace& f, Box& box) {
   const ParamDomain& d = f.domain;
   for (int j = 0; j <= 2; ++j)
-    for (int i = 0; i <= 2; ++i) box.add(f.surface->position(d.u0 + 0.5 * i * (d.u1 - d.u0), d.v0 + 0.5 * j * (d.v1 - d.v0)));
+    for (int i = 0; i <= 2; ++i)
+      box.add(f.surface->position(d.u0 + 0.5 * i * (d.u1 - d.u0), d.v0 + 0.5 * j * (d.v1 - d.v0)));
 }
 
 // Faces whose iso lines are measured: all of them up to this many, evenly spread ones beyond (the medians and

@@ -71,7 +71,8 @@ bool fitBezierPatch(const Surface& surface, std::vector<glm::dvec4>& controlPoin
 // b3 = (P1 + 4 P2 + P3) / 6). No evaluation: about 200 operations instead of fitBezierPatch's 19 points.
 bool convertRegularPatch(const SubdivLimit& limit, int face, std::vector<glm::dvec4>& controlPoints) {
   const SubdivLimit::Chunk& chunk = limit.chunks[static_cast<size_t>(face) / SubdivLimit::kChunkFaces];
-  const OpenSubdiv::Far::PatchTable::PatchHandle* h = chunk.map->FindPatch(limit.firstPtex[static_cast<size_t>(face)], 0.5, 0.5);
+  const OpenSubdiv::Far::PatchTable::PatchHandle* h =
+      chunk.map->FindPatch(limit.firstPtex[static_cast<size_t>(face)], 0.5, 0.5);
   if (h == nullptr) return false;
   const size_t array = static_cast<size_t>(h->arrayIndex);
   const OpenSubdiv::Far::PatchParam param = chunk.table->GetPatchParam(*h);

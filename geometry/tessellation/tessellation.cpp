@@ -188,8 +188,7 @@ void buildFromBrepMeshes(MeshData& m, const BuildInput& in, double bboxDiagonal)
     candidateOfVertex = tessellation_detail::buildConnectivity(m, set.candidates, tri, referenced);
     tessellation_detail::tagEdges(m, in.model, set, candidateOfVertex);
   };
-  const int threads =
-      in.options.threads > 0 ? in.options.threads : static_cast<int>(hardwareThreads());
+  const int threads = in.options.threads > 0 ? in.options.threads : static_cast<int>(hardwareThreads());
   if (threads < 2) {
     evaluateVertices(in, m, 1, ev);
     connect();

@@ -154,9 +154,9 @@ TEST(SubdivBatch, EvaluateGridEqualsPointwise) {
       face.evaluateGrid(us, vs, grid);
       for (size_t b = 0; b < vs.size(); ++b)
         for (size_t a = 0; a < us.size(); ++a)
-          differing += sameBits(computeAttributes(grid[a + b * us.size()]), computeAttributes(face.evaluate(us[a], vs[b])))
-                           ? 0
-                           : 1;
+          differing +=
+              sameBits(computeAttributes(grid[a + b * us.size()]), computeAttributes(face.evaluate(us[a], vs[b]))) ? 0
+                                                                                                                   : 1;
     }
     EXPECT_EQ(differing, 0) << type.name;
   }
