@@ -341,7 +341,10 @@ void padEmptyBuffers(PreparedScene& out) {
 struct ScenePreparation::Impl {
   Scene scene;
   PrepareOptions options;
-  SurfaceModel visible;
+  // The scene's faces: the caller's model itself when the scene shows all of them (no copy of a million faces),
+  // else ownVisible, the listed faces.
+  SurfaceModel ownVisible;
+  const SurfaceModel* visible = nullptr;
   SlotPlan slots;
   std::optional<Tessellation> tess;
   std::vector<ContinuityProfile> profiles;
@@ -360,15 +363,21 @@ ScenePreparation::ScenePreparation(const Scene& scene, const SurfaceModel& model
   out.scene = scene;
   out.slotCount = static_cast<int>(scene.attributes.size());
   out.fields = options.fields;
-  m.visible = visibleFaces(scene, model);
+  if (scene.faces.empty()) {
+    m.visible = &model;
+  } else {
+    m.ownVisible = visibleFaces(scene, model);
+    m.visible = &m.ownVisible;
+  }
   m.slots = planSlots(scene);
-  m.tess.emplace(tessellateScene(scene, m.visible, m.slots, options));
+  m.tess.emplace(tessellateScene(scene, *m.visible, m.slots, options));
   const Tessellation& tess = *m.tess;
-  for (int f = 0; f < tess.faceCount(); ++f) out.grids.push_back(tess.faceGrid(f));
-  flattenVertices(tess, m.visible, m.slots.sources, out);
+  if (options.keepGrids)
+    for (int f = 0; f < tess.faceCount(); ++f) out.grids.push_back(tess.faceGrid(f));
+  flattenVertices(tess, *m.visible, m.slots.sources, out);
   checkFloatSafe(scene, out);
-  for (int f = 0; f < tess.faceCount(); ++f) addFaceBreaks(m.visible.faces[f], tess.faceGrid(f), out);
-  m.profiles = bandProfiles(scene, m.visible);
+  for (int f = 0; f < tess.faceCount(); ++f) addFaceBreaks(m.visible->faces[f], tess.faceGrid(f), out);
+  m.profiles = bandProfiles(scene, *m.visible);
   flattenBands(scene, m.profiles, out);
 }
 
@@ -384,7 +393,7 @@ void ScenePreparation::encodeFaces(const std::vector<int>* faces) {
     const ProgressPhase encoding(m.options.progress, "encoding faces", count);
     for (std::size_t k = 0; k < count; ++k) {
       const std::size_t f = faces ? static_cast<std::size_t>(faces->at(k)) : k;
-      encodeExact(m.visible.faces.at(f), f, m.encodingCache, out);
+      encodeExact(m.visible->faces.at(f), f, m.encodingCache, out);
       encoding.tick();
     }
   }
@@ -399,7 +408,7 @@ void ScenePreparation::encodeFaces(const std::vector<int>* faces) {
 void ScenePreparation::resolveRanges() {
   Impl& m = *impl_;
   const ProgressPhase ranges(m.options.progress, "ranges", 0);  // sampling (inner phases), then percentiles
-  ab::resolveRanges(m.scene, m.visible, *m.tess, m.slots.sources, m.profiles, m.options.progress, m.out);
+  ab::resolveRanges(m.scene, *m.visible, *m.tess, m.slots.sources, m.profiles, m.options.progress, m.out);
 }
 
 PreparedScene ScenePreparation::take() { return std::move(impl_->out); }

@@ -57,7 +57,9 @@ struct PreparedScene {
   std::vector<shared::BandLine> bandLines;
   std::vector<float> bandSamples;
   int bandPolylines = 0;
-  std::vector<FaceGrid> grids;  // the tessellation's grid per visible face (PrepareOptions::grids reuses them)
+  // The tessellation's grid per visible face (PrepareOptions::grids reuses them); only with
+  // PrepareOptions::keepGrids (four vectors per face: 330 MB for a million faces a render does not need).
+  std::vector<FaceGrid> grids;
   // The non-geometric attributes, one per Scene::fields entry (PrepareOptions::fields; not owned): picking
   // evaluates them at the refined location.
   std::vector<const ScalarField*> fields;
@@ -81,6 +83,8 @@ struct PrepareOptions {
   // Tessellate on these grids (an earlier PreparedScene::grids of faces with the same span breaks): the
   // viewer's control point edits keep the triangles, so what did not change stays pixel for pixel.
   const std::vector<FaceGrid>* grids = nullptr;
+  // Keep the tessellation's grids in PreparedScene::grids (the viewer, for the next reprepare).
+  bool keepGrids = false;
   // The non-geometric attributes of the scene, one per Scene::fields entry (app/scene_fields.h builds
   // them from the sample and reference files); they must outlive the prepared scene.
   std::vector<const ScalarField*> fields;
@@ -99,7 +103,7 @@ PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const 
 class ScenePreparation {
  public:
   // The tessellation, vertices, values, bounds, the faces' domains and span breaks (every face kFaceInterpolated
-  // until encoded) and the continuity bands. Throws as prepareScene.
+  // until encoded) and the continuity bands. Throws as prepareScene. `model` must outlive the preparation.
   ScenePreparation(const Scene& scene, const SurfaceModel& model, const PrepareOptions& options = {});
   ~ScenePreparation();
   ScenePreparation(const ScenePreparation&) = delete;

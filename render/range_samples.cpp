@@ -30,41 +30,42 @@ std::vector<std::vector<WeightedValue>> rangeSamples(const SurfaceModel& model, 
   }
   const std::size_t stride = std::max<std::size_t>(1, (nt + maxCentroids - 1) / std::max<std::size_t>(maxCentroids, 1));
   const std::size_t nc = (nt + stride - 1) / stride;
-  std::vector<std::vector<WeightedValue>> out(na, std::vector<WeightedValue>(nv + nc));
-  for (std::size_t s = 0; s < na; ++s) {
-    const std::vector<float>& values = tess.attributeValues(s);
-    for (std::size_t i = 0; i < nv; ++i) out[s][i] = {values[i], vertexWeight[i]};
-  }
-  for (std::size_t s = 0; s < nf; ++s) {
-    const std::vector<float>& values = tess.fieldValues(s);
-    std::vector<WeightedValue>& f = out.emplace_back(nv);
-    for (std::size_t i = 0; i < nv; ++i) f[i] = {values[i], 2.0 * vertexWeight[i]};
-  }
-  if (na == 0) return out;
-  // Centroids in (u,v) of the sampled triangles with area (the others keep weight 0), evaluated in bulk
-  // (geometry/model/attribute_sampler.h: the batch path for plain NURBS faces).
+  // Only samples of positive weight count (auto_range.h), so the others are left out: the vertices of the
+  // faces out of view of a million-face mesh would double the samples' memory.
+  std::vector<std::uint32_t> kept;
+  for (std::size_t i = 0; i < nv; ++i)
+    if (vertexWeight[i] > 0.0) kept.push_back(static_cast<std::uint32_t>(i));
+  // Centroids in (u,v) of the sampled triangles with area, evaluated in bulk (geometry/model/attribute_sampler.h).
   const std::vector<double>& u = tess.u();
   const std::vector<double>& v = tess.v();
   std::vector<SurfaceLocation> where;
-  std::vector<std::size_t> slot;  // index k (sample nv + k) of each location
-  for (std::size_t k = 0; k < nc; ++k) {
+  std::vector<std::size_t> triangle;  // the triangle of each location
+  for (std::size_t k = 0; na > 0 && k < nc; ++k) {
     const std::size_t t = k * stride;
-    for (std::size_t s = 0; s < na; ++s) out[s][nv + k] = {0.0, 0.0};
     if (!(area[t] > 0.0)) continue;
     const std::uint32_t a = tri[3 * t], b = tri[3 * t + 1], c = tri[3 * t + 2];
     where.push_back({tess.faceIds()[a], (u[a] + u[b] + u[c]) / 3.0, (v[a] + v[b] + v[c]) / 3.0});
-    slot.push_back(k);
+    triangle.push_back(t);
   }
+  std::vector<std::vector<WeightedValue>> out(na + nf);
+  for (std::size_t s = 0; s < na + nf; ++s) {
+    const bool field = s >= na;
+    const std::vector<float>& values = field ? tess.fieldValues(s - na) : tess.attributeValues(s);
+    std::vector<WeightedValue>& o = out[s];
+    o.reserve(kept.size() + (field ? 0 : where.size()));
+    for (std::uint32_t i : kept) o.push_back({values[i], (field ? 2.0 : 1.0) * vertexWeight[i]});
+    if (!field) o.resize(kept.size() + where.size());
+  }
+  if (where.empty()) return out;
   const ProgressPhase phase(progress, "ranges: exact values", where.size());
   evaluateAttributes(model, where, 0, [&](std::size_t first, std::span<const GeometricAttributes> block) {
     phase.tick(block.size());
     for (std::size_t j = 0; j < block.size(); ++j) {
-      const std::size_t k = slot[first + j];
       // The triangles skipped by the stride are represented by this one: its area times the stride, which
       // keeps the centroids' share of the total weight at one half.
-      const double w = 0.5 * area[k * stride] * static_cast<double>(stride);
+      const double w = 0.5 * area[triangle[first + j]] * static_cast<double>(stride);
       for (std::size_t s = 0; s < na; ++s)
-        out[s][nv + k] = {block[j].value(tess.attributes()[s], tess.attributeParams(s)), w};
+        out[s][kept.size() + first + j] = {block[j].value(tess.attributes()[s], tess.attributeParams(s)), w};
     }
   });
   return out;

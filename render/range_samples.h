@@ -20,7 +20,8 @@ inline constexpr std::size_t kMaxRangeCentroids = 400'000;
 // Non-geometric attributes (Tessellation::addField) are drawn interpolated from their vertex values, so
 // their samples are those values only, a third of each triangle's area per corner.
 //
-// One sample vector per attribute of `tess` (in its order), then one per field (fieldNames order).
+// One sample vector per attribute of `tess` (in its order), then one per field (fieldNames order), holding
+// the samples of positive weight only (the ranges skip the others).
 // `visible`: one flag per triangle
 // (visibleTriangles), empty for all. `maxCentroids` caps the exact evaluations (every k-th triangle then,
 // weighted k times). `progress` (may be null) gets a phase "ranges: exact values" counting the centroids evaluated.

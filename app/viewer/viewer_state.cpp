@@ -30,6 +30,7 @@ ViewerState::ViewerState(LoadedScene loaded, Progress* progressIn,
     : input(std::move(loaded)), progress(progressIn), runLong(std::move(runLongIn)) {
   PrepareOptions options = input.prepareOptions();
   options.progress = progress;
+  options.keepGrids = true;
   runLongWork([&] { prepared = prepareScene(input.scene, input.model, options); });
   const std::string base = stem(input.scene.file.empty() ? std::string("view") : input.scene.file);
   scenePath = base + ".view.scene.json";
@@ -43,6 +44,7 @@ void ViewerState::reprepare(bool keepGrid) {
   const std::vector<FaceGrid> grids = keepGrid ? prepared.grids : std::vector<FaceGrid>{};
   PrepareOptions options = input.prepareOptions();
   options.progress = progress;
+  options.keepGrids = true;
   if (keepGrid) options.grids = &grids;
   std::vector<std::optional<ResolvedRange>> manual;  // copied, so a preparation that throws leaves `prepared` whole
   for (const AttributeDisplay& d : prepared.displays) manual.push_back(d.manual);

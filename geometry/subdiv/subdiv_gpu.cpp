@@ -105,15 +105,19 @@ bool convertRegularPatch(const SubdivLimit& limit, int face, std::vector<glm::dv
 }
 
 // The Bezier patch's FaceParams: degree 3 x 3, 4 x 4 control points (the last 16 added), two clamped knot
-// vectors on [0,1].
+// vectors on [0,1], written once per encoding and shared by all Bezier patches (16 doubles a face otherwise).
 void encodeBezierPatch(GpuFaceEncoder& out) {
+  static const char kBezierKnots = 0;  // the cache key
   shared::FaceParams& fp = out.face;
   fp.degreeU = fp.degreeV = 3;
   fp.countU = fp.countV = 4;
-  fp.firstKnotU = static_cast<int>(out.knots.size());
+  fp.firstKnotU = out.cache.get<int>(&kBezierKnots, [&out] {
+    const int first = static_cast<int>(out.knots.size());
+    for (int k = 0; k < 2; ++k) out.knots.insert(out.knots.end(), {0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0});
+    return first;
+  });
   fp.firstKnotV = fp.firstKnotU + 8;
   fp.firstControlPoint = static_cast<int>(out.controlPoints.size()) - 16;
-  for (int k = 0; k < 2; ++k) out.knots.insert(out.knots.end(), {0.0, 0.0, 0.0, 0.0, 1.0, 1.0, 1.0, 1.0});
 }
 
 // The face's patch quadtree (kernels/gpu_layout.h's kSubPatchNode entries): Far::PatchMap's tree, read back
