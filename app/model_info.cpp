@@ -1,9 +1,12 @@
 #include "app/model_info.h"
 
 #include "base/format.h"
+#include "base/parallel_for.h"
 #include "geometry/nurbs/nurbs_surface.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <glm/vector_relational.hpp>
 #include <limits>
 #include <sstream>
 
@@ -18,19 +21,39 @@ std::string listNumbers(const Json& xs) {
   return s;
 }
 
-// Bounding box of the surface points on a 17 x 17 grid per face plus every face's control hull corners
-// would over-estimate; the sampled box is what a user sees, so that is what we report.
+// Bounding box of the surface points on a 17 x 17 grid per face (every face's control hull corners would
+// over-estimate; the sampled box is what a user sees, so that is what we report). The same box with fewer
+// evaluations: first the grid's corners of every face, then the whole grid of only those faces whose control
+// hull (Surface::controlHullBox) reaches beyond the box so far, or that have none. A skipped face's grid
+// points lie inside its hull, hence inside the box, and min/max do not depend on the order of the points:
+// the result is the full grid's, bit for bit (a million-face mesh: a few thousand faces' grids instead of all).
 Json sampledBounds(const SurfaceModel& model) {
   constexpr int kN = 16;
   glm::dvec3 lo(std::numeric_limits<double>::infinity()), hi = -lo;
+  auto add = [&](const glm::dvec3& p) {  // glm::min/max keep lo/hi where p is NaN
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  };
+  const std::size_t count = model.faces.size();
+  std::vector<glm::dvec3> hullLo(count), hullHi(count);
+  std::vector<std::uint8_t> hasHull(count, 0);
+  parallelFor(count, 0, [&](std::size_t f) {
+    hasHull[f] = model.faces[f].surface->controlHullBox(hullLo[f], hullHi[f]) ? 1 : 0;
+  });
   for (const ModelFace& f : model.faces) {
     const ParamDomain& d = f.domain;
+    for (int j = 0; j <= kN; j += kN)
+      for (int i = 0; i <= kN; i += kN)
+        add(f.surface->position(d.u0 + (d.u1 - d.u0) * i / kN, d.v0 + (d.v1 - d.v0) * j / kN));
+  }
+  for (std::size_t k = 0; k < count; ++k) {
+    if (hasHull[k] && glm::all(glm::greaterThanEqual(hullLo[k], lo)) && glm::all(glm::lessThanEqual(hullHi[k], hi)))
+      continue;
+    const ModelFace& f = model.faces[k];
+    const ParamDomain& d = f.domain;
     for (int j = 0; j <= kN; ++j)
-      for (int i = 0; i <= kN; ++i) {
-        glm::dvec3 p = f.surface->position(d.u0 + (d.u1 - d.u0) * i / kN, d.v0 + (d.v1 - d.v0) * j / kN);
-        lo = glm::min(lo, p);
-        hi = glm::max(hi, p);
-      }
+      for (int i = 0; i <= kN; ++i)
+        add(f.surface->position(d.u0 + (d.u1 - d.u0) * i / kN, d.v0 + (d.v1 - d.v0) * j / kN));
   }
   return Json::array({Json::array({lo.x, lo.y, lo.z}), Json::array({hi.x, hi.y, hi.z})});
 }

@@ -24,6 +24,7 @@
 #include <iostream>
 #include <map>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 namespace ab {
@@ -59,31 +60,41 @@ FileFacts scanObj(std::istream& in, const std::string& file) {
   FileFacts facts;
   std::vector<FaceRef> refs;
   std::string line;
+  // Whitespace-separated tokens as istream >> string splits them, without a stream per line (a million-face
+  // file's lines took a second through istringstream).
+  auto isSpace = [](char c) { return std::isspace(static_cast<unsigned char>(c)) != 0; };
   for (int lineNo = 1; std::getline(in, line); ++lineNo) {
     if (auto hash = line.find('#'); hash != std::string::npos) line.resize(hash);
-    std::istringstream ss(line);
-    std::string kw;
-    if (!(ss >> kw)) continue;
+    const char* at = line.data();
+    const char* const end = line.data() + line.size();
+    auto next = [&]() -> std::string_view {
+      while (at < end && isSpace(*at)) ++at;
+      const char* begin = at;
+      while (at < end && !isSpace(*at)) ++at;
+      return {begin, static_cast<size_t>(at - begin)};
+    };
+    const std::string_view kw = next();
+    if (kw.empty()) continue;
     if (kw == "v") {
       glm::dvec3 p;
       for (int k = 0; k < 3; ++k) {
-        std::string tok;
-        ss >> tok;
+        const std::string_view tok = next();
         const char* b = tok.data() + (!tok.empty() && tok[0] == '+');
-        auto [end, ec] = std::from_chars(b, tok.data() + tok.size(), p[k]);
-        if (tok.empty() || ec != std::errc() || end != tok.data() + tok.size())
-          throw InputError(file, lineNo, "'v' needs three numbers x y z, found '" + tok + "'");
-        if (!std::isfinite(p[k])) throw InputError(file, lineNo, "vertex coordinate '" + tok + "' is not finite");
+        auto [stop, ec] = std::from_chars(b, tok.data() + tok.size(), p[k]);
+        if (tok.empty() || ec != std::errc() || stop != tok.data() + tok.size())
+          throw InputError(file, lineNo, "'v' needs three numbers x y z, found '" + std::string(tok) + "'");
+        if (!std::isfinite(p[k]))
+          throw InputError(file, lineNo, "vertex coordinate '" + std::string(tok) + "' is not finite");
       }
       facts.exactPoints.push_back(p);
     } else if (kw == "f") {
       int corners = 0;
-      for (std::string tok; ss >> tok; ++corners) {
-        const std::string idx = tok.substr(0, tok.find('/'));
+      for (std::string_view tok = next(); !tok.empty(); tok = next(), ++corners) {
+        const std::string_view idx = tok.substr(0, tok.find('/'));
         long i = 0;
-        auto [end, ec] = std::from_chars(idx.data(), idx.data() + idx.size(), i);
-        if (idx.empty() || ec != std::errc() || end != idx.data() + idx.size())
-          throw InputError(file, lineNo, "face vertex '" + tok + "' is not an index");
+        auto [stop, ec] = std::from_chars(idx.data(), idx.data() + idx.size(), i);
+        if (idx.empty() || ec != std::errc() || stop != idx.data() + idx.size())
+          throw InputError(file, lineNo, "face vertex '" + std::string(tok) + "' is not an index");
         if (i == 0) throw InputError(file, lineNo, "face vertex index 0 (OBJ indices start at 1)");
         refs.push_back({lineNo, i, static_cast<long>(facts.exactPoints.size())});
       }
@@ -92,7 +103,7 @@ FileFacts scanObj(std::istream& in, const std::string& file) {
     } else if (kw == "t") {
       facts.tagLines.push_back({lineNo, line});
     } else if (kw == "surf" || kw == "curv" || kw == "curv2") {
-      throw InputError(file, lineNo, "free-form '" + kw + "' in a polygon mesh");
+      throw InputError(file, lineNo, "free-form '" + std::string(kw) + "' in a polygon mesh");
     }
   }
   facts.vertices = static_cast<long>(facts.exactPoints.size());

@@ -391,6 +391,9 @@ void ScenePreparation::encodeFaces(const std::vector<int>* faces) {
   const std::size_t count = faces ? faces->size() : out.faces.size();
   {
     const ProgressPhase encoding(m.options.progress, "encoding faces", count);
+    // 16 control points a face (a bicubic patch) at least on subdivision meshes: one allocation instead of a
+    // doubling vector's copies (at a million faces the old and new buffers together were 800 MB).
+    out.controlPoints.reserve(out.controlPoints.size() + 16 * count);
     for (std::size_t k = 0; k < count; ++k) {
       const std::size_t f = faces ? static_cast<std::size_t>(faces->at(k)) : k;
       encodeExact(m.visible->faces.at(f), f, m.encodingCache, out);

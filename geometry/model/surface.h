@@ -120,6 +120,13 @@ class Surface {
   // P alone at (u,v), bit for bit evaluate(u, v).p; surfaces that can skip the derivatives do (NURBS: about
   // a third of the work). For code that only measures distances (the mesher's chordal checks).
   virtual glm::dvec3 position(double u, double v) const { return evaluate(u, v).p; }
+  // A box [lo, hi] that holds every point of the surface over its whole domain (the box of control points
+  // whose basis functions are non-negative and sum to one, so the surface lies in their convex hull); false
+  // where the surface cannot say (the default). Lets `info` skip the faces that cannot widen its bounding box.
+  virtual bool controlHullBox(glm::dvec3& lo, glm::dvec3& hi) const {
+    (void)lo, (void)hi;
+    return false;
+  }
   // evaluate() on the tensor grid us x vs, bit for bit: out[a + b * us.size()] = evaluate(us[a], vs[b]).
   // NURBS compute each parameter's basis once (a grid of k x k points costs about 2k basis evaluations
   // instead of 2k^2). out.size() must be us.size() * vs.size().

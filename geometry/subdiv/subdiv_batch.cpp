@@ -33,8 +33,7 @@ class SubdivAttributeBatch final : public BatchAttributeEvaluator {
 
   void evaluate(std::span<const double> u, std::span<const double> v,
                 std::span<GeometricAttributes> out) const override {
-    const SubdivLimit::Chunk* chunk =
-        limit_.chunks.empty() ? nullptr : &limit_.chunks[static_cast<size_t>(face_) / SubdivLimit::kChunkFaces];
+    const SubdivLimit::Chunk* chunk = limit_.chunks.empty() ? nullptr : &limit_.chunkOf(face_);
     const osd::Far::PatchTable::PatchHandle* last = nullptr;
     int lastPtex = -1;
     for (size_t i = 0; i < u.size(); ++i) {

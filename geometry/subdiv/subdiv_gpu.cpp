@@ -70,7 +70,7 @@ bool fitBezierPatch(const Surface& surface, std::vector<glm::dvec4>& controlPoin
 // B-spline basis to Bernstein's (b0 = (P0 + 4 P1 + P2) / 6, b1 = (2 P1 + P2) / 3, b2 = (P1 + 2 P2) / 3,
 // b3 = (P1 + 4 P2 + P3) / 6). No evaluation: about 200 operations instead of fitBezierPatch's 19 points.
 bool convertRegularPatch(const SubdivLimit& limit, int face, std::vector<glm::dvec4>& controlPoints) {
-  const SubdivLimit::Chunk& chunk = limit.chunks[static_cast<size_t>(face) / SubdivLimit::kChunkFaces];
+  const SubdivLimit::Chunk& chunk = limit.chunkOf(face);
   const OpenSubdiv::Far::PatchTable::PatchHandle* h =
       chunk.map->FindPatch(limit.firstPtex[static_cast<size_t>(face)], 0.5, 0.5);
   if (h == nullptr) return false;
@@ -290,7 +290,7 @@ int SubdivFace::encodeForGpu(const ParamDomain& d, GpuFaceEncoder& out) const {
   const FacePatchIndex& index = out.cache.get<FacePatchIndex>(&mesh.chunks, [&] { return indexFacePatches(mesh); });
   const size_t f = static_cast<size_t>(face_);
   if (index.first[f] == index.first[f + 1]) return shared::kFaceInterpolated;
-  const SubdivLimit::Chunk& chunk = mesh.chunks[f / SubdivLimit::kChunkFaces];
+  const SubdivLimit::Chunk& chunk = mesh.chunkOf(static_cast<int>(f));
   const OpenSubdiv::Far::PatchTable& table = *chunk.table;
   PatchQuadtree::Params params;
   for (size_t k = index.first[f]; k < index.first[f + 1]; ++k) {

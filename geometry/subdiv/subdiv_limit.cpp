@@ -212,9 +212,11 @@ void buildLimit(const ControlMesh& mesh, osd::Far::TopologyRefiner& refiner, Sub
   const int numFaces = static_cast<int>(limit.faceSizes.size());
   std::vector<int> faces;
   ChunkScratch scratch;
-  for (int first = 0; first < numFaces; first += SubdivLimit::kChunkFaces) {
+  limit.chunkFaces =
+      std::max(SubdivLimit::kChunkFaces, (numFaces + SubdivLimit::kMaxChunks - 1) / SubdivLimit::kMaxChunks);
+  for (int first = 0; first < numFaces; first += limit.chunkFaces) {
     faces.clear();
-    for (int f = first; f < std::min(numFaces, first + SubdivLimit::kChunkFaces); ++f) faces.push_back(f);
+    for (int f = first; f < std::min(numFaces, first + limit.chunkFaces); ++f) faces.push_back(f);
     const osd::Far::ConstIndexArray selected(faces.data(), static_cast<int>(faces.size()));
     refiner.RefineAdaptive(options.GetRefineAdaptiveOptions(), selected);
     SubdivLimit::Chunk chunk;
@@ -382,7 +384,7 @@ struct LimitPatchAt {
 bool findLimitPatch(const SubdivLimit& limit, int face, double s, double t, LimitPatchAt& out) {
   if (!locateLimit(limit, face, s, t, out.where)) return false;
   if (limit.chunks.empty()) return true;
-  out.chunk = &limit.chunks[static_cast<size_t>(face) / SubdivLimit::kChunkFaces];
+  out.chunk = &limit.chunkOf(face);
   out.handle = out.chunk->map->FindPatch(out.where.ptex, std::clamp(out.where.at.a, 0.0, 1.0),
                                          std::clamp(out.where.at.b, 0.0, 1.0));
   return true;
@@ -447,6 +449,25 @@ glm::dvec3 limitPosition(const SubdivLimit& limit, int face, double s, double t)
   return bsplinePatch<false>(limit, cvs, chunk.table->GetPatchParam(*at.handle), at.where.at).p;
 }
 
+bool regularPatchHull(const SubdivLimit& limit, int face, glm::dvec3& lo, glm::dvec3& hi) {
+  const size_t f = static_cast<size_t>(face);
+  if (limit.chunks.empty() || !(limit.flags[f] & SubdivLimit::kRegular) || limit.subFaceColumns[f] != 0) return false;
+  const SubdivLimit::Chunk& chunk = limit.chunkOf(face);
+  const osd::Far::PatchTable::PatchHandle* h = chunk.map->FindPatch(limit.firstPtex[f], 0.25, 0.25);
+  if (h == nullptr) return false;
+  const osd::Far::PatchParam param = chunk.table->GetPatchParam(*h);
+  const osd::Far::PatchDescriptor::Type type = chunk.table->GetPatchArrayDescriptor(h->arrayIndex).GetType();
+  if (param.GetBoundary() != 0 || !isRegularType(type)) return false;
+  const size_t array = static_cast<size_t>(h->arrayIndex);
+  const int* cvs = &chunk.cvs[static_cast<size_t>(chunk.arrayFirstCv[array] + h->vertIndex)];
+  lo = hi = limit.points[static_cast<size_t>(cvs[0])];
+  for (int c = 1; c < chunk.arrayCvCount[array]; ++c) {
+    lo = glm::min(lo, limit.points[static_cast<size_t>(cvs[c])]);
+    hi = glm::max(hi, limit.points[static_cast<size_t>(cvs[c])]);
+  }
+  return true;
+}
+
 bool evaluateRegularGrid(const SubdivLimit& limit, int face, std::span<const double> us, std::span<const double> vs,
                          std::span<SurfaceSample> out) {
   const size_t f = static_cast<size_t>(face);
@@ -457,7 +478,7 @@ bool evaluateRegularGrid(const SubdivLimit& limit, int face, std::span<const dou
     if (!(x >= 0.0 && x <= 1.0)) return false;
   for (double x : vs)
     if (!(x >= 0.0 && x <= 1.0)) return false;
-  const SubdivLimit::Chunk& chunk = limit.chunks[f / SubdivLimit::kChunkFaces];
+  const SubdivLimit::Chunk& chunk = limit.chunkOf(face);
   // A regular face is one patch at depth 0: the one FindPatch gives for every (s,t) in [0,1]^2.
   const osd::Far::PatchTable::PatchHandle* h = chunk.map->FindPatch(limit.firstPtex[f], us[0], vs[0]);
   if (h == nullptr || !chunk.arrayRegular[static_cast<size_t>(h->arrayIndex)]) return false;

@@ -278,6 +278,10 @@ SurfaceSample SubdivFace::evaluate(double s, double t) const { return evaluateLi
 
 glm::dvec3 SubdivFace::position(double s, double t) const { return limitPosition(*limit_, face_, s, t); }
 
+bool SubdivFace::controlHullBox(glm::dvec3& lo, glm::dvec3& hi) const {
+  return regularPatchHull(*limit_, face_, lo, hi);
+}
+
 void SubdivFace::evaluateGrid(std::span<const double> us, std::span<const double> vs,
                               std::span<SurfaceSample> out) const {
   if (!evaluateRegularGrid(*limit_, face_, us, vs, out)) Surface::evaluateGrid(us, vs, out);

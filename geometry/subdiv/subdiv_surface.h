@@ -101,6 +101,9 @@ class SubdivFace final : public Surface {
   ParamDomain domain() const override { return {}; }
   SurfaceSample evaluate(double s, double t) const override;
   glm::dvec3 position(double s, double t) const override;  // evaluate(s, t).p bit for bit
+  // Regular faces without a boundary: the box of their one B-spline (Catmark) or box-spline (Loop) patch's
+  // control points. Others (Gregory end caps, boundary masks with phantom points): false.
+  bool controlHullBox(glm::dvec3& lo, glm::dvec3& hi) const override;
   // Bit for bit evaluate() per point; regular Catmull-Clark faces find their patch once and share each
   // column's basis and rows along s between the grid's points.
   void evaluateGrid(std::span<const double> us, std::span<const double> vs,

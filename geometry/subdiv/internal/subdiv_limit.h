@@ -18,7 +18,7 @@ namespace ab {
 // Everything evaluation needs, prepared once for all faces. Per base face only a few integers (no heap
 // object per face): the patches live in adaptive Far::PatchTables (feature-adaptive refinement to
 // kApproxLevel, Gregory-basis end caps, double precision), found per (ptex face, u, v) by a Far::PatchMap,
-// their control points in one flat array. The faces are split into chunks of kChunkFaces consecutive faces,
+// their control points in one flat array. The faces are split into chunks of chunkFaces consecutive faces,
 // one patch table and patch map each, built one after the other from the same base refiner (refined for the
 // chunk's faces only, then unrefined): Far's refined topology of a whole mesh of irregular vertices takes
 // about 10 KB per face while it is built, a chunk's only for the chunk. The chunks' patches are the same
@@ -27,7 +27,10 @@ namespace ab {
 // is the bilinear quad of each face or sub-face.
 struct SubdivLimit {
   enum Flag : std::uint8_t { kHasLimit = 1, kRegular = 2 };
-  static constexpr int kChunkFaces = 8192;
+  // At least kChunkFaces faces a chunk, and at most kMaxChunks chunks: each chunk's refinement and table
+  // also walk every base face (Far::PtexIndices, the selection), which 123 chunks of a 1M-face mesh paid 123
+  // times.
+  static constexpr int kChunkFaces = 8192, kMaxChunks = 32;
   // One chunk's patches: the table (its own control vertex indices refer to the chunk's refinement),
   // its patch map and the control vertex indices into `points`, parallel to the table's.
   struct Chunk {
@@ -46,7 +49,11 @@ struct SubdivLimit {
   std::vector<std::uint8_t> subFaceColumns;  // U of the sub-face tiling (0 for faces without sub-faces)
   std::vector<std::uint8_t> flags;           // Flag bits per face
   std::vector<int> firstPtex;                // the ptex face of the face's first sub-face
-  std::vector<Chunk> chunks;                 // face f's patches are in chunks[f / kChunkFaces]; none for Bilinear
+  std::vector<Chunk> chunks;
+  int chunkFaces = kChunkFaces;  // faces per chunk (the last one may hold fewer)
+  const Chunk& chunkOf(int face) const {
+    return chunks[static_cast<size_t>(face / chunkFaces)];
+  }  // face f's patches are in chunkOf(f); none for Bilinear
   // Patch control points: the mesh's points, then the refined and end-cap points the chunks use.
   std::vector<glm::dvec3> points;
 };
@@ -102,6 +109,10 @@ SurfaceSample evaluateLimit(const SubdivLimit& limit, int face, double s, double
 // evaluateLimit(...).p bit for bit, without the derivatives where the patch is a regular one.
 glm::dvec3 limitPosition(const SubdivLimit& limit, int face, double s, double t);
 
+// The box of the control points of a regular face's one patch (B-spline or Loop box-spline: non-negative
+// basis functions summing to one, so the face lies in it); false for other faces and boundary patches (whose
+// masks give some points negative weights).
+bool regularPatchHull(const SubdivLimit& limit, int face, glm::dvec3& lo, glm::dvec3& hi);
 // evaluateLimit on the tensor grid us x vs (out[a + b * us.size()]) of a regular Catmull-Clark face, bit for
 // bit, with the patch found once and each us[a]'s rows along u computed once; false (nothing written) for
 // other faces and parameters outside [0,1].

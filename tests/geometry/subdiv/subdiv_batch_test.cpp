@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <glm/geometric.hpp>
+#include <glm/vector_relational.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -159,6 +160,31 @@ TEST(SubdivBatch, EvaluateGridEqualsPointwise) {
                                                                                                                    : 1;
     }
     EXPECT_EQ(differing, 0) << type.name;
+  }
+}
+
+// SubdivFace::controlHullBox (what `info` skips faces by) holds the face: every point of a 33 x 33 grid lies
+// in the box, on every face type; regular faces without a boundary have one, Gregory end caps and boundary
+// patches none.
+TEST(SubdivBatch, ControlHullBoxHoldsTheFace) {
+  for (const test::FaceType& type : test::subdivFaceTypes()) {
+    const SurfaceModel model = buildSubdivModel(type.mesh, type.scheme);
+    int outside = 0, hulls = 0;
+    for (const ModelFace& f : model.faces) {
+      glm::dvec3 lo, hi;
+      const auto& face = static_cast<const SubdivFace&>(*f.surface);
+      if (!face.controlHullBox(lo, hi)) continue;
+      EXPECT_TRUE(face.isRegular()) << type.name;
+      ++hulls;
+      for (int j = 0; j <= 32; ++j)
+        for (int i = 0; i <= 32; ++i) {
+          const glm::dvec3 p = face.position(i / 32.0, j / 32.0);
+          if (std::isnan(p.x)) continue;
+          outside += glm::all(glm::greaterThanEqual(p, lo)) && glm::all(glm::lessThanEqual(p, hi)) ? 0 : 1;
+        }
+    }
+    EXPECT_EQ(outside, 0) << type.name;
+    RecordProperty("hulls_" + type.name, hulls);
   }
 }
 
