@@ -391,13 +391,19 @@ void ScenePreparation::encodeFaces(const std::vector<int>* faces) {
   const std::size_t count = faces ? faces->size() : out.faces.size();
   {
     const ProgressPhase encoding(m.options.progress, "encoding faces", count);
-    // 16 control points a face (a bicubic patch) at least on subdivision meshes: one allocation instead of a
-    // doubling vector's copies (at a million faces the old and new buffers together were 800 MB).
-    out.controlPoints.reserve(out.controlPoints.size() + 16 * count);
+    // The buffers sized once from the first faces' share, plus a margin, instead of a doubling vector's copies
+    // (at a million subdivision faces the old and new control points together were 800 MB, and the copies and
+    // first touches of the pages took a third of the encoding). Capacity only: the data are the same.
+    constexpr std::size_t kSampleFaces = 2048;
     for (std::size_t k = 0; k < count; ++k) {
       const std::size_t f = faces ? static_cast<std::size_t>(faces->at(k)) : k;
       encodeExact(m.visible->faces.at(f), f, m.encodingCache, out);
       encoding.tick();
+      if (k + 1 == kSampleFaces && count > 2 * kSampleFaces) {
+        const double scale = 1.05 * static_cast<double>(count) / static_cast<double>(kSampleFaces);
+        out.controlPoints.reserve(static_cast<std::size_t>(static_cast<double>(out.controlPoints.size()) * scale) + 64);
+        out.subPatches.reserve(static_cast<std::size_t>(static_cast<double>(out.subPatches.size()) * scale) + 64);
+      }
     }
   }
   if (m.scene.precision == Precision::Auto)

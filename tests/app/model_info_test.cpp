@@ -43,7 +43,9 @@ ControlMesh bumpyTorus(int nu, int nv, bool triangles) {
   return m;
 }
 
-glm::dvec3 corner(const nlohmann::ordered_json& j) { return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()}; }
+glm::dvec3 corner(const nlohmann::ordered_json& j) {
+  return {j[0].get<double>(), j[1].get<double>(), j[2].get<double>()};
+}
 
 TEST(ModelInfo, BoundingBoxIsTheWholeGridsBitForBit) {
   const std::string dir = std::string(AB_SOURCE_DIR) + "/";
