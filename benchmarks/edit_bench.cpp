@@ -36,7 +36,9 @@ void editUpdate(benchmark::State& state, int count, int width, int height, bool 
   const Scene scene = defaultScene("bench.obj");
   SurfaceModel model;
   model.addFace(std::make_shared<NurbsSurface>(surface));
-  PreparedScene prepared = prepareScene(scene, model);
+  PrepareOptions first;
+  first.keepGrids = true;  // as the viewer prepares
+  PreparedScene prepared = prepareScene(scene, model, first);
   const CameraView view =
       makeCameraView(scene.camera, 0.5 * (prepared.boundsMin + prepared.boundsMax), prepared.radius, width, height);
   for (auto _ : state) {
@@ -44,6 +46,7 @@ void editUpdate(benchmark::State& state, int count, int width, int height, bool 
     model.faces[0].surface = std::make_shared<NurbsSurface>(surface);
     const std::vector<FaceGrid> grids = prepared.grids;
     PrepareOptions options;
+    options.keepGrids = true;
     if (keepGrid) options.grids = &grids;
     prepared = prepareScene(scene, model, options);
     renderer->setScene(prepared);
