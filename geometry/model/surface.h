@@ -120,6 +120,10 @@ class Surface {
   // P alone at (u,v), bit for bit evaluate(u, v).p; surfaces that can skip the derivatives do (NURBS: about
   // a third of the work). For code that only measures distances (the mesher's chordal checks).
   virtual glm::dvec3 position(double u, double v) const { return evaluate(u, v).p; }
+  // The degree of the one polynomial patch the surface is in each parameter (a regular Catmull-Clark face: 3),
+  // 0 where it is not one (or cannot say). NURBS say more through nurbsData(). The tessellation samples such a
+  // surface like a NURBS span of that degree instead of as densely as a face around an extraordinary vertex.
+  virtual int polynomialPatchDegree() const { return 0; }
   // A box [lo, hi] that holds every point of the surface over its whole domain (the box of control points
   // whose basis functions are non-negative and sum to one, so the surface lies in their convex hull); false
   // where the surface cannot say (the default). Lets `info` skip the faces that cannot widen its bounding box.

@@ -278,6 +278,10 @@ SurfaceSample SubdivFace::evaluate(double s, double t) const { return evaluateLi
 
 glm::dvec3 SubdivFace::position(double s, double t) const { return limitPosition(*limit_, face_, s, t); }
 
+int SubdivFace::polynomialPatchDegree() const {
+  return isRegular() && limit_->scheme == SubdivScheme::Catmark && subFaceColumns() == 0 ? 3 : 0;
+}
+
 bool SubdivFace::controlHullBox(glm::dvec3& lo, glm::dvec3& hi) const {
   return regularPatchHull(*limit_, face_, lo, hi);
 }

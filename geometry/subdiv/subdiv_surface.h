@@ -101,6 +101,8 @@ class SubdivFace final : public Surface {
   ParamDomain domain() const override { return {}; }
   SurfaceSample evaluate(double s, double t) const override;
   glm::dvec3 position(double s, double t) const override;  // evaluate(s, t).p bit for bit
+  // 3 for a regular Catmull-Clark face (one bicubic B-spline patch), 0 otherwise.
+  int polynomialPatchDegree() const override;
   // Regular faces without a boundary: the box of their one B-spline (Catmark) or box-spline (Loop) patch's
   // control points. Others (Gregory end caps, boundary masks with phantom points): false.
   bool controlHullBox(glm::dvec3& lo, glm::dvec3& hi) const override;

@@ -8,12 +8,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <map>
 #include <optional>
 #include <stdexcept>
 #include <string>
 #include <tuple>
+#include <unordered_map>
 
 namespace ab {
 namespace {
@@ -53,14 +55,16 @@ bool affineAlong(const NurbsData& nurbs, bool alongU) {
   return true;
 }
 
-int samplesPerSpan(const std::optional<NurbsData>& nurbs, bool alongU) {
+int samplesPerSpan(const Surface& surface, const std::optional<NurbsData>& nurbs, bool alongU) {
   // NURBS second derivatives vary like polynomials of degree p-2 inside a span: sample a few more points
-  // than that, at least 5 (2, the ends, where the surface is affine along the direction). Subdivision
-  // faces vary much more near extraordinary vertices: 9.
+  // than that, at least 5 (2, the ends, where the surface is affine along the direction); so do other
+  // surfaces that are one polynomial patch (regular Catmull-Clark faces: 6 for their bicubic). Other
+  // subdivision faces vary much more near extraordinary vertices: 9.
   if (nurbs) {
     if (affineAlong(*nurbs, alongU)) return 2;
     return std::clamp((alongU ? nurbs->surface->degreeU() : nurbs->surface->degreeV()) + 3, 5, kMaxSpanSamples);
   }
+  if (const int degree = surface.polynomialPatchDegree(); degree > 0) return std::clamp(degree + 3, 5, kMaxSpanSamples);
   return kMaxSpanSamples;
 }
 
@@ -216,7 +220,21 @@ void chooseCounts(const ModelFace& face, bool brepMeshed, FaceSpans& f, double t
 // n-gons made of sub-face tiles) join all their edges into one class. Each class takes the largest count
 // any of its faces asked for, so no face gets coarser than its own estimate.
 void conformSubdivisionEdges(const SurfaceModel& model, std::vector<FaceSpans>& faces) {
-  std::map<std::tuple<const void*, int, int>, int> edgeIds;
+  // Base edges by (mesh, lower vertex, higher vertex); hashed (a million-face mesh has two million edges).
+  struct EdgeKey {
+    const void* mesh;
+    int a, b;
+    bool operator==(const EdgeKey& o) const { return mesh == o.mesh && a == o.a && b == o.b; }
+  };
+  struct EdgeHash {
+    size_t operator()(const EdgeKey& k) const {
+      const std::uint64_t x = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.a)) << 32) ^
+                              static_cast<std::uint32_t>(k.b) ^ reinterpret_cast<std::uintptr_t>(k.mesh);
+      return static_cast<size_t>(x * 0x9E3779B97F4A7C15ull >> 7);
+    }
+  };
+  std::unordered_map<EdgeKey, int, EdgeHash> edgeIds;
+  edgeIds.reserve(2 * faces.size());
   std::vector<int> parent;
   auto find = [&](int e) {
     while (parent[static_cast<size_t>(e)] != e)
@@ -233,7 +251,7 @@ void conformSubdivisionEdges(const SurfaceModel& model, std::vector<FaceSpans>& 
     for (int k = 0; k < n; ++k) {
       int a = control.corners[static_cast<size_t>(k)], b = control.corners[static_cast<size_t>((k + 1) % n)];
       auto [it, added] =
-          edgeIds.try_emplace({control.mesh, std::min(a, b), std::max(a, b)}, static_cast<int>(parent.size()));
+          edgeIds.try_emplace(EdgeKey{control.mesh, std::min(a, b), std::max(a, b)}, static_cast<int>(parent.size()));
       if (added) parent.push_back(it->second);
       faceEdges[f].push_back(it->second);
     }
@@ -350,26 +368,38 @@ struct Sampling {
   int ku, kv;
 };
 
-}  // namespace
-
-GridPlan planFaceGrids(const SurfaceModel& model, const TessellationOptions& options) {
-  std::vector<FaceSpans> faces(model.faces.size());
-  std::vector<SpanRef> spans;
-  std::vector<Sampling> sampling(faces.size());
-  std::optional<ProgressPhase> spanLayout(std::in_place, options.progress, "tessellating: faces", faces.size());
-  for (size_t f = 0; f < faces.size(); ++f, spanLayout->tick()) {
+// Every face's span layout and sampling (in parallel, each writing its own entries), then its spans listed in
+// face order.
+std::vector<SpanRef> listSpans(const SurfaceModel& model, const TessellationOptions& options,
+                               std::vector<FaceSpans>& faces, std::vector<Sampling>& sampling) {
+  const ProgressPhase spanLayout(options.progress, "tessellating: faces", faces.size());
+  parallelForShared(faces.size(), options.threads, 256, [&](size_t f) {
     FaceSpans& fs = faces[f];
     fs.layout = faceSpanLayout(model.faces[f]);
     const std::optional<NurbsData> nurbs = model.faces[f].surface->nurbsData();
-    sampling[f] = {nurbs.has_value(), samplesPerSpan(nurbs, true), samplesPerSpan(nurbs, false)};
+    const Surface& surface = *model.faces[f].surface;
+    sampling[f] = {nurbs.has_value(), samplesPerSpan(surface, nurbs, true), samplesPerSpan(surface, nurbs, false)};
+    fs.bounds.resize((fs.layout.breaksU.size() - 1) * (fs.layout.breaksV.size() - 1));
+    spanLayout.tick();
+  });
+  std::vector<SpanRef> spans;
+  for (size_t f = 0; f < faces.size(); ++f) {
+    const FaceSpans& fs = faces[f];
     const size_t nsu = fs.layout.breaksU.size() - 1, nsv = fs.layout.breaksV.size() - 1;
-    fs.bounds.resize(nsu * nsv);
     for (size_t j = 0; j < nsv; ++j)
       for (size_t i = 0; i < nsu; ++i)
         spans.push_back({f, i + j * nsu, fs.layout.breaksU[i], fs.layout.breaksU[i + 1], fs.layout.breaksV[j],
                          fs.layout.breaksV[j + 1]});
   }
-  spanLayout.reset();
+  return spans;
+}
+
+}  // namespace
+
+GridPlan planFaceGrids(const SurfaceModel& model, const TessellationOptions& options) {
+  std::vector<FaceSpans> faces(model.faces.size());
+  std::vector<Sampling> sampling(faces.size());
+  const std::vector<SpanRef> spans = listSpans(model, options, faces, sampling);
   std::vector<SpanSample> samples(spans.size());
   const ProgressPhase progress(options.progress, "tessellating: planning", spans.size());
   parallelForShared(spans.size(), options.threads, 16, [&](size_t k) {
@@ -389,9 +419,10 @@ GridPlan planFaceGrids(const SurfaceModel& model, const TessellationOptions& opt
   double tol = options.chordalTolerance;
   if (!(tol > 0) || !std::isfinite(tol)) tol = 1e-3 * plan.bboxDiagonal;
   if (!(tol > 0)) tol = 1e-3;  // a model collapsed to a point: any grid will do
-  for (size_t f = 0; f < faces.size(); ++f)
+  parallelForShared(faces.size(), options.threads, 256, [&](size_t f) {
     chooseCounts(model.faces[f], !model.faces[f].boundary.empty() && !model.edges.empty(), faces[f], tol,
                  options.maxEdgeLength);
+  });
   conformSubdivisionEdges(model, faces);
 
   // The cap coarsens every span by the same factor; the chordal error grows like 1 / triangle count.
@@ -424,8 +455,8 @@ GridPlan planFaceGrids(const SurfaceModel& model, const TessellationOptions& opt
                                      (faces.size() == 1 ? " face)" : " faces)"));
   }
   plan.tolerance = plan.capped ? tol * wanted / total : tol;
-  plan.grids.reserve(faces.size());
-  for (const FaceSpans& f : faces) plan.grids.push_back(makeGrid(f));
+  plan.grids.resize(faces.size());
+  parallelForShared(faces.size(), options.threads, 256, [&](size_t f) { plan.grids[f] = makeGrid(faces[f]); });
   return plan;
 }
 
