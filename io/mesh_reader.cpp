@@ -48,6 +48,8 @@ struct FileFacts {
   std::vector<glm::dvec3> exactPoints;  // OBJ only: the `v` lines at full precision
   std::vector<int> faceLines;           // OBJ only: line of each `f`
   std::vector<ObjTagLine> tagLines;     // OBJ only: `t` lines (subdivision tags)
+  std::vector<int> faceSizes;           // OBJ only: corners of each `f`
+  std::vector<int> faceVertices;        // OBJ only: their 0-based vertex indices, in file order
 };
 
 // OBJ: check what OpenMesh would skip or misread silently. Physical lines, like OpenMesh's reader.
@@ -98,6 +100,7 @@ FileFacts scanObj(std::istream& in, const std::string& file) {
         if (i == 0) throw InputError(file, lineNo, "face vertex index 0 (OBJ indices start at 1)");
         refs.push_back({lineNo, i, static_cast<long>(facts.exactPoints.size())});
       }
+      facts.faceSizes.push_back(corners);
       if (corners < 3) throw InputError(file, lineNo, "face has " + std::to_string(corners) + " vertices, needs 3");
       facts.faceLines.push_back(lineNo);
     } else if (kw == "t") {
@@ -115,6 +118,7 @@ FileFacts scanObj(std::istream& in, const std::string& file) {
                        "face vertex index " + std::to_string(r.index) + " out of range (" +
                            std::to_string(facts.vertices) + " vertices" +
                            (r.index < 0 ? ", " + std::to_string(r.verticesBefore) + " before this line)" : ")"));
+    facts.faceVertices.push_back(static_cast<int>(zeroBased));
   }
   return facts;
 }
@@ -246,6 +250,63 @@ FileFacts scanMeshFile(std::ifstream& in, const std::string& path, const std::st
   return facts;
 }
 
+// Whether OpenMesh would connect every face of these polygons as given: no face repeats a vertex, no directed
+// edge is used twice (an edge of more than two faces, or two faces oriented against each other), and the faces
+// around every vertex form one fan (closed, or open with one gap), so no vertex is pinched. Then OpenMesh's
+// connectivity adds nothing to the check, and the mesh is the scanned faces themselves: the reader skips
+// OpenMesh's halfedge build (1.7 s of a million-face OBJ). Anything else takes OpenMesh's read and its
+// messages, as before.
+bool orientedManifold(const std::vector<int>& sizes, const std::vector<int>& corners, size_t vertices) {
+  // Per corner its face's next and previous vertex; corners grouped by vertex (CSR).
+  std::vector<int> next(corners.size()), prev(corners.size());
+  std::vector<size_t> first(vertices + 1, 0);
+  for (size_t f = 0, at = 0; f < sizes.size(); at += static_cast<size_t>(sizes[f++])) {
+    const int n = sizes[f];
+    for (int k = 0; k < n; ++k) {
+      const size_t c = at + static_cast<size_t>(k);
+      next[c] = corners[at + static_cast<size_t>((k + 1) % n)];
+      prev[c] = corners[at + static_cast<size_t>((k + n - 1) % n)];
+      for (int j = 0; j < k; ++j)
+        if (corners[at + static_cast<size_t>(j)] == corners[c]) return false;
+      ++first[static_cast<size_t>(corners[c]) + 1];
+    }
+  }
+  for (size_t v = 0; v < vertices; ++v) first[v + 1] += first[v];
+  std::vector<size_t> around(corners.size()), fill(first.begin(), first.end() - 1);
+  for (size_t c = 0; c < corners.size(); ++c) around[fill[static_cast<size_t>(corners[c])]++] = c;
+  constexpr size_t kMaxFan = 1000, npos = static_cast<size_t>(-1);
+  for (size_t v = 0; v < vertices; ++v) {
+    const size_t* fan = around.data() + first[v];
+    const size_t count = first[v + 1] - first[v];
+    if (count > kMaxFan) return false;  // OpenMesh's read decides (and the subdivision refuses such valences)
+    // The corner of the fan at v whose previous vertex is `w` (its face has the edge w -> v), or npos.
+    auto afterEdgeFrom = [&](int w) {
+      for (size_t i = 0; i < count; ++i)
+        if (prev[fan[i]] == w) return fan[i];
+      return npos;
+    };
+    size_t start = count > 0 ? fan[0] : npos, gaps = 0;
+    for (size_t i = 0; i < count; ++i) {
+      for (size_t j = 0; j < i; ++j)
+        if (next[fan[j]] == next[fan[i]]) return false;  // the edge v -> next used by two faces
+      bool twin = false;  // the edge v -> prev used by a face: this corner's face has a neighbour before it
+      for (size_t j = 0; j < count && !twin; ++j) twin = next[fan[j]] == prev[fan[i]];
+      if (!twin) ++gaps, start = fan[i];
+    }
+    if (gaps > 1) return false;
+    // Across the faces sharing edges, from the open fan's first corner (or any corner of a closed one).
+    size_t visited = count > 0 ? 1 : 0;
+    for (size_t c = start; c != npos;) {
+      const size_t after = afterEdgeFrom(next[c]);
+      if (after == npos || after == start) break;
+      if (++visited > count) return false;
+      c = after;
+    }
+    if (visited != count) return false;  // two fans pinched at v
+  }
+  return true;
+}
+
 // OpenMesh's read of the file, quietly; false where it refuses it.
 bool readWithOpenMesh(PolyMesh& mesh, const std::string& path, const std::string& ext, const FileFacts& facts,
                       const std::stringstream& offText) {
@@ -331,10 +392,17 @@ ControlMesh readControlMesh(const std::string& path, ObjTagReport* tags) {
   const std::string format = ext == ".obj" ? "OBJ" : ext == ".off" ? "OFF" : ext == ".ply" ? "PLY" : "STL";
   std::stringstream offText;  // ASCII OFF without comments, as OpenMesh gets it
   const FileFacts facts = scanMeshFile(in, path, ext, size, offText);
-  PolyMesh mesh;
-  if (!readWithOpenMesh(mesh, path, ext, facts, offText)) throw InputError(path, 0, "cannot parse as " + format);
-  checkReadMesh(mesh, facts, path, format);
-  ControlMesh out = toControlMesh(mesh, facts);
+  ControlMesh out;
+  if (ext == ".obj" && orientedManifold(facts.faceSizes, facts.faceVertices, facts.exactPoints.size())) {
+    out.points = facts.exactPoints;
+    out.faceSizes = facts.faceSizes;
+    out.faceVertices = facts.faceVertices;
+  } else {
+    PolyMesh mesh;
+    if (!readWithOpenMesh(mesh, path, ext, facts, offText)) throw InputError(path, 0, "cannot parse as " + format);
+    checkReadMesh(mesh, facts, path, format);
+    out = toControlMesh(mesh, facts);
+  }
   const ObjTagReport report = applyObjSubdivTags(facts.tagLines, path, out);
   if (tags) *tags = report;
   return out;

@@ -4,7 +4,10 @@
 // lightly (OBJ lines, OFF/PLY headers, STL size) to turn failures into one-line InputErrors with a reason
 // and, for OBJ, the line. Faces OpenMesh cannot connect (non-manifold edges, flipped neighbours) would be
 // split off silently by duplicating their vertices; that changes the limit surface, so it is an error too.
-// OpenMesh parses coordinates as float; for OBJ the exact double values of the `v` lines are kept.
+// OpenMesh parses coordinates as float; for OBJ the exact double values of the `v` lines are kept. An OBJ whose
+// faces form an oriented 2-manifold (no edge of three faces, no flipped neighbours, no pinched vertex, no
+// repeated corner) is the pre-scan's faces without OpenMesh's halfedge build: OpenMesh would connect it as
+// given, and the result is the same control mesh; any other goes through OpenMesh and its checks.
 #include "geometry/subdiv/subdiv_surface.h"
 #include "io/obj_subdiv_tags.h"
 

@@ -14,6 +14,8 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <string>
+#include <vector>
 
 namespace ab {
 namespace {
@@ -142,6 +144,69 @@ TEST(MeshReader, ObjQuadsKeepOrderIndicesAndDoublePrecision) {
   EXPECT_EQ(std::vector<int>(m.faceVertices.begin(), m.faceVertices.begin() + 4), (std::vector<int>{0, 2, 3, 1}));
   // Relative indices: -8 -4 -2 -6 after 8 vertices are 1 5 7 3.
   EXPECT_EQ(std::vector<int>(m.faceVertices.begin() + 16, m.faceVertices.begin() + 20), (std::vector<int>{0, 4, 6, 2}));
+}
+
+// OBJ meshes whose faces OpenMesh would connect as given (oriented 2-manifolds, with or without boundary) are
+// taken from the pre-scan without OpenMesh's halfedge build; the others (a pinched vertex, a face repeating a
+// vertex) through OpenMesh as before. Either way the control mesh is the one OpenMesh reads from the same
+// polygons as OFF (coordinates exact in float, so both readers give the same doubles).
+TEST(MeshReader, ObjWithoutOpenMeshEqualsOpenMeshsRead) {
+  struct Mesh {
+    std::string name;
+    std::vector<glm::dvec3> points;
+    std::vector<std::vector<int>> faces;
+  };
+  std::vector<Mesh> meshes;
+  auto torus = [](int nu, int nv, bool triangles, int openRows) {
+    Mesh m{triangles ? "triangles" : "quads", {}, {}};
+    for (int j = 0; j < nv; ++j)
+      for (int i = 0; i < nu; ++i) m.points.emplace_back(i / 8.0, j / 8.0, ((i * 7 + j * 3) % 5) / 8.0);
+    auto at = [&](int i, int j) { return i % nu + (j % nv) * nu; };
+    for (int j = 0; j + openRows < nv; ++j)
+      for (int i = 0; i < nu; ++i) {
+        const int q[4] = {at(i, j), at(i + 1, j), at(i + 1, j + 1), at(i, j + 1)};
+        if (triangles) {
+          m.faces.push_back({q[0], q[1], q[2]});
+          m.faces.push_back({q[0], q[2], q[3]});
+        } else {
+          m.faces.push_back({q[0], q[1], q[2], q[3]});
+        }
+      }
+    return m;
+  };
+  meshes.push_back(torus(9, 7, false, 0));  // closed
+  meshes.push_back(torus(9, 7, true, 0));
+  meshes.push_back(torus(9, 7, false, 2));  // a tube with two boundary loops
+  Mesh mixed{"mixed", {{0, 0, 0}, {1, 0, 0}, {2, 0, 0}, {0, 1, 0}, {1, 1, 0.5}, {2, 1, 0}, {1, 2, 0}}, {}};
+  mixed.faces = {{0, 1, 4, 3}, {1, 2, 5, 4}, {3, 4, 6}, {4, 5, 6}};
+  meshes.push_back(mixed);
+  Mesh bowtie{"bowtie", {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {0, -1, 0}}, {{0, 1, 2}, {0, 3, 4}}};
+  meshes.push_back(bowtie);  // two fans pinched at vertex 0: OpenMesh's read
+  for (const Mesh& m : meshes) {
+    std::string obj, off = "OFF\n" + std::to_string(m.points.size()) + " " + std::to_string(m.faces.size()) + " 0\n";
+    for (const glm::dvec3& p : m.points) {
+      const std::string xyz = std::to_string(p.x) + " " + std::to_string(p.y) + " " + std::to_string(p.z) + "\n";
+      obj += "v " + xyz;
+      off += xyz;
+    }
+    for (const std::vector<int>& f : m.faces) {
+      obj += "f";
+      off += std::to_string(f.size());
+      for (int v : f) obj += " " + std::to_string(v + 1), off += " " + std::to_string(v);
+      obj += "\n";
+      off += "\n";
+    }
+    const ControlMesh a = readControlMesh(writeFile(m.name + ".obj", obj));
+    const ControlMesh b = readControlMesh(writeFile(m.name + ".off", off));
+    EXPECT_EQ(a.faceSizes, b.faceSizes) << m.name;
+    EXPECT_EQ(a.faceVertices, b.faceVertices) << m.name;
+    ASSERT_EQ(a.points.size(), b.points.size()) << m.name;
+    for (size_t i = 0; i < a.points.size(); ++i) EXPECT_EQ(a.points[i], b.points[i]) << m.name << " vertex " << i;
+  }
+  // The pre-scan's faces repeat no check of OpenMesh's: flipped neighbours and an edge of three faces are
+  // still refused with the face's line.
+  expectInputError(writeFile("three.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 -1 0\nv 0 0 1\nf 1 2 3\nf 2 1 4\nf 1 2 5\n"),
+                   "non-manifold", 8);
 }
 
 TEST(MeshReader, OffPlyAndStlCounts) {
