@@ -20,39 +20,38 @@ struct Block {
 
 void evaluateAttributes(const SurfaceModel& model, std::span<const SurfaceLocation> where, int threads,
                         const AttributeSink& sink, EvaluationPath path) {
+  // Blocks of up to kBlock consecutive locations, over as many faces as they hold: a million-face mesh with a
+  // few points per face would otherwise be a block, a thread hand-over and a sink call per face.
   std::vector<Block> blocks;
-  std::vector<std::unique_ptr<BatchAttributeEvaluator>> evaluators(model.faces.size());
-  std::vector<char> prepared(model.faces.size(), 0);
-  for (std::size_t k = 0; k < where.size(); ++k) {
-    const std::size_t face = static_cast<std::size_t>(where[k].face);
-    if (blocks.empty() || blocks.back().count == kBlock || where[blocks.back().first].face != where[k].face)
-      blocks.push_back({k, 0});
-    ++blocks.back().count;
-    if (path == EvaluationPath::Batch && !prepared[face]) {
-      prepared[face] = 1;
-      evaluators[face] = model.faces[face].surface->batchEvaluator();
-    }
-  }
-  // Blocks differ in size (a face's points end a block), so they are shared with stealing; below
-  // about a thousand points (0.2 us each) a helper is not worth waking.
+  for (std::size_t k = 0; k < where.size(); k += kBlock) blocks.push_back({k, std::min(kBlock, where.size() - k)});
+  // About a thousand points (0.2 us each) are not worth waking a helper for.
   parallelForShared(blocks.size(), where.size() < 2 * kPointsPerThread ? 1 : threads, 1, [&](std::size_t b) {
     const Block& block = blocks[b];
     const std::span<const SurfaceLocation> at = where.subspan(block.first, block.count);
-    const std::size_t face = static_cast<std::size_t>(at.front().face);
-    // Scratch kept per thread (a block per face: a B-rep model has many small ones).
+    // Scratch kept per thread (a B-rep model has many small blocks).
     thread_local std::vector<GeometricAttributes> values;
+    thread_local std::vector<double> u, v;
     values.resize(block.count);
-    if (const BatchAttributeEvaluator* batch = evaluators[face].get()) {
-      thread_local std::vector<double> u, v;
-      u.resize(block.count), v.resize(block.count);
-      for (std::size_t i = 0; i < block.count; ++i) {
-        u[i] = at[i].u;
-        v[i] = at[i].v;
-      }
-      batch->evaluate(u, v, values);
-    } else {
+    // Each run of one face through its batch evaluator (made for the run: a few pointers, no per-model table
+    // of evaluators a million faces long), or point by point.
+    for (std::size_t first = 0, last = 0; first < block.count; first = last) {
+      const std::size_t face = static_cast<std::size_t>(at[first].face);
+      for (last = first + 1; last < block.count && at[last].face == at[first].face;) ++last;
+      const std::span<GeometricAttributes> out(values.data() + first, last - first);
       const Surface& surface = *model.faces[face].surface;
-      for (std::size_t i = 0; i < block.count; ++i) values[i] = computeAttributes(surface.evaluate(at[i].u, at[i].v));
+      const std::unique_ptr<BatchAttributeEvaluator> batch =
+          path == EvaluationPath::Batch ? surface.batchEvaluator() : nullptr;
+      if (batch) {
+        u.resize(out.size()), v.resize(out.size());
+        for (std::size_t i = 0; i < out.size(); ++i) {
+          u[i] = at[first + i].u;
+          v[i] = at[first + i].v;
+        }
+        batch->evaluate(u, v, out);
+      } else {
+        for (std::size_t i = 0; i < out.size(); ++i)
+          out[i] = computeAttributes(surface.evaluate(at[first + i].u, at[first + i].v));
+      }
     }
     sink(block.first, values);
   });
