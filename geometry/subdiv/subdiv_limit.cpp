@@ -166,6 +166,13 @@ void markRegularFaces(SubdivLimit& limit) {
       limit.flags[f] |= SubdivLimit::kRegular;
 }
 
+void packLocated(SubdivLimit& limit) {
+  limit.located.resize(limit.faceSizes.size());
+  for (size_t f = 0; f < limit.located.size(); ++f)
+    limit.located[f] = {limit.firstPtex[f], static_cast<std::uint16_t>(limit.faceSizes[f]), limit.subFaceColumns[f],
+                        limit.flags[f]};
+}
+
 }  // namespace
 
 SurfaceSample nanSample() {
@@ -205,6 +212,7 @@ void buildLimit(const ControlMesh& mesh, osd::Far::TopologyRefiner& refiner, Sub
     limit.points = mesh.points;
     for (size_t f = 0; f < limit.faceSizes.size(); ++f)
       if ((limit.flags[f] & SubdivLimit::kHasLimit) && limit.faceSizes[f] == 4) limit.flags[f] |= SubdivLimit::kRegular;
+    packLocated(limit);
     return;
   }
   const osd::Far::PatchTableFactory::Options options = patchOptions();
@@ -228,6 +236,7 @@ void buildLimit(const ControlMesh& mesh, osd::Far::TopologyRefiner& refiner, Sub
   }
   limit.points.shrink_to_fit();
   markRegularFaces(limit);
+  packLocated(limit);
 }
 
 bool locateSubFace(int faceSize, int columns, double s, double t, SubFacePoint& out) {
@@ -243,9 +252,9 @@ bool locateSubFace(int faceSize, int columns, double s, double t, SubFacePoint& 
 }
 
 bool locateLimit(const SubdivLimit& limit, int face, double s, double t, LimitLocation& out) {
-  const size_t f = static_cast<size_t>(face);
-  if (!(limit.flags[f] & SubdivLimit::kHasLimit) || !std::isfinite(s) || !std::isfinite(t)) return false;
-  const int n = limit.faceSizes[f], columns = limit.subFaceColumns[f];
+  const SubdivLimit::Located& at = limit.located[static_cast<size_t>(face)];
+  if (!(at.flags & SubdivLimit::kHasLimit) || !std::isfinite(s) || !std::isfinite(t)) return false;
+  const int n = at.size, columns = at.columns;
   out.triangle = n == 3 && limit.scheme == SubdivScheme::Loop;
   out.subFaces = columns > 0;
   out.at = {0, s, t, 1.0, 1.0};
@@ -254,7 +263,7 @@ bool locateLimit(const SubdivLimit& limit, int face, double s, double t, LimitLo
   } else if (columns > 0 && !locateSubFace(n, columns, s, t, out.at)) {
     return false;
   }
-  out.ptex = limit.firstPtex[f] + out.at.subFace;
+  out.ptex = at.firstPtex + out.at.subFace;
   return true;
 }
 

@@ -16,6 +16,7 @@
 #include <stdexcept>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace ab {
 
@@ -203,10 +204,16 @@ SurfaceModel buildSubdivModel(const ControlMesh& mesh, SubdivScheme scheme) {
   buildLimit(mesh, *refiner, *limit);
   refiner.reset();  // the patch table and the points hold everything evaluation needs
 
+  // The faces in one array, each model face's pointer sharing the array's ownership (shared_ptr's aliasing
+  // constructor): a walk over the faces in order reads consecutive memory instead of a heap object per face (two
+  // cache misses per point of a million-face mesh before its patch is found), and no control block per face.
   const int numFaces = static_cast<int>(mesh.faceSizes.size());
+  auto faces = std::make_shared<std::vector<SubdivFace>>();
+  faces->reserve(static_cast<size_t>(numFaces));
+  for (int f = 0; f < numFaces; ++f) faces->emplace_back(limit, f);
   SurfaceModel model;
   model.faces.reserve(static_cast<size_t>(numFaces));
-  for (int f = 0; f < numFaces; ++f) model.addFace(std::make_shared<SubdivFace>(limit, f));
+  for (SubdivFace& face : *faces) model.addFace(std::shared_ptr<const Surface>(faces, &face));
   return model;
 }
 
