@@ -60,7 +60,7 @@ void runRender(const RenderOptions& o) {
   LoadOptions load;
   load.scheme = parseScheme(o.scheme);
   load.progress = progress.progress();
-  const LoadedScene loaded = loadSceneOrSurface(o.scene, load);
+  LoadedScene loaded = loadSceneOrSurface(o.scene, load);
   const Scene& scene = loaded.scene;
   const SurfaceModel& model = loaded.model;
   if (o.frames > 1 && scene.crawl == glm::dvec2(0.0))
@@ -73,7 +73,12 @@ void runRender(const RenderOptions& o) {
   PrepareOptions prepare = loaded.prepareOptions();
   prepare.progress = progress.progress();
   std::optional<ProgressPhase> preparing(std::in_place, progress.progress(), "preparing the picture", 0);
-  const auto renderer = std::make_unique<SceneRenderer>(scene, model, backend, prepare, glContextOptions());
+  PreparedScene prepared = prepareScene(scene, model, prepare);
+  // The frames need only the prepared scene (which holds the surfaces it evaluates per pixel); fields may refer
+  // to the model, so it stays where there are any. Dropped here, a million-face model is not in memory beside
+  // the backend's copies of the buffers.
+  if (loaded.fields.empty()) loaded.model = SurfaceModel{};
+  const auto renderer = std::make_unique<SceneRenderer>(std::move(prepared), backend, glContextOptions());
   preparing.reset();
   if (o.verbose) {
     const PreparedScene& p = renderer->prepared();

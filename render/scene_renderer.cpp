@@ -1,5 +1,7 @@
 #include "render/scene_renderer.h"
 
+#include <utility>
+
 #include "render/camera.h"
 #include "render/cpu_renderer.h"
 #include "render/gl_context.h"
@@ -23,8 +25,11 @@ struct SceneRenderer::Impl {
 
 SceneRenderer::SceneRenderer(const Scene& scene, const SurfaceModel& model, Backend backend,
                              const PrepareOptions& options, GlContextOptions gl)
+    : SceneRenderer(prepareScene(scene, model, options), backend, gl) {}
+
+SceneRenderer::SceneRenderer(PreparedScene prepared, Backend backend, GlContextOptions gl)
     : impl_(std::make_unique<Impl>()) {
-  impl_->prepared = prepareScene(scene, model, options);
+  impl_->prepared = std::move(prepared);
   impl_->backend = backend;
   if (backend == Backend::Gl) {
     impl_->context.emplace(gl);

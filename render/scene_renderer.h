@@ -21,6 +21,10 @@ class SceneRenderer {
   // mismatches and std::runtime_error when the backend cannot start (no GL context).
   SceneRenderer(const Scene& scene, const SurfaceModel& model, Backend backend, const PrepareOptions& options = {},
                 GlContextOptions gl = {});
+  // A scene prepared already (prepareScene): the caller may drop the model before the backend starts (the
+  // prepared scene holds the surfaces it evaluates per pixel), so a million-face model and the backend's copies
+  // of the buffers are not in memory at once.
+  SceneRenderer(PreparedScene prepared, Backend backend, GlContextOptions gl = {});
   ~SceneRenderer();
 
   // The whole picture, width x height pixels, legends included when the scene asks for them.
