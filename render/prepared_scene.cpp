@@ -216,7 +216,14 @@ void resolveRanges(const Scene& scene, const SurfaceModel& visible, const Tessel
 // maps), else -1 (the fragment searches). The tessellation makes every knot line a chain of mesh edges (the
 // face grids copy every break; B-rep faces constrain the knot lines in CGAL), so no triangle should straddle
 // a span; this checks it per triangle instead of relying on it. Other faces: -1 (unused).
-void computeTriangleSpans(const Tessellation& tess, PreparedScene& out) {
+// The tessellation's per-vertex face and native parameters, what computeTriangleSpans reads of it (kept apart so the
+// tessellation can go before the faces are encoded).
+struct VertexParams {
+  std::vector<std::int32_t> face;
+  std::vector<double> u, v;
+};
+
+void computeTriangleSpans(const VertexParams& tess, PreparedScene& out) {
   const std::size_t nt = out.indices.size() / 3;
   out.triangleSpans.assign(nt, glm::ivec2(-1));
   out.trianglesWithoutSpans = 0;
@@ -235,10 +242,10 @@ void computeTriangleSpans(const Tessellation& tess, PreparedScene& out) {
   };
   for (std::size_t t = 0; t < nt; ++t) {
     const std::uint32_t* tri = out.indices.data() + 3 * t;
-    const shared::FaceParams& fp = out.faces[static_cast<std::size_t>(tess.faceIds()[tri[0]])];
+    const shared::FaceParams& fp = out.faces[static_cast<std::size_t>(tess.face[tri[0]])];
     if (!shared::nurbsBasedFace(fp.kind)) continue;
-    const double u[3] = {tess.u()[tri[0]], tess.u()[tri[1]], tess.u()[tri[2]]};
-    const double v[3] = {tess.v()[tri[0]], tess.v()[tri[1]], tess.v()[tri[2]]};
+    const double u[3] = {tess.u[tri[0]], tess.u[tri[1]], tess.u[tri[2]]};
+    const double v[3] = {tess.v[tri[0]], tess.v[tri[1]], tess.v[tri[2]]};
     glm::ivec2& r = out.triangleSpans[t];
     r.x = span(fp.firstMapU, fp.mapCountU, fp.firstKnotU, fp.degreeU, fp.countU, u);
     r.y = span(fp.firstMapV, fp.mapCountV, fp.firstKnotV, fp.degreeV, fp.countV, v);
@@ -346,7 +353,8 @@ struct ScenePreparation::Impl {
   SurfaceModel ownVisible;
   const SurfaceModel* visible = nullptr;
   SlotPlan slots;
-  std::optional<Tessellation> tess;
+  std::optional<Tessellation> tess;  // until the ranges are resolved (about 260 bytes a vertex)
+  VertexParams vertexParams;         // the triangle spans' share of it
   std::vector<ContinuityProfile> profiles;
   GpuEncodingCache encodingCache;
   PreparedScene out;
@@ -377,6 +385,7 @@ ScenePreparation::ScenePreparation(const Scene& scene, const SurfaceModel& model
   flattenVertices(tess, *m.visible, m.slots.sources, out);
   checkFloatSafe(scene, out);
   for (int f = 0; f < tess.faceCount(); ++f) addFaceBreaks(m.visible->faces[f], tess.faceGrid(f), out);
+  m.vertexParams = {tess.faceIds(), tess.u(), tess.v()};
   m.profiles = bandProfiles(scene, *m.visible);
   flattenBands(scene, m.profiles, out);
 }
@@ -411,21 +420,23 @@ void ScenePreparation::encodeFaces(const std::vector<int>* faces) {
   else
     out.exactInFloat = m.scene.precision == Precision::Float;
   padEmptyBuffers(out);
-  computeTriangleSpans(*m.tess, out);
+  computeTriangleSpans(m.vertexParams, out);
 }
 
 void ScenePreparation::resolveRanges() {
   Impl& m = *impl_;
   const ProgressPhase ranges(m.options.progress, "ranges", 0);  // sampling (inner phases), then percentiles
   ab::resolveRanges(m.scene, *m.visible, *m.tess, m.slots.sources, m.profiles, m.options.progress, m.out);
+  m.tess.reset();  // nothing after the ranges reads it: a million-face mesh's is a gigabyte
 }
 
 PreparedScene ScenePreparation::take() { return std::move(impl_->out); }
 
 PreparedScene prepareScene(const Scene& scene, const SurfaceModel& model, const PrepareOptions& options) {
   ScenePreparation preparation(scene, model, options);
-  preparation.encodeFaces();
+  // The ranges first: the tessellation they read is released before the encoding allocates its buffers.
   preparation.resolveRanges();
+  preparation.encodeFaces();
   return preparation.take();
 }
 

@@ -113,7 +113,8 @@ class ScenePreparation {
   // The exact evaluation data of these visible faces (each once; null: all, in order) and the triangles' knot
   // spans; call once.
   void encodeFaces(const std::vector<int>* faces = nullptr);
-  // Ranges and ramps of every slot. Throws InputError as prepareScene.
+  // Ranges and ramps of every slot; call once. Releases the tessellation (nothing after it reads it), so
+  // prepareScene resolves the ranges before it encodes. Throws InputError as prepareScene.
   void resolveRanges();
   PreparedScene take();
 
