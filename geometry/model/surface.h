@@ -94,6 +94,9 @@ struct NurbsData {
 struct ControlFace {
   const void* mesh = nullptr;
   std::vector<int> corners;
+  // The mesh's index of edge k (corner k to corner k + 1), one per corner, where the mesh numbers its edges
+  // (subdivision meshes: OpenSubdiv's base level); empty where it does not (then shared edges are found by corners).
+  std::vector<int> edges;
 };
 
 struct GpuFaceEncoder;

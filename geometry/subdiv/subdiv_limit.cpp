@@ -50,6 +50,13 @@ void describeFaces(osd::Far::TopologyRefiner& refiner, SubdivLimit& limit) {
   limit.subFaceColumns.assign(static_cast<size_t>(numFaces), 0);
   limit.firstPtex.resize(static_cast<size_t>(numFaces));
   const osd::Sdc::SchemeType scheme = refiner.GetSchemeType();
+  const osd::Far::TopologyLevel& base = refiner.GetLevel(0);
+  limit.faceEdges.resize(limit.faceVertices.size());
+  for (int f = 0; f < numFaces; ++f) {
+    const osd::Far::ConstIndexArray edges = base.GetFaceEdges(f);  // edge k: vertex k to vertex k + 1
+    for (int k = 0; k < edges.size(); ++k)
+      limit.faceEdges[limit.faceVertexOffset[static_cast<size_t>(f)] + static_cast<size_t>(k)] = edges[k];
+  }
   for (int f = 0; f < numFaces; ++f) {
     if (factory.FaceHasLimitSurface(f)) limit.flags[static_cast<size_t>(f)] = SubdivLimit::kHasLimit;
     const osd::Bfr::Parameterization param(scheme, limit.faceSizes[static_cast<size_t>(f)]);

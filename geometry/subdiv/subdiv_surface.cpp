@@ -246,9 +246,11 @@ SpanLayout SubdivFace::spanLayout() const {
 }
 
 ControlFace SubdivFace::controlFace() const {
-  ControlFace out{meshId(), {}};
-  for (int k = 0; k < faceSize(); ++k) out.corners.push_back(cornerVertex(k));
-  return out;
+  const int n = faceSize();
+  const size_t at = limit_->faceVertexOffset[static_cast<size_t>(face_)];
+  const int* corners = &limit_->faceVertices[at];
+  const int* edges = &limit_->faceEdges[at];
+  return {meshId(), std::vector<int>(corners, corners + n), std::vector<int>(edges, edges + n)};
 }
 
 bool SubdivFace::hasLimitSurface() const { return limit_->flags[face_] & SubdivLimit::kHasLimit; }

@@ -15,7 +15,6 @@
 #include <stdexcept>
 #include <string>
 #include <tuple>
-#include <unordered_map>
 
 namespace ab {
 namespace {
@@ -219,58 +218,104 @@ void chooseCounts(const ModelFace& face, bool brepMeshed, FaceSpans& f, double t
 // union-find over base edges with the opposite edges of every quad joined. Other faces (Loop triangles,
 // n-gons made of sub-face tiles) join all their edges into one class. Each class takes the largest count
 // any of its faces asked for, so no face gets coarser than its own estimate.
-void conformSubdivisionEdges(const SurfaceModel& model, std::vector<FaceSpans>& faces) {
-  // Base edges by (mesh, lower vertex, higher vertex); hashed (a million-face mesh has two million edges).
-  struct EdgeKey {
-    const void* mesh;
-    int a, b;
-    bool operator==(const EdgeKey& o) const { return mesh == o.mesh && a == o.a && b == o.b; }
-  };
-  struct EdgeHash {
-    size_t operator()(const EdgeKey& k) const {
-      const std::uint64_t x = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(k.a)) << 32) ^
-                              static_cast<std::uint32_t>(k.b) ^ reinterpret_cast<std::uintptr_t>(k.mesh);
-      return static_cast<size_t>(x * 0x9E3779B97F4A7C15ull >> 7);
+// Edge ids per corner of every control face, cornerEdges[firstCorner[f] + k] for edge k (corner k to k + 1), ids
+// shared by the faces of an edge and unique over the model; the count of ids. From the meshes' own edge numbers
+// where every face has them (subdivision meshes: OpenSubdiv's base level), else by the corners' vertex pairs.
+int controlEdgeIds(const SurfaceModel& model, std::vector<std::size_t>& firstCorner, std::vector<int>& cornerEdges) {
+  const size_t count = model.faces.size();
+  firstCorner.assign(count + 1, 0);
+  std::vector<int> cornerVertex, meshEdge;
+  std::vector<std::uint32_t> faceMesh(count, 0);
+  std::vector<const void*> meshes;
+  bool numbered = true;
+  for (size_t f = 0; f < count; ++f) {
+    const ControlFace control = model.faces[f].surface->controlFace();
+    if (control.mesh) {
+      auto m = std::find(meshes.begin(), meshes.end(), control.mesh);
+      if (m == meshes.end()) m = meshes.insert(m, control.mesh);
+      faceMesh[f] = static_cast<std::uint32_t>(m - meshes.begin());
+      cornerVertex.insert(cornerVertex.end(), control.corners.begin(), control.corners.end());
+      numbered = numbered && control.edges.size() == control.corners.size();
+      if (numbered) meshEdge.insert(meshEdge.end(), control.edges.begin(), control.edges.end());
     }
+    firstCorner[f + 1] = cornerVertex.size();
+  }
+  cornerEdges.assign(cornerVertex.size(), 0);
+  if (numbered) {  // the meshes' numbers, offset per mesh
+    std::vector<int> base(meshes.size() + 1, 0);
+    for (size_t f = 0; f < count; ++f)
+      for (size_t c = firstCorner[f]; c < firstCorner[f + 1]; ++c)
+        base[faceMesh[f] + 1] = std::max(base[faceMesh[f] + 1], meshEdge[c] + 1);
+    for (size_t m = 0; m < meshes.size(); ++m) base[m + 1] += base[m];
+    for (size_t f = 0; f < count; ++f)
+      for (size_t c = firstCorner[f]; c < firstCorner[f + 1]; ++c) cornerEdges[c] = base[faceMesh[f]] + meshEdge[c];
+    return base.back();
+  }
+  // By (mesh, lower vertex, higher vertex) in an open-addressing table (linear probing, at most half full).
+  struct EdgeSlot {
+    std::uint64_t vertices = 0;  // lower << 32 | higher
+    std::uint32_t mesh = 0;
+    int id = -1;  // -1: empty
   };
-  std::unordered_map<EdgeKey, int, EdgeHash> edgeIds;
-  edgeIds.reserve(2 * faces.size());
-  std::vector<int> parent;
+  std::size_t capacity = 16;
+  int bits = 4;
+  while (capacity < 2 * cornerVertex.size()) capacity *= 2, ++bits;
+  std::vector<EdgeSlot> table(capacity);
+  int ids = 0;
+  for (size_t f = 0; f < count; ++f) {
+    const size_t n = firstCorner[f + 1] - firstCorner[f];
+    const int* corner = cornerVertex.data() + firstCorner[f];
+    for (size_t k = 0; k < n; ++k) {
+      const int a = corner[k], b = corner[(k + 1) % n];
+      const std::uint64_t key = (static_cast<std::uint64_t>(static_cast<std::uint32_t>(std::min(a, b))) << 32) |
+                                static_cast<std::uint32_t>(std::max(a, b));
+      // Fibonacci hashing: the product's top bits.
+      std::size_t i = static_cast<std::size_t>((key + faceMesh[f]) * 0x9E3779B97F4A7C15ull >> (64 - bits));
+      for (;; i = (i + 1) & (capacity - 1)) {
+        EdgeSlot& slot = table[i];
+        if (slot.id < 0) slot = {key, faceMesh[f], ids++};
+        if (slot.vertices == key && slot.mesh == faceMesh[f]) break;
+      }
+      cornerEdges[firstCorner[f] + k] = table[i].id;
+    }
+  }
+  return ids;
+}
+
+void conformSubdivisionEdges(const SurfaceModel& model, std::vector<FaceSpans>& faces) {
+  std::vector<std::size_t> firstCorner;
+  std::vector<int> cornerEdges;
+  const int edgeCount = controlEdgeIds(model, firstCorner, cornerEdges);
+  if (edgeCount == 0) return;  // no control-mesh faces
+  const std::vector<std::size_t>& firstEdge = firstCorner;
+  std::vector<int> parent(static_cast<size_t>(edgeCount));
+  for (int e = 0; e < edgeCount; ++e) parent[static_cast<size_t>(e)] = e;
   auto find = [&](int e) {
     while (parent[static_cast<size_t>(e)] != e)
       e = parent[static_cast<size_t>(e)] = parent[static_cast<size_t>(parent[static_cast<size_t>(e)])];
     return e;
   };
   auto join = [&](int a, int b) { parent[static_cast<size_t>(find(a))] = find(b); };
-  std::vector<std::vector<int>> faceEdges(faces.size());
   std::vector<char> tensorQuad(faces.size(), 0);  // one span, one tensor grid: opposite edges share a count
   for (size_t f = 0; f < faces.size(); ++f) {
-    const ControlFace control = model.faces[f].surface->controlFace();
-    if (!control.mesh) continue;
-    const int n = static_cast<int>(control.corners.size());
-    for (int k = 0; k < n; ++k) {
-      int a = control.corners[static_cast<size_t>(k)], b = control.corners[static_cast<size_t>((k + 1) % n)];
-      auto [it, added] =
-          edgeIds.try_emplace(EdgeKey{control.mesh, std::min(a, b), std::max(a, b)}, static_cast<int>(parent.size()));
-      if (added) parent.push_back(it->second);
-      faceEdges[f].push_back(it->second);
-    }
-    const std::vector<int>& e = faceEdges[f];
+    const int n = static_cast<int>(firstCorner[f + 1] - firstCorner[f]);
+    if (n == 0) continue;
+    const int* e = &cornerEdges[firstEdge[f]];
     tensorQuad[f] = n == 4 && faces[f].cellsU.size() == 1 && faces[f].cellsV.size() == 1 && !faces[f].layout.seams &&
                     !faces[f].layout.triangular;
     if (tensorQuad[f]) {
       join(e[0], e[2]);
       join(e[1], e[3]);
     } else {
-      for (int k = 1; k < n; ++k) join(e[0], e[static_cast<size_t>(k)]);
+      for (int k = 1; k < n; ++k) join(e[0], e[k]);
     }
   }
   if (parent.empty()) return;
   std::vector<double> need(parent.size(), 1.0);
   auto largest = [](const std::vector<double>& c) { return *std::max_element(c.begin(), c.end()); };
   for (size_t f = 0; f < faces.size(); ++f) {
-    if (faceEdges[f].empty()) continue;
-    const std::vector<int>& e = faceEdges[f];
+    if (firstEdge[f] == firstEdge[f + 1]) continue;
+    const int* e = &cornerEdges[firstEdge[f]];
     if (tensorQuad[f]) {
       double& nu = need[static_cast<size_t>(find(e[0]))];
       nu = std::max(nu, faces[f].cellsU[0]);
@@ -282,8 +327,8 @@ void conformSubdivisionEdges(const SurfaceModel& model, std::vector<FaceSpans>& 
     }
   }
   for (size_t f = 0; f < faces.size(); ++f) {
-    if (faceEdges[f].empty()) continue;
-    const std::vector<int>& e = faceEdges[f];
+    if (firstEdge[f] == firstEdge[f + 1]) continue;
+    const int* e = &cornerEdges[firstEdge[f]];
     if (tensorQuad[f]) {
       faces[f].cellsU[0] = need[static_cast<size_t>(find(e[0]))];
       faces[f].cellsV[0] = need[static_cast<size_t>(find(e[1]))];

@@ -46,6 +46,7 @@ struct SubdivLimit {
   std::vector<int> faceSizes;
   std::vector<size_t> faceVertexOffset;      // first entry of face f in faceVertices
   std::vector<int> faceVertices;             // base-mesh vertex indices, as in ControlMesh
+  std::vector<int> faceEdges;                // base-level edge of each entry of faceVertices (to the next corner)
   std::vector<std::uint8_t> subFaceColumns;  // U of the sub-face tiling (0 for faces without sub-faces)
   std::vector<std::uint8_t> flags;           // Flag bits per face
   std::vector<int> firstPtex;                // the ptex face of the face's first sub-face
