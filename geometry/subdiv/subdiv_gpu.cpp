@@ -70,14 +70,10 @@ bool fitBezierPatch(const Surface& surface, std::vector<glm::dvec4>& controlPoin
 // B-spline basis to Bernstein's (b0 = (P0 + 4 P1 + P2) / 6, b1 = (2 P1 + P2) / 3, b2 = (P1 + 2 P2) / 3,
 // b3 = (P1 + 4 P2 + P3) / 6). No evaluation: about 200 operations instead of fitBezierPatch's 19 points.
 bool convertRegularPatch(const SubdivLimit& limit, int face, std::vector<glm::dvec4>& controlPoints) {
-  const SubdivLimit::Chunk& chunk = limit.chunkOf(face);
-  const OpenSubdiv::Far::PatchTable::PatchHandle* h =
-      chunk.map->FindPatch(limit.firstPtex[static_cast<size_t>(face)], 0.5, 0.5);
-  if (h == nullptr) return false;
-  const size_t array = static_cast<size_t>(h->arrayIndex);
-  const OpenSubdiv::Far::PatchParam param = chunk.table->GetPatchParam(*h);
-  if (!chunk.arrayRegular[array] || param.GetDepth() != 0) return false;
-  const int* cvs = &chunk.cvs[static_cast<size_t>(chunk.arrayFirstCv[array] + h->vertIndex)];
+  RegularPatch patch;
+  if (!regularFacePatch(limit, face, patch) || patch.type != OpenSubdiv::Far::PatchDescriptor::REGULAR) return false;
+  const OpenSubdiv::Far::PatchParam& param = patch.param;
+  const int* cvs = patch.cvs;
   glm::dvec3 b[4][4];  // b[row (v)][column (u)]
   for (int i = 0; i < 4; ++i)
     for (int j = 0; j < 4; ++j) b[i][j] = limit.points[static_cast<size_t>(cvs[4 * i + j])];

@@ -465,42 +465,43 @@ glm::dvec3 limitPosition(const SubdivLimit& limit, int face, double s, double t)
   return bsplinePatch<false>(limit, cvs, chunk.table->GetPatchParam(*at.handle), at.where.at).p;
 }
 
-bool regularPatchHull(const SubdivLimit& limit, int face, glm::dvec3& lo, glm::dvec3& hi) {
+bool regularFacePatch(const SubdivLimit& limit, int face, RegularPatch& out) {
   const size_t f = static_cast<size_t>(face);
-  if (limit.chunks.empty() || !(limit.flags[f] & SubdivLimit::kRegular) || limit.subFaceColumns[f] != 0) return false;
+  if (limit.chunks.empty() || !(limit.located[f].flags & SubdivLimit::kRegular) || limit.subFaceColumns[f] != 0)
+    return false;
   const SubdivLimit::Chunk& chunk = limit.chunkOf(face);
-  const osd::Far::PatchTable::PatchHandle* h = chunk.map->FindPatch(limit.firstPtex[f], 0.25, 0.25);
+  // A regular face is one patch at depth 0: the one FindPatch gives for every (s,t) in [0,1]^2.
+  const osd::Far::PatchTable::PatchHandle* h = chunk.map->FindPatch(limit.firstPtex[f], 0.5, 0.5);
   if (h == nullptr) return false;
-  const osd::Far::PatchParam param = chunk.table->GetPatchParam(*h);
-  const osd::Far::PatchDescriptor::Type type = chunk.table->GetPatchArrayDescriptor(h->arrayIndex).GetType();
-  if (param.GetBoundary() != 0 || !isRegularType(type)) return false;
   const size_t array = static_cast<size_t>(h->arrayIndex);
-  const int* cvs = &chunk.cvs[static_cast<size_t>(chunk.arrayFirstCv[array] + h->vertIndex)];
-  lo = hi = limit.points[static_cast<size_t>(cvs[0])];
-  for (int c = 1; c < chunk.arrayCvCount[array]; ++c) {
-    lo = glm::min(lo, limit.points[static_cast<size_t>(cvs[c])]);
-    hi = glm::max(hi, limit.points[static_cast<size_t>(cvs[c])]);
+  out.param = chunk.table->GetPatchParam(*h);
+  out.type = chunk.table->GetPatchArrayDescriptor(h->arrayIndex).GetType();
+  out.cvs = &chunk.cvs[static_cast<size_t>(chunk.arrayFirstCv[array] + h->vertIndex)];
+  out.count = chunk.arrayCvCount[array];
+  return isRegularType(out.type) && out.param.GetDepth() == 0;
+}
+
+bool regularPatchHull(const SubdivLimit& limit, int face, glm::dvec3& lo, glm::dvec3& hi) {
+  RegularPatch patch;
+  if (!regularFacePatch(limit, face, patch) || patch.param.GetBoundary() != 0) return false;
+  lo = hi = limit.points[static_cast<size_t>(patch.cvs[0])];
+  for (int c = 1; c < patch.count; ++c) {
+    lo = glm::min(lo, limit.points[static_cast<size_t>(patch.cvs[c])]);
+    hi = glm::max(hi, limit.points[static_cast<size_t>(patch.cvs[c])]);
   }
   return true;
 }
 
 bool evaluateRegularGrid(const SubdivLimit& limit, int face, std::span<const double> us, std::span<const double> vs,
                          std::span<SurfaceSample> out) {
-  const size_t f = static_cast<size_t>(face);
-  if (limit.chunks.empty() || !(limit.flags[f] & SubdivLimit::kRegular) || limit.subFaceColumns[f] != 0 ||
-      limit.scheme != SubdivScheme::Catmark || us.empty() || vs.empty())
-    return false;
+  if (limit.scheme != SubdivScheme::Catmark || us.empty() || vs.empty()) return false;
   for (double x : us)
     if (!(x >= 0.0 && x <= 1.0)) return false;
   for (double x : vs)
     if (!(x >= 0.0 && x <= 1.0)) return false;
-  const SubdivLimit::Chunk& chunk = limit.chunkOf(face);
-  // A regular face is one patch at depth 0: the one FindPatch gives for every (s,t) in [0,1]^2.
-  const osd::Far::PatchTable::PatchHandle* h = chunk.map->FindPatch(limit.firstPtex[f], us[0], vs[0]);
-  if (h == nullptr || !chunk.arrayRegular[static_cast<size_t>(h->arrayIndex)]) return false;
-  const int* cvs =
-      &chunk.cvs[static_cast<size_t>(chunk.arrayFirstCv[static_cast<size_t>(h->arrayIndex)] + h->vertIndex)];
-  bsplinePatchGrid(limit, cvs, chunk.table->GetPatchParam(*h), us, vs, out);
+  RegularPatch patch;
+  if (!regularFacePatch(limit, face, patch) || patch.type != osd::Far::PatchDescriptor::REGULAR) return false;
+  bsplinePatchGrid(limit, patch.cvs, patch.param, us, vs, out);
   return true;
 }
 

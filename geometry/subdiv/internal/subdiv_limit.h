@@ -118,6 +118,16 @@ SurfaceSample evaluateLimit(const SubdivLimit& limit, int face, double s, double
 // evaluateLimit(...).p bit for bit, without the derivatives where the patch is a regular one.
 glm::dvec3 limitPosition(const SubdivLimit& limit, int face, double s, double t);
 
+// The one patch of a regular face (SubdivLimit::kRegular: a B-spline patch under Catmark, a box-spline patch
+// under Loop, at depth 0, covering the face): its PatchParam, type and control vertices (indices into
+// limit.points, row by row); false for other faces.
+struct RegularPatch {
+  OpenSubdiv::Far::PatchParam param;
+  OpenSubdiv::Far::PatchDescriptor::Type type = OpenSubdiv::Far::PatchDescriptor::NON_PATCH;
+  const int* cvs = nullptr;
+  int count = 0;
+};
+bool regularFacePatch(const SubdivLimit& limit, int face, RegularPatch& out);
 // The box of the control points of a regular face's one patch (B-spline or Loop box-spline: non-negative
 // basis functions summing to one, so the face lies in it); false for other faces and boundary patches (whose
 // masks give some points negative weights).
