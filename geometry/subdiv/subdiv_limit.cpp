@@ -173,13 +173,6 @@ void markRegularFaces(SubdivLimit& limit) {
       limit.flags[f] |= SubdivLimit::kRegular;
 }
 
-void packLocated(SubdivLimit& limit) {
-  limit.located.resize(limit.faceSizes.size());
-  for (size_t f = 0; f < limit.located.size(); ++f)
-    limit.located[f] = {limit.firstPtex[f], static_cast<std::uint16_t>(limit.faceSizes[f]), limit.subFaceColumns[f],
-                        limit.flags[f]};
-}
-
 }  // namespace
 
 SurfaceSample nanSample() {
@@ -219,7 +212,6 @@ void buildLimit(const ControlMesh& mesh, osd::Far::TopologyRefiner& refiner, Sub
     limit.points = mesh.points;
     for (size_t f = 0; f < limit.faceSizes.size(); ++f)
       if ((limit.flags[f] & SubdivLimit::kHasLimit) && limit.faceSizes[f] == 4) limit.flags[f] |= SubdivLimit::kRegular;
-    packLocated(limit);
     return;
   }
   const osd::Far::PatchTableFactory::Options options = patchOptions();
@@ -243,7 +235,6 @@ void buildLimit(const ControlMesh& mesh, osd::Far::TopologyRefiner& refiner, Sub
   }
   limit.points.shrink_to_fit();
   markRegularFaces(limit);
-  packLocated(limit);
 }
 
 bool locateSubFace(int faceSize, int columns, double s, double t, SubFacePoint& out) {
@@ -259,9 +250,9 @@ bool locateSubFace(int faceSize, int columns, double s, double t, SubFacePoint& 
 }
 
 bool locateLimit(const SubdivLimit& limit, int face, double s, double t, LimitLocation& out) {
-  const SubdivLimit::Located& at = limit.located[static_cast<size_t>(face)];
-  if (!(at.flags & SubdivLimit::kHasLimit) || !std::isfinite(s) || !std::isfinite(t)) return false;
-  const int n = at.size, columns = at.columns;
+  const size_t f = static_cast<size_t>(face);
+  if (!(limit.flags[f] & SubdivLimit::kHasLimit) || !std::isfinite(s) || !std::isfinite(t)) return false;
+  const int n = limit.faceSizes[f], columns = limit.subFaceColumns[f];
   out.triangle = n == 3 && limit.scheme == SubdivScheme::Loop;
   out.subFaces = columns > 0;
   out.at = {0, s, t, 1.0, 1.0};
@@ -270,7 +261,7 @@ bool locateLimit(const SubdivLimit& limit, int face, double s, double t, LimitLo
   } else if (columns > 0 && !locateSubFace(n, columns, s, t, out.at)) {
     return false;
   }
-  out.ptex = at.firstPtex + out.at.subFace;
+  out.ptex = limit.firstPtex[f] + out.at.subFace;
   return true;
 }
 
@@ -467,8 +458,7 @@ glm::dvec3 limitPosition(const SubdivLimit& limit, int face, double s, double t)
 
 bool regularFacePatch(const SubdivLimit& limit, int face, RegularPatch& out) {
   const size_t f = static_cast<size_t>(face);
-  if (limit.chunks.empty() || !(limit.located[f].flags & SubdivLimit::kRegular) || limit.subFaceColumns[f] != 0)
-    return false;
+  if (limit.chunks.empty() || !(limit.flags[f] & SubdivLimit::kRegular) || limit.subFaceColumns[f] != 0) return false;
   const SubdivLimit::Chunk& chunk = limit.chunkOf(face);
   // A regular face is one patch at depth 0: the one FindPatch gives for every (s,t) in [0,1]^2.
   const osd::Far::PatchTable::PatchHandle* h = chunk.map->FindPatch(limit.firstPtex[f], 0.5, 0.5);

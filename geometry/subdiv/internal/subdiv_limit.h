@@ -50,14 +50,6 @@ struct SubdivLimit {
   std::vector<std::uint8_t> subFaceColumns;  // U of the sub-face tiling (0 for faces without sub-faces)
   std::vector<std::uint8_t> flags;           // Flag bits per face
   std::vector<int> firstPtex;                // the ptex face of the face's first sub-face
-  // What locateLimit reads of a face, packed (its first ptex face, size, tiling columns and flags): one cache
-  // line per scattered point instead of one in each of four arrays. Filled from the arrays above by buildLimit.
-  struct Located {
-    int firstPtex = 0;
-    std::uint16_t size = 0;
-    std::uint8_t columns = 0, flags = 0;
-  };
-  std::vector<Located> located;
   std::vector<Chunk> chunks;
   int chunkFaces = kChunkFaces;  // faces per chunk (the last one may hold fewer)
   const Chunk& chunkOf(int face) const {
