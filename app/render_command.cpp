@@ -22,6 +22,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <sstream>
 
 namespace ab {
 namespace {
@@ -51,6 +52,39 @@ void checkFrameOutputs(const RenderOptions& o) {
   for (int f = 0; f < o.frames; ++f) checkOutputLocation(framePath(o.output, f));
 }
 
+// What --verbose reports after the backend's name: triangles, exact faces, ranges, continuity bands.
+std::string verboseReport(const PreparedScene& p, Backend backend) {
+  const Scene& scene = p.scene;
+  std::ostringstream verbose;
+  verbose << "; " << p.indices.size() / 3 << " triangles\n";
+  // Faces the fragment stage evaluates per pixel in exact mode; the others show per-vertex values.
+  verbose << "exact: " << p.exactFaces << " of " << countOf(static_cast<long long>(p.faces.size()), "face") << " ("
+          << (scene.evaluation == Evaluation::Exact ? "exact mode" : "interpolated mode, not used") << ", "
+          << (backend == Backend::Cpu ? "double"
+              : p.exactInFloat        ? "float"
+                                      : "double")
+          << ")\n";
+  // Non-geometric attributes are evaluated at the vertices only (the shaders have neither the samples nor
+  // the reference), so exact mode interpolates them too.
+  for (int s = 0; s < p.slotCount; ++s) {
+    const AttributeSpec& a = p.scene.attributes[static_cast<std::size_t>(s)];
+    verbose << rangeReport(a.name, p.displays[static_cast<std::size_t>(s)].range())
+            << (a.field >= 0 ? " interpolated from vertices" : "") << "\n";
+  }
+  if (scene.continuity.attribute >= 0) {
+    long long lines = 0;
+    for (const shared::FaceParams& f : p.faces)
+      for (int i = f.firstBandLine; i < f.firstBandLine + f.bandLineCount; ++i)
+        lines += p.bandLines[static_cast<std::size_t>(i)].direction != shared::kBandPolyline ? 1 : 0;
+    lines += p.bandPolylines;  // drawn in pieces
+    verbose << "continuity bands: " << countOf(lines, "line") << " ("
+            << scene.attributes[static_cast<std::size_t>(scene.continuity.attribute)].name << ")";
+    if (p.bandPolylines > 0) verbose << "; " << p.bandPolylines << " curved in (u, v)";
+    verbose << "\n";
+  }
+  return verbose.str();
+}
+
 void runRender(const RenderOptions& o) {
   // A bare surface file stands for the default scene (all faces, K, H, su, sv in a 2 x 2 layout).
   checkPngPath(o.output);
@@ -78,38 +112,13 @@ void runRender(const RenderOptions& o) {
   // to the model, so it stays where there are any. Dropped here, a million-face model is not in memory beside
   // the backend's copies of the buffers.
   if (loaded.fields.empty()) loaded.model = SurfaceModel{};
-  const auto renderer = std::make_unique<SceneRenderer>(std::move(prepared), backend, glContextOptions());
+  // The verbose report and the lens warning read the arrays the GPU backend releases once they are uploaded.
+  const std::string verbose = o.verbose ? verboseReport(prepared, backend) : std::string();
+  const double lens = SceneRenderer::lensPixels(prepared, width, height);
+  const auto renderer = std::make_unique<SceneRenderer>(std::move(prepared), backend, glContextOptions(),
+                                                        SceneRenderer::Arrays::ReleaseAfterUpload);
   preparing.reset();
-  if (o.verbose) {
-    const PreparedScene& p = renderer->prepared();
-    std::cerr << "render: " << renderer->backendDescription() << "; " << p.indices.size() / 3 << " triangles\n";
-    // Faces the fragment stage evaluates per pixel in exact mode; the others show per-vertex values.
-    std::cerr << "exact: " << p.exactFaces << " of " << countOf(static_cast<long long>(p.faces.size()), "face") << " ("
-              << (scene.evaluation == Evaluation::Exact ? "exact mode" : "interpolated mode, not used") << ", "
-              << (backend == Backend::Cpu ? "double"
-                  : p.exactInFloat        ? "float"
-                                          : "double")
-              << ")\n";
-    // Non-geometric attributes are evaluated at the vertices only (the shaders have neither the samples nor
-    // the reference), so exact mode interpolates them too.
-    for (int s = 0; s < p.slotCount; ++s) {
-      const AttributeSpec& a = p.scene.attributes[static_cast<std::size_t>(s)];
-      std::cerr << rangeReport(a.name, p.displays[static_cast<std::size_t>(s)].range())
-                << (a.field >= 0 ? " interpolated from vertices" : "") << "\n";
-    }
-    if (scene.continuity.attribute >= 0) {
-      long long lines = 0;
-      for (const shared::FaceParams& f : p.faces)
-        for (int i = f.firstBandLine; i < f.firstBandLine + f.bandLineCount; ++i)
-          lines += p.bandLines[static_cast<std::size_t>(i)].direction != shared::kBandPolyline ? 1 : 0;
-      lines += p.bandPolylines;  // drawn in pieces
-      std::cerr << "continuity bands: " << countOf(lines, "line") << " ("
-                << scene.attributes[static_cast<std::size_t>(scene.continuity.attribute)].name << ")";
-      if (p.bandPolylines > 0) std::cerr << "; " << p.bandPolylines << " curved in (u, v)";
-      std::cerr << "\n";
-    }
-  }
-  const double lens = renderer->lensPixels(width, height);
+  if (o.verbose) std::cerr << "render: " << renderer->backendDescription() << verbose;
   if (lens < 1.0)
     std::cerr << "warning: " << scene.file << ": lenses are about " << formatNumber(std::round(lens * 100) / 100)
               << " px wide in a " << width << " x " << height

@@ -201,6 +201,7 @@ struct GlRenderer::Impl {
   std::string sceneDefines;  // exact evaluation: loop bound (largest degree) and precision of the scene
   GLuint vao = 0;
   const PreparedScene* scene = nullptr;
+  std::size_t indexCount = 0;  // the scene's indices.size(), kept when adoptScene empties them
   std::optional<GlBuffer> params, vertices, values, indices, bandLines, bandSamples, patchFaces, subPatches,
       triangleSpans;
   SceneArray faces, breaks, knots, controlPoints;
@@ -238,7 +239,7 @@ struct GlRenderer::Impl {
       glUniform1i(prog.uniform("abCachedValues"), 0);
     }
     glBindVertexArray(vao);
-    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(scene->indices.size()));
+    glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(indexCount));
   }
   ~Impl() { glDeleteVertexArrays(1, &vao); }
 };
@@ -258,24 +259,74 @@ void GlRenderer::setValueCache(bool on) {
   impl_->layersKey.clear();
 }
 
-void GlRenderer::setScene(const PreparedScene& scene) {
+void GlRenderer::setScene(const PreparedScene& scene) { upload(scene, nullptr); }
+
+void GlRenderer::adoptScene(PreparedScene& scene) { upload(scene, &scene); }
+
+namespace {
+
+// What kinds of exact evaluation the scene's faces need (kernels/glsl_compat.h), as the programs' defines: the
+// programs leave out the others.
+std::string sceneKindDefines(const PreparedScene& scene) {
+  const bool nurbs =
+      std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return shared::nurbsBasedFace(f.kind); });
+  const bool offsets =
+      std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return f.kind == shared::kFaceOffset; });
+  const bool maps =
+      std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return f.mapCountU >= 2 || f.mapCountV >= 2; });
+  const bool patches =
+      std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return f.kind == shared::kFacePatches; });
+  const bool spansComplete = scene.triangleSpans.size() * 3 >= scene.indices.size();
+  // Every triangle's control block as flat inputs (kernels/nurbs_basis.h) where the spans are known and the
+  // block fits the fragment inputs beside the others: (p+1)(q+1) float vec4s up to degree 2.
+  const bool flatSpan = nurbs && !offsets && spansComplete && scene.trianglesWithoutSpans == 0 && scene.exactInFloat &&
+                        scene.exactDegree <= 2;
+  const bool spanSearch = scene.trianglesWithoutSpans > 0 || !spansComplete;
+  return std::string("#define AB_SCENE_NURBS ") + (nurbs ? "1" : "0") + "\n#define AB_SCENE_PARAM_MAPS " +
+         (maps ? "1" : "0") + "\n#define AB_SCENE_OFFSETS " + (offsets ? "1" : "0") +
+         "\n#define AB_SCENE_PATCH_FACES " + (patches ? "1" : "0") + "\n#define AB_SCENE_SPAN_SEARCH " +
+         (spanSearch ? "1" : "0") + "\n#define AB_CORNER_VALUES 1\n#define AB_RAMP_TABLE 1\n#define AB_FLAT_SPAN " +
+         (flatSpan ? "1" : "0") + "\n";
+}
+
+// Empties `v` and gives its memory back (an adopted scene's array once uploaded).
+template <class T>
+void release(std::vector<T>& v) {
+  std::vector<T>().swap(v);
+}
+
+}  // namespace
+
+void GlRenderer::upload(const PreparedScene& scene, PreparedScene* adopted) {
   Impl& m = *impl_;
   m.scene = &scene;
+  m.indexCount = scene.indices.size();
   m.layers.reset();
   m.layersKey.clear();
+  const bool spansComplete = scene.triangleSpans.size() * 3 >= scene.indices.size();
+  const std::string kinds = sceneKindDefines(scene);  // reads the faces before an adopted scene lets them go
+  const bool adopt = adopted != nullptr;
   GLint maxUniformBytes = 0;
   glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &maxUniformBytes);
-  fillSceneArray<shared::FaceParams>(m.faces, scene.faces, maxUniformBytes);
-  fillSceneArray<glm::vec4>(m.breaks, scene.breaks, maxUniformBytes);
   if (scene.exactInFloat) {
     // The float programs read knots and control points as float (kernels/glsl_compat.h).
-    fillSceneArray<glm::vec4>(m.knots, std::vector<float>(scene.knots.begin(), scene.knots.end()), maxUniformBytes);
     fillSceneArray<glm::vec4>(m.controlPoints,
                               std::vector<glm::vec4>(scene.controlPoints.begin(), scene.controlPoints.end()),
                               maxUniformBytes);
+    fillSceneArray<glm::vec4>(m.knots, std::vector<float>(scene.knots.begin(), scene.knots.end()), maxUniformBytes);
   } else {
-    fillSceneArray<glm::dvec2>(m.knots, scene.knots, maxUniformBytes);
     fillSceneArray<glm::dvec4>(m.controlPoints, scene.controlPoints, maxUniformBytes);
+    fillSceneArray<glm::dvec2>(m.knots, scene.knots, maxUniformBytes);
+  }
+  if (adopt) {
+    release(adopted->controlPoints);
+    release(adopted->knots);
+  }
+  fillSceneArray<shared::FaceParams>(m.faces, scene.faces, maxUniformBytes);
+  fillSceneArray<glm::vec4>(m.breaks, scene.breaks, maxUniformBytes);
+  if (adopt) {
+    release(adopted->faces);
+    release(adopted->breaks);
   }
   m.sceneDefines = "#define AB_MAX_DEGREE " + std::to_string(scene.exactDegree) + "\n#define AB_EXACT_FLOAT " +
                    (scene.exactInFloat ? "1" : "0") + "\n#define AB_UNIFORM_FACES " +
@@ -283,40 +334,33 @@ void GlRenderer::setScene(const PreparedScene& scene) {
                    std::to_string(m.breaks.uniformLength) + "\n#define AB_UNIFORM_KNOTS " +
                    std::to_string(m.knots.uniformLength) + "\n#define AB_UNIFORM_CONTROL_POINTS " +
                    std::to_string(m.controlPoints.uniformLength) + "\n";
-  // What kinds of exact evaluation the scene's faces need (kernels/glsl_compat.h): the programs leave out
-  // the others.
-  const bool nurbs =
-      std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return shared::nurbsBasedFace(f.kind); });
-  const bool offsets =
-      std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return f.kind == shared::kFaceOffset; });
-  const bool maps =
-      std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return f.mapCountU >= 2 || f.mapCountV >= 2; });
-  const bool spansComplete = scene.triangleSpans.size() * 3 >= scene.indices.size();
-  // Every triangle's control block as flat inputs (kernels/nurbs_basis.h) where the spans are known and the
-  // block fits the fragment inputs beside the others: (p+1)(q+1) float vec4s up to degree 2.
-  const bool flatSpan = nurbs && !offsets && spansComplete && scene.trianglesWithoutSpans == 0 && scene.exactInFloat &&
-                        scene.exactDegree <= 2;
-  const bool patches =
-      std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return f.kind == shared::kFacePatches; });
-  m.sceneDefines += std::string("#define AB_SCENE_NURBS ") + (nurbs ? "1" : "0") + "\n#define AB_SCENE_PARAM_MAPS " +
-                    (maps ? "1" : "0") + "\n#define AB_SCENE_OFFSETS " + (offsets ? "1" : "0") +
-                    "\n#define AB_SCENE_PATCH_FACES " + (patches ? "1" : "0") + "\n#define AB_SCENE_SPAN_SEARCH " +
-                    (scene.trianglesWithoutSpans > 0 || !spansComplete ? "1" : "0") +
-                    "\n#define AB_CORNER_VALUES 1\n#define AB_RAMP_TABLE 1\n#define AB_FLAT_SPAN " +
-                    (flatSpan ? "1" : "0") + "\n";
+  m.sceneDefines += kinds;
   m.programs.clear();
   m.params.emplace();
   m.vertices.emplace(scene.vertices);
+  if (adopt) release(adopted->vertices);
   m.values.emplace(scene.values);
-  m.indices.emplace(scene.indices);
-  m.bandLines.emplace(scene.bandLines);
-  m.bandSamples.emplace(scene.bandSamples);
-  m.patchFaces.emplace(scene.patchFaces);
-  m.subPatches.emplace(scene.subPatches);
+  if (adopt) release(adopted->values);
   // A scene built without prepareScene's spans (tests) searches at every pixel.
   m.triangleSpans.emplace(
       spansComplete ? scene.triangleSpans
                     : std::vector<glm::ivec2>(std::max<std::size_t>(scene.indices.size() / 3, 1), glm::ivec2(-1)));
+  m.indices.emplace(scene.indices);
+  if (adopt) {
+    release(adopted->triangleSpans);
+    release(adopted->indices);
+  }
+  m.bandLines.emplace(scene.bandLines);
+  m.bandSamples.emplace(scene.bandSamples);
+  m.patchFaces.emplace(scene.patchFaces);
+  m.subPatches.emplace(scene.subPatches);
+  if (adopt) {
+    release(adopted->bandLines);
+    release(adopted->bandSamples);
+    release(adopted->patchFaces);
+    release(adopted->subPatches);
+    release(adopted->patchSurfaces);  // the CPU renderer's evaluators (OpenSubdiv's tables among them)
+  }
 }
 
 RenderResult GlRenderer::render(const CameraView& view, const shared::UniformBlock& block, bool readData) {

@@ -21,6 +21,11 @@ class GlRenderer final : public ViewportRenderer {
   ~GlRenderer();
 
   void setScene(const PreparedScene& scene) override;
+  // The same, and each of the scene's GPU arrays (vertices, values, indices, spans, faces, knots, control
+  // points, patches, bands) is emptied right after its upload, so the driver's copy and ours are not in memory
+  // at once (a million-face scene: about 0.6 GB less at the peak). Frames still render; what else reads those
+  // arrays (CpuRenderer, typicalLensPixels, picking) must have read them before.
+  void adoptScene(PreparedScene& scene);
   // Value cache (off by default; the viewer turns it on): an exact-mode frame first writes every slot's
   // value per pixel into float layers (one face evaluation per pixel), and frames that keep the camera, the
   // viewport, the slots' attributes and the highlight settings re-shade from those layers, so changing the
@@ -31,6 +36,7 @@ class GlRenderer final : public ViewportRenderer {
   RenderResult render(const CameraView& view, const shared::UniformBlock& block, bool readData = false) override;
 
  private:
+  void upload(const PreparedScene& scene, PreparedScene* adopted);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

@@ -2,6 +2,7 @@
 
 #include "base/check.h"
 #include "base/format.h"
+#include "base/free_memory.h"
 #include "base/progress.h"
 #include "render/ramps.h"
 #include "render/range_samples.h"
@@ -427,7 +428,8 @@ void ScenePreparation::resolveRanges() {
   Impl& m = *impl_;
   const ProgressPhase ranges(m.options.progress, "ranges", 0);  // sampling (inner phases), then percentiles
   ab::resolveRanges(m.scene, *m.visible, *m.tess, m.slots.sources, m.profiles, m.options.progress, m.out);
-  m.tess.reset();  // nothing after the ranges reads it: a million-face mesh's is a gigabyte
+  m.tess.reset();       // nothing after the ranges reads it: a million-face mesh's is a gigabyte
+  returnFreedMemory();  // its per-face arrays' pages, before the encoding and the upload allocate theirs
 }
 
 PreparedScene ScenePreparation::take() { return std::move(impl_->out); }

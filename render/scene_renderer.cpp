@@ -28,16 +28,24 @@ SceneRenderer::SceneRenderer(const Scene& scene, const SurfaceModel& model, Back
     : SceneRenderer(prepareScene(scene, model, options), backend, gl) {}
 
 SceneRenderer::SceneRenderer(PreparedScene prepared, Backend backend, GlContextOptions gl)
+    : SceneRenderer(std::move(prepared), backend, gl, Arrays::Keep) {}
+
+SceneRenderer::SceneRenderer(PreparedScene prepared, Backend backend, GlContextOptions gl, Arrays arrays)
     : impl_(std::make_unique<Impl>()) {
   impl_->prepared = std::move(prepared);
   impl_->backend = backend;
   if (backend == Backend::Gl) {
     impl_->context.emplace(gl);
-    impl_->renderer = std::make_unique<GlRenderer>(*impl_->context);
+    auto gpu = std::make_unique<GlRenderer>(*impl_->context);
+    if (arrays == Arrays::ReleaseAfterUpload)
+      gpu->adoptScene(impl_->prepared);
+    else
+      gpu->setScene(impl_->prepared);
+    impl_->renderer = std::move(gpu);
   } else {
     impl_->renderer = std::make_unique<CpuRenderer>();
+    impl_->renderer->setScene(impl_->prepared);
   }
-  impl_->renderer->setScene(impl_->prepared);
 }
 
 SceneRenderer::~SceneRenderer() = default;
@@ -48,8 +56,9 @@ std::string SceneRenderer::backendDescription() const {
   return impl_->context ? impl_->context->description() : std::string("cpu (embree)");
 }
 
-double SceneRenderer::lensPixels(int width, int height) const {
-  const PreparedScene& p = impl_->prepared;
+double SceneRenderer::lensPixels(int width, int height) const { return lensPixels(impl_->prepared, width, height); }
+
+double SceneRenderer::lensPixels(const PreparedScene& p, int width, int height) {
   const int viewportWidth = std::max(width - legendPanelWidth(p.scene, width), 16);
   return typicalLensPixels(
       p, makeCameraView(p.scene.camera, 0.5 * (p.boundsMin + p.boundsMax), p.radius, viewportWidth, height));

@@ -25,6 +25,11 @@ class SceneRenderer {
   // prepared scene holds the surfaces it evaluates per pixel), so a million-face model and the backend's copies
   // of the buffers are not in memory at once.
   SceneRenderer(PreparedScene prepared, Backend backend, GlContextOptions gl = {});
+  // The same; with Backend::Gl and `release` the prepared scene's GPU arrays are emptied as they are uploaded
+  // (GlRenderer::adoptScene), so prepared() keeps only the scene, ranges and legends' data and lensPixels() is
+  // NaN: for a caller that renders frames and reads nothing else (the render command).
+  enum class Arrays { Keep, ReleaseAfterUpload };
+  SceneRenderer(PreparedScene prepared, Backend backend, GlContextOptions gl, Arrays arrays);
   ~SceneRenderer();
 
   // The whole picture, width x height pixels, legends included when the scene asks for them.
@@ -35,6 +40,7 @@ class SceneRenderer {
   const PreparedScene& prepared() const;
   // Typical lens width in pixels in a width x height picture (render/lens_footprint.h); NaN if none visible.
   double lensPixels(int width, int height) const;
+  static double lensPixels(const PreparedScene& prepared, int width, int height);
   // "llvmpipe (...), 4.5 (Core Profile) Mesa ..." or "cpu (embree)".
   std::string backendDescription() const;
 

@@ -20,7 +20,7 @@ std::vector<std::uint8_t> visibleTriangles(const std::vector<glm::dvec3>& positi
   if (nt == 0) return {};
   std::optional<TriangleIndex> built;
   try {
-    built.emplace(positions, indices);
+    built.emplace(positions, indices, TriangleIndex::RaysOnly{});
   } catch (const std::runtime_error&) {
     return {};  // no Embree device: no visibility information (callers then count every triangle)
   }

@@ -54,21 +54,33 @@ glm::dvec3 closestPointBarycentric(const glm::dvec3& p, const glm::dvec3& a, con
 
 TriangleIndex::TriangleIndex(std::vector<glm::dvec3> positions, std::vector<std::uint32_t> triangles)
     : positions_(std::move(positions)), triangles_(std::move(triangles)), embree_(std::make_unique<Embree>()) {
+  build(positions_, triangles_, false);
+}
+
+TriangleIndex::TriangleIndex(const std::vector<glm::dvec3>& positions, const std::vector<std::uint32_t>& triangles,
+                             RaysOnly)
+    : embree_(std::make_unique<Embree>()) {
+  build(positions, triangles, true);
+}
+
+void TriangleIndex::build(const std::vector<glm::dvec3>& positions, const std::vector<std::uint32_t>& triangles,
+                          bool compact) {
+  triangleCount_ = triangles.size() / 3;
   Embree& e = *embree_;
   e.device = rtcNewDevice(nullptr);
   if (!e.device) throw std::runtime_error("cannot create an Embree device");
   e.scene = rtcNewScene(e.device);
-  rtcSetSceneFlags(e.scene, RTC_SCENE_FLAG_ROBUST);
-  rtcSetSceneBuildQuality(e.scene, RTC_BUILD_QUALITY_HIGH);  // built once, queried many times
+  rtcSetSceneFlags(e.scene, compact ? RTC_SCENE_FLAG_ROBUST | RTC_SCENE_FLAG_COMPACT : RTC_SCENE_FLAG_ROBUST);
+  // High quality where the index is queried many times (picking, inversion); medium for a one-off ray cast.
+  rtcSetSceneBuildQuality(e.scene, compact ? RTC_BUILD_QUALITY_MEDIUM : RTC_BUILD_QUALITY_HIGH);
   RTCGeometry geom = rtcNewGeometry(e.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* p =
-      static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float),
-                                                  std::max<std::size_t>(positions_.size(), 1)));
-  for (std::size_t i = 0; i < positions_.size(); ++i)
-    for (int c = 0; c < 3; ++c) p[3 * i + c] = static_cast<float>(positions_[i][c]);
+  auto* p = static_cast<float*>(rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                        3 * sizeof(float), std::max<std::size_t>(positions.size(), 1)));
+  for (std::size_t i = 0; i < positions.size(); ++i)
+    for (int c = 0; c < 3; ++c) p[3 * i + c] = static_cast<float>(positions[i][c]);
   auto* t = static_cast<unsigned*>(
-      rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), triangleCount()));
-  std::copy(triangles_.begin(), triangles_.end(), t);
+      rtcSetNewGeometryBuffer(geom, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), triangleCount_));
+  std::copy(triangles.begin(), triangles.begin() + static_cast<std::ptrdiff_t>(3 * triangleCount_), t);
   rtcCommitGeometry(geom);
   rtcAttachGeometry(e.scene, geom);
   rtcReleaseGeometry(geom);

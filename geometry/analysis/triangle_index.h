@@ -29,11 +29,17 @@ class TriangleIndex {
  public:
   // `triangles`: 3 indices into `positions` per triangle. Throws std::runtime_error when Embree fails.
   TriangleIndex(std::vector<glm::dvec3> positions, std::vector<std::uint32_t> triangles);
+  // For ray hits only (intersect: the triangle and its barycentric weights), as for visibility tests over
+  // millions of triangles: neither copy is kept (triangle(), position() and nearest() are not available) and
+  // Embree builds a compact BVH of medium quality (a third of the memory of the high-quality one, built faster;
+  // the nearest hit is the same up to ties on shared edges).
+  struct RaysOnly {};
+  TriangleIndex(const std::vector<glm::dvec3>& positions, const std::vector<std::uint32_t>& triangles, RaysOnly);
   ~TriangleIndex();
   TriangleIndex(const TriangleIndex&) = delete;
   TriangleIndex& operator=(const TriangleIndex&) = delete;
 
-  std::size_t triangleCount() const { return triangles_.size() / 3; }
+  std::size_t triangleCount() const { return triangleCount_; }
   const std::uint32_t* triangle(std::uint32_t t) const { return triangles_.data() + 3 * static_cast<std::size_t>(t); }
   const glm::dvec3& position(std::uint32_t vertex) const { return positions_[vertex]; }
 
@@ -47,6 +53,8 @@ class TriangleIndex {
 
  private:
   struct Embree;
+  void build(const std::vector<glm::dvec3>& positions, const std::vector<std::uint32_t>& triangles, bool compact);
+  std::size_t triangleCount_ = 0;
   std::vector<glm::dvec3> positions_;
   std::vector<std::uint32_t> triangles_;
   std::unique_ptr<Embree> embree_;

@@ -218,15 +218,21 @@ double finiteBoxDiagonal(const std::vector<glm::dvec3>& points) {
 // (bboxDiagonal < 0), the bounding box is the vertices'.
 void buildFromEvaluation(MeshData& m, const BuildInput& in, double bboxDiagonal) {
   const CandidateSet& set = in.set;
-  Evaluated ev;
-  evaluateVertices(in, m, in.options.threads, ev);
-  if (bboxDiagonal < 0.0) bboxDiagonal = finiteBoxDiagonal(ev.position);
-  std::vector<char> referenced;
-  const std::vector<std::uint32_t> tri =
-      tessellation_detail::collectTriangles(in.model, m.grids, set, ev.position, bboxDiagonal, referenced);
-  const std::vector<std::uint32_t> candidateOfVertex =
-      tessellation_detail::buildConnectivity(m, set.candidates, tri, referenced);
-  tessellation_detail::fillVertexData(m, set.candidates, ev, candidateOfVertex);
+  std::vector<std::uint32_t> candidateOfVertex;
+  {
+    // The evaluations (about 50 bytes a candidate) and the chosen triangles are gone before the edges and
+    // normals are computed.
+    Evaluated ev;
+    evaluateVertices(in, m, in.options.threads, ev);
+    if (bboxDiagonal < 0.0) bboxDiagonal = finiteBoxDiagonal(ev.position);
+    std::vector<char> referenced;
+    {
+      const std::vector<std::uint32_t> tri =
+          tessellation_detail::collectTriangles(in.model, m.grids, set, ev.position, bboxDiagonal, referenced);
+      candidateOfVertex = tessellation_detail::buildConnectivity(m, set.candidates, tri, referenced);
+    }
+    tessellation_detail::fillVertexData(m, set.candidates, ev, candidateOfVertex);
+  }
   tessellation_detail::tagEdges(m, in.model, set, candidateOfVertex);
   tessellation_detail::computeShadingNormals(m, in.options.threads);
 }
@@ -254,13 +260,14 @@ Tessellation::Tessellation(const SurfaceModel& model, std::vector<Attribute> att
     buildFromBrepMeshes(m, in, bboxDiagonal);
   else
     buildFromEvaluation(m, in, bboxDiagonal);
+  tessellation_detail::releaseConnectivity(m);
 }
 
 Tessellation::~Tessellation() = default;
 Tessellation::Tessellation(Tessellation&&) noexcept = default;
 Tessellation& Tessellation::operator=(Tessellation&&) noexcept = default;
 
-std::size_t Tessellation::vertexCount() const { return impl_->mesh.n_vertices(); }
+std::size_t Tessellation::vertexCount() const { return impl_->vertexCount; }
 std::size_t Tessellation::triangleCount() const { return impl_->triangles.size() / 3; }
 const std::vector<glm::dvec3>& Tessellation::positions() const {
   return impl_->mesh.property(impl_->position).data_vector();
@@ -290,23 +297,19 @@ std::optional<std::size_t> Tessellation::attributeIndex(Attribute a) const {
 std::size_t Tessellation::addField(const std::string& name, const ScalarField& field, std::span<const int> modelFaces,
                                    int threads) {
   Impl& m = *impl_;
-  OpenMesh::VPropHandleT<float> handle;
-  m.mesh.add_property(handle, "field:" + name);
-  std::vector<float>& out = m.mesh.property(handle).data_vector();
+  std::vector<float> out(m.vertexCount);
   const std::vector<glm::dvec3>& p = positions();
   parallelFor(out.size(), threads, [&](size_t k) {
     SurfaceLocation at = location(k);
     if (!modelFaces.empty()) at.face = modelFaces[static_cast<size_t>(at.face)];
     out[k] = static_cast<float>(field.evaluate(at, p[k]));
   });
-  m.fieldValues.push_back(handle);
+  m.fieldValues.push_back(std::move(out));
   m.fieldNames.push_back(name);
   return m.fieldNames.size() - 1;
 }
 const std::vector<std::string>& Tessellation::fieldNames() const { return impl_->fieldNames; }
-const std::vector<float>& Tessellation::fieldValues(std::size_t i) const {
-  return impl_->mesh.property(impl_->fieldValues.at(i)).data_vector();
-}
+const std::vector<float>& Tessellation::fieldValues(std::size_t i) const { return impl_->fieldValues.at(i); }
 const std::vector<std::uint32_t>& Tessellation::triangles() const { return impl_->triangles; }
 const std::vector<TessellationEdge>& Tessellation::edges() const { return impl_->edges; }
 const FaceGrid& Tessellation::faceGrid(int face) const { return impl_->grids.at(static_cast<size_t>(face)); }

@@ -166,5 +166,12 @@ void computeShadingNormals(MeshData& m, int threads) {
   });
 }
 
+void releaseConnectivity(MeshData& m) {
+  m.vertexCount = m.mesh.n_vertices();
+  m.mesh.remove_property(m.tag);
+  std::vector<TriMesh::Point>().swap(m.mesh.property(m.mesh.points_pph()).data_vector());
+  m.mesh.clean();
+}
+
 }  // namespace tessellation_detail
 }  // namespace ab

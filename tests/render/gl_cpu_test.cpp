@@ -52,6 +52,26 @@ TEST(GlVsCpuControl, ShiftedPhaseDisagrees) {
   EXPECT_LT(agreement.fraction(), 0.8);
 }
 
+// A scene adopted by the GPU backend (SceneRenderer::Arrays::ReleaseAfterUpload, what `render` does) draws
+// the picture of a kept one, and its arrays are gone once uploaded.
+TEST(GlAdoptedScene, DrawsTheSamePictureAndReleasesTheArrays) {
+  LoadedScene example = test::loadExample("torus_2x2.scene.json");
+  const PreparedScene prepared = prepareScene(example.scene, example.model, example.prepareOptions());
+  ASSERT_FALSE(prepared.vertices.empty());
+  ASSERT_FALSE(prepared.controlPoints.empty());
+  SceneRenderer kept(prepared, Backend::Gl, {});
+  SceneRenderer adopted(prepared, Backend::Gl, {}, SceneRenderer::Arrays::ReleaseAfterUpload);
+  const PreparedScene& p = adopted.prepared();
+  EXPECT_TRUE(p.vertices.empty() && p.values.empty() && p.indices.empty() && p.faces.empty());
+  EXPECT_TRUE(p.controlPoints.empty() && p.knots.empty() && p.triangleSpans.empty());
+  EXPECT_FALSE(kept.prepared().vertices.empty());
+  const RenderResult a = kept.renderViewport(200, 150), b = adopted.renderViewport(200, 150);
+  EXPECT_EQ(a.color.rgba, b.color.rgba);
+  EXPECT_EQ(a.covered, b.covered);
+  const long covered = std::count(a.covered.begin(), a.covered.end(), std::uint8_t(1));
+  EXPECT_GT(covered, 2000) << "the torus should cover part of the picture";
+}
+
 TEST(GlContextTest, CreatesAHeadlessContext) {
   // A missing context must fail loudly: GlContext throws with the failing EGL step in the message.
   EXPECT_NO_THROW(test::testContext());

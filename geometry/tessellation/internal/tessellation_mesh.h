@@ -31,7 +31,9 @@ struct MeshData {
   OpenMesh::VPropHandleT<std::int32_t> face;
   OpenMesh::VPropHandleT<double> u, v;
   std::vector<OpenMesh::VPropHandleT<float>> values;
-  std::vector<OpenMesh::VPropHandleT<float>> fieldValues;  // Tessellation::addField
+  // Tessellation::addField's values: plain arrays, since the mesh has no vertices by then (an OpenMesh property
+  // added to it would resize every vertex property to none).
+  std::vector<std::vector<float>> fieldValues;
   std::vector<std::string> fieldNames;
   OpenMesh::EPropHandleT<EdgeTag> tag;
   std::vector<glm::vec3> shadingNormals;
@@ -42,7 +44,13 @@ struct MeshData {
   std::vector<FaceGrid> grids;
   double tolerance = 0.0;
   bool capped = false;
+  std::size_t vertexCount = 0;  // the mesh's, kept when releaseConnectivity empties it
 };
+
+// Once the tessellation is built nothing walks the mesh again: its connectivity (vertices, half-edges, faces,
+// about 100 bytes a triangle), OpenMesh's copy of the points and the edge tags are released; the vertex
+// properties stay (ArrayKernel::clean keeps the property vectors), so the public arrays stay valid.
+void releaseConnectivity(MeshData& m);
 
 // Step 4: referenced candidates become mesh vertices, in candidate order, and the triangles faces; returns the
 // candidate of each vertex. Connectivity only: positions and values come with fillVertexData.

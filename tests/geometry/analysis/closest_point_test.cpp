@@ -260,5 +260,47 @@ TEST(TriangleIndex, RaysThatCannotBeTracedHitNothing) {
   EXPECT_FALSE(index.intersect(from, up, -1.0));
 }
 
+// The rays-only index (compact BVH, medium quality, no copies) finds the same nearest hit as the full one:
+// random rays through a cloud of overlapping triangles, each hit checked against a brute-force ray cast.
+TEST(TriangleIndex, RaysOnlyHitsWhatTheFullIndexAndBruteForceHit) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> coord(-1, 1);
+  std::vector<glm::dvec3> p;
+  std::vector<std::uint32_t> t;
+  for (std::uint32_t i = 0; i < 300; ++i) {
+    const glm::dvec3 c(coord(rng), coord(rng), coord(rng));
+    for (int k = 0; k < 3; ++k) p.push_back(c + 0.2 * glm::dvec3(coord(rng), coord(rng), coord(rng)));
+    t.insert(t.end(), {3 * i, 3 * i + 1, 3 * i + 2});
+  }
+  const TriangleIndex full(p, t);
+  const TriangleIndex rays(p, t, TriangleIndex::RaysOnly{});
+  EXPECT_EQ(rays.triangleCount(), 300u);
+  int hits = 0;
+  for (int q = 0; q < 500; ++q) {
+    const glm::dvec3 from(3 * coord(rng), 3 * coord(rng), 3 * coord(rng));
+    const glm::dvec3 dir = glm::normalize(glm::dvec3(coord(rng), coord(rng), coord(rng)) * 0.5 - from);
+    const std::optional<TriangleRayHit> a = full.intersect(from, dir), b = rays.intersect(from, dir);
+    ASSERT_EQ(a.has_value(), b.has_value()) << "ray " << q;
+    if (!a) continue;
+    ++hits;
+    EXPECT_EQ(a->triangle, b->triangle) << "ray " << q;
+    EXPECT_NEAR(a->t, b->t, 1e-5 * (1 + a->t));
+    // Brute force (Moller-Trumbore in double): no triangle is hit nearer than b.
+    double nearest = 1e300;
+    for (std::uint32_t i = 0; i < 300; ++i) {
+      const glm::dvec3 e1 = p[3 * i + 1] - p[3 * i], e2 = p[3 * i + 2] - p[3 * i], h = glm::cross(dir, e2);
+      const double det = glm::dot(e1, h);
+      if (std::abs(det) < 1e-14) continue;
+      const glm::dvec3 s = from - p[3 * i];
+      const double u = glm::dot(s, h) / det;
+      const glm::dvec3 qv = glm::cross(s, e1);
+      const double v = glm::dot(dir, qv) / det, d = glm::dot(e2, qv) / det;
+      if (u >= 0 && v >= 0 && u + v <= 1 && d > 0) nearest = std::min(nearest, d);
+    }
+    EXPECT_NEAR(b->t, nearest, 1e-4 * (1 + nearest)) << "ray " << q;
+  }
+  EXPECT_GT(hits, 100);
+}
+
 }  // namespace
 }  // namespace ab
