@@ -16,6 +16,24 @@ struct Block {
   std::size_t first = 0, count = 0;
 };
 
+// A million-face model's records, face objects and per-face data are cache misses per point, one after the
+// other: fetched ahead instead, each step a few points before the one that reads what it fetched: the face
+// record, then its surface object, then the surface's own stages (Surface::prefetch).
+constexpr int kPrefetchStages = 5;
+constexpr std::size_t kAhead[kPrefetchStages] = {12, 9, 6, 4, 2};  // points ahead (measured on BM_SubdivLimit)
+
+void prefetchAhead(const SurfaceModel& model, std::span<const SurfaceLocation> at, std::size_t i, int stage) {
+  if (i >= at.size()) return;
+  const SurfaceLocation& l = at[i];
+  const ModelFace& record = model.faces[static_cast<std::size_t>(l.face)];
+  if (stage == 0)
+    __builtin_prefetch(&record);
+  else if (stage == 1)
+    __builtin_prefetch(record.surface.get());
+  else
+    record.surface->prefetch(stage - 2, l.u, l.v);
+}
+
 }  // namespace
 
 void evaluateAttributes(const SurfaceModel& model, std::span<const SurfaceLocation> where, int threads,
@@ -33,8 +51,9 @@ void evaluateAttributes(const SurfaceModel& model, std::span<const SurfaceLocati
     thread_local std::vector<double> u, v;
     values.resize(block.count);
     // Each run of one face through its batch evaluator (made for the run: a few pointers, no per-model table
-    // of evaluators a million faces long), or point by point.
+    // of evaluators a million faces long), or point by point; the runs ahead prefetched.
     for (std::size_t first = 0, last = 0; first < block.count; first = last) {
+      for (int stage = 0; stage < kPrefetchStages; ++stage) prefetchAhead(model, at, first + kAhead[stage], stage);
       const std::size_t face = static_cast<std::size_t>(at[first].face);
       for (last = first + 1; last < block.count && at[last].face == at[first].face;) ++last;
       const std::span<GeometricAttributes> out(values.data() + first, last - first);

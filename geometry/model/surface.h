@@ -177,6 +177,12 @@ class Surface {
   // An evaluator of the geometric attributes of many points of this surface faster than evaluate() and
   // computeAttributes point by point (NURBS: the SIMD batch kernels, to 1e-14 relative), or none.
   virtual std::unique_ptr<BatchAttributeEvaluator> batchEvaluator() const { return nullptr; }
+  // A hint that this face is evaluated at (u,v) soon: a kind whose faces share large per-mesh arrays
+  // (subdivision) asks the CPU to fetch what that evaluation reads, so a walk over a million faces waits for
+  // several cache misses at once instead of one after the other. evaluateAttributes gives each point stages
+  // 0, 1, 2 in turn, a few points ahead, each stage reading what the one before fetched (subdivision: the
+  // face's entries, then its patch, then the patch's control points). Changes no result.
+  virtual void prefetch(int /*stage*/, double /*u*/, double /*v*/) const {}
 };
 
 // Copies the order-two partials of a sample into derivatives (third order NaN).

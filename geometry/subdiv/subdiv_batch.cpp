@@ -36,7 +36,15 @@ class SubdivAttributeBatch final : public BatchAttributeEvaluator {
     const SubdivLimit::Chunk* chunk = limit_.chunks.empty() ? nullptr : &limit_.chunkOf(face_);
     const osd::Far::PatchTable::PatchHandle* last = nullptr;
     int lastPtex = -1;
+    osd::Far::PatchParam regularParam;
+    const int* regular = regularBSplineCvs(limit_, face_, regularParam);
     for (size_t i = 0; i < u.size(); ++i) {
+      if (regular != nullptr) {  // a regular face: its one patch, without the per-face reads of locateLimit
+        SubFacePoint at;
+        out[i] = computeAttributes(
+            locateRegularFace(u[i], v[i], at) ? evaluateBSplinePatch(limit_, regular, regularParam, at) : nanSample());
+        continue;
+      }
       LimitLocation where;
       if (!locateLimit(limit_, face_, u[i], v[i], where)) {
         out[i] = computeAttributes(nanSample());
@@ -62,6 +70,47 @@ class SubdivAttributeBatch final : public BatchAttributeEvaluator {
 };
 
 }  // namespace
+
+// Stage 0: the face's entries of the per-face arrays (its regular patch, else what locateLimit reads: flags,
+// size, tiling, first ptex face). Stage 1: its patch's control vertex indices (an irregular face's through
+// Far::PatchMap's descent). Stage 2: the control points.
+void SubdivFace::prefetch(int stage, double u, double v) const {
+  const SubdivLimit& limit = *limit_;
+  if (stage == 0) {
+    const size_t f = static_cast<size_t>(face_);
+    if (!limit.regularBSplines.empty()) __builtin_prefetch(limit.regularBSplines.data() + f);
+    __builtin_prefetch(limit.flags.data() + f);
+    __builtin_prefetch(limit.faceSizes.data() + f);
+    __builtin_prefetch(limit.subFaceColumns.data() + f);
+    __builtin_prefetch(limit.firstPtex.data() + f);
+    return;
+  }
+  osd::Far::PatchParam param;
+  if (const int* cvs = regularBSplineCvs(limit, face_, param)) {
+    if (stage == 1) {
+      __builtin_prefetch(cvs);
+      __builtin_prefetch(cvs + 15);
+    } else {
+      for (int c = 0; c < 16; ++c) __builtin_prefetch(&limit.points[static_cast<size_t>(cvs[c])]);
+    }
+    return;
+  }
+  LimitLocation where;
+  if (limit.chunks.empty() || !locateLimit(limit, face_, u, v, where)) return;
+  const SubdivLimit::Chunk& chunk = limit.chunkOf(face_);
+  const osd::Far::PatchTable::PatchHandle* h =
+      chunk.map->FindPatch(where.ptex, std::clamp(where.at.a, 0.0, 1.0), std::clamp(where.at.b, 0.0, 1.0));
+  if (h == nullptr) return;
+  const size_t array = static_cast<size_t>(h->arrayIndex);
+  const int* cvs = &chunk.cvs[static_cast<size_t>(chunk.arrayFirstCv[array] + h->vertIndex)];
+  const int count = chunk.arrayCvCount[array];
+  if (stage == 1) {
+    __builtin_prefetch(cvs);
+    __builtin_prefetch(cvs + count - 1);
+    return;
+  }
+  for (int c = 0; c < count; ++c) __builtin_prefetch(&limit.points[static_cast<size_t>(cvs[c])]);
+}
 
 std::unique_ptr<BatchAttributeEvaluator> SubdivFace::batchEvaluator() const {
   return std::make_unique<SubdivAttributeBatch>(*limit_, face_);

@@ -217,7 +217,13 @@ SurfaceModel buildSubdivModel(const ControlMesh& mesh, SubdivScheme scheme) {
   return model;
 }
 
-SubdivFace::SubdivFace(std::shared_ptr<const SubdivLimit> limit, int face) : limit_(std::move(limit)), face_(face) {}
+SubdivFace::SubdivFace(std::shared_ptr<const SubdivLimit> limit, int face) : limit_(std::move(limit)), face_(face) {
+  osd::Far::PatchParam param;
+  param.Clear();
+  regularCvs_ = regularBSplineCvs(*limit_, face_, param);
+  regularParam_[0] = param.field0;
+  regularParam_[1] = param.field1;
+}
 
 std::string SubdivFace::kind() const { return schemeName(limit_->scheme); }
 
@@ -283,9 +289,31 @@ std::vector<ParamSegment> SubdivFace::boundarySegments(const ParamDomain& inUse)
 
 int SubdivFace::subFaceColumns() const { return limit_->subFaceColumns[face_]; }
 
-SurfaceSample SubdivFace::evaluate(double s, double t) const { return evaluateLimit(*limit_, face_, s, t); }
+namespace {
 
-glm::dvec3 SubdivFace::position(double s, double t) const { return limitPosition(*limit_, face_, s, t); }
+osd::Far::PatchParam patchParam(const std::uint32_t (&words)[2]) {
+  osd::Far::PatchParam param;
+  param.field0 = words[0];
+  param.field1 = words[1];
+  return param;
+}
+
+}  // namespace
+
+// evaluateLimit and limitPosition, bit for bit: a regular face's patch is the one they find.
+SurfaceSample SubdivFace::evaluate(double s, double t) const {
+  SubFacePoint at;
+  if (regularCvs_ == nullptr) return evaluateLimit(*limit_, face_, s, t);
+  return locateRegularFace(s, t, at) ? evaluateBSplinePatch(*limit_, regularCvs_, patchParam(regularParam_), at)
+                                     : nanSample();
+}
+
+glm::dvec3 SubdivFace::position(double s, double t) const {
+  SubFacePoint at;
+  if (regularCvs_ == nullptr) return limitPosition(*limit_, face_, s, t);
+  return locateRegularFace(s, t, at) ? bsplinePatchPosition(*limit_, regularCvs_, patchParam(regularParam_), at)
+                                     : nanSample().p;
+}
 
 int SubdivFace::polynomialPatchDegree() const {
   return isRegular() && limit_->scheme == SubdivScheme::Catmark && subFaceColumns() == 0 ? 3 : 0;

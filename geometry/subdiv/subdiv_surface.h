@@ -149,10 +149,16 @@ class SubdivFace final : public Surface {
   // Attributes of many (s,t) at once, evaluate() + computeAttributes bit for bit, the face's patch lookup
   // shared between the points of a batch (subdiv_batch.cpp). Valid while the face's model lives.
   std::unique_ptr<BatchAttributeEvaluator> batchEvaluator() const override;
+  void prefetch(int stage, double u, double v) const override;  // subdiv_batch.cpp
 
  private:
   std::shared_ptr<const SubdivLimit> limit_;
   int face_;
+  // A regular Catmull-Clark face's one B-spline patch (SubdivLimit::regularBSplines), kept here so that a
+  // point of it costs no read of the mesh's per-face arrays: its control vertex indices (null: not such a
+  // face) and its Far::PatchParam's two words.
+  const int* regularCvs_ = nullptr;
+  std::uint32_t regularParam_[2] = {0, 0};
 };
 
 }  // namespace ab

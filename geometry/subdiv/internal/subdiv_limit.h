@@ -8,6 +8,7 @@
 #include <opensubdiv/far/patchTable.h>
 #include <opensubdiv/far/topologyRefiner.h>
 
+#include <cmath>
 #include <cstdint>
 #include <memory>
 #include <span>
@@ -50,6 +51,14 @@ struct SubdivLimit {
   std::vector<std::uint8_t> subFaceColumns;  // U of the sub-face tiling (0 for faces without sub-faces)
   std::vector<std::uint8_t> flags;           // Flag bits per face
   std::vector<int> firstPtex;                // the ptex face of the face's first sub-face
+  // A regular Catmull-Clark face's one B-spline patch (depth 0: the patch Far::PatchMap finds for every (s,t)
+  // of the face), its first control vertex in its chunk's cvs and its PatchParam, so that evaluation and
+  // prefetching skip the quadtree's descent; cv -1 for every other face.
+  struct RegularBSpline {
+    int cv = -1;
+    OpenSubdiv::Far::PatchParam param;
+  };
+  std::vector<RegularBSpline> regularBSplines;
   std::vector<Chunk> chunks;
   int chunkFaces = kChunkFaces;  // faces per chunk (the last one may hold fewer)
   const Chunk& chunkOf(int face) const {
@@ -58,6 +67,16 @@ struct SubdivLimit {
   // Patch control points: the mesh's points, then the refined and end-cap points the chunks use.
   std::vector<glm::dvec3> points;
 };
+
+// The control vertices (16, row by row, indices into limit.points) of a regular Catmull-Clark face's one
+// B-spline patch and its PatchParam (SubdivLimit::regularBSplines), or null for every other face.
+inline const int* regularBSplineCvs(const SubdivLimit& limit, int face, OpenSubdiv::Far::PatchParam& param) {
+  if (limit.regularBSplines.empty()) return nullptr;
+  const SubdivLimit::RegularBSpline& r = limit.regularBSplines[static_cast<size_t>(face)];
+  if (r.cv < 0) return nullptr;
+  param = r.param;
+  return limit.chunkOf(face).cvs.data() + r.cv;
+}
 
 // Feature-adaptive refinement level of the patch table (and of Bfr's reference patch trees): Gregory end
 // caps (an approximation) only in corners of 1/64 of a face's parameter extent.
@@ -82,6 +101,13 @@ struct SubFacePoint {
 };
 bool locateSubFace(int faceSize, int columns, double s, double t, SubFacePoint& out);
 
+// locateLimit's sub-face point on a face regularBSplineCvs answers for (one quad, no sub-faces, a limit surface)
+// without its reads of the per-face arrays: (s,t) itself where finite.
+inline bool locateRegularFace(double s, double t, SubFacePoint& at) {
+  at = {0, s, t, 1.0, 1.0};
+  return std::isfinite(s) && std::isfinite(t);
+}
+
 // Where (s,t) of face f lies on the limit surface: its sub-face point and ptex face; false off the surface
 // (no limit surface, non-finite parameters, n-gon tiles k >= n, beyond a Loop triangle's diagonal).
 struct LimitLocation {
@@ -101,6 +127,9 @@ SurfaceSample evaluateBilinear(const SubdivLimit& limit, int face, const SubFace
 // limit.points) at the sub-face point `at` of its ptex face.
 SurfaceSample evaluateBSplinePatch(const SubdivLimit& limit, const int* cvs, const OpenSubdiv::Far::PatchParam& param,
                                    const SubFacePoint& at);
+// Its position alone, bit for bit evaluateBSplinePatch(...).p.
+glm::dvec3 bsplinePatchPosition(const SubdivLimit& limit, const int* cvs, const OpenSubdiv::Far::PatchParam& param,
+                                const SubFacePoint& at);
 // P and derivatives at `where` of the chunk's patch `handle` (the patch Far::PatchMap finds for it).
 SurfaceSample evaluatePatch(const SubdivLimit& limit, const SubdivLimit::Chunk& chunk,
                             const OpenSubdiv::Far::PatchTable::PatchHandle& handle, const LimitLocation& where);
