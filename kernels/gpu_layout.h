@@ -24,6 +24,8 @@ AB_CONST int kRampTableSize = 4096;
 // Texture unit of the ramp table (GL programs defining AB_RAMP_TABLE): RGBA32F, kRampTableSize x kMaxSlots,
 // texel (i, slot).
 AB_CONST int kTextureUnitRampTable = 1;
+// Texture unit of the control points as a buffer texture (GL programs defining AB_PATCH_TEXELS).
+AB_CONST int kTextureUnitControlPoints = 2;
 
 // Buffer binding points (shaders/buffers.glsl, blocks.vert, GlRenderer, the GLSL tests). kBindingParams is a
 // uniform buffer binding (std140; llvmpipe loads uniform blocks directly, while every storage buffer load is

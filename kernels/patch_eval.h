@@ -58,6 +58,125 @@ int patchTriQuadrant(double median, inout double u, inout double v, inout bool r
   return 0;
 }
 
+// The OpenSubdiv patch types the scene's patch faces hold (bit OSD_PATCH_DESCRIPTOR_* set; GlRenderer defines
+// it from the scene, elsewhere every type) and the most control points a patch of them has. llvmpipe runs
+// every branch a pixel group reaches, taken or not, so a Catmull-Clark scene should not pay for Loop's
+// quartic box-spline basis at every pixel.
+#ifndef AB_PATCH_TYPES
+#define AB_PATCH_TYPES 0x678  // quads, triangles, Loop, regular, Gregory basis, Gregory triangle
+#endif
+#ifndef AB_PATCH_POINTS
+#define AB_PATCH_POINTS 20
+#endif
+#define AB_HAS_PATCH_TYPE(t) ((AB_PATCH_TYPES & (1 << (t))) != 0)
+
+// Copies the first `count` weights of six arrays into the AB_PATCH_POINTS-long ones (constant bounds: the
+// compiler keeps both in registers instead of indexing memory).
+#define AB_COPY_WEIGHTS(count, a, b, c, d, e, f) \
+  for (int i = 0; i < (count); ++i) {            \
+    wP[i] = a[i];                                \
+    wDs[i] = b[i];                               \
+    wDt[i] = c[i];                               \
+    wDss[i] = d[i];                              \
+    wDst[i] = e[i];                              \
+    wDtt[i] = f[i];                              \
+  }
+
+// OpenSubdiv's cubic B-spline weights at t (Osd_evalBSplineCurve) and their derivatives, w[order * 4 + k], the
+// phantom point beyond a boundary folded into its neighbours on these 1D weights (low end: w1 += 2 w0,
+// w2 -= w0, w0 = 0; the high end mirrored), as the CPU evaluator folds them (geometry/subdiv/subdiv_limit.cpp
+// bsplineBasis): OpenSubdiv's folds on the 16 tensor weights (Osd_boundBasisBSpline) are the same sums in
+// another order, and cost six masked passes per pixel here.
+void abBSplineCurve(double t, bool lowBoundary, bool highBoundary, out double w[12]) {
+  double a[4], b[4], c[4];
+  Osd_evalBSplineCurve(t, a, b, c);
+  double lo = lowBoundary ? 1.0 : 0.0, hi = highBoundary ? 1.0 : 0.0;
+  for (int k = 0; k < 4; ++k) {
+    w[k] = a[k];
+    w[4 + k] = b[k];
+    w[8 + k] = c[k];
+  }
+  for (int o = 0; o < 12; o += 4) {
+    w[o + 1] += 2.0 * lo * w[o + 0];
+    w[o + 2] -= lo * w[o + 0];
+    w[o + 0] -= lo * w[o + 0];
+    w[o + 2] += 2.0 * hi * w[o + 3];
+    w[o + 1] -= hi * w[o + 3];
+    w[o + 3] -= hi * w[o + 3];
+  }
+}
+
+// OsdEvaluatePatchBasisNormalized for the scene's patch types only: the same basis functions and boundary
+// masks, weights past the patch's control points 0; returns the patch's control point count.
+int scenePatchBasis(int type, OsdPatchParam param, double s, double t, out double wP[AB_PATCH_POINTS],
+                    out double wDs[AB_PATCH_POINTS], out double wDt[AB_PATCH_POINTS], out double wDss[AB_PATCH_POINTS],
+                    out double wDst[AB_PATCH_POINTS], out double wDtt[AB_PATCH_POINTS]) {
+  for (int i = 0; i < AB_PATCH_POINTS; ++i) {
+    wP[i] = 0.0;
+    wDs[i] = 0.0;
+    wDt[i] = 0.0;
+    wDss[i] = 0.0;
+    wDst[i] = 0.0;
+    wDtt[i] = 0.0;
+  }
+  int boundary = OsdPatchParamGetBoundary(param), n = 0;
+#if AB_HAS_PATCH_TYPE(OSD_PATCH_DESCRIPTOR_REGULAR)
+  if (type == OSD_PATCH_DESCRIPTOR_REGULAR) {
+    // Osd_EvalBasisBSpline's tensor products (wP[4 i + j] = s_j t_i) of the folded curve weights.
+    double su[12], tv[12];
+    abBSplineCurve(s, (boundary & 8) != 0, (boundary & 2) != 0, su);
+    abBSplineCurve(t, (boundary & 1) != 0, (boundary & 4) != 0, tv);
+    for (int i = 0; i < 4; ++i)
+      for (int j = 0; j < 4; ++j) {
+        wP[4 * i + j] = su[j] * tv[i];
+        wDs[4 * i + j] = su[4 + j] * tv[i];
+        wDt[4 * i + j] = su[j] * tv[4 + i];
+        wDss[4 * i + j] = su[8 + j] * tv[i];
+        wDst[4 * i + j] = su[4 + j] * tv[4 + i];
+        wDtt[4 * i + j] = su[j] * tv[8 + i];
+      }
+    n = 16;
+  }
+#endif
+#if AB_HAS_PATCH_TYPE(OSD_PATCH_DESCRIPTOR_GREGORY_BASIS)
+  if (type == OSD_PATCH_DESCRIPTOR_GREGORY_BASIS) {
+    double a[20], b[20], c[20], d[20], e[20], f[20];
+    n = Osd_EvalBasisGregory(s, t, a, b, c, d, e, f);
+    AB_COPY_WEIGHTS(20, a, b, c, d, e, f)
+  }
+#endif
+#if AB_HAS_PATCH_TYPE(OSD_PATCH_DESCRIPTOR_LOOP)
+  if (type == OSD_PATCH_DESCRIPTOR_LOOP) {
+    double a[12], b[12], c[12], d[12], e[12], f[12];
+    n = Osd_EvalBasisBoxSplineTri(s, t, a, b, c, d, e, f);
+    if (boundary != 0) Osd_boundBasisBoxSplineTri(boundary, a, b, c, d, e, f);
+    AB_COPY_WEIGHTS(12, a, b, c, d, e, f)
+  }
+#endif
+#if AB_HAS_PATCH_TYPE(OSD_PATCH_DESCRIPTOR_GREGORY_TRIANGLE)
+  if (type == OSD_PATCH_DESCRIPTOR_GREGORY_TRIANGLE) {
+    double a[18], b[18], c[18], d[18], e[18], f[18];
+    n = Osd_EvalBasisGregoryTri(s, t, a, b, c, d, e, f);
+    AB_COPY_WEIGHTS(18, a, b, c, d, e, f)
+  }
+#endif
+#if AB_HAS_PATCH_TYPE(OSD_PATCH_DESCRIPTOR_QUADS)
+  if (type == OSD_PATCH_DESCRIPTOR_QUADS) {
+    double a[4], b[4], c[4], d[4], e[4], f[4];
+    n = Osd_EvalBasisLinear(s, t, a, b, c, d, e, f);
+    AB_COPY_WEIGHTS(4, a, b, c, d, e, f)
+  }
+#endif
+#if AB_HAS_PATCH_TYPE(OSD_PATCH_DESCRIPTOR_TRIANGLES)
+  if (type == OSD_PATCH_DESCRIPTOR_TRIANGLES) {
+    double a[3], b[3], c[3], d[3], e[3], f[3];
+    n = Osd_EvalBasisLinearTri(s, t, a, b, c, d, e, f);
+    AB_COPY_WEIGHTS(3, a, b, c, d, e, f)
+  }
+#endif
+  return n;
+}
+
 // The face's patch (entry relative to pf.firstPatch) holding the sub-face point (a,b): a descent of the face's
 // patch quadtree (kSubPatchNode entries, Far::PatchMap's tree), -1 where there is none.
 int findPatchEntry(PatchFace pf, int subFace, double a, double b) {
@@ -108,8 +227,9 @@ AB_FUNC bool evaluatePatchFace(AB_CTX int face, double u, double v, AB_OUT(Surfa
     OsdPatchParamNormalizeTriangle(param, ab);
   else
     OsdPatchParamNormalize(param, ab);
-  double wP[20], wDs[20], wDt[20], wDss[20], wDst[20], wDtt[20];
-  int n = OsdEvaluatePatchBasisNormalized(sp.type, param, ab[0], ab[1], wP, wDs, wDt, wDss, wDst, wDtt);
+  double wP[AB_PATCH_POINTS], wDs[AB_PATCH_POINTS], wDt[AB_PATCH_POINTS], wDss[AB_PATCH_POINTS], wDst[AB_PATCH_POINTS],
+      wDtt[AB_PATCH_POINTS];
+  int n = scenePatchBasis(sp.type, param, ab[0], ab[1], wP, wDs, wDt, wDss, wDst, wDtt);
   // Back from the patch to the sub-face: the inverse of the patch's parameter fraction per derivative
   // (2^depth, one level less below an n-gon's split), the first derivatives of a rotated sub-triangle
   // negated (OsdEvaluatePatchBasis scales by 2^depth and also negates the second ones, which are not).
@@ -118,8 +238,8 @@ AB_FUNC bool evaluatePatchFace(AB_CTX int face, double u, double v, AB_OUT(Surfa
   if (sp.type == OSD_PATCH_DESCRIPTOR_LOOP || sp.type == OSD_PATCH_DESCRIPTOR_GREGORY_TRIANGLE)
     if (OsdPatchParamIsTriangleRotated(param)) d1 = -d1;
   dvec3 p = dvec3(0.0), ps = dvec3(0.0), pt = dvec3(0.0), pss = dvec3(0.0), pst = dvec3(0.0), ptt = dvec3(0.0);
-  for (int c = 0; c < n; ++c) {
-    dvec3 x = abControlPoints[sp.firstControlPoint + c].xyz;
+  for (int c = 0; c < AB_PATCH_POINTS; ++c) {  // a constant bound: the weights stay in registers
+    dvec3 x = c < n ? patchControlPoint(sp.firstControlPoint + c) : dvec3(0.0);
     p += wP[c] * x;
     ps += wDs[c] * x;
     pt += wDt[c] * x;

@@ -205,6 +205,8 @@ struct GlRenderer::Impl {
   std::optional<GlBuffer> params, vertices, values, indices, bandLines, bandSamples, patchFaces, subPatches,
       triangleSpans;
   SceneArray faces, breaks, knots, controlPoints;
+  // The control points as a buffer texture for the patch faces (shaders/buffers.glsl AB_PATCH_TEXELS); 0: none.
+  GLuint controlPointTexels = 0;
   std::unique_ptr<GlFramebuffer> target;  // kept while frames keep its size and data choice
   bool cacheValues = false;
   std::unique_ptr<ValueLayers> layers;  // the value cache, holding the values of `layersKey` (empty: none)
@@ -241,7 +243,26 @@ struct GlRenderer::Impl {
     glBindVertexArray(vao);
     glDrawArrays(GL_TRIANGLES, 0, static_cast<GLsizei>(indexCount));
   }
-  ~Impl() { glDeleteVertexArrays(1, &vao); }
+  ~Impl() {
+    glDeleteVertexArrays(1, &vao);
+    glDeleteTextures(1, &controlPointTexels);
+  }
+  // The patch faces read the control points through a buffer texture where the scene has patch faces and the
+  // points fit one; returns the define.
+  std::string makeControlPointTexels(const PreparedScene& scene) {
+    glDeleteTextures(1, &controlPointTexels);
+    controlPointTexels = 0;
+    const bool patches = std::any_of(scene.faces.begin(), scene.faces.end(),
+                                     [](const shared::FaceParams& f) { return f.kind == shared::kFacePatches; });
+    GLint maxTexels = 0;
+    glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
+    const std::size_t texels = scene.controlPoints.size() * (scene.exactInFloat ? 1 : 2);
+    if (!patches || texels > static_cast<std::size_t>(maxTexels)) return "#define AB_PATCH_TEXELS 0\n";
+    glCreateTextures(GL_TEXTURE_BUFFER, 1, &controlPointTexels);
+    // Double points as their 32-bit words (integer texels: a float format may flush the words that look denormal).
+    glTextureBuffer(controlPointTexels, scene.exactInFloat ? GL_RGBA32F : GL_RGBA32UI, controlPoints.buffer->id());
+    return "#define AB_PATCH_TEXELS 1\n";
+  }
 };
 
 GlRenderer::GlRenderer(GlContext& context) {
@@ -282,8 +303,19 @@ std::string sceneKindDefines(const PreparedScene& scene) {
   const bool flatSpan = nurbs && !offsets && spansComplete && scene.trianglesWithoutSpans == 0 && scene.exactInFloat &&
                         scene.exactDegree <= 2;
   const bool spanSearch = scene.trianglesWithoutSpans > 0 || !spansComplete;
-  return std::string("#define AB_SCENE_NURBS ") + (nurbs ? "1" : "0") + "\n#define AB_SCENE_PARAM_MAPS " +
-         (maps ? "1" : "0") + "\n#define AB_SCENE_OFFSETS " + (offsets ? "1" : "0") +
+  // The patch types present and their most control points (kernels/patch_eval.h scenePatchBasis).
+  unsigned patchTypes = 0;
+  int patchPoints = 3;
+  for (const shared::SubPatch& p : scene.subPatches)
+    if (p.type != shared::kSubPatchNode && p.type >= 0 && p.type < 32) {
+      patchTypes |= 1u << p.type;
+      patchPoints = std::max(patchPoints, p.controlPointCount);
+    }
+  const std::string patchDefines = patches ? "#define AB_PATCH_TYPES " + std::to_string(patchTypes) +
+                                                 "\n#define AB_PATCH_POINTS " + std::to_string(patchPoints) + "\n"
+                                           : std::string();
+  return patchDefines + std::string("#define AB_SCENE_NURBS ") + (nurbs ? "1" : "0") +
+         "\n#define AB_SCENE_PARAM_MAPS " + (maps ? "1" : "0") + "\n#define AB_SCENE_OFFSETS " + (offsets ? "1" : "0") +
          "\n#define AB_SCENE_PATCH_FACES " + (patches ? "1" : "0") + "\n#define AB_SCENE_SPAN_SEARCH " +
          (spanSearch ? "1" : "0") + "\n#define AB_CORNER_VALUES 1\n#define AB_RAMP_TABLE 1\n#define AB_FLAT_SPAN " +
          (flatSpan ? "1" : "0") + "\n";
@@ -318,6 +350,7 @@ void GlRenderer::upload(const PreparedScene& scene, PreparedScene* adopted) {
     fillSceneArray<glm::dvec4>(m.controlPoints, scene.controlPoints, maxUniformBytes);
     fillSceneArray<glm::dvec2>(m.knots, scene.knots, maxUniformBytes);
   }
+  const std::string texels = m.makeControlPointTexels(scene);
   if (adopt) {
     release(adopted->controlPoints);
     release(adopted->knots);
@@ -334,7 +367,7 @@ void GlRenderer::upload(const PreparedScene& scene, PreparedScene* adopted) {
                    std::to_string(m.breaks.uniformLength) + "\n#define AB_UNIFORM_KNOTS " +
                    std::to_string(m.knots.uniformLength) + "\n#define AB_UNIFORM_CONTROL_POINTS " +
                    std::to_string(m.controlPoints.uniformLength) + "\n";
-  m.sceneDefines += kinds;
+  m.sceneDefines += kinds + texels;
   m.programs.clear();
   m.params.emplace();
   m.vertices.emplace(scene.vertices);
@@ -379,6 +412,7 @@ RenderResult GlRenderer::render(const CameraView& view, const shared::UniformBlo
   m.breaks.bind(shared::kBindingBreaks);
   m.knots.bind(shared::kBindingKnots);
   m.controlPoints.bind(shared::kBindingControlPoints);
+  if (m.controlPointTexels != 0) glBindTextureUnit(shared::kTextureUnitControlPoints, m.controlPointTexels);
   m.vertices->bindStorage(shared::kBindingVertices);
   m.values->bindStorage(shared::kBindingValues);
   m.indices->bindStorage(shared::kBindingIndices);

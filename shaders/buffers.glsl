@@ -33,6 +33,24 @@ layout(std140, binding = kBindingControlPoints) uniform ControlPointsBlock {
 #else
 layout(std430, binding = kBindingControlPoints) readonly buffer ControlPointsBuffer { dvec4 abControlPoints[]; };
 #endif
+#if defined(AB_PATCH_TEXELS) && AB_PATCH_TEXELS != 0
+// The control point buffer once more as a buffer texture, for the patch faces' per-pixel reads
+// (kernels/patch_eval.h): llvmpipe fetches texels of all lanes with one gather, where a storage buffer read
+// at a per-pixel index is a loop over the lanes. Float programs: one RGBA32F texel per point; double: two
+// RGBA32UI texels (x, y and z, w as 2 x 32-bit words each).
+#if defined(AB_EXACT_FLOAT) && AB_EXACT_FLOAT != 0
+layout(binding = kTextureUnitControlPoints) uniform samplerBuffer abControlPointTexels;
+dvec3 patchControlPoint(int i) { return texelFetch(abControlPointTexels, i).xyz; }
+#else
+layout(binding = kTextureUnitControlPoints) uniform usamplerBuffer abControlPointTexels;
+dvec3 patchControlPoint(int i) {
+  uvec4 xy = texelFetch(abControlPointTexels, 2 * i), zw = texelFetch(abControlPointTexels, 2 * i + 1);
+  return dvec3(packDouble2x32(xy.xy), packDouble2x32(xy.zw), packDouble2x32(zw.xy));
+}
+#endif
+#else
+dvec3 patchControlPoint(int i) { return abControlPoints[i].xyz; }
+#endif
 layout(std430, binding = kBindingValues) readonly buffer ValuesBuffer { float abValues[]; };
 layout(std430, binding = kBindingBandLines) readonly buffer BandLinesBuffer { BandLine abBandLines[]; };
 layout(std430, binding = kBindingBandSamples) readonly buffer BandSamplesBuffer { float abBandSamples[]; };
