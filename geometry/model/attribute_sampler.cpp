@@ -58,19 +58,18 @@ void evaluateAttributes(const SurfaceModel& model, std::span<const SurfaceLocati
       for (last = first + 1; last < block.count && at[last].face == at[first].face;) ++last;
       const std::span<GeometricAttributes> out(values.data() + first, last - first);
       const Surface& surface = *model.faces[face].surface;
-      const std::unique_ptr<BatchAttributeEvaluator> batch =
-          path == EvaluationPath::Batch ? surface.batchEvaluator() : nullptr;
-      if (batch) {
+      bool batched = false;
+      if (path == EvaluationPath::Batch) {
         u.resize(out.size()), v.resize(out.size());
         for (std::size_t i = 0; i < out.size(); ++i) {
           u[i] = at[first + i].u;
           v[i] = at[first + i].v;
         }
-        batch->evaluate(u, v, out);
-      } else {
+        batched = surface.evaluateBatch(u, v, out);
+      }
+      if (!batched)
         for (std::size_t i = 0; i < out.size(); ++i)
           out[i] = computeAttributes(surface.evaluate(at[first + i].u, at[first + i].v));
-      }
     }
     sink(block.first, values);
   });

@@ -31,4 +31,11 @@ std::vector<ParamSegment> Surface::boundarySegments(const ParamDomain& d) const 
 
 int Surface::encodeForGpu(const ParamDomain&, GpuFaceEncoder&) const { return shared::kFaceInterpolated; }
 
+bool Surface::evaluateBatch(std::span<const double> u, std::span<const double> v,
+                            std::span<GeometricAttributes> out) const {
+  const std::unique_ptr<BatchAttributeEvaluator> batch = batchEvaluator();
+  if (batch) batch->evaluate(u, v, out);
+  return batch != nullptr;
+}
+
 }  // namespace ab

@@ -177,6 +177,11 @@ class Surface {
   // An evaluator of the geometric attributes of many points of this surface faster than evaluate() and
   // computeAttributes point by point (NURBS: the SIMD batch kernels, to 1e-14 relative), or none.
   virtual std::unique_ptr<BatchAttributeEvaluator> batchEvaluator() const { return nullptr; }
+  // What batchEvaluator()->evaluate(u, v, out) writes, without making the evaluator where the kind can
+  // (subdivision: one on the stack; the bulk paths meet a million faces a few points each); false where the
+  // kind has no batch evaluator (nothing written).
+  virtual bool evaluateBatch(std::span<const double> u, std::span<const double> v,
+                             std::span<GeometricAttributes> out) const;
   // A hint that this face is evaluated at (u,v) soon: a kind whose faces share large per-mesh arrays
   // (subdivision) asks the CPU to fetch what that evaluation reads, so a walk over a million faces waits for
   // several cache misses at once instead of one after the other. evaluateAttributes gives each point stages

@@ -29,20 +29,21 @@ bool cellHolds(const osd::Far::PatchParam& param, bool triangle, double u, doubl
 
 class SubdivAttributeBatch final : public BatchAttributeEvaluator {
  public:
-  SubdivAttributeBatch(const SubdivLimit& limit, int face) : limit_(limit), face_(face) {}
+  // regular: the face's one B-spline patch (SubdivFace::regularCvs()), or null.
+  SubdivAttributeBatch(const SubdivLimit& limit, int face, const int* regular, const osd::Far::PatchParam& param)
+      : limit_(limit), face_(face), regular_(regular), regularParam_(param) {}
 
   void evaluate(std::span<const double> u, std::span<const double> v,
                 std::span<GeometricAttributes> out) const override {
     const SubdivLimit::Chunk* chunk = limit_.chunks.empty() ? nullptr : &limit_.chunkOf(face_);
     const osd::Far::PatchTable::PatchHandle* last = nullptr;
     int lastPtex = -1;
-    osd::Far::PatchParam regularParam;
-    const int* regular = regularBSplineCvs(limit_, face_, regularParam);
     for (size_t i = 0; i < u.size(); ++i) {
-      if (regular != nullptr) {  // a regular face: its one patch, without the per-face reads of locateLimit
+      if (regular_ != nullptr) {  // a regular face: its one patch, without the per-face reads of locateLimit
         SubFacePoint at;
-        out[i] = computeAttributes(
-            locateRegularFace(u[i], v[i], at) ? evaluateBSplinePatch(limit_, regular, regularParam, at) : nanSample());
+        out[i] = computeAttributes(locateRegularFace(u[i], v[i], at)
+                                       ? evaluateBSplinePatch(limit_, regular_, regularParam_, at)
+                                       : nanSample());
         continue;
       }
       LimitLocation where;
@@ -67,32 +68,32 @@ class SubdivAttributeBatch final : public BatchAttributeEvaluator {
  private:
   const SubdivLimit& limit_;
   int face_;
+  const int* regular_;
+  osd::Far::PatchParam regularParam_;
 };
 
 }  // namespace
 
-// Stage 0: the face's entries of the per-face arrays (its regular patch, else what locateLimit reads: flags,
-// size, tiling, first ptex face). Stage 1: its patch's control vertex indices (an irregular face's through
-// Far::PatchMap's descent). Stage 2: the control points.
+// A regular face: stage 0 its patch's control vertex indices (the face object holds where they are), stage 1
+// the control points. Any other face: stage 0 what locateLimit reads (flags, size, tiling, first ptex face),
+// stage 1 its patch's control vertex indices (through Far::PatchMap's descent), stage 2 the control points.
 void SubdivFace::prefetch(int stage, double u, double v) const {
   const SubdivLimit& limit = *limit_;
+  if (const int* cvs = regularCvs()) {
+    if (stage == 0) {
+      __builtin_prefetch(cvs);
+      __builtin_prefetch(cvs + 15);
+    } else if (stage == 1) {
+      for (int c = 0; c < 16; ++c) __builtin_prefetch(&limit.points[static_cast<size_t>(cvs[c])]);
+    }
+    return;
+  }
   if (stage == 0) {
     const size_t f = static_cast<size_t>(face_);
-    if (!limit.regularBSplines.empty()) __builtin_prefetch(limit.regularBSplines.data() + f);
     __builtin_prefetch(limit.flags.data() + f);
     __builtin_prefetch(limit.faceSizes.data() + f);
     __builtin_prefetch(limit.subFaceColumns.data() + f);
     __builtin_prefetch(limit.firstPtex.data() + f);
-    return;
-  }
-  osd::Far::PatchParam param;
-  if (const int* cvs = regularBSplineCvs(limit, face_, param)) {
-    if (stage == 1) {
-      __builtin_prefetch(cvs);
-      __builtin_prefetch(cvs + 15);
-    } else {
-      for (int c = 0; c < 16; ++c) __builtin_prefetch(&limit.points[static_cast<size_t>(cvs[c])]);
-    }
     return;
   }
   LimitLocation where;
@@ -112,8 +113,14 @@ void SubdivFace::prefetch(int stage, double u, double v) const {
   for (int c = 0; c < count; ++c) __builtin_prefetch(&limit.points[static_cast<size_t>(cvs[c])]);
 }
 
+bool SubdivFace::evaluateBatch(std::span<const double> u, std::span<const double> v,
+                               std::span<GeometricAttributes> out) const {
+  SubdivAttributeBatch(*limit_, face_, regularCvs(), patchParam(regularParam_)).evaluate(u, v, out);
+  return true;
+}
+
 std::unique_ptr<BatchAttributeEvaluator> SubdivFace::batchEvaluator() const {
-  return std::make_unique<SubdivAttributeBatch>(*limit_, face_);
+  return std::make_unique<SubdivAttributeBatch>(*limit_, face_, regularCvs(), patchParam(regularParam_));
 }
 
 }  // namespace ab

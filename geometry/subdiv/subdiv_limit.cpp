@@ -3,8 +3,6 @@
 // Far::PatchTable::EvaluateBasis (positions, first and second derivatives).
 #include "geometry/subdiv/internal/subdiv_limit.h"
 
-#include "base/parallel_for.h"
-
 #include <opensubdiv/bfr/parameterization.h>
 #include <opensubdiv/bfr/refinerSurfaceFactory.h>
 #include <opensubdiv/far/patchTableFactory.h>
@@ -237,14 +235,6 @@ void buildLimit(const ControlMesh& mesh, osd::Far::TopologyRefiner& refiner, Sub
   }
   limit.points.shrink_to_fit();
   markRegularFaces(limit);
-  limit.regularBSplines.assign(limit.faceSizes.size(), {});
-  parallelFor(limit.faceSizes.size(), 0, [&limit](size_t f) {
-    RegularPatch patch;
-    if (!regularFacePatch(limit, static_cast<int>(f), patch) || patch.type != osd::Far::PatchDescriptor::REGULAR)
-      return;
-    const SubdivLimit::Chunk& chunk = limit.chunkOf(static_cast<int>(f));
-    limit.regularBSplines[f] = {static_cast<int>(patch.cvs - chunk.cvs.data()), patch.param};
-  });
 }
 
 bool locateSubFace(int faceSize, int columns, double s, double t, SubFacePoint& out) {
@@ -454,11 +444,6 @@ SurfaceSample evaluatePatch(const SubdivLimit& limit, const SubdivLimit::Chunk& 
 }
 
 SurfaceSample evaluateLimit(const SubdivLimit& limit, int face, double s, double t) {
-  osd::Far::PatchParam param;
-  if (const int* cvs = regularBSplineCvs(limit, face, param)) {  // the patch FindPatch would find
-    SubFacePoint at;
-    return locateRegularFace(s, t, at) ? bsplinePatch<true>(limit, cvs, param, at) : nanSample();
-  }
   LimitPatchAt at;
   if (!findLimitPatch(limit, face, s, t, at)) return nanSample();
   if (at.chunk == nullptr) return evaluateBilinear(limit, face, at.where.at, at.where.subFaces);
@@ -466,11 +451,6 @@ SurfaceSample evaluateLimit(const SubdivLimit& limit, int face, double s, double
 }
 
 glm::dvec3 limitPosition(const SubdivLimit& limit, int face, double s, double t) {
-  osd::Far::PatchParam param;
-  if (const int* cvs = regularBSplineCvs(limit, face, param)) {
-    SubFacePoint at;
-    return locateRegularFace(s, t, at) ? bsplinePatch<false>(limit, cvs, param, at).p : nanSample().p;
-  }
   LimitPatchAt at;
   if (!findLimitPatch(limit, face, s, t, at) || (at.chunk != nullptr && at.handle == nullptr)) return nanSample().p;
   if (at.chunk == nullptr) return evaluateBilinear(limit, face, at.where.at, at.where.subFaces).p;

@@ -207,22 +207,35 @@ SurfaceModel buildSubdivModel(const ControlMesh& mesh, SubdivScheme scheme) {
   // The faces in one array, each model face's pointer sharing the array's ownership (shared_ptr's aliasing
   // constructor): a walk over the faces in order reads consecutive memory instead of a heap object per face (two
   // cache misses per point of a million-face mesh before its patch is found), and no control block per face.
+  // The array also owns the limit the faces point to. A face is 32 bytes: at 48 a million-face array no longer
+  // fit the heap space the refinement had freed (a fresh mapping: 125 MB more resident, 0.3 s more for `info`).
+  struct FaceArray {
+    std::shared_ptr<const SubdivLimit> limit;
+    std::vector<SubdivFace> faces;
+  };
   const int numFaces = static_cast<int>(mesh.faceSizes.size());
-  auto faces = std::make_shared<std::vector<SubdivFace>>();
-  faces->reserve(static_cast<size_t>(numFaces));
-  for (int f = 0; f < numFaces; ++f) faces->emplace_back(limit, f);
+  auto faces = std::make_shared<FaceArray>();
+  faces->limit = limit;
+  faces->faces.reserve(static_cast<size_t>(numFaces));
+  for (int f = 0; f < numFaces; ++f) faces->faces.emplace_back(*limit, f);
   SurfaceModel model;
   model.faces.reserve(static_cast<size_t>(numFaces));
-  for (SubdivFace& face : *faces) model.addFace(std::shared_ptr<const Surface>(faces, &face));
+  for (SubdivFace& face : faces->faces) model.addFace(std::shared_ptr<const Surface>(faces, &face));
   return model;
 }
 
-SubdivFace::SubdivFace(std::shared_ptr<const SubdivLimit> limit, int face) : limit_(std::move(limit)), face_(face) {
-  osd::Far::PatchParam param;
-  param.Clear();
-  regularCvs_ = regularBSplineCvs(*limit_, face_, param);
-  regularParam_[0] = param.field0;
-  regularParam_[1] = param.field1;
+static_assert(sizeof(SubdivFace) <= 32, "a million faces' array should stay in the heap the refinement freed");
+
+SubdivFace::SubdivFace(const SubdivLimit& limit, int face) : limit_(&limit), face_(face) {
+  RegularPatch patch;
+  if (!regularFacePatch(limit, face, patch) || patch.type != osd::Far::PatchDescriptor::REGULAR) return;
+  regularCv_ = static_cast<std::int32_t>(patch.cvs - limit.chunkOf(face).cvs.data());
+  regularParam_[0] = patch.param.field0;
+  regularParam_[1] = patch.param.field1;
+}
+
+const int* SubdivFace::regularCvs() const {
+  return regularCv_ < 0 ? nullptr : limit_->chunkOf(face_).cvs.data() + regularCv_;
 }
 
 std::string SubdivFace::kind() const { return schemeName(limit_->scheme); }
@@ -235,7 +248,7 @@ int SubdivFace::cornerVertex(int k) const {
   return limit_->faceVertices[limit_->faceVertexOffset[static_cast<size_t>(face_)] + static_cast<size_t>(k)];
 }
 
-const void* SubdivFace::meshId() const { return limit_.get(); }
+const void* SubdivFace::meshId() const { return limit_; }
 
 SpanLayout SubdivFace::spanLayout() const {
   SpanLayout out{{0.0, 1.0}, {0.0, 1.0}, false};
@@ -289,29 +302,19 @@ std::vector<ParamSegment> SubdivFace::boundarySegments(const ParamDomain& inUse)
 
 int SubdivFace::subFaceColumns() const { return limit_->subFaceColumns[face_]; }
 
-namespace {
-
-osd::Far::PatchParam patchParam(const std::uint32_t (&words)[2]) {
-  osd::Far::PatchParam param;
-  param.field0 = words[0];
-  param.field1 = words[1];
-  return param;
-}
-
-}  // namespace
-
 // evaluateLimit and limitPosition, bit for bit: a regular face's patch is the one they find.
 SurfaceSample SubdivFace::evaluate(double s, double t) const {
   SubFacePoint at;
-  if (regularCvs_ == nullptr) return evaluateLimit(*limit_, face_, s, t);
-  return locateRegularFace(s, t, at) ? evaluateBSplinePatch(*limit_, regularCvs_, patchParam(regularParam_), at)
-                                     : nanSample();
+  const int* cvs = regularCvs();
+  if (cvs == nullptr) return evaluateLimit(*limit_, face_, s, t);
+  return locateRegularFace(s, t, at) ? evaluateBSplinePatch(*limit_, cvs, patchParam(regularParam_), at) : nanSample();
 }
 
 glm::dvec3 SubdivFace::position(double s, double t) const {
   SubFacePoint at;
-  if (regularCvs_ == nullptr) return limitPosition(*limit_, face_, s, t);
-  return locateRegularFace(s, t, at) ? bsplinePatchPosition(*limit_, regularCvs_, patchParam(regularParam_), at)
+  const int* cvs = regularCvs();
+  if (cvs == nullptr) return limitPosition(*limit_, face_, s, t);
+  return locateRegularFace(s, t, at) ? bsplinePatchPosition(*limit_, cvs, patchParam(regularParam_), at)
                                      : nanSample().p;
 }
 

@@ -28,6 +28,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <span>
 #include <vector>
 
 namespace ab {
@@ -96,7 +97,8 @@ struct SubdivLimit;
 // allocation-free for regular faces and safe to call from many threads.
 class SubdivFace final : public Surface {
  public:
-  SubdivFace(std::shared_ptr<const SubdivLimit> limit, int face);
+  // Made by buildSubdivModel, whose array of the mesh's faces owns `limit` (every model face shares that array).
+  SubdivFace(const SubdivLimit& limit, int face);
 
   ParamDomain domain() const override { return {}; }
   SurfaceSample evaluate(double s, double t) const override;
@@ -149,15 +151,20 @@ class SubdivFace final : public Surface {
   // Attributes of many (s,t) at once, evaluate() + computeAttributes bit for bit, the face's patch lookup
   // shared between the points of a batch (subdiv_batch.cpp). Valid while the face's model lives.
   std::unique_ptr<BatchAttributeEvaluator> batchEvaluator() const override;
-  void prefetch(int stage, double u, double v) const override;  // subdiv_batch.cpp
+  bool evaluateBatch(std::span<const double> u, std::span<const double> v,
+                     std::span<GeometricAttributes> out) const override;  // subdiv_batch.cpp
+  void prefetch(int stage, double u, double v) const override;            // subdiv_batch.cpp
 
  private:
-  std::shared_ptr<const SubdivLimit> limit_;
-  int face_;
-  // A regular Catmull-Clark face's one B-spline patch (SubdivLimit::regularBSplines), kept here so that a
-  // point of it costs no read of the mesh's per-face arrays: its control vertex indices (null: not such a
-  // face) and its Far::PatchParam's two words.
-  const int* regularCvs_ = nullptr;
+  const int* regularCvs() const;  // the regular patch's control vertex indices, or null
+
+  const SubdivLimit* limit_;
+  std::int32_t face_;
+  // A regular Catmull-Clark face's one B-spline patch (depth 0: the patch Far::PatchMap finds for every (s,t)
+  // of the face), kept here so that a point of it costs neither the quadtree's descent nor a read of the
+  // mesh's per-face arrays: its first control vertex in its chunk's (-1: not such a face) and its
+  // Far::PatchParam's two words (32 bytes a face).
+  std::int32_t regularCv_ = -1;
   std::uint32_t regularParam_[2] = {0, 0};
 };
 

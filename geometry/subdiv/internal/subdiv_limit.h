@@ -51,14 +51,6 @@ struct SubdivLimit {
   std::vector<std::uint8_t> subFaceColumns;  // U of the sub-face tiling (0 for faces without sub-faces)
   std::vector<std::uint8_t> flags;           // Flag bits per face
   std::vector<int> firstPtex;                // the ptex face of the face's first sub-face
-  // A regular Catmull-Clark face's one B-spline patch (depth 0: the patch Far::PatchMap finds for every (s,t)
-  // of the face), its first control vertex in its chunk's cvs and its PatchParam, so that evaluation and
-  // prefetching skip the quadtree's descent; cv -1 for every other face.
-  struct RegularBSpline {
-    int cv = -1;
-    OpenSubdiv::Far::PatchParam param;
-  };
-  std::vector<RegularBSpline> regularBSplines;
   std::vector<Chunk> chunks;
   int chunkFaces = kChunkFaces;  // faces per chunk (the last one may hold fewer)
   const Chunk& chunkOf(int face) const {
@@ -67,16 +59,6 @@ struct SubdivLimit {
   // Patch control points: the mesh's points, then the refined and end-cap points the chunks use.
   std::vector<glm::dvec3> points;
 };
-
-// The control vertices (16, row by row, indices into limit.points) of a regular Catmull-Clark face's one
-// B-spline patch and its PatchParam (SubdivLimit::regularBSplines), or null for every other face.
-inline const int* regularBSplineCvs(const SubdivLimit& limit, int face, OpenSubdiv::Far::PatchParam& param) {
-  if (limit.regularBSplines.empty()) return nullptr;
-  const SubdivLimit::RegularBSpline& r = limit.regularBSplines[static_cast<size_t>(face)];
-  if (r.cv < 0) return nullptr;
-  param = r.param;
-  return limit.chunkOf(face).cvs.data() + r.cv;
-}
 
 // Feature-adaptive refinement level of the patch table (and of Bfr's reference patch trees): Gregory end
 // caps (an approximation) only in corners of 1/64 of a face's parameter extent.
@@ -101,7 +83,15 @@ struct SubFacePoint {
 };
 bool locateSubFace(int faceSize, int columns, double s, double t, SubFacePoint& out);
 
-// locateLimit's sub-face point on a face regularBSplineCvs answers for (one quad, no sub-faces, a limit surface)
+// A Far::PatchParam from its two words (SubdivFace keeps them so that its public header needs no OpenSubdiv type).
+inline OpenSubdiv::Far::PatchParam patchParam(const std::uint32_t (&words)[2]) {
+  OpenSubdiv::Far::PatchParam param;
+  param.field0 = words[0];
+  param.field1 = words[1];
+  return param;
+}
+
+// locateLimit's sub-face point on a regular Catmull-Clark face (one quad, no sub-faces, a limit surface)
 // without its reads of the per-face arrays: (s,t) itself where finite.
 inline bool locateRegularFace(double s, double t, SubFacePoint& at) {
   at = {0, s, t, 1.0, 1.0};
