@@ -106,6 +106,15 @@ void abBSplineCurve(double t, bool lowBoundary, bool highBoundary, out double w[
   }
 }
 
+// One patch type's branch of scenePatchBasis: OpenSubdiv's basis function of `count` weights, then `fold` (a
+// boundary mask's statement or nothing), copied into the scene's arrays.
+#define AB_PATCH_BASIS(kind, count, basis, fold)                       \
+  if (type == (kind)) {                                                \
+    double a[count], b[count], c[count], d[count], e[count], f[count]; \
+    n = basis(s, t, a, b, c, d, e, f);                                 \
+    fold AB_COPY_WEIGHTS(count, a, b, c, d, e, f)                      \
+  }
+
 // OsdEvaluatePatchBasisNormalized for the scene's patch types only: the same basis functions and boundary
 // masks, weights past the patch's control points 0; returns the patch's control point count.
 int scenePatchBasis(int type, OsdPatchParam param, double s, double t, out double wP[AB_PATCH_POINTS],
@@ -139,40 +148,20 @@ int scenePatchBasis(int type, OsdPatchParam param, double s, double t, out doubl
   }
 #endif
 #if AB_HAS_PATCH_TYPE(OSD_PATCH_DESCRIPTOR_GREGORY_BASIS)
-  if (type == OSD_PATCH_DESCRIPTOR_GREGORY_BASIS) {
-    double a[20], b[20], c[20], d[20], e[20], f[20];
-    n = Osd_EvalBasisGregory(s, t, a, b, c, d, e, f);
-    AB_COPY_WEIGHTS(20, a, b, c, d, e, f)
-  }
+  AB_PATCH_BASIS(OSD_PATCH_DESCRIPTOR_GREGORY_BASIS, 20, Osd_EvalBasisGregory, )
 #endif
 #if AB_HAS_PATCH_TYPE(OSD_PATCH_DESCRIPTOR_LOOP)
-  if (type == OSD_PATCH_DESCRIPTOR_LOOP) {
-    double a[12], b[12], c[12], d[12], e[12], f[12];
-    n = Osd_EvalBasisBoxSplineTri(s, t, a, b, c, d, e, f);
-    if (boundary != 0) Osd_boundBasisBoxSplineTri(boundary, a, b, c, d, e, f);
-    AB_COPY_WEIGHTS(12, a, b, c, d, e, f)
-  }
+  AB_PATCH_BASIS(OSD_PATCH_DESCRIPTOR_LOOP, 12, Osd_EvalBasisBoxSplineTri,
+                 if (boundary != 0) Osd_boundBasisBoxSplineTri(boundary, a, b, c, d, e, f);)
 #endif
 #if AB_HAS_PATCH_TYPE(OSD_PATCH_DESCRIPTOR_GREGORY_TRIANGLE)
-  if (type == OSD_PATCH_DESCRIPTOR_GREGORY_TRIANGLE) {
-    double a[18], b[18], c[18], d[18], e[18], f[18];
-    n = Osd_EvalBasisGregoryTri(s, t, a, b, c, d, e, f);
-    AB_COPY_WEIGHTS(18, a, b, c, d, e, f)
-  }
+  AB_PATCH_BASIS(OSD_PATCH_DESCRIPTOR_GREGORY_TRIANGLE, 18, Osd_EvalBasisGregoryTri, )
 #endif
 #if AB_HAS_PATCH_TYPE(OSD_PATCH_DESCRIPTOR_QUADS)
-  if (type == OSD_PATCH_DESCRIPTOR_QUADS) {
-    double a[4], b[4], c[4], d[4], e[4], f[4];
-    n = Osd_EvalBasisLinear(s, t, a, b, c, d, e, f);
-    AB_COPY_WEIGHTS(4, a, b, c, d, e, f)
-  }
+  AB_PATCH_BASIS(OSD_PATCH_DESCRIPTOR_QUADS, 4, Osd_EvalBasisLinear, )
 #endif
 #if AB_HAS_PATCH_TYPE(OSD_PATCH_DESCRIPTOR_TRIANGLES)
-  if (type == OSD_PATCH_DESCRIPTOR_TRIANGLES) {
-    double a[3], b[3], c[3], d[3], e[3], f[3];
-    n = Osd_EvalBasisLinearTri(s, t, a, b, c, d, e, f);
-    AB_COPY_WEIGHTS(3, a, b, c, d, e, f)
-  }
+  AB_PATCH_BASIS(OSD_PATCH_DESCRIPTOR_TRIANGLES, 3, Osd_EvalBasisLinearTri, )
 #endif
   return n;
 }

@@ -210,16 +210,23 @@ TEST(ClosestPoint, OneFaceOnlyAndBoundaryMinima) {
   }
 }
 
+// `count` separate triangles of about `size` around random centres in [-1,1]^3 (positions p, indices t).
+void randomTriangles(std::mt19937_64& rng, std::uint32_t count, double size, std::vector<glm::dvec3>& p,
+                     std::vector<std::uint32_t>& t) {
+  std::uniform_real_distribution<double> coord(-1, 1);
+  for (std::uint32_t i = 0; i < count; ++i) {
+    const glm::dvec3 c(coord(rng), coord(rng), coord(rng));
+    for (int k = 0; k < 3; ++k) p.push_back(c + size * glm::dvec3(coord(rng), coord(rng), coord(rng)));
+    t.insert(t.end(), {3 * i, 3 * i + 1, 3 * i + 2});
+  }
+}
+
 TEST(TriangleIndex, NearestIsTheClosestTriangleOfAllAndRaysHit) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> coord(-1, 1);
   std::vector<glm::dvec3> p;
   std::vector<std::uint32_t> t;
-  for (std::uint32_t i = 0; i < 200; ++i) {
-    const glm::dvec3 c(coord(rng), coord(rng), coord(rng));
-    for (int k = 0; k < 3; ++k) p.push_back(c + 0.1 * glm::dvec3(coord(rng), coord(rng), coord(rng)));
-    t.insert(t.end(), {3 * i, 3 * i + 1, 3 * i + 2});
-  }
+  randomTriangles(rng, 200, 0.1, p, t);
   const TriangleIndex index(p, t);
   for (int q = 0; q < 100; ++q) {
     const glm::dvec3 x(2 * coord(rng), 2 * coord(rng), 2 * coord(rng));
@@ -267,11 +274,7 @@ TEST(TriangleIndex, RaysOnlyHitsWhatTheFullIndexAndBruteForceHit) {
   std::uniform_real_distribution<double> coord(-1, 1);
   std::vector<glm::dvec3> p;
   std::vector<std::uint32_t> t;
-  for (std::uint32_t i = 0; i < 300; ++i) {
-    const glm::dvec3 c(coord(rng), coord(rng), coord(rng));
-    for (int k = 0; k < 3; ++k) p.push_back(c + 0.2 * glm::dvec3(coord(rng), coord(rng), coord(rng)));
-    t.insert(t.end(), {3 * i, 3 * i + 1, 3 * i + 2});
-  }
+  randomTriangles(rng, 300, 0.2, p, t);
   const TriangleIndex full(p, t);
   const TriangleIndex rays(p, t, TriangleIndex::RaysOnly{});
   EXPECT_EQ(rays.triangleCount(), 300u);
