@@ -249,11 +249,9 @@ struct GlRenderer::Impl {
   }
   // The patch faces read the control points through a buffer texture where the scene has patch faces and the
   // points fit one; returns the define.
-  std::string makeControlPointTexels(const PreparedScene& scene) {
+  std::string makeControlPointTexels(const PreparedScene& scene, bool patches) {
     glDeleteTextures(1, &controlPointTexels);
     controlPointTexels = 0;
-    const bool patches = std::any_of(scene.faces.begin(), scene.faces.end(),
-                                     [](const shared::FaceParams& f) { return f.kind == shared::kFacePatches; });
     GLint maxTexels = 0;
     glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
     const std::size_t texels = scene.controlPoints.size() * (scene.exactInFloat ? 1 : 2);
@@ -286,17 +284,15 @@ void GlRenderer::adoptScene(PreparedScene& scene) { upload(scene, &scene); }
 
 namespace {
 
-// What kinds of exact evaluation the scene's faces need (kernels/glsl_compat.h), as the programs' defines: the
-// programs leave out the others.
-std::string sceneKindDefines(const PreparedScene& scene) {
+// What kinds of exact evaluation the scene's faces need (kernels/glsl_compat.h; `patches`: any patch face), as
+// the programs' defines: the programs leave out the others.
+std::string sceneKindDefines(const PreparedScene& scene, bool patches) {
   const bool nurbs =
       std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return shared::nurbsBasedFace(f.kind); });
   const bool offsets =
       std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return f.kind == shared::kFaceOffset; });
   const bool maps =
       std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return f.mapCountU >= 2 || f.mapCountV >= 2; });
-  const bool patches =
-      std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return f.kind == shared::kFacePatches; });
   const bool spansComplete = scene.triangleSpans.size() * 3 >= scene.indices.size();
   // Every triangle's control block as flat inputs (kernels/nurbs_basis.h) where the spans are known and the
   // block fits the fragment inputs beside the others: (p+1)(q+1) float vec4s up to degree 2.
@@ -336,7 +332,10 @@ void GlRenderer::upload(const PreparedScene& scene, PreparedScene* adopted) {
   m.layers.reset();
   m.layersKey.clear();
   const bool spansComplete = scene.triangleSpans.size() * 3 >= scene.indices.size();
-  const std::string kinds = sceneKindDefines(scene);  // reads the faces before an adopted scene lets them go
+  // Read of the faces before an adopted scene lets them go.
+  const bool patches =
+      std::any_of(scene.faces.begin(), scene.faces.end(), [](auto& f) { return f.kind == shared::kFacePatches; });
+  const std::string kinds = sceneKindDefines(scene, patches);
   const bool adopt = adopted != nullptr;
   GLint maxUniformBytes = 0;
   glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &maxUniformBytes);
@@ -350,7 +349,7 @@ void GlRenderer::upload(const PreparedScene& scene, PreparedScene* adopted) {
     fillSceneArray<glm::dvec4>(m.controlPoints, scene.controlPoints, maxUniformBytes);
     fillSceneArray<glm::dvec2>(m.knots, scene.knots, maxUniformBytes);
   }
-  const std::string texels = m.makeControlPointTexels(scene);
+  const std::string texels = m.makeControlPointTexels(scene, patches);
   if (adopt) {
     release(adopted->controlPoints);
     release(adopted->knots);

@@ -40,10 +40,7 @@ class SubdivAttributeBatch final : public BatchAttributeEvaluator {
     int lastPtex = -1;
     for (size_t i = 0; i < u.size(); ++i) {
       if (regular_ != nullptr) {  // a regular face: its one patch, without the per-face reads of locateLimit
-        SubFacePoint at;
-        out[i] = computeAttributes(locateRegularFace(u[i], v[i], at)
-                                       ? evaluateBSplinePatch(limit_, regular_, regularParam_, at)
-                                       : nanSample());
+        out[i] = computeAttributes(evaluateRegularFace(limit_, regular_, regularParam_, u[i], v[i]));
         continue;
       }
       LimitLocation where;

@@ -304,10 +304,9 @@ int SubdivFace::subFaceColumns() const { return limit_->subFaceColumns[face_]; }
 
 // evaluateLimit and limitPosition, bit for bit: a regular face's patch is the one they find.
 SurfaceSample SubdivFace::evaluate(double s, double t) const {
-  SubFacePoint at;
   const int* cvs = regularCvs();
-  if (cvs == nullptr) return evaluateLimit(*limit_, face_, s, t);
-  return locateRegularFace(s, t, at) ? evaluateBSplinePatch(*limit_, cvs, patchParam(regularParam_), at) : nanSample();
+  return cvs == nullptr ? evaluateLimit(*limit_, face_, s, t)
+                        : evaluateRegularFace(*limit_, cvs, patchParam(regularParam_), s, t);
 }
 
 glm::dvec3 SubdivFace::position(double s, double t) const {

@@ -120,6 +120,13 @@ SurfaceSample evaluateBSplinePatch(const SubdivLimit& limit, const int* cvs, con
 // Its position alone, bit for bit evaluateBSplinePatch(...).p.
 glm::dvec3 bsplinePatchPosition(const SubdivLimit& limit, const int* cvs, const OpenSubdiv::Far::PatchParam& param,
                                 const SubFacePoint& at);
+// evaluateLimit at (s,t) of a regular Catmull-Clark face, given its one patch (SubdivFace keeps it): the same
+// patch, the same bits, without the descent or the per-face reads.
+inline SurfaceSample evaluateRegularFace(const SubdivLimit& limit, const int* cvs,
+                                         const OpenSubdiv::Far::PatchParam& param, double s, double t) {
+  SubFacePoint at;
+  return locateRegularFace(s, t, at) ? evaluateBSplinePatch(limit, cvs, param, at) : nanSample();
+}
 // P and derivatives at `where` of the chunk's patch `handle` (the patch Far::PatchMap finds for it).
 SurfaceSample evaluatePatch(const SubdivLimit& limit, const SubdivLimit::Chunk& chunk,
                             const OpenSubdiv::Far::PatchTable::PatchHandle& handle, const LimitLocation& where);
