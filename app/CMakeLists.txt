@@ -8,6 +8,7 @@ add_library(ab_app STATIC
   edit_command.cpp
   edit_options.cpp
   export_command.cpp
+  huge_pages.cpp
   info_command.cpp
   model_info.cpp
   pick_command.cpp

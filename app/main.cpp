@@ -2,6 +2,7 @@
 // main() only wires the subcommands and turns errors into one line on stderr with exit status 2.
 #include "app/cli_values.h"
 #include "app/commands.h"
+#include "app/huge_pages.h"
 #include "base/input_error.h"
 #include "base/one_line.h"
 
@@ -109,6 +110,8 @@ std::string inputErrorLine(const ab::InputError& e) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Huge pages for the heap (app/huge_pages.h): re-executes once, before anything is read; not for --help.
+  if (argc >= 2 && argv[1][0] != '-') ab::useHugePages(argc, argv);
   CLI::App app{
       "attrblocks: exact attributes of NURBS and subdivision surfaces (|Su|, |Sv|, |Suv|, |Suu|, |Svv|, |N|,\n"
       "K, H, k1, k2) and Attribute Blocks renderings that show many of them at once.\n"

@@ -31,5 +31,5 @@ add_test(NAME demo.lists_each_example_png_once
 set_tests_properties(demo.lists_each_example_png_once PROPERTIES TIMEOUT 300)
 
 # Pieces of ab_app without the executable: the progress line (app/progress_line.h) on a pipe standing for the
-# terminal, pickPixels against the whole preparation.
-ab_add_test(app_unit_tests SOURCES model_info_test.cpp pick_record_test.cpp progress_line_test.cpp LIBS ab_app)
+# terminal, pickPixels against the whole preparation, the huge-page tunable's decision.
+ab_add_test(app_unit_tests SOURCES huge_pages_test.cpp model_info_test.cpp pick_record_test.cpp progress_line_test.cpp LIBS ab_app)

@@ -6,7 +6,12 @@
 #include <nlohmann/json.hpp>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <sstream>
+#include <string>
+#include <vector>
 
 namespace ab::test {
 namespace {
@@ -245,6 +250,51 @@ TEST(HelpCli, EverySubcommandHasHelp) {
 TEST(HelpCli, UnknownOptionIsExitTwo) {
   CliResult r = runCli({"probe", kExamples + "torus.obj", "--frobnicate"});
   EXPECT_EQ(r.status, 2);
+}
+
+// A wavy quad grid of n x n faces as an OBJ control mesh (about 35 bytes a face).
+std::string wavyGrid(int n) {
+  std::ostringstream obj;
+  for (int j = 0; j <= n; ++j)
+    for (int i = 0; i <= n; ++i) obj << "v " << i << " " << j << " " << std::sin(0.3 * i) * std::cos(0.2 * j) << "\n";
+  for (int j = 0; j < n; ++j)
+    for (int i = 0; i < n; ++i) {
+      const int a = j * (n + 1) + i + 1;
+      obj << "f " << a << " " << a + 1 << " " << a + n + 2 << " " << a + n + 1 << "\n";
+    }
+  return obj.str();
+}
+
+// The heap's huge pages (app/huge_pages.h) change no result: the same records, the same picture and the same
+// error line whether attrblocks re-executes itself with glibc's tunable, is told not to, or the user chose.
+TEST(HugePagesCli, SameOutputWithAndWithoutTheTunable) {
+  const std::filesystem::path dir = scratchDir();
+  const std::string mesh = writeFile(dir, "grid.obj", wavyGrid(48));
+  ASSERT_GE(std::filesystem::file_size(mesh), 64u * 1024u);  // large enough to be re-executed
+  const std::vector<std::vector<std::string>> environments = {{"env", "-u", "GLIBC_TUNABLES", "-u", "AB_NO_HUGEPAGES"},
+                                                              {"env", "-u", "GLIBC_TUNABLES", "AB_NO_HUGEPAGES=1"},
+                                                              {"env", "GLIBC_TUNABLES=glibc.malloc.hugetlb=0"}};
+  std::vector<std::string> probes, pictures, errors;
+  for (size_t k = 0; k < environments.size(); ++k) {
+    const CliResult probe = runCliWith(environments[k], {"probe", mesh, "--face", "100", "--uv", "0.3,0.6"});
+    ASSERT_EQ(probe.status, 0) << probe.err;
+    probes.push_back(probe.out);
+    const std::string png = (dir / ("p" + std::to_string(k) + ".png")).string();
+    const CliResult render =
+        runCliWith(environments[k], {"render", mesh, "-o", png, "--width", "96", "--height", "64"});
+    ASSERT_EQ(render.status, 0) << render.err;
+    std::ifstream in(png, std::ios::binary);
+    pictures.emplace_back((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const CliResult bad = runCliWith(environments[k], {"probe", mesh, "--face", "100000", "--uv", "0.5,0.5"});
+    EXPECT_EQ(bad.status, 2);
+    errors.push_back(bad.err);
+  }
+  for (size_t k = 1; k < environments.size(); ++k) {
+    EXPECT_EQ(probes[k], probes[0]) << k;
+    EXPECT_FALSE(pictures[0].empty());
+    EXPECT_EQ(pictures[k], pictures[0]) << k;
+    EXPECT_EQ(errors[k], errors[0]) << k;
+  }
 }
 
 }  // namespace
