@@ -72,10 +72,22 @@ SceneModel loadSceneModel(const std::string& scenePath, const LoadOptions& load)
   SceneModel out;
   out.model = loadSceneSurfaces(scene, load);
   out.fields = loadSceneFields(scene, out.model, load, out.model.warnings);
-  for (const AttributeSpec& a : scene.attributes)
+  for (const AttributeSpec& a : scene.attributes) {
+    if (a.highlight != Highlight::None || a.line != LineAttribute::None) {
+      // Drawn per pixel from the view (highlights) or along knot lines and edges (continuity): no vertex values,
+      // so no column (it used to come out as its stand-in, a copy of n named "n").
+      out.model.warnings.push_back(
+          "warning: " + scenePath + ": '" + a.name + "' " +
+          (a.highlight != Highlight::None
+               ? "is a highlight, drawn per pixel from the view"
+               : "is drawn along knot lines and shared edges (`attrblocks continuity` lists it)") +
+          ": no vertex values, so no column");
+      continue;
+    }
     if (a.field < 0 && !isLabelledEntry(a) &&
         std::find(out.attributes.begin(), out.attributes.end(), a.attribute) == out.attributes.end())
       out.attributes.push_back(a.attribute);
+  }
   // The other surface entries (past the record's attributes, or labelled) go out as fields, under their labels.
   for (SceneField& f : labelledEntryFields(scene, out.model)) out.fields.push_back(std::move(f));
   out.tolerance = scene.tolerance;

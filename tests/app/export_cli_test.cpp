@@ -134,6 +134,25 @@ TEST(ExportCli, SceneFileStandsForItsSurfacesAndAttributes) {
   EXPECT_EQ(header.find("property float k1"), std::string::npos);
 }
 
+// Highlights and continuity entries are drawn per pixel: no column (a zebra came out as a second copy of n,
+// named "n"), and a warning says why; the scene's vertex attributes are written as before.
+TEST(ExportCli, SceneHighlightsAndContinuityHaveNoColumn) {
+  const fs::path dir = scratchDir();
+  const std::string scene = writeFile(dir, "z.scene.json",
+                                      "{\"surface\": \"" + kTorus +
+                                          "\", \"attributes\": [{\"name\": \"K\"}, {\"name\": \"zebra\"}, "
+                                          "{\"name\": \"c1jump\"}, {\"name\": \"su\"}]}");
+  const CliResult r = runCli({"export", scene, "-o", (dir / "z.ply").string()});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string header = plyHeader(dir / "z.ply");
+  EXPECT_NE(header.find("property float K"), std::string::npos) << header;
+  EXPECT_NE(header.find("property float su"), std::string::npos) << header;
+  EXPECT_EQ(header.find("property float n\n"), std::string::npos) << header;
+  EXPECT_EQ(header.find("zebra"), std::string::npos) << header;
+  EXPECT_NE(r.err.find("'zebra' is a highlight, drawn per pixel"), std::string::npos) << r.err;
+  EXPECT_NE(r.err.find("'c1jump' is drawn along knot lines"), std::string::npos) << r.err;
+}
+
 TEST(ExportCli, BadInputExitsTwoAndLeavesNoFile) {
   const fs::path dir = scratchDir();
   const std::string ply = (dir / "o.ply").string(), csv = (dir / "o.csv").string();
