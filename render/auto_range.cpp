@@ -75,6 +75,7 @@ double attributeNoiseFloor(int code, double modelSize) {
     case NoiseFloorRule::None:
     case NoiseFloorRule::Length:
     case NoiseFloorRule::Area:
+    case NoiseFloorRule::Radius:
       break;
   }
   return 0.0;
@@ -85,12 +86,20 @@ double attributeFlatFloor(int code, double modelSize) {
   const AttributeRow* row = catalogueRow(code);
   switch (row ? row->noiseFloor : NoiseFloorRule::None) {
     case NoiseFloorRule::Length:
+    case NoiseFloorRule::Radius:
       return 1e-6 * modelSize;
     case NoiseFloorRule::Area:
       return 1e-6 * modelSize * modelSize;
     default:
       return attributeNoiseFloor(code, modelSize);
   }
+}
+
+double attributeInfiniteAbove(int code, double modelSize) {
+  const AttributeRow* row = catalogueRow(code);
+  if (!row || row->noiseFloor != NoiseFloorRule::Radius || !(modelSize > 0.0) || !std::isfinite(modelSize))
+    return std::numeric_limits<double>::infinity();
+  return 1e6 * modelSize;
 }
 
 namespace {
@@ -100,12 +109,18 @@ struct UsableSamples {
   std::vector<WeightedValue> v;
   double dataLo = std::numeric_limits<double>::infinity(), dataHi = -dataLo;
   bool anyZero = false;
+  bool anyInfinite = false;  // samples at +inf or above attributeInfiniteAbove (left out of v)
 };
 
-UsableSamples usableSamples(const AttributeSpec& spec, const std::vector<WeightedValue>& samples, double noiseFloor) {
+UsableSamples usableSamples(const AttributeSpec& spec, const std::vector<WeightedValue>& samples, double noiseFloor,
+                            double infiniteAbove) {
   UsableSamples u;
   u.v.reserve(samples.size());
   for (WeightedValue s : samples) {
+    if (s.value > infiniteAbove && s.weight > 0.0) {
+      u.anyInfinite = true;
+      continue;
+    }
     if (!std::isfinite(s.value) || !(s.weight > 0.0) || (spec.logScale && !(s.value > 0.0))) continue;
     if (std::abs(s.value) <= noiseFloor && !spec.logScale) s.value = 0.0;
     u.anyZero = u.anyZero || s.value == 0.0;
@@ -188,8 +203,9 @@ bool onlyNoise(const UsableSamples& u, double noiseFloor) {
 }  // namespace
 
 ResolvedRange resolveAttributeRange(const AttributeSpec& spec, const std::vector<WeightedValue>& samples,
-                                    double noiseFloor, const std::string& sceneFile, double flatFloor) {
-  UsableSamples u = usableSamples(spec, samples, noiseFloor);
+                                    double noiseFloor, const std::string& sceneFile, double flatFloor,
+                                    double infiniteAbove) {
+  UsableSamples u = usableSamples(spec, samples, noiseFloor, infiniteAbove);
   ResolvedRange r;
   if (spec.range.kind == RangeKind::Explicit) {
     r.lo = spec.range.a;
@@ -199,6 +215,15 @@ ResolvedRange resolveAttributeRange(const AttributeSpec& spec, const std::vector
     r.lo = spec.stops.front().value;
     r.hi = spec.stops.back().value;
     r.rule = RangeRule::Stops;
+  } else if (u.v.empty() && u.anyInfinite && std::isfinite(infiniteAbove)) {
+    // Infinite wherever it is defined (rmax of a cylinder, rmin of a plane): every value, the round-off of a zero
+    // curvature included, lies above the span and takes the ramp's top colour.
+    r.rule = RangeRule::Flat;
+    r.flatValue = std::numeric_limits<double>::infinity();
+    r.lo = 0.5 * infiniteAbove;
+    r.hi = infiniteAbove;
+    r.extendHigh = true;
+    return r;
   } else if (u.v.empty()) {
     if (spec.logScale)
       throw InputError(sceneFile, 0, "attribute '" + spec.name + "' has no positive values for its log scale");
@@ -226,7 +251,7 @@ ResolvedRange resolveAttributeRange(const AttributeSpec& spec, const std::vector
   }
   const double eps = 1e-9 * (r.hi - r.lo);
   r.extendLow = !u.v.empty() && u.dataLo < r.lo - eps;
-  r.extendHigh = !u.v.empty() && u.dataHi > r.hi + eps;
+  r.extendHigh = (!u.v.empty() && u.dataHi > r.hi + eps) || u.anyInfinite;
   return r;
 }
 

@@ -8,6 +8,7 @@
 // noise (or a constant) is "flat".
 #include "render/scene.h"
 
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -57,11 +58,19 @@ inline double attributeFlatFloor(Attribute a, double modelSize) {
   return attributeFlatFloor(attributeCode(a), modelSize);
 }
 
+// The value above which a radius (rmin, rmax: the catalogue's NoiseFloorRule::Radius) is infinite: 1e6 * L, where
+// the curvature it inverts is below the round-off of the model's size (a cylinder's straight direction gives
+// radii of 1e15 and more that differ only by noise). +inf for other attributes and codes.
+double attributeInfiniteAbove(int code, double modelSize);
+
 // Resolves the range of `spec` from `samples` (any order; copied where a quantile needs reordering).
-// `noiseFloor` as attributeNoiseFloor, `flatFloor` as attributeFlatFloor (the larger of the two counts). Throws
-// InputError (scene file) for a log scale without positive samples.
+// `noiseFloor` as attributeNoiseFloor, `flatFloor` as attributeFlatFloor (the larger of the two counts),
+// `infiniteAbove` as attributeInfiniteAbove: samples above it (and at +inf) are left out of the span and set
+// extendHigh; when they are all there is, the range is flat at +inf with its span just below them, so that all
+// of them take the top colour. Throws InputError (scene file) for a log scale without positive samples.
 ResolvedRange resolveAttributeRange(const AttributeSpec& spec, const std::vector<WeightedValue>& samples,
-                                    double noiseFloor, const std::string& sceneFile, double flatFloor = 0.0);
+                                    double noiseFloor, const std::string& sceneFile, double flatFloor = 0.0,
+                                    double infiniteAbove = std::numeric_limits<double>::infinity());
 
 // What the legend and `render -v` say about the rule: "auto 2-98%", "minmax", "manual", "percentile 1-99%",
 // "stops", "flat".

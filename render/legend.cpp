@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <set>
 #include <stdexcept>
 
@@ -324,7 +325,10 @@ void drawLegendEntry(const LegendCanvas& c, const PreparedScene& prepared, int a
   drawTicks(c, axis, barTicks(c.font, axis, tickPx), barY, tickPx);
   // How the range was chosen (auto 2-98%, minmax, manual, ...), so a reader knows what the ends mean.
   c.font.draw(c.image, c.x0 + l.margin, barY + l.barH + static_cast<int>(px * 0.35f + tickPx + px * 1.05f),
-              rangeRuleLabel(range), tickPx, glm::vec3(0.35f));
+              range.rule == RangeRule::Flat && range.flatValue == std::numeric_limits<double>::infinity()
+                  ? "flat: infinite"
+                  : rangeRuleLabel(range),
+              tickPx, glm::vec3(0.35f));
 }
 
 // Layout key: which cell of the kr x kc block shows which attribute, below the entries (which end at y).

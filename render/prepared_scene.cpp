@@ -198,9 +198,9 @@ void resolveRanges(const Scene& scene, const SurfaceModel& visible, const Tessel
     const bool onLines = spec.line != LineAttribute::None;
     const int code = rampAttributeCode(spec);
     AttributeDisplay& d = out.displays.emplace_back();
-    d.resolved =
-        resolveAttributeRange(spec, onLines ? lineSamples : samples[sources[s].sample],
-                              attributeNoiseFloor(code, modelSize), scene.file, attributeFlatFloor(code, modelSize));
+    d.resolved = resolveAttributeRange(spec, onLines ? lineSamples : samples[sources[s].sample],
+                                       attributeNoiseFloor(code, modelSize), scene.file,
+                                       attributeFlatFloor(code, modelSize), attributeInfiniteAbove(code, modelSize));
     if (spec.highlight != Highlight::None) {
       // Highlights are computed per fragment, fract(...) in [0, 1) on any curved part, and have no samples of
       // their own (their stand-in attribute's said nothing about them: a [0, 1] zebra got an above-range

@@ -23,8 +23,10 @@ enum class AttributeFamily { Surface, Highlight, Line, Field };
 // Values within the noise floor count as zero in automatic ranges (render/auto_range.h): 1e-6 / L for
 // curvatures (PerLength), 1e-6 / L^2 for Gaussian curvature (PerArea). Lengths (Length: |Su| .. |Svv|, the radii)
 // and areas (Area: |Su x Sv|) snap nothing to zero, but their range is flat when it spreads less than 1e-6 L
-// or 1e-6 L^2 (attributeFlatFloor). L is the model size; None: neither.
-enum class NoiseFloorRule { None, PerLength, PerArea, Length, Area };
+// or 1e-6 L^2 (attributeFlatFloor). Radii (Radius: rmin, rmax) are lengths whose values above 1e6 L are infinite:
+// 1 / the round-off of a zero curvature (the straight direction of a cylinder, a plane), not a radius a picture
+// should spread its ramp over (attributeInfiniteAbove). L is the model size; None: neither.
+enum class NoiseFloorRule { None, PerLength, PerArea, Length, Area, Radius };
 
 // One parameter of an attribute's scene entry: a direction (3 numbers, finite, nonzero length) stored at
 // AttributeSpec::params[offset..offset+2], or a number that sets the ramp's lower limit (offset

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 namespace ab {
@@ -191,6 +192,51 @@ TEST(AutoRange, LengthsWithinTheModelSizeFloorAreFlat) {
       SCOPED_TRACE(spec.name + " spread " + std::to_string(spread));
       EXPECT_EQ(r.rule == RangeRule::Flat, spread <= attributeFlatFloor(a, modelSize));
     }
+}
+
+// Radii above 1e6 of the model size invert the round-off of a zero curvature (rmax of a bent sheet's straight
+// direction: 3e15 to 7e16): they stay out of the span and take the top colour, so a cylinder's rmax is one colour,
+// not a spread of noise; the finite radii keep their percentiles. Only the radii are treated so.
+TEST(AutoRange, RadiiBeyondTheModelScaleAreInfinite) {
+  const double modelSize = 2.9;
+  EXPECT_EQ(attributeInfiniteAbove(shared::kAttrRmax, modelSize), 1e6 * modelSize);
+  EXPECT_EQ(attributeInfiniteAbove(shared::kAttrRmin, modelSize), 1e6 * modelSize);
+  EXPECT_EQ(attributeInfiniteAbove(shared::kAttrK, modelSize), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(attributeInfiniteAbove(shared::kAttrSu, modelSize), std::numeric_limits<double>::infinity());
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<WeightedValue> noise, mixed;
+  for (int i = 0; i < 400; ++i) {
+    noise.push_back({3e15 + 7e16 * unit(rng), 1.0});
+    mixed.push_back(i % 2 ? WeightedValue{1.2 + 4.7 * unit(rng), 1.0} : noise.back());
+  }
+  mixed.push_back({std::numeric_limits<double>::infinity(), 1.0});  // an exact zero curvature
+  AttributeSpec spec;
+  spec.name = spec.kind = "rmax";
+  spec.code = shared::kAttrRmax;
+  auto resolve = [&](const std::vector<WeightedValue>& samples, double infiniteAbove) {
+    return resolveAttributeRange(spec, samples, 0.0, "x.json", attributeFlatFloor(shared::kAttrRmax, modelSize),
+                                 infiniteAbove);
+  };
+  const ResolvedRange all = resolve(noise, attributeInfiniteAbove(shared::kAttrRmax, modelSize));
+  EXPECT_EQ(all.rule, RangeRule::Flat);
+  EXPECT_EQ(all.flatValue, std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(all.extendHigh);
+  EXPECT_LT(all.lo, all.hi);
+  EXPECT_LE(all.hi, 3e15);  // every noise value above the span: one colour
+  EXPECT_EQ(rangeReport("rmax", all), "attribute rmax range [inf, inf] (flat)");
+  const ResolvedRange some = resolve(mixed, attributeInfiniteAbove(shared::kAttrRmax, modelSize));
+  EXPECT_EQ(some.rule, RangeRule::Auto);
+  EXPECT_GT(some.lo, 1.2);
+  EXPECT_LT(some.hi, 5.9);
+  EXPECT_TRUE(some.extendHigh);
+  // Without the bound (the old behaviour, and every other attribute) the noise spreads the ramp to 1e16.
+  EXPECT_GT(resolve(mixed, std::numeric_limits<double>::infinity()).hi, 1e15);
+  // A plane's rmin: +inf at every sample (both curvatures exactly 0).
+  const ResolvedRange plane =
+      resolve(std::vector<WeightedValue>(10, {std::numeric_limits<double>::infinity(), 1.0}), 1e6 * modelSize);
+  EXPECT_EQ(plane.flatValue, std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(plane.extendHigh);
 }
 
 // Round-off of a constant attribute (|Su| = 93.6705 +- 5e-6 on an offset tube: 5e-8 relative) is flat for every
