@@ -7,7 +7,9 @@
 
 #include <imgui.h>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <string>
 
@@ -65,6 +67,37 @@ void handleKeys(ViewerState& st, const PictureLayout& l, const PictureRenderer& 
   st.dirty = true;
 }
 
+std::vector<std::string> hoverLines(const PickRecord& record, const Scene& scene) {
+  std::vector<std::string> lines;
+  if (!record.hit) return lines;
+  const PixelHit& h = *record.hit;
+  char buf[160];
+  std::snprintf(buf, sizeof buf, "face %d  u %.6g  v %.6g%s", h.location.face, h.location.u, h.location.v,
+                h.refined ? "" : "  (not refined)");
+  lines.emplace_back(buf);
+  std::vector<std::string> named;
+  for (const AttributeSpec& a : scene.attributes) {
+    if (std::find(named.begin(), named.end(), a.name) != named.end()) continue;
+    named.push_back(a.name);
+    const bool underCursor = a.name == record.attribute;
+    std::optional<double> value;
+    if (a.highlight != Highlight::None || a.line != LineAttribute::None) {
+      if (!underCursor) continue;  // per pixel or on lines only: what this pixel shows
+      value = h.shown;
+    } else {
+      const auto field = std::find_if(record.fields.begin(), record.fields.end(),
+                                      [&a](const std::pair<std::string, double>& f) { return f.first == a.name; });
+      value = field != record.fields.end() ? field->second : record.attributes.value(a.attribute, a.params);
+    }
+    if (value && std::isfinite(*value))
+      std::snprintf(buf, sizeof buf, "%s %s = %.6g", underCursor ? ">" : " ", a.name.c_str(), *value);
+    else
+      std::snprintf(buf, sizeof buf, "%s %s: no data", underCursor ? ">" : " ", a.name.c_str());
+    lines.emplace_back(buf);
+  }
+  return lines;
+}
+
 void hoverPick(ViewerState& st, const PictureLayout& l, const Picker& picker, const PictureRenderer& pictures,
                int pictureLeft, double pixelScale) {
   const ImGuiIO& io = ImGui::GetIO();
@@ -77,12 +110,8 @@ void hoverPick(ViewerState& st, const PictureLayout& l, const Picker& picker, co
   if (!st.hover || st.hover->x != x || st.hover->y != y || st.dirty)
     st.hover = pickRecord(picker, st.prepared, st.input.model, pictures.view(l), pictures.block(l), x, y);
   if (!st.hover->hit) return;
-  const PixelHit& h = *st.hover->hit;
   ImGui::BeginTooltip();
-  ImGui::Text("face %d  u %.6g  v %.6g%s", h.location.face, h.location.u, h.location.v,
-              h.refined ? "" : "  (not refined)");
-  if (!st.hover->attribute.empty() && h.shown) ImGui::Text("%s = %.6g", st.hover->attribute.c_str(), *h.shown);
-  ImGui::Text("K %.6g  H %.6g", st.hover->attributes.K, st.hover->attributes.H);
+  for (const std::string& line : hoverLines(*st.hover, st.prepared.scene)) ImGui::TextUnformatted(line.c_str());
   ImGui::EndTooltip();
 }
 

@@ -8,8 +8,12 @@
 #include "render/picking.h"
 #include "render/window_context.h"
 
+#include "app/pick_record.h"
+
 #include <optional>
+#include <string>
 #include <utility>
+#include <vector>
 
 namespace ab {
 
@@ -26,7 +30,12 @@ std::optional<std::pair<int, int>> handleMouse(ViewerState& st, const PictureLay
 // zoom in and out by one wheel step; held keys repeat.
 void handleKeys(ViewerState& st, const PictureLayout& l, const PictureRenderer& pictures);
 
-// The record under the mouse while it rests over the picture (no button down), as a tooltip.
+// The tooltip's lines for a hit: where (face, u, v), then every attribute of the scene at that point, in scene
+// order, one line each ("K = -0.0833"; "no data" where undefined), the lens under the cursor marked with '>'.
+// Highlights and continuity entries have a value only in their own lens (the one the pixel shows).
+std::vector<std::string> hoverLines(const PickRecord& record, const Scene& scene);
+
+// The record under the mouse while it rests over the picture (no button down), as a tooltip: hoverLines.
 // pictureLeft: the window x of the edited picture's left edge.
 void hoverPick(ViewerState& st, const PictureLayout& l, const Picker& picker, const PictureRenderer& pictures,
                int pictureLeft, double pixelScale);

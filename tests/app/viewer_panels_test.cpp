@@ -2,14 +2,20 @@
 // and its label must fit inside the sidebar, so that nothing a user reads ("blocks per face", "block size
 // px", ramp and range labels) is clipped at its right edge, for the scenes the viewer opens.
 #include "app/viewer/viewer_panels.h"
+#include "app/pick_record.h"
 #include "app/scene_model.h"
+#include "app/viewer/viewer_input.h"
 #include "app/viewer/viewer_state.h"
 
 #include <gtest/gtest.h>
 #include <imgui.h>
 #include <imgui_internal.h>
 
+#include <cmath>
+#include <cstdio>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace ab {
 namespace {
@@ -99,6 +105,46 @@ TEST(ViewerPanels, AClippedLabelIsMeasured) {
   ImGui::End();
   ImGui::EndFrame();
   EXPECT_GT(reach, 10.0f);
+}
+
+// The hover tooltip shows every attribute of the scene at the point (the sample field included), the one under
+// the cursor marked, with the values of the pick record: not just K and H whatever the scene shows.
+TEST(ViewerTooltip, ListsEveryAttributeOfTheSceneAtThePoint) {
+  const LoadedScene input = loadSceneOrSurface(example("heated_plate.scene.json"));
+  std::vector<std::pair<int, int>> pixels;
+  for (int y = 100; y < 500; y += 23)
+    for (int x = 100; x < 700; x += 29) pixels.emplace_back(x, y);
+  int checked = 0;
+  for (const PickRecord& r : pickPixels(input, 800, 600, pixels)) {
+    if (!r.hit || r.attribute.empty()) continue;
+    const std::vector<std::string> lines = hoverLines(r, input.scene);
+    ASSERT_FALSE(lines.empty());
+    EXPECT_EQ(lines[0].rfind("face ", 0), 0u) << lines[0];
+    int marked = 0;
+    std::size_t k = 1;
+    for (const AttributeSpec& a : input.scene.attributes) {
+      if (a.highlight != Highlight::None && a.name != r.attribute) continue;
+      ASSERT_LT(k, lines.size()) << a.name;
+      const std::string& line = lines[k++];
+      const bool under = a.name == r.attribute;
+      marked += under ? 1 : 0;
+      EXPECT_EQ(line.substr(0, 2 + a.name.size()), std::string(under ? ">" : " ") + " " + a.name) << line;
+      double value = a.field >= 0 ? std::nan("") : r.attributes.value(a.attribute, a.params);
+      for (const auto& [name, v] : r.fields)
+        if (name == a.name) value = v;
+      char expected[128];
+      if (std::isfinite(value))
+        std::snprintf(expected, sizeof expected, " = %.6g", value);
+      else
+        std::snprintf(expected, sizeof expected, ": no data");
+      EXPECT_EQ(line.substr(2 + a.name.size()), expected) << line;
+    }
+    EXPECT_EQ(k, lines.size());
+    EXPECT_EQ(marked, 1) << r.attribute;
+    ++checked;
+  }
+  EXPECT_GT(checked, 10);
+  EXPECT_GE(input.scene.attributes.size(), 3u);
 }
 
 }  // namespace
