@@ -26,6 +26,8 @@ AB_CONST int kRampTableSize = 4096;
 AB_CONST int kTextureUnitRampTable = 1;
 // Texture unit of the control points as a buffer texture (GL programs defining AB_PATCH_TEXELS).
 AB_CONST int kTextureUnitControlPoints = 2;
+// Texture unit of the patch point indices (kBindingPatchPoints) as an R32I buffer texture, with AB_PATCH_TEXELS.
+AB_CONST int kTextureUnitPatchPoints = 3;
 
 // Buffer binding points (shaders/buffers.glsl, blocks.vert, GlRenderer, the GLSL tests). kBindingParams is a
 // uniform buffer binding (std140; llvmpipe loads uniform blocks directly, while every storage buffer load is
@@ -48,6 +50,9 @@ AB_CONST int kBindingBandSamples = 12;  // float values along the band lines
 AB_CONST int kBindingPatchFaces = 16;     // PatchFace per visible face
 AB_CONST int kBindingSubPatches = 17;     // SubPatch: OpenSubdiv patch table entries
 AB_CONST int kBindingTriangleSpans = 18;  // ivec2 per triangle: its NURBS knot spans (PreparedScene::triangleSpans)
+// int per patch control point: its index into the control points, where each point of a mesh's patch table is
+// stored once (SubPatch::firstControlPoint and controlPointCount count in this array).
+AB_CONST int kBindingPatchPoints = 19;
 
 AB_CONST int kSpaceParameter = 0;  // lenses stick to the surface: blocks per face in (u,v)
 AB_CONST int kSpacePixel = 1;      // lenses are screen-aligned: block size in pixels
@@ -144,7 +149,9 @@ struct PatchFace {
 };
 
 // One patch of OpenSubdiv's Far::PatchTable: descriptor type (OSD_PATCH_DESCRIPTOR_*), the sub-face it
-// lies in, Far::PatchParam bits and its control points (w = 1) in the control point buffer. Or a node of a
+// lies in, Far::PatchParam bits and its control points: entries [firstControlPoint, + controlPointCount) of the
+// patch point indices (kBindingPatchPoints), each the index of a point (w = 1) in the control point buffer, where
+// the points the mesh's patches share are stored once. Or a node of a
 // face's patch quadtree (type kSubPatchNode), the same tree as Far::PatchMap's: its four quadrants' entries
 // (relative to the face's firstPatch; < patchCount: a patch, above: a node, -1: none) in field0, field1,
 // firstControlPoint, controlPointCount, quadrants numbered as Far::PatchMap numbers them.

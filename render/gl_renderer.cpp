@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cstring>
 #include <map>
 #include <optional>
@@ -203,10 +204,10 @@ struct GlRenderer::Impl {
   const PreparedScene* scene = nullptr;
   std::size_t indexCount = 0;  // the scene's indices.size(), kept when adoptScene empties them
   std::optional<GlBuffer> params, vertices, values, indices, bandLines, bandSamples, patchFaces, subPatches,
-      triangleSpans;
+      patchPoints, triangleSpans;
   SceneArray faces, breaks, knots, controlPoints;
   // The control points as a buffer texture for the patch faces (shaders/buffers.glsl AB_PATCH_TEXELS); 0: none.
-  GLuint controlPointTexels = 0;
+  GLuint controlPointTexels = 0, patchPointTexels = 0;
   std::unique_ptr<GlFramebuffer> target;  // kept while frames keep its size and data choice
   bool cacheValues = false;
   std::unique_ptr<ValueLayers> layers;  // the value cache, holding the values of `layersKey` (empty: none)
@@ -246,19 +247,25 @@ struct GlRenderer::Impl {
   ~Impl() {
     glDeleteVertexArrays(1, &vao);
     glDeleteTextures(1, &controlPointTexels);
+    glDeleteTextures(1, &patchPointTexels);
   }
-  // The patch faces read the control points through a buffer texture where the scene has patch faces and the
-  // points fit one; returns the define.
-  std::string makeControlPointTexels(const PreparedScene& scene, bool patches) {
+  // The patch faces read the control points and their patch point indices through buffer textures where the
+  // scene has patch faces and both fit one; returns the define.
+  std::string makeControlPointTexels(std::size_t points, const PreparedScene& scene, bool patches) {
     glDeleteTextures(1, &controlPointTexels);
-    controlPointTexels = 0;
+    glDeleteTextures(1, &patchPointTexels);
+    controlPointTexels = patchPointTexels = 0;
     GLint maxTexels = 0;
     glGetIntegerv(GL_MAX_TEXTURE_BUFFER_SIZE, &maxTexels);
-    const std::size_t texels = scene.controlPoints.size() * (scene.exactInFloat ? 1 : 2);
-    if (!patches || texels > static_cast<std::size_t>(maxTexels)) return "#define AB_PATCH_TEXELS 0\n";
+    const std::size_t texels = points * (scene.exactInFloat ? 1 : 2);
+    if (!patches || texels > static_cast<std::size_t>(maxTexels) ||
+        scene.patchPoints.size() > static_cast<std::size_t>(maxTexels))
+      return "#define AB_PATCH_TEXELS 0\n";
     glCreateTextures(GL_TEXTURE_BUFFER, 1, &controlPointTexels);
     // Double points as their 32-bit words (integer texels: a float format may flush the words that look denormal).
     glTextureBuffer(controlPointTexels, scene.exactInFloat ? GL_RGBA32F : GL_RGBA32UI, controlPoints.buffer->id());
+    glCreateTextures(GL_TEXTURE_BUFFER, 1, &patchPointTexels);
+    glTextureBuffer(patchPointTexels, GL_R32I, patchPoints->id());
     return "#define AB_PATCH_TEXELS 1\n";
   }
 };
@@ -279,6 +286,7 @@ void GlRenderer::setValueCache(bool on) {
 }
 
 void GlRenderer::setScene(const PreparedScene& scene) { upload(scene, nullptr); }
+
 
 void GlRenderer::adoptScene(PreparedScene& scene) { upload(scene, &scene); }
 
@@ -317,6 +325,30 @@ std::string sceneKindDefines(const PreparedScene& scene, bool patches) {
          (flatSpan ? "1" : "0") + "\n";
 }
 
+// The patch faces' points as the fragment stage reads them. PreparedScene stores each point of a patch table once
+// (patchPoints indexes controlPoints); where copies in patch order take at most kDirectPatchBytes, they follow the
+// control points and the sub-patches address them directly (AB_PATCH_DIRECT: one fetch per point instead of two,
+// a fifth of a patch frame), else the indices are read (GlRenderer::setDirectPatchBytes).
+std::atomic<std::size_t> gDirectPatchBytes{std::size_t{64} << 20};
+struct PatchPointLayout {
+  bool direct = false;
+  std::vector<glm::dvec4> controlPoints;     // direct: the scene's, then the copies
+  std::vector<shared::SubPatch> subPatches;  // direct: firstControlPoint into controlPoints
+};
+PatchPointLayout patchPointLayout(const PreparedScene& scene, bool patches) {
+  PatchPointLayout out;
+  out.direct = patches && scene.patchPoints.size() * sizeof(glm::dvec4) <= gDirectPatchBytes.load();
+  if (!out.direct) return out;
+  out.controlPoints.reserve(scene.controlPoints.size() + scene.patchPoints.size());
+  out.controlPoints = scene.controlPoints;
+  const int base = static_cast<int>(out.controlPoints.size());
+  for (int k : scene.patchPoints) out.controlPoints.push_back(scene.controlPoints[static_cast<std::size_t>(k)]);
+  out.subPatches = scene.subPatches;
+  for (shared::SubPatch& p : out.subPatches)
+    if (p.type != shared::kSubPatchNode) p.firstControlPoint += base;
+  return out;
+}
+
 // Empties `v` and gives its memory back (an adopted scene's array once uploaded).
 template <class T>
 void release(std::vector<T>& v) {
@@ -324,6 +356,8 @@ void release(std::vector<T>& v) {
 }
 
 }  // namespace
+
+std::size_t GlRenderer::setDirectPatchBytes(std::size_t bytes) { return gDirectPatchBytes.exchange(bytes); }
 
 void GlRenderer::upload(const PreparedScene& scene, PreparedScene* adopted) {
   Impl& m = *impl_;
@@ -339,18 +373,23 @@ void GlRenderer::upload(const PreparedScene& scene, PreparedScene* adopted) {
   const bool adopt = adopted != nullptr;
   GLint maxUniformBytes = 0;
   glGetIntegerv(GL_MAX_UNIFORM_BLOCK_SIZE, &maxUniformBytes);
+  PatchPointLayout layout = patchPointLayout(scene, patches);
+  const std::vector<glm::dvec4>& controlPoints = layout.direct ? layout.controlPoints : scene.controlPoints;
   if (scene.exactInFloat) {
     // The float programs read knots and control points as float (kernels/glsl_compat.h).
-    fillSceneArray<glm::vec4>(m.controlPoints,
-                              std::vector<glm::vec4>(scene.controlPoints.begin(), scene.controlPoints.end()),
+    fillSceneArray<glm::vec4>(m.controlPoints, std::vector<glm::vec4>(controlPoints.begin(), controlPoints.end()),
                               maxUniformBytes);
     fillSceneArray<glm::vec4>(m.knots, std::vector<float>(scene.knots.begin(), scene.knots.end()), maxUniformBytes);
   } else {
-    fillSceneArray<glm::dvec4>(m.controlPoints, scene.controlPoints, maxUniformBytes);
+    fillSceneArray<glm::dvec4>(m.controlPoints, controlPoints, maxUniformBytes);
     fillSceneArray<glm::dvec2>(m.knots, scene.knots, maxUniformBytes);
   }
-  const std::string texels = m.makeControlPointTexels(scene, patches);
+  m.patchPoints.emplace(scene.patchPoints.empty() || layout.direct ? std::vector<int>{0} : scene.patchPoints);
+  const std::string texels = m.makeControlPointTexels(controlPoints.size(), scene, patches) +
+                             "#define AB_PATCH_DIRECT " + (layout.direct ? "1" : "0") + "\n";
+  std::vector<glm::dvec4>().swap(layout.controlPoints);
   if (adopt) {
+    release(adopted->patchPoints);
     release(adopted->controlPoints);
     release(adopted->knots);
   }
@@ -385,7 +424,7 @@ void GlRenderer::upload(const PreparedScene& scene, PreparedScene* adopted) {
   m.bandLines.emplace(scene.bandLines);
   m.bandSamples.emplace(scene.bandSamples);
   m.patchFaces.emplace(scene.patchFaces);
-  m.subPatches.emplace(scene.subPatches);
+  m.subPatches.emplace(layout.direct ? layout.subPatches : scene.subPatches);
   if (adopt) {
     release(adopted->bandLines);
     release(adopted->bandSamples);
@@ -412,6 +451,7 @@ RenderResult GlRenderer::render(const CameraView& view, const shared::UniformBlo
   m.knots.bind(shared::kBindingKnots);
   m.controlPoints.bind(shared::kBindingControlPoints);
   if (m.controlPointTexels != 0) glBindTextureUnit(shared::kTextureUnitControlPoints, m.controlPointTexels);
+  if (m.patchPointTexels != 0) glBindTextureUnit(shared::kTextureUnitPatchPoints, m.patchPointTexels);
   m.vertices->bindStorage(shared::kBindingVertices);
   m.values->bindStorage(shared::kBindingValues);
   m.indices->bindStorage(shared::kBindingIndices);
@@ -419,6 +459,7 @@ RenderResult GlRenderer::render(const CameraView& view, const shared::UniformBlo
   m.bandSamples->bindStorage(shared::kBindingBandSamples);
   m.patchFaces->bindStorage(shared::kBindingPatchFaces);
   m.subPatches->bindStorage(shared::kBindingSubPatches);
+  m.patchPoints->bindStorage(shared::kBindingPatchPoints);
   m.triangleSpans->bindStorage(shared::kBindingTriangleSpans);
   const bool cached = m.cacheValues && block.params.evaluation == shared::kEvalExact &&
                       block.params.background != shared::kBackgroundNone;

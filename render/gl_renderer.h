@@ -34,6 +34,11 @@ class GlRenderer final : public ViewportRenderer {
   // "none": a discarded fragment shows the one behind it, whose value the layers do not hold.
   void setValueCache(bool on);
   RenderResult render(const CameraView& view, const shared::UniformBlock& block, bool readData = false) override;
+  // The patch faces' points (PreparedScene::patchPoints) are copied in patch order for the fragment stage where
+  // the copies take at most this many bytes (one fetch per point), else read through the indices (each point of
+  // the patch table once: a 124k-face Loop mesh's copies would take 830 MB). Default 64 MiB; for tests and
+  // benchmarks, process-wide, from the next upload on. Returns the previous limit.
+  static std::size_t setDirectPatchBytes(std::size_t bytes);
 
  private:
   void upload(const PreparedScene& scene, PreparedScene* adopted);

@@ -145,7 +145,7 @@ void encodeExact(const ModelFace& face, std::size_t f, GpuEncodingCache& cache, 
   shared::FaceParams& fp = out.faces[f];
   shared::PatchFace& pf = out.patchFaces[f];
   pf = {static_cast<int>(out.subPatches.size()), 0, 0, 0};
-  GpuFaceEncoder encoder{out.knots, out.controlPoints, out.subPatches, fp, pf, cache};
+  GpuFaceEncoder encoder{out.knots, out.controlPoints, out.subPatches, out.patchPoints, fp, pf, cache};
   fp.kind = face.surface->encodeForGpu(face.domain, encoder);
   out.patchSurfaces[f] = fp.kind == shared::kFacePatches ? face.surface : nullptr;
   if (shared::nurbsBasedFace(fp.kind)) out.exactDegree = std::max({out.exactDegree, fp.degreeU, fp.degreeV});
@@ -341,6 +341,7 @@ void padEmptyBuffers(PreparedScene& out) {
   if (out.knots.empty()) out.knots.push_back(0.0);
   if (out.controlPoints.empty()) out.controlPoints.emplace_back(0.0);
   if (out.subPatches.empty()) out.subPatches.push_back({});
+  if (out.patchPoints.empty()) out.patchPoints.push_back(0);
 }
 
 }  // namespace
@@ -413,6 +414,7 @@ void ScenePreparation::encodeFaces(const std::vector<int>* faces) {
         const double scale = 1.05 * static_cast<double>(count) / static_cast<double>(kSampleFaces);
         out.controlPoints.reserve(static_cast<std::size_t>(static_cast<double>(out.controlPoints.size()) * scale) + 64);
         out.subPatches.reserve(static_cast<std::size_t>(static_cast<double>(out.subPatches.size()) * scale) + 64);
+        out.patchPoints.reserve(static_cast<std::size_t>(static_cast<double>(out.patchPoints.size()) * scale) + 64);
       }
     }
   }

@@ -42,6 +42,7 @@ struct PreparedScene {
   // (makeContext: the CPU renderer and picking evaluate them through Bfr).
   std::vector<shared::PatchFace> patchFaces;
   std::vector<shared::SubPatch> subPatches;
+  std::vector<int> patchPoints;  // per patch control point, its index into controlPoints (gpu_layout.h)
   std::vector<std::shared_ptr<const Surface>> patchSurfaces;
   glm::dvec3 boundsMin{0.0}, boundsMax{0.0};
   double radius = 0.0;  // largest vertex distance from the bounding-box centre (camera framing)

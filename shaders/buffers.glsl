@@ -38,18 +38,32 @@ layout(std430, binding = kBindingControlPoints) readonly buffer ControlPointsBuf
 // (kernels/patch_eval.h): llvmpipe fetches texels of all lanes with one gather, where a storage buffer read
 // at a per-pixel index is a loop over the lanes. Float programs: one RGBA32F texel per point; double: two
 // RGBA32UI texels (x, y and z, w as 2 x 32-bit words each).
+// Patch control point i is the point abPatchPoints[i] (the points the patches share are stored once), the
+// indices an R32I buffer texture too; with AB_PATCH_DIRECT (GlRenderer copied the points in patch order) point i.
+#if defined(AB_PATCH_DIRECT) && AB_PATCH_DIRECT != 0
+#define AB_PATCH_POINT_INDEX(i) (i)
+#else
+layout(binding = kTextureUnitPatchPoints) uniform isamplerBuffer abPatchPointTexels;
+#define AB_PATCH_POINT_INDEX(i) texelFetch(abPatchPointTexels, i).x
+#endif
 #if defined(AB_EXACT_FLOAT) && AB_EXACT_FLOAT != 0
 layout(binding = kTextureUnitControlPoints) uniform samplerBuffer abControlPointTexels;
-dvec3 patchControlPoint(int i) { return texelFetch(abControlPointTexels, i).xyz; }
+dvec3 patchControlPoint(int i) { return texelFetch(abControlPointTexels, AB_PATCH_POINT_INDEX(i)).xyz; }
 #else
 layout(binding = kTextureUnitControlPoints) uniform usamplerBuffer abControlPointTexels;
 dvec3 patchControlPoint(int i) {
-  uvec4 xy = texelFetch(abControlPointTexels, 2 * i), zw = texelFetch(abControlPointTexels, 2 * i + 1);
+  int k = AB_PATCH_POINT_INDEX(i);
+  uvec4 xy = texelFetch(abControlPointTexels, 2 * k), zw = texelFetch(abControlPointTexels, 2 * k + 1);
   return dvec3(packDouble2x32(xy.xy), packDouble2x32(xy.zw), packDouble2x32(zw.xy));
 }
 #endif
 #else
+#if defined(AB_PATCH_DIRECT) && AB_PATCH_DIRECT != 0
 dvec3 patchControlPoint(int i) { return abControlPoints[i].xyz; }
+#else
+layout(std430, binding = kBindingPatchPoints) readonly buffer PatchPointsBuffer { int abPatchPoints[]; };
+dvec3 patchControlPoint(int i) { return abControlPoints[abPatchPoints[i]].xyz; }
+#endif
 #endif
 layout(std430, binding = kBindingValues) readonly buffer ValuesBuffer { float abValues[]; };
 layout(std430, binding = kBindingBandLines) readonly buffer BandLinesBuffer { BandLine abBandLines[]; };

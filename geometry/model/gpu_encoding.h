@@ -32,6 +32,7 @@ struct GpuFaceEncoder {
   std::vector<double>& knots;                 // knot vectors and parameter-map breaks (kernels/nurbs_eval.h)
   std::vector<glm::dvec4>& controlPoints;     // homogeneous control points, patch points (w = 1)
   std::vector<shared::SubPatch>& subPatches;  // OpenSubdiv patches (kernels/patch_eval.h)
+  std::vector<int>& patchPoints;              // per patch control point, its index into controlPoints
   shared::FaceParams& face;                   // the face's NURBS fields (degrees, counts, offsets, maps)
   shared::PatchFace& patches;                 // the face's patches
   GpuEncodingCache& cache;

@@ -116,6 +116,26 @@ void encodeBezierPatch(GpuFaceEncoder& out) {
   fp.firstControlPoint = static_cast<int>(out.controlPoints.size()) - 16;
 }
 
+// Where the encoding placed each point of a mesh's patch table (SubdivLimit::points) in the control point buffer:
+// each point once, when the first patch that uses it is encoded, so that the patches around a vertex share it
+// (a Loop mesh's faces hold 100 to 200 patch points each at the adaptive level: copies took 830 MB on a
+// 124k-face mesh, indices 4 bytes each). Mutable behind the cache's const: filled as faces are encoded.
+class PlacedPoints {
+ public:
+  explicit PlacedPoints(std::size_t points) : index_(points, -1) {}
+  int at(const std::vector<glm::dvec3>& points, int point, std::vector<glm::dvec4>& controlPoints) const {
+    int& slot = index_[static_cast<std::size_t>(point)];
+    if (slot < 0) {
+      slot = static_cast<int>(controlPoints.size());
+      controlPoints.emplace_back(points[static_cast<std::size_t>(point)], 1.0);
+    }
+    return slot;
+  }
+
+ private:
+  mutable std::vector<int> index_;
+};
+
 // The face's patch quadtree (kernels/gpu_layout.h's kSubPatchNode entries): Far::PatchMap's tree, read back
 // from the patch map itself by finding the patch at the centre of every quadrant (a quadrant whose patch is
 // deeper than the quadrant becomes a node), so that the fragment stage descends to the patch the CPU finds.
@@ -288,6 +308,8 @@ int SubdivFace::encodeForGpu(const ParamDomain& d, GpuFaceEncoder& out) const {
   if (index.first[f] == index.first[f + 1]) return shared::kFaceInterpolated;
   const SubdivLimit::Chunk& chunk = mesh.chunkOf(static_cast<int>(f));
   const OpenSubdiv::Far::PatchTable& table = *chunk.table;
+  const PlacedPoints& placed =
+      out.cache.get<PlacedPoints>(&mesh.points, [&] { return PlacedPoints(mesh.points.size()); });
   PatchQuadtree::Params params;
   for (size_t k = index.first[f]; k < index.first[f + 1]; ++k) {
     const auto [array, i] = index.patches[k];
@@ -299,10 +321,10 @@ int SubdivFace::encodeForGpu(const ParamDomain& d, GpuFaceEncoder& out) const {
     sp.subFace = param.GetFaceId() - mesh.firstPtex[f];
     sp.field0 = static_cast<int>(param.field0);
     sp.field1 = static_cast<int>(param.field1);
-    sp.firstControlPoint = static_cast<int>(out.controlPoints.size());
+    sp.firstControlPoint = static_cast<int>(out.patchPoints.size());
     sp.controlPointCount = cvs.size();
     for (size_t c = 0; c < static_cast<size_t>(cvs.size()); ++c)
-      out.controlPoints.emplace_back(mesh.points[static_cast<size_t>(chunk.cvs[firstCv + c])], 1.0);
+      out.patchPoints.push_back(placed.at(mesh.points, chunk.cvs[firstCv + c], out.controlPoints));
     out.subPatches.push_back(sp);
     params.emplace_back(param.field0, param.field1);
   }

@@ -268,8 +268,9 @@ TEST(SharedHeaderGlsl, ExactNurbsAttributesMatchGeometry) {
   std::vector<double> knots;
   std::vector<glm::dvec4> cps;
   std::vector<shared::SubPatch> subPatches;
+  std::vector<int> patchPoints;
   GpuEncodingCache cache;
-  GpuFaceEncoder encoder{knots, cps, subPatches, fp, pf, cache};
+  GpuFaceEncoder encoder{knots, cps, subPatches, patchPoints, fp, pf, cache};
   fp.kind = model.faces[0].surface->encodeForGpu(model.faces[0].domain, encoder);
   ASSERT_EQ(fp.kind, shared::kFaceNurbs);
   const std::vector<shared::FaceParams> faces = {fp};

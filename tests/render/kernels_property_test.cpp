@@ -47,8 +47,9 @@ struct FaceBuffers {
     shared::FaceParams fp{};
     shared::PatchFace pf{};
     std::vector<shared::SubPatch> subPatches;
+    std::vector<int> patchPoints;
     GpuEncodingCache cache;
-    GpuFaceEncoder encoder{knots, controlPoints, subPatches, fp, pf, cache};
+    GpuFaceEncoder encoder{knots, controlPoints, subPatches, patchPoints, fp, pf, cache};
     fp.kind = s.encodeForGpu(s.domain(), encoder);
     CHECK_EQ(fp.kind, kind);
     faces.push_back(fp);

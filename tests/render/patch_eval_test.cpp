@@ -8,6 +8,7 @@
 // data target against the CPU at the pixel's (u,v), and the GL picture against the CPU renderer.
 #include "render_fixtures.h"
 
+#include "render/gl_renderer.h"
 #include "render/prepared_scene.h"
 #include "render/scene_renderer.h"
 
@@ -80,10 +81,10 @@ TEST(PatchEval, GlslPatchBasisAgreesWithBfrOnEveryFaceType) {
       for (Attribute a : kAllAttributes) cases.push_back({{st.x, st.y, 0.0f, 0.0f}, {4, f, static_cast<int>(a), 0}});
     }
     const shared::UniformBlock block = makeUniformBlock(p, 64, 64, 0.0);
-    const std::vector<glm::vec4> inDouble =
-        test::runSharedCases(block, cases, p.faces, p.knots, p.controlPoints, false, p.patchFaces, p.subPatches);
-    const std::vector<glm::vec4> inFloat =
-        test::runSharedCases(block, cases, p.faces, p.knots, p.controlPoints, true, p.patchFaces, p.subPatches);
+    const std::vector<glm::vec4> inDouble = test::runSharedCases(block, cases, p.faces, p.knots, p.controlPoints, false,
+                                                                 p.patchFaces, p.subPatches, p.patchPoints);
+    const std::vector<glm::vec4> inFloat = test::runSharedCases(block, cases, p.faces, p.knots, p.controlPoints, true,
+                                                                p.patchFaces, p.subPatches, p.patchPoints);
     Agreement r;
     int patchPoints = 0;
     for (std::size_t i = 0; i < points.size(); ++i) {
@@ -148,6 +149,13 @@ TEST(PatchEval, RenderedPixelsAreExact) {
         if (mode == Evaluation::Exact) ++pixels;
       }
       if (mode == Evaluation::Exact) {
+        // The patch points through their indices (large meshes) draw the picture of the copies (small ones).
+        const std::size_t direct = GlRenderer::setDirectPatchBytes(0);
+        SceneRenderer indexed(scene, type.model, Backend::Gl, coarse);
+        const RenderResult viaIndices = indexed.renderViewport(160, 120, 0.0, true);
+        GlRenderer::setDirectPatchBytes(direct);
+        EXPECT_EQ(viaIndices.color.rgba, image.color.rgba) << type.name;
+        EXPECT_EQ(viaIndices.data, image.data) << type.name;
         SceneRenderer cpu(scene, type.model, Backend::Cpu, coarse);
         const test::ImageAgreement agreement = test::compareImages(image, cpu.renderViewport(160, 120, 0.0), 3);
         EXPECT_GE(agreement.fraction(), 0.99) << type.name << ": GL and CPU pictures";

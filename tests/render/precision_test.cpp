@@ -84,10 +84,10 @@ SetErrors measure(const std::string& name, const SurfaceModel& model, int perFac
     }
   }
   if (cases.empty()) return out;
-  const std::vector<glm::vec4> inFloat =
-      test::runSharedCases(block, cases, p.faces, p.knots, p.controlPoints, true, p.patchFaces, p.subPatches);
-  const std::vector<glm::vec4> inDouble =
-      test::runSharedCases(block, cases, p.faces, p.knots, p.controlPoints, false, p.patchFaces, p.subPatches);
+  const std::vector<glm::vec4> inFloat = test::runSharedCases(block, cases, p.faces, p.knots, p.controlPoints, true,
+                                                              p.patchFaces, p.subPatches, p.patchPoints);
+  const std::vector<glm::vec4> inDouble = test::runSharedCases(block, cases, p.faces, p.knots, p.controlPoints, false,
+                                                               p.patchFaces, p.subPatches, p.patchPoints);
   // The scale of each attribute on its face: its own largest |value| for su, sv, n; the largest second
   // derivative for suu, suv, svv; the largest |k1|, |k2| for H, k1, k2 and its square for K. So an
   // attribute that is zero on a face (suv or K of a cylinder) sits below the floor instead of being

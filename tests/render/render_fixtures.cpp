@@ -53,10 +53,11 @@ std::vector<glm::vec4> runSharedCases(const shared::UniformBlock& block, const s
                                       const std::vector<shared::FaceParams>& faces, const std::vector<double>& knots,
                                       const std::vector<glm::dvec4>& cps, bool inFloat,
                                       const std::vector<shared::PatchFace>& patchFaces,
-                                      const std::vector<shared::SubPatch>& subPatches) {
+                                      const std::vector<shared::SubPatch>& subPatches,
+                                      const std::vector<int>& patchPoints) {
   testContext();
   static SharedCaseRunner runner;  // its programs live as long as the test context
-  return runner.run(block, cs, faces, knots, cps, inFloat, patchFaces, subPatches);
+  return runner.run(block, cs, faces, knots, cps, inFloat, patchFaces, subPatches, patchPoints);
 }
 
 ControlMesh cubeMesh() {

@@ -39,7 +39,8 @@ std::vector<glm::vec4> runSharedCases(const shared::UniformBlock& block, const s
                                       const std::vector<shared::FaceParams>& faces, const std::vector<double>& knots,
                                       const std::vector<glm::dvec4>& controlPoints, bool inFloat = false,
                                       const std::vector<shared::PatchFace>& patchFaces = {},
-                                      const std::vector<shared::SubPatch>& subPatches = {});
+                                      const std::vector<shared::SubPatch>& subPatches = {},
+                                      const std::vector<int>& patchPoints = {});
 
 // Control meshes whose faces are not one polynomial patch (exact mode evaluates them through OpenSubdiv's
 // patch table): a cube (extraordinary vertices at every corner), a pentagonal prism with a fanned top

@@ -14,7 +14,8 @@ std::vector<glm::vec4> SharedCaseRunner::run(const shared::UniformBlock& block, 
                                              const std::vector<shared::FaceParams>& faces,
                                              const std::vector<double>& knots, const std::vector<glm::dvec4>& cps,
                                              bool inFloat, const std::vector<shared::PatchFace>& patchFaces,
-                                             const std::vector<shared::SubPatch>& subPatches) {
+                                             const std::vector<shared::SubPatch>& subPatches,
+                                             const std::vector<int>& patchPoints) {
   const std::string defines = inFloat ? "#define AB_EXACT_FLOAT 1\n" : "";
   std::unique_ptr<GlProgram>& program = programs_[defines];
   if (!program)
@@ -27,9 +28,11 @@ std::vector<glm::vec4> SharedCaseRunner::run(const shared::UniformBlock& block, 
                     std::vector<glm::vec4>(cps.begin(), cps.end()));
   else
     buffers.emplace(block, faces, knots, cps);
-  GlBuffer patchFacesBuf(patchFaces), subPatchesBuf(subPatches);
+  GlBuffer patchFacesBuf(patchFaces), subPatchesBuf(subPatches),
+      patchPointsBuf(patchPoints.empty() ? std::vector<int>{0} : patchPoints);
   patchFacesBuf.bindStorage(shared::kBindingPatchFaces);
   subPatchesBuf.bindStorage(shared::kBindingSubPatches);
+  patchPointsBuf.bindStorage(shared::kBindingPatchPoints);
   glUseProgram(program->id());
   // Work-group counts are limited (65535 guaranteed): dispatch in chunks of buffer ranges (offsets stay
   // multiples of 256 bytes, the largest storage-buffer offset alignment in use).

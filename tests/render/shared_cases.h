@@ -24,7 +24,7 @@ struct SharedCase {
 // Runs cases through shared_test.comp on the GL context current on the calling thread, compiling one
 // program per precision on first use (compiling takes a while on llvmpipe). `inFloat` compiles the kernels'
 // float evaluation path (AB_EXACT_FLOAT 1; knots and control points go up in float). Patch faces
-// (kernels/patch_eval.h) need a PreparedScene's patchFaces and subPatches. Throws std::runtime_error on a
+// (kernels/patch_eval.h) need a PreparedScene's patchFaces, subPatches and patchPoints. Throws std::runtime_error on a
 // GL error. Destroy it while its context is still current.
 class SharedCaseRunner {
  public:
@@ -32,7 +32,8 @@ class SharedCaseRunner {
                              const std::vector<shared::FaceParams>& faces, const std::vector<double>& knots,
                              const std::vector<glm::dvec4>& controlPoints, bool inFloat = false,
                              const std::vector<shared::PatchFace>& patchFaces = {},
-                             const std::vector<shared::SubPatch>& subPatches = {});
+                             const std::vector<shared::SubPatch>& subPatches = {},
+                             const std::vector<int>& patchPoints = {});
 
  private:
   std::map<std::string, std::unique_ptr<GlProgram>> programs_;

@@ -96,9 +96,10 @@ TEST(SubdivPatchTable, RegularFacesEncodeAsTheirBezierPatch) {
       std::vector<double> knots;
       std::vector<glm::dvec4> cps;
       std::vector<shared::SubPatch> subPatches;
+      std::vector<int> patchPoints;
       shared::FaceParams fp{};
       shared::PatchFace pf{};
-      GpuFaceEncoder out{knots, cps, subPatches, fp, pf, cache};
+      GpuFaceEncoder out{knots, cps, subPatches, patchPoints, fp, pf, cache};
       const int kind = face.encodeForGpu(model.faces[f].domain, out);
       if (!face.isRegular()) {
         EXPECT_NE(kind, shared::kFaceNurbs) << type.name << " face " << f;
