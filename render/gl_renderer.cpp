@@ -287,7 +287,6 @@ void GlRenderer::setValueCache(bool on) {
 
 void GlRenderer::setScene(const PreparedScene& scene) { upload(scene, nullptr); }
 
-
 void GlRenderer::adoptScene(PreparedScene& scene) { upload(scene, &scene); }
 
 namespace {

@@ -28,6 +28,10 @@ std::vector<char> keptTriangles(const ModelFace& face, const FaceGrid& g, int th
   const size_t nu = g.u.size(), cu = nu - 1, cv = g.v.size() - 1;
   std::vector<char> keep(2 * cu * cv, 1), inside;
   const bool trimmed = !face.trims.empty();
+  // Threads only for the point-in-loops tests of a trimmed face with rows enough: an untrimmed face's cells need
+  // a comparison each, which a thread start per face (52k of them on a 124k-face mesh, 2 s) far outweighs.
+  constexpr size_t kRowsPerThread = 8;
+  if (!trimmed || cv < 2 * kRowsPerThread) threads = 1;
   if (trimmed) {
     inside.resize(nu * (cv + 1));
     parallelFor(cv + 1, threads, [&](size_t b) {
