@@ -103,7 +103,7 @@ std::vector<std::uint32_t> buildConnectivity(MeshData& m, const std::vector<Cand
   return candidateOfVertex;
 }
 
-void fillVertexData(MeshData& m, const std::vector<Candidate>& candidates, const Evaluated& ev,
+void fillVertexData(MeshData& m, const std::vector<Candidate>& candidates, Evaluated& ev,
                     const std::vector<std::uint32_t>& candidateOfVertex) {
   const size_t nattr = m.attributes.size();
   TriMesh& mesh = m.mesh;
@@ -119,13 +119,20 @@ void fillVertexData(MeshData& m, const std::vector<Candidate>& candidates, const
   std::vector<std::int32_t>& face = mesh.property(m.face).data_vector();
   std::vector<double>& u = mesh.property(m.u).data_vector();
   std::vector<double>& v = mesh.property(m.v).data_vector();
+  bool identity = candidateOfVertex.size() == ev.position.size() && ev.normal.size() == ev.position.size();
+  for (size_t vertex = 0; identity && vertex < candidateOfVertex.size(); ++vertex)
+    identity = candidateOfVertex[vertex] == vertex;
+  if (identity) {
+    position.swap(ev.position);
+    normal.swap(ev.normal);
+  }
   for (size_t vertex = 0; vertex < candidateOfVertex.size(); ++vertex) {
     const std::uint32_t k = candidateOfVertex[vertex];
     const Candidate& c = candidates[k];
-    position[vertex] = ev.position[k];
-    mesh.set_point(mesh.vertex_handle(static_cast<unsigned>(vertex)),
-                   TriMesh::Point(ev.position[k].x, ev.position[k].y, ev.position[k].z));
-    normal[vertex] = ev.normal[k];
+    if (!identity) {
+      position[vertex] = ev.position[k];
+      normal[vertex] = ev.normal[k];
+    }
     face[vertex] = c.face;
     u[vertex] = c.u;
     v[vertex] = c.v;

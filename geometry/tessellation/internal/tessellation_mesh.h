@@ -58,9 +58,12 @@ std::vector<std::uint32_t> buildConnectivity(MeshData& m, const std::vector<Cand
                                              const std::vector<std::uint32_t>& tri,
                                              const std::vector<char>& referenced);
 
-// Step 4b: points and vertex properties from the evaluation. The properties come once the mesh is built,
-// each sized once (added earlier, every one of them grew with each add_vertex and add_face).
-void fillVertexData(MeshData& m, const std::vector<Candidate>& candidates, const Evaluated& ev,
+// Step 4b: vertex properties from the evaluation. The properties come once the mesh is built, each sized once
+// (added earlier, every one of them grew with each add_vertex and add_face). Where vertex k is candidate k (every
+// candidate referenced, none copied: grids without trims), the positions and normals are moved out of `ev`
+// instead of copied (a million-face mesh's 200 MB of fresh pages). OpenMesh's own points are not set: nothing
+// reads them, and releaseConnectivity drops them.
+void fillVertexData(MeshData& m, const std::vector<Candidate>& candidates, Evaluated& ev,
                     const std::vector<std::uint32_t>& candidateOfVertex);
 
 // Step 5: edges tagged as patch boundary, span boundary or interior.
