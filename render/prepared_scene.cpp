@@ -292,6 +292,7 @@ SlotPlan planSlots(const Scene& scene) {
 Tessellation tessellateScene(const Scene& scene, const SurfaceModel& visible, const SlotPlan& slots,
                              const PrepareOptions& options) {
   TessellationOptions topt;
+  topt.edges = false;  // the picture and the picker read triangles only
   topt.attributeParams = slots.params;
   topt.chordalTolerance = options.tolerance >= 0.0 ? options.tolerance : scene.tolerance;
   topt.maxTriangles = static_cast<std::size_t>(options.maxTriangles > 0 ? options.maxTriangles : scene.maxTriangles);

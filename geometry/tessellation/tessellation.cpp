@@ -185,7 +185,7 @@ void buildFromBrepMeshes(MeshData& m, const BuildInput& in, double bboxDiagonal)
   auto connect = [&] {
     const std::vector<std::uint32_t> tri =
         tessellation_detail::collectTriangles(in.model, m.grids, set, set.brepPoints, bboxDiagonal, referenced);
-    candidateOfVertex = tessellation_detail::buildConnectivity(m, set.candidates, tri, referenced);
+    candidateOfVertex = tessellation_detail::buildConnectivity(m, set.candidates, tri, referenced, in.options.edges);
     tessellation_detail::tagEdges(m, in.model, set, candidateOfVertex);
   };
   const int threads = in.options.threads > 0 ? in.options.threads : static_cast<int>(hardwareThreads());
@@ -229,7 +229,7 @@ void buildFromEvaluation(MeshData& m, const BuildInput& in, double bboxDiagonal)
     {
       const std::vector<std::uint32_t> tri =
           tessellation_detail::collectTriangles(in.model, m.grids, set, ev.position, bboxDiagonal, referenced);
-      candidateOfVertex = tessellation_detail::buildConnectivity(m, set.candidates, tri, referenced);
+      candidateOfVertex = tessellation_detail::buildConnectivity(m, set.candidates, tri, referenced, in.options.edges);
     }
     tessellation_detail::fillVertexData(m, set.candidates, ev, candidateOfVertex);
   }

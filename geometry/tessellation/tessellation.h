@@ -61,6 +61,11 @@ struct TessellationOptions {
   // Memory budget: the planned grids' estimated footprint (vertices, triangles, OpenMesh connectivity)
   // is checked against it before anything is allocated. 0: half of the physical memory.
   std::size_t maxBytes = 0;
+  // Tessellation::edges(), and OpenMesh's connectivity that tags them. false (the render's preparation, which
+  // reads no edge): neither is built, and the triangles keep the candidates as chosen (where OpenMesh cannot link
+  // a triangle, at a corner that trimming left pinched, it would get copies of its vertices: same locations and
+  // values); a vertex without an exact normal then averages its neighbours' through the triangle list.
+  bool edges = true;
   // Phases "tessellating: planning" (knot spans sampled), "tessellating: vertices" and "tessellating: meshing"
   // (base/progress.h); null: not reported.
   Progress* progress = nullptr;

@@ -65,17 +65,75 @@ EdgeTag edgeTag(const MeshData& m, const SurfaceModel& model, const CandidateSet
   return tag;
 }
 
+// Finite or not: a usable exact normal.
+bool finiteNormal(const glm::dvec3& n) { return std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z); }
+
+// computeShadingNormals without OpenMesh's connectivity: the exact normal where finite; elsewhere the sum of the
+// distinct neighbours' finite normals (neighbours in index order), or of the adjacent triangles' area normals.
+std::vector<glm::vec3> triangleListShadingNormals(const std::vector<std::uint32_t>& tri,
+                                                  const std::vector<glm::dvec3>& normal,
+                                                  const std::vector<glm::dvec3>& position) {
+  std::vector<glm::vec3> out(normal.size());
+  std::vector<std::uint32_t> undefined;
+  for (size_t k = 0; k < normal.size(); ++k)
+    if (finiteNormal(normal[k]))
+      out[k] = glm::vec3(normal[k]);
+    else
+      undefined.push_back(static_cast<std::uint32_t>(k));
+  if (undefined.empty()) return out;
+  std::vector<std::int64_t> slot(normal.size(), -1);
+  for (size_t i = 0; i < undefined.size(); ++i) slot[undefined[i]] = static_cast<std::int64_t>(i);
+  std::vector<std::vector<std::uint32_t>> triangles(undefined.size());  // each undefined vertex's triangles
+  for (size_t t = 0; t + 2 < tri.size(); t += 3)
+    for (int k = 0; k < 3; ++k)
+      if (slot[tri[t + k]] >= 0)
+        triangles[static_cast<size_t>(slot[tri[t + k]])].push_back(static_cast<std::uint32_t>(t));
+  for (size_t i = 0; i < undefined.size(); ++i) {
+    const std::uint32_t vertex = undefined[i];
+    std::vector<std::uint32_t> neighbours;
+    for (std::uint32_t t : triangles[i])
+      for (int k = 0; k < 3; ++k)
+        if (tri[t + k] != vertex) neighbours.push_back(tri[t + k]);
+    std::sort(neighbours.begin(), neighbours.end());
+    neighbours.erase(std::unique(neighbours.begin(), neighbours.end()), neighbours.end());
+    glm::dvec3 sum(0.0);
+    for (std::uint32_t nb : neighbours)
+      if (finiteNormal(normal[nb])) sum += normal[nb];
+    if (!(glm::length(sum) > 0))
+      for (std::uint32_t t : triangles[i])
+        sum += glm::cross(position[tri[t + 1]] - position[tri[t]], position[tri[t + 2]] - position[tri[t]]);
+    const double len = glm::length(sum);
+    out[vertex] = len > 0 && std::isfinite(len) ? glm::vec3(sum / len) : glm::vec3(0.0f, 0.0f, 1.0f);
+  }
+  return out;
+}
+
 // Below this count a second thread costs more to start than it saves (a few operations per vertex).
 constexpr size_t kNormalsPerThread = 8192;
 
 }  // namespace
 
 std::vector<std::uint32_t> buildConnectivity(MeshData& m, const std::vector<Candidate>& candidates,
-                                             const std::vector<std::uint32_t>& tri,
-                                             const std::vector<char>& referenced) {
+                                             const std::vector<std::uint32_t>& tri, const std::vector<char>& referenced,
+                                             bool connect) {
   TriMesh& mesh = m.mesh;
+  m.connected = connect;
   size_t referencedCount = 0;
   for (char r : referenced) referencedCount += r ? 1 : 0;
+  if (!connect) {
+    // The vertices (the properties' size) and the triangle list; no faces, no half-edges.
+    std::vector<std::uint32_t> vertexOf(candidates.size(), 0), candidateOfVertex;
+    candidateOfVertex.reserve(referencedCount);
+    for (size_t k = 0; k < candidates.size(); ++k)
+      if (referenced[k]) {
+        vertexOf[k] = static_cast<std::uint32_t>(candidateOfVertex.size());
+        candidateOfVertex.push_back(static_cast<std::uint32_t>(k));
+      }
+    mesh.resize(candidateOfVertex.size(), 0, 0);
+    m.triangles.resize(tri.size());
+    for (size_t t = 0; t < tri.size(); ++t) m.triangles[t] = vertexOf[tri[t]];
+    return candidateOfVertex;
+  }
   mesh.reserve(referencedCount, referencedCount + tri.size() / 3 + 1, tri.size() / 3);  // Euler, with slack
   std::vector<std::uint32_t> vertexOf(candidates.size(), 0);
   std::vector<std::uint32_t> candidateOfVertex;
@@ -146,6 +204,7 @@ void fillVertexData(MeshData& m, const std::vector<Candidate>& candidates, Evalu
 
 void tagEdges(MeshData& m, const SurfaceModel& model, const CandidateSet& set,
               const std::vector<std::uint32_t>& candidateOfVertex) {
+  if (!m.connected) return;  // no edges asked for
   TriMesh& mesh = m.mesh;
   mesh.add_property(m.tag, "tag");
   m.edges.reserve(mesh.n_edges());
@@ -164,6 +223,10 @@ void computeShadingNormals(MeshData& m, int threads) {
   TriMesh& mesh = m.mesh;
   const std::vector<glm::dvec3>& normal = mesh.property(m.normal).data_vector();
   const std::vector<glm::dvec3>& position = mesh.property(m.position).data_vector();
+  if (!m.connected) {
+    m.shadingNormals = triangleListShadingNormals(m.triangles, normal, position);
+    return;
+  }
   m.shadingNormals.resize(mesh.n_vertices());
   parallelFor(mesh.n_vertices(), mesh.n_vertices() < 2 * kNormalsPerThread ? 1 : threads, [&](size_t k) {
     const glm::dvec3& n = normal[k];

@@ -45,6 +45,7 @@ struct MeshData {
   double tolerance = 0.0;
   bool capped = false;
   std::size_t vertexCount = 0;  // the mesh's, kept when releaseConnectivity empties it
+  bool connected = true;        // OpenMesh faces built (TessellationOptions::edges)
 };
 
 // Once the tessellation is built nothing walks the mesh again: its connectivity (vertices, half-edges, faces,
@@ -53,10 +54,11 @@ struct MeshData {
 void releaseConnectivity(MeshData& m);
 
 // Step 4: referenced candidates become mesh vertices, in candidate order, and the triangles faces; returns the
-// candidate of each vertex. Connectivity only: positions and values come with fillVertexData.
+// candidate of each vertex. Connectivity only: positions and values come with fillVertexData. `connect` false
+// (TessellationOptions::edges): the vertices and the triangle list only, no OpenMesh faces.
 std::vector<std::uint32_t> buildConnectivity(MeshData& m, const std::vector<Candidate>& candidates,
-                                             const std::vector<std::uint32_t>& tri,
-                                             const std::vector<char>& referenced);
+                                             const std::vector<std::uint32_t>& tri, const std::vector<char>& referenced,
+                                             bool connect = true);
 
 // Step 4b: vertex properties from the evaluation. The properties come once the mesh is built, each sized once
 // (added earlier, every one of them grew with each add_vertex and add_face). Where vertex k is candidate k (every

@@ -404,6 +404,44 @@ TEST(Tessellation, SubdivisionFacesMeetWithoutCracks) {
   EXPECT_GT(sizes.size(), 1u);
 }
 
+// Without edges (TessellationOptions::edges = false, the render's preparation) no OpenMesh connectivity is built:
+// the same triangles over the same vertex data and shading normals (poles averaged from the triangle list as from
+// OpenMesh's neighbourhoods), and no edges. On a sphere (undefined normals at the poles), a trimmed face and Loop.
+TEST(Tessellation, WithoutEdgesTheSameTrianglesAndVertexData) {
+  SurfaceModel trimmed = modelOf(test::makeRandomSurface(3, {}));
+  trimmed.faces[0].domain = {0, 1, 0, 1};
+  trimmed.faces[0].trims.push_back({{{0.1, 0.1}, {0.9, 0.1}, {0.5, 0.9}}, true});
+  const std::vector<SurfaceModel> models = {modelOf(test::makeUnitSphere()), trimmed,
+                                            buildSubdivModel(octahedron(), SubdivScheme::Loop)};
+  for (size_t m = 0; m < models.size(); ++m) {
+    TessellationOptions withEdges, without;
+    without.edges = false;
+    const Tessellation a(models[m], {Attribute::K, Attribute::Su}, withEdges),
+        b(models[m], {Attribute::K, Attribute::Su}, without);
+    EXPECT_GT(a.edges().size(), 0u) << m;
+    EXPECT_TRUE(b.edges().empty()) << m;
+    ASSERT_EQ(a.triangles().size(), b.triangles().size()) << m;
+    size_t undefined = 0;
+    for (size_t t = 0; t < a.triangles().size(); ++t) {
+      const std::uint32_t i = a.triangles()[t], j = b.triangles()[t];
+      ASSERT_EQ(a.positions()[i], b.positions()[j]) << m << " corner " << t;
+      ASSERT_EQ(a.faceIds()[i], b.faceIds()[j]);
+      ASSERT_EQ(a.u()[i], b.u()[j]);
+      ASSERT_EQ(a.v()[i], b.v()[j]);
+      for (size_t k = 0; k < 2; ++k) ASSERT_TRUE(sameFloat(a.attributeValues(k)[i], b.attributeValues(k)[j]));
+      const bool exact = std::isfinite(a.normals()[i].x);
+      undefined += exact ? 0 : 1;
+      if (exact) {
+        ASSERT_EQ(a.normals()[i], b.normals()[j]);
+      }
+      EXPECT_LT(glm::length(a.shadingNormals()[i] - b.shadingNormals()[j]), 1e-6f) << m << " corner " << t;
+    }
+    if (m == 0) {
+      EXPECT_GT(undefined, 0u) << "the sphere's poles";
+    }
+  }
+}
+
 TEST(OverlayLines, SpanBoundariesRunAlongMeshVertices) {
   const SurfaceModel model = modelOf(test::makeTorus());
   const Tessellation t(model, {});
