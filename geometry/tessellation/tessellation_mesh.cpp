@@ -26,12 +26,21 @@ EdgeTag gridEdgeTag(const FaceGrid& g, const Candidate& p, const Candidate& q) {
   return EdgeTag::Interior;  // cell diagonal
 }
 
+// A usable exact normal: every component finite.
+bool finiteNormal(const glm::dvec3& n) { return std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z); }
+
+// `sum` made unit length; +z where it has none (no neighbour, degenerate triangles).
+glm::vec3 unitOrUp(const glm::dvec3& sum) {
+  const double len = glm::length(sum);
+  return len > 0 && std::isfinite(len) ? glm::vec3(sum / len) : glm::vec3(0.0f, 0.0f, 1.0f);
+}
+
 glm::vec3 averagedNormal(const TriMesh& mesh, TriMesh::VertexHandle vh, const std::vector<glm::dvec3>& normal,
                          const std::vector<glm::dvec3>& position) {
   glm::dvec3 sum(0.0);
   for (TriMesh::VertexHandle nb : mesh.vv_range(vh)) {
     const glm::dvec3& n = normal[static_cast<size_t>(nb.idx())];
-    if (std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z)) sum += n;
+    if (finiteNormal(n)) sum += n;
   }
   if (!(glm::length(sum) > 0)) {
     // No neighbour with a defined normal: the area-weighted normal of the adjacent triangles.
@@ -42,8 +51,7 @@ glm::vec3 averagedNormal(const TriMesh& mesh, TriMesh::VertexHandle vh, const st
       sum += glm::cross(p[1] - p[0], p[2] - p[0]);
     }
   }
-  const double len = glm::length(sum);
-  return len > 0 && std::isfinite(len) ? glm::vec3(sum / len) : glm::vec3(0.0f, 0.0f, 1.0f);
+  return unitOrUp(sum);
 }
 
 // The tag of mesh edge eh between the vertices of candidates p and q.
@@ -64,9 +72,6 @@ EdgeTag edgeTag(const MeshData& m, const SurfaceModel& model, const CandidateSet
   if ((antiDiagonal || !model.faces[f].trims.empty()) && m.mesh.is_boundary(eh)) tag = EdgeTag::PatchBoundary;
   return tag;
 }
-
-// Finite or not: a usable exact normal.
-bool finiteNormal(const glm::dvec3& n) { return std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z); }
 
 // computeShadingNormals without OpenMesh's connectivity: the exact normal where finite; elsewhere the sum of the
 // distinct neighbours' finite normals (neighbours in index order), or of the adjacent triangles' area normals.
@@ -102,8 +107,7 @@ std::vector<glm::vec3> triangleListShadingNormals(const std::vector<std::uint32_
     if (!(glm::length(sum) > 0))
       for (std::uint32_t t : triangles[i])
         sum += glm::cross(position[tri[t + 1]] - position[tri[t]], position[tri[t + 2]] - position[tri[t]]);
-    const double len = glm::length(sum);
-    out[vertex] = len > 0 && std::isfinite(len) ? glm::vec3(sum / len) : glm::vec3(0.0f, 0.0f, 1.0f);
+    out[vertex] = unitOrUp(sum);
   }
   return out;
 }
@@ -230,7 +234,7 @@ void computeShadingNormals(MeshData& m, int threads) {
   m.shadingNormals.resize(mesh.n_vertices());
   parallelFor(mesh.n_vertices(), mesh.n_vertices() < 2 * kNormalsPerThread ? 1 : threads, [&](size_t k) {
     const glm::dvec3& n = normal[k];
-    m.shadingNormals[k] = std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z)
+    m.shadingNormals[k] = finiteNormal(n)
                               ? glm::vec3(n)
                               : averagedNormal(mesh, mesh.vertex_handle(static_cast<unsigned>(k)), normal, position);
   });
