@@ -135,7 +135,11 @@ void applyCommandLineEditing(EditSession& session, ViewerState& st, const Viewer
   const SurfaceModel& model = session.original;
   const bool cad = !model.edges.empty() || std::any_of(model.faces.begin(), model.faces.end(),
                                                        [](const ModelFace& f) { return !f.boundary.empty(); });
-  session.showNet = !o.hideNet && (!cad || editing);
+  // A dense cage (a scanned or sculpted mesh: 69k faces on the Stanford bunny) drawn over the surface covers it
+  // and takes most of a frame: shown from the start only up to kCageFacesShown faces; "show cage" draws it.
+  constexpr std::size_t kCageFacesShown = 2000;
+  const bool denseCage = session.cage && session.cage->faceSizes.size() > kCageFacesShown;
+  session.showNet = !o.hideNet && (!cad || editing) && (!denseCage || editing);
   session.panelCollapsed = cad && !editing;
 }
 

@@ -71,6 +71,19 @@ TEST(ViewCli, CadInputOpensWithoutControlNetOrEditWindow) {
             none = shot(kExamples + "bicubic.obj", "n.png", true);
   ASSERT_EQ(net.width, 900);
   EXPECT_NE(picture(net), picture(none));
+  // A small control mesh shows its cage; a dense one (2304 faces) opens without it, as with --hide-net.
+  const Png cage = shot(kExamples + "quad_mesh.obj", "q.png", false),
+            bare = shot(kExamples + "quad_mesh.obj", "qn.png", true);
+  EXPECT_NE(picture(cage), picture(bare));
+  std::ostringstream dense;
+  for (int j = 0; j <= 48; ++j)
+    for (int i = 0; i <= 48; ++i) dense << "v " << i << " " << j << " " << 0.2 * std::sin(0.3 * i + 0.2 * j) << "\n";
+  for (int j = 0; j < 48; ++j)
+    for (int i = 0; i < 48; ++i)
+      dense << "f " << j * 49 + i + 1 << " " << j * 49 + i + 2 << " " << (j + 1) * 49 + i + 2 << " "
+            << (j + 1) * 49 + i + 1 << "\n";
+  const std::string denseMesh = writeFile(dir, "dense.obj", dense.str());
+  EXPECT_EQ(picture(shot(denseMesh, "d.png", false)), picture(shot(denseMesh, "dn.png", true)));
 }
 
 TEST(ViewCli, PickAtStartPrintsWhatPickPrints) {
