@@ -139,7 +139,7 @@ void applyCommandLineEditing(EditSession& session, ViewerState& st, const Viewer
   // and takes most of a frame: shown from the start only up to kCageFacesShown faces; "show cage" draws it.
   constexpr std::size_t kCageFacesShown = 2000;
   const bool denseCage = session.cage && session.cage->faceSizes.size() > kCageFacesShown;
-  session.showNet = !o.hideNet && (!cad || editing) && (!denseCage || editing);
+  session.showNet = !o.hideNet && (editing || (!cad && !denseCage));
   session.panelCollapsed = cad && !editing;
 }
 

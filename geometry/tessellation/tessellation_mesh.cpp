@@ -122,33 +122,29 @@ std::vector<std::uint32_t> buildConnectivity(MeshData& m, const std::vector<Cand
                                              bool connect) {
   TriMesh& mesh = m.mesh;
   m.connected = connect;
-  size_t referencedCount = 0;
-  for (char r : referenced) referencedCount += r ? 1 : 0;
+  // Referenced candidates are the vertices, in candidate order (their properties are filled later, per property
+  // array, once all vertices exist).
+  std::vector<std::uint32_t> vertexOf(candidates.size(), 0), candidateOfVertex;
+  for (size_t k = 0; k < candidates.size(); ++k)
+    if (referenced[k]) {
+      vertexOf[k] = static_cast<std::uint32_t>(candidateOfVertex.size());
+      candidateOfVertex.push_back(static_cast<std::uint32_t>(k));
+    }
   if (!connect) {
     // The vertices (the properties' size) and the triangle list; no faces, no half-edges.
-    std::vector<std::uint32_t> vertexOf(candidates.size(), 0), candidateOfVertex;
-    candidateOfVertex.reserve(referencedCount);
-    for (size_t k = 0; k < candidates.size(); ++k)
-      if (referenced[k]) {
-        vertexOf[k] = static_cast<std::uint32_t>(candidateOfVertex.size());
-        candidateOfVertex.push_back(static_cast<std::uint32_t>(k));
-      }
     mesh.resize(candidateOfVertex.size(), 0, 0);
     m.triangles.resize(tri.size());
     for (size_t t = 0; t < tri.size(); ++t) m.triangles[t] = vertexOf[tri[t]];
     return candidateOfVertex;
   }
+  const size_t referencedCount = candidateOfVertex.size();
   mesh.reserve(referencedCount, referencedCount + tri.size() / 3 + 1, tri.size() / 3);  // Euler, with slack
-  std::vector<std::uint32_t> vertexOf(candidates.size(), 0);
-  std::vector<std::uint32_t> candidateOfVertex;
-  // Vertices first (their properties are filled below, per property array, once all vertices exist).
-  auto addVertex = [&](std::uint32_t k) {
+  for (size_t k = 0; k < referencedCount; ++k) mesh.add_vertex(TriMesh::Point(0.0, 0.0, 0.0));
+  auto addVertex = [&](std::uint32_t k) {  // a copy of candidate k for a triangle OpenMesh cannot link
     const TriMesh::VertexHandle vh = mesh.add_vertex(TriMesh::Point(0.0, 0.0, 0.0));
     candidateOfVertex.push_back(k);
     return vh;
   };
-  for (size_t k = 0; k < candidates.size(); ++k)
-    if (referenced[k]) vertexOf[k] = static_cast<std::uint32_t>(addVertex(static_cast<std::uint32_t>(k)).idx());
   m.triangles.reserve(tri.size());
   for (size_t t = 0; t < tri.size(); t += 3) {
     TriMesh::VertexHandle vh[3];
