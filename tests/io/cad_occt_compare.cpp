@@ -9,6 +9,7 @@
 #include <IGESControl_Controller.hxx>
 #include <IGESControl_Reader.hxx>
 #include <IGESControl_Writer.hxx>
+#include <Interface_Static.hxx>
 #include <Message.hxx>
 #include <Message_Messenger.hxx>
 #include <Message_PrinterOStream.hxx>
@@ -71,6 +72,10 @@ std::vector<TopoDS_Face> occtFaces(const std::string& path) {
   TopoDS_Shape shape;
   if (iges) {
     IGESControl_Reader r;
+    // As io/cad_reader.cpp reads them: B-spline surfaces as written. With the default (1) the reader may
+    // remove C0 knots within its tolerance, and the faces compared would not be the file's (pythonocc's
+    // surf114.igs: its points move by 1e-5).
+    Interface_Static::SetIVal("read.iges.bspline.continuity", 0);
     EXPECT_EQ(r.ReadFile(path.c_str()), IFSelect_RetDone);
     r.TransferRoots();
     shape = r.OneShape();
