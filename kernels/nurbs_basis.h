@@ -29,10 +29,24 @@ struct SurfaceDerivs {
   dvec3 p AB_ZERO_INIT, su AB_ZERO_INIT, sv AB_ZERO_INIT, suu AB_ZERO_INIT, suv AB_ZERO_INIT, svv AB_ZERO_INIT;
 };
 
-// The homogeneous derivatives A^(k,l), k + l <= 2, of sum N_i(u) N_j(v) Pw_ij at one (u,v).
+// The homogeneous derivatives A^(k,l), k + l <= 2, of sum N_i(u) N_j(v) Pw_ij at one (u,v), the control points
+// taken relative to `origin` (Pw_ij = (w (P - origin), w), relativeTo): a point of the span block, so that the
+// sums cancel only what the block spans, not its distance from the model's origin (derivatives are the same
+// either way; the position gets the origin back in rationalDerivatives). Without it |Su| of 0.002 next to
+// control points 60 from the origin lost 1e-11 of the normal and 3e-7 of k2 (surf114.igs's apple).
 struct HomogeneousDerivs {
   dvec4 a00, a10, a01, a20, a11, a02;
+  dvec3 origin;
 };
+
+AB_FUNC dvec3 xyzOf(dvec4 c) { return dvec3(c.x, c.y, c.z); }
+
+// The Cartesian point of a homogeneous control point, the origin of its span block.
+AB_FUNC dvec3 blockOrigin(dvec4 cw) { return xyzOf(cw) / cw.w; }
+
+// (w (P - o), w) of a homogeneous control point (w P, w): exact for weight 1 wherever P is within a factor of
+// two of o (Sterbenz).
+AB_FUNC dvec4 relativeTo(dvec4 cw, dvec3 o) { return dvec4(xyzOf(cw) - cw.w * o, cw.w); }
 
 // A2.1: span i with knot[i] <= t < knot[i+1], clamped to the domain [knot[p], knot[n+1]] and to non-empty
 // spans at both ends (t at the upper end maps to the last non-empty span). n + 1 control points.
@@ -231,6 +245,7 @@ AB_FUNC HomogeneousDerivs homogeneousDerivatives(
     AB_IN_ARRAY(double, nu1, kBasisSize), AB_IN_ARRAY(double, nu2, kBasisSize), AB_IN_ARRAY(double, nv0, kBasisSize),
     AB_IN_ARRAY(double, nv1, kBasisSize), AB_IN_ARRAY(double, nv2, kBasisSize)) {
   HomogeneousDerivs h;
+  h.origin = dvec3(0.0);  // the block's first point, read by the first iteration below
   h.a00 = dvec4(0.0);
   h.a10 = dvec4(0.0);
   h.a01 = dvec4(0.0);
@@ -248,10 +263,12 @@ AB_FUNC HomogeneousDerivs homogeneousDerivatives(
 #if !defined(__cplusplus) && defined(AB_FLAT_SPAN) && AB_FLAT_SPAN != 0
       // The triangle's (p+1) x (q+1) control block as flat inputs from the vertex stage (blocks.frag): an
       // input at a constant index instead of a per-lane gather (GlRenderer defines it where it fits).
-      dvec4 cw = spanControlPoint(l * (AB_MAX_DEGREE + 1) + k);
+      dvec4 point = spanControlPoint(l * (AB_MAX_DEGREE + 1) + k);
 #else
-      dvec4 cw = abControlPoints[row + k];
+      dvec4 point = abControlPoints[row + k];
 #endif
+      if (l == 0 && k == 0) h.origin = blockOrigin(point);
+      dvec4 cw = relativeTo(point, h.origin);
       t0 += nu0[k] * cw;
       t1 += nu1[k] * cw;
       t2 += nu2[k] * cw;
@@ -266,18 +283,18 @@ AB_FUNC HomogeneousDerivs homogeneousDerivatives(
   return h;
 }
 
-AB_FUNC dvec3 xyzOf(dvec4 c) { return dvec3(c.x, c.y, c.z); }
-
-// A4.4 for k + l <= 2, unrolled: the rational surface's derivatives from the homogeneous ones.
+// A4.4 for k + l <= 2, unrolled: the rational surface's derivatives from the homogeneous ones (all relative to
+// h.origin, which the position gets back last).
 AB_FUNC SurfaceDerivs rationalDerivatives(AB_IN(HomogeneousDerivs) h) {
   SurfaceDerivs s;
   double inv = 1.0 / h.a00.w;
-  s.p = xyzOf(h.a00) * inv;
-  s.su = (xyzOf(h.a10) - h.a10.w * s.p) * inv;
-  s.sv = (xyzOf(h.a01) - h.a01.w * s.p) * inv;
-  s.suu = (xyzOf(h.a20) - 2.0 * h.a10.w * s.su - h.a20.w * s.p) * inv;
-  s.suv = (xyzOf(h.a11) - h.a10.w * s.sv - h.a01.w * s.su - h.a11.w * s.p) * inv;
-  s.svv = (xyzOf(h.a02) - 2.0 * h.a01.w * s.sv - h.a02.w * s.p) * inv;
+  dvec3 p = xyzOf(h.a00) * inv;
+  s.su = (xyzOf(h.a10) - h.a10.w * p) * inv;
+  s.sv = (xyzOf(h.a01) - h.a01.w * p) * inv;
+  s.suu = (xyzOf(h.a20) - 2.0 * h.a10.w * s.su - h.a20.w * p) * inv;
+  s.suv = (xyzOf(h.a11) - h.a10.w * s.sv - h.a01.w * s.su - h.a11.w * p) * inv;
+  s.svv = (xyzOf(h.a02) - 2.0 * h.a01.w * s.sv - h.a02.w * p) * inv;
+  s.p = p + h.origin;
   return s;
 }
 

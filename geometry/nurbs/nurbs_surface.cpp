@@ -239,19 +239,22 @@ void NurbsSurface::evaluateGrid(std::span<const double> us, std::span<const doub
   // shared::homogeneousDerivatives gives it.
   const std::size_t rows = static_cast<std::size_t>(q_) + 1;
   rowSums.resize(us.size() * rows * 3);
+  thread_local std::vector<glm::dvec3> origins;  // of each column's span block in the current v span
+  origins.resize(us.size());
   int sumsSpan = -1;
   for (std::size_t b = 0; b < vs.size(); ++b) {
     const Basis& nv = bv[b];
     if (nv.span != sumsSpan) {
       sumsSpan = nv.span;
-      for (std::size_t a = 0; a < us.size(); ++a)
-        for (int l = 0; l <= q_; ++l) {
-          const glm::dvec4* row = cw_.data() +
-                                  static_cast<std::size_t>(nv.span - q_ + l) * static_cast<std::size_t>(nu_) +
+      for (std::size_t a = 0; a < us.size(); ++a) {
+        const glm::dvec4* block = cw_.data() + static_cast<std::size_t>(nv.span - q_) * static_cast<std::size_t>(nu_) +
                                   static_cast<std::size_t>(bu[a].span - p_);
+        origins[a] = shared::blockOrigin(block[0]);
+        for (int l = 0; l <= q_; ++l) {
+          const glm::dvec4* row = block + static_cast<std::size_t>(l) * static_cast<std::size_t>(nu_);
           glm::dvec4 t0(0.0), t1(0.0), t2(0.0);
           for (int k = 0; k <= p_; ++k) {
-            const glm::dvec4 cw = row[k];
+            const glm::dvec4 cw = shared::relativeTo(row[k], origins[a]);
             t0 += bu[a].d0[k] * cw;
             t1 += bu[a].d1[k] * cw;
             t2 += bu[a].d2[k] * cw;
@@ -259,10 +262,12 @@ void NurbsSurface::evaluateGrid(std::span<const double> us, std::span<const doub
           glm::dvec4* t = &rowSums[(a * rows + static_cast<std::size_t>(l)) * 3];
           t[0] = t0, t[1] = t1, t[2] = t2;
         }
+      }
     }
     for (std::size_t a = 0; a < us.size(); ++a) {
       shared::HomogeneousDerivs h;
       h.a00 = h.a10 = h.a01 = h.a20 = h.a11 = h.a02 = glm::dvec4(0.0);
+      h.origin = origins[a];
       for (int l = 0; l <= q_; ++l) {
         const glm::dvec4* t = &rowSums[(a * rows + static_cast<std::size_t>(l)) * 3];
         h.a00 += nv.d0[l] * t[0];
@@ -290,16 +295,19 @@ glm::dvec3 positionInSpans(const double* knotsU, const double* knotsV, const glm
   double bu[shared::kBasisSize], bv[shared::kBasisSize];
   shared::basisValues(knotsU, 0, spanU, p, u, bu);
   shared::basisValues(knotsV, 0, spanV, q, v, bv);
-  // As shared::homogeneousDerivatives' a00: along u per control row, then along v.
+  // As shared::homogeneousDerivatives' a00: relative to the span block's first point, along u per control row,
+  // then along v.
+  const glm::dvec4* block = cw + static_cast<std::size_t>(spanV - q) * nu + static_cast<std::size_t>(spanU - p);
+  const glm::dvec3 origin = shared::blockOrigin(block[0]);
   glm::dvec4 a00(0.0);
   for (int l = 0; l <= q; ++l) {
-    const glm::dvec4* row = cw + static_cast<std::size_t>(spanV - q + l) * nu + static_cast<std::size_t>(spanU - p);
+    const glm::dvec4* row = block + static_cast<std::size_t>(l) * nu;
     glm::dvec4 t0(0.0);
-    for (int k = 0; k <= p; ++k) t0 += bu[k] * row[k];
+    for (int k = 0; k <= p; ++k) t0 += bu[k] * shared::relativeTo(row[k], origin);
     a00 += bv[l] * t0;
   }
   const double inv = 1.0 / a00.w;
-  return glm::dvec3(a00.x, a00.y, a00.z) * inv;
+  return glm::dvec3(a00.x, a00.y, a00.z) * inv + origin;
 }
 
 }  // namespace

@@ -152,10 +152,12 @@ struct V3 {
 inline double dot(const V3& a, const V3& b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
 
 // Rational quotient rule (NurbsSurface::evaluate, A4.4) and computeAttributes for n points whose
-// homogeneous derivatives are h[kA.. + component][i]; field f of point i goes to dst[f * stride + i]. The
+// homogeneous derivatives are h[kA.. + component][i], relative to origin[component][i] (the span block's first
+// point, as shared::homogeneousDerivatives); field f of point i goes to dst[f * stride + i]. The
 // NaN branch of computeAttributes becomes selects so that the loop vectorises; every value is still the
 // reference's. __restrict: h and dst never overlap, which the vectoriser cannot prove.
-void finishChunk(const double (*__restrict h)[kChunk], int n, double* __restrict dst, std::size_t stride) {
+void finishChunk(const double (*__restrict h)[kChunk], const double (*__restrict origin)[kChunk], int n,
+                 double* __restrict dst, std::size_t stride) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
   constexpr double kMax = std::numeric_limits<double>::max();
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -184,7 +186,7 @@ void finishChunk(const double (*__restrict h)[kChunk], int n, double* __restrict
                  (a11.z - w10 * sv.z - w01 * su.z - w11 * p.z) * inv};
     const V3 svv{(a02.x - w01x2 * sv.x - w02 * p.x) * inv, (a02.y - w01x2 * sv.y - w02 * p.y) * inv,
                  (a02.z - w01x2 * sv.z - w02 * p.z) * inv};
-    put(BatchField::Px, i, p);
+    put(BatchField::Px, i, V3{p.x + origin[0][i], p.y + origin[1][i], p.z + origin[2][i]});
     put(BatchField::SuX, i, su);
     put(BatchField::SvX, i, sv);
     put(BatchField::SuuX, i, suu);
@@ -248,6 +250,14 @@ inline Quad load(const glm::dvec4& p) {
   return q;
 }
 
+// shared::relativeTo (w (P - o), w); with all weights 1 (kRational false) the product w o is o, so the same
+// bits without the multiplication.
+template <bool kRational>
+inline glm::dvec4 relativeTo(const glm::dvec4& cw, const glm::dvec3& o) {
+  if constexpr (kRational) return shared::relativeTo(cw, o);
+  return {cw.x - o.x, cw.y - o.y, cw.z - o.z, cw.w};
+}
+
 // Scratch for one chunk of scattered points or one grid tile (about 65 KB).
 struct Chunk {
   int n = 0;
@@ -259,6 +269,7 @@ struct Chunk {
   alignas(64) BasisChunk bu;
   alignas(64) BasisChunk bv;
   alignas(64) double h[kHomogeneous][kChunk];
+  alignas(64) double origin[3][kChunk];              // what h is relative to: each point's span block's first point
   alignas(64) double res[kBatchFieldCount][kChunk];  // staging for non-temporal stores
 };
 
@@ -299,18 +310,24 @@ int prepareDirection(const SpanTable& table, double* t, int n, int* span) {
 }
 
 // The tensor product of NurbsSurface::evaluate for each point of a chunk: first along u for each control
-// row, then along v, accumulating from zero in the reference's order. P, Q < 0: degrees known at run time.
-template <int P, int Q>
-void tensorChunk(const NurbsSurface& s, Chunk& c) {
+// row, then along v, accumulating from zero in the reference's order, the points relative to their span
+// block's first point (c.origin, as shared::homogeneousDerivatives). P, Q < 0: degrees known at run time.
+template <int P, int Q, bool kRational>
+void tensorChunkOf(const NurbsSurface& s, Chunk& c) {
   const int p = P < 0 ? s.degreeU() : P, q = Q < 0 ? s.degreeV() : Q, nu = s.countU();
   const glm::dvec4* cw = s.homogeneousControlPoints().data();
+  const glm::dvec3* points = s.points().data();
   for (int i = 0; i < c.n; ++i) {
+    const std::size_t firstPoint = static_cast<std::size_t>(c.spanV[i] - q) * nu + (c.spanU[i] - p);
+    const glm::dvec4* block = cw + firstPoint;
+    const glm::dvec3 origin = points[firstPoint];  // the Cartesian point, not w P / w: no division
+    for (int m = 0; m < 3; ++m) c.origin[m][i] = origin[m];
     Quad a00 = {}, a10 = {}, a01 = {}, a20 = {}, a11 = {}, a02 = {};
     for (int l = 0; l <= q; ++l) {
-      const glm::dvec4* row = cw + static_cast<std::size_t>(c.spanV[i] - q + l) * nu + (c.spanU[i] - p);
+      const glm::dvec4* row = block + static_cast<std::size_t>(l) * nu;
       Quad t0 = {}, t1 = {}, t2 = {};
       for (int k = 0; k <= p; ++k) {
-        const Quad cp = load(row[k]);
+        const Quad cp = load(relativeTo<kRational>(row[k], origin));
         t0 += c.bu[0][k][i] * cp;
         t1 += c.bu[1][k][i] * cp;
         t2 += c.bu[2][k][i] * cp;
@@ -332,6 +349,14 @@ void tensorChunk(const NurbsSurface& s, Chunk& c) {
       c.h[kA02 + m][i] = lane(a02, m);
     }
   }
+}
+
+template <int P, int Q>
+void tensorChunk(const NurbsSurface& s, Chunk& c) {
+  if (s.isRational())
+    tensorChunkOf<P, Q, true>(s, c);
+  else
+    tensorChunkOf<P, Q, false>(s, c);
 }
 
 #if defined(__AVX512F__)
@@ -367,15 +392,28 @@ inline void transpose8(const double (&rows)[kLanes][kHomogeneous], int col, doub
 // doubles wide with the basis value broadcast, and the v pass multiplies by [N_l x 4 | N_l+1 x 4]; the
 // halves are summed once at the end. Eight points' results are transposed into the chunk's
 // structure-of-arrays h. Padded lanes (i >= c.n) repeat the chunk's last point.
-template <int P, int Q>
-void tensorChunkAvx512(const NurbsSurface& s, Chunk& c) {
+template <int P, int Q, bool kRational>
+void tensorChunkAvx512Of(const NurbsSurface& s, Chunk& c) {
   const std::size_t nu = static_cast<std::size_t>(s.countU()), rowStride = 4 * nu;
   const double* cw = &s.homogeneousControlPoints().data()->x;
+  const glm::dvec3* points = s.points().data();
   alignas(64) double rows[kLanes][kHomogeneous];
   for (int g = 0; g < c.n; g += kLanes) {
     for (int e = 0; e < kLanes; ++e) {
       const int i = g + e;
-      const double* base = cw + 4 * (static_cast<std::size_t>(c.spanV[i] - Q) * nu + (c.spanU[i] - P));
+      const std::size_t firstPoint = static_cast<std::size_t>(c.spanV[i] - Q) * nu + (c.spanU[i] - P);
+      const double* base = cw + 4 * firstPoint;
+      // Relative to the block's first point (shared::relativeTo: x - w o, the product rounded first).
+      const double ox = points[firstPoint].x, oy = points[firstPoint].y, oz = points[firstPoint].z;
+      c.origin[0][i] = ox;
+      c.origin[1][i] = oy;
+      c.origin[2][i] = oz;
+      const __m256d o4 = _mm256_setr_pd(ox, oy, oz, 0.0);
+      auto relative = [o4](const double* at) {
+        const __m256d x = _mm256_loadu_pd(at);
+        if constexpr (!kRational) return _mm256_sub_pd(x, o4);
+        return _mm256_sub_pd(x, _mm256_mul_pd(_mm256_permute4x64_pd(x, 0xFF), o4));
+      };
       __m512d a00 = _mm512_setzero_pd(), a10 = a00, a20 = a00, a01 = a00, a11 = a00, a02 = a00;
 #pragma GCC unroll 8
       for (int l = 0; l <= Q; l += 2) {
@@ -385,10 +423,10 @@ void tensorChunkAvx512(const NurbsSurface& s, Chunk& c) {
 #pragma GCC unroll 16
         for (int k = 0; k <= P; ++k) {
           // [row l | row l + 1] (or [row l | 0]) from two broadcast loads, no shuffle.
-          const __m256d lo = _mm256_loadu_pd(r0 + 4 * k);
-          const __m512d cp = pair ? _mm512_mask_broadcast_f64x4(_mm512_broadcast_f64x4(lo), 0xF0,
-                                                                _mm256_loadu_pd(r0 + rowStride + 4 * k))
-                                  : _mm512_maskz_broadcast_f64x4(0x0F, lo);
+          const __m256d lo = relative(r0 + 4 * k);
+          const __m512d cp =
+              pair ? _mm512_mask_broadcast_f64x4(_mm512_broadcast_f64x4(lo), 0xF0, relative(r0 + rowStride + 4 * k))
+                   : _mm512_maskz_broadcast_f64x4(0x0F, lo);
           t0 = _mm512_fmadd_pd(_mm512_set1_pd(c.bu[0][k][i]), cp, t0);
           t1 = _mm512_fmadd_pd(_mm512_set1_pd(c.bu[1][k][i]), cp, t1);
           t2 = _mm512_fmadd_pd(_mm512_set1_pd(c.bu[2][k][i]), cp, t2);
@@ -417,6 +455,14 @@ void tensorChunkAvx512(const NurbsSurface& s, Chunk& c) {
     for (int b = 0; b < kHomogeneous; b += 8) transpose8(rows, b, &c.h[b][g]);
   }
 }
+
+template <int P, int Q>
+void tensorChunkAvx512(const NurbsSurface& s, Chunk& c) {
+  if (s.isRational())
+    tensorChunkAvx512Of<P, Q, true>(s, c);
+  else
+    tensorChunkAvx512Of<P, Q, false>(s, c);
+}
 #pragma GCC diagnostic pop
 #define AB_TENSOR(P, Q) &tensorChunkAvx512<P, Q>
 #else
@@ -428,7 +474,7 @@ void tensorChunkAvx512(const NurbsSurface& s, Chunk& c) {
 void finishInto(Chunk& c, int n, AttributeBatch& out, std::size_t at, bool stream) {
 #if defined(__SSE2__)
   if (stream) {
-    finishChunk(c.h, n, &c.res[0][0], kChunk);
+    finishChunk(c.h, c.origin, n, &c.res[0][0], kChunk);
     for (int f = 0; f < kBatchFieldCount; ++f) {
       double* dst = out.field(static_cast<BatchField>(f)) + at;
       int i = 0;
@@ -441,7 +487,7 @@ void finishInto(Chunk& c, int n, AttributeBatch& out, std::size_t at, bool strea
 #else
   (void)stream;
 #endif
-  finishChunk(c.h, n, out.field(BatchField::Px) + at, out.stride());
+  finishChunk(c.h, c.origin, n, out.field(BatchField::Px) + at, out.stride());
 }
 
 // Non-temporal stores are weakly ordered: fence them before the results are handed to another thread.
@@ -500,86 +546,7 @@ void scattered(const NurbsSurface& s, const SpanTable& spansU, const SpanTable& 
   endStreaming(stream);
 }
 
-// One tile of at most kChunk grid columns [i0, i1) and kChunk grid rows [j0, j1). The u pass of the
-// tensor product, T_d[r] = sum_k N^(d)_k(u_i) P[r][span_i - p + k], depends on the column and the control
-// row only; it is computed once per tile and reused for every grid row. The v pass then runs across the
-// tile's columns with the row's basis values as scalars, so it vectorises without gathers.
-void tile(const NurbsSurface& s, const SpanTable& spansU, const SpanTable& spansV, std::span<const double> us,
-          std::span<const double> vs, std::size_t i0, std::size_t i1, std::size_t j0, std::size_t j1,
-          AttributeBatch& out, std::size_t first, bool stream) {
-  Chunk& c = chunkScratch();
-  thread_local std::vector<double> tSlot;  // the u pass T, grown to the largest tile seen
-  const int p = s.degreeU(), q = s.degreeV(), nu = s.countU();
-  const int nx = static_cast<int>(i1 - i0), ny = static_cast<int>(j1 - j0);
-  std::copy_n(us.data() + i0, nx, c.u);
-  std::copy_n(vs.data() + j0, ny, c.v);
-  const int paddedX = prepareDirection(spansU, c.u, nx, c.spanU);
-  const int paddedY = prepareDirection(spansV, c.v, ny, c.spanV);
-  int rowLo = s.countV(), rowHi = 0;
-  for (int j = 0; j < ny; ++j) {
-    rowLo = std::min(rowLo, c.spanV[j] - q);
-    rowHi = std::max(rowHi, c.spanV[j]);
-  }
-  basisOf(p, s.knotsU().data(), c.spanU, c.u, paddedX, c.window, c.bu);
-  basisOf(q, s.knotsV().data(), c.spanV, c.v, paddedY, c.window, c.bv);
-
-  // T laid out as [row - rowLo][d * 4 + component][column].
-  constexpr std::size_t kRowStride = 12 * kChunk;
-  tSlot.resize(static_cast<std::size_t>(rowHi - rowLo + 1) * kRowStride);
-  const glm::dvec4* cw = s.homogeneousControlPoints().data();
-  for (int r = rowLo; r <= rowHi; ++r) {
-    double* t = tSlot.data() + static_cast<std::size_t>(r - rowLo) * kRowStride;
-    for (int i = 0; i < nx; ++i) {
-      const glm::dvec4* row = cw + static_cast<std::size_t>(r) * nu + (c.spanU[i] - p);
-      Quad t0 = {}, t1 = {}, t2 = {};
-      for (int k = 0; k <= p; ++k) {
-        const Quad cp = load(row[k]);
-        t0 += c.bu[0][k][i] * cp;
-        t1 += c.bu[1][k][i] * cp;
-        t2 += c.bu[2][k][i] * cp;
-      }
-      for (int m = 0; m < 4; ++m) {
-        t[(0 + m) * kChunk + i] = lane(t0, m);
-        t[(4 + m) * kChunk + i] = lane(t1, m);
-        t[(8 + m) * kChunk + i] = lane(t2, m);
-      }
-    }
-  }
-
-  for (int j = 0; j < ny; ++j) {
-    for (int l = 0; l <= q; ++l) {
-      const double* t = tSlot.data() + static_cast<std::size_t>(c.spanV[j] - q + l - rowLo) * kRowStride;
-      const double n0 = c.bv[0][l][j], n1 = c.bv[1][l][j], n2 = c.bv[2][l][j];
-      // The reference accumulates from 0.0; 0.0 + x (x + 0.0 here) turns -0 into +0 and is x otherwise,
-      // so the first term needs no zeroed accumulator.
-      for (int m = 0; m < 4; ++m) {
-        const double *t0 = t + m * kChunk, *t1 = t + (4 + m) * kChunk, *t2 = t + (8 + m) * kChunk;
-        double *h00 = c.h[kA00 + m], *h01 = c.h[kA01 + m], *h02 = c.h[kA02 + m], *h10 = c.h[kA10 + m],
-               *h11 = c.h[kA11 + m], *h20 = c.h[kA20 + m];
-        if (l == 0)
-          for (int i = 0; i < nx; ++i) {
-            h00[i] = n0 * t0[i] + 0.0;
-            h01[i] = n1 * t0[i] + 0.0;
-            h02[i] = n2 * t0[i] + 0.0;
-            h10[i] = n0 * t1[i] + 0.0;
-            h11[i] = n1 * t1[i] + 0.0;
-            h20[i] = n0 * t2[i] + 0.0;
-          }
-        else
-          for (int i = 0; i < nx; ++i) {
-            h00[i] += n0 * t0[i];
-            h01[i] += n1 * t0[i];
-            h02[i] += n2 * t0[i];
-            h10[i] += n0 * t1[i];
-            h11[i] += n1 * t1[i];
-            h20[i] += n0 * t2[i];
-          }
-      }
-    }
-    finishInto(c, nx, out, first + (j0 + j) * us.size() + i0, stream);
-  }
-  endStreaming(stream);
-}
+#include "geometry/nurbs/internal/nurbs_batch_tile.inc"
 
 }  // namespace
 

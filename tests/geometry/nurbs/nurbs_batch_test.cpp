@@ -83,7 +83,9 @@ TermMagnitudes termMagnitudes(const NurbsSurface& s, double u, double v) {
 // its terms, the reference itself is only that accurate). Own sizes: the length of the vector for a
 // component of P or a derivative, 1 for the unit normal, the value for a length, the larger principal
 // curvature |k|max for H, k1, k2 and its square for K. Term sizes: m[a][b] for the derivatives and their
-// lengths, m10 m01 for |Su x Sv|, m2 / |Su x Sv| for the curvatures (m2 the largest second-derivative
+// lengths, m10 m01 for |Su x Sv|, (m10 |Sv| + m01 |Su|) / |Su x Sv| for the normal (what errors of Su and Sv
+// held to their terms move it by: at a degree-25 corner the FMA build's normal is 1.5e-14 off the
+// reference's), m2 / |Su x Sv| for the curvatures (m2 the largest second-derivative
 // term: an error of the second fundamental form over the first) and its square for K. 0 when both are
 // NaN, infinity when only one is.
 double fieldScale(const std::array<double, kBatchFieldCount>& ref, const TermMagnitudes& t, int f) {
@@ -97,9 +99,10 @@ double fieldScale(const std::array<double, kBatchFieldCount>& ref, const TermMag
     own = std::sqrt(ref[v] * ref[v] + ref[v + 1] * ref[v + 1] + ref[v + 2] * ref[v + 2]);
     const double byVector[] = {m[0][0], m[1][0], m[0][1], m[2][0], m[1][1], m[0][2]};
     terms = byVector[f / 3];
-  } else if (f < static_cast<int>(BatchField::LenSu)) {  // unit normal
+  } else if (f < static_cast<int>(BatchField::LenSu)) {  // unit normal: Su x Sv / |Su x Sv| from Su and Sv
     own = 1.0;
-    terms = 0.0;
+    terms = (m[1][0] * ref[static_cast<int>(BatchField::LenSv)] + m[0][1] * ref[static_cast<int>(BatchField::LenSu)]) /
+            ref[static_cast<int>(BatchField::N)];
   } else if (f < static_cast<int>(BatchField::K)) {  // |Su|, |Sv|, |Suv|, |Suu|, |Svv|, |Su x Sv|
     own = std::abs(ref[f]);
     const double byLength[] = {m[1][0], m[0][1], m[1][1], m[2][0], m[0][2], m[1][0] * m[0][1]};

@@ -11,7 +11,9 @@
 #include <functional>
 #include <iostream>
 #include <numbers>
+#include <random>
 #include <stdexcept>
+#include <tuple>
 
 namespace ab {
 namespace {
@@ -233,6 +235,43 @@ TEST(NurbsPosition, GridIsEvaluateBitForBit) {
       for (size_t a = 0; a < us.size(); ++a)
         ASSERT_TRUE(sameBits(grid[a + b * us.size()], s.evaluate(us[a], vs[b])))
             << "degrees " << s.degreeU() << "x" << s.degreeV() << " at " << us[a] << "," << vs[b];
+  }
+}
+
+// Far from the model's origin a surface has the derivatives it has near it (the span block's origin,
+// kernels/nurbs_basis.h HomogeneousDerivs). Control points on a 1/1024 grid, weights of two bits and a shift of
+// 2^21 are exact in double, so the shifted surface is exactly the same surface moved: its derivatives must have
+// the same bits, its point the moved point to one rounding. Summing the shifted points themselves (before the
+// block origin) misses |Su| by about 1e-9 relative here, and a real near-pole point lost 3e-7 of k2.
+TEST(NurbsPosition, MovedFarFromTheOriginTheSameDerivatives) {
+  std::mt19937_64 rng(77);
+  std::uniform_int_distribution<int> grid(0, 1024), weight(2, 6);
+  const glm::dvec3 shift(2097152.0, -4194304.0, 1048576.0);
+  auto knots = [](int degree, int count) {  // clamped, interior knots on a 1/8 grid
+    std::vector<double> k(static_cast<std::size_t>(degree + 1), 0.0);
+    for (int i = 1; i < count - degree; ++i) k.push_back(i / 8.0);
+    k.insert(k.end(), static_cast<std::size_t>(degree + 1), (count - degree) / 8.0);
+    return k;
+  };
+  for (auto [p, q, rational] : {std::tuple{3, 3, false}, {2, 3, true}, {1, 2, true}, {5, 4, false}}) {
+    const int nu = p + 3, nv = q + 2;
+    std::vector<glm::dvec3> near, far;
+    std::vector<double> w;
+    for (int i = 0; i < nu * nv; ++i) {
+      near.emplace_back(grid(rng) / 1024.0, grid(rng) / 1024.0, grid(rng) / 1024.0);
+      far.push_back(near.back() + shift);
+      w.push_back(rational ? weight(rng) / 4.0 : 1.0);
+    }
+    const NurbsSurface a(p, q, knots(p, nu), knots(q, nv), nu, nv, near, w);
+    const NurbsSurface b(p, q, knots(p, nu), knots(q, nv), nu, nv, far, w);
+    for (auto [u, v] : test::randomParameters(a.domain(), 100, 9)) {
+      const SurfaceSample x = a.evaluate(u, v), y = b.evaluate(u, v);
+      for (auto m :
+           {&SurfaceSample::su, &SurfaceSample::sv, &SurfaceSample::suu, &SurfaceSample::suv, &SurfaceSample::svv})
+        ASSERT_TRUE((x.*m).x == (y.*m).x && (x.*m).y == (y.*m).y && (x.*m).z == (y.*m).z)
+            << "degrees " << p << "x" << q << " at " << u << "," << v << ": " << glm::length(x.*m - y.*m);
+      for (int c = 0; c < 3; ++c) EXPECT_NEAR(y.p[c] - shift[c], x.p[c], 1e-9) << u << "," << v;
+    }
   }
 }
 
