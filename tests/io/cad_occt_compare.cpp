@@ -108,10 +108,10 @@ constexpr double kHighDegreeTolerance = 1e-4;
 
 // Compares our face with OCCT's on a grid and at seeded random points inside the face's UV bounds. Returns the number
 // of samples.
-int compareFace(const ModelFace& ours, const TopoDS_Face& face, const std::string& label) {
+int compareFace(const ModelFace& ours, const TopoDS_Face& face, const std::string& label, double tolerance) {
   const auto nurbs = ours.surface->nurbsData();
   const bool high = nurbs && std::max(nurbs->surface->degreeU(), nurbs->surface->degreeV()) > kOcctAccurateDegree;
-  const double tol = high ? kHighDegreeTolerance : 1e-9;
+  const double tol = high ? kHighDegreeTolerance : tolerance;
   const Handle(Geom_Surface) s = BRep_Tool::Surface(face);  // location applied by OCCT
   double u0, u1, v0, v1;
   BRepTools::UVBounds(face, u0, u1, v0, v1);
@@ -156,11 +156,11 @@ int compareFace(const ModelFace& ours, const TopoDS_Face& face, const std::strin
   return samples;
 }
 
-void compareModel(const SurfaceModel& model, const std::string& path) {
+void compareModel(const SurfaceModel& model, const std::string& path, double tol) {
   const std::vector<TopoDS_Face> faces = occtFaces(path);
   ASSERT_EQ(model.faces.size(), faces.size());
   for (size_t i = 0; i < faces.size(); ++i)
-    EXPECT_GT(compareFace(model.faces[i], faces[i], path + " face " + std::to_string(i)), 0);
+    EXPECT_GT(compareFace(model.faces[i], faces[i], path + " face " + std::to_string(i), tol), 0);
   for (const auto& [key, value] : model.properties) EXPECT_NE(key, "skipped faces") << value;
 }
 

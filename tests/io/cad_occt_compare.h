@@ -26,10 +26,11 @@ std::vector<TopoDS_Face> occtFaces(const std::string& path);
 glm::dvec3 vec(const gp_XYZ& v);
 // |a - b| within tol of max(|b|, scale).
 void expectNear(double a, double b, double scale, const std::string& what, double tol = 1e-9);
-// Our face against OCCT's at a grid and random points; returns the number of samples compared.
-int compareFace(const ModelFace& ours, const TopoDS_Face& face, const std::string& label);
+// Our face against OCCT's at a grid and random points, relative tolerance `tol` (kHighDegreeTolerance above
+// degree 12); returns the number of samples compared.
+int compareFace(const ModelFace& ours, const TopoDS_Face& face, const std::string& label, double tol = 1e-9);
 // Every face of `model` against the same face of the file read by OCCT; no face skipped.
-void compareModel(const SurfaceModel& model, const std::string& path);
+void compareModel(const SurfaceModel& model, const std::string& path, double tol = 1e-9);
 // The value of a model property, or null.
 const std::string* property(const SurfaceModel& m, const std::string& key);
 

@@ -231,6 +231,17 @@ TEST(CadReader, RealFilesMatchOcctOnEveryFace) {
   }
 }
 
+// pythonocc's surf114.igs: an apple of four IGES 114 spline surfaces whose poles are collapsed edges, with
+// |Su| down to 2e-8 beside control points 60-100 from the origin. Every face against OCCT at 1e-8: summed
+// relative to the span block (kernels/nurbs_basis.h), ours is 1e-9 off OCCT's K there; summed from the points
+// themselves it was 2e-7 off (and 3e-7 off k2 of a 50-digit evaluation).
+TEST(CadReader, NearCollapsedEdgesMatchOcct) {
+  const std::string path = (fs::path(AB_TEST_DATA_DIR) / "surf114.igs").string();
+  const SurfaceModel m = loadModel(path);
+  ASSERT_EQ(m.faces.size(), 4u);
+  compareModel(m, path, 1e-8);
+}
+
 TEST(CadReader, KeepsTheFilesLengthUnit) {
   // The writer converts from OCCT's millimetres to the file's inches: a 25.4 mm box is a 1 inch box.
   STEPControl_Controller::Init();  // registers write.step.unit
