@@ -20,9 +20,10 @@ from collections import defaultdict
 
 # Floating-point operations of one bicubic rational point on the scattered path, counted from
 # geometry/nurbs/internal/nurbs_batch_kernels.inc (multiplications, additions, divisions and square roots, one each):
-# basis functions with first and second derivatives 2 x 110, tensor product 16 x 3 x 4 x 2 (u pass) +
-# 4 x 6 x 4 x 2 (v pass), rational quotient rule 75, attributes (lengths, normal, K, H, k1, k2) 100.
-FLOPS_RANDOM_BICUBIC = 2 * 110 + 16 * 3 * 4 * 2 + 4 * 6 * 4 * 2 + 75 + 100
+# basis functions with first and second derivatives 2 x 110, the control points relative to their block's first
+# point 16 x 3 x 2 (w P - w o of a rational surface), tensor product 16 x 3 x 4 x 2 (u pass) + 4 x 6 x 4 x 2 (v
+# pass), rational quotient rule 75 (and the origin added back, 3), attributes (lengths, normal, K, H, k1, k2) 100.
+FLOPS_RANDOM_BICUBIC = 2 * 110 + 16 * 3 * 2 + 16 * 3 * 4 * 2 + 4 * 6 * 4 * 2 + 75 + 3 + 100
 # Grid path, per point: v pass + quotient + attributes; the u pass and the basis are shared by a tile.
 FLOPS_GRID_BICUBIC = 4 * 6 * 4 * 2 + 75 + 100
 
