@@ -68,15 +68,18 @@ AB_FUNC SurfaceDerivs3 nurbsDerivs3InSpans(AB_KNOTS_PARAM_NAMED(knotsU) int firs
   basisDerivativesToOrder(AB_KNOTS_ARG(knotsU) firstU, spanU, p, u, 3, u0, u1, u2, u3);
   basisDerivativesToOrder(AB_KNOTS_ARG(knotsV) firstV, spanV, q, v, 3, v0, v1, v2, v3);
   // hkl = d^(k+l) / du^k dv^l of sum N_i(u) N_j(v) Pw_ij, k + l <= 3 (named, not an array of arrays: GLSL).
-  // Relative to the span block's first point, as homogeneousDerivatives (kernels/nurbs_basis.h).
-  dvec3 origin = blockOrigin(abControlPoints[first + (spanV - q) * countU + spanU - p]);
+  // Relative to the span block's first point, read by the first iteration, as homogeneousDerivatives
+  // (kernels/nurbs_basis.h).
+  dvec3 origin = dvec3(0.0);
   dvec4 h00 = dvec4(0.0), h10 = h00, h01 = h00, h20 = h00, h11 = h00, h02 = h00, h30 = h00, h21 = h00, h12 = h00,
         h03 = h00;
   for (int l = 0; l <= q; ++l) {
     int row = first + (spanV - q + l) * countU + spanU - p;
     dvec4 t0 = dvec4(0.0), t1 = t0, t2 = t0, t3 = t0;
     for (int i = 0; i <= p; ++i) {
-      dvec4 cw = relativeTo(abControlPoints[row + i], origin);
+      dvec4 point = abControlPoints[row + i];
+      if (l == 0 && i == 0) origin = blockOrigin(point);
+      dvec4 cw = relativeTo(point, origin);
       t0 += u0[i] * cw;
       t1 += u1[i] * cw;
       t2 += u2[i] * cw;
