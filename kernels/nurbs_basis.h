@@ -33,7 +33,7 @@ struct SurfaceDerivs {
 // taken relative to `origin` (Pw_ij = (w (P - origin), w), relativeTo): a point of the span block, so that the
 // sums cancel only what the block spans, not its distance from the model's origin (derivatives are the same
 // either way; the position gets the origin back in rationalDerivatives). Without it |Su| of 0.002 next to
-// control points 60 from the origin lost 1e-11 of the normal and 3e-7 of k2 (surf114.igs's apple).
+// control points 60 from the origin lost 3e-11 of the normal and 3e-7 of k2 (surf114.igs's apple).
 struct HomogeneousDerivs {
   dvec4 a00, a10, a01, a20, a11, a02;
   dvec3 origin;
